@@ -1,0 +1,36 @@
+cmake_minimum_required(VERSION 3.16)
+project(cubemono VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(CUBEMONO_BUILD_TESTS "Build the Catch2 test suite" ON)
+option(CUBEMONO_BUILD_BENCH "Build the benchmarks in bench/" ON)
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GMPXX REQUIRED IMPORTED_TARGET gmpxx)
+pkg_check_modules(MPFR REQUIRED IMPORTED_TARGET mpfr)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+# Spectra is used by the numerical solver (a later module); found here so that a missing
+# package fails at configure time rather than mid-way through a later build.
+find_package(Spectra CONFIG QUIET)
+
+add_compile_options(-Wall -Wextra)
+
+add_subdirectory(src)
+add_subdirectory(tools)
+if(CUBEMONO_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+if(CUBEMONO_BUILD_TESTS)
+  find_package(Catch2 2 REQUIRED)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

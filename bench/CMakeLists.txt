@@ -1,0 +1,3 @@
+# Benchmarks: built with the project, never run by the test suite.
+add_executable(bench_branching bench_branching.cpp)
+target_link_libraries(bench_branching PRIVATE cubemono::branching)

@@ -1,0 +1,18 @@
+# One static library per module; dependencies run one way:
+# exact -> group -> character_table -> representation, branching -> latex, certificate -> tools.
+function(cubemono_module name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_library(cubemono_${name} STATIC ${ARG_SOURCES})
+  add_library(cubemono::${name} ALIAS cubemono_${name})
+  target_include_directories(cubemono_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(cubemono_${name} PUBLIC ${ARG_DEPS})
+endfunction()
+
+cubemono_module(exact SOURCES exact/rational.cpp exact/qsqrt2.cpp exact/cyclotomic8.cpp DEPS PkgConfig::GMPXX)
+cubemono_module(group SOURCES group/finite_group.cpp group/cube_groups.cpp DEPS cubemono::exact)
+cubemono_module(character_table SOURCES character_table/character_table.cpp DEPS cubemono::group)
+cubemono_module(representation SOURCES representation/representation.cpp DEPS cubemono::character_table)
+cubemono_module(branching SOURCES branching/branching.cpp DEPS cubemono::character_table)
+cubemono_module(latex SOURCES latex/latex.cpp DEPS cubemono::branching)
+cubemono_module(report SOURCES report/report.cpp DEPS cubemono::branching nlohmann_json::nlohmann_json)
+cubemono_module(certificate SOURCES certificate/make_certificate.cpp certificate/check_certificate.cpp DEPS cubemono::representation cubemono::branching nlohmann_json::nlohmann_json)

@@ -1,0 +1,31 @@
+include(Catch)
+
+add_library(cubemono_test_main STATIC main.cpp)
+target_link_libraries(cubemono_test_main PUBLIC Catch2::Catch2)
+target_include_directories(cubemono_test_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(cubemono_test_main PUBLIC
+  CUBEMONO_SOURCE_DIR="${PROJECT_SOURCE_DIR}" CUBEMONO_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+
+# One test executable per module, mirroring src/.
+function(cubemono_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_executable(test_${name} ${ARG_SOURCES})
+  set_target_properties(test_${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  target_link_libraries(test_${name} PRIVATE cubemono_test_main ${ARG_DEPS})
+  catch_discover_tests(test_${name} TEST_PREFIX "${name}: ")
+endfunction()
+
+cubemono_test(exact SOURCES exact/test_rational.cpp exact/test_qsqrt2.cpp exact/test_cyclotomic8.cpp
+              exact/test_quaternion.cpp exact/test_matrix.cpp DEPS cubemono::exact)
+cubemono_test(group SOURCES group/test_cube_groups.cpp DEPS cubemono::group)
+cubemono_test(character_table SOURCES character_table/test_character_table.cpp DEPS cubemono::branching)
+cubemono_test(representation SOURCES representation/test_representation.cpp DEPS cubemono::representation cubemono::branching)
+cubemono_test(branching SOURCES branching/test_branching.cpp DEPS cubemono::branching)
+cubemono_test(latex SOURCES latex/test_latex.cpp DEPS cubemono::latex)
+cubemono_test(certificate SOURCES certificate/test_certificate.cpp DEPS cubemono::certificate)
+cubemono_test(tools SOURCES tools/test_cli.cpp DEPS cubemono::exact nlohmann_json::nlohmann_json)
+add_dependencies(test_tools cubemono verify-branching)
+
+add_test(NAME latex_tables_compile_with_pdflatex
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/latex/compile_tables.sh ${PROJECT_SOURCE_DIR}/tables
+                 ${CMAKE_BINARY_DIR}/latex_compile)

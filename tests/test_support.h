@@ -1,0 +1,58 @@
+#pragma once
+// Helpers shared by the tests: seeded random exact numbers, trial counts, reference files.
+#include <catch2/catch.hpp>
+
+#include <cstdlib>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "exact/cyclotomic8.h"
+#include "exact/qsqrt2.h"
+
+namespace cubemono::test {
+
+/// Trials for randomized tests: base * CUBEMONO_TEST_MULTIPLIER (default 1).
+inline int trials(int base) {
+  const char* m = std::getenv("CUBEMONO_TEST_MULTIPLIER");
+  return base * (m ? std::max(1, std::atoi(m)) : 1);
+}
+
+/// A generator seeded from Catch's --rng-seed (printed by the test main).
+inline std::mt19937_64& rng() {
+  static std::mt19937_64 g(Catch::rngSeed());
+  return g;
+}
+
+inline Rational random_rational(long bound = 50) {
+  std::uniform_int_distribution<long> num(-bound, bound), den(1, bound);
+  return make_rational(num(rng()), den(rng()));
+}
+inline QSqrt2 random_qsqrt2() { return QSqrt2(random_rational(), random_rational()); }
+inline Cyc8 random_cyc8() { return Cyc8(random_qsqrt2(), random_qsqrt2()); }
+
+/// Non-comment, non-empty lines of a file in tests/reference, split into words.
+inline std::vector<std::vector<std::string>> reference_rows(const std::string& file) {
+  std::ifstream in(std::string(CUBEMONO_SOURCE_DIR) + "/tests/reference/" + file);
+  REQUIRE(in.good());
+  std::vector<std::vector<std::string>> rows;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream words(line);
+    std::vector<std::string> row;
+    for (std::string w; words >> w;) row.push_back(w);
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+inline std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+}  // namespace cubemono::test

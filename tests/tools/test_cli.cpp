@@ -1,0 +1,166 @@
+// Smoke and bad-input tests of the executables, run as a user would run them.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <fstream>
+#include <cstdio>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "test_support.h"
+
+namespace {
+
+struct Result {
+  int status;
+  std::string out;
+  std::string err;
+};
+
+Result run(const std::string& args) {
+  namespace fs = std::filesystem;
+  static int counter = 0;
+  fs::path err = fs::temp_directory_path() / ("cubemono_cli_err_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
+  std::string cmd = std::string(CUBEMONO_BIN_DIR) + "/" + args + " 2>" + err.string();
+  FILE* p = popen(cmd.c_str(), "r");
+  REQUIRE(p != nullptr);
+  std::string out;
+  std::array<char, 4096> buf;
+  for (std::size_t n; (n = fread(buf.data(), 1, buf.size(), p)) > 0;) out.append(buf.data(), n);
+  int status = pclose(p);
+  Result r{WIFEXITED(status) ? WEXITSTATUS(status) : -1, out, cubemono::test::read_file(err.string())};
+  fs::remove(err);
+  return r;
+}
+
+std::filesystem::path fresh_dir(const std::string& name) {
+  auto d = std::filesystem::temp_directory_path() / ("cubemono_" + name + "_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(d);
+  return d;
+}
+
+void expect_usage_error(const std::string& args, const std::string& named) {
+  INFO(args);
+  Result r = run(args);
+  CHECK(r.status == 2);
+  CHECK(r.err.find(named) != std::string::npos);
+  CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);  // one line
+  CHECK(r.out.empty());
+}
+
+}  // namespace
+
+TEST_CASE("verify-branching --Mmax 30 prints every row and a passing verdict", "[tools]") {
+  Result r = run("verify-branching --Mmax 30");
+  CHECK(r.status == 0);
+  CHECK(r.out.find("\n5     5/2     2O  G2 + H ") != std::string::npos);
+  CHECK(r.out.find("\n30    15      O   A1 + 2A2 + 2E + 4T1 + 4T2 ") != std::string::npos);
+  CHECK(r.out.find("verdict: PASS - 31 of 31") != std::string::npos);
+  CHECK(r.out.find("FAIL") == std::string::npos);
+}
+
+TEST_CASE("verify-branching JSON has M, j, group and decomposition without zeros", "[tools]") {
+  Result r = run("verify-branching --Mmax 30 --format json");
+  REQUIRE(r.status == 0);
+  auto j = nlohmann::json::parse(r.out);
+  REQUIRE(j["rows"].size() == 31);
+  auto row = j["rows"][5];
+  CHECK(row["M"] == 5);
+  CHECK(row["j"] == "5/2");
+  CHECK(row["group"] == "2O");
+  CHECK(row["decomposition"] == nlohmann::json({{"G2", 1}, {"H", 1}}));
+  CHECK(j["rows"][9]["decomposition"]["H"] == 2);
+  CHECK(j["verdict"] == "pass");
+  CHECK(run("verify-branching --Mmax 30 --exact-only").status == 0);
+  Result tex = run("verify-branching --Mmax 12 --format latex");
+  CHECK(tex.out.find("\\begin{tabular}{ccl}") != std::string::npos);
+}
+
+TEST_CASE("bad input exits 2 with one line naming the bad value", "[tools]") {
+  expect_usage_error("verify-branching --Mmax -1", "-1");
+  expect_usage_error("verify-branching --Mmax abc", "'abc'");
+  expect_usage_error("verify-branching --Mmax 100001", "100001");
+  expect_usage_error("verify-branching --Mmax 99999999999999999999", "99999999999999999999");
+  expect_usage_error("verify-branching --Mmax 3 --frobnicate", "'--frobnicate'");
+  expect_usage_error("verify-branching", "--Mmax");
+  expect_usage_error("verify-branching --Mmax 3 --format xml", "'xml'");
+  expect_usage_error("cubemono chartable --group D4", "'D4'");
+  expect_usage_error("cubemono branching --M 1.5", "'1.5'");
+  expect_usage_error("cubemono frobnicate", "'frobnicate'");
+}
+
+TEST_CASE("every command answers --help", "[tools]") {
+  for (const char* c : {"verify-branching --help", "cubemono --help", "cubemono chartable --help", "cubemono branching --help",
+                        "cubemono make-tables --help", "cubemono make-proofs --help", "cubemono check-certificate --help"}) {
+    INFO(c);
+    Result r = run(c);
+    CHECK(r.status == 0);
+    CHECK(r.out.find("usage:") != std::string::npos);
+  }
+}
+
+TEST_CASE("cubemono chartable --format json gives classes and exact and float characters", "[tools]") {
+  Result r = run("cubemono chartable --group 2O --format json");
+  REQUIRE(r.status == 0);
+  auto j = nlohmann::json::parse(r.out);
+  CHECK(j["classes"][7]["name"] == "12C2p");
+  CHECK(j["classes"][7]["size"] == 12);
+  auto g2 = j["irreps"][6];
+  CHECK(g2["name"] == "G2");
+  CHECK(g2["dimension"] == 2);
+  CHECK(g2["characters"][4] == "-sqrt2");
+  // The float is the exact value rounded once to double; 1e-15 allows that one rounding.
+  CHECK(std::abs(g2["characters_float"][4].get<double>() + std::sqrt(2.0)) < 1e-15);
+  Result o = run("cubemono chartable --group O");
+  CHECK(o.out.find("6C2p") != std::string::npos);
+  Result b = run("cubemono branching --M 9 --format json");
+  CHECK(nlohmann::json::parse(b.out)["decomposition"] == nlohmann::json({{"G1", 1}, {"H", 2}}));
+}
+
+TEST_CASE("make-tables and make-proofs regenerate the committed files byte for byte", "[tools]") {
+  namespace fs = std::filesystem;
+  const std::string src = CUBEMONO_SOURCE_DIR;
+  for (const auto& [cmd, dir] : {std::pair<std::string, std::string>{"make-tables", "tables"}, {"make-proofs", "proofs"}}) {
+    fs::path out = fresh_dir(dir);
+    Result r = run("cubemono " + cmd + " --out " + out.string());
+    REQUIRE(r.status == 0);
+    std::size_t n = 0;
+    for (const auto& e : fs::directory_iterator(out)) {
+      ++n;
+      INFO(e.path());
+      CHECK(cubemono::test::read_file(e.path().string()) ==
+            cubemono::test::read_file(src + "/" + dir + "/" + e.path().filename().string()));
+    }
+    CHECK(n >= 3);
+    fs::remove_all(out);
+  }
+}
+
+TEST_CASE("a failed command leaves no output file behind", "[tools]") {
+  namespace fs = std::filesystem;
+  fs::path out = fresh_dir("bad_tables");
+  Result r = run("cubemono make-tables --out " + out.string() + " --Mmax abc");
+  CHECK(r.status == 2);
+  CHECK(!fs::exists(out));
+}
+
+TEST_CASE("check-certificate refutes a tampered file with exit 1", "[tools]") {
+  namespace fs = std::filesystem;
+  fs::path dir = fresh_dir("tamper");
+  fs::create_directories(dir);
+  std::string text = cubemono::test::read_file(std::string(CUBEMONO_SOURCE_DIR) + "/proofs/branching.json");
+  auto c = nlohmann::ordered_json::parse(text);
+  c["data"]["rows"][4]["decomposition"]["E"] = 2;
+  std::ofstream(dir / "bad.json") << c.dump(1);
+  Result r = run("cubemono check-certificate " + (dir / "bad.json").string());
+  CHECK(r.status == 1);
+  CHECK(r.out.find("FAIL") != std::string::npos);
+  Result good = run("cubemono check-certificate " + std::string(CUBEMONO_SOURCE_DIR) + "/proofs/periodicity.json");
+  CHECK(good.status == 0);
+  Result missing = run("cubemono check-certificate /nonexistent/x.json");
+  CHECK(missing.status == 2);
+  fs::remove_all(dir);
+}

@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Installs the Debian packages cubemono needs (Debian 12, run as root). Idempotent: only
+# missing packages are installed, so a second run does nothing and needs no network.
+set -euo pipefail
+
+packages=(
+  build-essential cmake pkg-config
+  libgmp-dev libmpfr-dev libeigen3-dev libboost-dev libspectra-dev catch2 nlohmann-json3-dev
+  texlive-latex-base texlive-latex-recommended
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+
+if [ "${#missing[@]}" -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages already installed" >&2
+  exit 0
+fi
+
+if [ "$(id -u)" -ne 0 ]; then
+  echo "install-deps: missing packages (${missing[*]}); run this script as root" >&2
+  exit 2
+fi
+
+echo "install-deps: installing ${missing[*]}" >&2
+export DEBIAN_FRONTEND=noninteractive
+apt-get update -qq
+apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2
