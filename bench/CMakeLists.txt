@@ -1,3 +1,5 @@
 # Benchmarks: built with the project, never run by the test suite.
 add_executable(bench_branching bench_branching.cpp)
 target_link_libraries(bench_branching PRIVATE cubemono::branching)
+add_executable(bench_lattice bench_lattice.cpp)
+target_link_libraries(bench_lattice PRIVATE cubemono::gauge_rotation)

@@ -15,4 +15,10 @@ cubemono_module(representation SOURCES representation/representation.cpp DEPS cu
 cubemono_module(branching SOURCES branching/branching.cpp DEPS cubemono::character_table)
 cubemono_module(latex SOURCES latex/latex.cpp DEPS cubemono::branching)
 cubemono_module(report SOURCES report/report.cpp DEPS cubemono::branching nlohmann_json::nlohmann_json)
-cubemono_module(certificate SOURCES certificate/make_certificate.cpp certificate/check_certificate.cpp DEPS cubemono::representation cubemono::branching nlohmann_json::nlohmann_json)
+
+cubemono_module(cube_lattice SOURCES cube_lattice/cube_lattice.cpp DEPS cubemono::exact nlohmann_json::nlohmann_json)
+cubemono_module(gauge_field SOURCES gauge_field/gauge_field.cpp DEPS cubemono::cube_lattice)
+cubemono_module(gauge_rotation SOURCES gauge_rotation/gauge_rotation.cpp DEPS cubemono::gauge_field cubemono::group)
+cubemono_module(hamiltonian SOURCES hamiltonian/hamiltonian.cpp DEPS cubemono::gauge_field Eigen3::Eigen)
+cubemono_module(lattice_export SOURCES lattice_export/lattice_export.cpp DEPS cubemono::hamiltonian cubemono::gauge_rotation nlohmann_json::nlohmann_json)
+cubemono_module(certificate SOURCES certificate/make_certificate.cpp certificate/check_certificate.cpp DEPS cubemono::representation cubemono::branching cubemono::gauge_rotation nlohmann_json::nlohmann_json)

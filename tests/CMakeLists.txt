@@ -29,3 +29,7 @@ add_dependencies(test_tools cubemono verify-branching)
 add_test(NAME latex_tables_compile_with_pdflatex
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/latex/compile_tables.sh ${PROJECT_SOURCE_DIR}/tables
                  ${CMAKE_BINARY_DIR}/latex_compile)
+cubemono_test(cube_lattice SOURCES cube_lattice/test_cube_lattice.cpp DEPS cubemono::cube_lattice)
+cubemono_test(gauge_field SOURCES gauge_field/test_gauge_field.cpp DEPS cubemono::gauge_field)
+cubemono_test(gauge_rotation SOURCES gauge_rotation/test_gauge_rotation.cpp DEPS cubemono::gauge_rotation cubemono::hamiltonian cubemono::branching)
+cubemono_test(hamiltonian SOURCES hamiltonian/test_hamiltonian.cpp DEPS cubemono::hamiltonian)

@@ -68,6 +68,31 @@ inline long integer(const Args& a, const std::string& name, long lo, long hi, lo
   return v;
 }
 
+/// The rational value ("p" or "p/q") of option `name`, within [lo, hi] and with denominator at
+/// most max_den; the message names the bad value.
+inline std::string rational_text(const Args& a, const std::string& name, long lo, long hi, long max_den) {
+  auto it = a.values.find(name);
+  if (it == a.values.end()) throw UsageError("option " + name + " is required");
+  const std::string& s = it->second;
+  std::size_t slash = s.find('/');
+  auto digits = [](const std::string& t, bool sign) {
+    if (t.empty()) return false;
+    std::size_t k = (sign && t[0] == '-') ? 1 : 0;
+    if (k == t.size() || t.size() - k > 9) return false;
+    for (; k < t.size(); ++k)
+      if (t[k] < '0' || t[k] > '9') return false;
+    return true;
+  };
+  std::string num = s.substr(0, slash), den = slash == std::string::npos ? "1" : s.substr(slash + 1);
+  if (!digits(num, true) || !digits(den, false) || std::stol(den) == 0)
+    throw UsageError(name + " must be an integer or a fraction p/q, got '" + s + "'");
+  long p = std::stol(num), q = std::stol(den);
+  if (q > max_den) throw UsageError(name + " denominator must be at most " + std::to_string(max_den) + ", got '" + s + "'");
+  if (p < lo * q || p > hi * q)
+    throw UsageError(name + " must be in " + std::to_string(lo) + ".." + std::to_string(hi) + ", got " + s);
+  return s;
+}
+
 /// The value of option `name`, one of `allowed`.
 inline std::string choice(const Args& a, const std::string& name, const std::vector<std::string>& allowed,
                           const std::string& fallback) {

@@ -4,7 +4,11 @@
 #include <iostream>
 #include <sstream>
 
+#include <chrono>
+
 #include "branching/branching.h"
+#include "gauge_rotation/gauge_rotation.h"
+#include "lattice_export/lattice_export.h"
 #include "certificate/certificate.h"
 #include "cli.h"
 #include "latex/latex.h"
@@ -22,7 +26,16 @@ const char* kUsage =
     "  branching --M m [--format text|json]                 D^(m/2) into irreps of O or 2O\n"
     "  make-tables [--out DIR] [--Mmax N]                   regenerate Tables I, II, IV (LaTeX)\n"
     "  make-proofs [--out DIR] [--Mmax N]                   write the certificates\n"
-    "  check-certificate FILE... [--format text|json]       re-check certificates independently\n";
+    "  check-certificate FILE... [--format text|json]       re-check certificates independently\n"
+    "  lattice-check --Nd n --M m [--format text|json]      exact checks of lattice, flux, symmetries\n"
+    "  lattice-sweep [--Ndmin a] --Ndmax b --Mmax m          lattice-check over a range\n"
+    "  dirac --Nd n [--format text|json]                    the allowed B, derived on the lattice\n"
+    "  lattice --Nd n --M m (--export DIR | --sites csv|json) export H, phases, sites, operators\n";
+
+// lattice-check and the sweep run the full group law (48^2 operator products): quadratic in
+// the work per site, so they stop at a smaller N_d than the lattice itself.
+constexpr int kMaxNdChecks = 256;
+constexpr long kMaxLatticeM = 1000;
 
 const CubeGroup& group_named(const std::string& name) {
   return name == "O" ? cached_octahedral() : cached_binary_octahedral();
@@ -129,6 +142,133 @@ int check_certificates(const cli::Args& a) {
   return all ? 0 : 1;
 }
 
+int lattice_check_command(const cli::Args& a) {
+  if (a.help) {
+    std::cout << "usage: cubemono lattice-check --Nd n --M m [--format text|json]\n"
+                 "Exact checks for the N_d lattice at monopole number m (an integer, or p/q to see the Dirac\n"
+                 "condition fail): counts, Euler characteristic, coordination, every plaquette flux,\n"
+                 "Hermiticity, total flux, and for integer m the 48 gauge-modified rotations (commutation with\n"
+                 "H link by link, relations, group law, fixed-point rule). 2 <= n <= "
+              << kMaxNdChecks << ", 0 <= m <= " << kMaxLatticeM << ".\n"
+                 "Exit status: 0 all checks hold, 1 one fails, 2 bad input.\n";
+    return 0;
+  }
+  int nd = static_cast<int>(cli::integer(a, "--Nd", 2, kMaxNdChecks, 0, true));
+  Rational M = parse_rational(cli::rational_text(a, "--M", 0, kMaxLatticeM, 1000));
+  std::string format = cli::choice(a, "--format", {"text", "json"}, "text");
+  LatticeCheckReport r = lattice_checks(nd, M);
+  if (format == "json") {
+    std::cout << Json({{"N_d", nd}, {"M", to_string(M)}, {"checks", r.lines}, {"verdict", r.passed ? "pass" : "fail"}}).dump(1)
+              << "\n";
+  } else {
+    std::cout << "lattice-check N_d = " << nd << ", M = " << to_string(M) << " (B = " << pi_multiple_text(M / 3) << ")\n";
+    for (const std::string& line : r.lines) std::cout << line << "\n";
+    std::cout << "verdict: " << (r.passed ? "PASS" : "FAIL") << "\n";
+  }
+  return r.passed ? 0 : 1;
+}
+
+int lattice_sweep_command(const cli::Args& a) {
+  if (a.help) {
+    std::cout << "usage: cubemono lattice-sweep [--Ndmin a] --Ndmax b --Mmax m\n"
+                 "Runs lattice-check for every N_d in a..b (default a = 2) and M in 0..m; one line per N_d,\n"
+                 "progress on stderr, the total time at the end. Exit 0 only if every check passes.\n";
+    return 0;
+  }
+  int ndmax = static_cast<int>(cli::integer(a, "--Ndmax", 2, kMaxNdChecks, 0, true));
+  int ndmin = static_cast<int>(cli::integer(a, "--Ndmin", 2, ndmax, 2, false));
+  long mmax = cli::integer(a, "--Mmax", 0, kMaxLatticeM, 0, true);
+  auto start = std::chrono::steady_clock::now();
+  bool all = true;
+  for (int nd = ndmin; nd <= ndmax; ++nd) {
+    auto t0 = std::chrono::steady_clock::now();
+    std::string failures;
+    for (long M = 0; M <= mmax; ++M) {
+      LatticeCheckReport r = lattice_checks(nd, Rational(M));
+      if (!r.passed) failures += " " + std::to_string(M);
+    }
+    double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    all = all && failures.empty();
+    std::cout << "N_d = " << nd << ": M = 0.." << mmax << (failures.empty() ? " all PASS" : " FAIL at M =" + failures) << " ("
+              << dt << " s)\n";
+    std::cerr << "lattice-sweep: N_d = " << nd << " done\n";
+  }
+  double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::cout << "verdict: " << (all ? "PASS" : "FAIL") << " (" << total << " s)\n";
+  return all ? 0 : 1;
+}
+
+int dirac_command(const cli::Args& a) {
+  if (a.help) {
+    std::cout << "usage: cubemono dirac --Nd n [--format text|json]\n"
+                 "Derives the allowed field strengths B on the N_d lattice: with B a free rational multiple of\n"
+                 "pi, every plaquette and the belt transition impose d B in 2 pi Z; prints the constraints and\n"
+                 "the resulting set.\n";
+    return 0;
+  }
+  int nd = static_cast<int>(cli::integer(a, "--Nd", 2, kMaxNd, 0, true));
+  std::string format = cli::choice(a, "--format", {"text", "json"}, "text");
+  CubeLattice l = cube_lattice(nd);
+  DiracCondition d = derive_dirac_condition(l);
+  Rational m_quantum = d.quantum_over_pi * 3;  // B = M pi/3: the allowed M are multiples of this
+  if (format == "json") {
+    Json constraints = Json::array();
+    for (std::size_t k = 0; k < d.constraints.size(); ++k)
+      constraints.push_back({{"plaquette", d.constraining_plaquettes[k]},
+                             {"where", plaquette_description(l, d.constraining_plaquettes[k])},
+                             {"d", to_string(d.constraints[k])}});
+    std::cout << Json({{"N_d", nd},
+                       {"plaquette_constraints", constraints},
+                       {"belt_winding", to_string(d.belt_winding)},
+                       {"unconstrained_plaquettes", l.plaquettes.size() - d.constraints.size()},
+                       {"allowed_B_over_pi_multiples_of", to_string(d.quantum_over_pi)},
+                       {"allowed_M_multiples_of", to_string(m_quantum)}})
+                     .dump(1)
+              << "\n";
+    return 0;
+  }
+  std::cout << "Dirac quantization on the N_d = " << nd << " lattice, with B a free rational multiple of pi:\n";
+  for (std::size_t k = 0; k < d.constraints.size(); ++k)
+    std::cout << "  " << plaquette_description(l, d.constraining_plaquettes[k]) << ": sum of phases - B/(N_d-1)^2 = "
+              << to_string(d.constraints[k]) << " B, must lie in 2 pi Z\n";
+  std::cout << "  belt: Lambda(s=4) - Lambda(s=0) = " << to_string(d.belt_winding) << " B, must lie in 2 pi Z\n";
+  std::cout << "  the other " << l.plaquettes.size() - d.constraints.size()
+            << " plaquettes carry B/(N_d-1)^2 for every B\n";
+  std::cout << "allowed: B in (" << pi_multiple_text(d.quantum_over_pi) << ") Z, i.e. B = M pi/3 with M in "
+            << (m_quantum == 1 ? std::string("Z") : "(" + to_string(m_quantum) + ") Z") << "\n";
+  return 0;
+}
+
+int lattice_command(const cli::Args& a) {
+  if (a.help) {
+    std::cout << "usage: cubemono lattice --Nd n --M m --export DIR\n"
+                 "       cubemono lattice --Nd n --sites csv|json\n"
+                 "--export writes hamiltonian.mtx (H = (N_d-1)^2 (D - A_U), Matrix Market, double),\n"
+                 "hamiltonian_phases.csv (every entry's phase as an exact rational multiple of pi), sites.csv,\n"
+                 "sites.json, symmetry_operators.json (the 48 gauge-modified rotations, exact phases) and\n"
+                 "manifest.json into DIR. --sites prints the site table. 2 <= n <= "
+              << kMaxNd << "; m an integer in 0.." << kMaxLatticeM << ".\n";
+    return 0;
+  }
+  int nd = static_cast<int>(cli::integer(a, "--Nd", 2, kMaxNd, 0, true));
+  if (a.values.count("--sites")) {
+    std::string format = cli::choice(a, "--sites", {"csv", "json"}, "csv");
+    CubeLattice l = cube_lattice(nd);
+    std::cout << (format == "csv" ? site_table_csv(l) : site_table_json(l));
+    return 0;
+  }
+  if (!a.values.count("--export")) throw cli::UsageError("give --export DIR or --sites csv|json");
+  long M = cli::integer(a, "--M", 0, kMaxLatticeM, 0, true);
+  CubeLattice l = cube_lattice(nd);
+  GaugeField f = gauge_field(l, Rational(M));
+  std::vector<GaugeRotation> ops = gauge_rotations(f);
+  std::string dir = a.values.at("--export");
+  std::vector<std::pair<std::string, std::string>> files = lattice_export_files(f, ops);
+  cli::write_files(dir, files);
+  for (const auto& file : files) std::cout << "wrote " << dir << "/" << file.first << "\n";
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -143,6 +283,10 @@ int main(int argc, char** argv) {
     if (cmd == "make-tables") return make_tables(cli::parse(argc, argv, 2, {"--out", "--Mmax"}, {}));
     if (cmd == "make-proofs") return make_proofs(cli::parse(argc, argv, 2, {"--out", "--Mmax"}, {}));
     if (cmd == "check-certificate") return check_certificates(cli::parse(argc, argv, 2, {"--format"}, {}));
+    if (cmd == "lattice-check") return lattice_check_command(cli::parse(argc, argv, 2, {"--Nd", "--M", "--format"}, {}));
+    if (cmd == "lattice-sweep") return lattice_sweep_command(cli::parse(argc, argv, 2, {"--Ndmin", "--Ndmax", "--Mmax"}, {}));
+    if (cmd == "dirac") return dirac_command(cli::parse(argc, argv, 2, {"--Nd", "--format"}, {}));
+    if (cmd == "lattice") return lattice_command(cli::parse(argc, argv, 2, {"--Nd", "--M", "--export", "--sites"}, {}));
     throw cli::UsageError("unknown command '" + cmd + "'");
   });
 }

@@ -22,8 +22,13 @@ constexpr long kCertificateBranchingMmax = 100;
 /// Range on which the periodicity certificate records a direct check.
 constexpr long kCertificatePeriodicityMmax = 1000;
 
+/// Range of the lattice certificate.
+constexpr int kCertificateLatticeNdMin = 2;
+constexpr int kCertificateLatticeNdMax = 8;
+constexpr long kCertificateLatticeMmax = 6;
+
 /// (file name, certificate) for every exact claim: cube_groups, character_table_O,
-/// character_table_2O, representations_O, representations_2O, branching, periodicity.
+/// character_table_2O, representations_O, representations_2O, branching, periodicity, lattice.
 std::vector<std::pair<std::string, CertificateJson>> make_certificates(long branching_Mmax = kCertificateBranchingMmax);
 
 /// Serialized form written to proofs/: indented JSON and a final newline (stable bytes).

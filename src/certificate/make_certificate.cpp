@@ -2,6 +2,7 @@
 
 #include "branching/branching.h"
 #include "certificate/certificate.h"
+#include "gauge_rotation/gauge_rotation.h"
 #include "representation/representation.h"
 
 namespace cubemono {
@@ -155,6 +156,38 @@ CertificateJson periodicity_certificate() {
   return c;
 }
 
+CertificateJson lattice_certificate() {
+  CertificateJson c = envelope(
+      "lattice", "lattice.json",
+      "For N_d = " + std::to_string(kCertificateLatticeNdMin) + ".." + std::to_string(kCertificateLatticeNdMax) +
+          " and M = 0.." + std::to_string(kCertificateLatticeMmax) +
+          ": the listed cube-surface lattice has 6N_d^2-12N_d+8 sites, 12(N_d-1)^2 links and 6(N_d-1)^2 outward "
+          "plaquettes (V-E+F = 2, coordination 4 but 3 at the corners); every plaquette of the listed link phases "
+          "carries B/(N_d-1)^2 mod 2pi with B = M pi/3; the listed gauge-modified C4 and C3 commute with "
+          "H = (N_d-1)^2 (D - A_U) link by link, satisfy C4^4 = C3^3 = (C4 C3)^2 = (-1)^M with C4 = exp(i pi M/4) "
+          "on the top face, and generate a group of order 48 (odd M: 2O with -1 acting as -1) or 24 (even M: O).");
+  CertificateJson lattices = CertificateJson::array();
+  for (int nd = kCertificateLatticeNdMin; nd <= kCertificateLatticeNdMax; ++nd) {
+    CubeLattice l = cube_lattice(nd);
+    CertificateJson fields = CertificateJson::array();
+    for (long M = 0; M <= kCertificateLatticeMmax; ++M) {
+      GaugeField f = gauge_field(l, Rational(M));
+      auto [c4, c3] = gauge_generators(f);
+      fields.push_back({{"M", M},
+                        {"D", f.D},
+                        {"theta", f.theta},
+                        {"C4", {{"image", c4.image}, {"phase", c4.phase}}},
+                        {"C3", {{"image", c3.image}, {"phase", c3.phase}}}});
+    }
+    lattices.push_back({{"N_d", nd}, {"sites", l.sites}, {"links", l.links}, {"plaquettes", l.plaquettes}, {"fields", fields}});
+  }
+  c["data"] = {{"phase_format", "integers k for the exact phase k pi / D; theta per link i -> j as listed"},
+               {"operator_format", "(U psi)(r) = exp(i pi phase[r] / D) psi(R^-1 r); image[i] = index of R(site i)"},
+               {"hamiltonian", "H_ij = -(N_d-1)^2 exp(-i pi theta_ij / D) for links, H_ii = (N_d-1)^2 deg(i)"},
+               {"lattices", lattices}};
+  return c;
+}
+
 }  // namespace
 
 std::vector<std::pair<std::string, CertificateJson>> make_certificates(long branching_Mmax) {
@@ -164,9 +197,24 @@ std::vector<std::pair<std::string, CertificateJson>> make_certificates(long bran
           {"representations_O.json", representations_certificate(cached_octahedral())},
           {"representations_2O.json", representations_certificate(cached_binary_octahedral())},
           {"branching.json", branching_certificate(branching_Mmax)},
-          {"periodicity.json", periodicity_certificate()}};
+          {"periodicity.json", periodicity_certificate()},
+          {"lattice.json", lattice_certificate()}};
 }
 
-std::string serialize_certificate(const CertificateJson& c) { return c.dump(1) + "\n"; }
+std::string serialize_certificate(const CertificateJson& c) {
+  // The lattice certificate holds long integer arrays: one line per lattice keeps it compact.
+  if (c.value("kind", "") != "lattice") return c.dump(1) + "\n";
+  CertificateJson head = c;
+  head["data"].erase("lattices");
+  std::string out = head.dump(1);
+  out.erase(out.rfind('}'));            // reopen the outer object
+  out.erase(out.rfind('}'));            // reopen "data"
+  while (!out.empty() && (out.back() == '\n' || out.back() == ' ')) out.pop_back();
+  out += ",\n  \"lattices\": [\n";
+  const auto& lattices = c["data"]["lattices"];
+  for (std::size_t k = 0; k < lattices.size(); ++k) out += "   " + lattices[k].dump() + (k + 1 < lattices.size() ? ",\n" : "\n");
+  out += "  ]\n }\n}\n";
+  return out;
+}
 
 }  // namespace cubemono

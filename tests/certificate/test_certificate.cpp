@@ -25,13 +25,20 @@ TEST_CASE("every certificate in proofs/ re-checks through the independent path",
     CHECK(v.passed);
     CHECK(v.lines.size() >= 3);
   }
-  CHECK(n == 7);
+  CHECK(n == 8);
 }
 
 TEST_CASE("the committed proofs/ are byte-identical to a fresh generation", "[certificate]") {
   for (const auto& [name, c] : make_certificates()) {
     INFO(name);
     CHECK(test::read_file(kProofs + name) == serialize_certificate(c));
+  }
+}
+
+TEST_CASE("the compact lattice serialization is valid JSON that round-trips", "[certificate]") {
+  for (const auto& [name, c] : make_certificates()) {
+    INFO(name);
+    CHECK(CertificateJson::parse(serialize_certificate(c)) == c);
   }
 }
 
@@ -62,6 +69,20 @@ TEST_CASE("a tampered certificate is refuted", "[certificate]") {
     CertificateJson c = load("periodicity.json");
     c["data"]["tables"][1]["classes"][4]["w"] = "1/3";
     CHECK_FALSE(check_certificate(c).passed);
+  }
+  SECTION("lattice: one link phase changed") {
+    CertificateJson c = load("lattice.json");
+    auto& theta = c["data"]["lattices"][3]["fields"][2]["theta"];
+    theta[10] = theta[10].get<long long>() + 1;
+    CHECK_FALSE(check_certificate(c).passed);
+  }
+  SECTION("lattice: C4 with the other sign") {
+    CertificateJson c = load("lattice.json");
+    auto& field = c["data"]["lattices"][2]["fields"][1];
+    long long D = field["D"].get<long long>();
+    for (auto& p : field["C4"]["phase"]) p = (p.get<long long>() + D) % (2 * D);
+    CertificateVerdict v = check_certificate(c);
+    CHECK_FALSE(v.passed);  // relations still hold, the continuum rule does not
   }
   SECTION("malformed: data missing") {
     CertificateJson c = load("branching.json");

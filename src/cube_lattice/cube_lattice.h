@@ -1,0 +1,56 @@
+#pragma once
+/// \file cube_lattice.h
+/// CubeLattice: the paper's discretization of the cube surface (Sec. IV). Each face carries an
+/// N_d x N_d grid; sites on shared edges and corners are identified. Sites are held in integer
+/// coordinates (X, Y, Z) in 0..n, n = N_d - 1, for the physical point
+/// (x, y, z) = (X/n - 1/2, Y/n - 1/2, Z/n - 1/2) on the cube with corners at (+-1/2, +-1/2, +-1/2).
+///
+/// Canonical site order (so another solver can reproduce it): lexicographic in (Z, Y, X), i.e.
+/// the bottom face z = -1/2 row by row (Y then X), then each intermediate height Z = 1..n-1 as a
+/// ring ordered by (Y, X), then the top face. site_index() computes the index in O(1).
+/// Faces are numbered 0: z = +1/2 (top), 1: z = -1/2 (bottom), 2: y = -1/2, 3: x = +1/2,
+/// 4: y = +1/2, 5: x = -1/2 (the side faces in the order of the perimeter coordinate s); a site's
+/// home face is the lowest-numbered face that contains it.
+/// Links are oriented along +x, +y or +z; plaquettes list their corners counterclockwise seen
+/// from outside (orientation by the outward normal).
+#include <array>
+#include <string>
+#include <vector>
+
+namespace cubemono {
+
+/// Largest N_d accepted by the lattice commands (memory grows as 6 N_d^2 sites).
+constexpr int kMaxNd = 1024;
+
+struct CubeLattice {
+  int nd = 0;                                  // N_d, grid points per face edge
+  int n = 0;                                   // N_d - 1, lattice spacing 1/n
+  std::vector<std::array<int, 3>> sites;       // integer coordinates (X, Y, Z), canonical order
+  std::vector<int> home_face;                  // lowest-numbered face containing the site
+  std::vector<std::array<int, 2>> links;       // (i, j) with j = i + one unit along +x, +y or +z
+  std::vector<int> link_axis;                  // 0, 1, 2 for x, y, z
+  std::vector<std::array<int, 4>> plaquettes;  // corners counterclockwise about the outward normal
+  std::vector<int> plaquette_face;             // face of each plaquette
+
+  std::size_t site_count() const { return sites.size(); }
+  /// Index of the surface site (X, Y, Z); -1 if the point is not a surface site of the grid.
+  int site_index(int X, int Y, int Z) const;
+};
+
+/// The lattice for N_d >= 2. Throws std::invalid_argument naming N_d when it is out of 2..kMaxNd.
+CubeLattice cube_lattice(int nd);
+
+/// Whether (X, Y, Z) lies on face f.
+bool on_face(const CubeLattice& l, const std::array<int, 3>& s, int face);
+/// Number of links at each site.
+std::vector<int> coordination(const CubeLattice& l);
+
+/// Structural checks, one line each ("ok ..." or "FAIL ..."): site, link and plaquette counts,
+/// V - E + F = 2, coordination 4 except 3 at the 8 corners, unit links, outward plaquettes.
+std::vector<std::string> lattice_structure_checks(const CubeLattice& l);
+
+/// The site table as CSV (index,face,x,y,z with exact rational coordinates) and as JSON.
+std::string site_table_csv(const CubeLattice& l);
+std::string site_table_json(const CubeLattice& l);
+
+}  // namespace cubemono
