@@ -23,6 +23,21 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Spectra CONFIG QUIET)
 
 add_compile_options(-Wall -Wextra)
+# GCC 12 reports false -Wmaybe-uninitialized inside its own AVX-512 intrinsics when Eigen's
+# vectorized kernels are instantiated with -march=native; the warning is about GCC's headers.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options(-Wno-maybe-uninitialized)
+endif()
+# cubemono is always built from source on the machine that runs it, so the dense kernels of the
+# eigensolver (Eigen's complex GEMM) may use the host's vector units; turn off for portable binaries.
+option(CUBEMONO_NATIVE "Optimize for the build machine (-march=native)" ON)
+if(CUBEMONO_NATIVE)
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag(-march=native CUBEMONO_HAS_MARCH_NATIVE)
+  if(CUBEMONO_HAS_MARCH_NATIVE)
+    add_compile_options(-march=native)
+  endif()
+endif()
 
 add_subdirectory(src)
 add_subdirectory(tools)

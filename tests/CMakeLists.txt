@@ -33,3 +33,5 @@ cubemono_test(cube_lattice SOURCES cube_lattice/test_cube_lattice.cpp DEPS cubem
 cubemono_test(gauge_field SOURCES gauge_field/test_gauge_field.cpp DEPS cubemono::gauge_field)
 cubemono_test(gauge_rotation SOURCES gauge_rotation/test_gauge_rotation.cpp DEPS cubemono::gauge_rotation cubemono::hamiltonian cubemono::branching)
 cubemono_test(hamiltonian SOURCES hamiltonian/test_hamiltonian.cpp DEPS cubemono::hamiltonian)
+cubemono_test(eigensolver SOURCES eigensolver/test_eigensolver.cpp DEPS cubemono::eigensolver)
+cubemono_test(spectrum SOURCES spectrum/test_spectrum.cpp DEPS cubemono::spectrum)

@@ -9,6 +9,7 @@
 #include "branching/branching.h"
 #include "gauge_rotation/gauge_rotation.h"
 #include "lattice_export/lattice_export.h"
+#include "spectrum/spectrum_report.h"
 #include "certificate/certificate.h"
 #include "cli.h"
 #include "latex/latex.h"
@@ -30,12 +31,18 @@ const char* kUsage =
     "  lattice-check --Nd n --M m [--format text|json]      exact checks of lattice, flux, symmetries\n"
     "  lattice-sweep [--Ndmin a] --Ndmax b --Mmax m          lattice-check over a range\n"
     "  dirac --Nd n [--format text|json]                    the allowed B, derived on the lattice\n"
-    "  lattice --Nd n --M m (--export DIR | --sites csv|json) export H, phases, sites, operators\n";
+    "  lattice --Nd n --M m (--export DIR | --sites csv|json) export H, phases, sites, operators\n"
+    "  spectrum --M m --Nd n --manifolds k [--hofstadter|--onsite] [--format text|json|csv]\n"
+    "                                                       lowest manifolds with irrep labels\n";
 
 // lattice-check and the sweep run the full group law (48^2 operator products): quadratic in
 // the work per site, so they stop at a smaller N_d than the lattice itself.
 constexpr int kMaxNdChecks = 256;
 constexpr long kMaxLatticeM = 1000;
+// Table III of the paper: N_d = 18, M = 0..9, the lowest ten manifolds.
+constexpr int kTableThreeNd = 18;
+constexpr long kTableThreeMmax = 9;
+constexpr std::size_t kTableThreeManifolds = 10;
 
 const CubeGroup& group_named(const std::string& name) {
   return name == "O" ? cached_octahedral() : cached_binary_octahedral();
@@ -75,15 +82,23 @@ int branching_command(const cli::Args& a) {
 int make_tables(const cli::Args& a) {
   if (a.help) {
     std::cout << "usage: cubemono make-tables [--out DIR] [--Mmax N]\n"
-                 "Writes table1_O_character_table.tex, table2_2O_character_table.tex and\n"
-                 "table4_lll_branching.tex (M = 0..N, default 12 as in the paper) into DIR (default tables).\n";
+                 "Writes table1_O_character_table.tex, table2_2O_character_table.tex, table3_spectrum.tex\n"
+                 "(N_d = 18, M = 0..9, ten manifolds, as in the paper) and table4_lll_branching.tex (M = 0..N,\n"
+                 "default 12 as in the paper) into DIR (default tables).\n";
     return 0;
   }
   std::string out = a.values.count("--out") ? a.values.at("--out") : "tables";
   long mmax = cli::integer(a, "--Mmax", 0, 1000, 12, false);
+  std::vector<SpectrumResult> columns;
+  for (long M = 0; M <= kTableThreeMmax; ++M) {
+    columns.push_back(lowest_manifolds(kTableThreeNd, M, kTableThreeManifolds));
+    if (columns.back().solver.status != SolverStatus::Converged)
+      throw std::runtime_error("Table III: the solver did not converge at M = " + std::to_string(M));
+  }
   std::vector<std::pair<std::string, std::string>> files = {
       {"table1_O_character_table.tex", latex_character_table(cached_character_table(cached_octahedral()))},
       {"table2_2O_character_table.tex", latex_character_table(cached_character_table(cached_binary_octahedral()))},
+      {"table3_spectrum.tex", latex_spectrum_table(columns)},
       {"table4_lll_branching.tex", latex_branching_table(branching_table(mmax))}};
   cli::write_files(out, files);
   for (const auto& f : files) std::cout << "wrote " << out << "/" << f.first << "\n";
@@ -269,6 +284,49 @@ int lattice_command(const cli::Args& a) {
   return 0;
 }
 
+int spectrum_command(const cli::Args& a) {
+  if (a.help) {
+    std::cout << "usage: cubemono spectrum --M m --Nd n --manifolds k [--hofstadter | --onsite]\n"
+                 "                         [--format text|json|csv] [--method sectors|full]\n"
+                 "The k lowest manifolds of H = (N_d-1)^2 (D - A_U) (or the Hofstadter hopping -A_U, or D - A_U\n"
+                 "with --onsite), each with its energy, degeneracy, irrep label of O (m even) or 2O (m odd) from\n"
+                 "the traces of the gauge-modified rotations, the bound on those traces, and the residuals.\n"
+                 "A manifold whose traces do not decompose into non-negative integers within the bound is\n"
+                 "reported as unresolved with its traces. 0 <= m <= "
+              << kMaxLatticeM << ", 2 <= n <= " << kMaxNd
+              << ".\n"
+                 "Exit status: 0 converged, 1 the solver did not converge (residuals reached are printed), 2 bad\n"
+                 "input (including a problem too large for the available memory).\n";
+    return 0;
+  }
+  long M = cli::integer(a, "--M", 0, kMaxLatticeM, 0, true);
+  int nd = static_cast<int>(cli::integer(a, "--Nd", 2, kMaxNd, 0, true));
+  long count = cli::integer(a, "--manifolds", 1, 1000000, 0, true);
+  std::string format = cli::choice(a, "--format", {"text", "json", "csv"}, "text");
+  std::string method = cli::choice(a, "--method", {"sectors", "full"}, "sectors");
+  if (a.flags.count("--hofstadter") && a.flags.count("--onsite"))
+    throw cli::UsageError("--hofstadter and --onsite exclude each other");
+  SpectrumOptions options;
+  if (a.flags.count("--hofstadter")) options.kind = HamiltonianKind::Hofstadter;
+  if (a.flags.count("--onsite")) options.kind = HamiltonianKind::Onsite;
+  options.method = method == "full" ? SolverMethod::Full : SolverMethod::Sectors;
+  std::size_t sites = static_cast<std::size_t>(6L * nd * nd - 12L * nd + 8);
+  if (static_cast<std::size_t>(count) > sites)
+    throw cli::UsageError("--manifolds " + std::to_string(count) + " exceeds the " + std::to_string(sites) +
+                          " states of the N_d = " + std::to_string(nd) + " lattice");
+  check_spectrum_request(nd, static_cast<std::size_t>(count), options);
+  if (nd >= 40) std::cerr << "spectrum: N_d = " << nd << ", " << sites << " sites: factorizing and iterating\n";
+  SpectrumResult s = lowest_manifolds(nd, M, static_cast<std::size_t>(count), options);
+  if (format == "json") std::cout << json_spectrum(s).dump(1) << "\n";
+  else if (format == "csv") std::cout << csv_spectrum(s);
+  else std::cout << text_spectrum(s);
+  if (s.solver.status != SolverStatus::Converged) {
+    std::cerr << "spectrum: " << solver_status_name(s.solver.status) << ": " << s.solver.message << "\n";
+    return 1;
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -287,6 +345,9 @@ int main(int argc, char** argv) {
     if (cmd == "lattice-sweep") return lattice_sweep_command(cli::parse(argc, argv, 2, {"--Ndmin", "--Ndmax", "--Mmax"}, {}));
     if (cmd == "dirac") return dirac_command(cli::parse(argc, argv, 2, {"--Nd", "--format"}, {}));
     if (cmd == "lattice") return lattice_command(cli::parse(argc, argv, 2, {"--Nd", "--M", "--export", "--sites"}, {}));
+    if (cmd == "spectrum")
+      return spectrum_command(cli::parse(argc, argv, 2, {"--M", "--Nd", "--manifolds", "--format", "--method"},
+                                         {"--hofstadter", "--onsite"}));
     throw cli::UsageError("unknown command '" + cmd + "'");
   });
 }

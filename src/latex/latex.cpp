@@ -1,6 +1,8 @@
 #include "latex/latex.h"
 
 #include <cctype>
+#include <algorithm>
+#include <cstdio>
 #include <sstream>
 
 #include "group/cube_groups.h"
@@ -100,6 +102,66 @@ std::string latex_branching_table(const std::vector<Branching>& rows) {
     out << b.M << " & $" << j << "$ & $" << latex_decomposition(b) << "$ \\\\\n";
   }
   out << "\\hline\\hline\n\\end{tabular}\n\\end{table}\n";
+  return out.str();
+}
+
+std::string latex_label(const std::string& label) {
+  if (label == "unresolved") return "\\text{unresolved}";
+  std::string out;
+  std::size_t start = 0;
+  while (start <= label.size()) {
+    std::size_t plus = label.find('+', start);
+    std::string part = label.substr(start, plus == std::string::npos ? std::string::npos : plus - start);
+    std::size_t digits = 0;
+    while (digits < part.size() && std::isdigit(static_cast<unsigned char>(part[digits]))) ++digits;
+    if (!out.empty()) out += " \\oplus ";
+    out += part.substr(0, digits) + latex_name(part.substr(digits));
+    if (plus == std::string::npos) break;
+    start = plus + 1;
+  }
+  return out;
+}
+
+std::string latex_spectrum_table(const std::vector<SpectrumResult>& columns) {
+  std::ostringstream out;
+  std::size_t rows = 0;
+  for (const SpectrumResult& c : columns) rows = std::max(rows, c.manifolds.size());
+  int nd = columns.empty() ? 0 : columns.front().nd;
+  std::vector<std::string> checks;
+  for (const SpectrumResult& c : columns) {
+    std::size_t labelled = 0;
+    for (const Manifold& m : c.manifolds) labelled += m.label != "unresolved" ? 1 : 0;
+    checks.push_back("M = " + std::to_string(c.M) + ": solver converged, " + std::to_string(labelled) + " of " +
+                     std::to_string(c.manifolds.size()) + " manifolds labelled within their trace bounds");
+  }
+  out << header("Table III: energies, degeneracies and irrep labels of the lowest " + std::to_string(rows) +
+                    " manifolds, N_d = " + std::to_string(nd) + ", continuum Hamiltonian (N_d-1)^2 (D - A_U)",
+                checks);
+  out << "\\begin{table*}[hbt!]\n\\centering\n\\small\n";
+  out << "\\caption{Energies, degeneracies, and symmetry classifications of the lowest " << rows
+      << " energy manifolds for monopole numbers $M=" << (columns.empty() ? 0 : columns.front().M) << ",\\ldots,"
+      << (columns.empty() ? 0 : columns.back().M)
+      << "$. Each entry gives the energy on the first line and the irreducible representation with its degeneracy in "
+         "parentheses on the second; $O$ for even $M$, $2O$ for odd $M$. $N_d=" << nd << "$.}\n";
+  out << "\\label{tab:spectrum_classification}\n\\renewcommand{\\arraystretch}{1.15}\n";
+  out << "\\begin{tabular*}{\\textwidth}{@{\\extracolsep{\\fill}}c*{" << columns.size() << "}{c}}\n\\hline\\hline\nManifold";
+  for (const SpectrumResult& c : columns) out << " & $M=" << c.M << "$";
+  out << " \\\\[4pt]\n\\hline\n";
+  char energy[32];
+  for (std::size_t r = 0; r < rows; ++r) {
+    out << r + 1;
+    for (const SpectrumResult& c : columns) {
+      if (r >= c.manifolds.size()) {
+        out << " & ";
+        continue;
+      }
+      const Manifold& m = c.manifolds[r];
+      std::snprintf(energy, sizeof energy, "%.3f", m.energy);
+      out << " & \\shortstack{" << energy << "\\\\$" << latex_label(m.label) << "\\,(" << m.degeneracy << ")$}";
+    }
+    out << " \\\\[3pt]\n";
+  }
+  out << "\\hline\\hline\n\\end{tabular*}\n\\end{table*}\n";
   return out.str();
 }
 

@@ -9,6 +9,7 @@
 
 #include "branching/branching.h"
 #include "character_table/character_table.h"
+#include "spectrum/spectrum.h"
 
 namespace cubemono {
 
@@ -23,6 +24,12 @@ std::string latex_character_table(const CharacterTable& t);
 std::string latex_branching_table(const std::vector<Branching>& rows);
 /// "E \oplus 2T_2".
 std::string latex_decomposition(const Branching& b);
+
+/// Table III: energies (3 decimals), labels and degeneracies of the lowest manifolds, one column
+/// per M, as in the paper (N_d = 18, M = 0..9, ten manifolds).
+std::string latex_spectrum_table(const std::vector<SpectrumResult>& columns);
+/// "E \oplus T_2" for the label "E+T2"; "unresolved" stays as text.
+std::string latex_label(const std::string& label);
 
 /// A minimal article document that \input's nothing and contains `body`, for compile tests.
 std::string latex_standalone_document(const std::string& body);

@@ -14,6 +14,8 @@ TEST_CASE("LaTeX values and names", "[latex]") {
   CHECK(latex_name("8C3bar") == "8\\bar{C}_3");
   CHECK(latex_name("12C2p") == "12C_2'");
   CHECK(latex_name("3C2") == "3C_2");
+  CHECK(latex_label("E+T2") == "E \\oplus T_2");
+  CHECK(latex_label("2H") == "2H");
   CHECK(latex_decomposition(branching(12)) == "A_1 \\oplus A_2 \\oplus E \\oplus T_1 \\oplus 2T_2");
 }
 
@@ -24,6 +26,9 @@ TEST_CASE("the committed tables/ are exactly what the generator writes", "[latex
   CHECK(test::read_file(dir + "table2_2O_character_table.tex") ==
         latex_character_table(cached_character_table(cached_binary_octahedral())));
   CHECK(test::read_file(dir + "table4_lll_branching.tex") == latex_branching_table(branching_table(12)));
+  std::vector<SpectrumResult> columns;
+  for (long M = 0; M <= 9; ++M) columns.push_back(lowest_manifolds(18, M, 10));
+  CHECK(test::read_file(dir + "table3_spectrum.tex") == latex_spectrum_table(columns));
 }
 
 TEST_CASE("Table I rows in the LaTeX match the paper's transcription", "[latex]") {

@@ -96,6 +96,11 @@ TEST_CASE("bad input exits 2 with one line naming the bad value", "[tools]") {
   expect_usage_error("cubemono lattice-check --Nd 4 --M 1/0", "'1/0'");
   expect_usage_error("cubemono lattice --Nd 4 --M 1/2 --export /tmp/cubemono_never", "'1/2'");
   expect_usage_error("cubemono dirac --Nd two", "'two'");
+  expect_usage_error("cubemono spectrum --M 1/2 --Nd 4 --manifolds 2", "'1/2'");
+  expect_usage_error("cubemono spectrum --M 1 --Nd 3 --manifolds 27", "27");
+  expect_usage_error("cubemono spectrum --M 1 --Nd 3 --manifolds 0", "got 0");
+  expect_usage_error("cubemono spectrum --M 1 --Nd 5 --manifolds 2 --hofstadter --onsite", "--onsite");
+  expect_usage_error("cubemono spectrum --M 1 --Nd 1024 --manifolds 2", "refused before allocating");
 }
 
 TEST_CASE("every command answers --help", "[tools]") {
@@ -202,4 +207,24 @@ TEST_CASE("lattice --sites prints the canonical site table; lattice-sweep runs a
   Result s = run("cubemono lattice-sweep --Ndmax 4 --Mmax 3");
   CHECK(s.status == 0);
   CHECK(s.out.find("N_d = 4: M = 0..3 all PASS") != std::string::npos);
+}
+
+TEST_CASE("spectrum: text, JSON and CSV with labels and traces", "[tools]") {
+  Result r = run("cubemono spectrum --M 1 --Nd 18 --manifolds 3");
+  CHECK(r.status == 0);
+  CHECK(r.out.find("1.045") != std::string::npos);
+  CHECK(r.out.find(" G1 ") != std::string::npos);
+  auto j = nlohmann::json::parse(run("cubemono spectrum --M 4 --Nd 18 --manifolds 2 --format json").out);
+  CHECK(j["M"] == 4);
+  CHECK(j["Nd"] == 18);
+  REQUIRE(j["manifolds"].size() == 2);
+  CHECK(j["manifolds"][0]["label"] == "T2");
+  CHECK(j["manifolds"][0]["degeneracy"] == 3);
+  CHECK(j["manifolds"][1]["label"] == "E");
+  CHECK(j["manifolds"][0]["near_degenerate"] == true);
+  CHECK(j["manifolds"][0]["traces"]["E"][0].get<double>() == Approx(3.0));
+  CHECK(j["manifolds"][0]["residuals"].size() == 3);
+  Result csv = run("cubemono spectrum --M 2 --Nd 8 --manifolds 2 --format csv");
+  CHECK(csv.out.rfind("manifold,energy,degeneracy,label,", 0) == 0);
+  CHECK(run("cubemono spectrum --M 24 --Nd 10 --manifolds 2 --hofstadter").status == 0);
 }

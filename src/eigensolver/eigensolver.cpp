@@ -1,0 +1,424 @@
+#include "eigensolver/eigensolver.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <memory>
+#include <random>
+#include <stdexcept>
+
+#include <Eigen/SparseCholesky>
+
+namespace cubemono {
+
+namespace {
+
+using Complex = std::complex<double>;
+
+std::size_t automatic_basis(std::size_t n, std::size_t k, std::size_t b) {
+  return std::min(n, std::max<std::size_t>({40 * b, 10 * (k + b), 120}));
+}
+
+// Number of leading (lowest) entries to return: k, extended over a cluster that k cuts.
+std::size_t extend_cluster(const Eigen::VectorXd& values, std::size_t k, double width) {
+  std::size_t kk = k;
+  while (kk < static_cast<std::size_t>(values.size()) && values[kk] - values[kk - 1] <= width) ++kk;
+  return kk;
+}
+
+EigenResult dense_solve(const SparseHermitian& h, std::size_t k, EigenResult r) {
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd> es{Eigen::MatrixXcd(h)};
+  if (es.info() != Eigen::Success) {
+    r.status = SolverStatus::NotConverged;
+    r.message = "dense eigensolver failed";
+    return r;
+  }
+  std::size_t kk = extend_cluster(es.eigenvalues(), k, r.cluster_tolerance);
+  r.values = es.eigenvalues().head(kk);
+  r.vectors = es.eigenvectors().leftCols(kk);
+  r.next_value = kk < static_cast<std::size_t>(h.rows()) ? es.eigenvalues()[kk] : std::numeric_limits<double>::infinity();
+  r.residuals.resize(kk);
+  for (std::size_t i = 0; i < kk; ++i) r.residuals[i] = (h * r.vectors.col(i) - r.values[i] * r.vectors.col(i)).norm();
+  r.status = SolverStatus::Converged;
+  r.message = "dense (N <= " + std::to_string(h.rows()) + ")";
+  return r;
+}
+
+// Sylvester's law of inertia: eigenvalues of h below tau = negative pivots of LDL^T(h - tau I).
+long inertia_below(const SparseHermitian& h, double tau) {
+  SparseHermitian shifted = h;
+  for (int i = 0; i < shifted.rows(); ++i) shifted.coeffRef(i, i) -= tau;
+  Eigen::SimplicialLDLT<SparseHermitian, Eigen::Lower, Eigen::AMDOrdering<int>> ldlt(shifted);
+  if (ldlt.info() != Eigen::Success) return -1;
+  long negative = 0;
+  for (int i = 0; i < ldlt.vectorD().size(); ++i) negative += ldlt.vectorD()[i].real() < 0 ? 1 : 0;
+  return negative;
+}
+
+// Orthonormalizes the columns of w against v.leftCols(m) and each other (classical Gram-Schmidt,
+// twice). Returns the coefficients: w_in = v h + w_out r. A column that vanishes (the Krylov space
+// became invariant) is replaced by a random one orthogonal to everything, with a zero row in r.
+void orthonormalize(const Eigen::MatrixXcd& v, std::size_t m, Eigen::MatrixXcd& w, Eigen::MatrixXcd& h,
+                    Eigen::MatrixXcd& r, std::mt19937_64& rng) {
+  const std::size_t b = static_cast<std::size_t>(w.cols());
+  h = Eigen::MatrixXcd::Zero(m, b);
+  r = Eigen::MatrixXcd::Zero(b, b);
+  if (m > 0) {
+    // Classical Gram-Schmidt with a second pass only where the first lost more than half the norm
+    // (the Daniel-Gragg-Kaufman-Stewart criterion): the second pass restores orthogonality to
+    // working precision whenever cancellation was severe, and costs nothing when it was not.
+    Eigen::VectorXd before = w.colwise().norm();
+    Eigen::MatrixXcd c = v.leftCols(m).adjoint() * w;
+    w.noalias() -= v.leftCols(m) * c;
+    h += c;
+    Eigen::VectorXd after = w.colwise().norm();
+    if ((after.array() < 0.5 * before.array()).any()) {
+      c = v.leftCols(m).adjoint() * w;
+      w.noalias() -= v.leftCols(m) * c;
+      h += c;
+    }
+  }
+  std::normal_distribution<double> gauss;
+  for (std::size_t j = 0; j < b; ++j) {
+    double original = w.col(j).norm();
+    for (int pass = 0; pass < 2; ++pass)
+      for (std::size_t i = 0; i < j; ++i) {
+        Complex c = w.col(i).dot(w.col(j));
+        w.col(j) -= c * w.col(i);
+        if (pass == 0 || std::abs(c) > 0) r(i, j) += c;
+      }
+    double norm = w.col(j).norm();
+    if (norm > 1e-10 * std::max(original, 1e-300) && norm > 0) {
+      r(j, j) = norm;
+      w.col(j) /= norm;
+      continue;
+    }
+    // Breakdown: continue the space with a fresh random direction.
+    for (int tries = 0; tries < 3; ++tries) {
+      Eigen::VectorXcd x(w.rows());
+      for (Eigen::Index t = 0; t < x.size(); ++t) x[t] = Complex(gauss(rng), gauss(rng));
+      for (int pass = 0; pass < 2; ++pass) {
+        if (m > 0) x -= v.leftCols(m) * (v.leftCols(m).adjoint() * x);
+        for (std::size_t i = 0; i < j; ++i) x -= w.col(i).dot(x) * w.col(i);
+      }
+      if (x.norm() > 1e-8) {
+        w.col(j) = x / x.norm();
+        break;
+      }
+    }
+    for (std::size_t i = 0; i <= j; ++i) r(i, j) = 0;
+  }
+}
+
+using Cholesky = Eigen::SimplicialLLT<SparseHermitian, Eigen::Lower, Eigen::AMDOrdering<int>>;
+
+// A Hermitian matrix prepared for shift-invert: tolerances, shift and the Cholesky factor of
+// H - sigma I (or nothing, when it is small enough to be solved densely).
+struct ShiftInvert {
+  const SparseHermitian* h = nullptr;
+  EigenResult base;                  // bounds, tolerances, shift
+  std::unique_ptr<Cholesky> llt;     // null for the dense path
+  bool failed = false;
+};
+
+void prepare(ShiftInvert& p, const SparseHermitian& h, const EigenOptions& opt, double residual_tolerance,
+             double cluster_tolerance) {
+  p.h = &h;
+  auto [lower, upper] = gershgorin_bounds(h);
+  p.base.norm_bound = std::max({std::abs(lower), std::abs(upper), 1.0});
+  p.base.residual_tolerance = residual_tolerance;
+  p.base.cluster_tolerance = cluster_tolerance;
+  if (static_cast<std::size_t>(h.rows()) <= opt.dense_limit) return;
+  // Close to the spectrum for fast convergence, one unit away so that H - sigma stays well conditioned.
+  p.base.shift = lower - 1.0;
+  SparseHermitian shifted = h;
+  for (int i = 0; i < shifted.rows(); ++i) shifted.coeffRef(i, i) -= p.base.shift;
+  p.llt = std::make_unique<Cholesky>(shifted);
+  if (p.llt->info() != Eigen::Success) {
+    p.failed = true;
+    p.base.status = SolverStatus::NotConverged;
+    p.base.message = "Cholesky factorization of H - sigma failed (sigma below Gershgorin's bound: H is not Hermitian?)";
+  }
+}
+
+// Sylvester's law of inertia in the gap after the returned pairs; marks a mismatch.
+void certify_inertia(const SparseHermitian& h, EigenResult& r) {
+  const std::size_t kk = static_cast<std::size_t>(r.values.size());
+  if (kk < static_cast<std::size_t>(h.rows()) && std::isfinite(r.next_value)) {
+    double tau = 0.5 * (r.values[kk - 1] + r.next_value);
+    r.inertia_count = inertia_below(h, tau);
+  } else {
+    r.inertia_count = static_cast<long>(kk);
+  }
+  r.message += "; Sylvester count " + std::to_string(r.inertia_count) + " below the gap";
+  if (r.inertia_count != static_cast<long>(kk)) r.status = SolverStatus::InertiaMismatch;
+}
+
+EigenResult lanczos_lowest(const ShiftInvert& p, std::size_t k, const EigenOptions& opt, std::size_t b, unsigned seed) {
+  const SparseHermitian& h = *p.h;
+  const Cholesky& llt = *p.llt;
+  const std::size_t n = static_cast<std::size_t>(h.rows());
+  const std::size_t mcap = opt.max_basis ? std::min(n, opt.max_basis) : automatic_basis(n, k, b);
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> gauss;
+  Eigen::MatrixXcd v(n, mcap);
+  Eigen::MatrixXcd t = Eigen::MatrixXcd::Zero(mcap, mcap);
+  Eigen::MatrixXcd w(n, b);
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = 0; j < b; ++j) w(i, j) = Complex(gauss(rng), gauss(rng));
+  Eigen::MatrixXcd coeff, rblock;
+  orthonormalize(v, 0, w, coeff, rblock, rng);
+  v.leftCols(b) = w;
+  std::size_t m = b;
+  EigenResult r = p.base;
+  r.block_size = b;
+  // The Lanczos relation A V = V T + Q_next R E^T gives every Ritz pair's A-residual for free:
+  // ||A y - mu y|| = ||R s_last||. Since H y - lambda y = -(1/mu)(H - sigma)(A y - mu y), the
+  // relative A-residual bounds the H-residual by ||H - sigma||; explicit residuals are computed
+  // only when that estimate says the wanted pairs are close, and decide acceptance.
+  double gate = 1e4 * opt.tolerance;
+  for (std::size_t it = 1;; ++it) {
+    r.iterations = it;
+    Eigen::MatrixXcd q = v.middleCols(m - b, b);
+    w = llt.solve(q);
+    orthonormalize(v, m, w, coeff, rblock, rng);
+    t.block(0, m - b, m, b) = coeff;
+    Eigen::MatrixXcd tm = t.topLeftCorner(m, m);
+    tm = (tm + tm.adjoint()).eval() * 0.5;
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd> es(tm);
+    // Largest mu first: the lowest lambda = sigma + 1/mu.
+    Eigen::VectorXd lambda(m), estimate(m);
+    for (std::size_t i = 0; i < m; ++i) {
+      std::size_t col = m - 1 - i;
+      double mu = es.eigenvalues()[col];
+      lambda[i] = mu > 0 ? r.shift + 1.0 / mu : std::numeric_limits<double>::infinity();
+      estimate[i] = mu > 0 ? (rblock * es.eigenvectors().col(col).tail(b)).norm() / mu : std::numeric_limits<double>::infinity();
+    }
+    std::size_t kk = extend_cluster(lambda, std::min(k, m), r.cluster_tolerance);
+    bool enough = kk + 1 <= m || kk == n;
+    std::size_t check = std::min(m, kk + 1);
+    bool gate_open = enough && (estimate.head(check).array() <= gate).all();
+    bool last_chance = m + b > mcap;
+    if (gate_open || last_chance) {
+      Eigen::MatrixXcd y(n, check);
+      Eigen::VectorXd res(check);
+      for (std::size_t i = 0; i < check; ++i) {
+        y.col(i) = v.leftCols(m) * es.eigenvectors().col(m - 1 - i);
+        y.col(i).normalize();
+        res[i] = (h * y.col(i) - lambda[i] * y.col(i)).norm();
+      }
+      bool accepted = enough && (res.array() <= r.residual_tolerance).all();
+      if (accepted || last_chance) {
+        std::size_t keep = std::min(kk, check);
+        r.values = lambda.head(keep);
+        r.vectors = y.leftCols(keep);
+        r.residuals = res.head(keep);
+        r.next_value = keep < m ? lambda[keep] : std::numeric_limits<double>::infinity();
+        if (!accepted) {
+          r.status = SolverStatus::NotConverged;
+          r.message = "basis limit " + std::to_string(mcap) + " reached after " + std::to_string(it) +
+                      " block iterations; largest residual " + std::to_string(res.maxCoeff()) + " > " +
+                      std::to_string(r.residual_tolerance);
+          return r;
+        }
+        r.status = SolverStatus::Converged;
+        break;
+      }
+      gate *= 1e-2;  // the estimate was optimistic: look again later
+    }
+    t.block(m, m - b, b, b) = rblock;
+    t.block(m - b, m, b, b) = rblock.adjoint();
+    v.middleCols(m, b) = w;
+    m += b;
+  }
+  r.message = "shift-invert block Lanczos, block " + std::to_string(b) + ", " + std::to_string(r.iterations) + " iterations";
+  return r;
+}
+
+EigenResult solve_prepared(const ShiftInvert& p, std::size_t k, const EigenOptions& opt, std::size_t b, unsigned seed) {
+  if (!p.llt) return dense_solve(*p.h, k, p.base);
+  return lanczos_lowest(p, k, opt, std::min<std::size_t>(b, p.h->rows()), seed);
+}
+
+}  // namespace
+
+double gershgorin_norm(const SparseHermitian& h) {
+  auto [lower, upper] = gershgorin_bounds(h);
+  return std::max(std::abs(lower), std::abs(upper));
+}
+
+std::pair<double, double> gershgorin_bounds(const SparseHermitian& h) {
+  Eigen::VectorXd centre = Eigen::VectorXd::Zero(h.rows()), radius = Eigen::VectorXd::Zero(h.rows());
+  for (int col = 0; col < h.outerSize(); ++col)
+    for (SparseHermitian::InnerIterator it(h, col); it; ++it) {
+      if (it.row() == it.col()) centre[it.row()] += it.value().real();
+      else radius[it.row()] += std::abs(it.value());
+    }
+  return {(centre - radius).minCoeff(), (centre + radius).maxCoeff()};
+}
+
+EigenResult lowest_eigenpairs(const SparseHermitian& h, std::size_t k, const EigenOptions& opt) {
+  const std::size_t n = static_cast<std::size_t>(h.rows());
+  if (k == 0 || k > n)
+    throw std::invalid_argument("lowest_eigenpairs: k = " + std::to_string(k) + " must be in 1.." + std::to_string(n) +
+                                " (the matrix dimension)");
+  const double norm = std::max(gershgorin_norm(h), 1.0);
+  ShiftInvert p;
+  prepare(p, h, opt, opt.tolerance * norm, opt.cluster_tolerance * norm);
+  if (p.failed) return p.base;
+  std::size_t b = std::max<std::size_t>(opt.block_size, 1);
+  EigenResult r;
+  for (int attempt = 0; attempt < std::max(1, opt.attempts); ++attempt) {
+    r = solve_prepared(p, k, opt, b, opt.seed + 7919u * attempt);
+    if (r.status != SolverStatus::Converged || !p.llt) return r;
+    certify_inertia(h, r);
+    if (r.status == SolverStatus::Converged) return r;
+    b *= 2;
+  }
+  r.message += "; Sylvester count still disagrees after " + std::to_string(opt.attempts) + " attempts";
+  return r;
+}
+
+SectorResult lowest_eigenpairs_in_sectors(const SparseHermitian& h, const std::vector<Sector>& sectors, std::size_t k,
+                                          const EigenOptions& options, std::size_t sector_block) {
+  const std::size_t n = static_cast<std::size_t>(h.rows());
+  if (k == 0 || k > n)
+    throw std::invalid_argument("lowest_eigenpairs_in_sectors: k = " + std::to_string(k) + " must be in 1.." +
+                                std::to_string(n) + " (the matrix dimension)");
+  std::size_t total = 0;
+  for (const Sector& s : sectors) total += static_cast<std::size_t>(s.basis.cols());
+  if (total != n) throw std::invalid_argument("lowest_eigenpairs_in_sectors: the sectors do not span the space");
+  SectorResult out;
+  EigenResult& merged = out.result;
+  merged.norm_bound = std::max(gershgorin_norm(h), 1.0);
+  merged.residual_tolerance = options.tolerance * merged.norm_bound;
+  merged.cluster_tolerance = options.cluster_tolerance * merged.norm_bound;
+  const std::size_t S = sectors.size();
+  // Each sector is prepared once (projection and factorization) and keeps them across rounds.
+  std::vector<SparseHermitian> hs(S);
+  std::vector<ShiftInvert> prepared(S);
+  std::vector<std::size_t> want(S), block(S, std::max<std::size_t>(sector_block, 1));
+  std::vector<unsigned> seed(S);
+  for (std::size_t s = 0; s < S; ++s) {
+    SparseHermitian hb = h * sectors[s].basis;
+    hs[s] = SparseHermitian(sectors[s].basis.adjoint() * hb);
+    if (hs[s].rows() > 0) prepare(prepared[s], hs[s], options, merged.residual_tolerance, merged.cluster_tolerance);
+    if (prepared[s].failed) {
+      merged = prepared[s].base;
+      return out;
+    }
+    // A little more than an even share, so that one round usually suffices.
+    want[s] = std::min<std::size_t>(hs[s].rows(), (k + S - 1) / S + 1);
+    seed[s] = options.seed + 104729u * static_cast<unsigned>(s);
+  }
+  out.per_sector.assign(S, EigenResult());
+  std::vector<bool> solved(S, false);
+  for (int round = 0; round < 40; ++round) {
+    for (std::size_t s = 0; s < S; ++s) {
+      if (solved[s] || hs[s].rows() == 0) continue;
+      out.per_sector[s] = solve_prepared(prepared[s], std::max<std::size_t>(want[s], 1), options, block[s], seed[s]);
+      solved[s] = true;
+      if (out.per_sector[s].status != SolverStatus::Converged) {
+        merged.status = out.per_sector[s].status;
+        merged.message = "sector " + std::to_string(s) + ": " + out.per_sector[s].message;
+        return out;
+      }
+    }
+    // Merge and find the k-th value overall, its cluster completed.
+    std::vector<std::pair<double, std::pair<int, int>>> all;
+    for (std::size_t s = 0; s < S; ++s)
+      for (Eigen::Index i = 0; i < out.per_sector[s].values.size(); ++i)
+        all.push_back({out.per_sector[s].values[i], {static_cast<int>(s), static_cast<int>(i)}});
+    std::sort(all.begin(), all.end());
+    std::size_t kk = std::min(k, all.size());
+    while (kk < all.size() && all[kk].first - all[kk - 1].first <= merged.cluster_tolerance) ++kk;
+    double top = all[kk - 1].first;
+    // A sector whose next unreturned eigenvalue could belong to the wanted range must give more.
+    bool complete = kk >= k;
+    for (std::size_t s = 0; s < S; ++s) {
+      const EigenResult& r = out.per_sector[s];
+      bool exhausted = static_cast<Eigen::Index>(r.values.size()) == hs[s].rows();
+      if (exhausted || hs[s].rows() == 0) continue;
+      if (r.next_value <= top + merged.cluster_tolerance) {
+        want[s] = std::min<std::size_t>(hs[s].rows(), 2 * static_cast<std::size_t>(r.values.size()) + 1);
+        solved[s] = false;
+        complete = false;
+      }
+    }
+    if (!complete) continue;
+    // Sylvester's law in every sector: no eigenvalue below its gap was missed.
+    long inertia = 0;
+    bool certified = true;
+    for (std::size_t s = 0; s < S; ++s) {
+      if (hs[s].rows() == 0 || !prepared[s].llt) {
+        inertia += out.per_sector[s].values.size();
+        continue;
+      }
+      certify_inertia(hs[s], out.per_sector[s]);
+      if (out.per_sector[s].status == SolverStatus::InertiaMismatch) {
+        certified = false;
+        if (block[s] >= 8) {
+          merged.status = SolverStatus::InertiaMismatch;
+          merged.message = "sector " + std::to_string(s) + ": " + out.per_sector[s].message;
+          return out;
+        }
+        block[s] *= 2;
+        seed[s] += 7919u;
+        solved[s] = false;
+      }
+      inertia += out.per_sector[s].inertia_count;
+    }
+    if (!certified) continue;
+    double next = kk < all.size() ? all[kk].first : std::numeric_limits<double>::infinity();
+    for (std::size_t s = 0; s < S; ++s) next = std::min(next, out.per_sector[s].next_value);
+    merged.values.resize(kk);
+    merged.residuals.resize(kk);
+    merged.vectors.resize(n, kk);
+    out.sector_of.resize(kk);
+    for (std::size_t i = 0; i < kk; ++i) {
+      auto [s, j] = all[i].second;
+      merged.values[i] = all[i].first;
+      merged.vectors.col(i) = sectors[s].basis * out.per_sector[s].vectors.col(j);
+      merged.residuals[i] = (h * merged.vectors.col(i) - merged.values[i] * merged.vectors.col(i)).norm();
+      out.sector_of[i] = s;
+    }
+    merged.next_value = next;
+    merged.inertia_count = inertia;
+    merged.status = SolverStatus::Converged;
+    merged.block_size = *std::max_element(block.begin(), block.end());
+    merged.iterations = 0;
+    for (const EigenResult& r : out.per_sector) merged.iterations += r.iterations;
+    merged.message = "per C4 sector (" + std::to_string(S) + " sectors), shift-invert block Lanczos, block " +
+                     std::to_string(merged.block_size) + ", " + std::to_string(merged.iterations) +
+                     " block iterations in all; Sylvester counts agree in every sector";
+    return out;
+  }
+  merged.status = SolverStatus::NotConverged;
+  merged.message = "sectors did not settle after 40 rounds";
+  return out;
+}
+
+double estimated_solver_bytes(std::size_t n, std::size_t k, const EigenOptions& opt) {
+  const double bytes = 16.0;  // complex double
+  const double logn = std::log2(std::max<double>(n, 2));
+  double matrix = 7.0 * n * (bytes + 4);
+  // AMD on a surface mesh: fill grows like N log N; 40 N log2 N entries bounds what we measure.
+  double factor = 40.0 * n * logn * (bytes + 4);
+  std::size_t b = opt.block_size;
+  double basis = static_cast<double>(opt.max_basis ? opt.max_basis : automatic_basis(n, k, b)) * n * bytes;
+  double ritz = static_cast<double>(k + 3 * b) * n * bytes * 2;
+  return matrix * 3 + factor * 2 + basis + ritz;
+}
+
+double available_memory_bytes() {
+  std::ifstream in("/proc/meminfo");
+  std::string key;
+  double value;
+  std::string unit;
+  while (in >> key >> value >> unit)
+    if (key == "MemAvailable:") return value * 1024.0;
+  return 0;
+}
+
+}  // namespace cubemono

@@ -1,0 +1,91 @@
+#pragma once
+/// \file eigensolver.h
+/// The lowest eigenpairs of a sparse complex Hermitian matrix, without ever dropping a partner of
+/// a degenerate multiplet.
+///
+/// Method: shift-invert block Lanczos. H - sigma I, with sigma below Gershgorin's lower bound, is
+/// positive definite and factored once by a sparse Cholesky (Eigen SimplicialLLT, AMD ordering);
+/// block Lanczos with full reorthogonalization runs on (H - sigma)^-1, whose largest eigenvalues are
+/// the lowest of H. A block of b >= 8 vectors captures every multiplet of O or 2O (at most 4-fold)
+/// and accidental pairs of them. Each returned pair has its explicit residual ||H v - lambda v||.
+/// A cluster cut by the requested k is extended to the whole cluster, and the first eigenvalue
+/// past it is converged too, so the cluster is known to end. Finally Sylvester's law of inertia
+/// (the number of negative pivots of an LDL^T factorization of H - tau I, tau in the gap above the
+/// last returned eigenvalue) must equal the number of eigenvalues returned: a dropped partner
+/// would show there; the solver then retries with a doubled block and a new start.
+/// Small matrices (N <= dense_limit) are solved densely.
+#include <complex>
+#include <string>
+
+#include <Eigen/Dense>
+#include <Eigen/SparseCore>
+
+namespace cubemono {
+
+using SparseHermitian = Eigen::SparseMatrix<std::complex<double>>;
+
+struct EigenOptions {
+  std::size_t block_size = 8;       // Lanczos block size b
+  double tolerance = 1e-12;         // residual target, relative to the Gershgorin norm bound
+  double cluster_tolerance = 1e-10; // eigenvalues closer than this (relative to the bound) are one cluster
+  std::size_t max_basis = 0;        // 0: automatic (see lowest_eigenpairs)
+  std::size_t dense_limit = 400;    // N at or below this: dense solver
+  unsigned seed = 20261212;         // start block; fixed so that runs are reproducible
+  int attempts = 3;                 // inertia failures before giving up (block doubles each time)
+};
+
+enum class SolverStatus { Converged, NotConverged, InertiaMismatch };
+
+struct EigenResult {
+  Eigen::VectorXd values;           // ascending; k or more (a cut cluster is completed)
+  Eigen::MatrixXcd vectors;         // orthonormal columns
+  Eigen::VectorXd residuals;        // ||H v - lambda v|| per pair
+  double next_value = 0;            // the first eigenvalue after the returned ones (converged), or +inf
+  double norm_bound = 0;            // Gershgorin bound on ||H||
+  double residual_tolerance = 0;    // absolute residual target
+  double cluster_tolerance = 0;     // absolute cluster width
+  double shift = 0;                 // sigma
+  long inertia_count = -1;          // eigenvalues below tau by Sylvester's law (-1: not run, dense)
+  std::size_t iterations = 0;       // block iterations of the last attempt
+  std::size_t block_size = 0;       // block size of the last attempt
+  SolverStatus status = SolverStatus::NotConverged;
+  std::string message;              // what happened, for reports
+};
+
+/// Gershgorin's interval [lower, upper] containing the spectrum of a Hermitian matrix.
+std::pair<double, double> gershgorin_bounds(const SparseHermitian& h);
+/// max(|lower|, |upper|) of gershgorin_bounds: a bound on ||H||_2.
+double gershgorin_norm(const SparseHermitian& h);
+
+/// At least the k lowest eigenpairs of h. Throws std::invalid_argument if k is 0 or exceeds the
+/// dimension. Non-convergence is a status, not an exception: the residuals reached are returned.
+EigenResult lowest_eigenpairs(const SparseHermitian& h, std::size_t k, const EigenOptions& options = {});
+
+/// A symmetry sector: an orthonormal basis (N x N_s, sparse) of one eigenspace of a symmetry
+/// operator that commutes with H, and that eigenvalue.
+struct Sector {
+  Eigen::SparseMatrix<std::complex<double>> basis;  // orthonormal columns spanning the sector
+  std::complex<double> eigenvalue;                   // of the symmetry operator on the sector
+};
+
+/// At least the k lowest eigenpairs of h, found sector by sector: H_s = B_s^* H B_s is solved by
+/// lowest_eigenpairs with `sector_block` as block size, each sector is asked for more pairs until
+/// its next (unreturned, converged) eigenvalue lies above the k-th overall (cluster completed),
+/// and the union is returned in ascending order with sector_of[i] naming the sector of pair i.
+/// The sectors must be orthogonal and together span the space (checked by dimension).
+struct SectorResult {
+  EigenResult result;           // merged pairs (vectors in the full space), as from lowest_eigenpairs
+  std::vector<int> sector_of;   // sector index of each returned pair
+  std::vector<EigenResult> per_sector;  // what each sector returned (its own checks)
+};
+SectorResult lowest_eigenpairs_in_sectors(const SparseHermitian& h, const std::vector<Sector>& sectors, std::size_t k,
+                                          const EigenOptions& options = {}, std::size_t sector_block = 1);
+
+/// Bytes the solver needs for an N x N lattice Hamiltonian and k wanted pairs (matrix, Cholesky
+/// factor with an allowance for fill-in, the Lanczos basis and the Ritz vectors): an estimate for
+/// refusing a problem before allocating it.
+double estimated_solver_bytes(std::size_t n, std::size_t k, const EigenOptions& options = {});
+/// MemAvailable from /proc/meminfo in bytes (0 if unknown).
+double available_memory_bytes();
+
+}  // namespace cubemono

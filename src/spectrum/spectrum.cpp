@@ -1,0 +1,221 @@
+#include "spectrum/spectrum.h"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "character_table/character_table.h"
+
+namespace cubemono {
+
+namespace {
+
+// Index in ops (2O order) of an element acting as each class representative of the table's group.
+std::vector<int> class_operators(const CubeGroup& g) {
+  const CubeGroup& two_o = cached_binary_octahedral();
+  std::vector<int> idx;
+  for (const auto& cls : g.classes) {
+    const Quat& q = g.lifts[cls.front()];
+    int found = -1;
+    for (std::size_t e = 0; e < two_o.lifts.size(); ++e)
+      if (two_o.lifts[e] == q) found = static_cast<int>(e);
+    idx.push_back(found);
+  }
+  return idx;
+}
+
+Eigen::MatrixXcd apply(const GaugeRotation& u, long long D, const Eigen::MatrixXcd& w) {
+  Eigen::MatrixXcd out(w.rows(), w.cols());
+  for (Eigen::Index i = 0; i < w.rows(); ++i) out.row(u.image[i]) = w.row(i) * unit_phase(u.phase[u.image[i]], D);
+  return out;
+}
+
+}  // namespace
+
+std::string hamiltonian_kind_name(HamiltonianKind k) {
+  switch (k) {
+    case HamiltonianKind::Continuum: return "continuum";
+    case HamiltonianKind::Hofstadter: return "hofstadter";
+    case HamiltonianKind::Onsite: return "onsite";
+  }
+  return "?";
+}
+
+std::vector<Sector> c4_sectors(const GaugeField& f, const GaugeRotation& c4) {
+  const std::size_t n = c4.image.size();
+  const long long D = f.D;
+  const double M = f.M.get_d();
+  std::vector<std::complex<double>> lambda(4);
+  for (int s = 0; s < 4; ++s) lambda[s] = std::polar(1.0, M_PI * (M / 4.0 + s / 2.0));
+  std::vector<std::vector<Eigen::Triplet<std::complex<double>>>> triplets(4);
+  std::vector<int> columns(4, 0);
+  std::vector<bool> seen(n, false);
+  for (std::size_t r = 0; r < n; ++r) {
+    if (seen[r]) continue;
+    // The orbit r, R r, R^2 r, ... with U^k e_r = c_k e_{r_k}.
+    std::vector<int> orbit{static_cast<int>(r)};
+    std::vector<std::complex<double>> c{1.0};
+    while (true) {
+      int next = c4.image[orbit.back()];
+      std::complex<double> cn = c.back() * unit_phase(c4.phase[next], D);
+      if (next == static_cast<int>(r)) {
+        // U^len e_r = cn e_r: a one-site orbit is a sector by itself; a four-site orbit closes with (-1)^M.
+        if (orbit.size() == 1) {
+          int s = 0;
+          double best = 1e9;
+          for (int t = 0; t < 4; ++t)
+            if (std::abs(cn - lambda[t]) < best) best = std::abs(cn - lambda[t]), s = t;
+          if (best > 1e-9) throw std::logic_error("c4_sectors: fixed site phase is not a C4 eigenvalue");
+          triplets[s].emplace_back(static_cast<int>(r), columns[s]++, 1.0);
+        } else if (orbit.size() != 4) {
+          throw std::logic_error("c4_sectors: an orbit of C4 has " + std::to_string(orbit.size()) + " sites");
+        }
+        break;
+      }
+      orbit.push_back(next);
+      c.push_back(cn);
+    }
+    for (int site : orbit) seen[site] = true;
+    if (orbit.size() == 4)
+      for (int s = 0; s < 4; ++s) {
+        for (int k = 0; k < 4; ++k)
+          triplets[s].emplace_back(orbit[k], columns[s], 0.5 * std::pow(lambda[s], -k) * c[k]);
+        ++columns[s];
+      }
+  }
+  std::vector<Sector> sectors(4);
+  for (int s = 0; s < 4; ++s) {
+    sectors[s].basis.resize(static_cast<Eigen::Index>(n), columns[s]);
+    sectors[s].basis.setFromTriplets(triplets[s].begin(), triplets[s].end());
+    sectors[s].eigenvalue = lambda[s];
+  }
+  return sectors;
+}
+
+Manifold label_manifold(const GaugeField& f, const std::vector<GaugeRotation>& ops, const Eigen::MatrixXcd& basis,
+                        const Eigen::VectorXd& values, const Eigen::VectorXd& residuals, double gap_below,
+                        double gap_above) {
+  const long M = f.M.get_num().get_si();
+  const CubeGroup& g = group_for_monopole(M);
+  const CharacterTable& t = cached_character_table(g);
+  std::vector<int> reps = class_operators(g);
+  Manifold m;
+  m.degeneracy = static_cast<std::size_t>(basis.cols());
+  m.energy = values.mean();
+  m.spread = values.maxCoeff() - values.minCoeff();
+  m.max_residual = residuals.maxCoeff();
+  m.gap_below = gap_below;
+  m.gap_above = gap_above;
+  for (int e : reps) m.traces.push_back((basis.adjoint() * apply(ops[e], f.D, basis)).trace());
+  const double d = static_cast<double>(m.degeneracy);
+  const double gap = std::min(gap_below, gap_above);
+  const double sin_theta = std::sqrt(residuals.squaredNorm()) / gap;
+  // Rounding in the inner products: about d N eps per trace.
+  const double rounding = d * static_cast<double>(basis.rows()) * 1e-15;
+  m.label_error_bound = 2.0 * d * sin_theta + rounding;
+  bool resolved = m.label_error_bound < 0.5;
+  long dimension = 0;
+  std::vector<long> mult;
+  for (std::size_t i = 0; i < t.irr.size(); ++i) {
+    std::complex<double> s = 0;
+    for (std::size_t c = 0; c < m.traces.size(); ++c)
+      s += static_cast<double>(t.class_sizes[c]) * t.irr[i][c].to_double() * m.traces[c];
+    s /= static_cast<double>(t.order);
+    long rounded = std::lround(s.real());
+    double off = std::abs(s - std::complex<double>(static_cast<double>(rounded), 0.0));
+    // The exact n_Gamma is an integer within the bound of the computed one: accept only if the
+    // computed value is that close to an integer (10^-10 absorbs the rounding of the sum itself).
+    if (off > m.label_error_bound + 1e-10 || rounded < 0) resolved = false;
+    if (rounded > 0 && t.is_spinorial(i) != (M % 2 != 0)) {
+      resolved = false;
+      m.note = "an irrep of the wrong parity appears";
+    }
+    mult.push_back(rounded);
+    dimension += rounded * t.dimension(i);
+  }
+  if (resolved && dimension != static_cast<long>(m.degeneracy)) {
+    resolved = false;
+    m.note = "multiplicities do not add up to the degeneracy";
+  }
+  if (!resolved) {
+    m.label = "unresolved";
+    if (m.note.empty())
+      m.note = "traces do not decompose into non-negative integers within the bound " + std::to_string(m.label_error_bound);
+    return m;
+  }
+  m.multiplicity = mult;
+  for (std::size_t i = 0; i < mult.size(); ++i) {
+    if (mult[i] == 0) continue;
+    if (!m.label.empty()) m.label += "+";
+    if (mult[i] > 1) m.label += std::to_string(mult[i]);
+    m.label += t.irrep_names[i];
+  }
+  return m;
+}
+
+void check_spectrum_request(int nd, std::size_t count, const SpectrumOptions& options) {
+  if (count == 0) throw std::invalid_argument("lowest_manifolds: ask for at least one manifold");
+  if (nd < 2 || nd > kMaxNd) throw std::invalid_argument("lowest_manifolds: N_d = " + std::to_string(nd) + " is outside 2.." + std::to_string(kMaxNd));
+  const std::size_t n = static_cast<std::size_t>(6L * nd * nd - 12L * nd + 8);
+  if (count > n) throw std::invalid_argument("lowest_manifolds: " + std::to_string(count) + " manifolds requested but the N_d = " +
+                                             std::to_string(nd) + " matrix has only " + std::to_string(n) + " rows");
+  double need = estimated_solver_bytes(n, 4 * count, options.eigen);
+  double have = available_memory_bytes();
+  if (have > 0 && need > 0.8 * have)
+    throw std::invalid_argument("lowest_manifolds: N_d = " + std::to_string(nd) + " needs about " +
+                             std::to_string(static_cast<long>(need / 1e9)) + " GB, more than 80% of the " +
+                             std::to_string(static_cast<long>(have / 1e9)) + " GB available; refused before allocating");
+}
+
+SpectrumResult lowest_manifolds(int nd, long M, std::size_t count, const SpectrumOptions& options) {
+  check_spectrum_request(nd, count, options);
+  auto lattice = std::make_shared<const CubeLattice>(cube_lattice(nd));
+  const std::size_t n = lattice->sites.size();
+  GaugeField f = gauge_field(lattice, Rational(M));
+  std::vector<GaugeRotation> ops = gauge_rotations(f);
+  SparseHermitian h = build_hamiltonian(f, options.kind);
+  std::vector<Sector> sectors;
+  if (options.method == SolverMethod::Sectors) {
+    for (const GaugeRotation& u : ops)
+      if (u.element == generator_q4()) sectors = c4_sectors(f, u);
+  }
+  SpectrumResult out;
+  out.nd = nd;
+  out.M = M;
+  out.kind = options.kind;
+  const CubeGroup& g = group_for_monopole(M);
+  out.group = g.name;
+  out.irrep_names = cached_character_table(g).irrep_names;
+  out.class_names = cached_character_table(g).class_names;
+  std::size_t k = std::min(n, 3 * count);
+  while (true) {
+    EigenResult r = options.method == SolverMethod::Sectors ? lowest_eigenpairs_in_sectors(h, sectors, k, options.eigen).result
+                                                            : lowest_eigenpairs(h, k, options.eigen);
+    out.solver = r;
+    if (r.status != SolverStatus::Converged) return out;
+    // Group into manifolds; all are complete because the solver completes the last cluster.
+    std::vector<std::pair<std::size_t, std::size_t>> groups;  // [begin, end)
+    for (Eigen::Index i = 0; i < r.values.size(); ++i) {
+      if (i > 0 && r.values[i] - r.values[i - 1] <= r.cluster_tolerance) groups.back().second = i + 1;
+      else groups.push_back({static_cast<std::size_t>(i), static_cast<std::size_t>(i) + 1});
+    }
+    if (groups.size() < count && static_cast<std::size_t>(r.values.size()) < n) {
+      k = std::min(n, k + k / 2 + 4);
+      continue;
+    }
+    const double inf = std::numeric_limits<double>::infinity();
+    for (std::size_t m = 0; m < std::min(count, groups.size()); ++m) {
+      auto [b, e] = groups[m];
+      double below = b == 0 ? inf : r.values[b] - r.values[b - 1];
+      double above = e < static_cast<std::size_t>(r.values.size()) ? r.values[e] - r.values[e - 1] : r.next_value - r.values[e - 1];
+      Manifold man = label_manifold(f, ops, r.vectors.middleCols(b, e - b), r.values.segment(b, e - b),
+                                    r.residuals.segment(b, e - b), below, above);
+      double nearest = std::min(below, above);
+      man.near_degenerate = nearest < options.near_degenerate * std::max(1.0, std::abs(man.energy));
+      out.manifolds.push_back(man);
+    }
+    return out;
+  }
+}
+
+}  // namespace cubemono

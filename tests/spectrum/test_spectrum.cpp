@@ -1,0 +1,125 @@
+#include <cstdio>
+#include <map>
+
+#include "spectrum/spectrum.h"
+#include "test_support.h"
+
+using namespace cubemono;
+
+TEST_CASE("Table III: all 100 entries at N_d = 18 (energies to 3 decimals, labels, degeneracies)", "[spectrum]") {
+  auto rows = test::reference_rows("table3_spectrum.txt");
+  REQUIRE(rows.size() == 100);
+  std::map<long, SpectrumResult> columns;
+  for (long M = 0; M <= 9; ++M) {
+    columns[M] = lowest_manifolds(18, M, 10);
+    REQUIRE(columns[M].solver.status == SolverStatus::Converged);
+    REQUIRE(columns[M].manifolds.size() == 10);
+  }
+  for (const auto& row : rows) {
+    long M = std::stol(row[0]);
+    std::size_t k = std::stoul(row[1]) - 1;
+    const Manifold& m = columns[M].manifolds[k];
+    char energy[32];
+    std::snprintf(energy, sizeof energy, "%.3f", m.energy);
+    INFO("M = " << M << ", manifold " << k + 1 << ": " << energy << " " << m.label << " (" << m.degeneracy << ")");
+    CHECK(std::string(energy) == row[2]);
+    CHECK(m.label == row[3]);
+    CHECK(std::to_string(m.degeneracy) == row[4]);
+    CHECK(m.label_error_bound < 1e-6);
+  }
+}
+
+TEST_CASE("M = 4 at N_d = 18: T2 and E are near-degenerate, separate, and each certified", "[spectrum]") {
+  SpectrumResult s = lowest_manifolds(18, 4, 3);
+  REQUIRE(s.manifolds.size() == 3);
+  const Manifold &t2 = s.manifolds[0], &e = s.manifolds[1];
+  CHECK(t2.label == "T2");
+  CHECK(e.label == "E");
+  CHECK(t2.near_degenerate);
+  CHECK(e.near_degenerate);
+  CHECK_FALSE(s.manifolds[2].near_degenerate);
+  CHECK(t2.gap_above == Approx(0.000763).margin(2e-6));
+  // The gap is ten thousand times the bound needed to tell the two apart.
+  CHECK(t2.label_error_bound < 1e-6);
+}
+
+TEST_CASE("the sector solver and the full-matrix solver agree", "[spectrum]") {
+  for (long M : {0L, 3L, 8L}) {
+    SpectrumOptions full;
+    full.method = SolverMethod::Full;
+    SpectrumResult a = lowest_manifolds(12, M, 6), b = lowest_manifolds(12, M, 6, full);
+    REQUIRE(a.manifolds.size() == b.manifolds.size());
+    for (std::size_t i = 0; i < a.manifolds.size(); ++i) {
+      INFO("M = " << M << ", manifold " << i);
+      // Both converge to residuals below 1e-12 ||H|| (about 1e-9 here): energies agree far better than 1e-7.
+      CHECK(std::abs(a.manifolds[i].energy - b.manifolds[i].energy) < 1e-7);
+      CHECK(a.manifolds[i].label == b.manifolds[i].label);
+    }
+  }
+}
+
+TEST_CASE("onsite = continuum / (N_d-1)^2, and Hofstadter manifolds are labelled", "[spectrum]") {
+  SpectrumOptions onsite;
+  onsite.kind = HamiltonianKind::Onsite;
+  SpectrumResult c = lowest_manifolds(10, 5, 4), o = lowest_manifolds(10, 5, 4, onsite);
+  for (std::size_t i = 0; i < 4; ++i) {
+    CHECK(o.manifolds[i].energy * 81.0 == Approx(c.manifolds[i].energy).epsilon(1e-10));
+    CHECK(o.manifolds[i].label == c.manifolds[i].label);
+  }
+  SpectrumOptions hof;
+  hof.kind = HamiltonianKind::Hofstadter;
+  SpectrumResult h = lowest_manifolds(12, 24, 6, hof);
+  REQUIRE(h.solver.status == SolverStatus::Converged);
+  for (const Manifold& m : h.manifolds) {
+    CHECK(m.label != "unresolved");
+    CHECK(m.energy >= -4.0);  // Gershgorin: |A_U| row sums are at most 4
+  }
+}
+
+TEST_CASE("a basis that is not an invariant subspace is reported unresolved, never forced", "[spectrum]") {
+  auto lattice = std::make_shared<const CubeLattice>(cube_lattice(6));
+  GaugeField f = gauge_field(lattice, Rational(3));
+  std::vector<GaugeRotation> ops = gauge_rotations(f);
+  Eigen::MatrixXcd random = Eigen::MatrixXcd::Random(lattice->sites.size(), 4);
+  Eigen::HouseholderQR<Eigen::MatrixXcd> qr(random);
+  Eigen::MatrixXcd basis = qr.householderQ() * Eigen::MatrixXcd::Identity(lattice->sites.size(), 4);
+  Eigen::VectorXd values = Eigen::VectorXd::Constant(4, 3.0), residuals = Eigen::VectorXd::Constant(4, 1e-14);
+  // Claimed tiny residuals, so the bound is small and the non-integer traces decide.
+  Manifold m = label_manifold(f, ops, basis, values, residuals, 1.0, 1.0);
+  CHECK(m.label == "unresolved");
+  CHECK(m.multiplicity.empty());
+  CHECK(m.traces.size() == 8);
+  CHECK_FALSE(m.note.empty());
+  // And a large residual makes the bound itself too large to decide.
+  Manifold loose = label_manifold(f, ops, basis, values, Eigen::VectorXd::Constant(4, 0.5), 1.0, 1.0);
+  CHECK(loose.label == "unresolved");
+  CHECK(loose.label_error_bound >= 0.5);
+}
+
+TEST_CASE("C4 sectors: orthonormal bases spanning the space, eigenvectors of C4", "[spectrum]") {
+  for (int nd : {5, 6}) {
+    auto lattice = std::make_shared<const CubeLattice>(cube_lattice(nd));
+    GaugeField f = gauge_field(lattice, Rational(nd == 5 ? 3 : 2));
+    std::vector<GaugeRotation> ops = gauge_rotations(f);
+    const GaugeRotation* c4 = nullptr;
+    for (const GaugeRotation& u : ops)
+      if (u.element == generator_q4()) c4 = &u;
+    std::vector<Sector> sectors = c4_sectors(f, *c4);
+    std::size_t total = 0;
+    for (const Sector& s : sectors) {
+      Eigen::MatrixXcd b = Eigen::MatrixXcd(s.basis);
+      total += b.cols();
+      CHECK((b.adjoint() * b - Eigen::MatrixXcd::Identity(b.cols(), b.cols())).cwiseAbs().maxCoeff() < 1e-14);
+      Eigen::MatrixXcd ub(b.rows(), b.cols());
+      for (Eigen::Index i = 0; i < b.rows(); ++i) ub.row(c4->image[i]) = b.row(i) * unit_phase(c4->phase[c4->image[i]], f.D);
+      CHECK((ub - s.eigenvalue * b).cwiseAbs().maxCoeff() < 1e-14);
+    }
+    CHECK(total == lattice->sites.size());
+  }
+}
+
+TEST_CASE("lowest_manifolds refuses bad requests before allocating", "[spectrum]") {
+  CHECK_THROWS_AS(lowest_manifolds(3, 1, 0), std::invalid_argument);
+  CHECK_THROWS_WITH(lowest_manifolds(3, 1, 27), Catch::Contains("only 26"));
+  CHECK_THROWS_WITH(lowest_manifolds(1024, 1, 3), Catch::Contains("refused before allocating"));
+}
