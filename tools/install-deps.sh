@@ -9,6 +9,11 @@ packages=(
   texlive-latex-base texlive-latex-recommended
 )
 
+# --bench adds the peers of the benchmarks: SciPy on OpenBLAS (not needed by the tests).
+if [ "${1:-}" = "--bench" ]; then
+  packages+=(python3-scipy libopenblas0-pthread)
+fi
+
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -155,6 +155,50 @@ void certify_inertia(const SparseHermitian& h, EigenResult& r) {
   if (r.inertia_count != static_cast<long>(kk)) r.status = SolverStatus::InertiaMismatch;
 }
 
+// The eigenvector of the symmetric tridiagonal T (diagonal d, off-diagonal e) for its eigenvalue
+// theta, by two steps of inverse iteration with a pivoted tridiagonal LU (LAPACK's dgttrf/dgttrs
+// scheme): O(m) instead of the O(m^3) of accumulating every eigenvector in the QL iteration.
+Eigen::VectorXd tridiagonal_eigenvector(const Eigen::VectorXd& d, const Eigen::VectorXd& e, double theta, double scale) {
+  const Eigen::Index m = d.size();
+  Eigen::VectorXd dd = d.array() - theta, dl = e, du = e, du2 = Eigen::VectorXd::Zero(std::max<Eigen::Index>(m - 2, 1));
+  std::vector<bool> swapped(m, false);
+  const double tiny = 1e-300 + 1e-16 * scale;
+  for (Eigen::Index i = 0; i + 1 < m; ++i) {
+    if (std::abs(dd[i]) >= std::abs(dl[i])) {
+      if (dd[i] == 0) dd[i] = tiny;
+      double f = dl[i] / dd[i];
+      dl[i] = f;
+      dd[i + 1] -= f * du[i];
+      if (i + 2 < m) du2[i] = 0;
+    } else {
+      double f = dd[i] / dl[i];
+      dd[i] = dl[i];
+      dl[i] = f;
+      double tmp = du[i];
+      du[i] = dd[i + 1];
+      dd[i + 1] = tmp - f * dd[i + 1];
+      if (i + 2 < m) {
+        du2[i] = du[i + 1];
+        du[i + 1] = -f * du[i + 1];
+      }
+      swapped[i] = true;
+    }
+  }
+  if (dd[m - 1] == 0) dd[m - 1] = tiny;
+  Eigen::VectorXd x = Eigen::VectorXd::Ones(m);
+  for (int step = 0; step < 2; ++step) {
+    for (Eigen::Index i = 0; i + 1 < m; ++i) {  // L^-1 with the row interchanges
+      if (swapped[i]) std::swap(x[i], x[i + 1]);
+      x[i + 1] -= dl[i] * x[i];
+    }
+    x[m - 1] /= dd[m - 1];
+    if (m > 1) x[m - 2] = (x[m - 2] - du[m - 2] * x[m - 1]) / dd[m - 2];
+    for (Eigen::Index i = m - 3; i >= 0; --i) x[i] = (x[i] - du[i] * x[i + 1] - du2[i] * x[i + 2]) / dd[i];
+    x.normalize();
+  }
+  return x;
+}
+
 EigenResult lanczos_lowest(const ShiftInvert& p, std::size_t k, const EigenOptions& opt, std::size_t b, unsigned seed) {
   const SparseHermitian& h = *p.h;
   const Cholesky& llt = *p.llt;
@@ -162,8 +206,20 @@ EigenResult lanczos_lowest(const ShiftInvert& p, std::size_t k, const EigenOptio
   const std::size_t mcap = opt.max_basis ? std::min(n, opt.max_basis) : automatic_basis(n, k, b);
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> gauss;
-  Eigen::MatrixXcd v(n, mcap);
-  Eigen::MatrixXcd t = Eigen::MatrixXcd::Zero(mcap, mcap);
+  // The basis grows by doubling up to mcap: most runs need far less than the limit, and touching
+  // memory that is never used costs page faults.
+  std::size_t capacity = std::min(mcap, std::max<std::size_t>(4 * b, 2 * (k + b) + 8));
+  Eigen::MatrixXcd v(n, capacity);
+  Eigen::MatrixXcd t = Eigen::MatrixXcd::Zero(capacity, capacity);
+  auto ensure_room = [&](std::size_t columns) {
+    if (columns <= capacity) return;
+    std::size_t grown = std::min(mcap, std::max(columns, 2 * capacity));
+    v.conservativeResize(Eigen::NoChange, grown);
+    t.conservativeResize(grown, grown);
+    t.rightCols(grown - capacity).setZero();
+    t.bottomRows(grown - capacity).setZero();
+    capacity = grown;
+  };
   Eigen::MatrixXcd w(n, b);
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = 0; j < b; ++j) w(i, j) = Complex(gauss(rng), gauss(rng));
@@ -178,37 +234,85 @@ EigenResult lanczos_lowest(const ShiftInvert& p, std::size_t k, const EigenOptio
   // relative A-residual bounds the H-residual by ||H - sigma||; explicit residuals are computed
   // only when that estimate says the wanted pairs are close, and decide acceptance.
   double gate = 1e4 * opt.tolerance;
+  int skip = 0;
   for (std::size_t it = 1;; ++it) {
     r.iterations = it;
     Eigen::MatrixXcd q = v.middleCols(m - b, b);
     w = llt.solve(q);
     orthonormalize(v, m, w, coeff, rblock, rng);
     t.block(0, m - b, m, b) = coeff;
-    Eigen::MatrixXcd tm = t.topLeftCorner(m, m);
-    tm = (tm + tm.adjoint()).eval() * 0.5;
-    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd> es(tm);
-    // Largest mu first: the lowest lambda = sigma + 1/mu.
-    Eigen::VectorXd lambda(m), estimate(m);
-    for (std::size_t i = 0; i < m; ++i) {
-      std::size_t col = m - 1 - i;
-      double mu = es.eigenvalues()[col];
-      lambda[i] = mu > 0 ? r.shift + 1.0 / mu : std::numeric_limits<double>::infinity();
-      estimate[i] = mu > 0 ? (rblock * es.eigenvectors().col(col).tail(b)).norm() / mu : std::numeric_limits<double>::infinity();
+    // Rayleigh-Ritz. With one vector per block, T is real symmetric tridiagonal (alpha_j real,
+    // beta_j = ||w|| >= 0; the reorthogonalization corrections are at rounding level and left
+    // out), solved in real arithmetic; with larger blocks, the full Hermitian projection.
+    // Skip Rayleigh-Ritz while it cannot succeed: before there are k + 1 Ritz values, and for a
+    // few iterations after one whose estimates were still far from the gate (they fall roughly
+    // geometrically, by 10-100 per iteration here); the skip only delays the check.
+    if ((m < std::min(k, n) + 1 || skip > 0) && m + b <= mcap) {
+      if (skip > 0) --skip;
+      ensure_room(m + b);
+      t.block(m, m - b, b, b) = rblock;
+      t.block(m - b, m, b, b) = rblock.adjoint();
+      v.middleCols(m, b) = w;
+      m += b;
+      continue;  // fewer Ritz values than the wanted pairs plus one: nothing can have converged
     }
+    Eigen::VectorXd mu(m), lambda(m), estimate = Eigen::VectorXd::Constant(m, std::numeric_limits<double>::infinity());
+    Eigen::MatrixXcd ritz;  // eigenvectors of T for the checked pairs, largest mu first
+    Eigen::VectorXd diag, sub;
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd> full;
+    if (b == 1) {
+      diag.resize(m);
+      sub.resize(m - 1);
+      for (std::size_t j = 0; j < m; ++j) diag[j] = t(j, j).real();
+      for (std::size_t j = 0; j + 1 < m; ++j) sub[j] = t(j + 1, j).real();
+      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es;
+      es.computeFromTridiagonal(diag, sub, Eigen::EigenvaluesOnly);
+      for (std::size_t i = 0; i < m; ++i) mu[i] = es.eigenvalues()[m - 1 - i];
+    } else {
+      Eigen::MatrixXcd tm = t.topLeftCorner(m, m);
+      tm = (tm + tm.adjoint()).eval() * 0.5;
+      full.compute(tm);
+      for (std::size_t i = 0; i < m; ++i) mu[i] = full.eigenvalues()[m - 1 - i];
+    }
+    // Largest mu first: the lowest lambda = sigma + 1/mu.
+    for (std::size_t i = 0; i < m; ++i) lambda[i] = mu[i] > 0 ? r.shift + 1.0 / mu[i] : std::numeric_limits<double>::infinity();
     std::size_t kk = extend_cluster(lambda, std::min(k, m), r.cluster_tolerance);
     bool enough = kk + 1 <= m || kk == n;
     std::size_t check = std::min(m, kk + 1);
+    if (b == 1) {
+      // Eigenvectors only for the checked pairs, by inverse iteration on T, kept orthonormal
+      // among themselves in case two Ritz values are close.
+      double scale = std::max(std::abs(mu[0]), std::abs(mu[m - 1]));
+      Eigen::MatrixXd s_real(m, check);
+      for (std::size_t i = 0; i < check; ++i) {
+        Eigen::VectorXd x = tridiagonal_eigenvector(diag, sub, mu[i], scale);
+        for (std::size_t j = 0; j < i; ++j) x -= s_real.col(j).dot(x) * s_real.col(j);
+        s_real.col(i) = x.normalized();
+      }
+      ritz = s_real.cast<Complex>();
+    } else {
+      ritz = full.eigenvectors().rowwise().reverse().leftCols(check);
+    }
+    for (std::size_t i = 0; i < check; ++i)
+      if (mu[i] > 0) estimate[i] = (rblock * ritz.col(i).tail(b)).norm() / mu[i];
     bool gate_open = enough && (estimate.head(check).array() <= gate).all();
+    double worst = estimate.head(check).maxCoeff();
+    skip = worst > 1e8 * gate ? 3 : worst > 1e4 * gate ? 1 : 0;
     bool last_chance = m + b > mcap;
     if (gate_open || last_chance) {
       Eigen::MatrixXcd y(n, check);
       Eigen::VectorXd res(check);
       for (std::size_t i = 0; i < check; ++i) {
-        y.col(i) = v.leftCols(m) * es.eigenvectors().col(m - 1 - i);
+        y.col(i) = v.leftCols(m) * ritz.col(i);
         y.col(i).normalize();
         res[i] = (h * y.col(i) - lambda[i] * y.col(i)).norm();
       }
-      bool accepted = enough && (res.array() <= r.residual_tolerance).all();
+      // The wanted pairs need the full residual target. The one after them only has to show that
+      // the cluster ends: its eigenvalue error is at most its residual (Hermitian), so a residual
+      // below a tenth of the cluster width settles the boundary.
+      bool accepted = enough;
+      for (std::size_t i = 0; i < check; ++i)
+        accepted = accepted && res[i] <= (i < kk ? r.residual_tolerance : std::max(r.residual_tolerance, 0.1 * r.cluster_tolerance));
       if (accepted || last_chance) {
         std::size_t keep = std::min(kk, check);
         r.values = lambda.head(keep);
@@ -227,6 +331,7 @@ EigenResult lanczos_lowest(const ShiftInvert& p, std::size_t k, const EigenOptio
       }
       gate *= 1e-2;  // the estimate was optimistic: look again later
     }
+    ensure_room(m + b);
     t.block(m, m - b, b, b) = rblock;
     t.block(m - b, m, b, b) = rblock.adjoint();
     v.middleCols(m, b) = w;
@@ -301,6 +406,7 @@ SectorResult lowest_eigenpairs_in_sectors(const SparseHermitian& h, const std::v
   std::vector<std::size_t> want(S), block(S, std::max<std::size_t>(sector_block, 1));
   std::vector<unsigned> seed(S);
   for (std::size_t s = 0; s < S; ++s) {
+    if (sectors[s].mirror_of >= 0) continue;  // solved through its mirror
     SparseHermitian hb = h * sectors[s].basis;
     hs[s] = SparseHermitian(sectors[s].basis.adjoint() * hb);
     if (hs[s].rows() > 0) prepare(prepared[s], hs[s], options, merged.residual_tolerance, merged.cluster_tolerance);
@@ -308,7 +414,7 @@ SectorResult lowest_eigenpairs_in_sectors(const SparseHermitian& h, const std::v
       merged = prepared[s].base;
       return out;
     }
-    // A little more than an even share, so that one round usually suffices.
+    // Just over an even share; a sector that needs more is asked again.
     want[s] = std::min<std::size_t>(hs[s].rows(), (k + S - 1) / S + 1);
     seed[s] = options.seed + 104729u * static_cast<unsigned>(s);
   }
@@ -325,11 +431,13 @@ SectorResult lowest_eigenpairs_in_sectors(const SparseHermitian& h, const std::v
         return out;
       }
     }
-    // Merge and find the k-th value overall, its cluster completed.
+    // Merge and find the k-th value overall, its cluster completed. A mirrored sector repeats
+    // its source's eigenvalues.
+    auto source = [&](std::size_t s) { return sectors[s].mirror_of >= 0 ? static_cast<std::size_t>(sectors[s].mirror_of) : s; };
     std::vector<std::pair<double, std::pair<int, int>>> all;
     for (std::size_t s = 0; s < S; ++s)
-      for (Eigen::Index i = 0; i < out.per_sector[s].values.size(); ++i)
-        all.push_back({out.per_sector[s].values[i], {static_cast<int>(s), static_cast<int>(i)}});
+      for (Eigen::Index i = 0; i < out.per_sector[source(s)].values.size(); ++i)
+        all.push_back({out.per_sector[source(s)].values[i], {static_cast<int>(s), static_cast<int>(i)}});
     std::sort(all.begin(), all.end());
     std::size_t kk = std::min(k, all.size());
     while (kk < all.size() && all[kk].first - all[kk - 1].first <= merged.cluster_tolerance) ++kk;
@@ -337,6 +445,7 @@ SectorResult lowest_eigenpairs_in_sectors(const SparseHermitian& h, const std::v
     // A sector whose next unreturned eigenvalue could belong to the wanted range must give more.
     bool complete = kk >= k;
     for (std::size_t s = 0; s < S; ++s) {
+      if (sectors[s].mirror_of >= 0) continue;  // its source is checked (the same values, extended together)
       const EigenResult& r = out.per_sector[s];
       bool exhausted = static_cast<Eigen::Index>(r.values.size()) == hs[s].rows();
       if (exhausted || hs[s].rows() == 0) continue;
@@ -351,6 +460,7 @@ SectorResult lowest_eigenpairs_in_sectors(const SparseHermitian& h, const std::v
     long inertia = 0;
     bool certified = true;
     for (std::size_t s = 0; s < S; ++s) {
+      if (sectors[s].mirror_of >= 0) continue;
       if (hs[s].rows() == 0 || !prepared[s].llt) {
         inertia += out.per_sector[s].values.size();
         continue;
@@ -370,8 +480,10 @@ SectorResult lowest_eigenpairs_in_sectors(const SparseHermitian& h, const std::v
       inertia += out.per_sector[s].inertia_count;
     }
     if (!certified) continue;
+    for (std::size_t s = 0; s < S; ++s)
+      if (sectors[s].mirror_of >= 0) inertia += out.per_sector[source(s)].inertia_count;
     double next = kk < all.size() ? all[kk].first : std::numeric_limits<double>::infinity();
-    for (std::size_t s = 0; s < S; ++s) next = std::min(next, out.per_sector[s].next_value);
+    for (std::size_t s = 0; s < S; ++s) next = std::min(next, out.per_sector[source(s)].next_value);
     merged.values.resize(kk);
     merged.residuals.resize(kk);
     merged.vectors.resize(n, kk);
@@ -379,7 +491,9 @@ SectorResult lowest_eigenpairs_in_sectors(const SparseHermitian& h, const std::v
     for (std::size_t i = 0; i < kk; ++i) {
       auto [s, j] = all[i].second;
       merged.values[i] = all[i].first;
-      merged.vectors.col(i) = sectors[s].basis * out.per_sector[s].vectors.col(j);
+      std::size_t src = source(s);
+      Eigen::VectorXcd v = sectors[src].basis * out.per_sector[src].vectors.col(j);
+      merged.vectors.col(i) = sectors[s].mirror_of >= 0 ? Eigen::VectorXcd(sectors[s].mirror * v) : v;
       merged.residuals[i] = (h * merged.vectors.col(i) - merged.values[i] * merged.vectors.col(i)).norm();
       out.sector_of[i] = s;
     }

@@ -66,6 +66,10 @@ EigenResult lowest_eigenpairs(const SparseHermitian& h, std::size_t k, const Eig
 struct Sector {
   Eigen::SparseMatrix<std::complex<double>> basis;  // orthonormal columns spanning the sector
   std::complex<double> eigenvalue;                   // of the symmetry operator on the sector
+  // Optional: a unitary W commuting with H that maps sector `mirror_of` onto this one, so that
+  // this sector's spectrum is that sector's and its eigenvectors are W times those. -1: none.
+  int mirror_of = -1;
+  Eigen::SparseMatrix<std::complex<double>> mirror;  // W, N x N, used when mirror_of >= 0
 };
 
 /// At least the k lowest eigenpairs of h, found sector by sector: H_s = B_s^* H B_s is solved by

@@ -24,11 +24,33 @@ std::vector<int> class_operators(const CubeGroup& g) {
   return idx;
 }
 
-Eigen::MatrixXcd apply(const GaugeRotation& u, long long D, const Eigen::MatrixXcd& w) {
-  Eigen::MatrixXcd out(w.rows(), w.cols());
-  for (Eigen::Index i = 0; i < w.rows(); ++i) out.row(u.image[i]) = w.row(i) * unit_phase(u.phase[u.image[i]], D);
-  return out;
+// The class representatives as (image, exp(i pi phase)) pairs, the phases evaluated once.
+struct ClassAction {
+  std::vector<int> image;
+  std::vector<std::complex<double>> phase;  // at the target site
+};
+
+std::vector<ClassAction> class_actions(const GaugeField& f, const std::vector<GaugeRotation>& ops, const CubeGroup& g) {
+  std::vector<ClassAction> actions;
+  for (int e : class_operators(g)) {
+    ClassAction a;
+    a.image = ops[e].image;
+    for (long long p : ops[e].phase) a.phase.push_back(unit_phase(p, f.D));
+    actions.push_back(std::move(a));
+  }
+  return actions;
 }
+
+// tr(W^* U W) without forming U W.
+std::complex<double> restricted_trace(const ClassAction& u, const Eigen::MatrixXcd& w) {
+  std::complex<double> tr = 0;
+  for (Eigen::Index c = 0; c < w.cols(); ++c)
+    for (Eigen::Index i = 0; i < w.rows(); ++i) tr += std::conj(w(u.image[i], c)) * u.phase[u.image[i]] * w(i, c);
+  return tr;
+}
+
+Manifold label_with(const GaugeField& f, const std::vector<ClassAction>& actions, const Eigen::MatrixXcd& basis,
+                    const Eigen::VectorXd& values, const Eigen::VectorXd& residuals, double gap_below, double gap_above);
 
 }  // namespace
 
@@ -92,13 +114,40 @@ std::vector<Sector> c4_sectors(const GaugeField& f, const GaugeRotation& c4) {
   return sectors;
 }
 
+void mirror_conjugate_sectors(const GaugeField& f, const std::vector<GaugeRotation>& ops, std::vector<Sector>& sectors) {
+  const Quat cx{QSqrt2(), QSqrt2(1), QSqrt2(), QSqrt2()};  // i: pi about x
+  const GaugeRotation* ux = nullptr;
+  for (const GaugeRotation& u : ops)
+    if (u.element == cx) ux = &u;
+  if (!ux) throw std::logic_error("mirror_conjugate_sectors: no operator for the rotation by pi about x");
+  const Eigen::Index n = static_cast<Eigen::Index>(ux->image.size());
+  std::vector<Eigen::Triplet<std::complex<double>>> t;
+  for (Eigen::Index i = 0; i < n; ++i) t.emplace_back(ux->image[i], i, unit_phase(ux->phase[ux->image[i]], f.D));
+  Eigen::SparseMatrix<std::complex<double>> w(n, n);
+  w.setFromTriplets(t.begin(), t.end());
+  for (std::size_t s = 0; s < sectors.size(); ++s)
+    for (std::size_t r = s + 1; r < sectors.size(); ++r)
+      if (sectors[r].mirror_of < 0 && sectors[s].mirror_of < 0 &&
+          std::abs(sectors[r].eigenvalue - std::conj(sectors[s].eigenvalue)) < 1e-12) {
+        sectors[r].mirror_of = static_cast<int>(s);
+        sectors[r].mirror = w;
+      }
+}
+
 Manifold label_manifold(const GaugeField& f, const std::vector<GaugeRotation>& ops, const Eigen::MatrixXcd& basis,
                         const Eigen::VectorXd& values, const Eigen::VectorXd& residuals, double gap_below,
                         double gap_above) {
+  const CubeGroup& g = group_for_monopole(f.M.get_num().get_si());
+  return label_with(f, class_actions(f, ops, g), basis, values, residuals, gap_below, gap_above);
+}
+
+namespace {
+
+Manifold label_with(const GaugeField& f, const std::vector<ClassAction>& actions, const Eigen::MatrixXcd& basis,
+                    const Eigen::VectorXd& values, const Eigen::VectorXd& residuals, double gap_below, double gap_above) {
   const long M = f.M.get_num().get_si();
   const CubeGroup& g = group_for_monopole(M);
   const CharacterTable& t = cached_character_table(g);
-  std::vector<int> reps = class_operators(g);
   Manifold m;
   m.degeneracy = static_cast<std::size_t>(basis.cols());
   m.energy = values.mean();
@@ -106,7 +155,7 @@ Manifold label_manifold(const GaugeField& f, const std::vector<GaugeRotation>& o
   m.max_residual = residuals.maxCoeff();
   m.gap_below = gap_below;
   m.gap_above = gap_above;
-  for (int e : reps) m.traces.push_back((basis.adjoint() * apply(ops[e], f.D, basis)).trace());
+  for (const ClassAction& a : actions) m.traces.push_back(restricted_trace(a, basis));
   const double d = static_cast<double>(m.degeneracy);
   const double gap = std::min(gap_below, gap_above);
   const double sin_theta = std::sqrt(residuals.squaredNorm()) / gap;
@@ -153,6 +202,8 @@ Manifold label_manifold(const GaugeField& f, const std::vector<GaugeRotation>& o
   return m;
 }
 
+}  // namespace
+
 void check_spectrum_request(int nd, std::size_t count, const SpectrumOptions& options) {
   if (count == 0) throw std::invalid_argument("lowest_manifolds: ask for at least one manifold");
   if (nd < 2 || nd > kMaxNd) throw std::invalid_argument("lowest_manifolds: N_d = " + std::to_string(nd) + " is outside 2.." + std::to_string(kMaxNd));
@@ -178,6 +229,7 @@ SpectrumResult lowest_manifolds(int nd, long M, std::size_t count, const Spectru
   if (options.method == SolverMethod::Sectors) {
     for (const GaugeRotation& u : ops)
       if (u.element == generator_q4()) sectors = c4_sectors(f, u);
+    mirror_conjugate_sectors(f, ops, sectors);
   }
   SpectrumResult out;
   out.nd = nd;
@@ -204,12 +256,13 @@ SpectrumResult lowest_manifolds(int nd, long M, std::size_t count, const Spectru
       continue;
     }
     const double inf = std::numeric_limits<double>::infinity();
+    const std::vector<ClassAction> actions = class_actions(f, ops, g);
     for (std::size_t m = 0; m < std::min(count, groups.size()); ++m) {
       auto [b, e] = groups[m];
       double below = b == 0 ? inf : r.values[b] - r.values[b - 1];
       double above = e < static_cast<std::size_t>(r.values.size()) ? r.values[e] - r.values[e - 1] : r.next_value - r.values[e - 1];
-      Manifold man = label_manifold(f, ops, r.vectors.middleCols(b, e - b), r.values.segment(b, e - b),
-                                    r.residuals.segment(b, e - b), below, above);
+      Manifold man = label_with(f, actions, r.vectors.middleCols(b, e - b), r.values.segment(b, e - b),
+                                r.residuals.segment(b, e - b), below, above);
       double nearest = std::min(below, above);
       man.near_degenerate = nearest < options.near_degenerate * std::max(1.0, std::abs(man.energy));
       out.manifolds.push_back(man);

@@ -68,6 +68,12 @@ struct SpectrumResult {
 /// orthonormal basis of orbit vectors; sites on the C4 axis form their own one-site orbits.
 std::vector<Sector> c4_sectors(const GaugeField& f, const GaugeRotation& c4);
 
+/// The rotation by pi about x conjugates C4 (U_x U_4 U_x^-1 = U_4^-1), so it maps the sector of
+/// lambda onto that of conj(lambda) and both have the same spectrum: each such pair is solved
+/// once (two of four sectors for odd M, three for even M), the mirror image supplying the
+/// partner eigenvectors. Marks the mirrored sectors.
+void mirror_conjugate_sectors(const GaugeField& f, const std::vector<GaugeRotation>& ops, std::vector<Sector>& sectors);
+
 /// The lowest `count` manifolds. Asks the solver for more states until `count` complete
 /// manifolds are known. \pre M integer. Throws std::invalid_argument for bad arguments, including
 /// a problem that would not fit in memory (estimated before allocating anything large).

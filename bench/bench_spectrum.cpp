@@ -1,0 +1,62 @@
+// cubemono's side of the spectrum benchmark (bench/run_spectrum_bench.sh runs the SciPy peer on
+// the same matrices in the same run). Two workloads:
+//   table3: Table III of the paper, N_d = 18, M = 0..9, ten manifolds each: build, solve, label.
+//   nd80:   N_d = 80, M = 4, the lowest 10 eigenpairs: build H, the symmetry operators and the
+//           C4 sectors, solve.
+// Prints "time_s", the number of states found and the peak resident memory of this process.
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+#include "spectrum/spectrum.h"
+
+using namespace cubemono;
+
+namespace {
+
+double peak_rss_mb() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_maxrss / 1024.0;  // kilobytes on Linux
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string work = argc > 1 ? argv[1] : "table3";
+  auto start = std::chrono::steady_clock::now();
+  std::string states;
+  if (work == "table3") {
+    for (long M = 0; M <= 9; ++M) {
+      SpectrumResult s = lowest_manifolds(18, M, 10);
+      if (s.solver.status != SolverStatus::Converged) return 1;
+      std::size_t n = 0;
+      for (const Manifold& m : s.manifolds) n += m.degeneracy;
+      states += (states.empty() ? "" : ",") + std::to_string(n);
+    }
+  } else if (work == "nd80") {
+    auto lattice = std::make_shared<const CubeLattice>(cube_lattice(80));
+    GaugeField f = gauge_field(lattice, Rational(4));
+    std::vector<GaugeRotation> ops = gauge_rotations(f);
+    SparseHermitian h = build_hamiltonian(f);
+    std::vector<Sector> sectors;
+    for (const GaugeRotation& u : ops)
+      if (u.element == generator_q4()) sectors = c4_sectors(f, u);
+    mirror_conjugate_sectors(f, ops, sectors);
+    SectorResult r = lowest_eigenpairs_in_sectors(h, sectors, 10);
+    if (r.result.status != SolverStatus::Converged) return 1;
+    states = std::to_string(r.result.values.size());
+    std::printf("lowest:");
+    for (Eigen::Index i = 0; i < r.result.values.size(); ++i) std::printf(" %.9f", r.result.values[i]);
+    std::printf("\n");
+  } else {
+    std::fprintf(stderr, "usage: bench_spectrum table3|nd80\n");
+    return 2;
+  }
+  double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::printf("cubemono %s: time_s %.3f states %s peak_rss_mb %.0f\n", work.c_str(), t, states.c_str(), peak_rss_mb());
+  return 0;
+}

@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# Spectrum benchmark, cubemono against SciPy's eigsh in shift-invert mode, side by side in one run.
+# Installs the peer's Debian packages (python3-scipy on OpenBLAS) if missing, exports the matrices
+# with cubemono (not timed), runs both pipelines and prints the times, the ratios and peak memory.
+# Usage: bash bench/run_spectrum_bench.sh   (from the top of the repository, after tools/build.sh)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash tools/install-deps.sh --bench
+bin=build/bin
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+
+# The paper's Table III: N_d = 18, M = 0..9; the states that cover ten manifolds, from cubemono.
+ks=""
+for M in $(seq 0 9); do
+  $bin/cubemono lattice --Nd 18 --M "$M" --export "$work/t3/M$M" > /dev/null
+  k=$($bin/cubemono spectrum --Nd 18 --M "$M" --manifolds 10 --format csv | awk -F, 'NR > 1 { s += $3 } END { print s }')
+  ks="$ks${ks:+,}$k"
+done
+$bin/cubemono chartable --group 2O --format json > "$work/t3/chartable_2O.json"
+$bin/cubemono lattice --Nd 80 --M 4 --export "$work/nd80" > /dev/null
+
+# NumPy/OpenBLAS at its best: without the core-type override this machine sets for old OpenBLAS.
+peer() { env -u OPENBLAS_CORETYPE -u OPENBLAS_L2_SIZE /usr/bin/python3 bench/peer_scipy.py "$@"; }
+time_of() { sed -n 's/.*time_s \([0-9.]*\).*/\1/p'; }
+
+echo "== Table III pipeline (N_d = 18, M = 0..9, ten manifolds each: build, solve, label); states $ks"
+c=$($bin/bench_spectrum table3); echo "$c"
+p=$(peer table3 "$work/t3" "$ks"); echo "$p"
+echo "ratio scipy/cubemono: $(echo "$p" | time_of | tail -1) / $(echo "$c" | time_of) = $(awk -v a="$(echo "$p" | time_of | tail -1)" -v b="$(echo "$c" | time_of)" 'BEGIN { printf "%.1fx", a / b }')"
+
+echo "== N_d = 80, M = 4, lowest 10 eigenpairs"
+c=$($bin/bench_spectrum nd80); echo "$c"
+p=$(peer nd80 "$work/nd80"); echo "$p"
+echo "ratio scipy/cubemono: $(awk -v a="$(echo "$p" | time_of | tail -1)" -v b="$(echo "$c" | time_of)" 'BEGIN { printf "%.1fx", a / b }')"
