@@ -48,10 +48,14 @@ def label(vals, vecs, ops, table):
 
 
 def load_ops(path):
+    """One exported operator per class (all the labelling needs), exact phases p/q evaluated."""
     with open(path) as f:
         data = json.load(f)
-    ops = []
+    ops, seen = [], set()
     for op in data["operators"]:
+        if op["class"] in seen:
+            continue
+        seen.add(op["class"])
         phase = np.array([eval_fraction(p) for p in op["phase_over_pi"]])
         ops.append({"class": op["class"], "image": np.array(op["image"]), "phase": np.exp(1j * np.pi * phase)})
     return ops

@@ -235,6 +235,8 @@ EigenResult lanczos_lowest(const ShiftInvert& p, std::size_t k, const EigenOptio
   // only when that estimate says the wanted pairs are close, and decide acceptance.
   double gate = 1e4 * opt.tolerance;
   int skip = 0;
+  double last_worst = 0;   // largest estimate at the previous Rayleigh-Ritz step
+  std::size_t last_it = 0; // and its iteration
   for (std::size_t it = 1;; ++it) {
     r.iterations = it;
     Eigen::MatrixXcd q = v.middleCols(m - b, b);
@@ -296,8 +298,19 @@ EigenResult lanczos_lowest(const ShiftInvert& p, std::size_t k, const EigenOptio
     for (std::size_t i = 0; i < check; ++i)
       if (mu[i] > 0) estimate[i] = (rblock * ritz.col(i).tail(b)).norm() / mu[i];
     bool gate_open = enough && (estimate.head(check).array() <= gate).all();
+    // Predict from the observed rate how many iterations the estimates still need to reach the
+    // gate, and skip most of them (the check itself decides; this only saves Rayleigh-Ritz work).
     double worst = estimate.head(check).maxCoeff();
-    skip = worst > 1e8 * gate ? 3 : worst > 1e4 * gate ? 1 : 0;
+    skip = 0;
+    if (last_worst > 0 && worst < last_worst && worst > gate && std::isfinite(worst)) {
+      double rate = std::pow(worst / last_worst, 1.0 / static_cast<double>(it - last_it));
+      double remaining = std::log(gate / worst) / std::log(rate);
+      skip = static_cast<int>(std::min(8.0, std::floor(0.6 * remaining)));
+    } else if (worst > 1e8 * gate) {
+      skip = 2;
+    }
+    last_worst = worst;
+    last_it = it;
     bool last_chance = m + b > mcap;
     if (gate_open || last_chance) {
       Eigen::MatrixXcd y(n, check);

@@ -241,9 +241,9 @@ SpectrumResult lowest_manifolds(int nd, long M, std::size_t count, const Spectru
   out.class_names = cached_character_table(g).class_names;
   std::size_t k = std::min(n, 3 * count);
   while (true) {
-    EigenResult r = options.method == SolverMethod::Sectors ? lowest_eigenpairs_in_sectors(h, sectors, k, options.eigen).result
-                                                            : lowest_eigenpairs(h, k, options.eigen);
-    out.solver = r;
+    out.solver = options.method == SolverMethod::Sectors ? std::move(lowest_eigenpairs_in_sectors(h, sectors, k, options.eigen).result)
+                                                         : lowest_eigenpairs(h, k, options.eigen);
+    const EigenResult& r = out.solver;
     if (r.status != SolverStatus::Converged) return out;
     // Group into manifolds; all are complete because the solver completes the last cluster.
     std::vector<std::pair<std::size_t, std::size_t>> groups;  // [begin, end)
