@@ -1,30 +1,17 @@
 // Benchmark: the exact branching of D^(M/2) for all M = 0..10000 (the target: well
 // under a second), against the direct per-M evaluation (each M recomputes chi_j from scratch
 // with branching(M), the way a one-off script would), timed side by side in one run.
-#include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <vector>
 
 #include "branching/branching.h"
 
+#include "bench_support.h"
+
 using namespace cubemono;
 
-namespace {
-
-template <class F>
-double best_of(int repeats, F f) {
-  std::vector<double> t;
-  for (int r = 0; r < repeats; ++r) {
-    auto start = std::chrono::steady_clock::now();
-    f();
-    t.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-  }
-  return *std::min_element(t.begin(), t.end());
-}
-
-}  // namespace
+using bench::best_of;
 
 int main(int argc, char** argv) {
   long mmax = argc > 1 ? std::atol(argv[1]) : 10000;

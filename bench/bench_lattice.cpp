@@ -3,30 +3,17 @@
 // relations, the 48^2 group law and the fixed-point rule), against the straightforward route
 // for the flux part alone: link phases as GMP rationals from the vector potential and plaquette
 // sums in GMP, timed side by side in one run.
-#include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <vector>
 
 #include "gauge_rotation/gauge_rotation.h"
 
+#include "bench_support.h"
+
 using namespace cubemono;
 
-namespace {
-
-template <class F>
-double best_of(int repeats, F f) {
-  std::vector<double> t;
-  for (int r = 0; r < repeats; ++r) {
-    auto start = std::chrono::steady_clock::now();
-    f();
-    t.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-  }
-  return *std::min_element(t.begin(), t.end());
-}
-
-}  // namespace
+using bench::best_of;
 
 int main(int argc, char** argv) {
   int nd = argc > 1 ? std::atoi(argv[1]) : 32;

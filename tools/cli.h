@@ -129,6 +129,12 @@ inline void write_files(const std::string& dir, const std::vector<std::pair<std:
   for (auto& [tmp, final_path] : staged) fs::rename(tmp, final_path);
 }
 
+/// write_files, then one "wrote DIR/NAME" line per file on standard output.
+inline void write_files_and_report(const std::string& dir, const std::vector<std::pair<std::string, std::string>>& files) {
+  write_files(dir, files);
+  for (const auto& f : files) std::cout << "wrote " << dir << "/" << f.first << "\n";
+}
+
 /// Runs a command body; maps a usage error to exit 2 with "<prog>: <message>", an internal
 /// error (a violated exact invariant) to exit 2 with "internal error".
 template <class Body>

@@ -100,8 +100,7 @@ int make_tables(const cli::Args& a) {
       {"table2_2O_character_table.tex", latex_character_table(cached_character_table(cached_binary_octahedral()))},
       {"table3_spectrum.tex", latex_spectrum_table(columns)},
       {"table4_lll_branching.tex", latex_branching_table(branching_table(mmax))}};
-  cli::write_files(out, files);
-  for (const auto& f : files) std::cout << "wrote " << out << "/" << f.first << "\n";
+  cli::write_files_and_report(out, files);
   return 0;
 }
 
@@ -118,8 +117,7 @@ int make_proofs(const cli::Args& a) {
   std::cerr << "make-proofs: building certificates (a few seconds)\n";
   std::vector<std::pair<std::string, std::string>> files;
   for (const auto& [name, c] : make_certificates(mmax)) files.emplace_back(name, serialize_certificate(c));
-  cli::write_files(out, files);
-  for (const auto& f : files) std::cout << "wrote " << out << "/" << f.first << "\n";
+  cli::write_files_and_report(out, files);
   return 0;
 }
 
@@ -279,8 +277,7 @@ int lattice_command(const cli::Args& a) {
   std::vector<GaugeRotation> ops = gauge_rotations(f);
   std::string dir = a.values.at("--export");
   std::vector<std::pair<std::string, std::string>> files = lattice_export_files(f, ops);
-  cli::write_files(dir, files);
-  for (const auto& file : files) std::cout << "wrote " << dir << "/" << file.first << "\n";
+  cli::write_files_and_report(dir, files);
   return 0;
 }
 

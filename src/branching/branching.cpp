@@ -169,16 +169,21 @@ long dimension(const Branching& b) {
   return d;
 }
 
-std::string decomposition_text(const Branching& b) {
+std::string decomposition_text(const Branching& b, const std::string& separator,
+                               const std::function<std::string(const std::string&)>& name) {
   const CharacterTable& t = cached_character_table(group_for_monopole(b.M));
   std::string s;
   for (std::size_t i = 0; i < b.multiplicity.size(); ++i) {
     if (b.multiplicity[i] == 0) continue;
-    if (!s.empty()) s += " + ";
+    if (!s.empty()) s += separator;
     if (b.multiplicity[i] > 1) s += std::to_string(b.multiplicity[i]);
-    s += t.irrep_names[i];
+    s += name(t.irrep_names[i]);
   }
   return s;
+}
+
+std::string decomposition_text(const Branching& b) {
+  return decomposition_text(b, " + ", [](const std::string& n) { return n; });
 }
 
 std::string spin_text(long M) { return M % 2 == 0 ? std::to_string(M / 2) : std::to_string(M) + "/2"; }

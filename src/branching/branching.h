@@ -72,6 +72,9 @@ BranchingVerification verify_branching(long Mmax);
 
 /// Human-readable decomposition, e.g. "G2 + H", "A1 + E + 2T2" (irreps in table order).
 std::string decomposition_text(const Branching& b);
+/// The decomposition with a chosen separator and rendering of irrep names (for LaTeX, say).
+std::string decomposition_text(const Branching& b, const std::string& separator,
+                               const std::function<std::string(const std::string&)>& name);
 /// "5/2" or "3": j = M/2 as an exact string.
 std::string spin_text(long M);
 /// Sum of n_Gamma dim Gamma.

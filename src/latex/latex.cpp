@@ -74,17 +74,7 @@ std::string latex_character_table(const CharacterTable& t) {
   return out.str();
 }
 
-std::string latex_decomposition(const Branching& b) {
-  const CharacterTable& t = cached_character_table(group_for_monopole(b.M));
-  std::string s;
-  for (std::size_t i = 0; i < b.multiplicity.size(); ++i) {
-    if (b.multiplicity[i] == 0) continue;
-    if (!s.empty()) s += " \\oplus ";
-    if (b.multiplicity[i] > 1) s += std::to_string(b.multiplicity[i]);
-    s += latex_name(t.irrep_names[i]);
-  }
-  return s;
-}
+std::string latex_decomposition(const Branching& b) { return decomposition_text(b, " \\oplus ", latex_name); }
 
 std::string latex_branching_table(const std::vector<Branching>& rows) {
   std::ostringstream out;

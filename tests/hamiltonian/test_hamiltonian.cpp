@@ -58,6 +58,27 @@ Eigen::MatrixXcd independent_hamiltonian(const CubeLattice& l, double M) {
   return H;
 }
 
+// Reads a "coordinate complex hermitian" Matrix Market stream (lower triangle) into a dense matrix.
+Eigen::MatrixXcd read_matrix_market(std::istream& in, long* stored = nullptr) {
+  std::string line;
+  std::getline(in, line);
+  REQUIRE(line == "%%MatrixMarket matrix coordinate complex hermitian");
+  while (in.peek() == '%') std::getline(in, line);
+  long rows, cols, nnz;
+  in >> rows >> cols >> nnz;
+  Eigen::MatrixXcd m = Eigen::MatrixXcd::Zero(rows, cols);
+  for (long k = 0; k < nnz; ++k) {
+    long i, j;
+    double re, im;
+    in >> i >> j >> re >> im;
+    CHECK(i >= j);
+    m(i - 1, j - 1) = {re, im};
+    if (i != j) m(j - 1, i - 1) = {re, -im};
+  }
+  if (stored) *stored = nnz;
+  return m;
+}
+
 }  // namespace
 
 TEST_CASE("H equals an independent construction from the continuum formulas", "[hamiltonian]") {
@@ -101,21 +122,7 @@ TEST_CASE("Matrix Market text parses back to the same matrix", "[hamiltonian]") 
   GaugeField f = gauge_field(l, Rational(2));
   SparseComplex h = build_hamiltonian(f);
   std::istringstream in(matrix_market(h, "test\nsecond line"));
-  std::string line;
-  std::getline(in, line);
-  CHECK(line == "%%MatrixMarket matrix coordinate complex hermitian");
-  while (in.peek() == '%') std::getline(in, line);
-  long rows, cols, nnz;
-  in >> rows >> cols >> nnz;
-  Eigen::MatrixXcd back = Eigen::MatrixXcd::Zero(rows, cols);
-  for (long k = 0; k < nnz; ++k) {
-    long i, j;
-    double re, im;
-    in >> i >> j >> re >> im;
-    CHECK(i >= j);
-    back(i - 1, j - 1) = {re, im};
-    if (i != j) back(j - 1, i - 1) = {re, -im};
-  }
+  Eigen::MatrixXcd back = read_matrix_market(in);
   CHECK((back - Eigen::MatrixXcd(h)).cwiseAbs().maxCoeff() == 0.0);  // %.17g round-trips doubles
 }
 
@@ -124,20 +131,8 @@ TEST_CASE("the exported hamiltonian.mtx matches the independent construction", "
   const std::string cmd = std::string(CUBEMONO_BIN_DIR) + "/cubemono lattice --Nd 6 --M 5 --export " + dir + " > /dev/null";
   REQUIRE(std::system(cmd.c_str()) == 0);
   std::ifstream in(dir + "/hamiltonian.mtx");
-  std::string line;
-  std::getline(in, line);
-  REQUIRE(line == "%%MatrixMarket matrix coordinate complex hermitian");
-  while (in.peek() == '%') std::getline(in, line);
-  long rows, cols, nnz;
-  in >> rows >> cols >> nnz;
-  Eigen::MatrixXcd back = Eigen::MatrixXcd::Zero(rows, cols);
-  for (long k = 0; k < nnz; ++k) {
-    long i, j;
-    double re, im;
-    in >> i >> j >> re >> im;
-    back(i - 1, j - 1) = {re, im};
-    if (i != j) back(j - 1, i - 1) = {re, -im};
-  }
+  long nnz = 0;
+  Eigen::MatrixXcd back = read_matrix_market(in, &nnz);
   CubeLattice l = cube_lattice(6);
   double err = (back - independent_hamiltonian(l, 5.0)).cwiseAbs().maxCoeff() / 25.0;
   INFO("max relative entry error " << err);
