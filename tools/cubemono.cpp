@@ -284,12 +284,14 @@ int lattice_command(const cli::Args& a) {
 int spectrum_command(const cli::Args& a) {
   if (a.help) {
     std::cout << "usage: cubemono spectrum --M m --Nd n --manifolds k [--hofstadter | --onsite]\n"
-                 "                         [--format text|json|csv] [--method sectors|full]\n"
+                 "                         [--format text|json|csv] [--method sectors|full] [--max-basis B]\n"
                  "The k lowest manifolds of H = (N_d-1)^2 (D - A_U) (or the Hofstadter hopping -A_U, or D - A_U\n"
                  "with --onsite), each with its energy, degeneracy, irrep label of O (m even) or 2O (m odd) from\n"
                  "the traces of the gauge-modified rotations, the bound on those traces, and the residuals.\n"
                  "A manifold whose traces do not decompose into non-negative integers within the bound is\n"
-                 "reported as unresolved with its traces. 0 <= m <= "
+                 "reported as unresolved with its traces. --method full solves the whole matrix instead of the C4\n"
+                 "sectors; --max-basis caps the Lanczos basis (memory) per solve.\n"
+                 "0 <= m <= "
               << kMaxLatticeM << ", 2 <= n <= " << kMaxNd
               << ".\n"
                  "Exit status: 0 converged, 1 the solver did not converge (residuals reached are printed), 2 bad\n"
@@ -307,6 +309,7 @@ int spectrum_command(const cli::Args& a) {
   if (a.flags.count("--hofstadter")) options.kind = HamiltonianKind::Hofstadter;
   if (a.flags.count("--onsite")) options.kind = HamiltonianKind::Onsite;
   options.method = method == "full" ? SolverMethod::Full : SolverMethod::Sectors;
+  options.eigen.max_basis = static_cast<std::size_t>(cli::integer(a, "--max-basis", 4, 100000, 0, false));
   std::size_t sites = static_cast<std::size_t>(6L * nd * nd - 12L * nd + 8);
   if (static_cast<std::size_t>(count) > sites)
     throw cli::UsageError("--manifolds " + std::to_string(count) + " exceeds the " + std::to_string(sites) +
@@ -343,7 +346,7 @@ int main(int argc, char** argv) {
     if (cmd == "dirac") return dirac_command(cli::parse(argc, argv, 2, {"--Nd", "--format"}, {}));
     if (cmd == "lattice") return lattice_command(cli::parse(argc, argv, 2, {"--Nd", "--M", "--export", "--sites"}, {}));
     if (cmd == "spectrum")
-      return spectrum_command(cli::parse(argc, argv, 2, {"--M", "--Nd", "--manifolds", "--format", "--method"},
+      return spectrum_command(cli::parse(argc, argv, 2, {"--M", "--Nd", "--manifolds", "--format", "--method", "--max-basis"},
                                          {"--hofstadter", "--onsite"}));
     throw cli::UsageError("unknown command '" + cmd + "'");
   });

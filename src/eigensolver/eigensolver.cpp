@@ -17,7 +17,9 @@ namespace {
 using Complex = std::complex<double>;
 
 std::size_t automatic_basis(std::size_t n, std::size_t k, std::size_t b) {
-  return std::min(n, std::max<std::size_t>({40 * b, 10 * (k + b), 120}));
+  // Room for slow convergence next to an accidental near-degeneracy (the basis grows on demand,
+  // so the limit costs nothing when it is not reached).
+  return std::min(n, std::max<std::size_t>({100 * b, 10 * (k + b), 400}));
 }
 
 // Number of leading (lowest) entries to return: k, extended over a cluster that k cuts.
@@ -41,6 +43,7 @@ EigenResult dense_solve(const SparseHermitian& h, std::size_t k, EigenResult r) 
   r.residuals.resize(kk);
   for (std::size_t i = 0; i < kk; ++i) r.residuals[i] = (h * r.vectors.col(i) - r.values[i] * r.vectors.col(i)).norm();
   r.status = SolverStatus::Converged;
+  r.inertia_count = static_cast<long>(kk);  // the full spectrum is known: the count below the gap is exact
   r.message = "dense (N <= " + std::to_string(h.rows()) + ")";
   return r;
 }
@@ -437,10 +440,20 @@ SectorResult lowest_eigenpairs_in_sectors(const SparseHermitian& h, const std::v
     for (std::size_t s = 0; s < S; ++s) {
       if (solved[s] || hs[s].rows() == 0) continue;
       out.per_sector[s] = solve_prepared(prepared[s], std::max<std::size_t>(want[s], 1), options, block[s], seed[s]);
+      // A sector that hits the basis limit (two eigenvalues very close inside it) is solved again
+      // with a wider block, which separates such pairs much faster.
+      while (out.per_sector[s].status == SolverStatus::NotConverged && block[s] < 4 && prepared[s].llt) {
+        block[s] *= 2;
+        seed[s] += 7919u;
+        out.per_sector[s] = solve_prepared(prepared[s], std::max<std::size_t>(want[s], 1), options, block[s], seed[s]);
+      }
       solved[s] = true;
       if (out.per_sector[s].status != SolverStatus::Converged) {
+        // Report what was reached: that sector's values and residuals.
         merged.status = out.per_sector[s].status;
         merged.message = "sector " + std::to_string(s) + ": " + out.per_sector[s].message;
+        merged.values = out.per_sector[s].values;
+        merged.residuals = out.per_sector[s].residuals;
         return out;
       }
     }
@@ -475,7 +488,7 @@ SectorResult lowest_eigenpairs_in_sectors(const SparseHermitian& h, const std::v
     for (std::size_t s = 0; s < S; ++s) {
       if (sectors[s].mirror_of >= 0) continue;
       if (hs[s].rows() == 0 || !prepared[s].llt) {
-        inertia += out.per_sector[s].values.size();
+        inertia += out.per_sector[s].inertia_count > 0 ? out.per_sector[s].inertia_count : 0;
         continue;
       }
       certify_inertia(hs[s], out.per_sector[s]);

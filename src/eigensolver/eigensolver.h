@@ -45,7 +45,7 @@ struct EigenResult {
   double residual_tolerance = 0;    // absolute residual target
   double cluster_tolerance = 0;     // absolute cluster width
   double shift = 0;                 // sigma
-  long inertia_count = -1;          // eigenvalues below tau by Sylvester's law (-1: not run, dense)
+  long inertia_count = -1;          // eigenvalues below tau by Sylvester's law (dense: exact count; -1: not run)
   std::size_t iterations = 0;       // block iterations of the last attempt
   std::size_t block_size = 0;       // block size of the last attempt
   SolverStatus status = SolverStatus::NotConverged;

@@ -22,6 +22,14 @@ std::string sci(double x) {
   return buf;
 }
 
+nlohmann::ordered_json reached_pairs(const SpectrumResult& s) {
+  nlohmann::ordered_json pairs = nlohmann::ordered_json::array();
+  if (s.solver.status == SolverStatus::Converged) return pairs;
+  for (Eigen::Index i = 0; i < s.solver.values.size(); ++i)
+    pairs.push_back({{"eigenvalue", s.solver.values[i]}, {"residual", s.solver.residuals[i]}});
+  return pairs;
+}
+
 nlohmann::ordered_json finite_or_null(double x) { return std::isfinite(x) ? nlohmann::ordered_json(x) : nlohmann::ordered_json(); }
 
 }  // namespace
@@ -40,6 +48,12 @@ std::string text_spectrum(const SpectrumResult& s) {
                     hamiltonian_kind_name(s.kind) + " Hamiltonian, labels by " + s.group + "\n";
   out += "solver: " + solver_status_name(s.solver.status) + "; " + s.solver.message + "\n";
   out += "residual target " + sci(s.solver.residual_tolerance) + ", manifold width " + sci(s.solver.cluster_tolerance) + "\n";
+  if (s.solver.status != SolverStatus::Converged) {
+    out += "reached (eigenvalue, residual):";
+    for (Eigen::Index i = 0; i < s.solver.values.size(); ++i)
+      out += " (" + fixed(s.solver.values[i], 6) + ", " + sci(s.solver.residuals[i]) + ")";
+    return out + "\n";
+  }
   out += "  #  energy        deg  label        bound    residual  gap above\n";
   for (std::size_t i = 0; i < s.manifolds.size(); ++i) {
     const Manifold& m = s.manifolds[i];
@@ -101,7 +115,8 @@ nlohmann::ordered_json json_spectrum(const SpectrumResult& s) {
             {"norm_bound", s.solver.norm_bound},
             {"sylvester_count", s.solver.inertia_count},
             {"next_eigenvalue", finite_or_null(s.solver.next_value)}}},
-          {"manifolds", manifolds}};
+          {"manifolds", manifolds},
+          {"reached", reached_pairs(s)}};
 }
 
 std::string csv_spectrum(const SpectrumResult& s) {

@@ -123,3 +123,19 @@ TEST_CASE("lowest_manifolds refuses bad requests before allocating", "[spectrum]
   CHECK_THROWS_WITH(lowest_manifolds(3, 1, 27), Catch::Contains("only 26"));
   CHECK_THROWS_WITH(lowest_manifolds(1024, 1, 3), Catch::Contains("refused before allocating"));
 }
+
+TEST_CASE("spectrum converges and labels every manifold across N_d in 2..80 and M in 0..30 (sample)", "[spectrum]") {
+  const std::vector<std::pair<int, long>> sample = {{2, 0}, {2, 30}, {3, 17}, {9, 21}, {31, 30}, {55, 0}, {80, 30}};
+  for (auto [nd, M] : sample) {
+    INFO("N_d = " << nd << ", M = " << M);
+    SpectrumResult s = lowest_manifolds(nd, M, nd == 2 ? 3 : 6);
+    REQUIRE(s.solver.status == SolverStatus::Converged);
+    std::size_t states = 0;
+    for (const Manifold& m : s.manifolds) {
+      CHECK(m.label != "unresolved");
+      states += m.degeneracy;
+    }
+    CHECK(s.solver.inertia_count >= static_cast<long>(states));
+    if (nd > 2) CHECK(s.manifolds.size() == 6);
+  }
+}

@@ -228,3 +228,11 @@ TEST_CASE("spectrum: text, JSON and CSV with labels and traces", "[tools]") {
   CHECK(csv.out.rfind("manifold,energy,degeneracy,label,", 0) == 0);
   CHECK(run("cubemono spectrum --M 24 --Nd 10 --manifolds 2 --hofstadter").status == 0);
 }
+
+TEST_CASE("spectrum: non-convergence exits 1 and prints the residuals reached", "[tools]") {
+  Result r = run("cubemono spectrum --M 3 --Nd 24 --manifolds 3 --max-basis 6");
+  CHECK(r.status == 1);
+  CHECK(r.out.find("solver: not converged") != std::string::npos);
+  CHECK(r.out.find("largest residual") != std::string::npos);
+  CHECK(r.err.find("not converged") != std::string::npos);
+}
