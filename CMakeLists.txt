@@ -18,6 +18,7 @@ pkg_check_modules(MPFR REQUIRED IMPORTED_TARGET mpfr)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
+find_package(Threads REQUIRED)
 # Spectra is used by the numerical solver (a later module); found here so that a missing
 # package fails at configure time rather than mid-way through a later build.
 find_package(Spectra CONFIG QUIET)

@@ -1,6 +1,10 @@
 #include "eigensolver/eigensolver.h"
 
 #include <algorithm>
+#include <atomic>
+#include <exception>
+#include <mutex>
+#include <thread>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -112,6 +116,34 @@ void orthonormalize(const Eigen::MatrixXcd& v, std::size_t m, Eigen::MatrixXcd& 
     }
     for (std::size_t i = 0; i <= j; ++i) r(i, j) = 0;
   }
+}
+
+// Runs f(0..n-1) on up to `threads` threads (0: one per core); the first exception is rethrown.
+template <class F>
+void parallel_for(std::size_t n, unsigned threads, F f) {
+  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+  threads = static_cast<unsigned>(std::min<std::size_t>(threads, n));
+  if (threads <= 1) {
+    for (std::size_t i = 0; i < n; ++i) f(i);
+    return;
+  }
+  std::atomic<std::size_t> next{0};
+  std::exception_ptr error;
+  std::mutex error_mutex;
+  std::vector<std::thread> pool;
+  for (unsigned t = 0; t < threads; ++t)
+    pool.emplace_back([&] {
+      for (std::size_t i; (i = next++) < n;) {
+        try {
+          f(i);
+        } catch (...) {
+          std::lock_guard<std::mutex> lock(error_mutex);
+          if (!error) error = std::current_exception();
+        }
+      }
+    });
+  for (std::thread& th : pool) th.join();
+  if (error) std::rethrow_exception(error);
 }
 
 using Cholesky = Eigen::SimplicialLLT<SparseHermitian, Eigen::Lower, Eigen::AMDOrdering<int>>;
@@ -421,11 +453,14 @@ SectorResult lowest_eigenpairs_in_sectors(const SparseHermitian& h, const std::v
   std::vector<ShiftInvert> prepared(S);
   std::vector<std::size_t> want(S), block(S, std::max<std::size_t>(sector_block, 1));
   std::vector<unsigned> seed(S);
-  for (std::size_t s = 0; s < S; ++s) {
-    if (sectors[s].mirror_of >= 0) continue;  // solved through its mirror
+  // Projection and factorization, sector by sector in parallel (they are independent).
+  parallel_for(S, options.threads, [&](std::size_t s) {
+    if (sectors[s].mirror_of >= 0) return;  // solved through its mirror
     SparseHermitian hb = h * sectors[s].basis;
     hs[s] = SparseHermitian(sectors[s].basis.adjoint() * hb);
     if (hs[s].rows() > 0) prepare(prepared[s], hs[s], options, merged.residual_tolerance, merged.cluster_tolerance);
+  });
+  for (std::size_t s = 0; s < S; ++s) {
     if (prepared[s].failed) {
       merged = prepared[s].base;
       return out;
@@ -437,8 +472,8 @@ SectorResult lowest_eigenpairs_in_sectors(const SparseHermitian& h, const std::v
   out.per_sector.assign(S, EigenResult());
   std::vector<bool> solved(S, false);
   for (int round = 0; round < 40; ++round) {
-    for (std::size_t s = 0; s < S; ++s) {
-      if (solved[s] || hs[s].rows() == 0) continue;
+    parallel_for(S, options.threads, [&](std::size_t s) {
+      if (solved[s] || hs[s].rows() == 0) return;
       out.per_sector[s] = solve_prepared(prepared[s], std::max<std::size_t>(want[s], 1), options, block[s], seed[s]);
       // A sector that hits the basis limit (two eigenvalues very close inside it) is solved again
       // with a wider block, which separates such pairs much faster.
@@ -447,6 +482,9 @@ SectorResult lowest_eigenpairs_in_sectors(const SparseHermitian& h, const std::v
         seed[s] += 7919u;
         out.per_sector[s] = solve_prepared(prepared[s], std::max<std::size_t>(want[s], 1), options, block[s], seed[s]);
       }
+    });
+    for (std::size_t s = 0; s < S; ++s) {
+      if (solved[s] || hs[s].rows() == 0) continue;
       solved[s] = true;
       if (out.per_sector[s].status != SolverStatus::Converged) {
         // Report what was reached: that sector's values and residuals.
@@ -485,13 +523,15 @@ SectorResult lowest_eigenpairs_in_sectors(const SparseHermitian& h, const std::v
     // Sylvester's law in every sector: no eigenvalue below its gap was missed.
     long inertia = 0;
     bool certified = true;
+    parallel_for(S, options.threads, [&](std::size_t s) {
+      if (sectors[s].mirror_of < 0 && hs[s].rows() > 0 && prepared[s].llt) certify_inertia(hs[s], out.per_sector[s]);
+    });
     for (std::size_t s = 0; s < S; ++s) {
       if (sectors[s].mirror_of >= 0) continue;
       if (hs[s].rows() == 0 || !prepared[s].llt) {
         inertia += out.per_sector[s].inertia_count > 0 ? out.per_sector[s].inertia_count : 0;
         continue;
       }
-      certify_inertia(hs[s], out.per_sector[s]);
       if (out.per_sector[s].status == SolverStatus::InertiaMismatch) {
         certified = false;
         if (block[s] >= 8) {

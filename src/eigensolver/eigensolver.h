@@ -32,6 +32,7 @@ struct EigenOptions {
   std::size_t dense_limit = 400;    // N at or below this: dense solver
   unsigned seed = 20261212;         // start block; fixed so that runs are reproducible
   int attempts = 3;                 // inertia failures before giving up (block doubles each time)
+  unsigned threads = 0;             // sectors solved at once (0: one per core); results do not depend on it
 };
 
 enum class SolverStatus { Converged, NotConverged, InertiaMismatch };
