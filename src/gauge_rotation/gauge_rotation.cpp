@@ -88,11 +88,14 @@ GaugeRotation compose(const GaugeRotation& a, const GaugeRotation& b, long long 
   c.element = a.element * b.element;
   const std::size_t n = a.image.size();
   c.image.resize(n);
-  std::vector<int> a_inverse(n);
-  for (std::size_t i = 0; i < n; ++i) a_inverse[a.image[i]] = static_cast<int>(i);
-  for (std::size_t i = 0; i < n; ++i) c.image[i] = a.image[b.image[i]];
   c.phase.resize(n);
-  for (std::size_t r = 0; r < n; ++r) c.phase[r] = reduce_phase(a.phase[r] + b.phase[a_inverse[r]], D);
+  for (std::size_t i = 0; i < n; ++i) {
+    c.image[i] = a.image[b.image[i]];
+    // chi(r) = chi_a(r) + chi_b(R_a^-1 r), written at r = R_a(i) so that no inverse is needed.
+    const int r = a.image[i];
+    long long v = a.phase[r] + b.phase[i];  // both in [0, 2D)
+    c.phase[r] = v >= 2 * D ? v - 2 * D : v;
+  }
   return c;
 }
 

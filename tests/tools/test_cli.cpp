@@ -105,7 +105,9 @@ TEST_CASE("bad input exits 2 with one line naming the bad value", "[tools]") {
 
 TEST_CASE("every command answers --help", "[tools]") {
   for (const char* c : {"verify-branching --help", "cubemono --help", "cubemono chartable --help", "cubemono branching --help",
-                        "cubemono make-tables --help", "cubemono make-proofs --help", "cubemono check-certificate --help"}) {
+                        "cubemono make-tables --help", "cubemono make-proofs --help", "cubemono check-certificate --help",
+                        "cubemono lattice-check --help", "cubemono lattice-sweep --help", "cubemono dirac --help",
+                        "cubemono lattice --help", "cubemono spectrum --help"}) {
     INFO(c);
     Result r = run(c);
     CHECK(r.status == 0);
