@@ -42,11 +42,7 @@ int main(int argc, char** argv) {
     GaugeField f = gauge_field(lattice, Rational(4));
     std::vector<GaugeRotation> ops = gauge_rotations(f);
     SparseHermitian h = build_hamiltonian(f);
-    std::vector<Sector> sectors;
-    for (const GaugeRotation& u : ops)
-      if (u.element == generator_q4()) sectors = c4_sectors(f, u);
-    mirror_conjugate_sectors(f, ops, sectors);
-    SectorResult r = lowest_eigenpairs_in_sectors(h, sectors, 10);
+    SectorResult r = lowest_eigenpairs_in_sectors(h, symmetry_sectors(f, ops), 10);
     if (r.result.status != SolverStatus::Converged) return 1;
     states = std::to_string(r.result.values.size());
     std::printf("lowest:");

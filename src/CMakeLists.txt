@@ -23,5 +23,5 @@ cubemono_module(hamiltonian SOURCES hamiltonian/hamiltonian.cpp DEPS cubemono::g
 cubemono_module(lattice_export SOURCES lattice_export/lattice_export.cpp DEPS cubemono::hamiltonian cubemono::gauge_rotation nlohmann_json::nlohmann_json)
 cubemono_module(certificate SOURCES certificate/make_certificate.cpp certificate/check_certificate.cpp DEPS cubemono::representation cubemono::branching cubemono::gauge_rotation nlohmann_json::nlohmann_json)
 cubemono_module(eigensolver SOURCES eigensolver/eigensolver.cpp DEPS Eigen3::Eigen Threads::Threads)
-cubemono_module(spectrum SOURCES spectrum/spectrum.cpp spectrum/spectrum_report.cpp DEPS nlohmann_json::nlohmann_json cubemono::eigensolver cubemono::gauge_rotation cubemono::hamiltonian cubemono::character_table)
+cubemono_module(spectrum SOURCES spectrum/spectrum.cpp spectrum/spectrum_report.cpp DEPS nlohmann_json::nlohmann_json cubemono::branching cubemono::eigensolver cubemono::gauge_rotation cubemono::hamiltonian cubemono::character_table)
 cubemono_module(latex SOURCES latex/latex.cpp DEPS cubemono::branching cubemono::spectrum)

@@ -310,12 +310,9 @@ int spectrum_command(const cli::Args& a) {
   if (a.flags.count("--onsite")) options.kind = HamiltonianKind::Onsite;
   options.method = method == "full" ? SolverMethod::Full : SolverMethod::Sectors;
   options.eigen.max_basis = static_cast<std::size_t>(cli::integer(a, "--max-basis", 4, 100000, 0, false));
-  std::size_t sites = static_cast<std::size_t>(6L * nd * nd - 12L * nd + 8);
-  if (static_cast<std::size_t>(count) > sites)
-    throw cli::UsageError("--manifolds " + std::to_string(count) + " exceeds the " + std::to_string(sites) +
-                          " states of the N_d = " + std::to_string(nd) + " lattice");
   check_spectrum_request(nd, static_cast<std::size_t>(count), options);
-  if (nd >= 40) std::cerr << "spectrum: N_d = " << nd << ", " << sites << " sites: factorizing and iterating\n";
+  if (nd >= 40)
+    std::cerr << "spectrum: N_d = " << nd << ", " << cube_site_count(nd) << " sites: factorizing and iterating\n";
   SpectrumResult s = lowest_manifolds(nd, M, static_cast<std::size_t>(count), options);
   if (format == "json") std::cout << json_spectrum(s).dump(1) << "\n";
   else if (format == "csv") std::cout << csv_spectrum(s);

@@ -40,6 +40,8 @@ int CubeLattice::site_index(int X, int Y, int Z) const {
   return layer + (Z - 1) * ring + in_ring;
 }
 
+std::size_t cube_site_count(int nd) { return static_cast<std::size_t>(6L * nd * nd - 12L * nd + 8); }
+
 CubeLattice cube_lattice(int nd) {
   if (nd < 2 || nd > kMaxNd)
     throw std::invalid_argument("cube_lattice: N_d must be in 2.." + std::to_string(kMaxNd) + ", got " + std::to_string(nd));
@@ -86,6 +88,20 @@ CubeLattice cube_lattice(int nd) {
       }
   }
   return l;
+}
+
+LinkIndex::LinkIndex(const CubeLattice& l) : adj(l.sites.size()) {
+  for (std::size_t e = 0; e < l.links.size(); ++e) {
+    const int s = static_cast<int>(e) + 1;
+    adj[l.links[e][0]].push_back({l.links[e][1], s});
+    adj[l.links[e][1]].push_back({l.links[e][0], -s});
+  }
+}
+
+int LinkIndex::signed_link(int a, int b) const {
+  for (const auto& [nb, s] : adj[a])
+    if (nb == b) return s;
+  return 0;
 }
 
 std::vector<int> coordination(const CubeLattice& l) {

@@ -14,6 +14,7 @@
 /// Links are oriented along +x, +y or +z; plaquettes list their corners counterclockwise seen
 /// from outside (orientation by the outward normal).
 #include <array>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -37,8 +38,35 @@ struct CubeLattice {
   int site_index(int X, int Y, int Z) const;
 };
 
+/// 6 N_d^2 - 12 N_d + 8, the number of sites, without building the lattice.
+std::size_t cube_site_count(int nd);
+
 /// The lattice for N_d >= 2. Throws std::invalid_argument naming N_d when it is out of 2..kMaxNd.
 CubeLattice cube_lattice(int nd);
+
+/// The links at each site: answers "which link joins a and b, and which way is it stored".
+struct LinkIndex {
+  std::vector<std::vector<std::pair<int, int>>> adj;  // adj[i] = (neighbour j, signed_link(i, j))
+
+  explicit LinkIndex(const CubeLattice& l);
+  /// e + 1 if link e is stored a -> b, -(e + 1) if stored b -> a, 0 if a and b are not neighbours.
+  int signed_link(int a, int b) const;
+};
+
+/// sum over the edges a -> b of plaquette p of value[e] read along the edge (+value where the
+/// link is stored a -> b, -value where it is stored b -> a). Throws std::logic_error if an edge is
+/// not a link.
+template <class T>
+T oriented_plaquette_sum(const CubeLattice& l, const LinkIndex& links, const std::vector<T>& value, int p) {
+  T sum(0);
+  for (int k = 0; k < 4; ++k) {
+    int s = links.signed_link(l.plaquettes[p][k], l.plaquettes[p][(k + 1) % 4]);
+    if (s == 0) throw std::logic_error("oriented_plaquette_sum: a plaquette edge is not a link");
+    if (s > 0) sum += value[s - 1];
+    else sum -= value[-s - 1];
+  }
+  return sum;
+}
 
 /// Whether (X, Y, Z) lies on face f.
 bool on_face(const CubeLattice& l, const std::array<int, 3>& s, int face);

@@ -139,6 +139,12 @@ GaugeField gauge_field(std::shared_ptr<const CubeLattice> lattice, const Rationa
   return f;
 }
 
+long long oriented_theta(const GaugeField& f, const LinkIndex& links, int a, int b) {
+  int s = links.signed_link(a, b);
+  if (s == 0) throw std::logic_error("oriented_theta: not a link");
+  return s > 0 ? f.theta[s - 1] : -f.theta[-s - 1];
+}
+
 long long GaugeField::flux_per_plaquette() const {
   // (B/n^2)/pi = M/(3 n^2) = 8 p / D.
   return reduce_phase(8 * M.get_num().get_si(), D);
@@ -147,43 +153,21 @@ long long GaugeField::flux_per_plaquette() const {
 namespace {
 
 // Oriented phase sum around plaquette p (over D, reduced), using theta_ji = -theta_ij.
-long long plaquette_sum(const GaugeField& f, const std::vector<std::vector<std::pair<int, int>>>& adjacency, int p) {
-  const CubeLattice& l = *f.lattice;
-  long long sum = 0;
-  for (int k = 0; k < 4; ++k) {
-    int a = l.plaquettes[p][k], b = l.plaquettes[p][(k + 1) % 4];
-    long long t = 0;
-    bool found = false;
-    for (const auto& [nb, e] : adjacency[a])
-      if (nb == b) {
-        t = l.links[e][0] == a ? f.theta[e] : -f.theta[e];
-        found = true;
-      }
-    if (!found) throw std::logic_error("plaquette_sum: plaquette edge is not a link");
-    sum += t;
-  }
-  return reduce_phase(sum, f.D);
+long long plaquette_sum(const GaugeField& f, const LinkIndex& links, int p) {
+  return reduce_phase(oriented_plaquette_sum(*f.lattice, links, f.theta, p), f.D);
 }
 
-std::vector<std::vector<std::pair<int, int>>> adjacency_of(const CubeLattice& l) {
-  std::vector<std::vector<std::pair<int, int>>> adj(l.sites.size());
-  for (std::size_t e = 0; e < l.links.size(); ++e) {
-    adj[l.links[e][0]].push_back({l.links[e][1], static_cast<int>(e)});
-    adj[l.links[e][1]].push_back({l.links[e][0], static_cast<int>(e)});
-  }
-  return adj;
+std::vector<int> failing_plaquettes(const GaugeField& f, const LinkIndex& links) {
+  std::vector<int> bad;
+  const long long phi = f.flux_per_plaquette();
+  for (std::size_t p = 0; p < f.lattice->plaquettes.size(); ++p)
+    if (plaquette_sum(f, links, static_cast<int>(p)) != phi) bad.push_back(static_cast<int>(p));
+  return bad;
 }
 
 }  // namespace
 
-std::vector<int> failing_plaquettes(const GaugeField& f) {
-  auto adj = adjacency_of(*f.lattice);
-  std::vector<int> bad;
-  const long long phi = f.flux_per_plaquette();
-  for (std::size_t p = 0; p < f.lattice->plaquettes.size(); ++p)
-    if (plaquette_sum(f, adj, static_cast<int>(p)) != phi) bad.push_back(static_cast<int>(p));
-  return bad;
-}
+std::vector<int> failing_plaquettes(const GaugeField& f) { return failing_plaquettes(f, LinkIndex(*f.lattice)); }
 
 std::string plaquette_description(const CubeLattice& l, int p) {
   const auto& s = l.sites[l.plaquettes[p][0]];
@@ -195,7 +179,8 @@ std::vector<std::string> flux_checks(const GaugeField& f) {
   const CubeLattice& l = *f.lattice;
   std::vector<std::string> lines;
   auto report = [&](bool ok, const std::string& what) { lines.push_back((ok ? "ok   " : "FAIL ") + what); };
-  std::vector<int> bad = failing_plaquettes(f);
+  const LinkIndex links(l);
+  std::vector<int> bad = failing_plaquettes(f, links);
   long cut = 0;
   for (std::size_t p = 0; p < l.plaquettes.size(); ++p) {
     int gauges = 0;
@@ -212,15 +197,15 @@ std::vector<std::string> flux_checks(const GaugeField& f) {
   report(bad.empty(), what);
   // Antisymmetry is structural (one phase per unordered link, read with a sign); check that the
   // two readings cancel and that no link is stored twice.
-  auto adj = adjacency_of(l);
   bool antisym = true;
-  for (std::size_t i = 0; i < adj.size(); ++i)
-    for (const auto& [nb, e] : adj[i]) {
-      long long forward = l.links[e][0] == static_cast<int>(i) ? f.theta[e] : -f.theta[e];
-      long long backward = l.links[e][0] == nb ? f.theta[e] : -f.theta[e];
+  for (std::size_t i = 0; i < links.adj.size(); ++i)
+    for (const auto& [nb, e] : links.adj[i]) {
+      int back = links.signed_link(nb, static_cast<int>(i));
+      long long forward = e > 0 ? f.theta[e - 1] : -f.theta[-e - 1];
+      long long backward = back > 0 ? f.theta[back - 1] : -f.theta[-back - 1];
       antisym = antisym && reduce_phase(forward + backward, f.D) == 0;
       int count = 0;
-      for (const auto& other : adj[i]) count += other.first == nb ? 1 : 0;
+      for (const auto& other : links.adj[i]) count += other.first == nb ? 1 : 0;
       antisym = antisym && count == 1;
     }
   report(antisym, "theta_ji = -theta_ij on every link (H is Hermitian)");
@@ -231,12 +216,7 @@ std::vector<std::string> flux_checks(const GaugeField& f) {
   std::vector<long long> c = link_flux_coefficients(l);
   long long raw = 0, deficit = 0;
   for (std::size_t p = 0; p < l.plaquettes.size(); ++p) {
-    long long sum = 0;
-    for (int k = 0; k < 4; ++k) {
-      int a = l.plaquettes[p][k], b = l.plaquettes[p][(k + 1) % 4];
-      for (const auto& [nb, e] : adj[a])
-        if (nb == b) sum += l.links[e][0] == a ? c[e] : -c[e];
-    }
+    long long sum = oriented_plaquette_sum(l, links, c, static_cast<int>(p));
     raw += sum;
     deficit += sum - 4;  // B/n^2 = 4 units
   }
@@ -251,16 +231,10 @@ std::vector<std::string> flux_checks(const GaugeField& f) {
 DiracCondition derive_dirac_condition(const CubeLattice& l) {
   DiracCondition d;
   std::vector<Rational> c = link_flux_coefficients_rational(l);
-  auto adj = adjacency_of(l);
+  const LinkIndex links(l);
   const Rational target = make_rational(1, static_cast<long>(l.n) * l.n);
   for (std::size_t p = 0; p < l.plaquettes.size(); ++p) {
-    Rational sum = 0;
-    for (int k = 0; k < 4; ++k) {
-      int a = l.plaquettes[p][k], b = l.plaquettes[p][(k + 1) % 4];
-      for (const auto& [nb, e] : adj[a])
-        if (nb == b) sum += l.links[e][0] == a ? c[e] : Rational(-c[e]);
-    }
-    Rational mismatch = sum - target;
+    Rational mismatch = oriented_plaquette_sum(l, links, c, static_cast<int>(p)) - target;
     if (mismatch != 0) {
       d.constraining_plaquettes.push_back(static_cast<int>(p));
       d.constraints.push_back(mismatch);

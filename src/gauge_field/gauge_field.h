@@ -57,6 +57,10 @@ GaugeField gauge_field(const CubeLattice& l, const Rational& M);
 /// "0", "pi", "pi/6", "7pi/3", "-2pi/3": r pi as text.
 std::string pi_multiple_text(const Rational& r);
 
+/// theta of the oriented link a -> b (theta_ba = -theta_ab), unreduced sign; throws
+/// std::logic_error if a and b are not neighbours.
+long long oriented_theta(const GaugeField& f, const LinkIndex& links, int a, int b);
+
 /// Reduces a numerator to [0, 2D).
 long long reduce_phase(long long k, long long D);
 

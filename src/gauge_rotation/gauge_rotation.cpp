@@ -12,28 +12,6 @@ long long integer_monopole(const GaugeField& f) {
   return f.M.get_num().get_si();
 }
 
-// Map from an ordered pair of sites to (link index, +1 if stored i -> j, -1 if j -> i).
-struct LinkLookup {
-  std::vector<std::vector<std::pair<int, int>>> adj;  // adj[i] = (neighbour, link index)
-  explicit LinkLookup(const CubeLattice& l) : adj(l.sites.size()) {
-    for (std::size_t e = 0; e < l.links.size(); ++e) {
-      adj[l.links[e][0]].push_back({l.links[e][1], static_cast<int>(e)});
-      adj[l.links[e][1]].push_back({l.links[e][0], static_cast<int>(e)});
-    }
-  }
-  // theta of the oriented link a -> b, or throws if not a link.
-  long long theta(const GaugeField& f, int a, int b) const {
-    for (const auto& [nb, e] : adj[a])
-      if (nb == b) return f.lattice->links[e][0] == a ? f.theta[e] : -f.theta[e];
-    throw std::logic_error("not a link");
-  }
-  bool is_link(int a, int b) const {
-    for (const auto& p : adj[a])
-      if (p.first == b) return true;
-    return false;
-  }
-};
-
 }  // namespace
 
 std::vector<int> rotate_sites(const CubeLattice& l, const RotationMatrix& r) {
@@ -57,7 +35,7 @@ std::vector<int> rotate_sites(const CubeLattice& l, const RotationMatrix& r) {
 
 GaugeRotation solve_gauge_rotation(const GaugeField& f, const RotationMatrix& r, int anchor, long long anchor_phase) {
   const CubeLattice& l = *f.lattice;
-  LinkLookup lookup(l);
+  const LinkIndex links(l);
   GaugeRotation u;
   u.image = rotate_sites(l, r);
   // g(i) = chi(R(i)) satisfies g(j) - g(i) = theta_{R(i)R(j)} - theta_ij on every link i -> j.
@@ -68,9 +46,9 @@ GaugeRotation solve_gauge_rotation(const GaugeField& f, const RotationMatrix& r,
   while (!queue.empty()) {
     int i = queue.front();
     queue.pop_front();
-    for (const auto& [j, e] : lookup.adj[i]) {
+    for (const auto& [j, e] : links.adj[i]) {
       if (seen[j]) continue;
-      long long delta = lookup.theta(f, u.image[i], u.image[j]) - lookup.theta(f, i, j);
+      long long delta = oriented_theta(f, links, u.image[i], u.image[j]) - oriented_theta(f, links, i, j);
       g[j] = reduce_phase(g[i] + delta, f.D);
       seen[j] = true;
       queue.push_back(j);
@@ -149,11 +127,7 @@ std::vector<GaugeRotation> gauge_rotations(const GaugeField& f, bool flip_sign) 
   ops[g.table.identity].element = g.lifts[g.table.identity];
   done[g.table.identity] = true;
   // Breadth-first over words: op(x s) = op(x) op(s) for the generators s = q4, q3.
-  int idx4 = -1, idx3 = -1;
-  for (std::size_t e = 0; e < order; ++e) {
-    if (g.lifts[e] == generator_q4()) idx4 = static_cast<int>(e);
-    if (g.lifts[e] == generator_q3()) idx3 = static_cast<int>(e);
-  }
+  const int idx4 = element_index(g, generator_q4()), idx3 = element_index(g, generator_q3());
   std::deque<int> queue{g.table.identity};
   while (!queue.empty()) {
     int x = queue.front();
@@ -174,23 +148,29 @@ std::vector<GaugeRotation> gauge_rotations(const GaugeField& f, bool flip_sign) 
   return ops;
 }
 
-std::string check_commutes_with_hamiltonian(const GaugeField& f, const GaugeRotation& u) {
+namespace {
+
+std::string commutation_failure(const GaugeField& f, const LinkIndex& links, const GaugeRotation& u) {
   const CubeLattice& l = *f.lattice;
-  LinkLookup lookup(l);
-  std::vector<int> deg = coordination(l);
   for (std::size_t i = 0; i < l.sites.size(); ++i)
-    if (deg[u.image[i]] != deg[i]) return "site " + std::to_string(i) + " changes its degree";
+    if (links.adj[u.image[i]].size() != links.adj[i].size()) return "site " + std::to_string(i) + " changes its degree";
   for (std::size_t e = 0; e < l.links.size(); ++e) {
     int i = l.links[e][0], j = l.links[e][1];
     int ri = u.image[i], rj = u.image[j];
-    if (!lookup.is_link(ri, rj)) return "link " + std::to_string(e) + " is not mapped onto a link";
-    long long lhs = lookup.theta(f, ri, rj);
+    if (links.signed_link(ri, rj) == 0) return "link " + std::to_string(e) + " is not mapped onto a link";
+    long long lhs = oriented_theta(f, links, ri, rj);
     long long rhs = f.theta[e] + u.phase[rj] - u.phase[ri];
     if (reduce_phase(lhs - rhs, f.D) != 0)
       return "link " + std::to_string(e) + " (" + std::to_string(i) + " -> " + std::to_string(j) +
              "): theta_R(i)R(j) != theta_ij + pi chi(R(j)) - pi chi(R(i))";
   }
   return "";
+}
+
+}  // namespace
+
+std::string check_commutes_with_hamiltonian(const GaugeField& f, const GaugeRotation& u) {
+  return commutation_failure(f, LinkIndex(*f.lattice), u);
 }
 
 std::vector<std::string> gauge_rotation_checks(const GaugeField& f, const std::vector<GaugeRotation>& ops) {
@@ -200,8 +180,9 @@ std::vector<std::string> gauge_rotation_checks(const GaugeField& f, const std::v
   const CubeLattice& l = *f.lattice;
   const long long M = integer_monopole(f), D = f.D;
   std::string first_failure;
+  const LinkIndex links(l);
   for (const GaugeRotation& u : ops) {
-    std::string s = check_commutes_with_hamiltonian(f, u);
+    std::string s = commutation_failure(f, links, u);
     if (!s.empty() && first_failure.empty()) first_failure = u.class_name + " " + to_string(u.element) + ": " + s;
   }
   report(first_failure.empty(), "commutation: all " + std::to_string(ops.size()) +
@@ -210,13 +191,9 @@ std::vector<std::string> gauge_rotation_checks(const GaugeField& f, const std::v
                                     (first_failure.empty() ? "" : "; " + first_failure));
   const std::size_t n = l.sites.size();
   const GaugeRotation z = scalar_operator(n, reduce_phase(M * D, D));
-  int i4 = -1, i3 = -1, minus_one = -1;
+  // ops are indexed like 2O (gauge_rotations checks it).
   const Quat one{QSqrt2(1), QSqrt2(), QSqrt2(), QSqrt2()};
-  for (std::size_t e = 0; e < ops.size(); ++e) {
-    if (ops[e].element == generator_q4()) i4 = static_cast<int>(e);
-    if (ops[e].element == generator_q3()) i3 = static_cast<int>(e);
-    if (ops[e].element == -one) minus_one = static_cast<int>(e);
-  }
+  const int i4 = element_index(g, generator_q4()), i3 = element_index(g, generator_q3()), minus_one = element_index(g, -one);
   const GaugeRotation &c4 = ops[i4], &c3 = ops[i3];
   GaugeRotation c4sq = compose(c4, c4, D), c4c3 = compose(c4, c3, D);
   bool relations = same_operator(compose(c4sq, c4sq, D), z) && same_operator(compose(compose(c3, c3, D), c3, D), z) &&

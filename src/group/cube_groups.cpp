@@ -143,6 +143,12 @@ const CubeGroup& cached_octahedral() {
   return g;
 }
 
+int element_index(const CubeGroup& g, const Quat& q) {
+  for (std::size_t e = 0; e < g.lifts.size(); ++e)
+    if (g.lifts[e] == q) return static_cast<int>(e);
+  return -1;
+}
+
 const CubeGroup& group_for_monopole(long M) { return M % 2 == 0 ? cached_octahedral() : cached_binary_octahedral(); }
 
 std::string check_covering_map(const CubeGroup& two_o, const CubeGroup& o) {

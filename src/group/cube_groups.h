@@ -48,6 +48,10 @@ RotationMatrix rotation_matrix(const Quat& q);
 CubeGroup binary_octahedral_group();
 /// O: the 24 distinct R(q), q in 2O, with their products as matrices.
 CubeGroup octahedral_group();
+/// Index of the element with lift q in g (for 2O: the element q itself), or -1. Operators and
+/// other per-element data built for cached_binary_octahedral() are indexed the same way.
+int element_index(const CubeGroup& g, const Quat& q);
+
 /// "2O" for odd M and "O" for even M: the group that labels the j = M/2 multiplet.
 const CubeGroup& group_for_monopole(long M);
 /// Cached instances (built once; the constructions are exact and deterministic).

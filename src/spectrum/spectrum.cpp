@@ -4,6 +4,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "branching/branching.h"
 #include "character_table/character_table.h"
 
 namespace cubemono {
@@ -12,15 +13,8 @@ namespace {
 
 // Index in ops (2O order) of an element acting as each class representative of the table's group.
 std::vector<int> class_operators(const CubeGroup& g) {
-  const CubeGroup& two_o = cached_binary_octahedral();
   std::vector<int> idx;
-  for (const auto& cls : g.classes) {
-    const Quat& q = g.lifts[cls.front()];
-    int found = -1;
-    for (std::size_t e = 0; e < two_o.lifts.size(); ++e)
-      if (two_o.lifts[e] == q) found = static_cast<int>(e);
-    idx.push_back(found);
-  }
+  for (const auto& cls : g.classes) idx.push_back(element_index(cached_binary_octahedral(), g.lifts[cls.front()]));
   return idx;
 }
 
@@ -116,10 +110,7 @@ std::vector<Sector> c4_sectors(const GaugeField& f, const GaugeRotation& c4) {
 
 void mirror_conjugate_sectors(const GaugeField& f, const std::vector<GaugeRotation>& ops, std::vector<Sector>& sectors) {
   const Quat cx{QSqrt2(), QSqrt2(1), QSqrt2(), QSqrt2()};  // i: pi about x
-  const GaugeRotation* ux = nullptr;
-  for (const GaugeRotation& u : ops)
-    if (u.element == cx) ux = &u;
-  if (!ux) throw std::logic_error("mirror_conjugate_sectors: no operator for the rotation by pi about x");
+  const GaugeRotation* ux = &ops.at(element_index(cached_binary_octahedral(), cx));
   const Eigen::Index n = static_cast<Eigen::Index>(ux->image.size());
   std::vector<Eigen::Triplet<std::complex<double>>> t;
   for (Eigen::Index i = 0; i < n; ++i) t.emplace_back(ux->image[i], i, unit_phase(ux->phase[ux->image[i]], f.D));
@@ -132,6 +123,12 @@ void mirror_conjugate_sectors(const GaugeField& f, const std::vector<GaugeRotati
         sectors[r].mirror_of = static_cast<int>(s);
         sectors[r].mirror = w;
       }
+}
+
+std::vector<Sector> symmetry_sectors(const GaugeField& f, const std::vector<GaugeRotation>& ops) {
+  std::vector<Sector> sectors = c4_sectors(f, ops.at(element_index(cached_binary_octahedral(), generator_q4())));
+  mirror_conjugate_sectors(f, ops, sectors);
+  return sectors;
 }
 
 Manifold label_manifold(const GaugeField& f, const std::vector<GaugeRotation>& ops, const Eigen::MatrixXcd& basis,
@@ -193,12 +190,7 @@ Manifold label_with(const GaugeField& f, const std::vector<ClassAction>& actions
     return m;
   }
   m.multiplicity = mult;
-  for (std::size_t i = 0; i < mult.size(); ++i) {
-    if (mult[i] == 0) continue;
-    if (!m.label.empty()) m.label += "+";
-    if (mult[i] > 1) m.label += std::to_string(mult[i]);
-    m.label += t.irrep_names[i];
-  }
+  m.label = decomposition_text(Branching{M, t.group, mult}, "+", [](const std::string& name) { return name; });
   return m;
 }
 
@@ -207,7 +199,7 @@ Manifold label_with(const GaugeField& f, const std::vector<ClassAction>& actions
 void check_spectrum_request(int nd, std::size_t count, const SpectrumOptions& options) {
   if (count == 0) throw std::invalid_argument("lowest_manifolds: ask for at least one manifold");
   if (nd < 2 || nd > kMaxNd) throw std::invalid_argument("lowest_manifolds: N_d = " + std::to_string(nd) + " is outside 2.." + std::to_string(kMaxNd));
-  const std::size_t n = static_cast<std::size_t>(6L * nd * nd - 12L * nd + 8);
+  const std::size_t n = cube_site_count(nd);
   if (count > n) throw std::invalid_argument("lowest_manifolds: " + std::to_string(count) + " manifolds requested but the N_d = " +
                                              std::to_string(nd) + " matrix has only " + std::to_string(n) + " rows");
   double need = estimated_solver_bytes(n, 4 * count, options.eigen);
@@ -226,11 +218,7 @@ SpectrumResult lowest_manifolds(int nd, long M, std::size_t count, const Spectru
   std::vector<GaugeRotation> ops = gauge_rotations(f);
   SparseHermitian h = build_hamiltonian(f, options.kind);
   std::vector<Sector> sectors;
-  if (options.method == SolverMethod::Sectors) {
-    for (const GaugeRotation& u : ops)
-      if (u.element == generator_q4()) sectors = c4_sectors(f, u);
-    mirror_conjugate_sectors(f, ops, sectors);
-  }
+  if (options.method == SolverMethod::Sectors) sectors = symmetry_sectors(f, ops);
   SpectrumResult out;
   out.nd = nd;
   out.M = M;

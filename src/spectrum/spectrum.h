@@ -74,6 +74,10 @@ std::vector<Sector> c4_sectors(const GaugeField& f, const GaugeRotation& c4);
 /// partner eigenvectors. Marks the mirrored sectors.
 void mirror_conjugate_sectors(const GaugeField& f, const std::vector<GaugeRotation>& ops, std::vector<Sector>& sectors);
 
+/// The C4 sectors of the field, the conjugate pairs marked as mirrors: what the sector solver takes.
+/// \pre ops as from gauge_rotations (indexed like 2O).
+std::vector<Sector> symmetry_sectors(const GaugeField& f, const std::vector<GaugeRotation>& ops);
+
 /// The lowest `count` manifolds. Asks the solver for more states until `count` complete
 /// manifolds are known. \pre M integer. Throws std::invalid_argument for bad arguments, including
 /// a problem that would not fit in memory (estimated before allocating anything large).

@@ -101,9 +101,7 @@ TEST_CASE("C4 sectors: orthonormal bases spanning the space, eigenvectors of C4"
     auto lattice = std::make_shared<const CubeLattice>(cube_lattice(nd));
     GaugeField f = gauge_field(lattice, Rational(nd == 5 ? 3 : 2));
     std::vector<GaugeRotation> ops = gauge_rotations(f);
-    const GaugeRotation* c4 = nullptr;
-    for (const GaugeRotation& u : ops)
-      if (u.element == generator_q4()) c4 = &u;
+    const GaugeRotation* c4 = &ops.at(element_index(cached_binary_octahedral(), generator_q4()));
     std::vector<Sector> sectors = c4_sectors(f, *c4);
     std::size_t total = 0;
     for (const Sector& s : sectors) {
