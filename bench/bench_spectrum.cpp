@@ -11,6 +11,7 @@
 #include <cstring>
 #include <string>
 
+#include "process_tuning.h"
 #include "spectrum/spectrum.h"
 
 using namespace cubemono;
@@ -26,12 +27,12 @@ double peak_rss_mb() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  cli::keep_freed_memory();  // as the cubemono tool does
   std::string work = argc > 1 ? argv[1] : "table3";
   auto start = std::chrono::steady_clock::now();
   std::string states;
   if (work == "table3") {
-    for (long M = 0; M <= 9; ++M) {
-      SpectrumResult s = lowest_manifolds(18, M, 10);
+    for (const SpectrumResult& s : lowest_manifolds_for_each(18, {0, 1, 2, 3, 4, 5, 6, 7, 8, 9}, 10)) {
       if (s.solver.status != SolverStatus::Converged) return 1;
       std::size_t n = 0;
       for (const Manifold& m : s.manifolds) n += m.degeneracy;

@@ -22,6 +22,11 @@ cubemono_module(gauge_rotation SOURCES gauge_rotation/gauge_rotation.cpp DEPS cu
 cubemono_module(hamiltonian SOURCES hamiltonian/hamiltonian.cpp DEPS cubemono::gauge_field Eigen3::Eigen)
 cubemono_module(lattice_export SOURCES lattice_export/lattice_export.cpp DEPS cubemono::hamiltonian cubemono::gauge_rotation nlohmann_json::nlohmann_json)
 cubemono_module(certificate SOURCES certificate/make_certificate.cpp certificate/check_certificate.cpp DEPS cubemono::representation cubemono::branching cubemono::gauge_rotation nlohmann_json::nlohmann_json)
-cubemono_module(eigensolver SOURCES eigensolver/eigensolver.cpp DEPS Eigen3::Eigen Threads::Threads)
+# Header-only: parallel_for over independent pieces of work.
+add_library(cubemono_parallel INTERFACE)
+add_library(cubemono::parallel ALIAS cubemono_parallel)
+target_include_directories(cubemono_parallel INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(cubemono_parallel INTERFACE Threads::Threads)
+cubemono_module(eigensolver SOURCES eigensolver/eigensolver.cpp DEPS Eigen3::Eigen cubemono::parallel)
 cubemono_module(spectrum SOURCES spectrum/spectrum.cpp spectrum/spectrum_report.cpp DEPS nlohmann_json::nlohmann_json cubemono::branching cubemono::eigensolver cubemono::gauge_rotation cubemono::hamiltonian cubemono::character_table)
 cubemono_module(latex SOURCES latex/latex.cpp DEPS cubemono::branching cubemono::spectrum)

@@ -1,6 +1,7 @@
 #pragma once
 // Command-line parsing shared by the cubemono executables: options into a struct, strict
 // values, and one usage error type that the mains turn into exit code 2 with a one-line message.
+#include "process_tuning.h"
 #include <cerrno>
 #include <climits>
 #include <cstdlib>
@@ -139,6 +140,7 @@ inline void write_files_and_report(const std::string& dir, const std::vector<std
 /// error (a violated exact invariant) to exit 2 with "internal error".
 template <class Body>
 int run(const std::string& prog, Body body) {
+  keep_freed_memory();
   try {
     return body();
   } catch (const UsageError& e) {

@@ -89,12 +89,12 @@ int make_tables(const cli::Args& a) {
   }
   std::string out = a.values.count("--out") ? a.values.at("--out") : "tables";
   long mmax = cli::integer(a, "--Mmax", 0, 1000, 12, false);
-  std::vector<SpectrumResult> columns;
-  for (long M = 0; M <= kTableThreeMmax; ++M) {
-    columns.push_back(lowest_manifolds(kTableThreeNd, M, kTableThreeManifolds));
-    if (columns.back().solver.status != SolverStatus::Converged)
-      throw std::runtime_error("Table III: the solver did not converge at M = " + std::to_string(M));
-  }
+  std::vector<long> table_three_M;
+  for (long M = 0; M <= kTableThreeMmax; ++M) table_three_M.push_back(M);
+  std::vector<SpectrumResult> columns = lowest_manifolds_for_each(kTableThreeNd, table_three_M, kTableThreeManifolds);
+  for (const SpectrumResult& c : columns)
+    if (c.solver.status != SolverStatus::Converged)
+      throw std::runtime_error("Table III: the solver did not converge at M = " + std::to_string(c.M));
   std::vector<std::pair<std::string, std::string>> files = {
       {"table1_O_character_table.tex", latex_character_table(cached_character_table(cached_octahedral()))},
       {"table2_2O_character_table.tex", latex_character_table(cached_character_table(cached_binary_octahedral()))},

@@ -10,19 +10,35 @@ namespace cubemono {
 
 namespace {
 
-// Roots in Z[sqrt2] of a polynomial with rational coefficients c_0..c_n, bounded by `bound` in
-// absolute value together with their Galois conjugates (eigenvalues of class matrices are
-// algebraic integers bounded by the class size, and conjugates are eigenvalues too).
+// Roots in Z[sqrt2] of a polynomial with integer coefficients c_0..c_n (given as rationals;
+// a non-integer one is a logic error), bounded by `bound` in absolute value together with their
+// Galois conjugates: eigenvalues of class matrices are algebraic integers bounded by the class
+// size, and conjugates are eigenvalues too. A candidate a + b sqrt2 then has |a| + |b| sqrt2 <=
+// bound. The polynomial is evaluated in Z[sqrt2] with GMP integers, exactly and without the
+// gcd normalizations of rational arithmetic.
 std::vector<QSqrt2> roots_in_z_sqrt2(const std::vector<Rational>& c, long bound) {
+  std::vector<mpz_class> coefficient;
+  for (const Rational& x : c) {
+    if (x.get_den() != 1) throw std::logic_error("roots_in_z_sqrt2: coefficient " + to_string(x) + " is not an integer");
+    coefficient.push_back(x.get_num());
+  }
   std::vector<QSqrt2> roots;
-  for (long a = -bound; a <= bound; ++a)
-    for (long b = -bound; b <= bound; ++b) {
-      if (2 * b * b > bound * bound) continue;
-      QSqrt2 x{Rational(a), Rational(b)};
-      QSqrt2 value;
-      for (std::size_t k = c.size(); k-- > 0;) value = value * x + QSqrt2(c[k]);
-      if (value.is_zero()) roots.push_back(x);
+  mpz_class p, q, t;
+  for (long a = -bound; a <= bound; ++a) {
+    const long room = bound - std::labs(a);
+    for (long b = -room; b <= room; ++b) {
+      if (2 * b * b > room * room) continue;
+      // Horner: (p + q sqrt2) <- (p + q sqrt2)(a + b sqrt2) + c_k.
+      p = 0;
+      q = 0;
+      for (std::size_t k = coefficient.size(); k-- > 0;) {
+        t = p * a + 2 * b * q;
+        q = p * b + q * a;
+        p = t + coefficient[k];
+      }
+      if (p == 0 && q == 0) roots.push_back(QSqrt2{Rational(a), Rational(b)});
     }
+  }
   return roots;
 }
 
@@ -46,7 +62,10 @@ std::vector<ClassFunction> burnside_characters(const CubeGroup& g) {
   const long order = static_cast<long>(g.table.order());
   auto a = class_multiplication_coefficients(g);
   std::vector<Matrix<QSqrt2>> spaces{Matrix<QSqrt2>::identity(k)};
-  for (std::size_t r = 0; r < k; ++r) {
+  // Once every common eigenspace is a line the characters are determined; the remaining class
+  // matrices cannot split them further.
+  auto all_lines = [&] { return std::all_of(spaces.begin(), spaces.end(), [](const Matrix<QSqrt2>& w) { return w.cols() == 1; }); };
+  for (std::size_t r = 0; r < k && !all_lines(); ++r) {
     Matrix<Rational> ar(k, k);
     Matrix<QSqrt2> aq(k, k);
     for (std::size_t s = 0; s < k; ++s)

@@ -90,16 +90,22 @@ CubeLattice cube_lattice(int nd) {
   return l;
 }
 
-LinkIndex::LinkIndex(const CubeLattice& l) : adj(l.sites.size()) {
+LinkIndex::LinkIndex(const CubeLattice& l) : offset(l.sites.size() + 1, 0), entries(2 * l.links.size()) {
+  for (const auto& link : l.links) {
+    ++offset[link[0] + 1];
+    ++offset[link[1] + 1];
+  }
+  for (std::size_t i = 0; i < l.sites.size(); ++i) offset[i + 1] += offset[i];
+  std::vector<int> fill(offset.begin(), offset.end() - 1);
   for (std::size_t e = 0; e < l.links.size(); ++e) {
     const int s = static_cast<int>(e) + 1;
-    adj[l.links[e][0]].push_back({l.links[e][1], s});
-    adj[l.links[e][1]].push_back({l.links[e][0], -s});
+    entries[fill[l.links[e][0]]++] = {l.links[e][1], s};
+    entries[fill[l.links[e][1]]++] = {l.links[e][0], -s};
   }
 }
 
 int LinkIndex::signed_link(int a, int b) const {
-  for (const auto& [nb, s] : adj[a])
+  for (const auto& [nb, s] : neighbours(a))
     if (nb == b) return s;
   return 0;
 }

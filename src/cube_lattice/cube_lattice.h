@@ -46,11 +46,26 @@ CubeLattice cube_lattice(int nd);
 
 /// The links at each site: answers "which link joins a and b, and which way is it stored".
 struct LinkIndex {
-  std::vector<std::vector<std::pair<int, int>>> adj;  // adj[i] = (neighbour j, signed_link(i, j))
+  /// The entries (neighbour j, signed_link(i, j)) of one site, contiguous.
+  struct Range {
+    const std::pair<int, int>* first;
+    const std::pair<int, int>* last;
+    const std::pair<int, int>* begin() const { return first; }
+    const std::pair<int, int>* end() const { return last; }
+    std::size_t size() const { return static_cast<std::size_t>(last - first); }
+  };
 
   explicit LinkIndex(const CubeLattice& l);
+  std::size_t site_count() const { return offset.size() - 1; }
+  Range neighbours(int i) const { return {entries.data() + offset[i], entries.data() + offset[i + 1]}; }
   /// e + 1 if link e is stored a -> b, -(e + 1) if stored b -> a, 0 if a and b are not neighbours.
   int signed_link(int a, int b) const;
+
+ private:
+  // One flat array in site order (compressed rows): built with two allocations instead of one
+  // per site, and read contiguously.
+  std::vector<int> offset;                     // entries of site i: [offset[i], offset[i + 1])
+  std::vector<std::pair<int, int>> entries;
 };
 
 /// sum over the edges a -> b of plaquette p of value[e] read along the edge (+value where the

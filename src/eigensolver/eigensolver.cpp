@@ -1,10 +1,6 @@
 #include "eigensolver/eigensolver.h"
 
 #include <algorithm>
-#include <atomic>
-#include <exception>
-#include <mutex>
-#include <thread>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -13,6 +9,8 @@
 #include <stdexcept>
 
 #include <Eigen/SparseCholesky>
+
+#include "parallel/parallel_for.h"
 
 namespace cubemono {
 
@@ -116,34 +114,6 @@ void orthonormalize(const Eigen::MatrixXcd& v, std::size_t m, Eigen::MatrixXcd& 
     }
     for (std::size_t i = 0; i <= j; ++i) r(i, j) = 0;
   }
-}
-
-// Runs f(0..n-1) on up to `threads` threads (0: one per core); the first exception is rethrown.
-template <class F>
-void parallel_for(std::size_t n, unsigned threads, F f) {
-  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
-  threads = static_cast<unsigned>(std::min<std::size_t>(threads, n));
-  if (threads <= 1) {
-    for (std::size_t i = 0; i < n; ++i) f(i);
-    return;
-  }
-  std::atomic<std::size_t> next{0};
-  std::exception_ptr error;
-  std::mutex error_mutex;
-  std::vector<std::thread> pool;
-  for (unsigned t = 0; t < threads; ++t)
-    pool.emplace_back([&] {
-      for (std::size_t i; (i = next++) < n;) {
-        try {
-          f(i);
-        } catch (...) {
-          std::lock_guard<std::mutex> lock(error_mutex);
-          if (!error) error = std::current_exception();
-        }
-      }
-    });
-  for (std::thread& th : pool) th.join();
-  if (error) std::rethrow_exception(error);
 }
 
 using Cholesky = Eigen::SimplicialLLT<SparseHermitian, Eigen::Lower, Eigen::AMDOrdering<int>>;
@@ -465,8 +435,10 @@ SectorResult lowest_eigenpairs_in_sectors(const SparseHermitian& h, const std::v
       merged = prepared[s].base;
       return out;
     }
-    // Just over an even share; a sector that needs more is asked again.
-    want[s] = std::min<std::size_t>(hs[s].rows(), (k + S - 1) / S + 1);
+    // Just over its share by dimension (each multiplet appears at most once per sector, so the
+    // lowest states spread over the sectors roughly in proportion); one that needs more is asked again.
+    const std::size_t dim = static_cast<std::size_t>(sectors[s].basis.cols());
+    want[s] = std::min<std::size_t>(hs[s].rows(), (k * dim + n - 1) / n + 1);
     seed[s] = options.seed + 104729u * static_cast<unsigned>(s);
   }
   out.per_sector.assign(S, EigenResult());

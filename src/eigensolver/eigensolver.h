@@ -29,7 +29,7 @@ struct EigenOptions {
   double tolerance = 1e-12;         // residual target, relative to the Gershgorin norm bound
   double cluster_tolerance = 1e-10; // eigenvalues closer than this (relative to the bound) are one cluster
   std::size_t max_basis = 0;        // 0: automatic (see lowest_eigenpairs)
-  std::size_t dense_limit = 400;    // N at or below this: dense solver
+  std::size_t dense_limit = 100;    // N at or below this: dense solver
   unsigned seed = 20261212;         // start block; fixed so that runs are reproducible
   int attempts = 3;                 // inertia failures before giving up (block doubles each time)
   unsigned threads = 0;             // sectors solved at once (0: one per core); results do not depend on it
@@ -67,6 +67,7 @@ EigenResult lowest_eigenpairs(const SparseHermitian& h, std::size_t k, const Eig
 struct Sector {
   Eigen::SparseMatrix<std::complex<double>> basis;  // orthonormal columns spanning the sector
   std::complex<double> eigenvalue;                   // of the symmetry operator on the sector
+  double c2x_eigenvalue = 0;                         // of a second, commuting one (+-1), 0: none
   // Optional: a unitary W commuting with H that maps sector `mirror_of` onto this one, so that
   // this sector's spectrum is that sector's and its eigenvectors are W times those. -1: none.
   int mirror_of = -1;

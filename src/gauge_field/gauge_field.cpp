@@ -198,14 +198,14 @@ std::vector<std::string> flux_checks(const GaugeField& f) {
   // Antisymmetry is structural (one phase per unordered link, read with a sign); check that the
   // two readings cancel and that no link is stored twice.
   bool antisym = true;
-  for (std::size_t i = 0; i < links.adj.size(); ++i)
-    for (const auto& [nb, e] : links.adj[i]) {
+  for (std::size_t i = 0; i < links.site_count(); ++i)
+    for (const auto& [nb, e] : links.neighbours(static_cast<int>(i))) {
       int back = links.signed_link(nb, static_cast<int>(i));
       long long forward = e > 0 ? f.theta[e - 1] : -f.theta[-e - 1];
       long long backward = back > 0 ? f.theta[back - 1] : -f.theta[-back - 1];
       antisym = antisym && reduce_phase(forward + backward, f.D) == 0;
       int count = 0;
-      for (const auto& other : links.adj[i]) count += other.first == nb ? 1 : 0;
+      for (const auto& other : links.neighbours(static_cast<int>(i))) count += other.first == nb ? 1 : 0;
       antisym = antisym && count == 1;
     }
   report(antisym, "theta_ji = -theta_ij on every link (H is Hermitian)");

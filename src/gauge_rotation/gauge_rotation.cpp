@@ -33,9 +33,11 @@ std::vector<int> rotate_sites(const CubeLattice& l, const RotationMatrix& r) {
   return image;
 }
 
-GaugeRotation solve_gauge_rotation(const GaugeField& f, const RotationMatrix& r, int anchor, long long anchor_phase) {
+namespace {
+
+GaugeRotation solve_with_links(const GaugeField& f, const LinkIndex& links, const RotationMatrix& r, int anchor,
+                               long long anchor_phase) {
   const CubeLattice& l = *f.lattice;
-  const LinkIndex links(l);
   GaugeRotation u;
   u.image = rotate_sites(l, r);
   // g(i) = chi(R(i)) satisfies g(j) - g(i) = theta_{R(i)R(j)} - theta_ij on every link i -> j.
@@ -46,7 +48,7 @@ GaugeRotation solve_gauge_rotation(const GaugeField& f, const RotationMatrix& r,
   while (!queue.empty()) {
     int i = queue.front();
     queue.pop_front();
-    for (const auto& [j, e] : links.adj[i]) {
+    for (const auto& [j, e] : links.neighbours(i)) {
       if (seen[j]) continue;
       long long delta = oriented_theta(f, links, u.image[i], u.image[j]) - oriented_theta(f, links, i, j);
       g[j] = reduce_phase(g[i] + delta, f.D);
@@ -61,9 +63,18 @@ GaugeRotation solve_gauge_rotation(const GaugeField& f, const RotationMatrix& r,
   return u;
 }
 
-GaugeRotation compose(const GaugeRotation& a, const GaugeRotation& b, long long D) {
+}  // namespace
+
+GaugeRotation solve_gauge_rotation(const GaugeField& f, const RotationMatrix& r, int anchor, long long anchor_phase) {
+  return solve_with_links(f, LinkIndex(*f.lattice), r, anchor, anchor_phase);
+}
+
+namespace {
+
+// The site action of U_a U_b (image and phases) without the product of the 2O elements, which in
+// GMP arithmetic costs more than the action itself; callers that know the element set it.
+GaugeRotation compose_action(const GaugeRotation& a, const GaugeRotation& b, long long D) {
   GaugeRotation c;
-  c.element = a.element * b.element;
   const std::size_t n = a.image.size();
   c.image.resize(n);
   c.phase.resize(n);
@@ -74,6 +85,14 @@ GaugeRotation compose(const GaugeRotation& a, const GaugeRotation& b, long long 
     long long v = a.phase[r] + b.phase[i];  // both in [0, 2D)
     c.phase[r] = v >= 2 * D ? v - 2 * D : v;
   }
+  return c;
+}
+
+}  // namespace
+
+GaugeRotation compose(const GaugeRotation& a, const GaugeRotation& b, long long D) {
+  GaugeRotation c = compose_action(a, b, D);
+  c.element = a.element * b.element;
   return c;
 }
 
@@ -94,16 +113,17 @@ std::pair<GaugeRotation, GaugeRotation> gauge_generators(const GaugeField& f, bo
   // C4: chi = M/4 on the top face (anchor: any top-face site), from exp(-i alpha J_z), alpha = pi/2.
   int top = l.site_index(0, 0, l.n);
   long long c4_phase = reduce_phase(M * D / 4 + (flip_sign ? D : 0), D);
-  GaugeRotation c4 = solve_gauge_rotation(f, rotation_matrix(generator_q4()), top, c4_phase);
+  const LinkIndex links(l);
+  GaugeRotation c4 = solve_with_links(f, links, rotation_matrix(generator_q4()), top, c4_phase);
   c4.element = generator_q4();
   c4.class_name = class_name_2O(c4.element);
   // C3: solve with constant 0, then fix it by (C4 C3)^2 = z and C3^3 = z, z = (-1)^M.
-  GaugeRotation c3 = solve_gauge_rotation(f, rotation_matrix(generator_q3()), 0, 0);
+  GaugeRotation c3 = solve_with_links(f, links, rotation_matrix(generator_q3()), 0, 0);
   c3.element = generator_q3();
   c3.class_name = class_name_2O(c3.element);
   const long long z = reduce_phase(M * D, D);  // (-1)^M = exp(i pi M)
-  GaugeRotation c4c3 = compose(c4, c3, D);
-  GaugeRotation sq = compose(c4c3, c4c3, D);
+  GaugeRotation c4c3 = compose_action(c4, c3, D);
+  GaugeRotation sq = compose_action(c4c3, c4c3, D);
   // (C4 C3)^2 = exp(i pi phi) identity; adding b to C3 adds 2b: need phi + 2b = z (mod 2D).
   long long phi = sq.phase[0];
   long long twice_b = reduce_phase(z - phi, D);
@@ -111,7 +131,7 @@ std::pair<GaugeRotation, GaugeRotation> gauge_generators(const GaugeField& f, bo
   for (long long b : {twice_b / 2, twice_b / 2 + D}) {
     GaugeRotation trial = c3;
     for (long long& p : trial.phase) p = reduce_phase(p + b, D);
-    GaugeRotation cube = compose(compose(trial, trial, D), trial, D);
+    GaugeRotation cube = compose_action(compose_action(trial, trial, D), trial, D);
     if (same_operator(cube, scalar_operator(l.sites.size(), z))) return {c4, trial};
   }
   throw std::logic_error("gauge_generators: no constant satisfies C3^3 = (-1)^M");
@@ -135,14 +155,15 @@ std::vector<GaugeRotation> gauge_rotations(const GaugeField& f, bool flip_sign) 
     for (auto [s, op] : {std::pair<int, const GaugeRotation*>{idx4, &c4}, {idx3, &c3}}) {
       int y = g.table.multiply(x, s);
       if (done[y]) continue;
-      ops[y] = compose(ops[x], *op, f.D);
+      // y = x s in the Cayley table, whose products are exact (tested against the quaternions).
+      ops[y] = compose_action(ops[x], *op, f.D);
+      ops[y].element = g.lifts[y];
       done[y] = true;
       queue.push_back(y);
     }
   }
   for (std::size_t e = 0; e < order; ++e) {
     if (!done[e]) throw std::logic_error("gauge_rotations: the generators do not reach every element");
-    if (ops[e].element != g.lifts[e]) throw std::logic_error("gauge_rotations: element bookkeeping");
     ops[e].class_name = g.class_names[g.class_of[e]];
   }
   return ops;
@@ -153,7 +174,7 @@ namespace {
 std::string commutation_failure(const GaugeField& f, const LinkIndex& links, const GaugeRotation& u) {
   const CubeLattice& l = *f.lattice;
   for (std::size_t i = 0; i < l.sites.size(); ++i)
-    if (links.adj[u.image[i]].size() != links.adj[i].size()) return "site " + std::to_string(i) + " changes its degree";
+    if (links.neighbours(u.image[i]).size() != links.neighbours(static_cast<int>(i)).size()) return "site " + std::to_string(i) + " changes its degree";
   for (std::size_t e = 0; e < l.links.size(); ++e) {
     int i = l.links[e][0], j = l.links[e][1];
     int ri = u.image[i], rj = u.image[j];
@@ -203,9 +224,9 @@ std::vector<std::string> gauge_rotation_checks(const GaugeField& f, const std::v
   std::size_t bad_pairs = 0;
   for (std::size_t a = 0; a < ops.size(); ++a)
     for (std::size_t b = 0; b < ops.size(); ++b)
-      if (!same_operator(compose(ops[a], ops[b], D), ops[g.table.multiply(a, b)])) ++bad_pairs;
+      if (!same_operator(compose_action(ops[a], ops[b], D), ops[g.table.multiply(a, b)])) ++bad_pairs;
   report(bad_pairs == 0, "group law: U(a) U(b) = U(ab) for all " + std::to_string(ops.size() * ops.size()) +
-                             " pairs, ab by the quaternion product" +
+                             " pairs, ab from the Cayley table of 2O" +
                              (bad_pairs ? " (" + std::to_string(bad_pairs) + " pairs fail)" : ""));
   // Fixed-point rule: the lift q = cos(a/2) + sin(a/2) n of a face rotation acts on the face with
   // outward normal n as exp(i a M/2), wherever that face's patch is symmetric (top, bottom).

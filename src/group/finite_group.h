@@ -7,6 +7,7 @@
 #include <functional>
 #include <stdexcept>
 #include <vector>
+#include <utility>
 
 namespace cubemono {
 
@@ -38,6 +39,10 @@ std::string check_group_axioms(const FiniteGroup& g);
 /// Closes `generators` under `multiply` (breadth first, identity first) and returns the
 /// elements with their Cayley table. Elements are compared with ==. Throws std::runtime_error if
 /// more than `limit` elements appear (the generators do not generate a small finite group).
+/// Only the products x*s with a generator s are evaluated (|G| |S| of them): every element b other
+/// than the identity is reached as b = p*s from an earlier p, so a*b = (a*p)*s, read from the
+/// table already built. This needs `multiply` to be associative, which it is for the quaternion
+/// and matrix products used here; tests compare the table with direct products on all pairs.
 template <class T, class Mul>
 std::pair<std::vector<T>, FiniteGroup> generate_by_closure(const T& identity, const std::vector<T>& generators,
                                                            Mul multiply, std::size_t limit) {
@@ -47,24 +52,32 @@ std::pair<std::vector<T>, FiniteGroup> generate_by_closure(const T& identity, co
       if (elements[i] == x) return static_cast<int>(i);
     return -1;
   };
+  std::vector<std::vector<int>> times_generator;  // [x][s] = index of x * generators[s]
+  std::vector<std::pair<int, int>> word;          // element b = elements[first] * generators[second]
+  word.push_back({-1, -1});
   for (std::size_t next = 0; next < elements.size(); ++next) {
-    for (const T& s : generators) {
-      T y = multiply(elements[next], s);
-      if (index_of(y) < 0) {
-        elements.push_back(y);
+    times_generator.emplace_back();
+    for (std::size_t s = 0; s < generators.size(); ++s) {
+      T y = multiply(elements[next], generators[s]);
+      int at = index_of(y);
+      if (at < 0) {
+        at = static_cast<int>(elements.size());
+        elements.push_back(std::move(y));
+        word.push_back({static_cast<int>(next), static_cast<int>(s)});
         if (elements.size() > limit) throw std::runtime_error("generate_by_closure: more elements than the limit");
       }
+      times_generator[next].push_back(at);
     }
   }
+  const std::size_t n = elements.size();
   FiniteGroup g;
   g.identity = 0;
-  g.product.assign(elements.size(), std::vector<int>(elements.size(), -1));
-  for (std::size_t a = 0; a < elements.size(); ++a)
-    for (std::size_t b = 0; b < elements.size(); ++b) {
-      int c = index_of(multiply(elements[a], elements[b]));
-      if (c < 0) throw std::runtime_error("generate_by_closure: the set is not closed under the product");
-      g.product[a][b] = c;
-    }
+  g.product.assign(n, std::vector<int>(n, -1));
+  for (std::size_t a = 0; a < n; ++a) {
+    g.product[a][0] = static_cast<int>(a);
+    // Breadth-first order: the prefix of b comes before b.
+    for (std::size_t b = 1; b < n; ++b) g.product[a][b] = times_generator[g.product[a][word[b].first]][word[b].second];
+  }
   return {elements, g};
 }
 

@@ -75,3 +75,22 @@ TEST_CASE("generate_by_closure refuses an infinite group", "[group]") {
   auto add = [](long a, long b) { return a + b; };
   CHECK_THROWS_AS(generate_by_closure(0L, {1L}, add, 100), std::runtime_error);
 }
+
+TEST_CASE("the Cayley tables built from words agree with direct products on every pair", "[group]") {
+  const CubeGroup& two_o = cached_binary_octahedral();
+  for (std::size_t a = 0; a < 48; ++a)
+    for (std::size_t b = 0; b < 48; ++b)
+      REQUIRE(two_o.lifts[two_o.table.multiply(a, b)] == two_o.lifts[a] * two_o.lifts[b]);
+  const CubeGroup& o = cached_octahedral();
+  for (std::size_t a = 0; a < 24; ++a)
+    for (std::size_t b = 0; b < 24; ++b)
+      REQUIRE(o.rotations[o.table.multiply(a, b)] == o.rotations[a] * o.rotations[b]);
+  // A non-abelian stand-in through the generic template: permutations of three points.
+  using Perm = std::vector<int>;
+  auto after = [](const Perm& p, const Perm& q) { return Perm{p[q[0]], p[q[1]], p[q[2]]}; };
+  auto [s3, table] = generate_by_closure(Perm{0, 1, 2}, {Perm{1, 0, 2}, Perm{1, 2, 0}}, after, 100);
+  REQUIRE(s3.size() == 6);
+  for (std::size_t a = 0; a < 6; ++a)
+    for (std::size_t b = 0; b < 6; ++b) CHECK(s3[table.multiply(a, b)] == after(s3[a], s3[b]));
+  CHECK(check_group_axioms(table).empty());
+}

@@ -26,8 +26,8 @@ TEST_CASE("the committed tables/ are exactly what the generator writes", "[latex
   CHECK(test::read_file(dir + "table2_2O_character_table.tex") ==
         latex_character_table(cached_character_table(cached_binary_octahedral())));
   CHECK(test::read_file(dir + "table4_lll_branching.tex") == latex_branching_table(branching_table(12)));
-  std::vector<SpectrumResult> columns;
-  for (long M = 0; M <= 9; ++M) columns.push_back(lowest_manifolds(18, M, 10));
+  // As make-tables computes it: the M values concurrently.
+  std::vector<SpectrumResult> columns = lowest_manifolds_for_each(18, {0, 1, 2, 3, 4, 5, 6, 7, 8, 9}, 10);
   CHECK(test::read_file(dir + "table3_spectrum.tex") == latex_spectrum_table(columns));
 }
 

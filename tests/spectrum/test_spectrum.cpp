@@ -116,6 +116,65 @@ TEST_CASE("C4 sectors: orthonormal bases spanning the space, eigenvectors of C4"
   }
 }
 
+TEST_CASE("U_x splits the self-conjugate C4 sectors: orthonormal halves, eigenvectors of C4 and U_x", "[spectrum]") {
+  for (auto [nd, M] : {std::pair<int, long>{5, 2}, {6, 4}, {7, 3}}) {
+    INFO("N_d = " << nd << ", M = " << M);
+    auto lattice = std::make_shared<const CubeLattice>(cube_lattice(nd));
+    GaugeField f = gauge_field(lattice, Rational(M));
+    std::vector<GaugeRotation> ops = gauge_rotations(f);
+    const CubeGroup& g = cached_binary_octahedral();
+    const GaugeRotation& c4 = ops.at(element_index(g, generator_q4()));
+    const GaugeRotation& cx = ops.at(element_index(g, Quat{QSqrt2(), QSqrt2(1), QSqrt2(), QSqrt2()}));
+    auto apply = [&](const GaugeRotation& u, const Eigen::MatrixXcd& b) {
+      Eigen::MatrixXcd ub(b.rows(), b.cols());
+      for (Eigen::Index i = 0; i < b.rows(); ++i) ub.row(u.image[i]) = b.row(i) * unit_phase(u.phase[u.image[i]], f.D);
+      return ub;
+    };
+    std::vector<Sector> sectors = symmetry_sectors(f, ops);
+    // Even M: two real C4 eigenvalues split in two, one conjugate pair; odd M: two conjugate pairs.
+    CHECK(sectors.size() == (M % 2 == 0 ? 6u : 4u));
+    std::size_t total = 0, split = 0, mirrored = 0;
+    Eigen::MatrixXcd all(lattice->sites.size(), 0);
+    for (const Sector& s : sectors) {
+      Eigen::MatrixXcd b = Eigen::MatrixXcd(s.basis);
+      total += b.cols();
+      Eigen::MatrixXcd joined(all.rows(), all.cols() + b.cols());
+      joined << all, b;
+      all = joined;
+      // Sums of a few unit phases in double precision: exact to a few ulps.
+      CHECK((b.adjoint() * b - Eigen::MatrixXcd::Identity(b.cols(), b.cols())).cwiseAbs().maxCoeff() < 1e-14);
+      CHECK((apply(c4, b) - s.eigenvalue * b).cwiseAbs().maxCoeff() < 1e-14);
+      if (s.c2x_eigenvalue != 0) {
+        ++split;
+        CHECK(std::abs(s.eigenvalue.imag()) < 1e-14);
+        CHECK((apply(cx, b) - s.c2x_eigenvalue * b).cwiseAbs().maxCoeff() < 1e-14);
+      }
+      if (s.mirror_of >= 0) ++mirrored;
+    }
+    CHECK(total == lattice->sites.size());
+    CHECK(split == (M % 2 == 0 ? 4u : 0u));
+    CHECK(mirrored == (M % 2 == 0 ? 1u : 2u));
+    // Together the sectors are one orthonormal basis of the whole space.
+    CHECK((all.adjoint() * all - Eigen::MatrixXcd::Identity(all.cols(), all.cols())).cwiseAbs().maxCoeff() < 1e-13);
+  }
+}
+
+TEST_CASE("lowest_manifolds_for_each gives exactly what separate calls give", "[spectrum]") {
+  const std::vector<long> Ms = {0, 1, 2, 3, 4, 5};
+  std::vector<SpectrumResult> together = lowest_manifolds_for_each(9, Ms, 5);
+  REQUIRE(together.size() == Ms.size());
+  for (std::size_t i = 0; i < Ms.size(); ++i) {
+    SpectrumResult alone = lowest_manifolds(9, Ms[i], 5);
+    CHECK(together[i].M == Ms[i]);
+    REQUIRE(together[i].manifolds.size() == alone.manifolds.size());
+    for (std::size_t k = 0; k < alone.manifolds.size(); ++k) {
+      CHECK(together[i].manifolds[k].label == alone.manifolds[k].label);
+      CHECK(together[i].manifolds[k].energy == alone.manifolds[k].energy);  // same arithmetic, bit for bit
+    }
+  }
+  CHECK_THROWS_AS(lowest_manifolds_for_each(1, Ms, 5), std::invalid_argument);
+}
+
 TEST_CASE("lowest_manifolds refuses bad requests before allocating", "[spectrum]") {
   CHECK_THROWS_AS(lowest_manifolds(3, 1, 0), std::invalid_argument);
   CHECK_THROWS_WITH(lowest_manifolds(3, 1, 27), Catch::Contains("only 26"));
