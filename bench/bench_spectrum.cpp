@@ -29,10 +29,17 @@ double peak_rss_mb() {
 int main(int argc, char** argv) {
   cli::keep_freed_memory();  // as the cubemono tool does
   std::string work = argc > 1 ? argv[1] : "table3";
+  // --threads T: cores to use (default: all), to show how much of the ratio is parallelism.
+  SpectrumOptions options;
+  if (argc == 4 && std::string(argv[2]) == "--threads") options.eigen.threads = static_cast<unsigned>(std::stoul(argv[3]));
+  else if (argc != 1 && argc != 2) {
+    std::fprintf(stderr, "usage: bench_spectrum table3|nd80 [--threads T]\n");
+    return 2;
+  }
   auto start = std::chrono::steady_clock::now();
   std::string states;
   if (work == "table3") {
-    for (const SpectrumResult& s : lowest_manifolds_for_each(18, {0, 1, 2, 3, 4, 5, 6, 7, 8, 9}, 10)) {
+    for (const SpectrumResult& s : lowest_manifolds_for_each(18, {0, 1, 2, 3, 4, 5, 6, 7, 8, 9}, 10, options)) {
       if (s.solver.status != SolverStatus::Converged) return 1;
       std::size_t n = 0;
       for (const Manifold& m : s.manifolds) n += m.degeneracy;
@@ -43,17 +50,18 @@ int main(int argc, char** argv) {
     GaugeField f = gauge_field(lattice, Rational(4));
     std::vector<GaugeRotation> ops = gauge_rotations(f);
     SparseHermitian h = build_hamiltonian(f);
-    SectorResult r = lowest_eigenpairs_in_sectors(h, symmetry_sectors(f, ops), 10);
+    SectorResult r = lowest_eigenpairs_in_sectors(h, symmetry_sectors(f, ops), 10, options.eigen);
     if (r.result.status != SolverStatus::Converged) return 1;
     states = std::to_string(r.result.values.size());
     std::printf("lowest:");
     for (Eigen::Index i = 0; i < r.result.values.size(); ++i) std::printf(" %.9f", r.result.values[i]);
     std::printf("\n");
   } else {
-    std::fprintf(stderr, "usage: bench_spectrum table3|nd80\n");
+    std::fprintf(stderr, "usage: bench_spectrum table3|nd80 [--threads T]\n");
     return 2;
   }
   double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::printf("cubemono %s: time_s %.3f states %s peak_rss_mb %.0f\n", work.c_str(), t, states.c_str(), peak_rss_mb());
+  std::printf("cubemono %s: time_s %.3f states %s peak_rss_mb %.0f threads %s\n", work.c_str(), t, states.c_str(), peak_rss_mb(),
+              options.eigen.threads ? std::to_string(options.eigen.threads).c_str() : "all");
   return 0;
 }

@@ -26,10 +26,13 @@ time_of() { sed -n 's/.*time_s \([0-9.]*\).*/\1/p'; }
 
 echo "== Table III pipeline (N_d = 18, M = 0..9, ten manifolds each: build, solve, label); states $ks"
 c=$($bin/bench_spectrum table3); echo "$c"
+c1=$($bin/bench_spectrum table3 --threads 1); echo "$c1"
 p=$(peer table3 "$work/t3" "$ks"); echo "$p"
-echo "ratio scipy/cubemono: $(echo "$p" | time_of | tail -1) / $(echo "$c" | time_of) = $(awk -v a="$(echo "$p" | time_of | tail -1)" -v b="$(echo "$c" | time_of)" 'BEGIN { printf "%.1fx", a / b }')"
+ratio() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.3f / %.3f = %.1fx", a, b, a / b }'; }
+echo "ratio scipy/cubemono: $(ratio "$(echo "$p" | time_of | tail -1)" "$(echo "$c" | time_of)") (cubemono on one core: $(ratio "$(echo "$p" | time_of | tail -1)" "$(echo "$c1" | time_of)"))"
 
 echo "== N_d = 80, M = 4, lowest 10 eigenpairs"
 c=$($bin/bench_spectrum nd80); echo "$c"
+c1=$($bin/bench_spectrum nd80 --threads 1); echo "$c1" | tail -1
 p=$(peer nd80 "$work/nd80"); echo "$p"
-echo "ratio scipy/cubemono: $(awk -v a="$(echo "$p" | time_of | tail -1)" -v b="$(echo "$c" | time_of)" 'BEGIN { printf "%.1fx", a / b }')"
+echo "ratio scipy/cubemono: $(ratio "$(echo "$p" | time_of | tail -1)" "$(echo "$c" | time_of)") (cubemono on one core: $(ratio "$(echo "$p" | time_of | tail -1)" "$(echo "$c1" | time_of)"))"

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <limits>
 #include <memory>
@@ -61,11 +62,26 @@ long inertia_below(const SparseHermitian& h, double tau) {
   return negative;
 }
 
+// Removes from w its components along the orthonormal columns of `locked` (twice: classical
+// Gram-Schmidt needs the second pass for working-precision orthogonality).
+void deflate(const Eigen::MatrixXcd& locked, Eigen::MatrixXcd& w) {
+  if (locked.cols() == 0) return;
+  for (int pass = 0; pass < 2; ++pass) w.noalias() -= locked * (locked.adjoint() * w);
+}
+
+std::string scientific(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3e", x);
+  return text;
+}
+
 // Orthonormalizes the columns of w against v.leftCols(m) and each other (classical Gram-Schmidt,
 // twice). Returns the coefficients: w_in = v h + w_out r. A column that vanishes (the Krylov space
 // became invariant) is replaced by a random one orthogonal to everything, with a zero row in r.
+void deflate(const Eigen::MatrixXcd& locked, Eigen::MatrixXcd& w);
+
 void orthonormalize(const Eigen::MatrixXcd& v, std::size_t m, Eigen::MatrixXcd& w, Eigen::MatrixXcd& h,
-                    Eigen::MatrixXcd& r, std::mt19937_64& rng) {
+                    Eigen::MatrixXcd& r, std::mt19937_64& rng, const Eigen::MatrixXcd& locked) {
   const std::size_t b = static_cast<std::size_t>(w.cols());
   h = Eigen::MatrixXcd::Zero(m, b);
   r = Eigen::MatrixXcd::Zero(b, b);
@@ -104,6 +120,7 @@ void orthonormalize(const Eigen::MatrixXcd& v, std::size_t m, Eigen::MatrixXcd& 
       Eigen::VectorXcd x(w.rows());
       for (Eigen::Index t = 0; t < x.size(); ++t) x[t] = Complex(gauss(rng), gauss(rng));
       for (int pass = 0; pass < 2; ++pass) {
+        if (locked.cols() > 0) x -= locked * (locked.adjoint() * x);
         if (m > 0) x -= v.leftCols(m) * (v.leftCols(m).adjoint() * x);
         for (std::size_t i = 0; i < j; ++i) x -= w.col(i).dot(x) * w.col(i);
       }
@@ -204,17 +221,21 @@ Eigen::VectorXd tridiagonal_eigenvector(const Eigen::VectorXd& d, const Eigen::V
   return x;
 }
 
-EigenResult lanczos_lowest(const ShiftInvert& p, std::size_t k, const EigenOptions& opt, std::size_t b, unsigned seed) {
+// `locked`: orthonormal eigenvectors already known (an earlier run's converged pairs); the run
+// works in their orthogonal complement (deflation), so it finds the pairs they do not contain.
+EigenResult lanczos_lowest(const ShiftInvert& p, std::size_t k, const EigenOptions& opt, std::size_t b, unsigned seed,
+                           const Eigen::MatrixXcd& locked) {
   const SparseHermitian& h = *p.h;
   const Cholesky& llt = *p.llt;
-  const std::size_t n = static_cast<std::size_t>(h.rows());
+  const std::size_t n = static_cast<std::size_t>(h.rows()) - static_cast<std::size_t>(locked.cols());
+  const std::size_t rows = static_cast<std::size_t>(h.rows());
   const std::size_t mcap = opt.max_basis ? std::min(n, opt.max_basis) : automatic_basis(n, k, b);
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> gauss;
   // The basis grows by doubling up to mcap: most runs need far less than the limit, and touching
   // memory that is never used costs page faults.
   std::size_t capacity = std::min(mcap, std::max<std::size_t>(4 * b, 2 * (k + b) + 8));
-  Eigen::MatrixXcd v(n, capacity);
+  Eigen::MatrixXcd v(rows, capacity);
   Eigen::MatrixXcd t = Eigen::MatrixXcd::Zero(capacity, capacity);
   auto ensure_room = [&](std::size_t columns) {
     if (columns <= capacity) return;
@@ -225,11 +246,12 @@ EigenResult lanczos_lowest(const ShiftInvert& p, std::size_t k, const EigenOptio
     t.bottomRows(grown - capacity).setZero();
     capacity = grown;
   };
-  Eigen::MatrixXcd w(n, b);
-  for (std::size_t i = 0; i < n; ++i)
+  Eigen::MatrixXcd w(rows, b);
+  for (std::size_t i = 0; i < rows; ++i)
     for (std::size_t j = 0; j < b; ++j) w(i, j) = Complex(gauss(rng), gauss(rng));
   Eigen::MatrixXcd coeff, rblock;
-  orthonormalize(v, 0, w, coeff, rblock, rng);
+  deflate(locked, w);
+  orthonormalize(v, 0, w, coeff, rblock, rng, locked);
   v.leftCols(b) = w;
   std::size_t m = b;
   EigenResult r = p.base;
@@ -246,7 +268,8 @@ EigenResult lanczos_lowest(const ShiftInvert& p, std::size_t k, const EigenOptio
     r.iterations = it;
     Eigen::MatrixXcd q = v.middleCols(m - b, b);
     w = llt.solve(q);
-    orthonormalize(v, m, w, coeff, rblock, rng);
+    deflate(locked, w);
+    orthonormalize(v, m, w, coeff, rblock, rng, locked);
     t.block(0, m - b, m, b) = coeff;
     // Rayleigh-Ritz. With one vector per block, T is real symmetric tridiagonal (alpha_j real,
     // beta_j = ||w|| >= 0; the reorthogonalization corrections are at rounding level and left
@@ -318,7 +341,7 @@ EigenResult lanczos_lowest(const ShiftInvert& p, std::size_t k, const EigenOptio
     last_it = it;
     bool last_chance = m + b > mcap;
     if (gate_open || last_chance) {
-      Eigen::MatrixXcd y(n, check);
+      Eigen::MatrixXcd y(rows, check);
       Eigen::VectorXd res(check);
       for (std::size_t i = 0; i < check; ++i) {
         y.col(i) = v.leftCols(m) * ritz.col(i);
@@ -340,8 +363,8 @@ EigenResult lanczos_lowest(const ShiftInvert& p, std::size_t k, const EigenOptio
         if (!accepted) {
           r.status = SolverStatus::NotConverged;
           r.message = "basis limit " + std::to_string(mcap) + " reached after " + std::to_string(it) +
-                      " block iterations; largest residual " + std::to_string(res.maxCoeff()) + " > " +
-                      std::to_string(r.residual_tolerance);
+                      " block iterations; largest residual " + scientific(res.maxCoeff()) + " > " +
+                      scientific(r.residual_tolerance);
           return r;
         }
         r.status = SolverStatus::Converged;
@@ -359,9 +382,41 @@ EigenResult lanczos_lowest(const ShiftInvert& p, std::size_t k, const EigenOptio
   return r;
 }
 
-EigenResult solve_prepared(const ShiftInvert& p, std::size_t k, const EigenOptions& opt, std::size_t b, unsigned seed) {
+EigenResult solve_prepared(const ShiftInvert& p, std::size_t k, const EigenOptions& opt, std::size_t b, unsigned seed,
+                           const Eigen::MatrixXcd& locked = Eigen::MatrixXcd()) {
   if (!p.llt) return dense_solve(*p.h, k, p.base);
-  return lanczos_lowest(p, k, opt, std::min<std::size_t>(b, p.h->rows()), seed);
+  const std::size_t room = static_cast<std::size_t>(p.h->rows() - locked.cols());
+  return lanczos_lowest(p, std::min(k, room), opt, std::min<std::size_t>(b, room), seed, locked);
+}
+
+// The pairs of `known` and `fresh` (found in the complement of known's vectors) together: the
+// lowest k, a cut cluster completed, and the first value after them.
+EigenResult merge_deflated(const EigenResult& known, const EigenResult& fresh, std::size_t k) {
+  const Eigen::Index a = known.values.size(), c = a + fresh.values.size();
+  std::vector<Eigen::Index> order(c);
+  for (Eigen::Index i = 0; i < c; ++i) order[i] = i;
+  auto value = [&](Eigen::Index i) { return i < a ? known.values[i] : fresh.values[i - a]; };
+  std::stable_sort(order.begin(), order.end(), [&](Eigen::Index x, Eigen::Index y) { return value(x) < value(y); });
+  Eigen::VectorXd sorted(c);
+  for (Eigen::Index i = 0; i < c; ++i) sorted[i] = value(order[i]);
+  const std::size_t kk = extend_cluster(sorted, std::min<std::size_t>(k, c), fresh.cluster_tolerance);
+  EigenResult r = fresh;
+  r.values.resize(kk);
+  r.residuals.resize(kk);
+  r.vectors.resize(known.vectors.rows(), kk);
+  for (std::size_t i = 0; i < kk; ++i) {
+    const Eigen::Index j = order[i];
+    r.values[i] = value(j);
+    r.residuals[i] = j < a ? known.residuals[j] : fresh.residuals[j - a];
+    r.vectors.col(i) = j < a ? known.vectors.col(j) : fresh.vectors.col(j - a);
+  }
+  r.next_value = std::min(fresh.next_value, kk < static_cast<std::size_t>(c) ? sorted[kk] : std::numeric_limits<double>::infinity());
+  if (r.next_value - r.values[kk - 1] <= r.cluster_tolerance) {
+    // The fresh run's next value continues the last cluster: its end is not known yet.
+    r.status = SolverStatus::InertiaMismatch;
+    r.message += "; the cluster at the end continues past the values found";
+  }
+  return r;
 }
 
 }  // namespace
@@ -390,16 +445,28 @@ EigenResult lowest_eigenpairs(const SparseHermitian& h, std::size_t k, const Eig
   ShiftInvert p;
   prepare(p, h, opt, opt.tolerance * norm, opt.cluster_tolerance * norm);
   if (p.failed) return p.base;
-  std::size_t b = std::max<std::size_t>(opt.block_size, 1);
-  EigenResult r;
-  for (int attempt = 0; attempt < std::max(1, opt.attempts); ++attempt) {
-    r = solve_prepared(p, k, opt, b, opt.seed + 7919u * attempt);
-    if (r.status != SolverStatus::Converged || !p.llt) return r;
+  const std::size_t b = std::max<std::size_t>(opt.block_size, 1);
+  EigenResult r = solve_prepared(p, k, opt, b, opt.seed);
+  if (r.status != SolverStatus::Converged || !p.llt) return r;
+  certify_inertia(h, r);
+  for (int attempt = 1; attempt < std::max(1, opt.attempts) && r.status == SolverStatus::InertiaMismatch; ++attempt) {
+    // Sylvester says partners were missed below the gap. The pairs found are converged
+    // eigenpairs: lock them and look for the rest in their orthogonal complement, where the
+    // missed partners are now the lowest (a fresh start with a wider block would have to find
+    // every partner at once again).
+    const EigenResult known = r;
+    const std::size_t room = n - static_cast<std::size_t>(known.values.size());
+    if (room == 0) break;
+    EigenResult fresh = solve_prepared(p, k, opt, b, opt.seed + 7919u * attempt, known.vectors);
+    if (fresh.status != SolverStatus::Converged) return fresh;
+    r = merge_deflated(known, fresh, k);
+    if (r.status == SolverStatus::InertiaMismatch) continue;
+    r.message = "shift-invert block Lanczos, block " + std::to_string(b) + ", " + std::to_string(attempt) +
+                " deflated restart(s) after a Sylvester count above the pairs found";
     certify_inertia(h, r);
-    if (r.status == SolverStatus::Converged) return r;
-    b *= 2;
   }
-  r.message += "; Sylvester count still disagrees after " + std::to_string(opt.attempts) + " attempts";
+  if (r.status == SolverStatus::InertiaMismatch)
+    r.message += "; Sylvester count still disagrees after " + std::to_string(opt.attempts) + " attempts";
   return r;
 }
 

@@ -10,8 +10,8 @@ namespace {
 
 // A sparse Hermitian matrix with exact degeneracies: copies of a few random 3x3 Hermitian blocks
 // (each copy repeats the block's eigenvalues), scattered by a random permutation.
-SparseHermitian planted(std::size_t blocks, std::size_t distinct, Eigen::VectorXd& all_values) {
-  std::mt19937_64& g = test::rng();
+SparseHermitian planted(std::size_t blocks, std::size_t distinct, Eigen::VectorXd& all_values,
+                        std::mt19937_64& g = test::rng()) {
   std::normal_distribution<double> gauss;
   std::vector<Eigen::Matrix3cd> kinds;
   for (std::size_t d = 0; d < distinct; ++d) {
@@ -60,6 +60,33 @@ TEST_CASE("the sparse solver finds every partner of planted degenerate multiplet
   CHECK(r.inertia_count == 20);
   // Orthonormal vectors.
   CHECK((r.vectors.adjoint() * r.vectors - Eigen::MatrixXcd::Identity(20, 20)).cwiseAbs().maxCoeff() < 1e-10);
+}
+
+TEST_CASE("a run that misses partners is caught by Sylvester and completed by a deflated restart", "[eigensolver]") {
+  // 20-fold eigenvalues and a block of 8: now and then the first run returns only 16 of the
+  // lowest 20 (it depends on the matrix). Over fixed seeds, some runs must take the restart path,
+  // and every run must end with the whole cluster, certified. (Seeds 0, 2, 5-8 and 11 restart.)
+  int restarted = 0;
+  for (unsigned seed = 0; seed < 12; ++seed) {
+    std::mt19937_64 g(seed);
+    Eigen::VectorXd exact;
+    SparseHermitian h = planted(200, 10, exact, g);
+    EigenResult r = lowest_eigenpairs(h, 7);
+    INFO("seed " << seed << ": " << r.message);
+    REQUIRE(r.status == SolverStatus::Converged);
+    REQUIRE(r.values.size() == 20);
+    CHECK(r.inertia_count == 20);
+    CHECK(std::abs(r.values[19] - exact[19]) <= 10 * r.residual_tolerance);
+    CHECK(r.residuals.maxCoeff() <= r.residual_tolerance);
+    if (r.message.find("deflated restart") == std::string::npos) continue;
+    ++restarted;
+    CHECK((r.vectors.adjoint() * r.vectors - Eigen::MatrixXcd::Identity(20, 20)).cwiseAbs().maxCoeff() < 1e-10);
+    // Without the restart the mismatch is reported, never hidden.
+    EigenOptions once;
+    once.attempts = 1;
+    CHECK(lowest_eigenpairs(h, 7, once).status == SolverStatus::InertiaMismatch);
+  }
+  CHECK(restarted > 0);
 }
 
 TEST_CASE("mixed multiplicities: lowest 30 of a planted spectrum agree with the dense solution", "[eigensolver]") {
