@@ -31,6 +31,7 @@ int main(int argc, char** argv) {
   std::string work = argc > 1 ? argv[1] : "table3";
   // --threads T: cores to use (default: all), to show how much of the ratio is parallelism.
   SpectrumOptions options;
+  options.keep_vectors = false;  // as the peer, which overwrites each M's eigenvectors with the next
   if (argc == 4 && std::string(argv[2]) == "--threads") options.eigen.threads = static_cast<unsigned>(std::stoul(argv[3]));
   else if (argc != 1 && argc != 2) {
     std::fprintf(stderr, "usage: bench_spectrum table3|nd80 [--threads T]\n");

@@ -91,7 +91,10 @@ int make_tables(const cli::Args& a) {
   long mmax = cli::integer(a, "--Mmax", 0, 1000, 12, false);
   std::vector<long> table_three_M;
   for (long M = 0; M <= kTableThreeMmax; ++M) table_three_M.push_back(M);
-  std::vector<SpectrumResult> columns = lowest_manifolds_for_each(kTableThreeNd, table_three_M, kTableThreeManifolds);
+  SpectrumOptions table_options;
+  table_options.keep_vectors = false;
+  std::vector<SpectrumResult> columns =
+      lowest_manifolds_for_each(kTableThreeNd, table_three_M, kTableThreeManifolds, table_options);
   for (const SpectrumResult& c : columns)
     if (c.solver.status != SolverStatus::Converged)
       throw std::runtime_error("Table III: the solver did not converge at M = " + std::to_string(c.M));
@@ -310,6 +313,7 @@ int spectrum_command(const cli::Args& a) {
   if (a.flags.count("--onsite")) options.kind = HamiltonianKind::Onsite;
   options.method = method == "full" ? SolverMethod::Full : SolverMethod::Sectors;
   options.eigen.max_basis = static_cast<std::size_t>(cli::integer(a, "--max-basis", 4, 100000, 0, false));
+  options.keep_vectors = false;  // the reports print energies, labels, traces and residuals
   check_spectrum_request(nd, static_cast<std::size_t>(count), options);
   if (nd >= 40)
     std::cerr << "spectrum: N_d = " << nd << ", " << cube_site_count(nd) << " sites: factorizing and iterating\n";

@@ -353,6 +353,7 @@ SpectrumResult lowest_manifolds(int nd, long M, std::size_t count, const Spectru
       man.near_degenerate = nearest < options.near_degenerate * std::max(1.0, std::abs(man.energy));
       out.manifolds.push_back(man);
     }
+    if (!options.keep_vectors) out.solver.vectors = Eigen::MatrixXcd();
     return out;
   }
 }

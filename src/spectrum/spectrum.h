@@ -34,9 +34,11 @@ enum class SolverMethod { Sectors, Full };
 
 struct SpectrumOptions {
   HamiltonianKind kind = HamiltonianKind::Continuum;
-  SolverMethod method = SolverMethod::Sectors;  // per C4 sector (default) or the full matrix
+  SolverMethod method = SolverMethod::Sectors;  // per symmetry sector (default) or the full matrix
   EigenOptions eigen;                            // tolerances and block size of the Lanczos runs
   double near_degenerate = 1e-3;                 // relative gap below which neighbours are flagged
+  bool keep_vectors = true;                      // false: drop solver.vectors once the labels are made
+                                                 // (tables of many M need only energies and labels)
 };
 
 struct Manifold {

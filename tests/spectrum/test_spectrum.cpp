@@ -173,6 +173,14 @@ TEST_CASE("lowest_manifolds_for_each gives exactly what separate calls give", "[
     }
   }
   CHECK_THROWS_AS(lowest_manifolds_for_each(1, Ms, 5), std::invalid_argument);
+  // Dropping the eigenvectors after labelling changes nothing else.
+  SpectrumOptions light;
+  light.keep_vectors = false;
+  SpectrumResult lean = lowest_manifolds(9, 3, 5, light), full = lowest_manifolds(9, 3, 5);
+  CHECK(lean.solver.vectors.size() == 0);
+  CHECK(full.solver.vectors.cols() == full.solver.values.size());
+  REQUIRE(lean.manifolds.size() == full.manifolds.size());
+  for (std::size_t k = 0; k < lean.manifolds.size(); ++k) CHECK(lean.manifolds[k].label == full.manifolds[k].label);
 }
 
 TEST_CASE("lowest_manifolds refuses bad requests before allocating", "[spectrum]") {
