@@ -362,7 +362,12 @@ std::vector<SpectrumResult> lowest_manifolds_for_each(int nd, const std::vector<
                                                       const SpectrumOptions& options) {
   check_spectrum_request(nd, count, options);
   std::vector<SpectrumResult> out(Ms.size());
-  const unsigned cores = options.eigen.threads ? options.eigen.threads : std::max(1u, std::thread::hardware_concurrency());
+  unsigned cores = options.eigen.threads ? options.eigen.threads : std::max(1u, std::thread::hardware_concurrency());
+  // Problems solved at once each need their own memory: no more at once than fit (one always does,
+  // by the check above).
+  const double need = estimated_solver_bytes(cube_site_count(nd), 4 * count, options.eigen);
+  const double have = available_memory_bytes();
+  if (have > 0 && need > 0) cores = static_cast<unsigned>(std::max(1.0, std::min<double>(cores, std::floor(0.8 * have / need))));
   SpectrumOptions each = options;
   // Whole problems per core keep every core busy through the serial parts (operators, sectors,
   // labels) too; with fewer problems than cores the spare cores go to the sectors.

@@ -95,8 +95,9 @@ std::vector<Sector> symmetry_sectors(const GaugeField& f, const std::vector<Gaug
 /// a problem that would not fit in memory (estimated before allocating anything large).
 SpectrumResult lowest_manifolds(int nd, long M, std::size_t count, const SpectrumOptions& options = {});
 /// lowest_manifolds for each M in Ms at one N_d (a table such as the paper's Table III), the M
-/// values solved concurrently, one per core, each on one thread; results in the order of Ms and
-/// identical to separate lowest_manifolds calls. All requests are checked before any is solved.
+/// values solved concurrently, one per core (fewer if that many would not fit in memory), each on
+/// one thread; results in the order of Ms and identical to separate lowest_manifolds calls. All
+/// requests are checked before any is solved.
 std::vector<SpectrumResult> lowest_manifolds_for_each(int nd, const std::vector<long>& Ms, std::size_t count,
                                                       const SpectrumOptions& options = {});
 /// The argument and memory checks of lowest_manifolds alone (throws std::invalid_argument).
