@@ -29,4 +29,5 @@ target_include_directories(cubemono_parallel INTERFACE ${CMAKE_CURRENT_SOURCE_DI
 target_link_libraries(cubemono_parallel INTERFACE Threads::Threads)
 cubemono_module(eigensolver SOURCES eigensolver/eigensolver.cpp DEPS Eigen3::Eigen cubemono::parallel)
 cubemono_module(spectrum SOURCES spectrum/spectrum.cpp spectrum/spectrum_report.cpp DEPS nlohmann_json::nlohmann_json cubemono::branching cubemono::eigensolver cubemono::gauge_rotation cubemono::hamiltonian cubemono::character_table)
+cubemono_module(projection SOURCES projection/projection.cpp DEPS cubemono::spectrum PkgConfig::MPFR)
 cubemono_module(latex SOURCES latex/latex.cpp DEPS cubemono::branching cubemono::spectrum)

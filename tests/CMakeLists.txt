@@ -35,3 +35,4 @@ cubemono_test(gauge_rotation SOURCES gauge_rotation/test_gauge_rotation.cpp DEPS
 cubemono_test(hamiltonian SOURCES hamiltonian/test_hamiltonian.cpp DEPS cubemono::hamiltonian)
 cubemono_test(eigensolver SOURCES eigensolver/test_eigensolver.cpp DEPS cubemono::eigensolver)
 cubemono_test(spectrum SOURCES spectrum/test_spectrum.cpp DEPS cubemono::spectrum)
+cubemono_test(projection SOURCES projection/test_projection.cpp DEPS cubemono::projection)

@@ -9,6 +9,7 @@
 #include "branching/branching.h"
 #include "gauge_rotation/gauge_rotation.h"
 #include "lattice_export/lattice_export.h"
+#include "projection/projection.h"
 #include "spectrum/spectrum_report.h"
 #include "certificate/certificate.h"
 #include "cli.h"
@@ -288,16 +289,22 @@ int spectrum_command(const cli::Args& a) {
   if (a.help) {
     std::cout << "usage: cubemono spectrum --M m --Nd n --manifolds k [--hofstadter | --onsite]\n"
                  "                         [--format text|json|csv] [--method sectors|full] [--max-basis B]\n"
+                 "                         [--cross-check BITS]\n"
                  "The k lowest manifolds of H = (N_d-1)^2 (D - A_U) (or the Hofstadter hopping -A_U, or D - A_U\n"
                  "with --onsite), each with its energy, degeneracy, irrep label of O (m even) or 2O (m odd) from\n"
                  "the traces of the gauge-modified rotations, the bound on those traces, and the residuals.\n"
                  "A manifold whose traces do not decompose into non-negative integers within the bound is\n"
                  "reported as unresolved with its traces. --method full solves the whole matrix instead of the C4\n"
                  "sectors; --max-basis caps the Lanczos basis (memory) per solve.\n"
+                 "--cross-check BITS (64..4096) refines every manifold in MPFR at that precision (subspace\n"
+                 "inverse iteration, mixed-precision solves) and labels it again there, with its bound, the\n"
+                 "energy to 30 digits and the spread of its eigenvalues (about 2^-BITS for a true degeneracy);\n"
+                 "it takes seconds per manifold at N_d = 18 (progress on stderr).\n"
                  "0 <= m <= "
               << kMaxLatticeM << ", 2 <= n <= " << kMaxNd
               << ".\n"
-                 "Exit status: 0 converged, 1 the solver did not converge (residuals reached are printed), 2 bad\n"
+                 "Exit status: 0 converged (and every cross-checked label agrees), 1 the solver did not converge\n"
+                 "(residuals reached are printed) or a cross-check disagrees, 2 bad\n"
                  "input (including a problem too large for the available memory).\n";
     return 0;
   }
@@ -313,18 +320,43 @@ int spectrum_command(const cli::Args& a) {
   if (a.flags.count("--onsite")) options.kind = HamiltonianKind::Onsite;
   options.method = method == "full" ? SolverMethod::Full : SolverMethod::Sectors;
   options.eigen.max_basis = static_cast<std::size_t>(cli::integer(a, "--max-basis", 4, 100000, 0, false));
-  options.keep_vectors = false;  // the reports print energies, labels, traces and residuals
+  const int bits = static_cast<int>(cli::integer(a, "--cross-check", 64, 4096, 0, false));
+  // The reports print energies, labels, traces and residuals; only the cross-check reads vectors.
+  options.keep_vectors = bits > 0;
   check_spectrum_request(nd, static_cast<std::size_t>(count), options);
   if (nd >= 40)
     std::cerr << "spectrum: N_d = " << nd << ", " << cube_site_count(nd) << " sites: factorizing and iterating\n";
   SpectrumResult s = lowest_manifolds(nd, M, static_cast<std::size_t>(count), options);
-  if (format == "json") std::cout << json_spectrum(s).dump(1) << "\n";
-  else if (format == "csv") std::cout << csv_spectrum(s);
-  else std::cout << text_spectrum(s);
+  std::vector<CrossCheck> checks;
+  if (bits > 0 && s.solver.status == SolverStatus::Converged) {
+    auto lattice = std::make_shared<const CubeLattice>(cube_lattice(nd));
+    GaugeField f = gauge_field(lattice, Rational(M));
+    CrossCheckOptions cc;
+    cc.bits = bits;
+    checks = cross_check_labels(s, f, gauge_rotations(f), options.kind, cc, [](std::size_t done, std::size_t total) {
+      std::cerr << "spectrum: cross-check " << done << "/" << total << " manifolds\n";
+    });
+  }
+  if (format == "json") {
+    nlohmann::ordered_json j = json_spectrum(s);
+    if (!checks.empty()) j["cross_check"] = json_cross_check(checks, bits);
+    std::cout << j.dump(1) << "\n";
+  } else if (format == "csv") {
+    std::cout << (checks.empty() ? csv_spectrum(s) : csv_with_cross_check(s, checks));
+  } else {
+    std::cout << text_spectrum(s);
+    if (!checks.empty()) std::cout << text_cross_check(s, checks, bits);
+  }
   if (s.solver.status != SolverStatus::Converged) {
     std::cerr << "spectrum: " << solver_status_name(s.solver.status) << ": " << s.solver.message << "\n";
     return 1;
   }
+  for (std::size_t i = 0; i < checks.size(); ++i)
+    if (!checks[i].agrees) {
+      std::cerr << "spectrum: manifold " << i + 1 << ": the cross-check gives " << checks[i].label << ", double precision "
+                << s.manifolds[i].label << (checks[i].note.empty() ? "" : " (" + checks[i].note + ")") << "\n";
+      return 1;
+    }
   return 0;
 }
 
@@ -347,7 +379,7 @@ int main(int argc, char** argv) {
     if (cmd == "dirac") return dirac_command(cli::parse(argc, argv, 2, {"--Nd", "--format"}, {}));
     if (cmd == "lattice") return lattice_command(cli::parse(argc, argv, 2, {"--Nd", "--M", "--export", "--sites"}, {}));
     if (cmd == "spectrum")
-      return spectrum_command(cli::parse(argc, argv, 2, {"--M", "--Nd", "--manifolds", "--format", "--method", "--max-basis"},
+      return spectrum_command(cli::parse(argc, argv, 2, {"--M", "--Nd", "--manifolds", "--format", "--method", "--max-basis", "--cross-check"},
                                          {"--hofstadter", "--onsite"}));
     throw cli::UsageError("unknown command '" + cmd + "'");
   });

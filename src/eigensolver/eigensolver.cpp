@@ -608,12 +608,18 @@ SectorResult lowest_eigenpairs_in_sectors(const SparseHermitian& h, const std::v
     merged.block_size = *std::max_element(block.begin(), block.end());
     merged.iterations = 0;
     for (const EigenResult& r : out.per_sector) merged.iterations += r.iterations;
-    std::size_t solved_sectors = 0;
-    for (const Sector& sec : sectors) solved_sectors += sec.mirror_of < 0 && sec.basis.cols() > 0 ? 1 : 0;
+    std::size_t solved_sectors = 0, dense_sectors = 0;
+    for (std::size_t s = 0; s < S; ++s)
+      if (sectors[s].mirror_of < 0 && sectors[s].basis.cols() > 0) {
+        ++solved_sectors;
+        dense_sectors += prepared[s].llt ? 0 : 1;
+      }
     merged.message = "per symmetry sector (" + std::to_string(S) + " sectors, " + std::to_string(solved_sectors) +
                      " solved, the others their mirror images), shift-invert block Lanczos, block " +
                      std::to_string(merged.block_size) + ", " + std::to_string(merged.iterations) +
-                     " block iterations in all; Sylvester counts agree in every sector";
+                     " block iterations in all" +
+                     (dense_sectors ? " (" + std::to_string(dense_sectors) + " small sectors solved densely)" : "") +
+                     "; Sylvester counts agree in every sector";
     return out;
   }
   merged.status = SolverStatus::NotConverged;

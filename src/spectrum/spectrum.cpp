@@ -1,6 +1,7 @@
 #include "spectrum/spectrum.h"
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <stdexcept>
 
@@ -257,42 +258,59 @@ Manifold label_with(const GaugeField& f, const std::vector<ClassAction>& actions
   // Rounding in the inner products: about d N eps per trace.
   const double rounding = d * static_cast<double>(basis.rows()) * 1e-15;
   m.label_error_bound = 2.0 * d * sin_theta + rounding;
-  bool resolved = m.label_error_bound < 0.5;
-  long dimension = 0;
-  std::vector<long> mult;
+  std::vector<long> nearest;
+  std::vector<double> distance;
   for (std::size_t i = 0; i < t.irr.size(); ++i) {
     std::complex<double> s = 0;
     for (std::size_t c = 0; c < m.traces.size(); ++c)
       s += static_cast<double>(t.class_sizes[c]) * t.irr[i][c].to_double() * m.traces[c];
     s /= static_cast<double>(t.order);
-    long rounded = std::lround(s.real());
-    double off = std::abs(s - std::complex<double>(static_cast<double>(rounded), 0.0));
-    // The exact n_Gamma is an integer within the bound of the computed one: accept only if the
-    // computed value is that close to an integer (10^-10 absorbs the rounding of the sum itself).
-    if (off > m.label_error_bound + 1e-10 || rounded < 0) resolved = false;
-    if (rounded > 0 && t.is_spinorial(i) != (M % 2 != 0)) {
-      resolved = false;
-      m.note = "an irrep of the wrong parity appears";
-    }
-    mult.push_back(rounded);
-    dimension += rounded * t.dimension(i);
+    nearest.push_back(std::lround(s.real()));
+    distance.push_back(std::abs(s - std::complex<double>(static_cast<double>(nearest.back()), 0.0)));
   }
-  if (resolved && dimension != static_cast<long>(m.degeneracy)) {
-    resolved = false;
-    m.note = "multiplicities do not add up to the degeneracy";
-  }
-  if (!resolved) {
-    m.label = "unresolved";
-    if (m.note.empty())
-      m.note = "traces do not decompose into non-negative integers within the bound " + std::to_string(m.label_error_bound);
-    return m;
-  }
-  m.multiplicity = mult;
-  m.label = decomposition_text(Branching{M, t.group, mult}, "+", [](const std::string& name) { return name; });
+  // 10^-10 absorbs the rounding of the sum itself.
+  LabelDecision decision = decide_label(M, nearest, distance, m.label_error_bound, 1e-10, m.degeneracy);
+  m.label = decision.label;
+  m.multiplicity = decision.multiplicity;
+  m.note = decision.note;
   return m;
 }
 
 }  // namespace
+
+LabelDecision decide_label(long M, const std::vector<long>& nearest, const std::vector<double>& distance, double bound,
+                           double slack, std::size_t degeneracy) {
+  const CharacterTable& t = cached_character_table(group_for_monopole(M));
+  LabelDecision out;
+  bool resolved = bound < 0.5;
+  long dimension = 0;
+  for (std::size_t i = 0; i < t.irr.size(); ++i) {
+    // The exact n_Gamma is an integer within the bound of the computed one: accept only if the
+    // computed value is that close to an integer.
+    if (distance[i] > bound + slack || nearest[i] < 0) resolved = false;
+    if (nearest[i] > 0 && t.is_spinorial(i) != (M % 2 != 0)) {
+      resolved = false;
+      out.note = "an irrep of the wrong parity appears";
+    }
+    dimension += nearest[i] * t.dimension(i);
+  }
+  if (resolved && dimension != static_cast<long>(degeneracy)) {
+    resolved = false;
+    out.note = "multiplicities do not add up to the degeneracy";
+  }
+  if (!resolved) {
+    out.label = "unresolved";
+    if (out.note.empty()) {
+      char text[96];
+      std::snprintf(text, sizeof text, "traces do not decompose into non-negative integers within the bound %.3g", bound);
+      out.note = text;
+    }
+    return out;
+  }
+  out.multiplicity = nearest;
+  out.label = decomposition_text(Branching{M, t.group, nearest}, "+", [](const std::string& name) { return name; });
+  return out;
+}
 
 void check_spectrum_request(int nd, std::size_t count, const SpectrumOptions& options) {
   if (count == 0) throw std::invalid_argument("lowest_manifolds: ask for at least one manifold");

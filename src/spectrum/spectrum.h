@@ -103,6 +103,19 @@ std::vector<SpectrumResult> lowest_manifolds_for_each(int nd, const std::vector<
 /// The argument and memory checks of lowest_manifolds alone (throws std::invalid_argument).
 void check_spectrum_request(int nd, std::size_t count, const SpectrumOptions& options = {});
 
+/// The labelling rule, shared by the double-precision labels and the MPFR cross-check: given per
+/// irrep of the group of M the integer nearest the computed n_Gamma and the distance to it, the
+/// label is accepted only if the bound is below 1/2, every distance is within bound + slack (slack:
+/// the rounding of the sum itself), no integer is negative, the irreps have the parity of M and
+/// their dimensions add up to `degeneracy`; otherwise it is "unresolved" with a note saying why.
+struct LabelDecision {
+  std::string label;               // "T1", "E+T2", ... or "unresolved"
+  std::vector<long> multiplicity;  // per irrep (empty if unresolved)
+  std::string note;                // why unresolved
+};
+LabelDecision decide_label(long M, const std::vector<long>& nearest, const std::vector<double>& distance, double bound,
+                           double slack, std::size_t degeneracy);
+
 /// Labels one manifold given its orthonormal basis and its neighbours' distances.
 Manifold label_manifold(const GaugeField& f, const std::vector<GaugeRotation>& ops, const Eigen::MatrixXcd& basis,
                         const Eigen::VectorXd& values, const Eigen::VectorXd& residuals, double gap_below,

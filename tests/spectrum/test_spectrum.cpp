@@ -204,3 +204,23 @@ TEST_CASE("spectrum converges and labels every manifold across N_d in 2..80 and 
     if (nd > 2) CHECK(s.manifolds.size() == 6);
   }
 }
+
+TEST_CASE("decide_label: the rule shared by the double and the MPFR labels", "[spectrum]") {
+  // O irreps in table order: A1, A2, E, T1, T2.
+  const std::vector<long> e_t2 = {0, 0, 1, 0, 1};
+  const std::vector<double> close(5, 1e-12);
+  LabelDecision ok = decide_label(4, e_t2, close, 1e-9, 0.0, 5);
+  CHECK(ok.label == "E+T2");
+  CHECK(ok.multiplicity == e_t2);
+  CHECK(ok.note.empty());
+  std::vector<double> one_off = close;
+  one_off[2] = 1e-3;
+  CHECK(decide_label(4, e_t2, one_off, 1e-9, 0.0, 5).label == "unresolved");
+  CHECK(decide_label(4, e_t2, close, 0.5, 0.0, 5).label == "unresolved");  // the bound cannot decide
+  CHECK(decide_label(4, e_t2, close, 1e-9, 0.0, 6).note == "multiplicities do not add up to the degeneracy");
+  CHECK(decide_label(4, {0, 0, -1, 0, 2}, close, 1e-9, 0.0, 4).label == "unresolved");
+  // 2O irreps: A1, A2, E, T1, T2, G1, G2, H. An odd M admits only G1, G2, H.
+  const std::vector<double> close8(8, 1e-12);
+  CHECK(decide_label(5, {0, 0, 0, 0, 0, 0, 1, 1}, close8, 1e-9, 0.0, 6).label == "G2+H");
+  CHECK(decide_label(5, {1, 0, 0, 0, 0, 0, 0, 1}, close8, 1e-9, 0.0, 5).note == "an irrep of the wrong parity appears");
+}

@@ -231,6 +231,22 @@ TEST_CASE("spectrum: text, JSON and CSV with labels and traces", "[tools]") {
   CHECK(run("cubemono spectrum --M 24 --Nd 10 --manifolds 2 --hofstadter").status == 0);
 }
 
+TEST_CASE("spectrum --cross-check: MPFR labels next to the double ones, in every format", "[tools]") {
+  Result r = run("cubemono spectrum --M 3 --Nd 6 --manifolds 3 --cross-check 128");
+  CHECK(r.status == 0);
+  CHECK(r.out.find("high-precision cross-check (MPFR, 128 bits") != std::string::npos);
+  CHECK(r.out.find("DISAGREES") == std::string::npos);
+  CHECK(r.err.find("cross-check 3/3 manifolds") != std::string::npos);
+  auto j = nlohmann::json::parse(run("cubemono spectrum --M 3 --Nd 6 --manifolds 2 --cross-check 96 --format json").out);
+  REQUIRE(j["cross_check"]["manifolds"].size() == 2);
+  CHECK(j["cross_check"]["bits"] == 96);
+  CHECK(j["cross_check"]["manifolds"][0]["label"] == j["manifolds"][0]["label"]);
+  CHECK(j["cross_check"]["manifolds"][0]["agrees"] == true);
+  Result csv = run("cubemono spectrum --M 3 --Nd 6 --manifolds 2 --cross-check 96 --format csv");
+  CHECK(csv.out.find(",hp_label,hp_bound,hp_energy,hp_spread,hp_agrees\n") != std::string::npos);
+  expect_usage_error("cubemono spectrum --M 3 --Nd 6 --manifolds 2 --cross-check 32", "32");
+}
+
 TEST_CASE("spectrum: non-convergence exits 1 and prints the residuals reached", "[tools]") {
   Result r = run("cubemono spectrum --M 3 --Nd 24 --manifolds 3 --max-basis 6");
   CHECK(r.status == 1);
