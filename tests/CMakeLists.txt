@@ -36,3 +36,4 @@ cubemono_test(hamiltonian SOURCES hamiltonian/test_hamiltonian.cpp DEPS cubemono
 cubemono_test(eigensolver SOURCES eigensolver/test_eigensolver.cpp DEPS cubemono::eigensolver)
 cubemono_test(spectrum SOURCES spectrum/test_spectrum.cpp DEPS cubemono::spectrum)
 cubemono_test(projection SOURCES projection/test_projection.cpp DEPS cubemono::projection)
+cubemono_test(oracle SOURCES oracle/test_oracle.cpp DEPS cubemono::oracle)

@@ -1,5 +1,9 @@
 // cubemono: the toolkit's command-line front end. Each subcommand parses its options and calls
 // the library; nothing here computes.
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -9,6 +13,7 @@
 #include "branching/branching.h"
 #include "gauge_rotation/gauge_rotation.h"
 #include "lattice_export/lattice_export.h"
+#include "oracle/oracle.h"
 #include "projection/projection.h"
 #include "spectrum/spectrum_report.h"
 #include "certificate/certificate.h"
@@ -34,7 +39,9 @@ const char* kUsage =
     "  dirac --Nd n [--format text|json]                    the allowed B, derived on the lattice\n"
     "  lattice --Nd n --M m (--export DIR | --sites csv|json) export H, phases, sites, operators\n"
     "  spectrum --M m --Nd n --manifolds k [--hofstadter|--onsite] [--format text|json|csv]\n"
-    "                                                       lowest manifolds with irrep labels\n";
+    "           [--cross-check BITS]                        lowest manifolds with irrep labels\n"
+    "  oracle --M m --Nd n --eigenvalues FILE [--hofstadter|--onsite] [--tolerance T] [--format text|json]\n"
+    "                                                       check another solver's eigenvalues\n";
 
 // lattice-check and the sweep run the full group law (48^2 operator products): quadratic in
 // the work per site, so they stop at a smaller N_d than the lattice itself.
@@ -360,6 +367,74 @@ int spectrum_command(const cli::Args& a) {
   return 0;
 }
 
+// Numbers separated by blanks, commas or newlines; '#' starts a comment.
+std::vector<double> read_eigenvalues(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw cli::UsageError("cannot read eigenvalue file '" + path + "'");
+  std::vector<double> values;
+  std::string line;
+  for (int number = 1; std::getline(in, line); ++number) {
+    line = line.substr(0, line.find('#'));
+    std::replace(line.begin(), line.end(), ',', ' ');
+    std::istringstream words(line);
+    for (std::string word; words >> word;) {
+      char* end = nullptr;
+      errno = 0;
+      double v = std::strtod(word.c_str(), &end);
+      if (end == word.c_str() || *end != '\0' || errno == ERANGE || !std::isfinite(v))
+        throw cli::UsageError(path + ":" + std::to_string(number) + ": '" + word + "' is not a number");
+      values.push_back(v);
+    }
+  }
+  if (values.empty()) throw cli::UsageError("'" + path + "' holds no eigenvalues");
+  return values;
+}
+
+int oracle_command(const cli::Args& a) {
+  if (a.help) {
+    std::cout << "usage: cubemono oracle --M m --Nd n --eigenvalues FILE [--hofstadter | --onsite] [--tolerance T]\n"
+                 "                       [--format text|json]\n"
+                 "Checks the lowest eigenvalues another solver found for the same lattice Hamiltonian (FILE: numbers\n"
+                 "separated by blanks, commas or newlines, '#' comments) against cubemono's certified spectrum:\n"
+                 "each value is matched to the nearest manifold within T (default 1e-8 ||H||), and every manifold\n"
+                 "up to the largest value must be complete. Reports partners missing, ghost copies (extra),\n"
+                 "a multiplet cut by the list's end, and values that match no eigenvalue.\n"
+                 "Exit status: 0 consistent, 1 inconsistent, 2 bad input (including an ambiguous tolerance).\n";
+    return 0;
+  }
+  long M = cli::integer(a, "--M", 0, kMaxLatticeM, 0, true);
+  int nd = static_cast<int>(cli::integer(a, "--Nd", 2, kMaxNd, 0, true));
+  std::string format = cli::choice(a, "--format", {"text", "json"}, "text");
+  if (!a.values.count("--eigenvalues")) throw cli::UsageError("--eigenvalues FILE is required");
+  if (a.flags.count("--hofstadter") && a.flags.count("--onsite"))
+    throw cli::UsageError("--hofstadter and --onsite exclude each other");
+  HamiltonianKind kind = a.flags.count("--hofstadter") ? HamiltonianKind::Hofstadter
+                         : a.flags.count("--onsite")   ? HamiltonianKind::Onsite
+                                                       : HamiltonianKind::Continuum;
+  double tolerance = 0;
+  if (a.values.count("--tolerance")) {
+    const std::string& text = a.values.at("--tolerance");
+    char* end = nullptr;
+    tolerance = std::strtod(text.c_str(), &end);
+    if (end == text.c_str() || *end != '\0' || !(tolerance > 0) || !std::isfinite(tolerance))
+      throw cli::UsageError("--tolerance must be a positive number, got '" + text + "'");
+  }
+  std::vector<double> values = read_eigenvalues(a.values.at("--eigenvalues"));
+  OracleReport r = compare_with_spectrum(values, nd, M, kind, tolerance);
+  if (format == "json") {
+    nlohmann::ordered_json j = json_oracle(r);
+    j["M"] = M;
+    j["Nd"] = nd;
+    j["hamiltonian"] = hamiltonian_kind_name(kind);
+    std::cout << j.dump(1) << "\n";
+  } else {
+    std::cout << "oracle: " << values.size() << " eigenvalues against cubemono's certified spectrum (N_d = " << nd
+              << ", M = " << M << ", " << hamiltonian_kind_name(kind) << ")\n"
+              << text_oracle(r);
+  }
+  return r.consistent ? 0 : 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -381,6 +456,9 @@ int main(int argc, char** argv) {
     if (cmd == "spectrum")
       return spectrum_command(cli::parse(argc, argv, 2, {"--M", "--Nd", "--manifolds", "--format", "--method", "--max-basis", "--cross-check"},
                                          {"--hofstadter", "--onsite"}));
+    if (cmd == "oracle")
+      return oracle_command(cli::parse(argc, argv, 2, {"--M", "--Nd", "--eigenvalues", "--tolerance", "--format"},
+                                       {"--hofstadter", "--onsite"}));
     throw cli::UsageError("unknown command '" + cmd + "'");
   });
 }

@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <fstream>
+#include <iomanip>
 #include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -245,6 +246,36 @@ TEST_CASE("spectrum --cross-check: MPFR labels next to the double ones, in every
   Result csv = run("cubemono spectrum --M 3 --Nd 6 --manifolds 2 --cross-check 96 --format csv");
   CHECK(csv.out.find(",hp_label,hp_bound,hp_energy,hp_spread,hp_agrees\n") != std::string::npos);
   expect_usage_error("cubemono spectrum --M 3 --Nd 6 --manifolds 2 --cross-check 32", "32");
+}
+
+TEST_CASE("oracle: another solver's eigenvalues from a file, with exit status 0 or 1", "[tools]") {
+  auto j = nlohmann::json::parse(run("cubemono spectrum --M 2 --Nd 9 --manifolds 4 --format json").out);
+  std::vector<double> values;
+  for (const auto& m : j["manifolds"])
+    for (const auto& v : m["eigenvalues"]) values.push_back(v.get<double>());
+  const std::string dir = fresh_dir("oracle").string();
+  std::filesystem::create_directories(dir);
+  auto write = [&](const std::string& name, std::size_t drop) {
+    std::ofstream out(dir + "/" + name);
+    out << "# lowest eigenvalues, one per line\n";
+    for (std::size_t i = 0; i < values.size(); ++i)
+      if (i != drop) out << std::setprecision(17) << values[i] << (i % 2 ? "\n" : ", ");
+    return dir + "/" + name;
+  };
+  Result good = run("cubemono oracle --M 2 --Nd 9 --eigenvalues " + write("good.txt", values.size()));
+  CHECK(good.status == 0);
+  CHECK(good.out.find("verdict: CONSISTENT") != std::string::npos);
+  Result bad = run("cubemono oracle --M 2 --Nd 9 --format json --eigenvalues " + write("missing.txt", 1));
+  CHECK(bad.status == 1);
+  auto report = nlohmann::json::parse(bad.out);
+  CHECK(report["consistent"] == false);
+  CHECK(report["missing"] == 1);
+  CHECK(report["Nd"] == 9);
+  std::ofstream(dir + "/junk.txt") << "1.0 2.0 three\n";
+  expect_usage_error("cubemono oracle --M 2 --Nd 9 --eigenvalues " + dir + "/junk.txt", "'three' is not a number");
+  expect_usage_error("cubemono oracle --M 2 --Nd 9 --eigenvalues " + dir + "/none.txt", "cannot read");
+  expect_usage_error("cubemono oracle --M 2 --Nd 9 --tolerance -1 --eigenvalues " + dir + "/good.txt", "'-1'");
+  expect_usage_error("cubemono oracle --M 2 --Nd 9", "--eigenvalues FILE is required");
 }
 
 TEST_CASE("spectrum: non-convergence exits 1 and prints the residuals reached", "[tools]") {
