@@ -292,6 +292,15 @@ int lattice_command(const cli::Args& a) {
   return 0;
 }
 
+// --hofstadter, --onsite or neither (the continuum H).
+HamiltonianKind hamiltonian_option(const cli::Args& a) {
+  if (a.flags.count("--hofstadter") && a.flags.count("--onsite"))
+    throw cli::UsageError("--hofstadter and --onsite exclude each other");
+  if (a.flags.count("--hofstadter")) return HamiltonianKind::Hofstadter;
+  if (a.flags.count("--onsite")) return HamiltonianKind::Onsite;
+  return HamiltonianKind::Continuum;
+}
+
 int spectrum_command(const cli::Args& a) {
   if (a.help) {
     std::cout << "usage: cubemono spectrum --M m --Nd n --manifolds k [--hofstadter | --onsite]\n"
@@ -320,11 +329,8 @@ int spectrum_command(const cli::Args& a) {
   long count = cli::integer(a, "--manifolds", 1, 1000000, 0, true);
   std::string format = cli::choice(a, "--format", {"text", "json", "csv"}, "text");
   std::string method = cli::choice(a, "--method", {"sectors", "full"}, "sectors");
-  if (a.flags.count("--hofstadter") && a.flags.count("--onsite"))
-    throw cli::UsageError("--hofstadter and --onsite exclude each other");
   SpectrumOptions options;
-  if (a.flags.count("--hofstadter")) options.kind = HamiltonianKind::Hofstadter;
-  if (a.flags.count("--onsite")) options.kind = HamiltonianKind::Onsite;
+  options.kind = hamiltonian_option(a);
   options.method = method == "full" ? SolverMethod::Full : SolverMethod::Sectors;
   options.eigen.max_basis = static_cast<std::size_t>(cli::integer(a, "--max-basis", 4, 100000, 0, false));
   const int bits = static_cast<int>(cli::integer(a, "--cross-check", 64, 4096, 0, false));
@@ -406,11 +412,7 @@ int oracle_command(const cli::Args& a) {
   int nd = static_cast<int>(cli::integer(a, "--Nd", 2, kMaxNd, 0, true));
   std::string format = cli::choice(a, "--format", {"text", "json"}, "text");
   if (!a.values.count("--eigenvalues")) throw cli::UsageError("--eigenvalues FILE is required");
-  if (a.flags.count("--hofstadter") && a.flags.count("--onsite"))
-    throw cli::UsageError("--hofstadter and --onsite exclude each other");
-  HamiltonianKind kind = a.flags.count("--hofstadter") ? HamiltonianKind::Hofstadter
-                         : a.flags.count("--onsite")   ? HamiltonianKind::Onsite
-                                                       : HamiltonianKind::Continuum;
+  const HamiltonianKind kind = hamiltonian_option(a);
   double tolerance = 0;
   if (a.values.count("--tolerance")) {
     const std::string& text = a.values.at("--tolerance");
