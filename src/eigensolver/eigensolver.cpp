@@ -419,6 +419,33 @@ EigenResult merge_deflated(const EigenResult& known, const EigenResult& fresh, s
   return r;
 }
 
+// Sylvester's count for r and, while it exceeds the pairs found, deflated restarts: the pairs found
+// are converged eigenpairs, so they are locked and Lanczos runs again in their orthogonal
+// complement, where the missed partners are now the lowest (a fresh start with a wider block would
+// have to find every partner at once again). `restarts` (optional) receives how many were needed.
+EigenResult certify_with_restarts(const ShiftInvert& p, EigenResult r, std::size_t k, const EigenOptions& opt,
+                                  std::size_t b, unsigned seed, int* restarts) {
+  const SparseHermitian& h = *p.h;
+  certify_inertia(h, r);
+  int done = 0;
+  for (int attempt = 1; attempt < std::max(1, opt.attempts) && r.status == SolverStatus::InertiaMismatch; ++attempt) {
+    const EigenResult known = r;
+    if (known.values.size() >= h.rows()) break;
+    EigenResult fresh = solve_prepared(p, k, opt, b, seed + 7919u * static_cast<unsigned>(attempt), known.vectors);
+    if (fresh.status != SolverStatus::Converged) return fresh;
+    r = merge_deflated(known, fresh, k);
+    ++done;
+    if (r.status == SolverStatus::InertiaMismatch) continue;
+    r.message = "shift-invert block Lanczos, block " + std::to_string(b) + ", " + std::to_string(done) +
+                " deflated restart(s) after a Sylvester count above the pairs found";
+    certify_inertia(h, r);
+  }
+  if (restarts) *restarts = done;
+  if (r.status == SolverStatus::InertiaMismatch)
+    r.message += "; Sylvester count still disagrees after " + std::to_string(opt.attempts) + " attempts";
+  return r;
+}
+
 }  // namespace
 
 double gershgorin_norm(const SparseHermitian& h) {
@@ -448,26 +475,7 @@ EigenResult lowest_eigenpairs(const SparseHermitian& h, std::size_t k, const Eig
   const std::size_t b = std::max<std::size_t>(opt.block_size, 1);
   EigenResult r = solve_prepared(p, k, opt, b, opt.seed);
   if (r.status != SolverStatus::Converged || !p.llt) return r;
-  certify_inertia(h, r);
-  for (int attempt = 1; attempt < std::max(1, opt.attempts) && r.status == SolverStatus::InertiaMismatch; ++attempt) {
-    // Sylvester says partners were missed below the gap. The pairs found are converged
-    // eigenpairs: lock them and look for the rest in their orthogonal complement, where the
-    // missed partners are now the lowest (a fresh start with a wider block would have to find
-    // every partner at once again).
-    const EigenResult known = r;
-    const std::size_t room = n - static_cast<std::size_t>(known.values.size());
-    if (room == 0) break;
-    EigenResult fresh = solve_prepared(p, k, opt, b, opt.seed + 7919u * attempt, known.vectors);
-    if (fresh.status != SolverStatus::Converged) return fresh;
-    r = merge_deflated(known, fresh, k);
-    if (r.status == SolverStatus::InertiaMismatch) continue;
-    r.message = "shift-invert block Lanczos, block " + std::to_string(b) + ", " + std::to_string(attempt) +
-                " deflated restart(s) after a Sylvester count above the pairs found";
-    certify_inertia(h, r);
-  }
-  if (r.status == SolverStatus::InertiaMismatch)
-    r.message += "; Sylvester count still disagrees after " + std::to_string(opt.attempts) + " attempts";
-  return r;
+  return certify_with_restarts(p, std::move(r), k, opt, b, opt.seed, nullptr);
 }
 
 SectorResult lowest_eigenpairs_in_sectors(const SparseHermitian& h, const std::vector<Sector>& sectors, std::size_t k,
@@ -559,32 +567,33 @@ SectorResult lowest_eigenpairs_in_sectors(const SparseHermitian& h, const std::v
       }
     }
     if (!complete) continue;
-    // Sylvester's law in every sector: no eigenvalue below its gap was missed.
+    // Sylvester's law in every sector: no eigenvalue below its gap was missed (and if one was, the
+    // sector's pairs are completed by deflated restarts).
     long inertia = 0;
-    bool certified = true;
+    std::vector<int> restarts(S, 0);
     parallel_for(S, options.threads, [&](std::size_t s) {
-      if (sectors[s].mirror_of < 0 && hs[s].rows() > 0 && prepared[s].llt) certify_inertia(hs[s], out.per_sector[s]);
+      if (sectors[s].mirror_of < 0 && hs[s].rows() > 0 && prepared[s].llt)
+        out.per_sector[s] = certify_with_restarts(prepared[s], std::move(out.per_sector[s]), std::max<std::size_t>(want[s], 1),
+                                                  options, block[s], seed[s], &restarts[s]);
     });
+    bool restarted = false;
     for (std::size_t s = 0; s < S; ++s) {
       if (sectors[s].mirror_of >= 0) continue;
       if (hs[s].rows() == 0 || !prepared[s].llt) {
         inertia += out.per_sector[s].inertia_count > 0 ? out.per_sector[s].inertia_count : 0;
         continue;
       }
-      if (out.per_sector[s].status == SolverStatus::InertiaMismatch) {
-        certified = false;
-        if (block[s] >= 8) {
-          merged.status = SolverStatus::InertiaMismatch;
-          merged.message = "sector " + std::to_string(s) + ": " + out.per_sector[s].message;
-          return out;
-        }
-        block[s] *= 2;
-        seed[s] += 7919u;
-        solved[s] = false;
+      if (out.per_sector[s].status != SolverStatus::Converged) {
+        merged.status = out.per_sector[s].status;
+        merged.message = "sector " + std::to_string(s) + ": " + out.per_sector[s].message;
+        merged.values = out.per_sector[s].values;
+        merged.residuals = out.per_sector[s].residuals;
+        return out;
       }
+      restarted = restarted || restarts[s] > 0;
       inertia += out.per_sector[s].inertia_count;
     }
-    if (!certified) continue;
+    if (restarted) continue;  // merge again with the completed sectors, and check them again
     for (std::size_t s = 0; s < S; ++s)
       if (sectors[s].mirror_of >= 0) inertia += out.per_sector[source(s)].inertia_count;
     double next = kk < all.size() ? all[kk].first : std::numeric_limits<double>::infinity();

@@ -12,7 +12,8 @@
 /// past it is converged too, so the cluster is known to end. Finally Sylvester's law of inertia
 /// (the number of negative pivots of an LDL^T factorization of H - tau I, tau in the gap above the
 /// last returned eigenvalue) must equal the number of eigenvalues returned: a dropped partner
-/// would show there; the solver then retries with a doubled block and a new start.
+/// would show there; the solver then locks the pairs found and runs again in their orthogonal
+/// complement (deflation), where the missed partners are the lowest, and counts again.
 /// Small matrices (N <= dense_limit) are solved densely.
 #include <complex>
 #include <string>
@@ -31,7 +32,7 @@ struct EigenOptions {
   std::size_t max_basis = 0;        // 0: automatic (see lowest_eigenpairs)
   std::size_t dense_limit = 100;    // N at or below this: dense solver
   unsigned seed = 20261212;         // start block; fixed so that runs are reproducible
-  int attempts = 3;                 // inertia failures before giving up (block doubles each time)
+  int attempts = 3;                 // Sylvester checks before giving up: the first, then deflated restarts
   unsigned threads = 0;             // sectors solved at once (0: one per core); results do not depend on it
 };
 

@@ -89,6 +89,29 @@ TEST_CASE("a run that misses partners is caught by Sylvester and completed by a 
   CHECK(restarted > 0);
 }
 
+TEST_CASE("the sector solver also completes a sector whose run missed partners", "[eigensolver]") {
+  // The same planted matrices as one sector spanning everything, solved with blocks of 8.
+  int restarted = 0;
+  for (unsigned seed = 0; seed < 12; ++seed) {
+    std::mt19937_64 g(seed);
+    Eigen::VectorXd exact;
+    SparseHermitian h = planted(200, 10, exact, g);
+    Sector all;
+    all.basis.resize(h.rows(), h.cols());
+    all.basis.setIdentity();
+    all.eigenvalue = 1.0;
+    SectorResult r = lowest_eigenpairs_in_sectors(h, {all}, 7, EigenOptions(), 8);
+    INFO("seed " << seed << ": " << r.result.message << " / " << r.per_sector[0].message);
+    REQUIRE(r.result.status == SolverStatus::Converged);
+    REQUIRE(r.result.values.size() == 20);
+    CHECK(r.result.inertia_count == 20);
+    CHECK(std::abs(r.result.values[19] - exact[19]) <= 10 * r.result.residual_tolerance);
+    CHECK(r.result.residuals.maxCoeff() <= r.result.residual_tolerance);
+    if (r.per_sector[0].message.find("deflated restart") != std::string::npos) ++restarted;
+  }
+  CHECK(restarted > 0);
+}
+
 TEST_CASE("mixed multiplicities: lowest 30 of a planted spectrum agree with the dense solution", "[eigensolver]") {
   Eigen::VectorXd exact;
   SparseHermitian h = planted(170, 37, exact);  // multiplicities 4 and 5 mixed
