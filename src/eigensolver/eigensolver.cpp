@@ -517,6 +517,14 @@ SectorResult lowest_eigenpairs_in_sectors(const SparseHermitian& h, const std::v
     seed[s] = options.seed + 104729u * static_cast<unsigned>(s);
   }
   out.per_sector.assign(S, EigenResult());
+  // A sector that failed ends the solve; the report is what it reached: its values and residuals.
+  auto report_failed_sector = [&](std::size_t s) {
+    merged.status = out.per_sector[s].status;
+    merged.message = "sector " + std::to_string(s) + ": " + out.per_sector[s].message;
+    merged.values = out.per_sector[s].values;
+    merged.residuals = out.per_sector[s].residuals;
+    return out;
+  };
   std::vector<bool> solved(S, false);
   for (int round = 0; round < 40; ++round) {
     parallel_for(S, options.threads, [&](std::size_t s) {
@@ -533,14 +541,7 @@ SectorResult lowest_eigenpairs_in_sectors(const SparseHermitian& h, const std::v
     for (std::size_t s = 0; s < S; ++s) {
       if (solved[s] || hs[s].rows() == 0) continue;
       solved[s] = true;
-      if (out.per_sector[s].status != SolverStatus::Converged) {
-        // Report what was reached: that sector's values and residuals.
-        merged.status = out.per_sector[s].status;
-        merged.message = "sector " + std::to_string(s) + ": " + out.per_sector[s].message;
-        merged.values = out.per_sector[s].values;
-        merged.residuals = out.per_sector[s].residuals;
-        return out;
-      }
+      if (out.per_sector[s].status != SolverStatus::Converged) return report_failed_sector(s);
     }
     // Merge and find the k-th value overall, its cluster completed. A mirrored sector repeats
     // its source's eigenvalues.
@@ -583,13 +584,7 @@ SectorResult lowest_eigenpairs_in_sectors(const SparseHermitian& h, const std::v
         inertia += out.per_sector[s].inertia_count > 0 ? out.per_sector[s].inertia_count : 0;
         continue;
       }
-      if (out.per_sector[s].status != SolverStatus::Converged) {
-        merged.status = out.per_sector[s].status;
-        merged.message = "sector " + std::to_string(s) + ": " + out.per_sector[s].message;
-        merged.values = out.per_sector[s].values;
-        merged.residuals = out.per_sector[s].residuals;
-        return out;
-      }
+      if (out.per_sector[s].status != SolverStatus::Converged) return report_failed_sector(s);
       restarted = restarted || restarts[s] > 0;
       inertia += out.per_sector[s].inertia_count;
     }

@@ -65,33 +65,9 @@ TEST_CASE("the sparse solver finds every partner of planted degenerate multiplet
 TEST_CASE("a run that misses partners is caught by Sylvester and completed by a deflated restart", "[eigensolver]") {
   // 20-fold eigenvalues and a block of 8: now and then the first run returns only 16 of the
   // lowest 20 (it depends on the matrix). Over fixed seeds, some runs must take the restart path,
-  // and every run must end with the whole cluster, certified. (Seeds 0, 2, 5-8 and 11 restart.)
-  int restarted = 0;
-  for (unsigned seed = 0; seed < 12; ++seed) {
-    std::mt19937_64 g(seed);
-    Eigen::VectorXd exact;
-    SparseHermitian h = planted(200, 10, exact, g);
-    EigenResult r = lowest_eigenpairs(h, 7);
-    INFO("seed " << seed << ": " << r.message);
-    REQUIRE(r.status == SolverStatus::Converged);
-    REQUIRE(r.values.size() == 20);
-    CHECK(r.inertia_count == 20);
-    CHECK(std::abs(r.values[19] - exact[19]) <= 10 * r.residual_tolerance);
-    CHECK(r.residuals.maxCoeff() <= r.residual_tolerance);
-    if (r.message.find("deflated restart") == std::string::npos) continue;
-    ++restarted;
-    CHECK((r.vectors.adjoint() * r.vectors - Eigen::MatrixXcd::Identity(20, 20)).cwiseAbs().maxCoeff() < 1e-10);
-    // Without the restart the mismatch is reported, never hidden.
-    EigenOptions once;
-    once.attempts = 1;
-    CHECK(lowest_eigenpairs(h, 7, once).status == SolverStatus::InertiaMismatch);
-  }
-  CHECK(restarted > 0);
-}
-
-TEST_CASE("the sector solver also completes a sector whose run missed partners", "[eigensolver]") {
-  // The same planted matrices as one sector spanning everything, solved with blocks of 8.
-  int restarted = 0;
+  // and every run must end with the whole cluster, certified, on the full matrix (seeds 0, 2, 5-8
+  // and 11 restart) and as one sector spanning everything in the sector solver.
+  int restarted = 0, sector_restarted = 0;
   for (unsigned seed = 0; seed < 12; ++seed) {
     std::mt19937_64 g(seed);
     Eigen::VectorXd exact;
@@ -100,16 +76,27 @@ TEST_CASE("the sector solver also completes a sector whose run missed partners",
     all.basis.resize(h.rows(), h.cols());
     all.basis.setIdentity();
     all.eigenvalue = 1.0;
-    SectorResult r = lowest_eigenpairs_in_sectors(h, {all}, 7, EigenOptions(), 8);
-    INFO("seed " << seed << ": " << r.result.message << " / " << r.per_sector[0].message);
-    REQUIRE(r.result.status == SolverStatus::Converged);
-    REQUIRE(r.result.values.size() == 20);
-    CHECK(r.result.inertia_count == 20);
-    CHECK(std::abs(r.result.values[19] - exact[19]) <= 10 * r.result.residual_tolerance);
-    CHECK(r.result.residuals.maxCoeff() <= r.result.residual_tolerance);
-    if (r.per_sector[0].message.find("deflated restart") != std::string::npos) ++restarted;
+    SectorResult by_sector = lowest_eigenpairs_in_sectors(h, {all}, 7, EigenOptions(), 8);
+    const EigenResult direct = lowest_eigenpairs(h, 7);
+    for (const EigenResult* r : {&direct, static_cast<const EigenResult*>(&by_sector.result)}) {
+      INFO("seed " << seed << ": " << r->message);
+      REQUIRE(r->status == SolverStatus::Converged);
+      REQUIRE(r->values.size() == 20);
+      CHECK(r->inertia_count == 20);
+      CHECK(std::abs(r->values[19] - exact[19]) <= 10 * r->residual_tolerance);
+      CHECK(r->residuals.maxCoeff() <= r->residual_tolerance);
+      CHECK((r->vectors.adjoint() * r->vectors - Eigen::MatrixXcd::Identity(20, 20)).cwiseAbs().maxCoeff() < 1e-10);
+    }
+    if (by_sector.per_sector[0].message.find("deflated restart") != std::string::npos) ++sector_restarted;
+    if (direct.message.find("deflated restart") == std::string::npos) continue;
+    ++restarted;
+    // Without the restart the mismatch is reported, never hidden.
+    EigenOptions once;
+    once.attempts = 1;
+    CHECK(lowest_eigenpairs(h, 7, once).status == SolverStatus::InertiaMismatch);
   }
   CHECK(restarted > 0);
+  CHECK(sector_restarted > 0);
 }
 
 TEST_CASE("mixed multiplicities: lowest 30 of a planted spectrum agree with the dense solution", "[eigensolver]") {
