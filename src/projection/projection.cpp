@@ -438,11 +438,14 @@ std::vector<CrossCheck> cross_check_labels(const SpectrumResult& s, const GaugeF
   std::vector<CrossCheck> out(s.manifolds.size());
   std::mutex progress_mutex;
   std::size_t done = 0;
-  parallel_for(s.manifolds.size(), 0, [&](std::size_t i) {
+  // MPFR keeps constants such as pi in caches that are per thread only when built thread-safe.
+  const unsigned threads = mpfr_buildopt_tls_p() ? 0u : 1u;
+  parallel_for(s.manifolds.size(), threads, [&](std::size_t i) {
     const Manifold& m = s.manifolds[i];
     out[i] = cross_check_manifold(f, ops, kind, s.solver.vectors.middleCols(start[i], static_cast<Eigen::Index>(m.degeneracy)),
                                   m.energy, std::min(m.gap_below, m.gap_above), s.solver.residual_tolerance, m.label,
                                   options);
+    mpfr_free_cache2(MPFR_FREE_LOCAL_CACHE);  // this thread's constants, before it ends
     std::lock_guard<std::mutex> lock(progress_mutex);
     ++done;
     if (progress) progress(done, s.manifolds.size());
