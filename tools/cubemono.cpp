@@ -13,6 +13,7 @@
 #include "branching/branching.h"
 #include "gauge_rotation/gauge_rotation.h"
 #include "lattice_export/lattice_export.h"
+#include "corner_states/corner_states.h"
 #include "oracle/oracle.h"
 #include "projection/projection.h"
 #include "spectrum/spectrum_report.h"
@@ -41,7 +42,9 @@ const char* kUsage =
     "  spectrum --M m --Nd n --manifolds k [--hofstadter|--onsite] [--format text|json|csv]\n"
     "           [--cross-check BITS]                        lowest manifolds with irrep labels\n"
     "  oracle --M m --Nd n --eigenvalues FILE [--hofstadter|--onsite] [--tolerance T] [--format text|json]\n"
-    "                                                       check another solver's eigenvalues\n";
+    "                                                       check another solver's eigenvalues\n"
+    "  corners --M m --Nd n --manifolds k [--hofstadter|--onsite] [--radius r] [--format text|json]\n"
+    "                                                       corner-localized states against their exact irreps\n";
 
 // lattice-check and the sweep run the full group law (48^2 operator products): quadratic in
 // the work per site, so they stop at a smaller N_d than the lattice itself.
@@ -301,6 +304,26 @@ HamiltonianKind hamiltonian_option(const cli::Args& a) {
   return HamiltonianKind::Continuum;
 }
 
+// --M, --Nd, --manifolds and the Hamiltonian flags of the commands that solve a spectrum.
+struct SpectrumRequest {
+  long M = 0;
+  int nd = 0;
+  std::size_t count = 0;
+  SpectrumOptions options;
+};
+
+SpectrumRequest spectrum_request(const cli::Args& a) {
+  SpectrumRequest r;
+  r.M = cli::integer(a, "--M", 0, kMaxLatticeM, 0, true);
+  r.nd = static_cast<int>(cli::integer(a, "--Nd", 2, kMaxNd, 0, true));
+  r.count = static_cast<std::size_t>(cli::integer(a, "--manifolds", 1, 1000000, 0, true));
+  r.options.kind = hamiltonian_option(a);
+  return r;
+}
+
+// The exact field of a request, for the analyses that read the operators after the solve.
+GaugeField field_of(int nd, long M) { return gauge_field(std::make_shared<const CubeLattice>(cube_lattice(nd)), Rational(M)); }
+
 int spectrum_command(const cli::Args& a) {
   if (a.help) {
     std::cout << "usage: cubemono spectrum --M m --Nd n --manifolds k [--hofstadter | --onsite]\n"
@@ -324,26 +347,21 @@ int spectrum_command(const cli::Args& a) {
                  "input (including a problem too large for the available memory).\n";
     return 0;
   }
-  long M = cli::integer(a, "--M", 0, kMaxLatticeM, 0, true);
-  int nd = static_cast<int>(cli::integer(a, "--Nd", 2, kMaxNd, 0, true));
-  long count = cli::integer(a, "--manifolds", 1, 1000000, 0, true);
+  auto [M, nd, count, options] = spectrum_request(a);
   std::string format = cli::choice(a, "--format", {"text", "json", "csv"}, "text");
   std::string method = cli::choice(a, "--method", {"sectors", "full"}, "sectors");
-  SpectrumOptions options;
-  options.kind = hamiltonian_option(a);
   options.method = method == "full" ? SolverMethod::Full : SolverMethod::Sectors;
   options.eigen.max_basis = static_cast<std::size_t>(cli::integer(a, "--max-basis", 4, 100000, 0, false));
   const int bits = static_cast<int>(cli::integer(a, "--cross-check", 64, 4096, 0, false));
   // The reports print energies, labels, traces and residuals; only the cross-check reads vectors.
   options.keep_vectors = bits > 0;
-  check_spectrum_request(nd, static_cast<std::size_t>(count), options);
+  check_spectrum_request(nd, count, options);
   if (nd >= 40)
     std::cerr << "spectrum: N_d = " << nd << ", " << cube_site_count(nd) << " sites: factorizing and iterating\n";
-  SpectrumResult s = lowest_manifolds(nd, M, static_cast<std::size_t>(count), options);
+  SpectrumResult s = lowest_manifolds(nd, M, count, options);
   std::vector<CrossCheck> checks;
   if (bits > 0 && s.solver.status == SolverStatus::Converged) {
-    auto lattice = std::make_shared<const CubeLattice>(cube_lattice(nd));
-    GaugeField f = gauge_field(lattice, Rational(M));
+    GaugeField f = field_of(nd, M);
     CrossCheckOptions cc;
     cc.bits = bits;
     checks = cross_check_labels(s, f, gauge_rotations(f), options.kind, cc, [](std::size_t done, std::size_t total) {
@@ -437,6 +455,41 @@ int oracle_command(const cli::Args& a) {
   return r.consistent ? 0 : 1;
 }
 
+int corners_command(const cli::Args& a) {
+  if (a.help) {
+    std::cout << "usage: cubemono corners --M m --Nd n --manifolds k [--hofstadter | --onsite] [--radius r]\n"
+                 "                        [--format text|json]\n"
+                 "The corner states of Sec. VI. Prints the representation that states localized at the eight\n"
+                 "corners must carry, derived exactly from the gauge phases of the rotations at the corners, and\n"
+                 "for each of the k lowest manifolds its corner weight (probability within r links of a corner;\n"
+                 "default r = round((N_d-1)/5)). Manifolds with at least twice the weight of an even spread are\n"
+                 "corner-localized; together they must hold eight states with exactly the predicted irreps.\n"
+                 "Example: cubemono corners --Nd 16 --M 24 --manifolds 12 --hofstadter.\n"
+                 "Exit status: 0 they match, 1 they do not (or the solver did not converge), 2 bad input.\n";
+    return 0;
+  }
+  auto [M, nd, count, options] = spectrum_request(a);
+  std::string format = cli::choice(a, "--format", {"text", "json"}, "text");
+  CornerOptions corner;
+  corner.radius = static_cast<int>(cli::integer(a, "--radius", 1, kMaxNd, 0, false));
+  check_spectrum_request(nd, count, options);
+  SpectrumResult s = lowest_manifolds(nd, M, count, options);
+  if (s.solver.status != SolverStatus::Converged) {
+    std::cerr << "corners: " << solver_status_name(s.solver.status) << ": " << s.solver.message << "\n";
+    return 1;
+  }
+  GaugeField f = field_of(nd, M);
+  CornerReport r = corner_states(s, f, gauge_rotations(f), corner);
+  if (format == "json") {
+    std::cout << json_corner_states(s, r).dump(1) << "\n";
+  } else {
+    std::cout << "corner states, N_d = " << nd << ", M = " << M << ", " << hamiltonian_kind_name(options.kind)
+              << " Hamiltonian\n"
+              << text_corner_states(s, r);
+  }
+  return r.matches ? 0 : 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -461,6 +514,9 @@ int main(int argc, char** argv) {
     if (cmd == "oracle")
       return oracle_command(cli::parse(argc, argv, 2, {"--M", "--Nd", "--eigenvalues", "--tolerance", "--format"},
                                        {"--hofstadter", "--onsite"}));
+    if (cmd == "corners")
+      return corners_command(cli::parse(argc, argv, 2, {"--M", "--Nd", "--manifolds", "--radius", "--format"},
+                                        {"--hofstadter", "--onsite"}));
     throw cli::UsageError("unknown command '" + cmd + "'");
   });
 }

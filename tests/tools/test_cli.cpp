@@ -278,6 +278,19 @@ TEST_CASE("oracle: another solver's eigenvalues from a file, with exit status 0 
   expect_usage_error("cubemono oracle --M 2 --Nd 9", "--eigenvalues FILE is required");
 }
 
+TEST_CASE("corners: the corner states against their exact irreps, exit 0 on a match and 1 otherwise", "[tools]") {
+  Result r = run("cubemono corners --Nd 16 --M 24 --manifolds 12 --hofstadter");
+  CHECK(r.status == 0);
+  CHECK(r.out.find("l = 0: A1+A2+T1+T2") != std::string::npos);
+  CHECK(r.out.find("verdict: MATCH") != std::string::npos);
+  auto j = nlohmann::json::parse(run("cubemono corners --Nd 16 --M 23 --manifolds 12 --hofstadter --format json").out);
+  CHECK(j["matches"] == true);
+  CHECK(j["prediction"][0]["label"] == "G1+G2+H");
+  CHECK(j["groups"][0]["states"] == 8);
+  CHECK(run("cubemono corners --Nd 16 --M 4 --manifolds 6 --hofstadter").status == 1);
+  expect_usage_error("cubemono corners --Nd 16 --M 4 --manifolds 6 --radius 0", "--radius");
+}
+
 TEST_CASE("spectrum: non-convergence exits 1 and prints the residuals reached", "[tools]") {
   Result r = run("cubemono spectrum --M 3 --Nd 24 --manifolds 3 --max-basis 6");
   CHECK(r.status == 1);
