@@ -32,4 +32,5 @@ cubemono_module(spectrum SOURCES spectrum/spectrum.cpp spectrum/spectrum_report.
 cubemono_module(projection SOURCES projection/projection.cpp DEPS cubemono::spectrum PkgConfig::MPFR)
 cubemono_module(oracle SOURCES oracle/oracle.cpp DEPS cubemono::spectrum nlohmann_json::nlohmann_json)
 cubemono_module(corner_states SOURCES corner_states/corner_states.cpp DEPS cubemono::spectrum nlohmann_json::nlohmann_json)
+cubemono_module(butterfly SOURCES butterfly/butterfly.cpp DEPS cubemono::spectrum nlohmann_json::nlohmann_json)
 cubemono_module(latex SOURCES latex/latex.cpp DEPS cubemono::branching cubemono::spectrum)

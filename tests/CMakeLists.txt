@@ -38,3 +38,4 @@ cubemono_test(spectrum SOURCES spectrum/test_spectrum.cpp DEPS cubemono::spectru
 cubemono_test(projection SOURCES projection/test_projection.cpp DEPS cubemono::projection)
 cubemono_test(oracle SOURCES oracle/test_oracle.cpp DEPS cubemono::oracle)
 cubemono_test(corner_states SOURCES corner_states/test_corner_states.cpp DEPS cubemono::corner_states)
+cubemono_test(butterfly SOURCES butterfly/test_butterfly.cpp DEPS cubemono::butterfly)

@@ -13,6 +13,7 @@
 #include "branching/branching.h"
 #include "gauge_rotation/gauge_rotation.h"
 #include "lattice_export/lattice_export.h"
+#include "butterfly/butterfly.h"
 #include "corner_states/corner_states.h"
 #include "oracle/oracle.h"
 #include "projection/projection.h"
@@ -44,7 +45,9 @@ const char* kUsage =
     "  oracle --M m --Nd n --eigenvalues FILE [--hofstadter|--onsite] [--tolerance T] [--format text|json]\n"
     "                                                       check another solver's eigenvalues\n"
     "  corners --M m --Nd n --manifolds k [--hofstadter|--onsite] [--radius r] [--format text|json]\n"
-    "                                                       corner-localized states against their exact irreps\n";
+    "                                                       corner-localized states against their exact irreps\n"
+    "  butterfly --Nd n [--Mmin a] --Mmax b [--onsite] [--format csv|json]\n"
+    "                                                       whole spectra of the hopping matrix against the flux\n";
 
 // lattice-check and the sweep run the full group law (48^2 operator products): quadratic in
 // the work per site, so they stop at a smaller N_d than the lattice itself.
@@ -490,6 +493,32 @@ int corners_command(const cli::Args& a) {
   return r.matches ? 0 : 1;
 }
 
+int butterfly_command(const cli::Args& a) {
+  if (a.help) {
+    std::cout << "usage: cubemono butterfly --Nd n [--Mmin a] --Mmax b [--onsite] [--format csv|json]\n"
+                 "The Hofstadter butterfly of the cube (Sec. VI): every eigenvalue of the pure hopping matrix -A_U\n"
+                 "(or of D - A_U with --onsite) for M = a..b, i.e. a flux per plaquette of M pi / (3 (N_d-1)^2);\n"
+                 "one period is M = 0..6 (N_d-1)^2. Each spectrum is the union of the dense spectra of the\n"
+                 "symmetry sectors. CSV rows M,flux,energy (flux per plaquette over 2 pi). 2 <= n <= "
+              << kMaxButterflyNd << ". Progress on stderr.\n";
+    return 0;
+  }
+  const int nd = static_cast<int>(cli::integer(a, "--Nd", 2, kMaxButterflyNd, 0, true));
+  const long period = 6L * (nd - 1) * (nd - 1);
+  const long mmax = cli::integer(a, "--Mmax", 0, period, 0, true);
+  const long mmin = cli::integer(a, "--Mmin", 0, mmax, 0, false);
+  const std::string format = cli::choice(a, "--format", {"csv", "json"}, "csv");
+  const HamiltonianKind kind = a.flags.count("--onsite") ? HamiltonianKind::Onsite : HamiltonianKind::Hofstadter;
+  const std::size_t total = static_cast<std::size_t>(mmax - mmin + 1);
+  std::vector<ButterflyColumn> columns =
+      hofstadter_butterfly(nd, mmin, mmax, kind, [total](std::size_t done, std::size_t) {
+        if (total >= 50 && (done % 50 == 0 || done == total)) std::cerr << "butterfly: " << done << "/" << total << " values of M\n";
+      });
+  if (format == "json") std::cout << json_butterfly(nd, kind, columns).dump(1) << "\n";
+  else std::cout << csv_butterfly(columns);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -517,6 +546,8 @@ int main(int argc, char** argv) {
     if (cmd == "corners")
       return corners_command(cli::parse(argc, argv, 2, {"--M", "--Nd", "--manifolds", "--radius", "--format"},
                                         {"--hofstadter", "--onsite"}));
+    if (cmd == "butterfly")
+      return butterfly_command(cli::parse(argc, argv, 2, {"--Nd", "--Mmin", "--Mmax", "--format"}, {"--onsite"}));
     throw cli::UsageError("unknown command '" + cmd + "'");
   });
 }

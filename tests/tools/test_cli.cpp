@@ -291,6 +291,19 @@ TEST_CASE("corners: the corner states against their exact irreps, exit 0 on a ma
   expect_usage_error("cubemono corners --Nd 16 --M 4 --manifolds 6 --radius 0", "--radius");
 }
 
+TEST_CASE("butterfly: whole spectra against the flux, CSV and JSON", "[tools]") {
+  Result r = run("cubemono butterfly --Nd 4 --Mmin 2 --Mmax 4");
+  CHECK(r.status == 0);
+  CHECK(r.out.rfind("M,flux,energy\n", 0) == 0);
+  CHECK(std::count(r.out.begin(), r.out.end(), '\n') == 1 + 3 * 56);  // 56 sites, three values of M
+  auto j = nlohmann::json::parse(run("cubemono butterfly --Nd 4 --Mmax 1 --onsite --format json").out);
+  CHECK(j["hamiltonian"] == "onsite");
+  REQUIRE(j["columns"].size() == 2);
+  CHECK(j["columns"][1]["energies"].size() == 56);
+  expect_usage_error("cubemono butterfly --Nd 4 --Mmax 55", "55");
+  expect_usage_error("cubemono butterfly --Nd 30 --Mmax 1", "30");
+}
+
 TEST_CASE("spectrum: non-convergence exits 1 and prints the residuals reached", "[tools]") {
   Result r = run("cubemono spectrum --M 3 --Nd 24 --manifolds 3 --max-basis 6");
   CHECK(r.status == 1);
