@@ -46,7 +46,7 @@ const char* kUsage =
     "                                                       check another solver's eigenvalues\n"
     "  corners --M m --Nd n --manifolds k [--hofstadter|--onsite] [--radius r] [--format text|json]\n"
     "                                                       corner-localized states against their exact irreps\n"
-    "  butterfly --Nd n [--Mmin a] --Mmax b [--onsite] [--format csv|json]\n"
+    "  butterfly (--Nd n [--onsite] | --torus LXxLY) [--Mmin a] --Mmax b [--format csv|json]\n"
     "                                                       whole spectra of the hopping matrix against the flux\n";
 
 // lattice-check and the sweep run the full group law (48^2 operator products): quadratic in
@@ -495,27 +495,56 @@ int corners_command(const cli::Args& a) {
 
 int butterfly_command(const cli::Args& a) {
   if (a.help) {
-    std::cout << "usage: cubemono butterfly --Nd n [--Mmin a] --Mmax b [--onsite] [--format csv|json]\n"
+    std::cout << "usage: cubemono butterfly (--Nd n [--onsite] | --torus LXxLY) [--Mmin a] --Mmax b [--format csv|json]\n"
                  "The Hofstadter butterfly of the cube (Sec. VI): every eigenvalue of the pure hopping matrix -A_U\n"
                  "(or of D - A_U with --onsite) for M = a..b, i.e. a flux per plaquette of M pi / (3 (N_d-1)^2);\n"
                  "one period is M = 0..6 (N_d-1)^2. Each spectrum is the union of the dense spectra of the\n"
-                 "symmetry sectors. CSV rows M,flux,energy (flux per plaquette over 2 pi). 2 <= n <= "
+                 "symmetry sectors. --torus LXxLY: the square-lattice torus the paper compares with (22x33 has\n"
+                 "the 726 plaquettes of the N_d = 12 cube), flux 2 pi M / (LX LY) per plaquette, dense; one\n"
+                 "period is M = 0..LX LY. CSV rows M,flux,energy (flux per plaquette over 2 pi). 2 <= n <= "
               << kMaxButterflyNd << ". Progress on stderr.\n";
     return 0;
   }
-  const int nd = static_cast<int>(cli::integer(a, "--Nd", 2, kMaxButterflyNd, 0, true));
-  const long period = 6L * (nd - 1) * (nd - 1);
+  const std::string format = cli::choice(a, "--format", {"csv", "json"}, "csv");
+  const bool torus = a.values.count("--torus") > 0;
+  if (torus && (a.values.count("--Nd") || a.flags.count("--onsite")))
+    throw cli::UsageError("--torus takes neither --Nd nor --onsite");
+  int nd = 0, lx = 0, ly = 0;
+  long period = 0;
+  if (torus) {
+    const std::string& text = a.values.at("--torus");
+    char* end = nullptr;
+    lx = static_cast<int>(std::strtol(text.c_str(), &end, 10));
+    if (end == text.c_str() || *end != 'x') throw cli::UsageError("--torus must look like 22x33, got '" + text + "'");
+    const char* second = end + 1;
+    ly = static_cast<int>(std::strtol(second, &end, 10));
+    if (end == second || *end != '\0' || lx < 3 || ly < 3 || lx > 200 || ly > 200)
+      throw cli::UsageError("--torus must be LXxLY with sides in 3..200, got '" + text + "'");
+    period = static_cast<long>(lx) * ly;
+  } else {
+    nd = static_cast<int>(cli::integer(a, "--Nd", 2, kMaxButterflyNd, 0, true));
+    period = 6L * (nd - 1) * (nd - 1);
+  }
   const long mmax = cli::integer(a, "--Mmax", 0, period, 0, true);
   const long mmin = cli::integer(a, "--Mmin", 0, mmax, 0, false);
-  const std::string format = cli::choice(a, "--format", {"csv", "json"}, "csv");
   const HamiltonianKind kind = a.flags.count("--onsite") ? HamiltonianKind::Onsite : HamiltonianKind::Hofstadter;
   const std::size_t total = static_cast<std::size_t>(mmax - mmin + 1);
+  auto progress = [total](std::size_t done, std::size_t) {
+    if (total >= 50 && (done % 50 == 0 || done == total)) std::cerr << "butterfly: " << done << "/" << total << " values of M\n";
+  };
   std::vector<ButterflyColumn> columns =
-      hofstadter_butterfly(nd, mmin, mmax, kind, [total](std::size_t done, std::size_t) {
-        if (total >= 50 && (done % 50 == 0 || done == total)) std::cerr << "butterfly: " << done << "/" << total << " values of M\n";
-      });
-  if (format == "json") std::cout << json_butterfly(nd, kind, columns).dump(1) << "\n";
-  else std::cout << csv_butterfly(columns);
+      torus ? torus_butterfly(lx, ly, mmin, mmax, progress) : hofstadter_butterfly(nd, mmin, mmax, kind, progress);
+  if (format == "json") {
+    nlohmann::ordered_json j = json_butterfly(nd, kind, columns);
+    if (torus) {
+      j.erase("Nd");
+      j["torus"] = {lx, ly};
+      j["hamiltonian"] = "hofstadter";
+    }
+    std::cout << j.dump(1) << "\n";
+  } else {
+    std::cout << csv_butterfly(columns);
+  }
   return 0;
 }
 
@@ -547,7 +576,7 @@ int main(int argc, char** argv) {
       return corners_command(cli::parse(argc, argv, 2, {"--M", "--Nd", "--manifolds", "--radius", "--format"},
                                         {"--hofstadter", "--onsite"}));
     if (cmd == "butterfly")
-      return butterfly_command(cli::parse(argc, argv, 2, {"--Nd", "--Mmin", "--Mmax", "--format"}, {"--onsite"}));
+      return butterfly_command(cli::parse(argc, argv, 2, {"--Nd", "--torus", "--Mmin", "--Mmax", "--format"}, {"--onsite"}));
     throw cli::UsageError("unknown command '" + cmd + "'");
   });
 }

@@ -1,6 +1,7 @@
 #include "butterfly/butterfly.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <mutex>
 #include <stdexcept>
@@ -78,6 +79,83 @@ nlohmann::ordered_json json_butterfly(int nd, HamiltonianKind kind, const std::v
   nlohmann::ordered_json list = nlohmann::ordered_json::array();
   for (const ButterflyColumn& c : columns) list.push_back({{"M", c.M}, {"flux", c.flux}, {"energies", c.energies}});
   return {{"Nd", nd}, {"hamiltonian", hamiltonian_kind_name(kind)}, {"columns", list}};
+}
+
+TorusField torus_field(int lx, int ly, long M) {
+  if (lx < 3 || ly < 3 || lx > 200 || ly > 200)
+    throw std::invalid_argument("torus: " + std::to_string(lx) + " x " + std::to_string(ly) + " is outside 3..200 per side");
+  const long plaquettes = static_cast<long>(lx) * ly;
+  if (M < 0 || M > plaquettes)
+    throw std::invalid_argument("torus: M = " + std::to_string(M) + " is outside 0.." + std::to_string(plaquettes));
+  TorusField t;
+  t.lx = lx;
+  t.ly = ly;
+  t.M = M;
+  const Rational phi = make_rational(2 * M, plaquettes);  // flux per plaquette over pi
+  auto site = [&](int x, int y) { return (x % lx) + lx * (y % ly); };
+  for (int y = 0; y < ly; ++y)
+    for (int x = 0; x < lx; ++x) {
+      t.links.push_back({site(x, y), site(x + 1, y)});
+      t.phase_over_pi.push_back(x == lx - 1 ? Rational(-phi * lx * y) : Rational(0));
+      t.links.push_back({site(x, y), site(x, y + 1)});
+      t.phase_over_pi.push_back(phi * x);
+    }
+  const std::string bad = check_torus_flux(t);
+  if (!bad.empty()) throw std::logic_error("torus_field: " + bad);
+  return t;
+}
+
+std::string check_torus_flux(const TorusField& t) {
+  const Rational phi = make_rational(2 * t.M, static_cast<long>(t.lx) * t.ly);
+  // Link (x, y) -> (x+1, y) is number 2 (x + Lx y), link (x, y) -> (x, y+1) is that plus one.
+  auto along_x = [&](int x, int y) { return t.phase_over_pi[2 * (x + t.lx * y)]; };
+  auto along_y = [&](int x, int y) { return t.phase_over_pi[2 * (x + t.lx * y) + 1]; };
+  for (int y = 0; y < t.ly; ++y)
+    for (int x = 0; x < t.lx; ++x) {
+      // Counterclockwise: right, up, left, down.
+      Rational sum = along_x(x, y) + along_y((x + 1) % t.lx, y) - along_x(x, (y + 1) % t.ly) - along_y(x, y);
+      Rational turns = (sum - phi) / 2;
+      turns.canonicalize();
+      if (turns.get_den() != 1)
+        return "plaquette at (" + std::to_string(x) + ", " + std::to_string(y) + ") carries " + to_string(sum) + " pi, not " + to_string(phi) + " pi";
+    }
+  return "";
+}
+
+ButterflyColumn torus_spectrum(int lx, int ly, long M) {
+  const TorusField t = torus_field(lx, ly, M);
+  const int n = lx * ly;
+  Eigen::MatrixXcd h = Eigen::MatrixXcd::Zero(n, n);
+  for (std::size_t e = 0; e < t.links.size(); ++e) {
+    const double r = t.phase_over_pi[e].get_d();
+    const std::complex<double> hop = -std::polar(1.0, M_PI * r);
+    h(t.links[e][1], t.links[e][0]) += hop;  // from -> to: the amplitude to hop onto `to`
+    h(t.links[e][0], t.links[e][1]) += std::conj(hop);
+  }
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd> es(h, Eigen::EigenvaluesOnly);
+  if (es.info() != Eigen::Success) throw std::runtime_error("torus: the dense solve failed");
+  ButterflyColumn c;
+  c.M = M;
+  c.flux = static_cast<double>(M) / static_cast<double>(n);
+  c.energies.assign(es.eigenvalues().data(), es.eigenvalues().data() + n);
+  return c;
+}
+
+std::vector<ButterflyColumn> torus_butterfly(int lx, int ly, long Mmin, long Mmax,
+                                             const std::function<void(std::size_t, std::size_t)>& progress) {
+  if (Mmin > Mmax) throw std::invalid_argument("torus: Mmin = " + std::to_string(Mmin) + " exceeds Mmax = " + std::to_string(Mmax));
+  torus_field(lx, ly, Mmax);  // the argument checks first
+  const std::size_t total = static_cast<std::size_t>(Mmax - Mmin + 1);
+  std::vector<ButterflyColumn> out(total);
+  std::mutex progress_mutex;
+  std::size_t done = 0;
+  parallel_for(total, 0, [&](std::size_t i) {
+    out[i] = torus_spectrum(lx, ly, Mmin + static_cast<long>(i));
+    std::lock_guard<std::mutex> lock(progress_mutex);
+    ++done;
+    if (progress) progress(done, total);
+  });
+  return out;
 }
 
 }  // namespace cubemono

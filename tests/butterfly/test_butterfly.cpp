@@ -1,4 +1,6 @@
 #include <algorithm>
+#include <cmath>
+#include <tuple>
 
 #include <Eigen/Dense>
 
@@ -73,4 +75,37 @@ TEST_CASE("butterfly: refuses what it does not compute", "[butterfly]") {
   CHECK(columns.size() == 5);
   CHECK(calls == 5);
   CHECK(csv_butterfly(columns).rfind("M,flux,energy\n", 0) == 0);
+}
+
+TEST_CASE("torus: every plaquette carries 2 pi M / (Lx Ly), exactly, and a tampered link is caught", "[butterfly]") {
+  for (auto [lx, ly, M] : {std::tuple<int, int, long>{22, 33, 7}, {3, 5, 4}, {6, 6, 36}, {4, 7, 0}}) {
+    TorusField t = torus_field(lx, ly, M);
+    CHECK(t.links.size() == static_cast<std::size_t>(2 * lx * ly));
+    CHECK(check_torus_flux(t).empty());
+  }
+  TorusField t = torus_field(5, 4, 3);
+  t.phase_over_pi[7] += make_rational(1, 10);
+  CHECK_FALSE(check_torus_flux(t).empty());
+  CHECK_THROWS_AS(torus_field(2, 5, 1), std::invalid_argument);
+  CHECK_THROWS_WITH(torus_field(5, 5, 26), Catch::Contains("M = 26"));
+}
+
+TEST_CASE("torus: the free spectrum, Hofstadter's q = 4 band, and the symmetries of the flux", "[butterfly]") {
+  // No field: -2 cos(2 pi k / Lx) - 2 cos(2 pi l / Ly).
+  std::vector<double> free;
+  for (int k = 0; k < 5; ++k)
+    for (int l = 0; l < 6; ++l) free.push_back(-2 * std::cos(2 * M_PI * k / 5) - 2 * std::cos(2 * M_PI * l / 6));
+  std::sort(free.begin(), free.end());
+  ButterflyColumn zero = torus_spectrum(5, 6, 0);
+  CHECK(max_difference(zero.energies, Eigen::Map<Eigen::VectorXd>(free.data(), 30)) < 1e-11);
+  // phi = 2 pi / 4 on 8 x 8: four bands of 16 states at the edges, the lowest from -2 sqrt2.
+  ButterflyColumn q4 = torus_spectrum(8, 8, 16);
+  CHECK(q4.energies.front() == Approx(-2 * std::sqrt(2.0)).margin(1e-12));
+  CHECK(q4.energies[16] - q4.energies[15] > 1.0);
+  for (int i = 0; i < 15; ++i) CHECK(q4.energies[i + 1] - q4.energies[i] < 0.2);
+  // phi and 2 pi - phi; and the same torus with its sides exchanged (another gauge).
+  ButterflyColumn a = torus_spectrum(4, 6, 5), b = torus_spectrum(4, 6, 19), c = torus_spectrum(6, 4, 5);
+  CHECK(max_difference(a.energies, Eigen::Map<Eigen::VectorXd>(b.energies.data(), 24)) < 1e-11);
+  CHECK(max_difference(a.energies, Eigen::Map<Eigen::VectorXd>(c.energies.data(), 24)) < 1e-11);
+  CHECK(torus_butterfly(3, 3, 0, 9).size() == 10);
 }

@@ -300,6 +300,12 @@ TEST_CASE("butterfly: whole spectra against the flux, CSV and JSON", "[tools]") 
   CHECK(j["hamiltonian"] == "onsite");
   REQUIRE(j["columns"].size() == 2);
   CHECK(j["columns"][1]["energies"].size() == 56);
+  Result torus = run("cubemono butterfly --torus 3x4 --Mmax 2");
+  CHECK(torus.status == 0);
+  CHECK(std::count(torus.out.begin(), torus.out.end(), '\n') == 1 + 3 * 12);
+  expect_usage_error("cubemono butterfly --torus 3y4 --Mmax 2", "'3y4'");
+  expect_usage_error("cubemono butterfly --torus 3x4 --Nd 4 --Mmax 2", "--torus");
+  expect_usage_error("cubemono butterfly --torus 3x4 --Mmax 13", "13");
   expect_usage_error("cubemono butterfly --Nd 4 --Mmax 55", "55");
   expect_usage_error("cubemono butterfly --Nd 30 --Mmax 1", "30");
 }
