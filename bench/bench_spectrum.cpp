@@ -32,11 +32,12 @@ int main(int argc, char** argv) {
   // --threads T: cores to use (default: all), to show how much of the ratio is parallelism.
   SpectrumOptions options;
   options.keep_vectors = false;  // as the peer, which overwrites each M's eigenvectors with the next
-  if (argc == 4 && std::string(argv[2]) == "--threads") options.eigen.threads = static_cast<unsigned>(std::stoul(argv[3]));
-  else if (argc != 1 && argc != 2) {
+  const bool threads_given = argc == 4 && std::string(argv[2]) == "--threads";
+  if ((work != "table3" && work != "nd80") || (argc > 2 && !threads_given)) {
     std::fprintf(stderr, "usage: bench_spectrum table3|nd80 [--threads T]\n");
     return 2;
   }
+  if (threads_given) options.eigen.threads = static_cast<unsigned>(std::stoul(argv[3]));
   auto start = std::chrono::steady_clock::now();
   std::string states;
   if (work == "table3") {
@@ -46,7 +47,7 @@ int main(int argc, char** argv) {
       for (const Manifold& m : s.manifolds) n += m.degeneracy;
       states += (states.empty() ? "" : ",") + std::to_string(n);
     }
-  } else if (work == "nd80") {
+  } else {  // nd80
     auto lattice = std::make_shared<const CubeLattice>(cube_lattice(80));
     GaugeField f = gauge_field(lattice, Rational(4));
     std::vector<GaugeRotation> ops = gauge_rotations(f);
@@ -57,9 +58,6 @@ int main(int argc, char** argv) {
     std::printf("lowest:");
     for (Eigen::Index i = 0; i < r.result.values.size(); ++i) std::printf(" %.9f", r.result.values[i]);
     std::printf("\n");
-  } else {
-    std::fprintf(stderr, "usage: bench_spectrum table3|nd80 [--threads T]\n");
-    return 2;
   }
   double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::printf("cubemono %s: time_s %.3f states %s peak_rss_mb %.0f threads %s\n", work.c_str(), t, states.c_str(), peak_rss_mb(),

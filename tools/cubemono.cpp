@@ -475,8 +475,7 @@ int corners_command(const cli::Args& a) {
   std::string format = cli::choice(a, "--format", {"text", "json"}, "text");
   CornerOptions corner;
   corner.radius = static_cast<int>(cli::integer(a, "--radius", 1, kMaxNd, 0, false));
-  check_spectrum_request(nd, count, options);
-  SpectrumResult s = lowest_manifolds(nd, M, count, options);
+  SpectrumResult s = lowest_manifolds(nd, M, count, options);  // it checks the request first
   if (s.solver.status != SolverStatus::Converged) {
     std::cerr << "corners: " << solver_status_name(s.solver.status) << ": " << s.solver.message << "\n";
     return 1;

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <mutex>
 #include <stdexcept>
 
 #include <Eigen/Dense>
@@ -12,6 +11,19 @@
 #include "spectrum/spectrum.h"
 
 namespace cubemono {
+
+namespace {
+
+// The columns M = Mmin..Mmax, one per core at a time.
+template <class Column>
+std::vector<ButterflyColumn> columns_for(long Mmin, long Mmax, const std::function<void(std::size_t, std::size_t)>& progress,
+                                         Column column) {
+  std::vector<ButterflyColumn> out(static_cast<std::size_t>(Mmax - Mmin + 1));
+  parallel_for_with_progress(out.size(), 0, [&](std::size_t i) { out[i] = column(Mmin + static_cast<long>(i)); }, progress);
+  return out;
+}
+
+}  // namespace
 
 ButterflyColumn full_spectrum(int nd, long M, HamiltonianKind kind) {
   if (nd < 2 || nd > kMaxButterflyNd)
@@ -51,17 +63,7 @@ std::vector<ButterflyColumn> hofstadter_butterfly(int nd, long Mmin, long Mmax, 
                                                   const std::function<void(std::size_t, std::size_t)>& progress) {
   if (Mmin > Mmax) throw std::invalid_argument("butterfly: Mmin = " + std::to_string(Mmin) + " exceeds Mmax = " + std::to_string(Mmax));
   full_spectrum(nd, Mmax, kind);  // the argument checks before the long part (and a column we redo: cheap)
-  const std::size_t total = static_cast<std::size_t>(Mmax - Mmin + 1);
-  std::vector<ButterflyColumn> out(total);
-  std::mutex progress_mutex;
-  std::size_t done = 0;
-  parallel_for(total, 0, [&](std::size_t i) {
-    out[i] = full_spectrum(nd, Mmin + static_cast<long>(i), kind);
-    std::lock_guard<std::mutex> lock(progress_mutex);
-    ++done;
-    if (progress) progress(done, total);
-  });
-  return out;
+  return columns_for(Mmin, Mmax, progress, [&](long M) { return full_spectrum(nd, M, kind); });
 }
 
 std::string csv_butterfly(const std::vector<ButterflyColumn>& columns) {
@@ -145,17 +147,7 @@ std::vector<ButterflyColumn> torus_butterfly(int lx, int ly, long Mmin, long Mma
                                              const std::function<void(std::size_t, std::size_t)>& progress) {
   if (Mmin > Mmax) throw std::invalid_argument("torus: Mmin = " + std::to_string(Mmin) + " exceeds Mmax = " + std::to_string(Mmax));
   torus_field(lx, ly, Mmax);  // the argument checks first
-  const std::size_t total = static_cast<std::size_t>(Mmax - Mmin + 1);
-  std::vector<ButterflyColumn> out(total);
-  std::mutex progress_mutex;
-  std::size_t done = 0;
-  parallel_for(total, 0, [&](std::size_t i) {
-    out[i] = torus_spectrum(lx, ly, Mmin + static_cast<long>(i));
-    std::lock_guard<std::mutex> lock(progress_mutex);
-    ++done;
-    if (progress) progress(done, total);
-  });
-  return out;
+  return columns_for(Mmin, Mmax, progress, [&](long M) { return torus_spectrum(lx, ly, M); });
 }
 
 }  // namespace cubemono

@@ -6,7 +6,6 @@
 #include <deque>
 #include <stdexcept>
 
-#include "branching/branching.h"
 #include "character_table/character_table.h"
 
 namespace cubemono {
@@ -17,11 +16,6 @@ namespace {
 std::pair<Rational, Rational> sixth_root(long k) {
   static const long twice[6][2] = {{2, 0}, {1, 1}, {-1, 1}, {-2, 0}, {-1, -1}, {1, -1}};
   return {make_rational(twice[k][0], 2), make_rational(twice[k][1], 2)};
-}
-
-std::string joined_label(long M, const std::vector<long>& multiplicity) {
-  const CharacterTable& t = cached_character_table(group_for_monopole(M));
-  return decomposition_text(Branching{M, t.group, multiplicity}, "+", [](const std::string& name) { return name; });
 }
 
 }  // namespace
@@ -39,9 +33,9 @@ CornerPrediction corner_prediction(const GaugeField& f, const std::vector<GaugeR
   for (int winding = 0; winding < 3; ++winding) {
     CornerInduced ind;
     ind.l = winding;
-    for (const auto& cls : g.classes) {
-      const Quat& q = g.lifts[cls.front()];
-      const GaugeRotation& u = ops.at(element_index(cached_binary_octahedral(), q));
+    for (int e : class_operator_indices(g)) {
+      const GaugeRotation& u = ops.at(e);
+      const Quat& q = u.element;
       Rational re(0), im(0);
       for (int c : p.corners) {
         if (u.image[c] != c) continue;
@@ -76,7 +70,7 @@ CornerPrediction corner_prediction(const GaugeField& f, const std::vector<GaugeR
         throw std::logic_error("corner_prediction: the corner character does not decompose into irreps");
       ind.multiplicity.push_back(n.rational_part().get_num().get_si());
     }
-    ind.label = joined_label(M, ind.multiplicity);
+    ind.label = irrep_label(M, ind.multiplicity);
     p.induced.push_back(ind);
   }
   return p;
@@ -132,25 +126,22 @@ CornerReport corner_states(const SpectrumResult& s, const GaugeField& f, const s
     CornerGroup& group = r.groups.back();
     group.manifolds.push_back(k);
     group.states += m.degeneracy;
-    if (m.multiplicity.empty() || group.label == "unresolved") {
+    // An unresolved manifold leaves its group without multiplicities.
+    if (m.multiplicity.empty()) group.multiplicity.clear();
+    for (std::size_t i = 0; i < group.multiplicity.size(); ++i) group.multiplicity[i] += m.multiplicity[i];
+  }
+  for (CornerGroup& group : r.groups) {
+    if (group.multiplicity.empty()) {
       group.label = "unresolved";
       continue;
     }
-    for (std::size_t i = 0; i < m.multiplicity.size(); ++i) group.multiplicity[i] += m.multiplicity[i];
-  }
-  for (CornerGroup& group : r.groups) {
-    if (group.label == "unresolved") {
-      group.multiplicity.clear();
-      continue;
-    }
-    group.label = joined_label(s.M, group.multiplicity);
+    group.label = irrep_label(s.M, group.multiplicity);
     for (const CornerInduced& ind : r.prediction.induced)
       if (group.matches_l < 0 && group.multiplicity == ind.multiplicity) group.matches_l = ind.l;
   }
-  // The last manifold may be cut off from its group by the end of the list: a group that ends
-  // there is judged only if it is already complete.
+  // The verdict is on the lowest group; one that the end of the list cuts shows fewer than eight.
   if (r.groups.empty()) r.note = "no manifold is corner-localized at this radius and enrichment";
-  else if (r.groups[0].label == "unresolved") r.note = "a corner-localized manifold is unresolved";
+  else if (r.groups[0].multiplicity.empty()) r.note = "a corner-localized manifold is unresolved";
   else if (r.groups[0].states != 8) r.note = "the lowest corner group has " + std::to_string(r.groups[0].states) + " states, not eight";
   else if (r.groups[0].matches_l != 0) r.note = "the lowest corner group carries " + r.groups[0].label + ", not " + r.prediction.induced[0].label;
   r.matches = r.note.empty();

@@ -142,7 +142,7 @@ GaugeField gauge_field(std::shared_ptr<const CubeLattice> lattice, const Rationa
 long long oriented_theta(const GaugeField& f, const LinkIndex& links, int a, int b) {
   int s = links.signed_link(a, b);
   if (s == 0) throw std::logic_error("oriented_theta: not a link");
-  return s > 0 ? f.theta[s - 1] : -f.theta[-s - 1];
+  return theta_along(f, s);
 }
 
 long long GaugeField::flux_per_plaquette() const {
@@ -201,8 +201,8 @@ std::vector<std::string> flux_checks(const GaugeField& f) {
   for (std::size_t i = 0; i < links.site_count(); ++i)
     for (const auto& [nb, e] : links.neighbours(static_cast<int>(i))) {
       int back = links.signed_link(nb, static_cast<int>(i));
-      long long forward = e > 0 ? f.theta[e - 1] : -f.theta[-e - 1];
-      long long backward = back > 0 ? f.theta[back - 1] : -f.theta[-back - 1];
+      long long forward = theta_along(f, e);
+      long long backward = theta_along(f, back);
       antisym = antisym && reduce_phase(forward + backward, f.D) == 0;
       int count = 0;
       for (const auto& other : links.neighbours(static_cast<int>(i))) count += other.first == nb ? 1 : 0;

@@ -60,6 +60,10 @@ std::string pi_multiple_text(const Rational& r);
 /// theta of the oriented link a -> b (theta_ba = -theta_ab), unreduced sign; throws
 /// std::logic_error if a and b are not neighbours.
 long long oriented_theta(const GaugeField& f, const LinkIndex& links, int a, int b);
+/// theta read along a signed link as LinkIndex gives it (+(e+1): as stored, -(e+1): reversed).
+inline long long theta_along(const GaugeField& f, int signed_link) {
+  return signed_link > 0 ? f.theta[signed_link - 1] : -f.theta[-signed_link - 1];
+}
 
 /// Reduces a numerator to [0, 2D).
 long long reduce_phase(long long k, long long D);

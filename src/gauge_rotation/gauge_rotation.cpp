@@ -169,6 +169,12 @@ std::vector<GaugeRotation> gauge_rotations(const GaugeField& f, bool flip_sign) 
   return ops;
 }
 
+std::vector<int> class_operator_indices(const CubeGroup& g) {
+  std::vector<int> idx;
+  for (const auto& cls : g.classes) idx.push_back(element_index(cached_binary_octahedral(), g.lifts[cls.front()]));
+  return idx;
+}
+
 namespace {
 
 std::string commutation_failure(const GaugeField& f, const LinkIndex& links, const GaugeRotation& u) {

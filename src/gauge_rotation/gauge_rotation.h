@@ -57,6 +57,10 @@ std::pair<GaugeRotation, GaugeRotation> gauge_generators(const GaugeField& f, bo
 /// along a word for its element.
 std::vector<GaugeRotation> gauge_rotations(const GaugeField& f, bool flip_sign = false);
 
+/// For each conjugacy class of g (O or 2O), the index in gauge_rotations(f) of an operator acting
+/// as its representative: what the traces of a class function are taken with.
+std::vector<int> class_operator_indices(const CubeGroup& g);
+
 /// "" or the first link where the commutation equation (or degree preservation) fails.
 std::string check_commutes_with_hamiltonian(const GaugeField& f, const GaugeRotation& u);
 

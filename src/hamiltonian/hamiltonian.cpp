@@ -17,12 +17,20 @@ std::complex<double> unit_phase(long long k, long long D) {
   return {std::cos(angle), std::sin(angle)};
 }
 
+HamiltonianRule hamiltonian_rule(const CubeLattice& l, HamiltonianKind kind) {
+  HamiltonianRule r;
+  r.scale = kind == HamiltonianKind::Continuum ? static_cast<long>(l.n) * l.n : 1;
+  r.diagonal = kind != HamiltonianKind::Hofstadter;
+  return r;
+}
+
 SparseComplex build_hamiltonian(const GaugeField& f, HamiltonianKind kind) {
   const CubeLattice& l = *f.lattice;
-  const double scale = kind == HamiltonianKind::Continuum ? static_cast<double>(l.n) * l.n : 1.0;
+  const HamiltonianRule rule = hamiltonian_rule(l, kind);
+  const double scale = static_cast<double>(rule.scale);
   std::vector<Eigen::Triplet<std::complex<double>>> t;
   t.reserve(l.sites.size() + 2 * l.links.size());
-  if (kind != HamiltonianKind::Hofstadter) {
+  if (rule.diagonal) {
     std::vector<int> deg = coordination(l);
     for (std::size_t i = 0; i < deg.size(); ++i) t.emplace_back(i, i, scale * deg[i]);
   }

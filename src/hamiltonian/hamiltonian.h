@@ -23,6 +23,15 @@ using SparseComplex = Eigen::SparseMatrix<std::complex<double>>;
 /// exp(i pi k / D) in double precision, with k reduced first so the argument lies in [0, 2pi).
 std::complex<double> unit_phase(long long k, long long D);
 
+/// The entry rule of `kind`, shared by every builder of H (double precision here, MPFR in the
+/// cross-check): the diagonal is scale * degree when `diagonal`, the entry (i, j) of a link i -> j
+/// is -scale exp(-i pi theta_ij / D) and (j, i) its conjugate.
+struct HamiltonianRule {
+  long scale = 1;         // (N_d - 1)^2 for the continuum H, 1 for the hopping matrices
+  bool diagonal = true;   // false for the pure hopping (Hofstadter) matrix
+};
+HamiltonianRule hamiltonian_rule(const CubeLattice& l, HamiltonianKind kind);
+
 SparseComplex build_hamiltonian(const GaugeField& f, HamiltonianKind kind = HamiltonianKind::Continuum);
 
 /// Matrix Market text ("coordinate complex hermitian", lower triangle, 1-based, 17 digits).

@@ -43,4 +43,18 @@ void parallel_for(std::size_t n, unsigned threads, F f) {
   if (error) std::rethrow_exception(error);
 }
 
+/// parallel_for that reports: progress(done, n) after each piece, never two calls at once (so a
+/// progress callback that prints needs no lock of its own). An empty progress is allowed.
+template <class F, class Progress>
+void parallel_for_with_progress(std::size_t n, unsigned threads, F f, const Progress& progress) {
+  std::mutex progress_mutex;
+  std::size_t done = 0;
+  parallel_for(n, threads, [&](std::size_t i) {
+    f(i);
+    std::lock_guard<std::mutex> lock(progress_mutex);
+    ++done;
+    if (progress) progress(done, n);
+  });
+}
+
 }  // namespace cubemono

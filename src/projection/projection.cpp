@@ -6,7 +6,6 @@
 #include <cmath>
 #include <limits>
 #include <map>
-#include <mutex>
 #include <cstdio>
 #include <stdexcept>
 
@@ -82,6 +81,14 @@ class PhaseTable {
     mpfr_sin_cos(s.p(), c.p(), angle.p(), kRound);
     return cache_.emplace(k, std::make_pair(std::move(c), std::move(s))).first->second;
   }
+  // A phase filled in before (the table is shared read-only by the threads after that).
+  const std::pair<Real, Real>& at(long long k) const {
+    k %= 2 * D_;
+    if (k < 0) k += 2 * D_;
+    auto it = cache_.find(k);
+    if (it == cache_.end()) throw std::logic_error("cross-check: a phase was not tabulated");
+    return it->second;
+  }
 
  private:
   long long D_;
@@ -92,26 +99,22 @@ class PhaseTable {
 
 HpMatrix hp_hamiltonian(const GaugeField& f, HamiltonianKind kind, PhaseTable& phase, mpfr_prec_t bits) {
   const CubeLattice& l = *f.lattice;
-  const long scale = kind == HamiltonianKind::Continuum ? static_cast<long>(l.n) * l.n : 1;
-  const std::size_t n = l.sites.size();
+  const HamiltonianRule rule = hamiltonian_rule(l, kind);
+  const long scale = rule.scale;
+  const LinkIndex links(l);
   // Rows: the diagonal (unless Hofstadter), then the neighbours.
-  std::vector<std::vector<std::pair<int, long long>>> hops(n);  // (column, k) with H = -scale exp(i pi k/D)
-  for (std::size_t e = 0; e < l.links.size(); ++e) {
-    const int i = l.links[e][0], j = l.links[e][1];
-    hops[i].push_back({j, -f.theta[e]});  // H_ij = -scale exp(-i theta_ij)
-    hops[j].push_back({i, f.theta[e]});   // H_ji = conj(H_ij)
-  }
   HpMatrix h;
   h.offset.push_back(0);
-  for (std::size_t i = 0; i < n; ++i) {
-    if (kind != HamiltonianKind::Hofstadter) {
-      h.column.push_back(static_cast<int>(i));
+  for (int i = 0; i < static_cast<int>(links.site_count()); ++i) {
+    if (rule.diagonal) {
+      h.column.push_back(i);
       h.re.emplace_back(bits);
       h.im.emplace_back(bits);
-      mpfr_set_si(h.re.back().p(), scale * static_cast<long>(hops[i].size()), kRound);
+      mpfr_set_si(h.re.back().p(), scale * static_cast<long>(links.neighbours(i).size()), kRound);
     }
-    for (const auto& [j, k] : hops[i]) {
-      const auto& [c, s] = phase(k);
+    for (const auto& [j, signed_link] : links.neighbours(i)) {
+      // H_ij = -scale exp(-i pi theta_ij / D), theta read along i -> j.
+      const auto& [c, s] = phase(-theta_along(f, signed_link));
       h.column.push_back(j);
       h.re.emplace_back(bits);
       h.im.emplace_back(bits);
@@ -243,6 +246,29 @@ bool solve(const HpMatrix& h, const Real& sigma, const Eigen::SparseLU<SparseCom
   return false;
 }
 
+// What all manifolds of one Hamiltonian share, built once: H in MPFR and in double, its norm bound,
+// and every phase that H and the class operators use.
+struct HpProblem {
+  mpfr_prec_t bits;
+  PhaseTable phase;
+  HpMatrix h;
+  SparseComplex hd;
+  double hnorm;
+  std::vector<int> class_operators;  // indices into ops, per class of the group of M
+  HpProblem(const GaugeField& f, HamiltonianKind kind, const CrossCheckOptions& options)
+      : bits(checked_bits(options)), phase(f.D, bits), h(hp_hamiltonian(f, kind, phase, bits)), hd(build_hamiltonian(f, kind)),
+        hnorm(std::max(gershgorin_norm(hd), 1.0)), class_operators(class_operator_indices(group_for_monopole(f.M.get_num().get_si()))) {}
+  void tabulate_class_phases(const std::vector<GaugeRotation>& ops) {
+    for (int e : class_operators)
+      for (long long k : ops.at(e).phase) phase(k);
+  }
+  static mpfr_prec_t checked_bits(const CrossCheckOptions& options) {
+    if (options.bits < 64 || options.bits > 4096)
+      throw std::invalid_argument("cross-check: precision " + std::to_string(options.bits) + " bits is outside 64..4096");
+    return options.bits;
+  }
+};
+
 std::string significant(const Real& x, int digits) {
   char* text = nullptr;
   mpfr_asprintf(&text, "%.*Rg", digits, x.p());
@@ -253,20 +279,20 @@ std::string significant(const Real& x, int digits) {
 
 }  // namespace
 
-CrossCheck cross_check_manifold(const GaugeField& f, const std::vector<GaugeRotation>& ops, HamiltonianKind kind,
-                                const Eigen::MatrixXcd& w, double energy, double gap, double neighbour_error,
-                                const std::string& double_label, const CrossCheckOptions& options) {
-  if (options.bits < 64 || options.bits > 4096)
-    throw std::invalid_argument("cross-check: precision " + std::to_string(options.bits) + " bits is outside 64..4096");
-  const mpfr_prec_t bits = options.bits;
+namespace {
+
+CrossCheck refine_and_label(const HpProblem& p, const GaugeField& f, const std::vector<GaugeRotation>& ops,
+                            const Eigen::MatrixXcd& w, double energy, double gap, double neighbour_error,
+                            const std::string& double_label, const CrossCheckOptions& options) {
+  const mpfr_prec_t bits = p.bits;
   const std::size_t n = f.lattice->sites.size(), d = static_cast<std::size_t>(w.cols());
   if (static_cast<std::size_t>(w.rows()) != n || d == 0)
     throw std::invalid_argument("cross-check: the manifold basis does not match the lattice");
   CrossCheck out;
-  PhaseTable phase(f.D, bits);
-  const HpMatrix h = hp_hamiltonian(f, kind, phase, bits);
-  const SparseComplex hd = build_hamiltonian(f, kind);
-  const double hnorm = std::max(gershgorin_norm(hd), 1.0);
+  const PhaseTable& phase = p.phase;
+  const HpMatrix& h = p.h;
+  const SparseComplex& hd = p.hd;
+  const double hnorm = p.hnorm;
 
   // The shift: just below the manifold, so that its part of the spectrum dominates by gap/delta.
   if (!std::isfinite(gap)) gap = hnorm;  // a manifold that is the whole spectrum
@@ -361,14 +387,14 @@ CrossCheck cross_check_manifold(const GaugeField& f, const std::vector<GaugeRota
   const CubeGroup& grp = group_for_monopole(M);
   const CharacterTable& table = cached_character_table(grp);
   std::vector<std::pair<Real, Real>> traces;
-  for (const auto& cls : grp.classes) {
-    const GaugeRotation& u = ops.at(element_index(cached_binary_octahedral(), grp.lifts[cls.front()]));
+  for (int e : p.class_operators) {
+    const GaugeRotation& u = ops.at(e);
     Real tr(bits), ti(bits);
     for (std::size_t c = 0; c < d; ++c)
       for (std::size_t i = 0; i < n; ++i) {
         // conj(x_{R(i)}) exp(i pi chi(R(i))) x_i
         const int r = u.image[i];
-        const auto& [pc, ps] = phase(u.phase[r]);
+        const auto& [pc, ps] = phase.at(u.phase[r]);
         mpfr_mul(a.p(), pc.p(), x[c].re[i].p(), kRound);  // (pc + i ps)(xr + i xi)
         mpfr_mul(t.p(), ps.p(), x[c].im[i].p(), kRound);
         mpfr_sub(a.p(), a.p(), t.p(), kRound);
@@ -424,32 +450,40 @@ CrossCheck cross_check_manifold(const GaugeField& f, const std::vector<GaugeRota
   return out;
 }
 
+}  // namespace
+
+CrossCheck cross_check_manifold(const GaugeField& f, const std::vector<GaugeRotation>& ops, HamiltonianKind kind,
+                                const Eigen::MatrixXcd& w, double energy, double gap, double neighbour_error,
+                                const std::string& double_label, const CrossCheckOptions& options) {
+  HpProblem p(f, kind, options);
+  p.tabulate_class_phases(ops);
+  return refine_and_label(p, f, ops, w, energy, gap, neighbour_error, double_label, options);
+}
+
 std::vector<CrossCheck> cross_check_labels(const SpectrumResult& s, const GaugeField& f,
                                            const std::vector<GaugeRotation>& ops, HamiltonianKind kind,
                                            const CrossCheckOptions& options,
                                            const std::function<void(std::size_t, std::size_t)>& progress) {
   if (s.solver.vectors.cols() != s.solver.values.size() || s.solver.vectors.cols() == 0)
     throw std::invalid_argument("cross-check: the spectrum carries no eigenvectors (keep_vectors = false?)");
-  if (options.bits < 64 || options.bits > 4096)
-    throw std::invalid_argument("cross-check: precision " + std::to_string(options.bits) + " bits is outside 64..4096");
+  HpProblem p(f, kind, options);
+  p.tabulate_class_phases(ops);
   std::vector<Eigen::Index> start(s.manifolds.size(), 0);
   for (std::size_t i = 1; i < s.manifolds.size(); ++i)
     start[i] = start[i - 1] + static_cast<Eigen::Index>(s.manifolds[i - 1].degeneracy);
   std::vector<CrossCheck> out(s.manifolds.size());
-  std::mutex progress_mutex;
-  std::size_t done = 0;
   // MPFR keeps constants such as pi in caches that are per thread only when built thread-safe.
   const unsigned threads = mpfr_buildopt_tls_p() ? 0u : 1u;
-  parallel_for(s.manifolds.size(), threads, [&](std::size_t i) {
-    const Manifold& m = s.manifolds[i];
-    out[i] = cross_check_manifold(f, ops, kind, s.solver.vectors.middleCols(start[i], static_cast<Eigen::Index>(m.degeneracy)),
+  parallel_for_with_progress(
+      s.manifolds.size(), threads,
+      [&](std::size_t i) {
+        const Manifold& m = s.manifolds[i];
+        out[i] = refine_and_label(p, f, ops, s.solver.vectors.middleCols(start[i], static_cast<Eigen::Index>(m.degeneracy)),
                                   m.energy, std::min(m.gap_below, m.gap_above), s.solver.residual_tolerance, m.label,
                                   options);
-    mpfr_free_cache2(MPFR_FREE_LOCAL_CACHE);  // this thread's constants, before it ends
-    std::lock_guard<std::mutex> lock(progress_mutex);
-    ++done;
-    if (progress) progress(done, s.manifolds.size());
-  });
+        mpfr_free_cache2(MPFR_FREE_LOCAL_CACHE);  // this thread's constants, before it ends
+      },
+      progress);
   return out;
 }
 

@@ -13,13 +13,6 @@ namespace cubemono {
 
 namespace {
 
-// Index in ops (2O order) of an element acting as each class representative of the table's group.
-std::vector<int> class_operators(const CubeGroup& g) {
-  std::vector<int> idx;
-  for (const auto& cls : g.classes) idx.push_back(element_index(cached_binary_octahedral(), g.lifts[cls.front()]));
-  return idx;
-}
-
 // The class representatives as (image, exp(i pi phase)) pairs, the phases evaluated once.
 struct ClassAction {
   std::vector<int> image;
@@ -28,7 +21,7 @@ struct ClassAction {
 
 std::vector<ClassAction> class_actions(const GaugeField& f, const std::vector<GaugeRotation>& ops, const CubeGroup& g) {
   std::vector<ClassAction> actions;
-  for (int e : class_operators(g)) {
+  for (int e : class_operator_indices(g)) {
     ClassAction a;
     a.image = ops[e].image;
     for (long long p : ops[e].phase) a.phase.push_back(unit_phase(p, f.D));
@@ -124,10 +117,6 @@ Eigen::SparseMatrix<std::complex<double>> c2x_matrix(const GaugeField& f, const 
   return w;
 }
 
-}  // namespace
-
-namespace {
-
 void mark_mirrors(const Eigen::SparseMatrix<std::complex<double>>& w, std::vector<Sector>& sectors) {
   for (std::size_t s = 0; s < sectors.size(); ++s)
     for (std::size_t r = s + 1; r < sectors.size(); ++r)
@@ -137,20 +126,6 @@ void mark_mirrors(const Eigen::SparseMatrix<std::complex<double>>& w, std::vecto
         sectors[r].mirror = w;
       }
 }
-
-void split_by(const Eigen::SparseMatrix<std::complex<double>>& w, std::vector<Sector>& sectors);
-
-}  // namespace
-
-void mirror_conjugate_sectors(const GaugeField& f, const std::vector<GaugeRotation>& ops, std::vector<Sector>& sectors) {
-  mark_mirrors(c2x_matrix(f, ops), sectors);
-}
-
-void split_self_conjugate_sectors(const GaugeField& f, const std::vector<GaugeRotation>& ops, std::vector<Sector>& sectors) {
-  split_by(c2x_matrix(f, ops), sectors);
-}
-
-namespace {
 
 void split_by(const Eigen::SparseMatrix<std::complex<double>>& w, std::vector<Sector>& sectors) {
   using Complex = std::complex<double>;
@@ -221,6 +196,14 @@ void split_by(const Eigen::SparseMatrix<std::complex<double>>& w, std::vector<Se
 }
 
 }  // namespace
+
+void mirror_conjugate_sectors(const GaugeField& f, const std::vector<GaugeRotation>& ops, std::vector<Sector>& sectors) {
+  mark_mirrors(c2x_matrix(f, ops), sectors);
+}
+
+void split_self_conjugate_sectors(const GaugeField& f, const std::vector<GaugeRotation>& ops, std::vector<Sector>& sectors) {
+  split_by(c2x_matrix(f, ops), sectors);
+}
 
 std::vector<Sector> symmetry_sectors(const GaugeField& f, const std::vector<GaugeRotation>& ops) {
   std::vector<Sector> sectors = c4_sectors(f, ops.at(element_index(cached_binary_octahedral(), generator_q4())));
@@ -308,11 +291,20 @@ LabelDecision decide_label(long M, const std::vector<long>& nearest, const std::
     return out;
   }
   out.multiplicity = nearest;
-  out.label = decomposition_text(Branching{M, t.group, nearest}, "+", [](const std::string& name) { return name; });
+  out.label = irrep_label(M, nearest);
   return out;
 }
 
-void check_spectrum_request(int nd, std::size_t count, const SpectrumOptions& options) {
+std::string irrep_label(long M, const std::vector<long>& multiplicity) {
+  const CharacterTable& t = cached_character_table(group_for_monopole(M));
+  return decomposition_text(Branching{M, t.group, multiplicity}, "+", [](const std::string& name) { return name; });
+}
+
+namespace {
+
+// The request's checks; returns how many problems of its size fit at once in 80% of the
+// available memory (at least one, or the request is refused; unbounded if that is unknown).
+std::size_t checked_problems_that_fit(int nd, std::size_t count, const SpectrumOptions& options) {
   if (count == 0) throw std::invalid_argument("lowest_manifolds: ask for at least one manifold");
   if (nd < 2 || nd > kMaxNd) throw std::invalid_argument("lowest_manifolds: N_d = " + std::to_string(nd) + " is outside 2.." + std::to_string(kMaxNd));
   const std::size_t n = cube_site_count(nd);
@@ -320,10 +312,18 @@ void check_spectrum_request(int nd, std::size_t count, const SpectrumOptions& op
                                              std::to_string(nd) + " matrix has only " + std::to_string(n) + " rows");
   double need = estimated_solver_bytes(n, 4 * count, options.eigen);
   double have = available_memory_bytes();
-  if (have > 0 && need > 0.8 * have)
+  if (have <= 0 || need <= 0) return std::numeric_limits<std::size_t>::max();
+  if (need > 0.8 * have)
     throw std::invalid_argument("lowest_manifolds: N_d = " + std::to_string(nd) + " needs about " +
                              std::to_string(static_cast<long>(need / 1e9)) + " GB, more than 80% of the " +
                              std::to_string(static_cast<long>(have / 1e9)) + " GB available; refused before allocating");
+  return static_cast<std::size_t>(std::floor(0.8 * have / need));
+}
+
+}  // namespace
+
+void check_spectrum_request(int nd, std::size_t count, const SpectrumOptions& options) {
+  checked_problems_that_fit(nd, count, options);
 }
 
 SpectrumResult lowest_manifolds(int nd, long M, std::size_t count, const SpectrumOptions& options) {
@@ -378,14 +378,11 @@ SpectrumResult lowest_manifolds(int nd, long M, std::size_t count, const Spectru
 
 std::vector<SpectrumResult> lowest_manifolds_for_each(int nd, const std::vector<long>& Ms, std::size_t count,
                                                       const SpectrumOptions& options) {
-  check_spectrum_request(nd, count, options);
+  // Problems solved at once each need their own memory: no more at once than fit.
+  const std::size_t fit = checked_problems_that_fit(nd, count, options);
   std::vector<SpectrumResult> out(Ms.size());
   unsigned cores = options.eigen.threads ? options.eigen.threads : std::max(1u, std::thread::hardware_concurrency());
-  // Problems solved at once each need their own memory: no more at once than fit (one always does,
-  // by the check above).
-  const double need = estimated_solver_bytes(cube_site_count(nd), 4 * count, options.eigen);
-  const double have = available_memory_bytes();
-  if (have > 0 && need > 0) cores = static_cast<unsigned>(std::max(1.0, std::min<double>(cores, std::floor(0.8 * have / need))));
+  cores = static_cast<unsigned>(std::min<std::size_t>(cores, fit));
   SpectrumOptions each = options;
   // Whole problems per core keep every core busy through the serial parts (operators, sectors,
   // labels) too; with fewer problems than cores the spare cores go to the sectors.

@@ -115,6 +115,8 @@ struct LabelDecision {
 };
 LabelDecision decide_label(long M, const std::vector<long>& nearest, const std::vector<double>& distance, double bound,
                            double slack, std::size_t degeneracy);
+/// The irreps of the group of M with these multiplicities (table order) as a label: "T1", "E+T2", "2H".
+std::string irrep_label(long M, const std::vector<long>& multiplicity);
 
 /// Labels one manifold given its orthonormal basis and its neighbours' distances.
 Manifold label_manifold(const GaugeField& f, const std::vector<GaugeRotation>& ops, const Eigen::MatrixXcd& basis,
