@@ -5,7 +5,7 @@
 #include <cstdlib>
 #include <vector>
 
-#include "branching/branching.h"
+#include "cubemono/group/branching.h"
 
 #include "bench_support.h"
 

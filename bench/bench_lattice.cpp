@@ -7,7 +7,7 @@
 #include <cstdlib>
 #include <vector>
 
-#include "gauge_rotation/gauge_rotation.h"
+#include "cubemono/lattice/gauge_rotation.h"
 
 #include "bench_support.h"
 

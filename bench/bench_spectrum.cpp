@@ -12,7 +12,7 @@
 #include <string>
 
 #include "process_tuning.h"
-#include "spectrum/spectrum.h"
+#include "cubemono/spectrum/spectrum.h"
 
 using namespace cubemono;
 

@@ -1,36 +1,66 @@
-# One static library per module; dependencies run one way:
-# exact -> group -> character_table -> representation, branching -> latex, certificate -> tools.
+# cubemono's libraries, one folder per layer and one static library per module. A module may use
+# the modules of its own layer that come before it and those of the layers below; never above:
+#
+#   exact -> group -> lattice -> numeric -> spectrum -> analysis -> certify -> output -> tools/
+#
+# numeric (the eigensolver) uses only Eigen; the certificate checker (certify/) uses only the
+# exact layer and the JSON reader, so that it cannot call the code whose results it re-checks.
+# Headers are included as "cubemono/<layer>/<file>.h" from src/.
 function(cubemono_module name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
   add_library(cubemono_${name} STATIC ${ARG_SOURCES})
   add_library(cubemono::${name} ALIAS cubemono_${name})
-  target_include_directories(cubemono_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_include_directories(cubemono_${name} PUBLIC ${PROJECT_SOURCE_DIR}/src)
   target_link_libraries(cubemono_${name} PUBLIC ${ARG_DEPS})
 endfunction()
 
-cubemono_module(exact SOURCES exact/rational.cpp exact/qsqrt2.cpp exact/cyclotomic8.cpp DEPS PkgConfig::GMPXX)
-cubemono_module(group SOURCES group/finite_group.cpp group/cube_groups.cpp DEPS cubemono::exact)
-cubemono_module(character_table SOURCES character_table/character_table.cpp DEPS cubemono::group)
-cubemono_module(representation SOURCES representation/representation.cpp DEPS cubemono::character_table)
-cubemono_module(branching SOURCES branching/branching.cpp DEPS cubemono::character_table)
+function(cubemono_header_module name)
+  cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
+  add_library(cubemono_${name} INTERFACE)
+  add_library(cubemono::${name} ALIAS cubemono_${name})
+  target_include_directories(cubemono_${name} INTERFACE ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(cubemono_${name} INTERFACE ${ARG_DEPS})
+endfunction()
 
-cubemono_module(report SOURCES report/report.cpp DEPS cubemono::branching nlohmann_json::nlohmann_json)
+set(L ${CMAKE_CURRENT_SOURCE_DIR}/cubemono)
 
-cubemono_module(cube_lattice SOURCES cube_lattice/cube_lattice.cpp DEPS cubemono::exact nlohmann_json::nlohmann_json)
-cubemono_module(gauge_field SOURCES gauge_field/gauge_field.cpp DEPS cubemono::cube_lattice)
-cubemono_module(gauge_rotation SOURCES gauge_rotation/gauge_rotation.cpp DEPS cubemono::gauge_field cubemono::group)
-cubemono_module(hamiltonian SOURCES hamiltonian/hamiltonian.cpp DEPS cubemono::gauge_field Eigen3::Eigen)
-cubemono_module(lattice_export SOURCES lattice_export/lattice_export.cpp DEPS cubemono::hamiltonian cubemono::gauge_rotation nlohmann_json::nlohmann_json)
-cubemono_module(certificate SOURCES certificate/make_certificate.cpp certificate/check_certificate.cpp DEPS cubemono::representation cubemono::branching cubemono::gauge_rotation nlohmann_json::nlohmann_json)
-# Header-only: parallel_for over independent pieces of work.
-add_library(cubemono_parallel INTERFACE)
-add_library(cubemono::parallel ALIAS cubemono_parallel)
-target_include_directories(cubemono_parallel INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(cubemono_parallel INTERFACE Threads::Threads)
-cubemono_module(eigensolver SOURCES eigensolver/eigensolver.cpp DEPS Eigen3::Eigen cubemono::parallel)
-cubemono_module(spectrum SOURCES spectrum/spectrum.cpp spectrum/spectrum_report.cpp DEPS nlohmann_json::nlohmann_json cubemono::branching cubemono::eigensolver cubemono::gauge_rotation cubemono::hamiltonian cubemono::character_table)
-cubemono_module(projection SOURCES projection/projection.cpp DEPS cubemono::spectrum PkgConfig::MPFR)
-cubemono_module(oracle SOURCES oracle/oracle.cpp DEPS cubemono::spectrum nlohmann_json::nlohmann_json)
-cubemono_module(corner_states SOURCES corner_states/corner_states.cpp DEPS cubemono::spectrum nlohmann_json::nlohmann_json)
-cubemono_module(butterfly SOURCES butterfly/butterfly.cpp DEPS cubemono::spectrum nlohmann_json::nlohmann_json)
-cubemono_module(latex SOURCES latex/latex.cpp DEPS cubemono::branching cubemono::spectrum)
+# exact: rationals, Q(sqrt2), Q(zeta8), quaternions, matrices (GMP).
+cubemono_module(exact SOURCES ${L}/exact/rational.cpp ${L}/exact/qsqrt2.cpp ${L}/exact/cyclotomic8.cpp
+                DEPS PkgConfig::GMPXX)
+
+# group: the finite groups O and 2O, their character tables, representations, branching.
+cubemono_module(group SOURCES ${L}/group/finite_group.cpp ${L}/group/cube_groups.cpp DEPS cubemono::exact)
+cubemono_module(character_table SOURCES ${L}/group/character_table.cpp DEPS cubemono::group)
+cubemono_module(representation SOURCES ${L}/group/representation.cpp DEPS cubemono::character_table)
+cubemono_module(branching SOURCES ${L}/group/branching.cpp DEPS cubemono::character_table)
+
+# lattice: the cube-surface lattice, its exact gauge field, the gauge-modified rotations, H.
+cubemono_module(cube_lattice SOURCES ${L}/lattice/cube_lattice.cpp DEPS cubemono::exact nlohmann_json::nlohmann_json)
+cubemono_module(gauge_field SOURCES ${L}/lattice/gauge_field.cpp DEPS cubemono::cube_lattice)
+cubemono_module(gauge_rotation SOURCES ${L}/lattice/gauge_rotation.cpp DEPS cubemono::gauge_field cubemono::group)
+cubemono_module(hamiltonian SOURCES ${L}/lattice/hamiltonian.cpp DEPS cubemono::gauge_field Eigen3::Eigen)
+
+# numeric: the certified sparse eigensolver and the parallel loop (Eigen and threads only).
+cubemono_header_module(parallel DEPS Threads::Threads)
+cubemono_module(eigensolver SOURCES ${L}/numeric/eigensolver.cpp DEPS Eigen3::Eigen cubemono::parallel)
+
+# spectrum: symmetry sectors, manifolds and their labels, the high-precision cross-check.
+cubemono_module(spectrum SOURCES ${L}/spectrum/spectrum.cpp ${L}/output/spectrum_report.cpp
+                DEPS nlohmann_json::nlohmann_json cubemono::branching cubemono::eigensolver cubemono::gauge_rotation
+                     cubemono::hamiltonian cubemono::character_table)
+cubemono_module(cross_check SOURCES ${L}/spectrum/cross_check.cpp DEPS cubemono::spectrum PkgConfig::MPFR)
+
+# analysis: the oracle for other solvers, corner states, the butterfly.
+cubemono_module(oracle SOURCES ${L}/analysis/oracle.cpp DEPS cubemono::spectrum nlohmann_json::nlohmann_json)
+cubemono_module(corner_states SOURCES ${L}/analysis/corner_states.cpp DEPS cubemono::spectrum nlohmann_json::nlohmann_json)
+cubemono_module(butterfly SOURCES ${L}/analysis/butterfly.cpp DEPS cubemono::spectrum nlohmann_json::nlohmann_json)
+
+# certify: certificates, and their independent checker.
+cubemono_module(certificate SOURCES ${L}/certify/certificates.cpp ${L}/certify/check_certificate.cpp
+                DEPS cubemono::representation cubemono::branching cubemono::gauge_rotation nlohmann_json::nlohmann_json)
+
+# output: every text, JSON, CSV and LaTeX rendering.
+cubemono_module(report SOURCES ${L}/output/report.cpp DEPS cubemono::branching nlohmann_json::nlohmann_json)
+cubemono_module(lattice_export SOURCES ${L}/output/lattice_export.cpp
+                DEPS cubemono::hamiltonian cubemono::gauge_rotation nlohmann_json::nlohmann_json)
+cubemono_module(latex SOURCES ${L}/output/latex.cpp DEPS cubemono::branching cubemono::spectrum)

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "exact/cyclotomic8.h"
-#include "exact/qsqrt2.h"
+#include "cubemono/exact/cyclotomic8.h"
+#include "cubemono/exact/qsqrt2.h"
 
 namespace cubemono::test {
 

@@ -10,18 +10,18 @@
 
 #include <chrono>
 
-#include "branching/branching.h"
-#include "gauge_rotation/gauge_rotation.h"
-#include "lattice_export/lattice_export.h"
-#include "butterfly/butterfly.h"
-#include "corner_states/corner_states.h"
-#include "oracle/oracle.h"
-#include "projection/projection.h"
-#include "spectrum/spectrum_report.h"
-#include "certificate/certificate.h"
+#include "cubemono/group/branching.h"
+#include "cubemono/lattice/gauge_rotation.h"
+#include "cubemono/output/lattice_export.h"
+#include "cubemono/analysis/butterfly.h"
+#include "cubemono/analysis/corner_states.h"
+#include "cubemono/analysis/oracle.h"
+#include "cubemono/spectrum/cross_check.h"
+#include "cubemono/output/spectrum_report.h"
+#include "cubemono/certify/certificates.h"
 #include "cli.h"
-#include "latex/latex.h"
-#include "report/report.h"
+#include "cubemono/output/latex.h"
+#include "cubemono/output/report.h"
 
 using namespace cubemono;
 

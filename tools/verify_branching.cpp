@@ -2,10 +2,10 @@
 // check, as text, JSON or a LaTeX table. Exit 0 when every check passes, 1 when one fails.
 #include <iostream>
 
-#include "branching/branching.h"
+#include "cubemono/group/branching.h"
 #include "cli.h"
-#include "latex/latex.h"
-#include "report/report.h"
+#include "cubemono/output/latex.h"
+#include "cubemono/output/report.h"
 
 using namespace cubemono;
 

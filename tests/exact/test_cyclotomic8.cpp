@@ -1,4 +1,4 @@
-#include "exact/cyclotomic8.h"
+#include "cubemono/exact/cyclotomic8.h"
 #include "test_support.h"
 
 using namespace cubemono;

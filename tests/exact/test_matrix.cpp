@@ -1,4 +1,4 @@
-#include "exact/matrix.h"
+#include "cubemono/exact/matrix.h"
 #include "test_support.h"
 
 using namespace cubemono;

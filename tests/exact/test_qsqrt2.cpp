@@ -1,6 +1,6 @@
 #include <cmath>
 
-#include "exact/qsqrt2.h"
+#include "cubemono/exact/qsqrt2.h"
 #include "test_support.h"
 
 using namespace cubemono;

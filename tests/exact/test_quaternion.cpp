@@ -1,4 +1,4 @@
-#include "exact/quaternion.h"
+#include "cubemono/exact/quaternion.h"
 #include "test_support.h"
 
 using namespace cubemono;

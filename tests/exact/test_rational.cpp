@@ -1,6 +1,6 @@
 #include <gmp.h>
 
-#include "exact/rational.h"
+#include "cubemono/exact/rational.h"
 #include "test_support.h"
 
 using namespace cubemono;

@@ -1,7 +1,7 @@
 #include <algorithm>
 #include <set>
 
-#include "group/cube_groups.h"
+#include "cubemono/group/cube_groups.h"
 #include "test_support.h"
 
 using namespace cubemono;

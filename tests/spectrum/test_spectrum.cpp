@@ -1,7 +1,7 @@
 #include <cstdio>
 #include <map>
 
-#include "spectrum/spectrum.h"
+#include "cubemono/spectrum/spectrum.h"
 #include "test_support.h"
 
 using namespace cubemono;

@@ -1,0 +1,153 @@
+#include "cubemono/analysis/butterfly.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+#include <Eigen/Dense>
+
+#include "cubemono/numeric/parallel_for.h"
+#include "cubemono/spectrum/spectrum.h"
+
+namespace cubemono {
+
+namespace {
+
+// The columns M = Mmin..Mmax, one per core at a time.
+template <class Column>
+std::vector<ButterflyColumn> columns_for(long Mmin, long Mmax, const std::function<void(std::size_t, std::size_t)>& progress,
+                                         Column column) {
+  std::vector<ButterflyColumn> out(static_cast<std::size_t>(Mmax - Mmin + 1));
+  parallel_for_with_progress(out.size(), 0, [&](std::size_t i) { out[i] = column(Mmin + static_cast<long>(i)); }, progress);
+  return out;
+}
+
+}  // namespace
+
+ButterflyColumn full_spectrum(int nd, long M, HamiltonianKind kind) {
+  if (nd < 2 || nd > kMaxButterflyNd)
+    throw std::invalid_argument("butterfly: N_d = " + std::to_string(nd) + " is outside 2.." + std::to_string(kMaxButterflyNd));
+  const long period = 6L * (nd - 1) * (nd - 1);
+  if (M < 0 || M > period)
+    throw std::invalid_argument("butterfly: M = " + std::to_string(M) + " is outside 0.." + std::to_string(period) +
+                                " (one period of the flux per plaquette at N_d = " + std::to_string(nd) + ")");
+  if (kind == HamiltonianKind::Continuum)
+    throw std::invalid_argument("butterfly: the butterfly is of the hopping matrices (Hofstadter or onsite)");
+  auto lattice = std::make_shared<const CubeLattice>(cube_lattice(nd));
+  GaugeField f = gauge_field(lattice, Rational(M));
+  const std::vector<GaugeRotation> ops = gauge_rotations(f);
+  const SparseComplex h = build_hamiltonian(f, kind);
+  const std::vector<Sector> sectors = symmetry_sectors(f, ops);
+  std::vector<Eigen::VectorXd> values(sectors.size());
+  for (std::size_t s = 0; s < sectors.size(); ++s) {
+    if (sectors[s].mirror_of >= 0 || sectors[s].basis.cols() == 0) continue;
+    const Eigen::MatrixXcd hs = Eigen::MatrixXcd(SparseComplex(sectors[s].basis.adjoint() * (h * sectors[s].basis)));
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd> es(hs, Eigen::EigenvaluesOnly);
+    if (es.info() != Eigen::Success) throw std::runtime_error("butterfly: a dense sector solve failed");
+    values[s] = es.eigenvalues();
+  }
+  ButterflyColumn c;
+  c.M = M;
+  c.flux = static_cast<double>(M) / static_cast<double>(period);
+  for (std::size_t s = 0; s < sectors.size(); ++s) {
+    const Eigen::VectorXd& v = values[sectors[s].mirror_of >= 0 ? static_cast<std::size_t>(sectors[s].mirror_of) : s];
+    c.energies.insert(c.energies.end(), v.data(), v.data() + v.size());
+  }
+  if (c.energies.size() != lattice->sites.size()) throw std::logic_error("butterfly: the sectors do not give N eigenvalues");
+  std::sort(c.energies.begin(), c.energies.end());
+  return c;
+}
+
+std::vector<ButterflyColumn> hofstadter_butterfly(int nd, long Mmin, long Mmax, HamiltonianKind kind,
+                                                  const std::function<void(std::size_t, std::size_t)>& progress) {
+  if (Mmin > Mmax) throw std::invalid_argument("butterfly: Mmin = " + std::to_string(Mmin) + " exceeds Mmax = " + std::to_string(Mmax));
+  full_spectrum(nd, Mmax, kind);  // the argument checks before the long part (and a column we redo: cheap)
+  return columns_for(Mmin, Mmax, progress, [&](long M) { return full_spectrum(nd, M, kind); });
+}
+
+std::string csv_butterfly(const std::vector<ButterflyColumn>& columns) {
+  std::string out = "M,flux,energy\n";
+  char line[96];
+  for (const ButterflyColumn& c : columns)
+    for (double e : c.energies) {
+      std::snprintf(line, sizeof line, "%ld,%.12g,%.12g\n", c.M, c.flux, e);
+      out += line;
+    }
+  return out;
+}
+
+nlohmann::ordered_json json_butterfly(int nd, HamiltonianKind kind, const std::vector<ButterflyColumn>& columns) {
+  nlohmann::ordered_json list = nlohmann::ordered_json::array();
+  for (const ButterflyColumn& c : columns) list.push_back({{"M", c.M}, {"flux", c.flux}, {"energies", c.energies}});
+  return {{"Nd", nd}, {"hamiltonian", hamiltonian_kind_name(kind)}, {"columns", list}};
+}
+
+TorusField torus_field(int lx, int ly, long M) {
+  if (lx < 3 || ly < 3 || lx > 200 || ly > 200)
+    throw std::invalid_argument("torus: " + std::to_string(lx) + " x " + std::to_string(ly) + " is outside 3..200 per side");
+  const long plaquettes = static_cast<long>(lx) * ly;
+  if (M < 0 || M > plaquettes)
+    throw std::invalid_argument("torus: M = " + std::to_string(M) + " is outside 0.." + std::to_string(plaquettes));
+  TorusField t;
+  t.lx = lx;
+  t.ly = ly;
+  t.M = M;
+  const Rational phi = make_rational(2 * M, plaquettes);  // flux per plaquette over pi
+  auto site = [&](int x, int y) { return (x % lx) + lx * (y % ly); };
+  for (int y = 0; y < ly; ++y)
+    for (int x = 0; x < lx; ++x) {
+      t.links.push_back({site(x, y), site(x + 1, y)});
+      t.phase_over_pi.push_back(x == lx - 1 ? Rational(-phi * lx * y) : Rational(0));
+      t.links.push_back({site(x, y), site(x, y + 1)});
+      t.phase_over_pi.push_back(phi * x);
+    }
+  const std::string bad = check_torus_flux(t);
+  if (!bad.empty()) throw std::logic_error("torus_field: " + bad);
+  return t;
+}
+
+std::string check_torus_flux(const TorusField& t) {
+  const Rational phi = make_rational(2 * t.M, static_cast<long>(t.lx) * t.ly);
+  // Link (x, y) -> (x+1, y) is number 2 (x + Lx y), link (x, y) -> (x, y+1) is that plus one.
+  auto along_x = [&](int x, int y) { return t.phase_over_pi[2 * (x + t.lx * y)]; };
+  auto along_y = [&](int x, int y) { return t.phase_over_pi[2 * (x + t.lx * y) + 1]; };
+  for (int y = 0; y < t.ly; ++y)
+    for (int x = 0; x < t.lx; ++x) {
+      // Counterclockwise: right, up, left, down.
+      Rational sum = along_x(x, y) + along_y((x + 1) % t.lx, y) - along_x(x, (y + 1) % t.ly) - along_y(x, y);
+      Rational turns = (sum - phi) / 2;
+      turns.canonicalize();
+      if (turns.get_den() != 1)
+        return "plaquette at (" + std::to_string(x) + ", " + std::to_string(y) + ") carries " + to_string(sum) + " pi, not " + to_string(phi) + " pi";
+    }
+  return "";
+}
+
+ButterflyColumn torus_spectrum(int lx, int ly, long M) {
+  const TorusField t = torus_field(lx, ly, M);
+  const int n = lx * ly;
+  Eigen::MatrixXcd h = Eigen::MatrixXcd::Zero(n, n);
+  for (std::size_t e = 0; e < t.links.size(); ++e) {
+    const double r = t.phase_over_pi[e].get_d();
+    const std::complex<double> hop = -std::polar(1.0, M_PI * r);
+    h(t.links[e][1], t.links[e][0]) += hop;  // from -> to: the amplitude to hop onto `to`
+    h(t.links[e][0], t.links[e][1]) += std::conj(hop);
+  }
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd> es(h, Eigen::EigenvaluesOnly);
+  if (es.info() != Eigen::Success) throw std::runtime_error("torus: the dense solve failed");
+  ButterflyColumn c;
+  c.M = M;
+  c.flux = static_cast<double>(M) / static_cast<double>(n);
+  c.energies.assign(es.eigenvalues().data(), es.eigenvalues().data() + n);
+  return c;
+}
+
+std::vector<ButterflyColumn> torus_butterfly(int lx, int ly, long Mmin, long Mmax,
+                                             const std::function<void(std::size_t, std::size_t)>& progress) {
+  if (Mmin > Mmax) throw std::invalid_argument("torus: Mmin = " + std::to_string(Mmin) + " exceeds Mmax = " + std::to_string(Mmax));
+  torus_field(lx, ly, Mmax);  // the argument checks first
+  return columns_for(Mmin, Mmax, progress, [&](long M) { return torus_spectrum(lx, ly, M); });
+}
+
+}  // namespace cubemono

@@ -1,0 +1,70 @@
+#pragma once
+/// \file butterfly.h
+/// The Hofstadter butterfly of the cube (Sec. VI): the whole spectrum of the pure hopping matrix
+/// -A_U (or of D - A_U) as a function of the flux, M = 0, 1, 2, ... monopole units, i.e. a flux
+/// per plaquette of M pi / (3 (N_d - 1)^2), periodic in M with period 6 (N_d - 1)^2.
+///
+/// Each spectrum is exact to double precision: the symmetry sectors of the spectrum solver
+/// (C4, and U_x for the real C4 eigenvalues; mirror pairs solved once) are diagonalized densely,
+/// so every eigenvalue appears with its multiplicity and the union is checked to have N values.
+#include <array>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "cubemono/exact/rational.h"
+#include "cubemono/lattice/hamiltonian.h"
+
+namespace cubemono {
+
+struct ButterflyColumn {
+  long M = 0;
+  double flux = 0;                 // flux per plaquette over 2 pi: M / (6 (N_d - 1)^2)
+  std::vector<double> energies;    // ascending, all N of them
+};
+
+/// Largest N_d for the butterfly: the dense sector solves grow like (N/4)^3.
+constexpr int kMaxButterflyNd = 24;
+
+/// The whole spectrum at one M. Throws std::invalid_argument for N_d outside 2..kMaxButterflyNd or
+/// M outside 0..6 (N_d - 1)^2, or kind Continuum (the butterfly is of the hopping matrices).
+ButterflyColumn full_spectrum(int nd, long M, HamiltonianKind kind);
+
+/// Columns for M = Mmin..Mmax, computed concurrently (one M per core); `progress(done, total)` after
+/// each (if given, never concurrently).
+std::vector<ButterflyColumn> hofstadter_butterfly(int nd, long Mmin, long Mmax, HamiltonianKind kind,
+                                                  const std::function<void(std::size_t, std::size_t)>& progress = {});
+
+/// CSV rows "M,flux,energy" (one per eigenvalue) and JSON {Nd, hamiltonian, columns: [{M, flux, energies}]}.
+std::string csv_butterfly(const std::vector<ButterflyColumn>& columns);
+nlohmann::ordered_json json_butterfly(int nd, HamiltonianKind kind, const std::vector<ButterflyColumn>& columns);
+
+}  // namespace cubemono
+
+namespace cubemono {
+
+/// The square-lattice torus the paper compares with (Sec. VI: 22 x 33 = 726 plaquettes, as many as
+/// the N_d = 12 cube): Lx x Ly sites, the same flux per plaquette for the same M, 2 pi M / (6 (N_d -
+/// 1)^2) on the cube and 2 pi M / (Lx Ly) here. Landau gauge: hopping along y at column x carries
+/// exp(i phi x), along x exp(-i phi Lx y) across the seam x = Lx - 1 -> 0 and 1 elsewhere; the
+/// phases are exact rational multiples of pi and every plaquette is checked to carry phi.
+struct TorusField {
+  int lx = 0, ly = 0;
+  long M = 0;
+  std::vector<std::array<int, 2>> links;   // site index x + Lx y, from -> to
+  std::vector<Rational> phase_over_pi;     // per link: the hopping -exp(i pi r) from -> to
+};
+
+/// \pre 3 <= Lx, Ly <= 200 and 0 <= M <= Lx Ly (std::invalid_argument otherwise).
+TorusField torus_field(int lx, int ly, long M);
+/// "" or the first plaquette whose oriented phase sum is not 2 pi M / (Lx Ly) mod 2 pi.
+std::string check_torus_flux(const TorusField& t);
+/// The whole spectrum of -A on the torus (dense), as a butterfly column (flux = M / (Lx Ly)).
+ButterflyColumn torus_spectrum(int lx, int ly, long M);
+/// Columns for M = Mmin..Mmax, concurrently.
+std::vector<ButterflyColumn> torus_butterfly(int lx, int ly, long Mmin, long Mmax,
+                                             const std::function<void(std::size_t, std::size_t)>& progress = {});
+
+}  // namespace cubemono

@@ -1,0 +1,127 @@
+#include "cubemono/analysis/oracle.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+namespace cubemono {
+
+OracleReport compare_with_spectrum(std::vector<double> values, int nd, long M, HamiltonianKind kind, double tolerance) {
+  if (values.empty()) throw std::invalid_argument("oracle: no eigenvalues to compare");
+  for (double v : values)
+    if (!std::isfinite(v)) throw std::invalid_argument("oracle: an eigenvalue is not a finite number");
+  std::sort(values.begin(), values.end());
+  SpectrumOptions options;
+  options.kind = kind;
+  options.keep_vectors = false;
+  check_spectrum_request(nd, 1, options);
+  const std::size_t n = cube_site_count(nd);
+  if (values.size() > n)
+    throw std::invalid_argument("oracle: " + std::to_string(values.size()) + " eigenvalues, but the N_d = " +
+                                std::to_string(nd) + " matrix has only " + std::to_string(n));
+  OracleReport r;
+  // Enough manifolds to pass the largest value (or the whole spectrum).
+  std::size_t count = std::min(n, values.size() + 1);
+  SpectrumResult s;
+  while (true) {
+    s = lowest_manifolds(nd, M, count, options);
+    if (s.solver.status != SolverStatus::Converged) throw std::runtime_error("oracle: cubemono's solver did not converge: " + s.solver.message);
+    r.tolerance = tolerance > 0 ? tolerance : 1e-8 * s.solver.norm_bound;
+    std::size_t states = 0;
+    for (const Manifold& m : s.manifolds) states += m.degeneracy;
+    if (s.manifolds.back().energy > values.back() + r.tolerance || states >= n || count >= n) break;
+    count = std::min(n, 2 * count);
+  }
+  std::vector<const Manifold*> range;
+  for (const Manifold& m : s.manifolds)
+    if (m.energy - m.spread <= values.back() + r.tolerance) range.push_back(&m);
+  for (std::size_t k = 0; k + 1 < range.size(); ++k) {
+    const double gap = range[k + 1]->energy - range[k]->energy;
+    if (2 * r.tolerance >= gap) {
+      char text[200];
+      std::snprintf(text, sizeof text,
+                    "oracle: tolerance %.3g is not below half the gap %.3g between manifolds %zu and %zu: matching would be ambiguous",
+                    r.tolerance, gap, k + 1, k + 2);
+      throw std::invalid_argument(text);
+    }
+  }
+  r.manifolds.resize(range.size());
+  for (std::size_t k = 0; k < range.size(); ++k) {
+    r.manifolds[k].energy = range[k]->energy;
+    r.manifolds[k].degeneracy = range[k]->degeneracy;
+    r.manifolds[k].label = range[k]->label;
+  }
+  for (double v : values) {
+    std::size_t best = 0;
+    for (std::size_t k = 1; k < range.size(); ++k)
+      if (std::abs(v - range[k]->energy) < std::abs(v - range[best]->energy)) best = k;
+    const double deviation = range.empty() ? INFINITY : std::abs(v - range[best]->energy);
+    if (range.empty() || deviation > r.tolerance + range[best]->spread) {
+      r.unmatched.push_back(v);
+      continue;
+    }
+    ++r.manifolds[best].found;
+    r.manifolds[best].max_deviation = std::max(r.manifolds[best].max_deviation, deviation);
+    r.max_deviation = std::max(r.max_deviation, deviation);
+  }
+  for (std::size_t k = 0; k < r.manifolds.size(); ++k) {
+    OracleManifold& m = r.manifolds[k];
+    const bool top = k + 1 == r.manifolds.size();
+    if (m.found == m.degeneracy) {
+      m.verdict = "ok";
+    } else if (m.found > m.degeneracy) {
+      m.verdict = "extra " + std::to_string(m.found - m.degeneracy);
+      r.extra += m.found - m.degeneracy;
+    } else if (top && m.found > 0) {
+      m.verdict = "cut: " + std::to_string(m.found) + " of " + std::to_string(m.degeneracy);
+      r.cut = true;
+    } else {
+      m.verdict = "missing " + std::to_string(m.degeneracy - m.found);
+      r.missing += m.degeneracy - m.found;
+    }
+  }
+  r.consistent = r.missing == 0 && r.extra == 0 && !r.cut && r.unmatched.empty();
+  return r;
+}
+
+std::string text_oracle(const OracleReport& r) {
+  char line[256];
+  std::snprintf(line, sizeof line, "matching tolerance %.3g; largest deviation %.3g\n", r.tolerance, r.max_deviation);
+  std::string out = line;
+  out += "  #  energy        deg  label        found  deviation  verdict\n";
+  for (std::size_t k = 0; k < r.manifolds.size(); ++k) {
+    const OracleManifold& m = r.manifolds[k];
+    std::snprintf(line, sizeof line, "%3zu  %-12.6f %4zu  %-12s %5zu  %-9.2g  %s\n", k + 1, m.energy, m.degeneracy, m.label.c_str(),
+                  m.found, m.max_deviation, m.verdict.c_str());
+    out += line;
+  }
+  for (double v : r.unmatched) {
+    std::snprintf(line, sizeof line, "unmatched: %.12g is within the tolerance of no eigenvalue\n", v);
+    out += line;
+  }
+  if (r.consistent) return out + "verdict: CONSISTENT (every multiplet complete, no ghosts, no strays)\n";
+  out += "verdict: INCONSISTENT:";
+  if (r.missing) out += " " + std::to_string(r.missing) + " partner(s) missing;";
+  if (r.extra) out += " " + std::to_string(r.extra) + " extra copies;";
+  if (r.cut) out += " the list ends inside the top multiplet;";
+  if (!r.unmatched.empty()) out += " " + std::to_string(r.unmatched.size()) + " value(s) match no eigenvalue;";
+  out.back() = '\n';
+  return out;
+}
+
+nlohmann::ordered_json json_oracle(const OracleReport& r) {
+  nlohmann::ordered_json list = nlohmann::ordered_json::array();
+  for (const OracleManifold& m : r.manifolds)
+    list.push_back({{"energy", m.energy},
+                    {"degeneracy", m.degeneracy},
+                    {"label", m.label},
+                    {"found", m.found},
+                    {"max_deviation", m.max_deviation},
+                    {"verdict", m.verdict}});
+  return {{"consistent", r.consistent}, {"tolerance", r.tolerance}, {"max_deviation", r.max_deviation},
+          {"missing", r.missing},       {"extra", r.extra},         {"cut", r.cut},
+          {"unmatched", r.unmatched},   {"manifolds", list}};
+}
+
+}  // namespace cubemono

@@ -1,0 +1,47 @@
+#pragma once
+/// \file oracle.h
+/// cubemono as a test oracle: another solver's eigenvalues (a SciPy script, a new
+/// discretization of the same lattice Hamiltonian) against cubemono's certified spectrum, manifold
+/// by manifold, naming the failures that trace-labelling codes are prone to: partners of a
+/// multiplet dropped, a multiplet cut by the requested count, ghost copies of an eigenvalue (loss of
+/// orthogonality in Lanczos), and values that are no eigenvalue at all.
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "cubemono/spectrum/spectrum.h"
+
+namespace cubemono {
+
+struct OracleManifold {
+  double energy = 0;            // cubemono's mean eigenvalue
+  std::size_t degeneracy = 0;   // cubemono's (certified by Sylvester's count)
+  std::string label;            // cubemono's irrep label
+  std::size_t found = 0;        // external values matched to it
+  double max_deviation = 0;     // largest |value - energy| among them
+  std::string verdict;          // "ok", "missing 1", "extra 2", "cut: 2 of 4"
+};
+
+struct OracleReport {
+  std::vector<OracleManifold> manifolds;  // those at or below the largest external value
+  std::vector<double> unmatched;          // external values within no manifold's tolerance
+  std::size_t missing = 0;                // partners absent below the top manifold
+  std::size_t extra = 0;                  // values beyond a manifold's degeneracy (ghosts)
+  bool cut = false;                       // the list ends inside the top manifold
+  double tolerance = 0;                   // absolute, used for matching
+  double max_deviation = 0;               // over all matched values
+  bool consistent = false;                // nothing missing, extra, cut or unmatched
+};
+
+/// Matches `values` (the lowest eigenvalues as the other solver found them, in any order) to the
+/// lowest manifolds of the N_d, M Hamiltonian of `kind`. Each
+/// value goes to the nearest manifold if within tolerance of it (tolerance <= 0: 1e-8 ||H||, the
+/// Gershgorin bound). Throws std::invalid_argument for an empty list, a bad (N_d, M) or a tolerance
+/// not below half the gap between two manifolds in range (matching would be ambiguous).
+OracleReport compare_with_spectrum(std::vector<double> values, int nd, long M, HamiltonianKind kind, double tolerance);
+
+std::string text_oracle(const OracleReport& r);
+nlohmann::ordered_json json_oracle(const OracleReport& r);
+
+}  // namespace cubemono

@@ -1,0 +1,116 @@
+#include "cubemono/exact/qsqrt2.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace cubemono {
+
+QSqrt2& QSqrt2::operator+=(const QSqrt2& o) {
+  m_a += o.m_a;
+  m_b += o.m_b;
+  return *this;
+}
+
+QSqrt2& QSqrt2::operator-=(const QSqrt2& o) {
+  m_a -= o.m_a;
+  m_b -= o.m_b;
+  return *this;
+}
+
+QSqrt2& QSqrt2::operator*=(const QSqrt2& o) {
+  // Most values met in practice (characters, rotation entries) are rational: two products suffice.
+  if (o.m_b == 0) {
+    m_a *= o.m_a;
+    m_b *= o.m_a;
+    return *this;
+  }
+  if (m_b == 0) {
+    m_b = m_a * o.m_b;
+    m_a *= o.m_a;
+    return *this;
+  }
+  Rational a = m_a * o.m_a + 2 * m_b * o.m_b;
+  Rational b = m_a * o.m_b + m_b * o.m_a;
+  m_a = std::move(a);
+  m_b = std::move(b);
+  return *this;
+}
+
+QSqrt2& QSqrt2::operator/=(const QSqrt2& o) {
+  Rational n = o.norm();
+  // The norm of a non-zero element is non-zero because sqrt2 is irrational.
+  if (n == 0) throw std::domain_error("QSqrt2: division by zero");
+  *this *= o.galois_conjugate();
+  m_a /= n;
+  m_b /= n;
+  return *this;
+}
+
+int QSqrt2::sign() const {
+  int sa = sgn(m_a), sb = sgn(m_b);
+  if (sa == 0) return sb;
+  if (sb == 0 || sa == sb) return sa;
+  // Opposite signs: |a| versus |b|*sqrt2, compared through the squares a^2 and 2b^2.
+  int c = cmp(m_a * m_a, 2 * m_b * m_b);
+  return c > 0 ? sa : (c < 0 ? sb : 0);
+}
+
+double QSqrt2::to_double() const { return m_a.get_d() + m_b.get_d() * std::sqrt(2.0); }
+
+QSqrt2 operator+(QSqrt2 x, const QSqrt2& y) { return x += y; }
+QSqrt2 operator-(QSqrt2 x, const QSqrt2& y) { return x -= y; }
+QSqrt2 operator*(QSqrt2 x, const QSqrt2& y) { return x *= y; }
+QSqrt2 operator/(QSqrt2 x, const QSqrt2& y) { return x /= y; }
+QSqrt2 operator-(const QSqrt2& x) { return QSqrt2(-x.rational_part(), -x.sqrt2_part()); }
+bool operator==(const QSqrt2& x, const QSqrt2& y) {
+  return x.rational_part() == y.rational_part() && x.sqrt2_part() == y.sqrt2_part();
+}
+bool operator!=(const QSqrt2& x, const QSqrt2& y) { return !(x == y); }
+bool operator<(const QSqrt2& x, const QSqrt2& y) { return (x - y).sign() < 0; }
+
+std::string to_string(const QSqrt2& x) {
+  const Rational& a = x.rational_part();
+  const Rational& b = x.sqrt2_part();
+  if (b == 0) return to_string(a);
+  std::string sb;
+  Rational abs_b = abs(b);
+  sb = abs_b == 1 ? "sqrt2" : to_string(abs_b) + "*sqrt2";
+  if (a == 0) return (b < 0 ? "-" : "") + sb;
+  return to_string(a) + (b < 0 ? "-" : "+") + sb;
+}
+
+QSqrt2 parse_qsqrt2(const std::string& text) {
+  auto fail = [&]() -> QSqrt2 {
+    throw std::invalid_argument("parse_qsqrt2: not an element of Q(sqrt2): '" + text + "'");
+  };
+  if (text.empty()) return fail();
+  const std::string tag = "sqrt2";
+  std::size_t pos = text.find(tag);
+  if (pos == std::string::npos) return QSqrt2(parse_rational(text));
+  if (pos + tag.size() != text.size()) return fail();
+  // Split "a(+|-)coef*sqrt2" at the sign that starts the sqrt2 term (not a leading sign).
+  std::string head = text.substr(0, pos);
+  std::size_t split = head.find_last_of("+-");
+  std::string a_text, b_text;
+  if (split == std::string::npos || split == 0) {
+    b_text = head;
+  } else {
+    a_text = head.substr(0, split);
+    b_text = head.substr(split);
+  }
+  Rational b;
+  if (b_text.empty() || b_text == "+") {
+    b = 1;
+  } else if (b_text == "-") {
+    b = -1;
+  } else {
+    if (b_text.back() != '*') return fail();
+    b_text.pop_back();
+    if (!b_text.empty() && b_text[0] == '+') b_text.erase(0, 1);
+    b = parse_rational(b_text);
+  }
+  Rational a = a_text.empty() ? Rational(0) : parse_rational(a_text);
+  return QSqrt2(a, b);
+}
+
+}  // namespace cubemono

@@ -1,0 +1,219 @@
+#include "cubemono/group/branching.h"
+
+#include <algorithm>
+#include <functional>
+#include <stdexcept>
+
+namespace cubemono {
+
+namespace {
+
+void check_range(long M) {
+  if (M < 0 || M > kMaxMonopole)
+    throw std::invalid_argument("branching: M = " + std::to_string(M) + " is outside 0.." + std::to_string(kMaxMonopole));
+}
+
+long exact_multiplicity(const QSqrt2& n, long M, const std::string& irrep) {
+  if (!n.is_rational() || !is_integer(n.rational_part()) || n.rational_part() < 0)
+    throw std::logic_error("branching: multiplicity of " + irrep + " at M = " + std::to_string(M) + " is " + to_string(n) +
+                           ", not a non-negative integer");
+  return n.rational_part().get_num().get_si();
+}
+
+// w[i][c] = |C| chi_i(C^-1) / |G|, so that n_i = sum_c w[i][c] chi_j(C): the scalar product with
+// its constant factors folded in once per table instead of once per M.
+std::vector<ClassFunction> make_projection_weights(const CharacterTable& t) {
+  std::vector<ClassFunction> w;
+  for (const ClassFunction& chi : t.irr) {
+    ClassFunction row;
+    for (std::size_t c = 0; c < chi.size(); ++c)
+      row.push_back(QSqrt2(make_rational(t.class_sizes[c], t.order)) * chi[t.inverse_class[c]]);
+    w.push_back(row);
+  }
+  return w;
+}
+
+const std::vector<ClassFunction>& projection_weights(const CharacterTable& t) {
+  static const std::vector<ClassFunction> o = make_projection_weights(cached_character_table(cached_octahedral()));
+  static const std::vector<ClassFunction> two_o = make_projection_weights(cached_character_table(cached_binary_octahedral()));
+  return t.group == "O" ? o : two_o;
+}
+
+Branching decompose(const CharacterTable& t, long M, const ClassFunction& chi_j) {
+  Branching b;
+  b.M = M;
+  b.group = t.group;
+  const std::vector<ClassFunction>& weights = projection_weights(t);
+  for (std::size_t i = 0; i < t.irr.size(); ++i) {
+    QSqrt2 projection;
+    for (std::size_t c = 0; c < chi_j.size(); ++c)
+      if (!weights[i][c].is_zero() && !chi_j[c].is_zero()) projection += weights[i][c] * chi_j[c];
+    long n = exact_multiplicity(projection, M, t.irrep_names[i]);
+    bool spinorial = t.is_spinorial(i);
+    if (n != 0 && spinorial != (M % 2 == 1))
+      throw std::logic_error("branching: irrep " + t.irrep_names[i] + " of the wrong parity at M = " + std::to_string(M));
+    b.multiplicity.push_back(n);
+  }
+  if (dimension(b) != M + 1)
+    throw std::logic_error("branching: dimensions at M = " + std::to_string(M) + " sum to " +
+                           std::to_string(dimension(b)) + ", not M + 1");
+  return b;
+}
+
+}  // namespace
+
+QSqrt2 chebyshev_u(long n, const QSqrt2& w) {
+  if (n < 0) return QSqrt2();
+  QSqrt2 prev(1), cur = QSqrt2(2) * w;
+  if (n == 0) return prev;
+  const QSqrt2 two_w = QSqrt2(2) * w;
+  for (long k = 1; k < n; ++k) {
+    QSqrt2 next = two_w * cur - prev;
+    prev = std::move(cur);
+    cur = std::move(next);
+  }
+  return cur;
+}
+
+ClassFunction su2_character(const CubeGroup& g, long twice_j) {
+  return class_function(g, [&](int e) { return chebyshev_u(twice_j, g.lifts[e].w); });
+}
+
+ClassFunction su2_character_by_weights(const CubeGroup& g, long twice_j) {
+  return class_function(g, [&](int e) {
+    const QSqrt2& w = g.lifts[e].w;
+    // T_n(w) = cos(n theta/2); the weight pair +-m contributes 2 cos(m theta) = 2 T_2m(w).
+    std::vector<QSqrt2> t{QSqrt2(1), w};
+    for (long n = 2; n <= twice_j; ++n) t.push_back(QSqrt2(2) * w * t[n - 1] - t[n - 2]);
+    QSqrt2 sum;
+    for (long two_m = twice_j; two_m > 0; two_m -= 2) sum += QSqrt2(2) * t[two_m];
+    if (twice_j % 2 == 0) sum += QSqrt2(1);  // the weight m = 0
+    return sum;
+  });
+}
+
+Branching branching(long M) {
+  check_range(M);
+  const CubeGroup& g = group_for_monopole(M);
+  return decompose(cached_character_table(g), M, su2_character(g, M));
+}
+
+void for_each_su2_character(long Mmax, const std::function<void(long, const CharacterTable&, const ClassFunction&)>& fn) {
+  check_range(Mmax);
+  const CubeGroup* groups[2] = {&cached_octahedral(), &cached_binary_octahedral()};
+  // One recurrence U_{n+1} = 2w U_n - U_{n-1} per class of each group; row M uses group M mod 2.
+  std::vector<QSqrt2> prev[2], cur[2], two_w[2];
+  for (int p = 0; p < 2; ++p)
+    for (const auto& cls : groups[p]->classes) {
+      prev[p].push_back(QSqrt2());  // U_{-1} = 0
+      cur[p].push_back(QSqrt2(1));  // U_0 = 1
+      two_w[p].push_back(QSqrt2(2) * groups[p]->lifts[cls.front()].w);
+    }
+  for (long M = 0; M <= Mmax; ++M) {
+    int p = static_cast<int>(M % 2);
+    fn(M, cached_character_table(*groups[p]), cur[p]);
+    for (int q = 0; q < 2; ++q)
+      for (std::size_t c = 0; c < cur[q].size(); ++c) {
+        QSqrt2 next = two_w[q][c] * cur[q][c] - prev[q][c];
+        prev[q][c] = std::move(cur[q][c]);
+        cur[q][c] = std::move(next);
+      }
+  }
+}
+
+std::vector<Branching> branching_table(long Mmax) {
+  std::vector<Branching> rows;
+  rows.reserve(static_cast<std::size_t>(std::max(0L, Mmax) + 1));
+  for_each_su2_character(Mmax, [&](long M, const CharacterTable& t, const ClassFunction& chi) {
+    rows.push_back(decompose(t, M, chi));
+  });
+  return rows;
+}
+
+ClassFunction reconstructed_character(const CharacterTable& t, const Branching& b) {
+  ClassFunction sum(t.class_names.size());
+  for (std::size_t i = 0; i < t.irr.size(); ++i)
+    for (std::size_t c = 0; c < sum.size(); ++c) sum[c] += QSqrt2(b.multiplicity[i]) * t.irr[i][c];
+  return sum;
+}
+
+BranchingVerification verify_branching(long Mmax) {
+  BranchingVerification v;
+  std::vector<Branching> table;
+  for_each_su2_character(Mmax, [&](long M, const CharacterTable& t, const ClassFunction& chi) {
+    BranchingCheck row;
+    row.row = decompose(t, M, chi);
+    row.reconstructs = reconstructed_character(t, row.row) == chi;
+    row.weights_checked = M <= kWeightCheckLimit;
+    row.weights_agree = !row.weights_checked || su2_character_by_weights(group_for_monopole(M), M) == chi;
+    table.push_back(row.row);
+    v.rows.push_back(std::move(row));
+  });
+  if (Mmax >= 24) {
+    v.periodicity_checked_up_to = Mmax - 24;
+    v.periodicity_failure = check_periodicity(table, Mmax - 24);
+  }
+  return v;
+}
+
+bool BranchingVerification::passed() const {
+  for (const BranchingCheck& r : rows)
+    if (!r.reconstructs || !r.weights_agree || dimension(r.row) != r.row.M + 1) return false;
+  return periodicity_failure.empty();
+}
+
+long dimension(const Branching& b) {
+  const CharacterTable& t = cached_character_table(group_for_monopole(b.M));
+  long d = 0;
+  for (std::size_t i = 0; i < b.multiplicity.size(); ++i) d += b.multiplicity[i] * t.dimension(i);
+  return d;
+}
+
+std::string decomposition_text(const Branching& b, const std::string& separator,
+                               const std::function<std::string(const std::string&)>& name) {
+  const CharacterTable& t = cached_character_table(group_for_monopole(b.M));
+  std::string s;
+  for (std::size_t i = 0; i < b.multiplicity.size(); ++i) {
+    if (b.multiplicity[i] == 0) continue;
+    if (!s.empty()) s += separator;
+    if (b.multiplicity[i] > 1) s += std::to_string(b.multiplicity[i]);
+    s += name(t.irrep_names[i]);
+  }
+  return s;
+}
+
+std::string decomposition_text(const Branching& b) {
+  return decomposition_text(b, " + ", [](const std::string& n) { return n; });
+}
+
+std::string spin_text(long M) { return M % 2 == 0 ? std::to_string(M / 2) : std::to_string(M) + "/2"; }
+
+std::string periodicity_law_statement() {
+  return "For every M >= 0 and every irrep Gamma that can occur at M (those of O for even M, the spinorial "
+         "irreps G1, G2, H of 2O for odd M), n_Gamma(M + 24) = n_Gamma(M) + dim Gamma; that is, "
+         "D^(j+12) = D^(j) + (the regular representation of O) for integer j, and D^(j+12) = D^(j) + (the "
+         "spinorial half of the regular representation of 2O) for half-integer j. Proof: chi_j(theta) = "
+         "sin((2j+1)theta/2)/sin(theta/2), and on every class except E and Ebar the SU(2) angle theta is a "
+         "multiple of pi/2 or of 2pi/3, so 12*theta is a multiple of 2pi and chi_{j+12} = chi_j there; on E the "
+         "character grows by 24 and on Ebar by (-1)^{2j} 24. The difference is therefore 24 delta_E (+-) 24 "
+         "delta_Ebar, which is the character of the regular representation of O (pulled back to 2O) for integer j "
+         "and of sum over spinorial Gamma of (dim Gamma) Gamma for half-integer j; each contains Gamma with "
+         "multiplicity dim Gamma.";
+}
+
+std::string check_periodicity(const std::vector<Branching>& table, long Mmax) {
+  if (static_cast<long>(table.size()) < Mmax + 25) return "the table is shorter than Mmax + 25";
+  for (long M = 0; M <= Mmax; ++M) {
+    const CharacterTable& t = cached_character_table(group_for_monopole(M));
+    for (std::size_t i = 0; i < t.irr.size(); ++i) {
+      bool can_occur = t.is_spinorial(i) == (M % 2 == 1);
+      long expected = table[M].multiplicity[i] + (can_occur ? t.dimension(i) : 0);
+      if (table[M + 24].multiplicity[i] != expected)
+        return "n_" + t.irrep_names[i] + "(" + std::to_string(M + 24) + ") != n_" + t.irrep_names[i] + "(" +
+               std::to_string(M) + ") + dim at M = " + std::to_string(M);
+    }
+  }
+  return "";
+}
+
+}  // namespace cubemono

@@ -1,0 +1,89 @@
+#pragma once
+/// \file branching.h
+/// Branching of the SU(2) multiplet D^(j), j = M/2 (the lowest Landau level of the monopole
+/// problem), into irreps of O (M even) or 2O (M odd), exactly:
+///   chi_j(q) = U_2j(w) for q = w + ... in SU(2) (Chebyshev polynomial of the second kind, since
+///   w = cos(theta/2) and chi_j = sin((2j+1) theta/2) / sin(theta/2)), and
+///   n_Gamma = (1/|G|) sum_C |C| chi_Gamma(C^-1) chi_j(C).
+/// A multiplicity that is not a non-negative integer, a spinorial irrep at even M (or a
+/// non-spinorial one at odd M), or a dimension sum other than M + 1 is an internal error
+/// (std::logic_error), never rounded.
+///
+/// Periodicity law (proved in periodicity_law_statement(), checked by check_periodicity()):
+/// n_Gamma(M + 24) = n_Gamma(M) + dim Gamma for every irrep that can occur at M.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "cubemono/group/character_table.h"
+
+namespace cubemono {
+
+/// Largest M accepted by the branching commands (memory and time grow linearly in M).
+constexpr long kMaxMonopole = 100000;
+
+struct Branching {
+  long M = 0;                          // monopole number, j = M/2
+  std::string group;                   // "O" or "2O"
+  std::vector<long> multiplicity;      // per irrep, in the group's character-table order
+};
+
+/// U_n(w) by the three-term recurrence U_{n+1} = 2w U_n - U_{n-1}.
+QSqrt2 chebyshev_u(long n, const QSqrt2& w);
+/// chi_j on each class of g (twice_j = 2j = M), through U_2j of the lift's scalar part.
+ClassFunction su2_character(const CubeGroup& g, long twice_j);
+/// chi_j computed a second, independent way: the sum of the weights e^{i m theta},
+/// m = -j..j, written as cosines T_2|m|(w) of the half angle (Chebyshev of the first kind).
+ClassFunction su2_character_by_weights(const CubeGroup& g, long twice_j);
+
+/// The decomposition of D^(M/2). Throws std::invalid_argument for M < 0 or M > kMaxMonopole.
+Branching branching(long M);
+/// branching(M) for M = 0..Mmax, sharing one Chebyshev recurrence per class: O(Mmax) work.
+std::vector<Branching> branching_table(long Mmax);
+
+/// The j-character of the multiplet for M = 0..Mmax in one pass: calls fn(M, table, chi_j) with
+/// the character table of the group for M and chi_j on its classes.
+void for_each_su2_character(long Mmax, const std::function<void(long, const CharacterTable&, const ClassFunction&)>& fn);
+
+/// sum_Gamma n_Gamma chi_Gamma: the character the decomposition claims.
+ClassFunction reconstructed_character(const CharacterTable& t, const Branching& b);
+
+/// Up to this M, verify_branching also recomputes chi_j by the weight sum (O(M) per row).
+constexpr long kWeightCheckLimit = 500;
+
+/// One verified row of verify-branching.
+struct BranchingCheck {
+  Branching row;                 // the decomposition
+  bool reconstructs = false;     // sum n chi_Gamma == chi_j on every class, exactly
+  bool weights_checked = false;  // whether the weight-sum path ran (M <= kWeightCheckLimit)
+  bool weights_agree = false;    // chi_j by U_2j == chi_j by the weight sum (true if not run)
+};
+
+struct BranchingVerification {
+  std::vector<BranchingCheck> rows;     // M = 0..Mmax
+  long periodicity_checked_up_to = -1;  // law checked for M = 0..this (-1: Mmax < 24)
+  std::string periodicity_failure;      // "" when the law holds on the checked range
+  bool passed() const;
+};
+
+/// The exact half of verify-branching: every row with its checks, and the periodicity law on
+/// the range the rows allow.
+BranchingVerification verify_branching(long Mmax);
+
+/// Human-readable decomposition, e.g. "G2 + H", "A1 + E + 2T2" (irreps in table order).
+std::string decomposition_text(const Branching& b);
+/// The decomposition with a chosen separator and rendering of irrep names (for LaTeX, say).
+std::string decomposition_text(const Branching& b, const std::string& separator,
+                               const std::function<std::string(const std::string&)>& name);
+/// "5/2" or "3": j = M/2 as an exact string.
+std::string spin_text(long M);
+/// Sum of n_Gamma dim Gamma.
+long dimension(const Branching& b);
+
+/// The periodicity law as one sentence with its proof sketch.
+std::string periodicity_law_statement();
+/// Checks n_Gamma(M+24) = n_Gamma(M) + dim Gamma for all M in 0..Mmax on a precomputed table
+/// of length >= Mmax + 25 and returns "" or the first M where it fails.
+std::string check_periodicity(const std::vector<Branching>& table, long Mmax);
+
+}  // namespace cubemono

@@ -1,0 +1,84 @@
+#include "cubemono/group/finite_group.h"
+
+#include <algorithm>
+#include <string>
+
+namespace cubemono {
+
+std::vector<int> inverses(const FiniteGroup& g) {
+  std::vector<int> inv(g.order(), -1);
+  for (std::size_t a = 0; a < g.order(); ++a)
+    for (std::size_t b = 0; b < g.order(); ++b)
+      if (g.product[a][b] == g.identity) inv[a] = static_cast<int>(b);
+  return inv;
+}
+
+std::vector<int> element_orders(const FiniteGroup& g) {
+  std::vector<int> orders(g.order());
+  for (std::size_t a = 0; a < g.order(); ++a) {
+    int x = static_cast<int>(a), n = 1;
+    while (x != g.identity) {
+      x = g.product[x][a];
+      ++n;
+    }
+    orders[a] = n;
+  }
+  return orders;
+}
+
+std::vector<int> centre(const FiniteGroup& g) {
+  std::vector<int> z;
+  for (std::size_t a = 0; a < g.order(); ++a) {
+    bool central = true;
+    for (std::size_t b = 0; b < g.order() && central; ++b) central = g.product[a][b] == g.product[b][a];
+    if (central) z.push_back(static_cast<int>(a));
+  }
+  return z;
+}
+
+std::vector<std::vector<int>> conjugacy_classes(const FiniteGroup& g) {
+  std::vector<int> inv = inverses(g);
+  std::vector<bool> seen(g.order(), false);
+  std::vector<std::vector<int>> classes;
+  for (std::size_t a = 0; a < g.order(); ++a) {
+    if (seen[a]) continue;
+    std::vector<int> cls;
+    for (std::size_t h = 0; h < g.order(); ++h) {
+      int c = g.product[g.product[h][a]][inv[h]];
+      if (!seen[c]) {
+        seen[c] = true;
+        cls.push_back(c);
+      }
+    }
+    std::sort(cls.begin(), cls.end());
+    classes.push_back(cls);
+  }
+  return classes;
+}
+
+std::vector<int> class_of_elements(const std::vector<std::vector<int>>& classes, std::size_t order) {
+  std::vector<int> of(order, -1);
+  for (std::size_t c = 0; c < classes.size(); ++c)
+    for (int e : classes[c]) of[e] = static_cast<int>(c);
+  return of;
+}
+
+std::string check_group_axioms(const FiniteGroup& g) {
+  const std::size_t n = g.order();
+  for (std::size_t a = 0; a < n; ++a) {
+    if (g.product[a].size() != n) return "the Cayley table is not square";
+    if (g.product[g.identity][a] != static_cast<int>(a) || g.product[a][g.identity] != static_cast<int>(a))
+      return "element " + std::to_string(a) + " is moved by the identity";
+  }
+  std::vector<int> inv = inverses(g);
+  for (std::size_t a = 0; a < n; ++a)
+    if (inv[a] < 0 || g.product[inv[a]][a] != g.identity) return "element " + std::to_string(a) + " has no inverse";
+  for (std::size_t a = 0; a < n; ++a)
+    for (std::size_t b = 0; b < n; ++b)
+      for (std::size_t c = 0; c < n; ++c)
+        if (g.product[g.product[a][b]][c] != g.product[a][g.product[b][c]])
+          return "associativity fails at (" + std::to_string(a) + "," + std::to_string(b) + "," + std::to_string(c) + ")";
+  return "";
+}
+
+}  // namespace cubemono

@@ -1,0 +1,87 @@
+#include "cubemono/lattice/hamiltonian.h"
+
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+namespace cubemono {
+
+std::complex<double> unit_phase(long long k, long long D) {
+  const long long r = reduce_phase(k, D);
+  // Exact angles first: the cardinal points come out exactly, everything else is rounded once.
+  if (r == 0) return {1.0, 0.0};
+  if (2 * r == D) return {0.0, 1.0};
+  if (r == D) return {-1.0, 0.0};
+  if (2 * r == 3 * D) return {0.0, -1.0};
+  const double angle = M_PI * (static_cast<double>(r) / static_cast<double>(D));
+  return {std::cos(angle), std::sin(angle)};
+}
+
+HamiltonianRule hamiltonian_rule(const CubeLattice& l, HamiltonianKind kind) {
+  HamiltonianRule r;
+  r.scale = kind == HamiltonianKind::Continuum ? static_cast<long>(l.n) * l.n : 1;
+  r.diagonal = kind != HamiltonianKind::Hofstadter;
+  return r;
+}
+
+SparseComplex build_hamiltonian(const GaugeField& f, HamiltonianKind kind) {
+  const CubeLattice& l = *f.lattice;
+  const HamiltonianRule rule = hamiltonian_rule(l, kind);
+  const double scale = static_cast<double>(rule.scale);
+  std::vector<Eigen::Triplet<std::complex<double>>> t;
+  t.reserve(l.sites.size() + 2 * l.links.size());
+  if (rule.diagonal) {
+    std::vector<int> deg = coordination(l);
+    for (std::size_t i = 0; i < deg.size(); ++i) t.emplace_back(i, i, scale * deg[i]);
+  }
+  for (std::size_t e = 0; e < l.links.size(); ++e) {
+    const int i = l.links[e][0], j = l.links[e][1];
+    std::complex<double> hop = -scale * unit_phase(-f.theta[e], f.D);  // -exp(-i theta_ij)
+    t.emplace_back(i, j, hop);
+    t.emplace_back(j, i, std::conj(hop));
+  }
+  SparseComplex h(l.sites.size(), l.sites.size());
+  h.setFromTriplets(t.begin(), t.end());
+  h.makeCompressed();
+  return h;
+}
+
+std::string matrix_market(const SparseComplex& h, const std::string& comment) {
+  std::vector<std::string> lines;
+  std::size_t count = 0;
+  std::string body;
+  char buf[128];
+  for (int col = 0; col < h.outerSize(); ++col)
+    for (SparseComplex::InnerIterator it(h, col); it; ++it) {
+      if (it.row() < it.col()) continue;
+      std::snprintf(buf, sizeof buf, "%ld %ld %.17g %.17g\n", static_cast<long>(it.row() + 1), static_cast<long>(it.col() + 1),
+                    it.value().real(), it.value().imag());
+      body += buf;
+      ++count;
+    }
+  std::string out = "%%MatrixMarket matrix coordinate complex hermitian\n";
+  for (std::size_t start = 0; start <= comment.size();) {
+    std::size_t end = comment.find('\n', start);
+    if (end == std::string::npos) end = comment.size();
+    out += "% " + comment.substr(start, end - start) + "\n";
+    start = end + 1;
+  }
+  out += std::to_string(h.rows()) + " " + std::to_string(h.cols()) + " " + std::to_string(count) + "\n";
+  return out + body;
+}
+
+std::string hamiltonian_phase_table(const GaugeField& f) {
+  const CubeLattice& l = *f.lattice;
+  std::string out =
+      "# H_row,col = -(N_d-1)^2 exp(-i pi theta_over_pi) for neighbours; H_ii = (N_d-1)^2 deg(i); 1-based, row > col\n"
+      "row,col,theta_over_pi\n";
+  for (std::size_t e = 0; e < l.links.size(); ++e) {
+    int i = l.links[e][0], j = l.links[e][1];  // i < j always (links point along +axis)
+    // Entry (row = j, col = i) carries theta_ji = -theta_ij.
+    out += std::to_string(j + 1) + "," + std::to_string(i + 1) + "," +
+           to_string(f.phase_over_pi(reduce_phase(-f.theta[e], f.D))) + "\n";
+  }
+  return out;
+}
+
+}  // namespace cubemono

@@ -1,0 +1,43 @@
+#pragma once
+/// \file hamiltonian.h
+/// The lattice Hamiltonians of the paper as sparse complex Hermitian matrices (Eigen), built from
+/// the exact gauge field so that they inherit its proofs. With A_U the magnetic adjacency,
+/// (A_U)_ij = exp(-i theta_ij) for neighbours (see gauge_field.h) and D the degree:
+///   Continuum:  H = (N_d-1)^2 (D - A_U)   the finite-difference -(grad - iA)^2 (Secs. IV, V)
+///   Hofstadter: H = -A_U                  the pure magnetic hopping matrix (Sec. VI)
+///   Onsite:     H = D - A_U               hopping with the onsite terms 4 (3 at corners) restored
+/// The double-precision entries are cos/sin of exact rational multiples of pi, each rounded once.
+#include <complex>
+#include <string>
+
+#include <Eigen/SparseCore>
+
+#include "cubemono/lattice/gauge_field.h"
+
+namespace cubemono {
+
+enum class HamiltonianKind { Continuum, Hofstadter, Onsite };
+
+using SparseComplex = Eigen::SparseMatrix<std::complex<double>>;
+
+/// exp(i pi k / D) in double precision, with k reduced first so the argument lies in [0, 2pi).
+std::complex<double> unit_phase(long long k, long long D);
+
+/// The entry rule of `kind`, shared by every builder of H (double precision here, MPFR in the
+/// cross-check): the diagonal is scale * degree when `diagonal`, the entry (i, j) of a link i -> j
+/// is -scale exp(-i pi theta_ij / D) and (j, i) its conjugate.
+struct HamiltonianRule {
+  long scale = 1;         // (N_d - 1)^2 for the continuum H, 1 for the hopping matrices
+  bool diagonal = true;   // false for the pure hopping (Hofstadter) matrix
+};
+HamiltonianRule hamiltonian_rule(const CubeLattice& l, HamiltonianKind kind);
+
+SparseComplex build_hamiltonian(const GaugeField& f, HamiltonianKind kind = HamiltonianKind::Continuum);
+
+/// Matrix Market text ("coordinate complex hermitian", lower triangle, 1-based, 17 digits).
+std::string matrix_market(const SparseComplex& h, const std::string& comment);
+/// The sidecar of the continuum H: one row per stored off-diagonal entry (row > col, 1-based):
+/// row,col,theta_over_pi with H_row,col = -(N_d-1)^2 exp(-i pi theta), plus the diagonal rule.
+std::string hamiltonian_phase_table(const GaugeField& f);
+
+}  // namespace cubemono

@@ -1,0 +1,19 @@
+#pragma once
+/// \file spectrum_report.h
+/// Text, JSON and CSV renderings of a SpectrumResult (strings; the library never prints).
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "cubemono/spectrum/spectrum.h"
+
+namespace cubemono {
+
+std::string text_spectrum(const SpectrumResult& s);
+/// {"M", "Nd", "hamiltonian", "group", "solver": {...}, "manifolds": [{energy, degeneracy, label,
+/// traces: {class: [re, im]}, multiplicities, label_error_bound, eigenvalues, residuals, ...}]}.
+nlohmann::ordered_json json_spectrum(const SpectrumResult& s);
+std::string csv_spectrum(const SpectrumResult& s);
+std::string solver_status_name(SolverStatus s);
+
+}  // namespace cubemono

@@ -1,0 +1,77 @@
+#pragma once
+/// \file projection.h
+/// The high-precision cross-check of the double-precision irrep labels (MPFR): each manifold's
+/// eigenspace is refined in multiple precision and its characters are projected there, with an
+/// error bound that says how sure the label is.
+///
+/// Refinement: subspace inverse iteration X <- (H - sigma)^-1 X with sigma = E - delta just below
+/// the manifold (delta = 10^-3 of the gap to its neighbours, at least 10^-9 ||H||), orthonormalized
+/// by Gram-Schmidt in MPFR. Every solve is mixed precision: a double sparse LU of H - sigma, with
+/// the residual b - (H - sigma) x formed in MPFR from the exact phases and corrected until it is
+/// below the target (each step gains the digits that the condition number of H - sigma leaves).
+/// The iteration stops when ||H X - X G||_F (G = X^* H X) is below 2^(32-bits) ||H|| or stops
+/// falling.
+///
+/// Bound: the eigenvalues of G lie within `spread` of its mean (||G - mean I||_F). With R = H X -
+/// X G and gap' = the double-precision distance to the neighbouring eigenvalues, less spread and
+/// the neighbours' own error (Sylvester's counts in the solver exclude anything closer), the
+/// Davis-Kahan theorem gives sin Theta <= ||R||_F / gap', so every character and every n_Gamma is
+/// within 2 d sin Theta of its exact value; MPFR rounding adds at most d N 2^(40-bits). The label
+/// is accepted exactly as in double precision (every n_Gamma within the bound of a non-negative
+/// integer, the bound below 1/2, the dimensions adding up, irreps of the parity of M).
+///
+/// A degenerate manifold refines to spread ~ 2^-bits: the degeneracy that group theory predicts is
+/// confirmed to that precision. A spread well above it reveals a splitting that double precision
+/// merged into one manifold.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "cubemono/spectrum/spectrum.h"
+
+namespace cubemono {
+
+struct CrossCheck {
+  std::string label;                  // the high-precision label, or "unresolved"
+  std::vector<long> multiplicity;     // per irrep (empty if unresolved)
+  double bound = 0;                   // on every character and n_Gamma
+  double residual = 0;                // ||H X - X G||_F reached
+  std::string energy;                 // mean eigenvalue, 30 significant digits
+  double spread = 0;                  // bound on |eigenvalue - mean| inside the manifold
+  double integer_distance = 0;        // largest |n_Gamma - nearest integer|
+  int iterations = 0;                 // subspace iterations
+  bool agrees = false;                // the same label as the double-precision one
+  std::string note;                   // why unresolved or why the refinement stopped
+};
+
+struct CrossCheckOptions {
+  int bits = 256;                     // MPFR precision (64..4096)
+  int max_iterations = 60;            // subspace iterations per manifold
+};
+
+/// Cross-checks the labels of `s` (as from lowest_manifolds with keep_vectors = true, for the same
+/// N_d, M and Hamiltonian kind as `f` and `kind`). One entry per manifold of s; the manifolds are
+/// refined concurrently (one per core). `progress(done, total)`, if given, is called after each
+/// manifold (never concurrently). Throws std::invalid_argument if s has no eigenvectors or bits is
+/// out of range.
+std::vector<CrossCheck> cross_check_labels(const SpectrumResult& s, const GaugeField& f,
+                                           const std::vector<GaugeRotation>& ops, HamiltonianKind kind,
+                                           const CrossCheckOptions& options = {},
+                                           const std::function<void(std::size_t, std::size_t)>& progress = {});
+
+/// Reports: a text section, a JSON list (one object per manifold: label, multiplicities, bound,
+/// residual, energy, spread, iterations, agrees, note) and the spectrum CSV with hp_* columns.
+std::string text_cross_check(const SpectrumResult& s, const std::vector<CrossCheck>& checks, int bits);
+nlohmann::ordered_json json_cross_check(const std::vector<CrossCheck>& checks, int bits);
+std::string csv_with_cross_check(const SpectrumResult& s, const std::vector<CrossCheck>& checks);
+
+/// Refines one manifold from its double-precision basis w (N x d, orthonormal columns) and labels
+/// it. energy: its double-precision mean eigenvalue; gap: distance to the nearest other
+/// eigenvalue; neighbour_error: how far the neighbours' computed eigenvalues may be off.
+CrossCheck cross_check_manifold(const GaugeField& f, const std::vector<GaugeRotation>& ops, HamiltonianKind kind,
+                                const Eigen::MatrixXcd& w, double energy, double gap, double neighbour_error,
+                                const std::string& double_label, const CrossCheckOptions& options = {});
+
+}  // namespace cubemono

@@ -1,0 +1,88 @@
+#include "cubemono/analysis/oracle.h"
+#include "test_support.h"
+
+using namespace cubemono;
+
+namespace {
+
+// cubemono's own lowest eigenvalues at N_d = 10, M = 5 (2O: doublets and quartets), seven manifolds.
+std::vector<double> own_values(std::vector<std::size_t>& degeneracy) {
+  SpectrumResult s = lowest_manifolds(10, 5, 7);
+  degeneracy.clear();
+  std::size_t states = 0;
+  for (const Manifold& m : s.manifolds) {
+    degeneracy.push_back(m.degeneracy);
+    states += m.degeneracy;
+  }
+  // The solver may return more pairs than the manifolds asked for hold.
+  return std::vector<double>(s.solver.values.data(), s.solver.values.data() + states);
+}
+
+}  // namespace
+
+TEST_CASE("oracle: a complete list passes, in any order and perturbed within the tolerance", "[oracle]") {
+  std::vector<std::size_t> deg;
+  std::vector<double> v = own_values(deg);
+  std::reverse(v.begin(), v.end());
+  for (double& x : v) x += 1e-9;  // an external solver's rounding
+  OracleReport r = compare_with_spectrum(v, 10, 5, HamiltonianKind::Continuum, 0);
+  CHECK(r.consistent);
+  REQUIRE(r.manifolds.size() == deg.size());
+  for (std::size_t k = 0; k < deg.size(); ++k) {
+    CHECK(r.manifolds[k].found == deg[k]);
+    CHECK(r.manifolds[k].verdict == "ok");
+  }
+  CHECK(r.max_deviation < 2e-9);
+  CHECK(r.tolerance == Approx(1e-8 * 8 * 81));  // 1e-8 times Gershgorin's 8 (N_d - 1)^2
+  CHECK(text_oracle(r).find("CONSISTENT") != std::string::npos);
+}
+
+TEST_CASE("oracle: names a dropped partner, a cut multiplet, a ghost and a stray value", "[oracle]") {
+  std::vector<std::size_t> deg;
+  const std::vector<double> v = own_values(deg);
+  REQUIRE(deg[1] >= 2);
+  {  // drop one partner of the second manifold
+    std::vector<double> w = v;
+    w.erase(w.begin() + static_cast<long>(deg[0]));
+    OracleReport r = compare_with_spectrum(w, 10, 5, HamiltonianKind::Continuum, 0);
+    CHECK_FALSE(r.consistent);
+    CHECK(r.missing == 1);
+    CHECK(r.manifolds[1].verdict == "missing 1");
+  }
+  {  // stop one value short: the top multiplet is cut
+    std::vector<double> w(v.begin(), v.end() - 1);
+    OracleReport r = compare_with_spectrum(w, 10, 5, HamiltonianKind::Continuum, 0);
+    CHECK_FALSE(r.consistent);
+    CHECK(r.cut);
+    CHECK(r.missing == 0);
+    CHECK(r.manifolds.back().verdict.rfind("cut: ", 0) == 0);
+  }
+  {  // a ghost copy of the lowest eigenvalue
+    std::vector<double> w = v;
+    w.push_back(v[0] + 1e-10);
+    OracleReport r = compare_with_spectrum(w, 10, 5, HamiltonianKind::Continuum, 0);
+    CHECK(r.extra == 1);
+    CHECK(r.manifolds[0].verdict == "extra 1");
+  }
+  {  // a value between two manifolds
+    std::vector<double> w = v;
+    w.push_back(0.5 * (v[0] + v[deg[0]]));
+    OracleReport r = compare_with_spectrum(w, 10, 5, HamiltonianKind::Continuum, 0);
+    REQUIRE(r.unmatched.size() == 1);
+    CHECK_FALSE(r.consistent);
+  }
+  {  // the whole lowest manifold missing
+    std::vector<double> w(v.begin() + static_cast<long>(deg[0]), v.end());
+    OracleReport r = compare_with_spectrum(w, 10, 5, HamiltonianKind::Continuum, 0);
+    CHECK(r.manifolds[0].verdict == "missing " + std::to_string(deg[0]));
+  }
+}
+
+TEST_CASE("oracle: refuses an ambiguous tolerance and empty or oversized lists", "[oracle]") {
+  std::vector<std::size_t> deg;
+  const std::vector<double> v = own_values(deg);
+  CHECK_THROWS_WITH(compare_with_spectrum(v, 10, 5, HamiltonianKind::Continuum, 100.0), Catch::Contains("ambiguous"));
+  CHECK_THROWS_AS(compare_with_spectrum({}, 10, 5, HamiltonianKind::Continuum, 0), std::invalid_argument);
+  CHECK_THROWS_WITH(compare_with_spectrum(std::vector<double>(9, 1.0), 2, 0, HamiltonianKind::Continuum, 0),
+                    Catch::Contains("only 8"));
+}

@@ -1,0 +1,42 @@
+#include "cubemono/output/latex.h"
+#include "test_support.h"
+
+using namespace cubemono;
+
+TEST_CASE("LaTeX values and names", "[latex]") {
+  CHECK(latex_value(QSqrt2::sqrt2()) == "\\sqrt{2}");
+  CHECK(latex_value(-QSqrt2::sqrt2()) == "-\\sqrt{2}");
+  CHECK(latex_value(QSqrt2(make_rational(-1, 2))) == "-\\frac{1}{2}");
+  CHECK(latex_value(QSqrt2(Rational(1), Rational(3))) == "1+3\\sqrt{2}");
+  CHECK(latex_name("A1") == "A_1");
+  CHECK(latex_name("H") == "H");
+  CHECK(latex_name("Ebar") == "\\bar{E}");
+  CHECK(latex_name("8C3bar") == "8\\bar{C}_3");
+  CHECK(latex_name("12C2p") == "12C_2'");
+  CHECK(latex_name("3C2") == "3C_2");
+  CHECK(latex_label("E+T2") == "E \\oplus T_2");
+  CHECK(latex_label("2H") == "2H");
+  CHECK(latex_decomposition(branching(12)) == "A_1 \\oplus A_2 \\oplus E \\oplus T_1 \\oplus 2T_2");
+}
+
+TEST_CASE("the committed tables/ are exactly what the generator writes", "[latex]") {
+  const std::string dir = std::string(CUBEMONO_SOURCE_DIR) + "/tables/";
+  CHECK(test::read_file(dir + "table1_O_character_table.tex") ==
+        latex_character_table(cached_character_table(cached_octahedral())));
+  CHECK(test::read_file(dir + "table2_2O_character_table.tex") ==
+        latex_character_table(cached_character_table(cached_binary_octahedral())));
+  CHECK(test::read_file(dir + "table4_lll_branching.tex") == latex_branching_table(branching_table(12)));
+  // As make-tables computes it: the M values concurrently.
+  std::vector<SpectrumResult> columns = lowest_manifolds_for_each(18, {0, 1, 2, 3, 4, 5, 6, 7, 8, 9}, 10);
+  CHECK(test::read_file(dir + "table3_spectrum.tex") == latex_spectrum_table(columns));
+}
+
+TEST_CASE("Table I rows in the LaTeX match the paper's transcription", "[latex]") {
+  std::string tex = latex_character_table(cached_character_table(cached_octahedral()));
+  CHECK(tex.find("$T_1$ & $3$ & $0$ & $1$ & $-1$ & $-1$ \\\\") != std::string::npos);
+  CHECK(tex.find("$O$ & $E$ & $8C_3$ & $6C_4$ & $3C_2$ & $6C_2'$ \\\\") != std::string::npos);
+  std::string tex2 = latex_character_table(cached_character_table(cached_binary_octahedral()));
+  CHECK(tex2.find("$G_2$ & $2$ & $-2$ & $1$ & $-1$ & $-\\sqrt{2}$ & $\\sqrt{2}$ & $0$ & $0$ \\\\") != std::string::npos);
+  std::string tex4 = latex_branching_table(branching_table(12));
+  CHECK(tex4.find("9 & $9/2$ & $G_1 \\oplus 2H$ \\\\") != std::string::npos);
+}
