@@ -42,10 +42,11 @@ cubemono_module(hamiltonian SOURCES ${L}/lattice/hamiltonian.cpp DEPS cubemono::
 
 # numeric: the certified sparse eigensolver and the parallel loop (Eigen and threads only).
 cubemono_header_module(parallel DEPS Threads::Threads)
-cubemono_module(eigensolver SOURCES ${L}/numeric/eigensolver.cpp DEPS Eigen3::Eigen cubemono::parallel)
+cubemono_module(eigensolver SOURCES ${L}/numeric/lanczos.cpp ${L}/numeric/inertia.cpp
+                ${L}/numeric/sector_solver.cpp ${L}/numeric/memory_estimate.cpp DEPS Eigen3::Eigen cubemono::parallel)
 
 # spectrum: symmetry sectors, manifolds and their labels, the high-precision cross-check.
-cubemono_module(spectrum SOURCES ${L}/spectrum/spectrum.cpp ${L}/output/spectrum_report.cpp
+cubemono_module(spectrum SOURCES ${L}/spectrum/sectors.cpp ${L}/spectrum/labels.cpp ${L}/spectrum/spectrum.cpp ${L}/output/spectrum_report.cpp
                 DEPS nlohmann_json::nlohmann_json cubemono::branching cubemono::eigensolver cubemono::gauge_rotation
                      cubemono::hamiltonian cubemono::character_table)
 cubemono_module(cross_check SOURCES ${L}/spectrum/cross_check.cpp DEPS cubemono::spectrum PkgConfig::MPFR)

@@ -1,7 +1,8 @@
 #include <algorithm>
 #include <numeric>
 
-#include "cubemono/numeric/eigensolver.h"
+#include "cubemono/numeric/memory_estimate.h"
+#include "cubemono/numeric/sector_solver.h"
 #include "test_support.h"
 
 using namespace cubemono;

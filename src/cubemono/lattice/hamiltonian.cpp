@@ -84,4 +84,13 @@ std::string hamiltonian_phase_table(const GaugeField& f) {
   return out;
 }
 
+std::string hamiltonian_kind_name(HamiltonianKind k) {
+  switch (k) {
+    case HamiltonianKind::Continuum: return "continuum";
+    case HamiltonianKind::Hofstadter: return "hofstadter";
+    case HamiltonianKind::Onsite: return "onsite";
+  }
+  return "?";
+}
+
 }  // namespace cubemono

@@ -32,6 +32,9 @@ struct HamiltonianRule {
 };
 HamiltonianRule hamiltonian_rule(const CubeLattice& l, HamiltonianKind kind);
 
+/// "continuum", "hofstadter" or "onsite" (the names the reports and the command line use).
+std::string hamiltonian_kind_name(HamiltonianKind k);
+
 SparseComplex build_hamiltonian(const GaugeField& f, HamiltonianKind kind = HamiltonianKind::Continuum);
 
 /// Matrix Market text ("coordinate complex hermitian", lower triangle, 1-based, 17 digits).

@@ -63,36 +63,4 @@ double gershgorin_norm(const SparseHermitian& h);
 /// dimension. Non-convergence is a status, not an exception: the residuals reached are returned.
 EigenResult lowest_eigenpairs(const SparseHermitian& h, std::size_t k, const EigenOptions& options = {});
 
-/// A symmetry sector: an orthonormal basis (N x N_s, sparse) of one eigenspace of a symmetry
-/// operator that commutes with H, and that eigenvalue.
-struct Sector {
-  Eigen::SparseMatrix<std::complex<double>> basis;  // orthonormal columns spanning the sector
-  std::complex<double> eigenvalue;                   // of the symmetry operator on the sector
-  double c2x_eigenvalue = 0;                         // of a second, commuting one (+-1), 0: none
-  // Optional: a unitary W commuting with H that maps sector `mirror_of` onto this one, so that
-  // this sector's spectrum is that sector's and its eigenvectors are W times those. -1: none.
-  int mirror_of = -1;
-  Eigen::SparseMatrix<std::complex<double>> mirror;  // W, N x N, used when mirror_of >= 0
-};
-
-/// At least the k lowest eigenpairs of h, found sector by sector: H_s = B_s^* H B_s is solved by
-/// lowest_eigenpairs with `sector_block` as block size, each sector is asked for more pairs until
-/// its next (unreturned, converged) eigenvalue lies above the k-th overall (cluster completed),
-/// and the union is returned in ascending order with sector_of[i] naming the sector of pair i.
-/// The sectors must be orthogonal and together span the space (checked by dimension).
-struct SectorResult {
-  EigenResult result;           // merged pairs (vectors in the full space), as from lowest_eigenpairs
-  std::vector<int> sector_of;   // sector index of each returned pair
-  std::vector<EigenResult> per_sector;  // what each sector returned (its own checks)
-};
-SectorResult lowest_eigenpairs_in_sectors(const SparseHermitian& h, const std::vector<Sector>& sectors, std::size_t k,
-                                          const EigenOptions& options = {}, std::size_t sector_block = 1);
-
-/// Bytes the solver needs for an N x N lattice Hamiltonian and k wanted pairs (matrix, Cholesky
-/// factor with an allowance for fill-in, the Lanczos basis and the Ritz vectors): an estimate for
-/// refusing a problem before allocating it.
-double estimated_solver_bytes(std::size_t n, std::size_t k, const EigenOptions& options = {});
-/// MemAvailable from /proc/meminfo in bytes (0 if unknown).
-double available_memory_bytes();
-
 }  // namespace cubemono

@@ -1,21 +1,18 @@
+// Shift-invert block Lanczos with full reorthogonalization, and the dense path for small N.
 #include "cubemono/numeric/eigensolver.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <limits>
 #include <memory>
 #include <random>
 #include <stdexcept>
 
-#include <Eigen/SparseCholesky>
-
-#include "cubemono/numeric/parallel_for.h"
+#include "cubemono/numeric/shift_invert.h"
 
 namespace cubemono {
-
-namespace {
+namespace detail {
 
 using Complex = std::complex<double>;
 
@@ -31,6 +28,14 @@ std::size_t extend_cluster(const Eigen::VectorXd& values, std::size_t k, double 
   while (kk < static_cast<std::size_t>(values.size()) && values[kk] - values[kk - 1] <= width) ++kk;
   return kk;
 }
+
+std::string scientific(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3e", x);
+  return text;
+}
+
+namespace {
 
 EigenResult dense_solve(const SparseHermitian& h, std::size_t k, EigenResult r) {
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd> es{Eigen::MatrixXcd(h)};
@@ -49,17 +54,6 @@ EigenResult dense_solve(const SparseHermitian& h, std::size_t k, EigenResult r) 
   r.inertia_count = static_cast<long>(kk);  // the full spectrum is known: the count below the gap is exact
   r.message = "dense (N <= " + std::to_string(h.rows()) + ")";
   return r;
-}
-
-// Sylvester's law of inertia: eigenvalues of h below tau = negative pivots of LDL^T(h - tau I).
-long inertia_below(const SparseHermitian& h, double tau) {
-  SparseHermitian shifted = h;
-  for (int i = 0; i < shifted.rows(); ++i) shifted.coeffRef(i, i) -= tau;
-  Eigen::SimplicialLDLT<SparseHermitian, Eigen::Lower, Eigen::AMDOrdering<int>> ldlt(shifted);
-  if (ldlt.info() != Eigen::Success) return -1;
-  long negative = 0;
-  for (int i = 0; i < ldlt.vectorD().size(); ++i) negative += ldlt.vectorD()[i].real() < 0 ? 1 : 0;
-  return negative;
 }
 
 // Removes from w its components along the orthonormal columns of `locked` (twice: classical
@@ -134,48 +128,6 @@ void orthonormalize(const Eigen::MatrixXcd& v, std::size_t m, Eigen::MatrixXcd& 
 }
 
 using Cholesky = Eigen::SimplicialLLT<SparseHermitian, Eigen::Lower, Eigen::AMDOrdering<int>>;
-
-// A Hermitian matrix prepared for shift-invert: tolerances, shift and the Cholesky factor of
-// H - sigma I (or nothing, when it is small enough to be solved densely).
-struct ShiftInvert {
-  const SparseHermitian* h = nullptr;
-  EigenResult base;                  // bounds, tolerances, shift
-  std::unique_ptr<Cholesky> llt;     // null for the dense path
-  bool failed = false;
-};
-
-void prepare(ShiftInvert& p, const SparseHermitian& h, const EigenOptions& opt, double residual_tolerance,
-             double cluster_tolerance) {
-  p.h = &h;
-  auto [lower, upper] = gershgorin_bounds(h);
-  p.base.norm_bound = std::max({std::abs(lower), std::abs(upper), 1.0});
-  p.base.residual_tolerance = residual_tolerance;
-  p.base.cluster_tolerance = cluster_tolerance;
-  if (static_cast<std::size_t>(h.rows()) <= opt.dense_limit) return;
-  // Close to the spectrum for fast convergence, one unit away so that H - sigma stays well conditioned.
-  p.base.shift = lower - 1.0;
-  SparseHermitian shifted = h;
-  for (int i = 0; i < shifted.rows(); ++i) shifted.coeffRef(i, i) -= p.base.shift;
-  p.llt = std::make_unique<Cholesky>(shifted);
-  if (p.llt->info() != Eigen::Success) {
-    p.failed = true;
-    p.base.status = SolverStatus::NotConverged;
-    p.base.message = "Cholesky factorization of H - sigma failed (sigma below Gershgorin's bound: H is not Hermitian?)";
-  }
-}
-
-// Sylvester's law of inertia in the gap after the returned pairs; marks a mismatch.
-void certify_inertia(const SparseHermitian& h, EigenResult& r) {
-  const std::size_t kk = static_cast<std::size_t>(r.values.size());
-  if (kk < static_cast<std::size_t>(h.rows()) && std::isfinite(r.next_value)) {
-    double tau = 0.5 * (r.values[kk - 1] + r.next_value);
-    r.inertia_count = inertia_below(h, tau);
-  } else {
-    r.inertia_count = static_cast<long>(kk);
-  }
-  r.message += "; Sylvester count " + std::to_string(r.inertia_count) + " below the gap";
-  if (r.inertia_count != static_cast<long>(kk)) r.status = SolverStatus::InertiaMismatch;
-}
 
 // The eigenvector of the symmetric tridiagonal T (diagonal d, off-diagonal e) for its eigenvalue
 // theta, by two steps of inverse iteration with a pivoted tridiagonal LU (LAPACK's dgttrf/dgttrs
@@ -382,71 +334,38 @@ EigenResult lanczos_lowest(const ShiftInvert& p, std::size_t k, const EigenOptio
   return r;
 }
 
+}  // namespace
+
+void prepare(ShiftInvert& p, const SparseHermitian& h, const EigenOptions& opt, double residual_tolerance,
+             double cluster_tolerance) {
+  p.h = &h;
+  auto [lower, upper] = gershgorin_bounds(h);
+  p.base.norm_bound = std::max({std::abs(lower), std::abs(upper), 1.0});
+  p.base.residual_tolerance = residual_tolerance;
+  p.base.cluster_tolerance = cluster_tolerance;
+  if (static_cast<std::size_t>(h.rows()) <= opt.dense_limit) return;
+  // Close to the spectrum for fast convergence, one unit away so that H - sigma stays well conditioned.
+  p.base.shift = lower - 1.0;
+  SparseHermitian shifted = h;
+  for (int i = 0; i < shifted.rows(); ++i) shifted.coeffRef(i, i) -= p.base.shift;
+  p.llt = std::make_unique<Cholesky>(shifted);
+  if (p.llt->info() != Eigen::Success) {
+    p.failed = true;
+    p.base.status = SolverStatus::NotConverged;
+    p.base.message = "Cholesky factorization of H - sigma failed (sigma below Gershgorin's bound: H is not Hermitian?)";
+  }
+}
+
 EigenResult solve_prepared(const ShiftInvert& p, std::size_t k, const EigenOptions& opt, std::size_t b, unsigned seed,
-                           const Eigen::MatrixXcd& locked = Eigen::MatrixXcd()) {
+                           const Eigen::MatrixXcd& locked) {
   if (!p.llt) return dense_solve(*p.h, k, p.base);
   const std::size_t room = static_cast<std::size_t>(p.h->rows() - locked.cols());
   return lanczos_lowest(p, std::min(k, room), opt, std::min<std::size_t>(b, room), seed, locked);
 }
 
-// The pairs of `known` and `fresh` (found in the complement of known's vectors) together: the
-// lowest k, a cut cluster completed, and the first value after them.
-EigenResult merge_deflated(const EigenResult& known, const EigenResult& fresh, std::size_t k) {
-  const Eigen::Index a = known.values.size(), c = a + fresh.values.size();
-  std::vector<Eigen::Index> order(c);
-  for (Eigen::Index i = 0; i < c; ++i) order[i] = i;
-  auto value = [&](Eigen::Index i) { return i < a ? known.values[i] : fresh.values[i - a]; };
-  std::stable_sort(order.begin(), order.end(), [&](Eigen::Index x, Eigen::Index y) { return value(x) < value(y); });
-  Eigen::VectorXd sorted(c);
-  for (Eigen::Index i = 0; i < c; ++i) sorted[i] = value(order[i]);
-  const std::size_t kk = extend_cluster(sorted, std::min<std::size_t>(k, c), fresh.cluster_tolerance);
-  EigenResult r = fresh;
-  r.values.resize(kk);
-  r.residuals.resize(kk);
-  r.vectors.resize(known.vectors.rows(), kk);
-  for (std::size_t i = 0; i < kk; ++i) {
-    const Eigen::Index j = order[i];
-    r.values[i] = value(j);
-    r.residuals[i] = j < a ? known.residuals[j] : fresh.residuals[j - a];
-    r.vectors.col(i) = j < a ? known.vectors.col(j) : fresh.vectors.col(j - a);
-  }
-  r.next_value = std::min(fresh.next_value, kk < static_cast<std::size_t>(c) ? sorted[kk] : std::numeric_limits<double>::infinity());
-  if (r.next_value - r.values[kk - 1] <= r.cluster_tolerance) {
-    // The fresh run's next value continues the last cluster: its end is not known yet.
-    r.status = SolverStatus::InertiaMismatch;
-    r.message += "; the cluster at the end continues past the values found";
-  }
-  return r;
-}
+}  // namespace detail
 
-// Sylvester's count for r and, while it exceeds the pairs found, deflated restarts: the pairs found
-// are converged eigenpairs, so they are locked and Lanczos runs again in their orthogonal
-// complement, where the missed partners are now the lowest (a fresh start with a wider block would
-// have to find every partner at once again). `restarts` (optional) receives how many were needed.
-EigenResult certify_with_restarts(const ShiftInvert& p, EigenResult r, std::size_t k, const EigenOptions& opt,
-                                  std::size_t b, unsigned seed, int* restarts) {
-  const SparseHermitian& h = *p.h;
-  certify_inertia(h, r);
-  int done = 0;
-  for (int attempt = 1; attempt < std::max(1, opt.attempts) && r.status == SolverStatus::InertiaMismatch; ++attempt) {
-    const EigenResult known = r;
-    if (known.values.size() >= h.rows()) break;
-    EigenResult fresh = solve_prepared(p, k, opt, b, seed + 7919u * static_cast<unsigned>(attempt), known.vectors);
-    if (fresh.status != SolverStatus::Converged) return fresh;
-    r = merge_deflated(known, fresh, k);
-    ++done;
-    if (r.status == SolverStatus::InertiaMismatch) continue;
-    r.message = "shift-invert block Lanczos, block " + std::to_string(b) + ", " + std::to_string(done) +
-                " deflated restart(s) after a Sylvester count above the pairs found";
-    certify_inertia(h, r);
-  }
-  if (restarts) *restarts = done;
-  if (r.status == SolverStatus::InertiaMismatch)
-    r.message += "; Sylvester count still disagrees after " + std::to_string(opt.attempts) + " attempts";
-  return r;
-}
-
-}  // namespace
+using namespace detail;
 
 double gershgorin_norm(const SparseHermitian& h) {
   auto [lower, upper] = gershgorin_bounds(h);
@@ -476,181 +395,6 @@ EigenResult lowest_eigenpairs(const SparseHermitian& h, std::size_t k, const Eig
   EigenResult r = solve_prepared(p, k, opt, b, opt.seed);
   if (r.status != SolverStatus::Converged || !p.llt) return r;
   return certify_with_restarts(p, std::move(r), k, opt, b, opt.seed, nullptr);
-}
-
-SectorResult lowest_eigenpairs_in_sectors(const SparseHermitian& h, const std::vector<Sector>& sectors, std::size_t k,
-                                          const EigenOptions& options, std::size_t sector_block) {
-  const std::size_t n = static_cast<std::size_t>(h.rows());
-  if (k == 0 || k > n)
-    throw std::invalid_argument("lowest_eigenpairs_in_sectors: k = " + std::to_string(k) + " must be in 1.." +
-                                std::to_string(n) + " (the matrix dimension)");
-  std::size_t total = 0;
-  for (const Sector& s : sectors) total += static_cast<std::size_t>(s.basis.cols());
-  if (total != n) throw std::invalid_argument("lowest_eigenpairs_in_sectors: the sectors do not span the space");
-  SectorResult out;
-  EigenResult& merged = out.result;
-  merged.norm_bound = std::max(gershgorin_norm(h), 1.0);
-  merged.residual_tolerance = options.tolerance * merged.norm_bound;
-  merged.cluster_tolerance = options.cluster_tolerance * merged.norm_bound;
-  const std::size_t S = sectors.size();
-  // Each sector is prepared once (projection and factorization) and keeps them across rounds.
-  std::vector<SparseHermitian> hs(S);
-  std::vector<ShiftInvert> prepared(S);
-  std::vector<std::size_t> want(S), block(S, std::max<std::size_t>(sector_block, 1));
-  std::vector<unsigned> seed(S);
-  // Projection and factorization, sector by sector in parallel (they are independent).
-  parallel_for(S, options.threads, [&](std::size_t s) {
-    if (sectors[s].mirror_of >= 0) return;  // solved through its mirror
-    SparseHermitian hb = h * sectors[s].basis;
-    hs[s] = SparseHermitian(sectors[s].basis.adjoint() * hb);
-    if (hs[s].rows() > 0) prepare(prepared[s], hs[s], options, merged.residual_tolerance, merged.cluster_tolerance);
-  });
-  for (std::size_t s = 0; s < S; ++s) {
-    if (prepared[s].failed) {
-      merged = prepared[s].base;
-      return out;
-    }
-    // Just over its share by dimension (each multiplet appears at most once per sector, so the
-    // lowest states spread over the sectors roughly in proportion); one that needs more is asked again.
-    const std::size_t dim = static_cast<std::size_t>(sectors[s].basis.cols());
-    want[s] = std::min<std::size_t>(hs[s].rows(), (k * dim + n - 1) / n + 1);
-    seed[s] = options.seed + 104729u * static_cast<unsigned>(s);
-  }
-  out.per_sector.assign(S, EigenResult());
-  // A sector that failed ends the solve; the report is what it reached: its values and residuals.
-  auto report_failed_sector = [&](std::size_t s) {
-    merged.status = out.per_sector[s].status;
-    merged.message = "sector " + std::to_string(s) + ": " + out.per_sector[s].message;
-    merged.values = out.per_sector[s].values;
-    merged.residuals = out.per_sector[s].residuals;
-    return out;
-  };
-  std::vector<bool> solved(S, false);
-  for (int round = 0; round < 40; ++round) {
-    parallel_for(S, options.threads, [&](std::size_t s) {
-      if (solved[s] || hs[s].rows() == 0) return;
-      out.per_sector[s] = solve_prepared(prepared[s], std::max<std::size_t>(want[s], 1), options, block[s], seed[s]);
-      // A sector that hits the basis limit (two eigenvalues very close inside it) is solved again
-      // with a wider block, which separates such pairs much faster.
-      while (out.per_sector[s].status == SolverStatus::NotConverged && block[s] < 4 && prepared[s].llt) {
-        block[s] *= 2;
-        seed[s] += 7919u;
-        out.per_sector[s] = solve_prepared(prepared[s], std::max<std::size_t>(want[s], 1), options, block[s], seed[s]);
-      }
-    });
-    for (std::size_t s = 0; s < S; ++s) {
-      if (solved[s] || hs[s].rows() == 0) continue;
-      solved[s] = true;
-      if (out.per_sector[s].status != SolverStatus::Converged) return report_failed_sector(s);
-    }
-    // Merge and find the k-th value overall, its cluster completed. A mirrored sector repeats
-    // its source's eigenvalues.
-    auto source = [&](std::size_t s) { return sectors[s].mirror_of >= 0 ? static_cast<std::size_t>(sectors[s].mirror_of) : s; };
-    std::vector<std::pair<double, std::pair<int, int>>> all;
-    for (std::size_t s = 0; s < S; ++s)
-      for (Eigen::Index i = 0; i < out.per_sector[source(s)].values.size(); ++i)
-        all.push_back({out.per_sector[source(s)].values[i], {static_cast<int>(s), static_cast<int>(i)}});
-    std::sort(all.begin(), all.end());
-    std::size_t kk = std::min(k, all.size());
-    while (kk < all.size() && all[kk].first - all[kk - 1].first <= merged.cluster_tolerance) ++kk;
-    double top = all[kk - 1].first;
-    // A sector whose next unreturned eigenvalue could belong to the wanted range must give more.
-    bool complete = kk >= k;
-    for (std::size_t s = 0; s < S; ++s) {
-      if (sectors[s].mirror_of >= 0) continue;  // its source is checked (the same values, extended together)
-      const EigenResult& r = out.per_sector[s];
-      bool exhausted = static_cast<Eigen::Index>(r.values.size()) == hs[s].rows();
-      if (exhausted || hs[s].rows() == 0) continue;
-      if (r.next_value <= top + merged.cluster_tolerance) {
-        want[s] = std::min<std::size_t>(hs[s].rows(), 2 * static_cast<std::size_t>(r.values.size()) + 1);
-        solved[s] = false;
-        complete = false;
-      }
-    }
-    if (!complete) continue;
-    // Sylvester's law in every sector: no eigenvalue below its gap was missed (and if one was, the
-    // sector's pairs are completed by deflated restarts).
-    long inertia = 0;
-    std::vector<int> restarts(S, 0);
-    parallel_for(S, options.threads, [&](std::size_t s) {
-      if (sectors[s].mirror_of < 0 && hs[s].rows() > 0 && prepared[s].llt)
-        out.per_sector[s] = certify_with_restarts(prepared[s], std::move(out.per_sector[s]), std::max<std::size_t>(want[s], 1),
-                                                  options, block[s], seed[s], &restarts[s]);
-    });
-    bool restarted = false;
-    for (std::size_t s = 0; s < S; ++s) {
-      if (sectors[s].mirror_of >= 0) continue;
-      if (hs[s].rows() == 0 || !prepared[s].llt) {
-        inertia += out.per_sector[s].inertia_count > 0 ? out.per_sector[s].inertia_count : 0;
-        continue;
-      }
-      if (out.per_sector[s].status != SolverStatus::Converged) return report_failed_sector(s);
-      restarted = restarted || restarts[s] > 0;
-      inertia += out.per_sector[s].inertia_count;
-    }
-    if (restarted) continue;  // merge again with the completed sectors, and check them again
-    for (std::size_t s = 0; s < S; ++s)
-      if (sectors[s].mirror_of >= 0) inertia += out.per_sector[source(s)].inertia_count;
-    double next = kk < all.size() ? all[kk].first : std::numeric_limits<double>::infinity();
-    for (std::size_t s = 0; s < S; ++s) next = std::min(next, out.per_sector[source(s)].next_value);
-    merged.values.resize(kk);
-    merged.residuals.resize(kk);
-    merged.vectors.resize(n, kk);
-    out.sector_of.resize(kk);
-    for (std::size_t i = 0; i < kk; ++i) {
-      auto [s, j] = all[i].second;
-      merged.values[i] = all[i].first;
-      std::size_t src = source(s);
-      Eigen::VectorXcd v = sectors[src].basis * out.per_sector[src].vectors.col(j);
-      merged.vectors.col(i) = sectors[s].mirror_of >= 0 ? Eigen::VectorXcd(sectors[s].mirror * v) : v;
-      merged.residuals[i] = (h * merged.vectors.col(i) - merged.values[i] * merged.vectors.col(i)).norm();
-      out.sector_of[i] = s;
-    }
-    merged.next_value = next;
-    merged.inertia_count = inertia;
-    merged.status = SolverStatus::Converged;
-    merged.block_size = *std::max_element(block.begin(), block.end());
-    merged.iterations = 0;
-    for (const EigenResult& r : out.per_sector) merged.iterations += r.iterations;
-    std::size_t solved_sectors = 0, dense_sectors = 0;
-    for (std::size_t s = 0; s < S; ++s)
-      if (sectors[s].mirror_of < 0 && sectors[s].basis.cols() > 0) {
-        ++solved_sectors;
-        dense_sectors += prepared[s].llt ? 0 : 1;
-      }
-    merged.message = "per symmetry sector (" + std::to_string(S) + " sectors, " + std::to_string(solved_sectors) +
-                     " solved, the others their mirror images), shift-invert block Lanczos, block " +
-                     std::to_string(merged.block_size) + ", " + std::to_string(merged.iterations) +
-                     " block iterations in all" +
-                     (dense_sectors ? " (" + std::to_string(dense_sectors) + " small sectors solved densely)" : "") +
-                     "; Sylvester counts agree in every sector";
-    return out;
-  }
-  merged.status = SolverStatus::NotConverged;
-  merged.message = "sectors did not settle after 40 rounds";
-  return out;
-}
-
-double estimated_solver_bytes(std::size_t n, std::size_t k, const EigenOptions& opt) {
-  const double bytes = 16.0;  // complex double
-  const double logn = std::log2(std::max<double>(n, 2));
-  double matrix = 7.0 * n * (bytes + 4);
-  // AMD on a surface mesh: fill grows like N log N; 40 N log2 N entries bounds what we measure.
-  double factor = 40.0 * n * logn * (bytes + 4);
-  std::size_t b = opt.block_size;
-  double basis = static_cast<double>(opt.max_basis ? opt.max_basis : automatic_basis(n, k, b)) * n * bytes;
-  double ritz = static_cast<double>(k + 3 * b) * n * bytes * 2;
-  return matrix * 3 + factor * 2 + basis + ritz;
-}
-
-double available_memory_bytes() {
-  std::ifstream in("/proc/meminfo");
-  std::string key;
-  double value;
-  std::string unit;
-  while (in >> key >> value >> unit)
-    if (key == "MemAvailable:") return value * 1024.0;
-  return 0;
 }
 
 }  // namespace cubemono

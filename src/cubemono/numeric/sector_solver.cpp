@@ -1,0 +1,172 @@
+// The sector driver: the lowest pairs of H found symmetry sector by symmetry sector.
+#include "cubemono/numeric/sector_solver.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <memory>
+#include <random>
+#include <stdexcept>
+
+#include "cubemono/numeric/parallel_for.h"
+#include "cubemono/numeric/shift_invert.h"
+
+namespace cubemono {
+
+using namespace detail;
+
+SectorResult lowest_eigenpairs_in_sectors(const SparseHermitian& h, const std::vector<Sector>& sectors, std::size_t k,
+                                          const EigenOptions& options, std::size_t sector_block) {
+  const std::size_t n = static_cast<std::size_t>(h.rows());
+  if (k == 0 || k > n)
+    throw std::invalid_argument("lowest_eigenpairs_in_sectors: k = " + std::to_string(k) + " must be in 1.." +
+                                std::to_string(n) + " (the matrix dimension)");
+  std::size_t total = 0;
+  for (const Sector& s : sectors) total += static_cast<std::size_t>(s.basis.cols());
+  if (total != n) throw std::invalid_argument("lowest_eigenpairs_in_sectors: the sectors do not span the space");
+  SectorResult out;
+  EigenResult& merged = out.result;
+  merged.norm_bound = std::max(gershgorin_norm(h), 1.0);
+  merged.residual_tolerance = options.tolerance * merged.norm_bound;
+  merged.cluster_tolerance = options.cluster_tolerance * merged.norm_bound;
+  const std::size_t S = sectors.size();
+  // Each sector is prepared once (projection and factorization) and keeps them across rounds.
+  std::vector<SparseHermitian> hs(S);
+  std::vector<ShiftInvert> prepared(S);
+  std::vector<std::size_t> want(S), block(S, std::max<std::size_t>(sector_block, 1));
+  std::vector<unsigned> seed(S);
+  // Projection and factorization, sector by sector in parallel (they are independent).
+  parallel_for(S, options.threads, [&](std::size_t s) {
+    if (sectors[s].mirror_of >= 0) return;  // solved through its mirror
+    SparseHermitian hb = h * sectors[s].basis;
+    hs[s] = SparseHermitian(sectors[s].basis.adjoint() * hb);
+    if (hs[s].rows() > 0) prepare(prepared[s], hs[s], options, merged.residual_tolerance, merged.cluster_tolerance);
+  });
+  for (std::size_t s = 0; s < S; ++s) {
+    if (prepared[s].failed) {
+      merged = prepared[s].base;
+      return out;
+    }
+    // Just over its share by dimension (each multiplet appears at most once per sector, so the
+    // lowest states spread over the sectors roughly in proportion); one that needs more is asked again.
+    const std::size_t dim = static_cast<std::size_t>(sectors[s].basis.cols());
+    want[s] = std::min<std::size_t>(hs[s].rows(), (k * dim + n - 1) / n + 1);
+    seed[s] = options.seed + 104729u * static_cast<unsigned>(s);
+  }
+  out.per_sector.assign(S, EigenResult());
+  // A sector that failed ends the solve; the report is what it reached: its values and residuals.
+  auto report_failed_sector = [&](std::size_t s) {
+    merged.status = out.per_sector[s].status;
+    merged.message = "sector " + std::to_string(s) + ": " + out.per_sector[s].message;
+    merged.values = out.per_sector[s].values;
+    merged.residuals = out.per_sector[s].residuals;
+    return out;
+  };
+  std::vector<bool> solved(S, false);
+  for (int round = 0; round < 40; ++round) {
+    parallel_for(S, options.threads, [&](std::size_t s) {
+      if (solved[s] || hs[s].rows() == 0) return;
+      out.per_sector[s] = solve_prepared(prepared[s], std::max<std::size_t>(want[s], 1), options, block[s], seed[s]);
+      // A sector that hits the basis limit (two eigenvalues very close inside it) is solved again
+      // with a wider block, which separates such pairs much faster.
+      while (out.per_sector[s].status == SolverStatus::NotConverged && block[s] < 4 && prepared[s].llt) {
+        block[s] *= 2;
+        seed[s] += 7919u;
+        out.per_sector[s] = solve_prepared(prepared[s], std::max<std::size_t>(want[s], 1), options, block[s], seed[s]);
+      }
+    });
+    for (std::size_t s = 0; s < S; ++s) {
+      if (solved[s] || hs[s].rows() == 0) continue;
+      solved[s] = true;
+      if (out.per_sector[s].status != SolverStatus::Converged) return report_failed_sector(s);
+    }
+    // Merge and find the k-th value overall, its cluster completed. A mirrored sector repeats
+    // its source's eigenvalues.
+    auto source = [&](std::size_t s) { return sectors[s].mirror_of >= 0 ? static_cast<std::size_t>(sectors[s].mirror_of) : s; };
+    std::vector<std::pair<double, std::pair<int, int>>> all;
+    for (std::size_t s = 0; s < S; ++s)
+      for (Eigen::Index i = 0; i < out.per_sector[source(s)].values.size(); ++i)
+        all.push_back({out.per_sector[source(s)].values[i], {static_cast<int>(s), static_cast<int>(i)}});
+    std::sort(all.begin(), all.end());
+    std::size_t kk = std::min(k, all.size());
+    while (kk < all.size() && all[kk].first - all[kk - 1].first <= merged.cluster_tolerance) ++kk;
+    double top = all[kk - 1].first;
+    // A sector whose next unreturned eigenvalue could belong to the wanted range must give more.
+    bool complete = kk >= k;
+    for (std::size_t s = 0; s < S; ++s) {
+      if (sectors[s].mirror_of >= 0) continue;  // its source is checked (the same values, extended together)
+      const EigenResult& r = out.per_sector[s];
+      bool exhausted = static_cast<Eigen::Index>(r.values.size()) == hs[s].rows();
+      if (exhausted || hs[s].rows() == 0) continue;
+      if (r.next_value <= top + merged.cluster_tolerance) {
+        want[s] = std::min<std::size_t>(hs[s].rows(), 2 * static_cast<std::size_t>(r.values.size()) + 1);
+        solved[s] = false;
+        complete = false;
+      }
+    }
+    if (!complete) continue;
+    // Sylvester's law in every sector: no eigenvalue below its gap was missed (and if one was, the
+    // sector's pairs are completed by deflated restarts).
+    long inertia = 0;
+    std::vector<int> restarts(S, 0);
+    parallel_for(S, options.threads, [&](std::size_t s) {
+      if (sectors[s].mirror_of < 0 && hs[s].rows() > 0 && prepared[s].llt)
+        out.per_sector[s] = certify_with_restarts(prepared[s], std::move(out.per_sector[s]), std::max<std::size_t>(want[s], 1),
+                                                  options, block[s], seed[s], &restarts[s]);
+    });
+    bool restarted = false;
+    for (std::size_t s = 0; s < S; ++s) {
+      if (sectors[s].mirror_of >= 0) continue;
+      if (hs[s].rows() == 0 || !prepared[s].llt) {
+        inertia += out.per_sector[s].inertia_count > 0 ? out.per_sector[s].inertia_count : 0;
+        continue;
+      }
+      if (out.per_sector[s].status != SolverStatus::Converged) return report_failed_sector(s);
+      restarted = restarted || restarts[s] > 0;
+      inertia += out.per_sector[s].inertia_count;
+    }
+    if (restarted) continue;  // merge again with the completed sectors, and check them again
+    for (std::size_t s = 0; s < S; ++s)
+      if (sectors[s].mirror_of >= 0) inertia += out.per_sector[source(s)].inertia_count;
+    double next = kk < all.size() ? all[kk].first : std::numeric_limits<double>::infinity();
+    for (std::size_t s = 0; s < S; ++s) next = std::min(next, out.per_sector[source(s)].next_value);
+    merged.values.resize(kk);
+    merged.residuals.resize(kk);
+    merged.vectors.resize(n, kk);
+    out.sector_of.resize(kk);
+    for (std::size_t i = 0; i < kk; ++i) {
+      auto [s, j] = all[i].second;
+      merged.values[i] = all[i].first;
+      std::size_t src = source(s);
+      Eigen::VectorXcd v = sectors[src].basis * out.per_sector[src].vectors.col(j);
+      merged.vectors.col(i) = sectors[s].mirror_of >= 0 ? Eigen::VectorXcd(sectors[s].mirror * v) : v;
+      merged.residuals[i] = (h * merged.vectors.col(i) - merged.values[i] * merged.vectors.col(i)).norm();
+      out.sector_of[i] = s;
+    }
+    merged.next_value = next;
+    merged.inertia_count = inertia;
+    merged.status = SolverStatus::Converged;
+    merged.block_size = *std::max_element(block.begin(), block.end());
+    merged.iterations = 0;
+    for (const EigenResult& r : out.per_sector) merged.iterations += r.iterations;
+    std::size_t solved_sectors = 0, dense_sectors = 0;
+    for (std::size_t s = 0; s < S; ++s)
+      if (sectors[s].mirror_of < 0 && sectors[s].basis.cols() > 0) {
+        ++solved_sectors;
+        dense_sectors += prepared[s].llt ? 0 : 1;
+      }
+    merged.message = "per symmetry sector (" + std::to_string(S) + " sectors, " + std::to_string(solved_sectors) +
+                     " solved, the others their mirror images), shift-invert block Lanczos, block " +
+                     std::to_string(merged.block_size) + ", " + std::to_string(merged.iterations) +
+                     " block iterations in all" +
+                     (dense_sectors ? " (" + std::to_string(dense_sectors) + " small sectors solved densely)" : "") +
+                     "; Sylvester counts agree in every sector";
+    return out;
+  }
+  merged.status = SolverStatus::NotConverged;
+  merged.message = "sectors did not settle after 40 rounds";
+  return out;
+}
+
+}  // namespace cubemono

@@ -1,0 +1,116 @@
+// Manifold labels from the traces of the exact operators, and the one rule that accepts a label.
+#include "cubemono/spectrum/labels.h"
+
+#include "cubemono/lattice/hamiltonian.h"
+
+#include <cmath>
+#include <limits>
+
+#include "cubemono/group/branching.h"
+#include "cubemono/group/character_table.h"
+
+namespace cubemono {
+
+std::vector<ClassAction> class_actions(const GaugeField& f, const std::vector<GaugeRotation>& ops, const CubeGroup& g) {
+  std::vector<ClassAction> actions;
+  for (int e : class_operator_indices(g)) {
+    ClassAction a;
+    a.image = ops[e].image;
+    for (long long p : ops[e].phase) a.phase.push_back(unit_phase(p, f.D));
+    actions.push_back(std::move(a));
+  }
+  return actions;
+}
+
+// tr(W^* U W) without forming U W.
+std::complex<double> restricted_trace(const ClassAction& u, const Eigen::MatrixXcd& w) {
+  std::complex<double> tr = 0;
+  for (Eigen::Index c = 0; c < w.cols(); ++c)
+    for (Eigen::Index i = 0; i < w.rows(); ++i) tr += std::conj(w(u.image[i], c)) * u.phase[u.image[i]] * w(i, c);
+  return tr;
+}
+
+Manifold label_manifold(const GaugeField& f, const std::vector<GaugeRotation>& ops, const Eigen::MatrixXcd& basis,
+                        const Eigen::VectorXd& values, const Eigen::VectorXd& residuals, double gap_below,
+                        double gap_above) {
+  const CubeGroup& g = group_for_monopole(f.M.get_num().get_si());
+  return label_manifold(f, class_actions(f, ops, g), basis, values, residuals, gap_below, gap_above);
+}
+
+Manifold label_manifold(const GaugeField& f, const std::vector<ClassAction>& actions, const Eigen::MatrixXcd& basis,
+                    const Eigen::VectorXd& values, const Eigen::VectorXd& residuals, double gap_below, double gap_above) {
+  const long M = f.M.get_num().get_si();
+  const CubeGroup& g = group_for_monopole(M);
+  const CharacterTable& t = cached_character_table(g);
+  Manifold m;
+  m.degeneracy = static_cast<std::size_t>(basis.cols());
+  m.energy = values.mean();
+  m.spread = values.maxCoeff() - values.minCoeff();
+  m.max_residual = residuals.maxCoeff();
+  m.gap_below = gap_below;
+  m.gap_above = gap_above;
+  for (const ClassAction& a : actions) m.traces.push_back(restricted_trace(a, basis));
+  const double d = static_cast<double>(m.degeneracy);
+  const double gap = std::min(gap_below, gap_above);
+  const double sin_theta = std::sqrt(residuals.squaredNorm()) / gap;
+  // Rounding in the inner products: about d N eps per trace.
+  const double rounding = d * static_cast<double>(basis.rows()) * 1e-15;
+  m.label_error_bound = 2.0 * d * sin_theta + rounding;
+  std::vector<long> nearest;
+  std::vector<double> distance;
+  for (std::size_t i = 0; i < t.irr.size(); ++i) {
+    std::complex<double> s = 0;
+    for (std::size_t c = 0; c < m.traces.size(); ++c)
+      s += static_cast<double>(t.class_sizes[c]) * t.irr[i][c].to_double() * m.traces[c];
+    s /= static_cast<double>(t.order);
+    nearest.push_back(std::lround(s.real()));
+    distance.push_back(std::abs(s - std::complex<double>(static_cast<double>(nearest.back()), 0.0)));
+  }
+  // 10^-10 absorbs the rounding of the sum itself.
+  LabelDecision decision = decide_label(M, nearest, distance, m.label_error_bound, 1e-10, m.degeneracy);
+  m.label = decision.label;
+  m.multiplicity = decision.multiplicity;
+  m.note = decision.note;
+  return m;
+}
+
+LabelDecision decide_label(long M, const std::vector<long>& nearest, const std::vector<double>& distance, double bound,
+                           double slack, std::size_t degeneracy) {
+  const CharacterTable& t = cached_character_table(group_for_monopole(M));
+  LabelDecision out;
+  bool resolved = bound < 0.5;
+  long dimension = 0;
+  for (std::size_t i = 0; i < t.irr.size(); ++i) {
+    // The exact n_Gamma is an integer within the bound of the computed one: accept only if the
+    // computed value is that close to an integer.
+    if (distance[i] > bound + slack || nearest[i] < 0) resolved = false;
+    if (nearest[i] > 0 && t.is_spinorial(i) != (M % 2 != 0)) {
+      resolved = false;
+      out.note = "an irrep of the wrong parity appears";
+    }
+    dimension += nearest[i] * t.dimension(i);
+  }
+  if (resolved && dimension != static_cast<long>(degeneracy)) {
+    resolved = false;
+    out.note = "multiplicities do not add up to the degeneracy";
+  }
+  if (!resolved) {
+    out.label = "unresolved";
+    if (out.note.empty()) {
+      char text[96];
+      std::snprintf(text, sizeof text, "traces do not decompose into non-negative integers within the bound %.3g", bound);
+      out.note = text;
+    }
+    return out;
+  }
+  out.multiplicity = nearest;
+  out.label = irrep_label(M, nearest);
+  return out;
+}
+
+std::string irrep_label(long M, const std::vector<long>& multiplicity) {
+  const CharacterTable& t = cached_character_table(group_for_monopole(M));
+  return decomposition_text(Branching{M, t.group, multiplicity}, "+", [](const std::string& name) { return name; });
+}
+
+}  // namespace cubemono

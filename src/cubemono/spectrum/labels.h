@@ -1,0 +1,80 @@
+#pragma once
+/// \file labels.h
+/// Manifolds of the spectrum and their irrep labels of O (M even) or 2O (M odd).
+///
+/// Manifolds: consecutive eigenvalues closer than the solver's cluster tolerance
+/// (1e-10 ||H||, a hundred times the residual target: degenerate partners agree to within two
+/// residuals, Hermitian perturbation theory) form one manifold. Splittings below it are beyond
+/// double precision at this matrix scale and are reported merged, with a compound label.
+///
+/// Labels: chi(C) = tr(W^* U_C W) on the manifold's orthonormal basis W, n_Gamma = (1/|G|)
+/// sum_C |C| chi_Gamma(C) chi(C). The bound on |chi - chi_exact| is 2 d sin(Theta) plus rounding,
+/// sin(Theta) <= ||H W - W Lambda||_F / gap (Davis-Kahan), and |n_Gamma error| <= that bound
+/// (Cauchy-Schwarz: (1/|G|) sum |chi_Gamma| <= 1). A manifold is labelled only if every n_Gamma
+/// is within the bound of a non-negative integer, the dimensions add up and the irreps have the
+/// parity of M; otherwise it is "unresolved", with its traces. Accepting means: each computed
+/// n_Gamma lies within the bound of an integer, and the bound is below 1/2, so that integer is the
+/// exact multiplicity.
+/// Near-degenerate neighbours (gap < 1e-3 max(1, |E|), e.g. M = 4 at N_d = 18: T2 at 4.175 and E
+/// at 4.176) are still separate manifolds when the gap exceeds the cluster tolerance: each gets
+/// its own label, certified by its bound, and is flagged near_degenerate with the gap.
+#include <complex>
+#include <string>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "cubemono/group/cube_groups.h"
+#include "cubemono/lattice/gauge_rotation.h"
+
+namespace cubemono {
+
+struct Manifold {
+  double energy = 0;                              // mean eigenvalue
+  double spread = 0;                              // max - min eigenvalue inside the manifold
+  std::size_t degeneracy = 0;                     // number of states
+  std::string label;                              // "T1", "E+T2", "2H" or "unresolved"
+  std::vector<long> multiplicity;                 // per irrep of the table (empty if unresolved)
+  std::vector<std::complex<double>> traces;       // per class of the table
+  double label_error_bound = 0;                   // bound on the trace and multiplicity errors
+  double max_residual = 0;                        // largest ||H v - E v|| in the manifold
+  double gap_below = 0, gap_above = 0;            // to the neighbouring eigenvalues (inf at ends)
+  bool near_degenerate = false;                   // a neighbour closer than near_degenerate
+  std::string note;                               // why a label is unresolved, if it is
+};
+
+/// The class representatives as (image, exp(i pi phase)) pairs, the phases evaluated once, so that
+/// the manifolds of one spectrum share them.
+struct ClassAction {
+  std::vector<int> image;                    // R(i) per site i
+  std::vector<std::complex<double>> phase;   // exp(i pi chi) at the target site
+};
+/// One ClassAction per class of g, in the character table's class order.
+std::vector<ClassAction> class_actions(const GaugeField& f, const std::vector<GaugeRotation>& ops, const CubeGroup& g);
+
+/// The labelling rule, shared by the double-precision labels and the MPFR cross-check: given per
+/// irrep of the group of M the integer nearest the computed n_Gamma and the distance to it, the
+/// label is accepted only if the bound is below 1/2, every distance is within bound + slack (slack:
+/// the rounding of the sum itself), no integer is negative, the irreps have the parity of M and
+/// their dimensions add up to `degeneracy`; otherwise it is "unresolved" with a note saying why.
+struct LabelDecision {
+  std::string label;               // "T1", "E+T2", ... or "unresolved"
+  std::vector<long> multiplicity;  // per irrep (empty if unresolved)
+  std::string note;                // why unresolved
+};
+LabelDecision decide_label(long M, const std::vector<long>& nearest, const std::vector<double>& distance, double bound,
+                           double slack, std::size_t degeneracy);
+/// The irreps of the group of M with these multiplicities (table order) as a label: "T1", "E+T2", "2H".
+std::string irrep_label(long M, const std::vector<long>& multiplicity);
+
+/// Labels one manifold given its orthonormal basis and its neighbours' distances.
+Manifold label_manifold(const GaugeField& f, const std::vector<GaugeRotation>& ops, const Eigen::MatrixXcd& basis,
+                        const Eigen::VectorXd& values, const Eigen::VectorXd& residuals, double gap_below,
+                        double gap_above);
+
+/// label_manifold with the class operators prepared once.
+Manifold label_manifold(const GaugeField& f, const std::vector<ClassAction>& actions, const Eigen::MatrixXcd& basis,
+                        const Eigen::VectorXd& values, const Eigen::VectorXd& residuals, double gap_below,
+                        double gap_above);
+
+}  // namespace cubemono
