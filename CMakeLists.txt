@@ -19,9 +19,9 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Threads REQUIRED)
-# Spectra is used by the numerical solver (a later module); found here so that a missing
-# package fails at configure time rather than mid-way through a later build.
-find_package(Spectra CONFIG QUIET)
+# CLI11 (Debian libcli11-dev) parses the command lines: each option is declared once, with its range,
+# choices and exclusions, and the help is generated from the same declarations.
+find_package(CLI11 2 REQUIRED CONFIG)
 
 add_compile_options(-Wall -Wextra)
 # GCC 12 reports false -Wmaybe-uninitialized inside its own AVX-512 intrinsics when Eigen's

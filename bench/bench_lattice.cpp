@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "cubemono/lattice/gauge_rotation.h"
+#include "cubemono/lattice/lattice_checks.h"
 
 #include "bench_support.h"
 
@@ -19,7 +20,7 @@ int main(int argc, char** argv) {
   int nd = argc > 1 ? std::atoi(argv[1]) : 32;
   long M = argc > 2 ? std::atol(argv[2]) : 30;
   bool passed = false;
-  double all = best_of(3, [&] { passed = lattice_checks(nd, Rational(M)).passed; });
+  double all = best_of(3, [&] { passed = lattice_checks(nd, Rational(M)).holds(); });
   CubeLattice l = cube_lattice(nd);
   GaugeField f = gauge_field(l, Rational(M));
   double flux_int = best_of(3, [&] { failing_plaquettes(f); });

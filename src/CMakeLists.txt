@@ -24,9 +24,12 @@ endfunction()
 
 set(L ${CMAKE_CURRENT_SOURCE_DIR}/cubemono)
 
+# core: the verdict type every check returns.
+cubemono_header_module(core)
+
 # exact: rationals, Q(sqrt2), Q(zeta8), quaternions, matrices (GMP).
 cubemono_module(exact SOURCES ${L}/exact/rational.cpp ${L}/exact/qsqrt2.cpp ${L}/exact/cyclotomic8.cpp
-                DEPS PkgConfig::GMPXX)
+                DEPS PkgConfig::GMPXX cubemono::core)
 
 # group: the finite groups O and 2O, their character tables, representations, branching.
 cubemono_module(group SOURCES ${L}/group/finite_group.cpp ${L}/group/cube_groups.cpp DEPS cubemono::exact)
@@ -35,10 +38,11 @@ cubemono_module(representation SOURCES ${L}/group/representation.cpp DEPS cubemo
 cubemono_module(branching SOURCES ${L}/group/branching.cpp DEPS cubemono::character_table)
 
 # lattice: the cube-surface lattice, its exact gauge field, the gauge-modified rotations, H.
-cubemono_module(cube_lattice SOURCES ${L}/lattice/cube_lattice.cpp DEPS cubemono::exact nlohmann_json::nlohmann_json)
+cubemono_module(cube_lattice SOURCES ${L}/lattice/cube_lattice.cpp DEPS cubemono::exact)
 cubemono_module(gauge_field SOURCES ${L}/lattice/gauge_field.cpp DEPS cubemono::cube_lattice)
 cubemono_module(gauge_rotation SOURCES ${L}/lattice/gauge_rotation.cpp DEPS cubemono::gauge_field cubemono::group)
 cubemono_module(hamiltonian SOURCES ${L}/lattice/hamiltonian.cpp DEPS cubemono::gauge_field Eigen3::Eigen)
+cubemono_module(lattice_checks SOURCES ${L}/lattice/lattice_checks.cpp DEPS cubemono::gauge_rotation)
 
 # numeric: the certified sparse eigensolver and the parallel loop (Eigen and threads only).
 cubemono_header_module(parallel DEPS Threads::Threads)
@@ -46,22 +50,28 @@ cubemono_module(eigensolver SOURCES ${L}/numeric/lanczos.cpp ${L}/numeric/inerti
                 ${L}/numeric/sector_solver.cpp ${L}/numeric/memory_estimate.cpp DEPS Eigen3::Eigen cubemono::parallel)
 
 # spectrum: symmetry sectors, manifolds and their labels, the high-precision cross-check.
-cubemono_module(spectrum SOURCES ${L}/spectrum/sectors.cpp ${L}/spectrum/labels.cpp ${L}/spectrum/spectrum.cpp ${L}/output/spectrum_report.cpp
-                DEPS nlohmann_json::nlohmann_json cubemono::branching cubemono::eigensolver cubemono::gauge_rotation
+cubemono_module(spectrum SOURCES ${L}/spectrum/sectors.cpp ${L}/spectrum/labels.cpp ${L}/spectrum/spectrum.cpp
+                DEPS cubemono::branching cubemono::eigensolver cubemono::gauge_rotation
                      cubemono::hamiltonian cubemono::character_table)
 cubemono_module(cross_check SOURCES ${L}/spectrum/cross_check.cpp DEPS cubemono::spectrum PkgConfig::MPFR)
 
 # analysis: the oracle for other solvers, corner states, the butterfly.
-cubemono_module(oracle SOURCES ${L}/analysis/oracle.cpp DEPS cubemono::spectrum nlohmann_json::nlohmann_json)
-cubemono_module(corner_states SOURCES ${L}/analysis/corner_states.cpp DEPS cubemono::spectrum nlohmann_json::nlohmann_json)
-cubemono_module(butterfly SOURCES ${L}/analysis/butterfly.cpp DEPS cubemono::spectrum nlohmann_json::nlohmann_json)
+cubemono_module(oracle SOURCES ${L}/analysis/oracle.cpp DEPS cubemono::spectrum)
+cubemono_module(corner_states SOURCES ${L}/analysis/corner_states.cpp DEPS cubemono::spectrum)
+cubemono_module(butterfly SOURCES ${L}/analysis/butterfly.cpp DEPS cubemono::spectrum)
 
 # certify: certificates, and their independent checker.
-cubemono_module(certificate SOURCES ${L}/certify/certificates.cpp ${L}/certify/check_certificate.cpp
-                DEPS cubemono::representation cubemono::branching cubemono::gauge_rotation nlohmann_json::nlohmann_json)
+# The checker links only the exact layer and the JSON reader: it cannot call the code it re-checks.
+cubemono_module(checker SOURCES ${L}/certify/check_certificate.cpp ${L}/certify/checker_support.cpp
+                ${L}/certify/check_cube_groups.cpp ${L}/certify/check_representations.cpp ${L}/certify/check_branching.cpp
+                ${L}/certify/check_periodicity.cpp ${L}/certify/check_lattice.cpp
+                DEPS cubemono::exact cubemono::core nlohmann_json::nlohmann_json)
+cubemono_module(certificates SOURCES ${L}/certify/certificates.cpp
+                DEPS cubemono::checker cubemono::representation cubemono::branching cubemono::gauge_rotation)
 
 # output: every text, JSON, CSV and LaTeX rendering.
-cubemono_module(report SOURCES ${L}/output/report.cpp DEPS cubemono::branching nlohmann_json::nlohmann_json)
-cubemono_module(lattice_export SOURCES ${L}/output/lattice_export.cpp
-                DEPS cubemono::hamiltonian cubemono::gauge_rotation nlohmann_json::nlohmann_json)
-cubemono_module(latex SOURCES ${L}/output/latex.cpp DEPS cubemono::branching cubemono::spectrum)
+cubemono_module(output SOURCES ${L}/output/checks_report.cpp ${L}/output/report.cpp ${L}/output/spectrum_report.cpp
+                ${L}/output/latex.cpp ${L}/output/lattice_export.cpp ${L}/output/cross_check_report.cpp
+                ${L}/output/analysis_report.cpp ${L}/output/lattice_report.cpp ${L}/output/command_reports.cpp
+                DEPS cubemono::branching cubemono::spectrum cubemono::cross_check cubemono::lattice_checks cubemono::oracle
+                     cubemono::corner_states cubemono::butterfly cubemono::certificates nlohmann_json::nlohmann_json)

@@ -1,18 +1,22 @@
 #pragma once
-// Command-line parsing shared by the cubemono executables: options into a struct, strict
-// values, and one usage error type that the mains turn into exit code 2 with a one-line message.
-#include "process_tuning.h"
+// What the cubemono executables share: CLI11 with cubemono's exit-code contract (0 holds, 1 refuted,
+// 2 bad input with one line naming the bad value), strict validators declared with each option,
+// and all-or-nothing file writes. Nothing here computes or formats a result.
+#include <CLI/CLI.hpp>
+
 #include <cerrno>
 #include <climits>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <map>
-#include <set>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
+
+#include "process_tuning.h"
 
 namespace cubemono::cli {
 
@@ -20,90 +24,80 @@ struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-struct Args {
-  std::map<std::string, std::string> values;  // --name value
-  std::set<std::string> flags;                // --name
-  std::vector<std::string> positional;        // everything else, in order
-  bool help = false;                          // --help or -h was given
-};
-
-/// Parses argv[start..]; `valued` options take one argument, `flags` none. Anything else that
-/// starts with "-" is an error naming it.
-inline Args parse(int argc, char** argv, int start, const std::set<std::string>& valued,
-                  const std::set<std::string>& flags) {
-  Args a;
-  for (int i = start; i < argc; ++i) {
-    std::string s = argv[i];
-    if (s == "--help" || s == "-h") {
-      a.help = true;
-    } else if (valued.count(s)) {
-      if (i + 1 >= argc) throw UsageError("option " + s + " needs a value");
-      if (a.values.count(s)) throw UsageError("option " + s + " given twice");
-      a.values[s] = argv[++i];
-    } else if (flags.count(s)) {
-      a.flags.insert(s);
-    } else if (s.size() > 1 && s[0] == '-') {
-      throw UsageError("unknown option '" + s + "'");
-    } else {
-      a.positional.push_back(s);
-    }
-  }
-  return a;
+/// A strict decimal integer: an optional '-' and digits only (no blanks, no '+', no exponent),
+/// within [lo, hi]; the message names the bad value.
+inline CLI::Validator integer_in(long lo, long hi) {
+  const std::string range = std::to_string(lo) + ".." + std::to_string(hi);
+  return CLI::Validator(
+      [lo, hi, range](std::string& s) -> std::string {
+        std::size_t k = (!s.empty() && s[0] == '-') ? 1 : 0;
+        bool digits = k < s.size();
+        for (std::size_t i = k; i < s.size(); ++i) digits = digits && s[i] >= '0' && s[i] <= '9';
+        if (!digits) return "must be an integer, got '" + s + "'";
+        errno = 0;
+        const long v = std::strtol(s.c_str(), nullptr, 10);
+        if (errno == ERANGE || v < lo || v > hi) return "must be in " + range + ", got " + s;
+        return "";
+      },
+      range);
 }
 
-/// The integer value of option `name`, within [lo, hi]; the message names the bad value.
-inline long integer(const Args& a, const std::string& name, long lo, long hi, long fallback, bool required) {
-  auto it = a.values.find(name);
-  if (it == a.values.end()) {
-    if (required) throw UsageError("option " + name + " is required");
-    return fallback;
-  }
-  const std::string& s = it->second;
-  errno = 0;
-  char* end = nullptr;
-  long v = std::strtol(s.c_str(), &end, 10);
-  if (s.empty() || *end != '\0' || errno == ERANGE || s.find_first_of(" \t") != std::string::npos)
-    throw UsageError(name + " must be an integer, got '" + s + "'");
-  if (v < lo || v > hi)
-    throw UsageError(name + " must be in " + std::to_string(lo) + ".." + std::to_string(hi) + ", got " + s);
-  return v;
+/// An integer "p" or a fraction "p/q" (q >= 1, at most max_den) with lo <= p/q <= hi.
+inline CLI::Validator rational_in(long lo, long hi, long max_den) {
+  const std::string range = std::to_string(lo) + ".." + std::to_string(hi);
+  return CLI::Validator(
+      [lo, hi, max_den, range](std::string& s) -> std::string {
+        auto digits = [](const std::string& t, bool sign) {
+          std::size_t k = (sign && !t.empty() && t[0] == '-') ? 1 : 0;
+          if (k == t.size() || t.size() - k > 9) return false;
+          for (; k < t.size(); ++k)
+            if (t[k] < '0' || t[k] > '9') return false;
+          return true;
+        };
+        const std::size_t slash = s.find('/');
+        const std::string num = s.substr(0, slash), den = slash == std::string::npos ? "1" : s.substr(slash + 1);
+        if (!digits(num, true) || !digits(den, false) || std::stol(den) == 0)
+          return "must be an integer or a fraction p/q, got '" + s + "'";
+        const long p = std::stol(num), q = std::stol(den);
+        if (q > max_den) return "denominator must be at most " + std::to_string(max_den) + ", got '" + s + "'";
+        if (p < lo * q || p > hi * q) return "must be in " + range + ", got " + s;
+        return "";
+      },
+      "p or p/q, " + range);
 }
 
-/// The rational value ("p" or "p/q") of option `name`, within [lo, hi] and with denominator at
-/// most max_den; the message names the bad value.
-inline std::string rational_text(const Args& a, const std::string& name, long lo, long hi, long max_den) {
-  auto it = a.values.find(name);
-  if (it == a.values.end()) throw UsageError("option " + name + " is required");
-  const std::string& s = it->second;
-  std::size_t slash = s.find('/');
-  auto digits = [](const std::string& t, bool sign) {
-    if (t.empty()) return false;
-    std::size_t k = (sign && t[0] == '-') ? 1 : 0;
-    if (k == t.size() || t.size() - k > 9) return false;
-    for (; k < t.size(); ++k)
-      if (t[k] < '0' || t[k] > '9') return false;
-    return true;
-  };
-  std::string num = s.substr(0, slash), den = slash == std::string::npos ? "1" : s.substr(slash + 1);
-  if (!digits(num, true) || !digits(den, false) || std::stol(den) == 0)
-    throw UsageError(name + " must be an integer or a fraction p/q, got '" + s + "'");
-  long p = std::stol(num), q = std::stol(den);
-  if (q > max_den) throw UsageError(name + " denominator must be at most " + std::to_string(max_den) + ", got '" + s + "'");
-  if (p < lo * q || p > hi * q)
-    throw UsageError(name + " must be in " + std::to_string(lo) + ".." + std::to_string(hi) + ", got " + s);
-  return s;
+/// A finite number above zero (strtod syntax, the whole word).
+inline CLI::Validator positive_number() {
+  return CLI::Validator(
+      [](std::string& s) -> std::string {
+        char* end = nullptr;
+        errno = 0;
+        const double v = std::strtod(s.c_str(), &end);
+        if (s.empty() || *end != '\0' || errno == ERANGE || !(v > 0) || v == HUGE_VAL)
+          return "must be a positive number, got '" + s + "'";
+        return "";
+      },
+      "NUMBER > 0");
 }
 
-/// The value of option `name`, one of `allowed`.
-inline std::string choice(const Args& a, const std::string& name, const std::vector<std::string>& allowed,
-                          const std::string& fallback) {
-  auto it = a.values.find(name);
-  if (it == a.values.end()) return fallback;
-  for (const std::string& x : allowed)
-    if (x == it->second) return x;
+/// One of the listed words.
+inline CLI::Validator one_of(const std::vector<std::string>& allowed) {
   std::string list;
   for (const std::string& x : allowed) list += (list.empty() ? "" : "|") + x;
-  throw UsageError(name + " must be one of " + list + ", got '" + it->second + "'");
+  return CLI::Validator(
+      [allowed, list](std::string& s) -> std::string {
+        for (const std::string& x : allowed)
+          if (x == s) return "";
+        return "must be one of " + list + ", got '" + s + "'";
+      },
+      list);
+}
+
+/// A CLI11 app with cubemono's help layout ("usage: ..." and the option table).
+inline void configure(CLI::App& app) {
+  app.get_formatter()->label("Usage", "usage");
+  app.get_formatter()->column_width(34);
+  app.set_help_flag("-h,--help", "print this help and exit");
 }
 
 /// Writes every (name, content) into `dir` only after all of them are computed: each goes to a
@@ -130,19 +124,27 @@ inline void write_files(const std::string& dir, const std::vector<std::pair<std:
   for (auto& [tmp, final_path] : staged) fs::rename(tmp, final_path);
 }
 
-/// write_files, then one "wrote DIR/NAME" line per file on standard output.
-inline void write_files_and_report(const std::string& dir, const std::vector<std::pair<std::string, std::string>>& files) {
-  write_files(dir, files);
-  for (const auto& f : files) std::cout << "wrote " << dir << "/" << f.first << "\n";
-}
-
-/// Runs a command body; maps a usage error to exit 2 with "<prog>: <message>", an internal
-/// error (a violated exact invariant) to exit 2 with "internal error".
+/// Parses argv into `app` and runs `body` (the chosen command), mapping the outcomes to the exit
+/// contract: --help exits 0; a parse or validation error, a UsageError or std::invalid_argument
+/// exits 2 with one line "<prog>: <message>"; any other exception is an internal error, exit 2.
 template <class Body>
-int run(const std::string& prog, Body body) {
+int run(CLI::App& app, int argc, char** argv, Body body) {
   keep_freed_memory();
+  const std::string prog = app.get_name();
   try {
+    app.parse(argc, argv);
     return body();
+  } catch (const CLI::CallForHelp&) {
+    std::cout << app.help();
+    return 0;
+  } catch (const CLI::ParseError& e) {
+    // A subcommand's --help arrives as CallForHelp from the subcommand; others are usage errors.
+    if (e.get_name() == "CallForHelp" || e.get_name() == "CallForAllHelp") return 0;
+    std::string what = e.what();
+    for (char& c : what)
+      if (c == '\n') c = ' ';
+    std::cerr << prog << ": " << what << " (see " << prog << " --help)\n";
+    return 2;
   } catch (const UsageError& e) {
     std::cerr << prog << ": " << e.what() << " (see " << prog << " --help)\n";
     return 2;

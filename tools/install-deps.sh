@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake pkg-config
-  libgmp-dev libmpfr-dev libeigen3-dev libboost-dev libspectra-dev catch2 nlohmann-json3-dev
+  libgmp-dev libmpfr-dev libeigen3-dev libboost-dev catch2 nlohmann-json3-dev libcli11-dev
   texlive-latex-base texlive-latex-recommended
 )
 

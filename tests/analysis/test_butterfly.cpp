@@ -5,6 +5,7 @@
 #include <Eigen/Dense>
 
 #include "cubemono/analysis/butterfly.h"
+#include "cubemono/output/analysis_report.h"
 #include "test_support.h"
 
 using namespace cubemono;
@@ -81,11 +82,11 @@ TEST_CASE("torus: every plaquette carries 2 pi M / (Lx Ly), exactly, and a tampe
   for (auto [lx, ly, M] : {std::tuple<int, int, long>{22, 33, 7}, {3, 5, 4}, {6, 6, 36}, {4, 7, 0}}) {
     TorusField t = torus_field(lx, ly, M);
     CHECK(t.links.size() == static_cast<std::size_t>(2 * lx * ly));
-    CHECK(check_torus_flux(t).empty());
+    CHECK(check_torus_flux(t).holds());
   }
   TorusField t = torus_field(5, 4, 3);
   t.phase_over_pi[7] += make_rational(1, 10);
-  CHECK_FALSE(check_torus_flux(t).empty());
+  CHECK(check_torus_flux(t).fails());
   CHECK_THROWS_AS(torus_field(2, 5, 1), std::invalid_argument);
   CHECK_THROWS_WITH(torus_field(5, 5, 26), Catch::Contains("M = 26"));
 }

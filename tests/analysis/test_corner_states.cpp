@@ -1,5 +1,6 @@
 #include "cubemono/analysis/corner_states.h"
 #include "cubemono/group/character_table.h"
+#include "cubemono/output/analysis_report.h"
 #include "test_support.h"
 
 using namespace cubemono;

@@ -1,4 +1,5 @@
 #include "cubemono/analysis/oracle.h"
+#include "cubemono/output/analysis_report.h"
 #include "test_support.h"
 
 using namespace cubemono;

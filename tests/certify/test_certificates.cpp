@@ -19,11 +19,11 @@ TEST_CASE("every certificate in proofs/ re-checks through the independent path",
   for (const auto& entry : std::filesystem::directory_iterator(kProofs)) {
     if (entry.path().extension() != ".json") continue;
     ++n;
-    CertificateVerdict v = check_certificate(CertificateJson::parse(test::read_file(entry.path().string())));
+    CheckList v = check_certificate(CertificateJson::parse(test::read_file(entry.path().string())));
     INFO(entry.path().filename().string());
-    for (const std::string& line : v.lines) INFO(line);
-    CHECK(v.passed);
-    CHECK(v.lines.size() >= 3);
+    for (const Check& c : v.checks()) INFO(c.name << " " << c.detail);
+    CHECK(v.verdict() == Verdict::Holds);
+    CHECK(v.size() >= 3);
   }
   CHECK(n == 8);
 }
@@ -48,47 +48,47 @@ TEST_CASE("a tampered certificate is refuted", "[certificate]") {
     c["data"]["elements_2O"][7] = "1/2 1/2 1/2 -1/2";
     if (c["data"]["elements_2O"][7] == load("cube_groups.json")["data"]["elements_2O"][7])
       c["data"]["elements_2O"][7] = "0 1 0 0";
-    CHECK_FALSE(check_certificate(c).passed);
+    CHECK(check_certificate(c).verdict() == Verdict::Fails);
   }
   SECTION("character table: one sign flipped") {
     CertificateJson c = load("character_table_2O.json");
     c["data"]["irreps"][5]["characters"][4] = "-sqrt2";
-    CHECK_FALSE(check_certificate(c).passed);
+    CHECK(check_certificate(c).verdict() == Verdict::Fails);
   }
   SECTION("representations: one matrix entry changed") {
     CertificateJson c = load("representations_2O.json");
     c["data"]["irreps"][7]["matrices"][9][0][0] = "7";
-    CHECK_FALSE(check_certificate(c).passed);
+    CHECK(check_certificate(c).verdict() == Verdict::Fails);
   }
   SECTION("branching: one multiplicity changed") {
     CertificateJson c = load("branching.json");
     c["data"]["rows"][9]["decomposition"]["H"] = 3;
-    CHECK_FALSE(check_certificate(c).passed);
+    CHECK(check_certificate(c).verdict() == Verdict::Fails);
   }
   SECTION("periodicity: a class angle changed") {
     CertificateJson c = load("periodicity.json");
     c["data"]["tables"][1]["classes"][4]["w"] = "1/3";
-    CHECK_FALSE(check_certificate(c).passed);
+    CHECK(check_certificate(c).verdict() == Verdict::Fails);
   }
   SECTION("lattice: one link phase changed") {
     CertificateJson c = load("lattice.json");
     auto& theta = c["data"]["lattices"][3]["fields"][2]["theta"];
     theta[10] = theta[10].get<long long>() + 1;
-    CHECK_FALSE(check_certificate(c).passed);
+    CHECK(check_certificate(c).verdict() == Verdict::Fails);
   }
   SECTION("lattice: C4 with the other sign") {
     CertificateJson c = load("lattice.json");
     auto& field = c["data"]["lattices"][2]["fields"][1];
     long long D = field["D"].get<long long>();
     for (auto& p : field["C4"]["phase"]) p = (p.get<long long>() + D) % (2 * D);
-    CertificateVerdict v = check_certificate(c);
-    CHECK_FALSE(v.passed);  // relations still hold, the continuum rule does not
+    CheckList v = check_certificate(c);
+    CHECK(v.verdict() == Verdict::Fails);  // relations still hold, the continuum rule does not
   }
   SECTION("malformed: data missing") {
     CertificateJson c = load("branching.json");
     c.erase("data");
-    CertificateVerdict v = check_certificate(c);
-    CHECK_FALSE(v.passed);
-    CHECK(v.lines.back().find("malformed") != std::string::npos);
+    CheckList v = check_certificate(c);
+    CHECK(v.verdict() == Verdict::Fails);
+    CHECK(v.checks().back().name.find("malformed") != std::string::npos);
   }
 }

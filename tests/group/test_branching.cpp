@@ -41,10 +41,10 @@ TEST_CASE("chi_j by U_2j equals chi_j by the weight sum for M <= 80", "[branchin
 
 TEST_CASE("the periodicity law n(M+24) = n(M) + dim holds for M <= 1000", "[branching]") {
   std::vector<Branching> table = branching_table(1024);
-  CHECK(check_periodicity(table, 1000).empty());
+  CHECK(check_periodicity(table, 1000).holds());
   // The check can fail: corrupt one multiplicity.
   table[500].multiplicity[0] += 1;
-  CHECK_FALSE(check_periodicity(table, 1000).empty());
+  CHECK(check_periodicity(table, 1000).fails());
 }
 
 TEST_CASE("the law's increment is the regular representation: M = 24 is A1 + O's regular rep", "[branching]") {
@@ -56,13 +56,14 @@ TEST_CASE("the law's increment is the regular representation: M = 24 is A1 + O's
 
 TEST_CASE("verify_branching passes for Mmax = 30 with the periodicity law on 0..6", "[branching]") {
   BranchingVerification v = verify_branching(30);
-  CHECK(v.passed());
+  CHECK(v.verdict() == Verdict::Holds);
   CHECK(v.rows.size() == 31);
   CHECK(v.periodicity_checked_up_to == 6);
   for (const BranchingCheck& r : v.rows) {
-    CHECK(r.reconstructs);
-    CHECK(r.weights_checked);
-    CHECK(r.weights_agree);
+    CHECK(r.dimension.holds());
+    CHECK(r.characters.holds());
+    REQUIRE(r.weights.has_value());
+    CHECK(r.weights->holds());
   }
 }
 

@@ -41,9 +41,9 @@ TEST_CASE("Table II: the derived character table of 2O equals the paper's, entry
 TEST_CASE("derived tables are internally consistent", "[character_table]") {
   for (const CubeGroup* g : {&cached_octahedral(), &cached_binary_octahedral()}) {
     const CharacterTable& t = cached_character_table(*g);
-    for (const std::string& line : consistency_checks(t)) {
-      INFO(t.group << ": " << line);
-      CHECK(line.rfind("ok", 0) == 0);
+    for (const Check& c : consistency_checks(t).checks()) {
+      INFO(t.group << ": " << c.name << " " << c.detail);
+      CHECK(c.holds());
     }
     CHECK(burnside_characters(*g).size() == g->classes.size());
   }

@@ -9,7 +9,7 @@ using namespace cubemono;
 TEST_CASE("2O: 48 elements, group axioms, centre {+1,-1}, classes as in Table II", "[group]") {
   const CubeGroup& g = cached_binary_octahedral();
   REQUIRE(g.table.order() == 48);
-  CHECK(check_group_axioms(g.table).empty());
+  CHECK(check_group_axioms(g.table).holds());
   std::vector<int> z = centre(g.table);
   REQUIRE(z.size() == 2);
   std::set<std::string> centre_text;
@@ -29,12 +29,12 @@ TEST_CASE("2O: 48 elements, group axioms, centre {+1,-1}, classes as in Table II
 TEST_CASE("O: 24 rotations in classes 1, 8, 6, 3, 6 and the covering map 2O -> O", "[group]") {
   const CubeGroup& o = cached_octahedral();
   REQUIRE(o.table.order() == 24);
-  CHECK(check_group_axioms(o.table).empty());
+  CHECK(check_group_axioms(o.table).holds());
   std::vector<std::size_t> sizes;
   for (const auto& c : o.classes) sizes.push_back(c.size());
   CHECK(sizes == std::vector<std::size_t>{1, 8, 6, 3, 6});
   CHECK(centre(o.table).size() == 1);
-  CHECK(check_covering_map(cached_binary_octahedral(), o).empty());
+  CHECK(check_covering_map(cached_binary_octahedral(), o).holds());
   for (const RotationMatrix& r : o.rotations) {
     // Each is a proper rotation: R R^T = I computed entrywise.
     RotationMatrix rt(3, 3);
@@ -92,5 +92,5 @@ TEST_CASE("the Cayley tables built from words agree with direct products on ever
   REQUIRE(s3.size() == 6);
   for (std::size_t a = 0; a < 6; ++a)
     for (std::size_t b = 0; b < 6; ++b) CHECK(s3[table.multiply(a, b)] == after(s3[a], s3[b]));
-  CHECK(check_group_axioms(table).empty());
+  CHECK(check_group_axioms(table).holds());
 }

@@ -13,7 +13,7 @@ TEST_CASE("explicit irreps of O and 2O are homomorphisms with the derived charac
       INFO(g->name << " " << reps[i].name);
       CHECK(reps[i].name == t.irrep_names[i]);
       CHECK(static_cast<long>(reps[i].dimension()) == t.dimension(i));
-      CHECK(check_homomorphism(*g, reps[i]).empty());
+      CHECK(check_homomorphism(*g, reps[i]).holds());
       CHECK(character_of(*g, reps[i]) == t.irr[i]);
     }
   }
@@ -23,7 +23,7 @@ TEST_CASE("a broken representation fails the homomorphism check", "[representati
   const CubeGroup& g = cached_binary_octahedral();
   Representation rho = su2_representation(g);
   rho.images[5] = rho.images[5].scaled(Cyc8(-1));
-  CHECK_FALSE(check_homomorphism(g, rho).empty());
+  CHECK(check_homomorphism(g, rho).fails());
 }
 
 TEST_CASE("SU(2) matrices: unitary, det 1, trace 2w, and a homomorphism", "[representation]") {
@@ -37,7 +37,7 @@ TEST_CASE("SU(2) matrices: unitary, det 1, trace 2w, and a homomorphism", "[repr
     CHECK(u(0, 0) * u(1, 1) - u(0, 1) * u(1, 0) == Cyc8(1));
     CHECK(u.trace() == Cyc8(QSqrt2(2) * q.w));
   }
-  CHECK(check_homomorphism(g, su2_representation(g)).empty());
+  CHECK(check_homomorphism(g, su2_representation(g)).holds());
 }
 
 TEST_CASE("chi_j a second way: traces of symmetric powers of the G1 matrices (j <= 4)", "[representation][branching]") {
@@ -61,5 +61,5 @@ TEST_CASE("isotypic_component refuses an irrep that does not occur exactly once"
   Representation t1t1 = tensor_product(t1, t1);
   Representation e = isotypic_component(g, t, t1t1, t.irrep_index("E"));
   CHECK(e.dimension() == 2);
-  CHECK(check_homomorphism(g, e).empty());
+  CHECK(check_homomorphism(g, e).holds());
 }

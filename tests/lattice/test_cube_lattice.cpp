@@ -1,6 +1,7 @@
 #include <set>
 
 #include "cubemono/lattice/cube_lattice.h"
+#include "cubemono/output/lattice_report.h"
 #include "test_support.h"
 
 using namespace cubemono;
@@ -8,9 +9,9 @@ using namespace cubemono;
 TEST_CASE("lattice structure for N_d = 2..14: counts, Euler, coordination, outward plaquettes", "[cube_lattice]") {
   for (int nd = 2; nd <= 14; ++nd) {
     CubeLattice l = cube_lattice(nd);
-    for (const std::string& line : lattice_structure_checks(l)) {
-      INFO("N_d = " << nd << ": " << line);
-      CHECK(line.rfind("ok", 0) == 0);
+    for (const Check& c : lattice_structure_checks(l).checks()) {
+      INFO("N_d = " << nd << ": " << c.name << " " << c.detail);
+      CHECK(c.holds());
     }
   }
 }

@@ -40,7 +40,7 @@ TEST_CASE("every plaquette carries B/(N_d-1)^2 for integer M, odd and even N_d",
       GaugeField f = gauge_field(l, Rational(M));
       INFO("N_d = " << nd << ", M = " << M);
       CHECK(failing_plaquettes(f).empty());
-      for (const std::string& line : flux_checks(f)) CHECK(line.rfind("ok", 0) == 0);
+      CHECK(flux_checks(f).holds());
     }
   }
 }
@@ -55,7 +55,7 @@ TEST_CASE("non-integer M fails exactly at the seam plaquette of the cut", "[gaug
       REQUIRE(bad.size() == 1);
       CHECK(l.plaquette_face[bad[0]] == 5);                         // x = -1/2
       CHECK(plaquette_description(l, bad[0]).find("(X,Y,Z)=(0,0,") != std::string::npos);  // at the seam s = 0
-      CHECK(flux_checks(f)[0].find("FAIL") == 0);
+      CHECK(flux_checks(f).checks()[0].fails());
     }
   }
   // M = 3/2 is a half-integer multiple: 6B = 3 pi, not in 2 pi Z, so it fails too.

@@ -2,6 +2,7 @@
 
 #include "cubemono/group/branching.h"
 #include "cubemono/lattice/gauge_rotation.h"
+#include "cubemono/lattice/lattice_checks.h"
 #include "cubemono/lattice/hamiltonian.h"
 #include "test_support.h"
 
@@ -50,20 +51,20 @@ TEST_CASE("gauge-modified rotations pass every exact check on a sample of N_d an
       GaugeField f = gauge_field(l, Rational(M));
       std::vector<GaugeRotation> ops = gauge_rotations(f);
       REQUIRE(ops.size() == 48);
-      for (const std::string& line : gauge_rotation_checks(f, ops)) {
-        INFO("N_d = " << nd << ", M = " << M << ": " << line);
-        CHECK(line.rfind("ok", 0) == 0);
+      for (const Check& c : gauge_rotation_checks(f, ops).checks()) {
+        INFO("N_d = " << nd << ", M = " << M << ": " << c.name << " " << c.detail);
+        CHECK(c.holds());
       }
     }
   }
 }
 
 TEST_CASE("lattice_checks: pass for integer M, fail with the plaquette named for M = 1/2", "[gauge_rotation]") {
-  CHECK(lattice_checks(6, Rational(4)).passed);
-  LatticeCheckReport r = lattice_checks(6, make_rational(1, 2));
-  CHECK_FALSE(r.passed);
+  CHECK(lattice_checks(6, Rational(4)).verdict() == Verdict::Holds);
+  CheckList r = lattice_checks(6, make_rational(1, 2));
+  CHECK(r.verdict() == Verdict::Fails);
   bool named = false;
-  for (const std::string& s : r.lines) named = named || s.find("plaquette 127 on face x=-1/2") != std::string::npos;
+  for (const Check& c : r.checks()) named = named || (c.fails() && c.name.find("plaquette 127 on face x=-1/2") != std::string::npos);
   CHECK(named);
   CHECK_THROWS_AS(gauge_rotations(gauge_field(cube_lattice(4), make_rational(1, 2))), std::invalid_argument);
 }
@@ -77,10 +78,10 @@ TEST_CASE("the relations leave one sign: -C4 satisfies them too and differs on t
     CHECK(c4f.phase[0] == reduce_phase(c4.phase[0] + f.D, f.D));
     CHECK(same_operator(c3, c3f));
     std::vector<GaugeRotation> flipped = gauge_rotations(f, true);
-    std::vector<std::string> lines = gauge_rotation_checks(f, flipped);
-    CHECK(lines[1].rfind("ok", 0) == 0);  // relations
-    CHECK(lines[3].rfind("ok", 0) == 0);  // group law
-    CHECK(lines[4].rfind("FAIL", 0) == 0);  // but not the continuum fixed-point rule
+    const std::vector<Check> lines = gauge_rotation_checks(f, flipped).checks();
+    CHECK(lines[1].holds());  // relations
+    CHECK(lines[3].holds());  // group law
+    CHECK(lines[4].fails());  // but not the continuum fixed-point rule
   }
 }
 
@@ -88,9 +89,9 @@ TEST_CASE("a corrupted operator fails the link-by-link commutation check", "[gau
   GaugeField f = gauge_field(cube_lattice(4), Rational(2));
   std::vector<GaugeRotation> ops = gauge_rotations(f);
   GaugeRotation u = ops[5];
-  CHECK(check_commutes_with_hamiltonian(f, u).empty());
+  CHECK(check_commutes_with_hamiltonian(f, u).holds());
   u.phase[3] = reduce_phase(u.phase[3] + 1, f.D);
-  CHECK_FALSE(check_commutes_with_hamiltonian(f, u).empty());
+  CHECK(check_commutes_with_hamiltonian(f, u).fails());
 }
 
 TEST_CASE("the derived sign reproduces Table IV: LLL labels at N_d = 8 for M = 0..12", "[gauge_rotation]") {

@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "cubemono/lattice/hamiltonian.h"
+#include "cubemono/output/lattice_report.h"
 #include "test_support.h"
 
 using namespace cubemono;

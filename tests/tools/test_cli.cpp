@@ -85,7 +85,7 @@ TEST_CASE("bad input exits 2 with one line naming the bad value", "[tools]") {
   expect_usage_error("verify-branching --Mmax abc", "'abc'");
   expect_usage_error("verify-branching --Mmax 100001", "100001");
   expect_usage_error("verify-branching --Mmax 99999999999999999999", "99999999999999999999");
-  expect_usage_error("verify-branching --Mmax 3 --frobnicate", "'--frobnicate'");
+  expect_usage_error("verify-branching --Mmax 3 --frobnicate", "--frobnicate");
   expect_usage_error("verify-branching", "--Mmax");
   expect_usage_error("verify-branching --Mmax 3 --format xml", "'xml'");
   expect_usage_error("cubemono chartable --group D4", "'D4'");
@@ -275,7 +275,7 @@ TEST_CASE("oracle: another solver's eigenvalues from a file, with exit status 0 
   expect_usage_error("cubemono oracle --M 2 --Nd 9 --eigenvalues " + dir + "/junk.txt", "'three' is not a number");
   expect_usage_error("cubemono oracle --M 2 --Nd 9 --eigenvalues " + dir + "/none.txt", "cannot read");
   expect_usage_error("cubemono oracle --M 2 --Nd 9 --tolerance -1 --eigenvalues " + dir + "/good.txt", "'-1'");
-  expect_usage_error("cubemono oracle --M 2 --Nd 9", "--eigenvalues FILE is required");
+  expect_usage_error("cubemono oracle --M 2 --Nd 9", "--eigenvalues is required");
 }
 
 TEST_CASE("corners: the corner states against their exact irreps, exit 0 on a match and 1 otherwise", "[tools]") {

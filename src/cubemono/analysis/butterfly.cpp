@@ -66,23 +66,6 @@ std::vector<ButterflyColumn> hofstadter_butterfly(int nd, long Mmin, long Mmax, 
   return columns_for(Mmin, Mmax, progress, [&](long M) { return full_spectrum(nd, M, kind); });
 }
 
-std::string csv_butterfly(const std::vector<ButterflyColumn>& columns) {
-  std::string out = "M,flux,energy\n";
-  char line[96];
-  for (const ButterflyColumn& c : columns)
-    for (double e : c.energies) {
-      std::snprintf(line, sizeof line, "%ld,%.12g,%.12g\n", c.M, c.flux, e);
-      out += line;
-    }
-  return out;
-}
-
-nlohmann::ordered_json json_butterfly(int nd, HamiltonianKind kind, const std::vector<ButterflyColumn>& columns) {
-  nlohmann::ordered_json list = nlohmann::ordered_json::array();
-  for (const ButterflyColumn& c : columns) list.push_back({{"M", c.M}, {"flux", c.flux}, {"energies", c.energies}});
-  return {{"Nd", nd}, {"hamiltonian", hamiltonian_kind_name(kind)}, {"columns", list}};
-}
-
 TorusField torus_field(int lx, int ly, long M) {
   if (lx < 3 || ly < 3 || lx > 200 || ly > 200)
     throw std::invalid_argument("torus: " + std::to_string(lx) + " x " + std::to_string(ly) + " is outside 3..200 per side");
@@ -102,12 +85,13 @@ TorusField torus_field(int lx, int ly, long M) {
       t.links.push_back({site(x, y), site(x, y + 1)});
       t.phase_over_pi.push_back(phi * x);
     }
-  const std::string bad = check_torus_flux(t);
-  if (!bad.empty()) throw std::logic_error("torus_field: " + bad);
+  const Check flux = check_torus_flux(t);
+  if (!flux.holds()) throw std::logic_error("torus_field: " + flux.detail);
   return t;
 }
 
-std::string check_torus_flux(const TorusField& t) {
+namespace {
+std::string check_torus_flux_failure(const TorusField& t) {
   const Rational phi = make_rational(2 * t.M, static_cast<long>(t.lx) * t.ly);
   // Link (x, y) -> (x+1, y) is number 2 (x + Lx y), link (x, y) -> (x, y+1) is that plus one.
   auto along_x = [&](int x, int y) { return t.phase_over_pi[2 * (x + t.lx * y)]; };
@@ -122,6 +106,11 @@ std::string check_torus_flux(const TorusField& t) {
         return "plaquette at (" + std::to_string(x) + ", " + std::to_string(y) + ") carries " + to_string(sum) + " pi, not " + to_string(phi) + " pi";
     }
   return "";
+}
+}  // namespace
+
+Check check_torus_flux(const TorusField& t) {
+  return check_from_failure("every torus plaquette carries 2 pi M / (Lx Ly)", check_torus_flux_failure(t));
 }
 
 ButterflyColumn torus_spectrum(int lx, int ly, long M) {

@@ -12,10 +12,11 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
 
 #include "cubemono/exact/rational.h"
 #include "cubemono/lattice/hamiltonian.h"
+
+#include "cubemono/core/verdict.h"
 
 namespace cubemono {
 
@@ -37,9 +38,6 @@ ButterflyColumn full_spectrum(int nd, long M, HamiltonianKind kind);
 std::vector<ButterflyColumn> hofstadter_butterfly(int nd, long Mmin, long Mmax, HamiltonianKind kind,
                                                   const std::function<void(std::size_t, std::size_t)>& progress = {});
 
-/// CSV rows "M,flux,energy" (one per eigenvalue) and JSON {Nd, hamiltonian, columns: [{M, flux, energies}]}.
-std::string csv_butterfly(const std::vector<ButterflyColumn>& columns);
-nlohmann::ordered_json json_butterfly(int nd, HamiltonianKind kind, const std::vector<ButterflyColumn>& columns);
 
 }  // namespace cubemono
 
@@ -60,7 +58,7 @@ struct TorusField {
 /// \pre 3 <= Lx, Ly <= 200 and 0 <= M <= Lx Ly (std::invalid_argument otherwise).
 TorusField torus_field(int lx, int ly, long M);
 /// "" or the first plaquette whose oriented phase sum is not 2 pi M / (Lx Ly) mod 2 pi.
-std::string check_torus_flux(const TorusField& t);
+Check check_torus_flux(const TorusField& t);
 /// The whole spectrum of -A on the torus (dense), as a butterfly column (flux = M / (Lx Ly)).
 ButterflyColumn torus_spectrum(int lx, int ly, long M);
 /// Columns for M = Mmin..Mmax, concurrently.

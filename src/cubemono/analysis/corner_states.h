@@ -27,7 +27,6 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
 
 #include "cubemono/spectrum/spectrum.h"
 
@@ -82,7 +81,5 @@ struct CornerReport {
 CornerReport corner_states(const SpectrumResult& s, const GaugeField& f, const std::vector<GaugeRotation>& ops,
                            const CornerOptions& options = {});
 
-std::string text_corner_states(const SpectrumResult& s, const CornerReport& r);
-nlohmann::ordered_json json_corner_states(const SpectrumResult& s, const CornerReport& r);
 
 }  // namespace cubemono

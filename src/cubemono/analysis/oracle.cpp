@@ -21,6 +21,10 @@ OracleReport compare_with_spectrum(std::vector<double> values, int nd, long M, H
     throw std::invalid_argument("oracle: " + std::to_string(values.size()) + " eigenvalues, but the N_d = " +
                                 std::to_string(nd) + " matrix has only " + std::to_string(n));
   OracleReport r;
+  r.nd = nd;
+  r.M = M;
+  r.kind = kind;
+  r.values = values.size();
   // Enough manifolds to pass the largest value (or the whole spectrum).
   std::size_t count = std::min(n, values.size() + 1);
   SpectrumResult s;
@@ -83,45 +87,6 @@ OracleReport compare_with_spectrum(std::vector<double> values, int nd, long M, H
   }
   r.consistent = r.missing == 0 && r.extra == 0 && !r.cut && r.unmatched.empty();
   return r;
-}
-
-std::string text_oracle(const OracleReport& r) {
-  char line[256];
-  std::snprintf(line, sizeof line, "matching tolerance %.3g; largest deviation %.3g\n", r.tolerance, r.max_deviation);
-  std::string out = line;
-  out += "  #  energy        deg  label        found  deviation  verdict\n";
-  for (std::size_t k = 0; k < r.manifolds.size(); ++k) {
-    const OracleManifold& m = r.manifolds[k];
-    std::snprintf(line, sizeof line, "%3zu  %-12.6f %4zu  %-12s %5zu  %-9.2g  %s\n", k + 1, m.energy, m.degeneracy, m.label.c_str(),
-                  m.found, m.max_deviation, m.verdict.c_str());
-    out += line;
-  }
-  for (double v : r.unmatched) {
-    std::snprintf(line, sizeof line, "unmatched: %.12g is within the tolerance of no eigenvalue\n", v);
-    out += line;
-  }
-  if (r.consistent) return out + "verdict: CONSISTENT (every multiplet complete, no ghosts, no strays)\n";
-  out += "verdict: INCONSISTENT:";
-  if (r.missing) out += " " + std::to_string(r.missing) + " partner(s) missing;";
-  if (r.extra) out += " " + std::to_string(r.extra) + " extra copies;";
-  if (r.cut) out += " the list ends inside the top multiplet;";
-  if (!r.unmatched.empty()) out += " " + std::to_string(r.unmatched.size()) + " value(s) match no eigenvalue;";
-  out.back() = '\n';
-  return out;
-}
-
-nlohmann::ordered_json json_oracle(const OracleReport& r) {
-  nlohmann::ordered_json list = nlohmann::ordered_json::array();
-  for (const OracleManifold& m : r.manifolds)
-    list.push_back({{"energy", m.energy},
-                    {"degeneracy", m.degeneracy},
-                    {"label", m.label},
-                    {"found", m.found},
-                    {"max_deviation", m.max_deviation},
-                    {"verdict", m.verdict}});
-  return {{"consistent", r.consistent}, {"tolerance", r.tolerance}, {"max_deviation", r.max_deviation},
-          {"missing", r.missing},       {"extra", r.extra},         {"cut", r.cut},
-          {"unmatched", r.unmatched},   {"manifolds", list}};
 }
 
 }  // namespace cubemono

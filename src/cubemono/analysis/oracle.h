@@ -8,7 +8,6 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
 
 #include "cubemono/spectrum/spectrum.h"
 
@@ -24,6 +23,10 @@ struct OracleManifold {
 };
 
 struct OracleReport {
+  int nd = 0;                             // the problem compared with
+  long M = 0;
+  HamiltonianKind kind = HamiltonianKind::Continuum;
+  std::size_t values = 0;                 // external values given
   std::vector<OracleManifold> manifolds;  // those at or below the largest external value
   std::vector<double> unmatched;          // external values within no manifold's tolerance
   std::size_t missing = 0;                // partners absent below the top manifold
@@ -41,7 +44,5 @@ struct OracleReport {
 /// not below half the gap between two manifolds in range (matching would be ambiguous).
 OracleReport compare_with_spectrum(std::vector<double> values, int nd, long M, HamiltonianKind kind, double tolerance);
 
-std::string text_oracle(const OracleReport& r);
-nlohmann::ordered_json json_oracle(const OracleReport& r);
 
 }  // namespace cubemono

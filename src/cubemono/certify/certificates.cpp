@@ -152,7 +152,7 @@ CertificateJson periodicity_certificate() {
                 "(w = -1, U_n = (-1)^n (n+1))."},
                {"tables", {json_table(cached_octahedral()), json_table(cached_binary_octahedral())}},
                {"direct_check_Mmax", kCertificatePeriodicityMmax},
-               {"direct_check_holds", check_periodicity(table, kCertificatePeriodicityMmax).empty()}};
+               {"direct_check_holds", check_periodicity(table, kCertificatePeriodicityMmax).holds()}};
   return c;
 }
 

@@ -1,9 +1,9 @@
 #pragma once
-/// \file certificate.h
+/// \file certificates.h
 /// Machine-checkable certificates for the exact claims of cubemono. A certificate is a JSON
 /// object {"kind", "claim" (one sentence), "recheck" (the command that re-checks it),
 /// "generated_by", "data"}. make_certificates() produces them from the main code path;
-/// check_certificate() re-checks one through a separate code path that reads only the stored
+/// check_certificate() (check_certificate.h, its own target) re-checks one through a separate code path that reads only the stored
 /// data and uses only exact arithmetic (quaternion and matrix products, Chebyshev recurrences,
 /// character sums): it never calls the group, character-table, representation or branching
 /// modules that generated the data.
@@ -11,11 +11,9 @@
 #include <utility>
 #include <vector>
 
-#include <nlohmann/json.hpp>
+#include "cubemono/certify/check_certificate.h"
 
 namespace cubemono {
-
-using CertificateJson = nlohmann::ordered_json;
 
 /// Default range of the stored branching certificate.
 constexpr long kCertificateBranchingMmax = 100;
@@ -33,14 +31,5 @@ std::vector<std::pair<std::string, CertificateJson>> make_certificates(long bran
 
 /// Serialized form written to proofs/: indented JSON and a final newline (stable bytes).
 std::string serialize_certificate(const CertificateJson& c);
-
-struct CertificateVerdict {
-  bool passed = false;             // every check held
-  std::vector<std::string> lines;  // one line per check ("ok ..." / "FAIL ...")
-};
-
-/// Re-checks a certificate from its stored data alone. A malformed certificate fails with a line
-/// saying what is missing; it never throws.
-CertificateVerdict check_certificate(const CertificateJson& c);
 
 }  // namespace cubemono

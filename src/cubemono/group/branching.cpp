@@ -143,23 +143,34 @@ BranchingVerification verify_branching(long Mmax) {
   for_each_su2_character(Mmax, [&](long M, const CharacterTable& t, const ClassFunction& chi) {
     BranchingCheck row;
     row.row = decompose(t, M, chi);
-    row.reconstructs = reconstructed_character(t, row.row) == chi;
-    row.weights_checked = M <= kWeightCheckLimit;
-    row.weights_agree = !row.weights_checked || su2_character_by_weights(group_for_monopole(M), M) == chi;
+    const long d = dimension(row.row);
+    row.dimension = make_check(d == M + 1, "dimension sum = M + 1", "dimension " + std::to_string(d));
+    row.characters = make_check(reconstructed_character(t, row.row) == chi, "sum n chi_Gamma = chi_j on every class");
+    if (M <= kWeightCheckLimit)
+      row.weights = make_check(su2_character_by_weights(group_for_monopole(M), M) == chi, "chi_j = U_2j(w) equals the weight sum");
     table.push_back(row.row);
     v.rows.push_back(std::move(row));
   });
   if (Mmax >= 24) {
     v.periodicity_checked_up_to = Mmax - 24;
-    v.periodicity_failure = check_periodicity(table, Mmax - 24);
+    v.periodicity = check_periodicity(table, Mmax - 24);
   }
   return v;
 }
 
-bool BranchingVerification::passed() const {
-  for (const BranchingCheck& r : rows)
-    if (!r.reconstructs || !r.weights_agree || dimension(r.row) != r.row.M + 1) return false;
-  return periodicity_failure.empty();
+Verdict BranchingCheck::verdict() const {
+  CheckList all;
+  all.add(dimension);
+  all.add(characters);
+  if (weights) all.add(*weights);
+  return all.verdict();
+}
+
+Verdict BranchingVerification::verdict() const {
+  CheckList all;
+  for (const BranchingCheck& r : rows) all.add({"row M = " + std::to_string(r.row.M), r.verdict(), ""});
+  if (periodicity) all.add(*periodicity);
+  return all.verdict();
 }
 
 long dimension(const Branching& b) {
@@ -201,7 +212,8 @@ std::string periodicity_law_statement() {
          "multiplicity dim Gamma.";
 }
 
-std::string check_periodicity(const std::vector<Branching>& table, long Mmax) {
+namespace {
+std::string check_periodicity_failure(const std::vector<Branching>& table, long Mmax) {
   if (static_cast<long>(table.size()) < Mmax + 25) return "the table is shorter than Mmax + 25";
   for (long M = 0; M <= Mmax; ++M) {
     const CharacterTable& t = cached_character_table(group_for_monopole(M));
@@ -214,6 +226,11 @@ std::string check_periodicity(const std::vector<Branching>& table, long Mmax) {
     }
   }
   return "";
+}
+}  // namespace
+
+Check check_periodicity(const std::vector<Branching>& table, long Mmax) {
+  return check_from_failure("periodicity law n(M+24) = n(M) + dim", check_periodicity_failure(table, Mmax));
 }
 
 }  // namespace cubemono

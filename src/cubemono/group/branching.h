@@ -12,10 +12,13 @@
 /// Periodicity law (proved in periodicity_law_statement(), checked by check_periodicity()):
 /// n_Gamma(M + 24) = n_Gamma(M) + dim Gamma for every irrep that can occur at M.
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "cubemono/group/character_table.h"
+
+#include "cubemono/core/verdict.h"
 
 namespace cubemono {
 
@@ -54,16 +57,19 @@ constexpr long kWeightCheckLimit = 500;
 /// One verified row of verify-branching.
 struct BranchingCheck {
   Branching row;                 // the decomposition
-  bool reconstructs = false;     // sum n chi_Gamma == chi_j on every class, exactly
-  bool weights_checked = false;  // whether the weight-sum path ran (M <= kWeightCheckLimit)
-  bool weights_agree = false;    // chi_j by U_2j == chi_j by the weight sum (true if not run)
+  Check dimension;               // sum n_Gamma dim Gamma = M + 1
+  Check characters;              // sum n chi_Gamma == chi_j on every class, exactly
+  std::optional<Check> weights;  // chi_j by U_2j == chi_j by the weight sum (run for M <= kWeightCheckLimit)
+  /// Fails if any of the row's checks fails.
+  Verdict verdict() const;
 };
 
 struct BranchingVerification {
   std::vector<BranchingCheck> rows;     // M = 0..Mmax
   long periodicity_checked_up_to = -1;  // law checked for M = 0..this (-1: Mmax < 24)
-  std::string periodicity_failure;      // "" when the law holds on the checked range
-  bool passed() const;
+  std::optional<Check> periodicity;     // the law on the checked range (absent when Mmax < 24)
+  /// Holds when every row and the periodicity law (where checked) hold.
+  Verdict verdict() const;
 };
 
 /// The exact half of verify-branching: every row with its checks, and the periodicity law on
@@ -84,6 +90,6 @@ long dimension(const Branching& b);
 std::string periodicity_law_statement();
 /// Checks n_Gamma(M+24) = n_Gamma(M) + dim Gamma for all M in 0..Mmax on a precomputed table
 /// of length >= Mmax + 25 and returns "" or the first M where it fails.
-std::string check_periodicity(const std::vector<Branching>& table, long Mmax);
+Check check_periodicity(const std::vector<Branching>& table, long Mmax);
 
 }  // namespace cubemono

@@ -204,9 +204,9 @@ QSqrt2 scalar_product(const CharacterTable& t, const ClassFunction& f1, const Cl
   return s / QSqrt2(t.order);
 }
 
-std::vector<std::string> consistency_checks(const CharacterTable& t) {
-  std::vector<std::string> lines;
-  auto report = [&](bool ok, const std::string& what) { lines.push_back((ok ? "ok   " : "FAIL ") + what); };
+CheckList consistency_checks(const CharacterTable& t) {
+  CheckList lines;
+  auto report = [&](bool ok, const std::string& what) { lines.add(ok, what); };
   const std::size_t k = t.class_names.size();
   report(t.irr.size() == k, "number of irreps (" + std::to_string(t.irr.size()) + ") = number of classes (" +
                                 std::to_string(k) + ")");
@@ -239,10 +239,6 @@ std::vector<std::string> consistency_checks(const CharacterTable& t) {
   return lines;
 }
 
-bool is_internally_consistent(const CharacterTable& t) {
-  for (const std::string& line : consistency_checks(t))
-    if (line.rfind("ok", 0) != 0) return false;
-  return true;
-}
+bool is_internally_consistent(const CharacterTable& t) { return consistency_checks(t).holds(); }
 
 }  // namespace cubemono

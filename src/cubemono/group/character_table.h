@@ -13,6 +13,8 @@
 #include "cubemono/exact/qsqrt2.h"
 #include "cubemono/group/cube_groups.h"
 
+#include "cubemono/core/verdict.h"
+
 namespace cubemono {
 
 using ClassFunction = std::vector<QSqrt2>;  // one value per class, in the table's class order
@@ -60,7 +62,7 @@ ClassFunction product(const ClassFunction& f1, const ClassFunction& f2);
 
 /// Both orthogonality relations, #irreps = #classes, sum d^2 = |G|, d divides |G|, every value
 /// in Z[sqrt2]. Returns one line per check ("ok ..." or "FAIL ...").
-std::vector<std::string> consistency_checks(const CharacterTable& t);
+CheckList consistency_checks(const CharacterTable& t);
 /// Whether every line of consistency_checks starts with "ok".
 bool is_internally_consistent(const CharacterTable& t);
 

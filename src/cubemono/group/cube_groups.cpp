@@ -151,7 +151,8 @@ int element_index(const CubeGroup& g, const Quat& q) {
 
 const CubeGroup& group_for_monopole(long M) { return M % 2 == 0 ? cached_octahedral() : cached_binary_octahedral(); }
 
-std::string check_covering_map(const CubeGroup& two_o, const CubeGroup& o) {
+namespace {
+std::string check_covering_map_failure(const CubeGroup& two_o, const CubeGroup& o) {
   const std::size_t n = two_o.table.order();
   for (std::size_t a = 0; a < n; ++a)
     for (std::size_t b = 0; b < n; ++b)
@@ -170,6 +171,11 @@ std::string check_covering_map(const CubeGroup& two_o, const CubeGroup& o) {
     if (std::find(o.rotations.begin(), o.rotations.end(), r) == o.rotations.end()) return "O is not the image of 2O";
   if (o.table.order() * 2 != n) return "|2O| != 2|O|";
   return "";
+}
+}  // namespace
+
+Check check_covering_map(const CubeGroup& two_o, const CubeGroup& o) {
+  return check_from_failure("R: 2O -> O is a homomorphism onto O with kernel {+1, -1}", check_covering_map_failure(two_o, o));
 }
 
 }  // namespace cubemono

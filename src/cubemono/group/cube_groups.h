@@ -19,6 +19,8 @@
 #include "cubemono/exact/quaternion.h"
 #include "cubemono/group/finite_group.h"
 
+#include "cubemono/core/verdict.h"
+
 namespace cubemono {
 
 using Quat = Quaternion<QSqrt2>;
@@ -65,6 +67,6 @@ std::string class_name_O(const RotationMatrix& r);
 
 /// Exact checks that tie the groups together: R is a homomorphism on all 48^2 pairs, its kernel
 /// is {+1, -1} (the centre of 2O), and O is the image. Returns "" or the first failure.
-std::string check_covering_map(const CubeGroup& two_o, const CubeGroup& o);
+Check check_covering_map(const CubeGroup& two_o, const CubeGroup& o);
 
 }  // namespace cubemono

@@ -63,7 +63,8 @@ std::vector<int> class_of_elements(const std::vector<std::vector<int>>& classes,
   return of;
 }
 
-std::string check_group_axioms(const FiniteGroup& g) {
+namespace {
+std::string check_group_axioms_failure(const FiniteGroup& g) {
   const std::size_t n = g.order();
   for (std::size_t a = 0; a < n; ++a) {
     if (g.product[a].size() != n) return "the Cayley table is not square";
@@ -79,6 +80,11 @@ std::string check_group_axioms(const FiniteGroup& g) {
         if (g.product[g.product[a][b]][c] != g.product[a][g.product[b][c]])
           return "associativity fails at (" + std::to_string(a) + "," + std::to_string(b) + "," + std::to_string(c) + ")";
   return "";
+}
+}  // namespace
+
+Check check_group_axioms(const FiniteGroup& g) {
+  return check_from_failure("group axioms (associativity, identity, inverses) on the Cayley table", check_group_axioms_failure(g));
 }
 
 }  // namespace cubemono

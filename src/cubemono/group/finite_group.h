@@ -9,6 +9,8 @@
 #include <vector>
 #include <utility>
 
+#include "cubemono/core/verdict.h"
+
 namespace cubemono {
 
 struct FiniteGroup {
@@ -34,7 +36,7 @@ std::vector<int> class_of_elements(const std::vector<std::vector<int>>& classes,
 /// Checks the group axioms on the table exactly (closure is implied by the table's type;
 /// associativity on all triples, identity, inverses). Returns an empty string when they hold,
 /// else a sentence naming the first failure.
-std::string check_group_axioms(const FiniteGroup& g);
+Check check_group_axioms(const FiniteGroup& g);
 
 /// Closes `generators` under `multiply` (breadth first, identity first) and returns the
 /// elements with their Cayley table. Elements are compared with ==. Throws std::runtime_error if

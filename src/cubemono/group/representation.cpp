@@ -125,13 +125,19 @@ std::vector<Representation> explicit_irreps(const CubeGroup& g, const CharacterT
   return built;
 }
 
-std::string check_homomorphism(const CubeGroup& g, const Representation& rho) {
+namespace {
+std::string check_homomorphism_failure(const CubeGroup& g, const Representation& rho) {
   const std::size_t n = g.table.order();
   for (std::size_t a = 0; a < n; ++a)
     for (std::size_t b = 0; b < n; ++b)
       if (rho.images[a] * rho.images[b] != rho.images[g.table.multiply(a, b)])
         return rho.name + ": rho(g)rho(h) != rho(gh) for elements " + std::to_string(a) + ", " + std::to_string(b);
   return "";
+}
+}  // namespace
+
+Check check_homomorphism(const CubeGroup& g, const Representation& rho) {
+  return check_from_failure("rho(g) rho(h) = rho(gh) on all pairs", check_homomorphism_failure(g, rho));
 }
 
 RepMatrix symmetric_power(const RepMatrix& u, int n) {

@@ -13,6 +13,8 @@
 #include "cubemono/exact/cyclotomic8.h"
 #include "cubemono/exact/matrix.h"
 
+#include "cubemono/core/verdict.h"
+
 namespace cubemono {
 
 using RepMatrix = Matrix<Cyc8>;
@@ -45,7 +47,7 @@ Representation isotypic_component(const CubeGroup& g, const CharacterTable& t, c
 std::vector<Representation> explicit_irreps(const CubeGroup& g, const CharacterTable& t);
 
 /// Checks rho(g) rho(h) = rho(gh) exactly for all pairs. Returns "" or the first failing pair.
-std::string check_homomorphism(const CubeGroup& g, const Representation& rho);
+Check check_homomorphism(const CubeGroup& g, const Representation& rho);
 
 /// The n-th symmetric power of a 2x2 matrix, acting on degree-n polynomials in (x, y) with
 /// basis x^(n-k) y^k; the trace of Sym^n of an SU(2) matrix is the spin-n/2 character.

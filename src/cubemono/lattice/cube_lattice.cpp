@@ -20,7 +20,6 @@ bool is_surface(int n, int X, int Y, int Z) {
 constexpr int kFaceAxis[6] = {2, 2, 1, 0, 1, 0};
 constexpr int kFaceHigh[6] = {1, 0, 0, 1, 1, 0};  // 1: coordinate = n, 0: coordinate = 0
 
-std::string coordinate(int X, int n) { return to_string(make_rational(2 * X - n, 2 * n)); }
 
 }  // namespace
 
@@ -119,9 +118,9 @@ std::vector<int> coordination(const CubeLattice& l) {
   return deg;
 }
 
-std::vector<std::string> lattice_structure_checks(const CubeLattice& l) {
-  std::vector<std::string> lines;
-  auto report = [&](bool ok, const std::string& what) { lines.push_back((ok ? "ok   " : "FAIL ") + what); };
+CheckList lattice_structure_checks(const CubeLattice& l) {
+  CheckList lines;
+  auto report = [&](bool ok, const std::string& what) { lines.add(ok, what); };
   const long nd = l.nd, n = l.n;
   const long V = static_cast<long>(l.sites.size()), E = static_cast<long>(l.links.size()),
              F = static_cast<long>(l.plaquettes.size());
@@ -162,33 +161,6 @@ std::vector<std::string> lattice_structure_checks(const CubeLattice& l) {
   }
   report(plaquettes_ok, "every plaquette is a unit square oriented by the outward normal");
   return lines;
-}
-
-std::string site_table_csv(const CubeLattice& l) {
-  std::string out = "index,face,x,y,z\n";
-  for (std::size_t i = 0; i < l.sites.size(); ++i) {
-    const auto& s = l.sites[i];
-    out += std::to_string(i) + "," + std::to_string(l.home_face[i]) + "," + coordinate(s[0], l.n) + "," +
-           coordinate(s[1], l.n) + "," + coordinate(s[2], l.n) + "\n";
-  }
-  return out;
-}
-
-std::string site_table_json(const CubeLattice& l) {
-  nlohmann::ordered_json j;
-  j["N_d"] = l.nd;
-  j["order"] = "lexicographic in (z, y, x); coordinates exact, corners at +-1/2";
-  j["faces"] = {"z=+1/2", "z=-1/2", "y=-1/2", "x=+1/2", "y=+1/2", "x=-1/2"};
-  j["sites"] = nlohmann::ordered_json::array();
-  for (std::size_t i = 0; i < l.sites.size(); ++i) {
-    const auto& s = l.sites[i];
-    j["sites"].push_back({{"index", i},
-                          {"face", l.home_face[i]},
-                          {"x", coordinate(s[0], l.n)},
-                          {"y", coordinate(s[1], l.n)},
-                          {"z", coordinate(s[2], l.n)}});
-  }
-  return j.dump(1) + "\n";
 }
 
 }  // namespace cubemono

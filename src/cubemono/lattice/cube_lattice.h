@@ -18,6 +18,8 @@
 #include <string>
 #include <vector>
 
+#include "cubemono/core/verdict.h"
+
 namespace cubemono {
 
 /// Largest N_d accepted by the lattice commands (memory grows as 6 N_d^2 sites).
@@ -90,10 +92,7 @@ std::vector<int> coordination(const CubeLattice& l);
 
 /// Structural checks, one line each ("ok ..." or "FAIL ..."): site, link and plaquette counts,
 /// V - E + F = 2, coordination 4 except 3 at the 8 corners, unit links, outward plaquettes.
-std::vector<std::string> lattice_structure_checks(const CubeLattice& l);
+CheckList lattice_structure_checks(const CubeLattice& l);
 
-/// The site table as CSV (index,face,x,y,z with exact rational coordinates) and as JSON.
-std::string site_table_csv(const CubeLattice& l);
-std::string site_table_json(const CubeLattice& l);
 
 }  // namespace cubemono

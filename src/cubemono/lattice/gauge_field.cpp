@@ -175,10 +175,10 @@ std::string plaquette_description(const CubeLattice& l, int p) {
          std::to_string(s[0]) + "," + std::to_string(s[1]) + "," + std::to_string(s[2]) + ")";
 }
 
-std::vector<std::string> flux_checks(const GaugeField& f) {
+CheckList flux_checks(const GaugeField& f) {
   const CubeLattice& l = *f.lattice;
-  std::vector<std::string> lines;
-  auto report = [&](bool ok, const std::string& what) { lines.push_back((ok ? "ok   " : "FAIL ") + what); };
+  CheckList lines;
+  auto report = [&](bool ok, const std::string& what) { lines.add(ok, what); };
   const LinkIndex links(l);
   std::vector<int> bad = failing_plaquettes(f, links);
   long cut = 0;

@@ -26,6 +26,8 @@
 #include "cubemono/lattice/cube_lattice.h"
 #include "cubemono/exact/rational.h"
 
+#include "cubemono/core/verdict.h"
+
 namespace cubemono {
 
 /// c_ij for every link, exactly: theta_ij = c_ij B, as integers C_ij = 4 n^2 c_ij.
@@ -70,7 +72,7 @@ long long reduce_phase(long long k, long long D);
 
 /// One line per check: every oriented plaquette sum equals B/(N_d-1)^2 mod 2 pi (naming the
 /// plaquettes where it fails), theta_ji = -theta_ij, and the total flux 6B.
-std::vector<std::string> flux_checks(const GaugeField& f);
+CheckList flux_checks(const GaugeField& f);
 /// Indices of the plaquettes whose oriented phase sum differs from B/(N_d-1)^2 mod 2 pi.
 std::vector<int> failing_plaquettes(const GaugeField& f);
 /// "plaquette 123 on face x=-1/2 at (X,Y,Z)=(0,3,4)": a readable name for a plaquette.

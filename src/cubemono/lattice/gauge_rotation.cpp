@@ -196,13 +196,19 @@ std::string commutation_failure(const GaugeField& f, const LinkIndex& links, con
 
 }  // namespace
 
-std::string check_commutes_with_hamiltonian(const GaugeField& f, const GaugeRotation& u) {
+namespace {
+std::string check_commutes_with_hamiltonian_failure(const GaugeField& f, const GaugeRotation& u) {
   return commutation_failure(f, LinkIndex(*f.lattice), u);
 }
+}  // namespace
 
-std::vector<std::string> gauge_rotation_checks(const GaugeField& f, const std::vector<GaugeRotation>& ops) {
-  std::vector<std::string> lines;
-  auto report = [&](bool ok, const std::string& what) { lines.push_back((ok ? "ok   " : "FAIL ") + what); };
+Check check_commutes_with_hamiltonian(const GaugeField& f, const GaugeRotation& u) {
+  return check_from_failure("U commutes with H link by link", check_commutes_with_hamiltonian_failure(f, u));
+}
+
+CheckList gauge_rotation_checks(const GaugeField& f, const std::vector<GaugeRotation>& ops) {
+  CheckList lines;
+  auto report = [&](bool ok, const std::string& what) { lines.add(ok, what); };
   const CubeGroup& g = cached_binary_octahedral();
   const CubeLattice& l = *f.lattice;
   const long long M = integer_monopole(f), D = f.D;
@@ -258,27 +264,6 @@ std::vector<std::string> gauge_rotation_checks(const GaugeField& f, const std::v
   report(rule && tested == 6, "fixed-point rule: each lift cos(a/2) + sin(a/2) n, n = +-z, acts on its face as exp(i a M/2) (" +
                                   std::to_string(tested) + " operators, top and bottom faces)");
   return lines;
-}
-
-}  // namespace cubemono
-
-namespace cubemono {
-
-LatticeCheckReport lattice_checks(int nd, const Rational& M) {
-  LatticeCheckReport r;
-  CubeLattice l = cube_lattice(nd);
-  r.lines = lattice_structure_checks(l);
-  GaugeField f = gauge_field(l, M);
-  for (const std::string& s : flux_checks(f)) r.lines.push_back(s);
-  if (is_integer(M)) {
-    for (const std::string& s : gauge_rotation_checks(f, gauge_rotations(f))) r.lines.push_back(s);
-  } else {
-    r.lines.push_back("n/a  gauge-modified rotations: M = " + to_string(M) +
-                      " is not an integer, so the two patches do not stitch and no symmetry operators exist");
-  }
-  r.passed = true;
-  for (const std::string& s : r.lines) r.passed = r.passed && s.rfind("ok", 0) == 0;
-  return r;
 }
 
 }  // namespace cubemono

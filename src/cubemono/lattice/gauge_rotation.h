@@ -24,6 +24,8 @@
 #include "cubemono/lattice/gauge_field.h"
 #include "cubemono/group/cube_groups.h"
 
+#include "cubemono/core/verdict.h"
+
 namespace cubemono {
 
 struct GaugeRotation {
@@ -62,25 +64,11 @@ std::vector<GaugeRotation> gauge_rotations(const GaugeField& f, bool flip_sign =
 std::vector<int> class_operator_indices(const CubeGroup& g);
 
 /// "" or the first link where the commutation equation (or degree preservation) fails.
-std::string check_commutes_with_hamiltonian(const GaugeField& f, const GaugeRotation& u);
+Check check_commutes_with_hamiltonian(const GaugeField& f, const GaugeRotation& u);
 
 /// Checks on the full set: commutation for all, the relations, the group law
 /// U(a) U(b) = U(ab) for all 48^2 pairs, U(-1) = (-1)^M, and the fixed-point rule on the top and
 /// bottom faces. One line per check.
-std::vector<std::string> gauge_rotation_checks(const GaugeField& f, const std::vector<GaugeRotation>& ops);
-
-}  // namespace cubemono
-
-namespace cubemono {
-
-/// Everything lattice-check verifies for (N_d, M), one line per check: the lattice structure, the
-/// plaquette fluxes, Hermiticity and total flux, and (for integer M) the gauge-modified rotations.
-/// For non-integer M the rotations are reported as not applicable (the flux checks fail and name
-/// the plaquettes).
-struct LatticeCheckReport {
-  std::vector<std::string> lines;  // "ok ...", "FAIL ..." or "n/a ..."
-  bool passed = false;             // every line is ok
-};
-LatticeCheckReport lattice_checks(int nd, const Rational& M);
+CheckList gauge_rotation_checks(const GaugeField& f, const std::vector<GaugeRotation>& ops);
 
 }  // namespace cubemono

@@ -37,10 +37,5 @@ std::string hamiltonian_kind_name(HamiltonianKind k);
 
 SparseComplex build_hamiltonian(const GaugeField& f, HamiltonianKind kind = HamiltonianKind::Continuum);
 
-/// Matrix Market text ("coordinate complex hermitian", lower triangle, 1-based, 17 digits).
-std::string matrix_market(const SparseComplex& h, const std::string& comment);
-/// The sidecar of the continuum H: one row per stored off-diagonal entry (row > col, 1-based):
-/// row,col,theta_over_pi with H_row,col = -(N_d-1)^2 exp(-i pi theta), plus the diagonal rule.
-std::string hamiltonian_phase_table(const GaugeField& f);
 
 }  // namespace cubemono

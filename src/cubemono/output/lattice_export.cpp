@@ -1,5 +1,7 @@
 #include "cubemono/output/lattice_export.h"
 
+#include "cubemono/output/lattice_report.h"
+
 #include <nlohmann/json.hpp>
 
 #include "cubemono/lattice/hamiltonian.h"

@@ -1,5 +1,7 @@
 #include "cubemono/output/report.h"
 
+#include "cubemono/output/checks_report.h"
+
 #include <iomanip>
 #include <sstream>
 
@@ -24,7 +26,7 @@ std::string text_character_table(const CharacterTable& t) {
     for (const QSqrt2& v : t.irr[i]) out << pad(to_string(v), 8);
     out << "\n";
   }
-  for (const std::string& line : consistency_checks(t)) out << line << "\n";
+  out << text_checks(consistency_checks(t));
   return out.str();
 }
 
@@ -47,7 +49,7 @@ Json json_character_table(const CharacterTable& t) {
                            {"characters", exact},
                            {"characters_float", approx}});
   }
-  j["checks"] = consistency_checks(t);
+  j["checks"] = json_checks(consistency_checks(t));
   return j;
 }
 
@@ -73,20 +75,19 @@ std::string text_verification(const BranchingVerification& v) {
   std::size_t failed = 0;
   for (const BranchingCheck& r : v.rows) {
     long d = dimension(r.row);
-    bool ok = r.reconstructs && r.weights_agree && d == r.row.M + 1;
-    failed += ok ? 0 : 1;
-    std::string check = "dim " + std::to_string(d) + " = M+1 " + (d == r.row.M + 1 ? "ok" : "FAIL");
-    check += std::string(", characters ") + (r.reconstructs ? "ok" : "FAIL");
-    if (r.weights_checked) check += std::string(", weights ") + (r.weights_agree ? "ok" : "FAIL");
+    failed += r.verdict() == Verdict::Holds ? 0 : 1;
+    std::string check = "dim " + std::to_string(d) + " = M+1 " + ok_word(r.dimension);
+    check += ", characters " + ok_word(r.characters);
+    if (r.weights) check += ", weights " + ok_word(*r.weights);
     out << pad(std::to_string(r.row.M), 6) << pad(spin_text(r.row.M), 8) << pad(r.row.group, 4)
         << pad(decomposition_text(r.row), 34) << check << "\n";
   }
   if (v.periodicity_checked_up_to >= 0)
     out << "periodicity n(M+24) = n(M) + dim: M = 0.." << v.periodicity_checked_up_to << " "
-        << (v.periodicity_failure.empty() ? "ok" : "FAIL (" + v.periodicity_failure + ")") << "\n";
+        << (v.periodicity->holds() ? "ok" : "FAIL (" + v.periodicity->detail + ")") << "\n";
   else
     out << "periodicity n(M+24) = n(M) + dim: not checked (needs Mmax >= 24)\n";
-  out << "verdict: " << (v.passed() ? "PASS" : "FAIL") << " - " << v.rows.size() - failed << " of " << v.rows.size()
+  out << "verdict: " << (v.verdict() == Verdict::Holds ? "PASS" : "FAIL") << " - " << v.rows.size() - failed << " of " << v.rows.size()
       << " decompositions exact with every check passed\n";
   return out.str();
 }
@@ -95,18 +96,19 @@ Json json_verification(const BranchingVerification& v) {
   Json rows = Json::array();
   for (const BranchingCheck& r : v.rows) {
     Json row = json_branching(r.row);
-    row["dimension_check"] = dimension(r.row) == r.row.M + 1;
-    row["characters_check"] = r.reconstructs;
-    row["weights_checked"] = r.weights_checked;
-    row["weights_check"] = r.weights_agree;
+    row["dimension_check"] = r.dimension.holds();
+    row["characters_check"] = r.characters.holds();
+    row["weights_checked"] = r.weights.has_value();
+    row["weights_check"] = !r.weights || r.weights->holds();
     rows.push_back(row);
   }
-  Json periodicity = {{"checked_up_to", v.periodicity_checked_up_to}, {"holds", v.periodicity_failure.empty()}};
-  if (!v.periodicity_failure.empty()) periodicity["failure"] = v.periodicity_failure;
+  const bool periodic = !v.periodicity || v.periodicity->holds();
+  Json periodicity = {{"checked_up_to", v.periodicity_checked_up_to}, {"holds", periodic}};
+  if (!periodic) periodicity["failure"] = v.periodicity->detail;
   return {{"Mmax", v.rows.empty() ? -1 : v.rows.back().row.M},
           {"rows", rows},
           {"periodicity", periodicity},
-          {"verdict", v.passed() ? "pass" : "fail"}};
+          {"verdict", v.verdict() == Verdict::Holds ? "pass" : "fail"}};
 }
 
 }  // namespace cubemono

@@ -13,7 +13,6 @@
 
 #include "cubemono/group/character_table.h"
 #include "cubemono/numeric/parallel_for.h"
-#include "cubemono/output/spectrum_report.h"
 
 namespace cubemono {
 
@@ -484,55 +483,6 @@ std::vector<CrossCheck> cross_check_labels(const SpectrumResult& s, const GaugeF
         mpfr_free_cache2(MPFR_FREE_LOCAL_CACHE);  // this thread's constants, before it ends
       },
       progress);
-  return out;
-}
-
-std::string text_cross_check(const SpectrumResult& s, const std::vector<CrossCheck>& checks, int bits) {
-  std::string out = "high-precision cross-check (MPFR, " + std::to_string(bits) +
-                    " bits; subspace inverse iteration, bound by Davis-Kahan):\n"
-                    "  #  label        hp label     hp bound  residual  spread    energy (30 digits)\n";
-  for (std::size_t i = 0; i < checks.size(); ++i) {
-    const CrossCheck& c = checks[i];
-    char line[512];
-    std::snprintf(line, sizeof line, "%3zu  %-12s %-12s %-9.1e %-9.1e %-9.1e %s%s%s\n", i + 1, s.manifolds[i].label.c_str(),
-                  c.label.c_str(), c.bound, c.residual, c.spread, c.energy.c_str(), c.agrees ? "" : "  DISAGREES",
-                  c.note.empty() ? "" : ("  (" + c.note + ")").c_str());
-    out += line;
-  }
-  return out;
-}
-
-nlohmann::ordered_json json_cross_check(const std::vector<CrossCheck>& checks, int bits) {
-  nlohmann::ordered_json list = nlohmann::ordered_json::array();
-  for (const CrossCheck& c : checks)
-    list.push_back({{"label", c.label},
-                    {"multiplicities", c.multiplicity},
-                    {"bound", c.bound},
-                    {"residual", c.residual},
-                    {"energy", c.energy},
-                    {"spread", c.spread},
-                    {"integer_distance", c.integer_distance},
-                    {"iterations", c.iterations},
-                    {"agrees", c.agrees},
-                    {"note", c.note}});
-  return {{"bits", bits}, {"manifolds", list}};
-}
-
-std::string csv_with_cross_check(const SpectrumResult& s, const std::vector<CrossCheck>& checks) {
-  const std::string plain = csv_spectrum(s);
-  std::string out;
-  std::size_t row = 0, begin = 0;
-  for (std::size_t end; (end = plain.find('\n', begin)) != std::string::npos; begin = end + 1, ++row) {
-    out += plain.substr(begin, end - begin);
-    if (row == 0) {
-      out += ",hp_label,hp_bound,hp_energy,hp_spread,hp_agrees\n";
-    } else {
-      const CrossCheck& c = checks.at(row - 1);
-      char tail[160];
-      std::snprintf(tail, sizeof tail, ",%s,%.3g,%s,%.3g,%d\n", c.label.c_str(), c.bound, c.energy.c_str(), c.spread, c.agrees ? 1 : 0);
-      out += tail;
-    }
-  }
   return out;
 }
 

@@ -27,8 +27,6 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 #include "cubemono/spectrum/spectrum.h"
 
 namespace cubemono {
@@ -60,12 +58,6 @@ std::vector<CrossCheck> cross_check_labels(const SpectrumResult& s, const GaugeF
                                            const std::vector<GaugeRotation>& ops, HamiltonianKind kind,
                                            const CrossCheckOptions& options = {},
                                            const std::function<void(std::size_t, std::size_t)>& progress = {});
-
-/// Reports: a text section, a JSON list (one object per manifold: label, multiplicities, bound,
-/// residual, energy, spread, iterations, agrees, note) and the spectrum CSV with hp_* columns.
-std::string text_cross_check(const SpectrumResult& s, const std::vector<CrossCheck>& checks, int bits);
-nlohmann::ordered_json json_cross_check(const std::vector<CrossCheck>& checks, int bits);
-std::string csv_with_cross_check(const SpectrumResult& s, const std::vector<CrossCheck>& checks);
 
 /// Refines one manifold from its double-precision basis w (N x d, orthonormal columns) and labels
 /// it. energy: its double-precision mean eigenvalue; gap: distance to the nearest other

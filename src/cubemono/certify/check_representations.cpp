@@ -1,0 +1,60 @@
+// The representations certificates: every stored irrep matrix a homomorphism with its character.
+#include "cubemono/certify/checker_support.h"
+
+namespace cubemono::checker {
+
+template <class T, class Key>
+void check_representations_on(const std::vector<T>& elements, Key key, const Json& data, const StoredTable& t, Report& rep) {
+  auto table = product_table(elements, key, rep);
+  std::vector<int> element_class = data.at("element_class").get<std::vector<int>>();
+  for (const Json& irrep : data.at("irreps")) {
+    std::string name = irrep.at("name").get<std::string>();
+    std::vector<Matrix<Cyc8>> rho;
+    for (const Json& m : irrep.at("matrices")) {
+      std::size_t d = m.size();
+      Matrix<Cyc8> mat(d, d);
+      for (std::size_t r = 0; r < d; ++r)
+        for (std::size_t c = 0; c < d; ++c) mat(r, c) = parse_cyc8(m.at(r).at(c).get<std::string>());
+      rho.push_back(mat);
+    }
+    bool hom = rho.size() == elements.size();
+    for (std::size_t a = 0; a < elements.size() && hom; ++a)
+      for (std::size_t b = 0; b < elements.size() && hom; ++b)
+        hom = table[a][b] >= 0 && rho[a] * rho[b] == rho[table[a][b]];
+    rep.add(hom, name + ": rho(g) rho(h) = rho(gh) for all pairs");
+    std::vector<QSqrt2> chi;
+    for (const Json& v : irrep.at("characters")) chi.push_back(parse_qsqrt2(v.get<std::string>()));
+    bool traces = hom;
+    Cyc8 norm;
+    for (std::size_t e = 0; e < rho.size() && traces; ++e) {
+      Cyc8 tr = rho[e].trace();
+      traces = tr == Cyc8(chi.at(element_class.at(e)));
+      norm += tr * tr.conj();
+    }
+    rep.add(traces, name + ": traces equal the stored character");
+    rep.add(traces && norm == Cyc8(t.order), name + ": sum_g |tr rho(g)|^2 = |G| (irreducible)");
+  }
+}
+
+void check_representations(const Json& data, Report& rep) {
+  std::string group = data.at("group").get<std::string>();
+  StoredTable t;
+  t.group = group;
+  t.order = static_cast<long>(data.at("elements").size());
+  if (group == "2O") {
+    std::vector<Q> elements;
+    for (const Json& e : data.at("elements")) elements.push_back(parse_quaternion(e.get<std::string>()));
+    check_representations_on(elements, [](const Q& q) { return to_string(q); }, data, t, rep);
+  } else {
+    std::vector<Matrix<Rational>> elements;
+    for (const Json& e : data.at("elements")) elements.push_back(parse_rotation(e.get<std::string>()));
+    auto key = [](const Matrix<Rational>& m) {
+      std::string s;
+      for (int i = 0; i < 9; ++i) s += to_string(m(i / 3, i % 3)) + " ";
+      return s;
+    };
+    check_representations_on(elements, key, data, t, rep);
+  }
+}
+
+}  // namespace cubemono::checker

@@ -1,0 +1,76 @@
+#pragma once
+/// \file checker_support.h
+/// Internal to the certificate checker: stored-data parsers and the checks that several kinds
+/// share. The checker reads only the stored data and recomputes every claim with exact
+/// arithmetic; this header, like every checker file, includes nothing above the exact layer, and
+/// the build enforces it (the checker target links only cubemono::exact and the JSON reader).
+#include <array>
+#include <cstdlib>
+#include <map>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "cubemono/certify/check_certificate.h"
+#include "cubemono/exact/cyclotomic8.h"
+#include "cubemono/exact/matrix.h"
+#include "cubemono/exact/quaternion.h"
+
+namespace cubemono::checker {
+
+using Q = Quaternion<QSqrt2>;
+using Json = CertificateJson;
+using Report = CheckList;
+
+std::vector<std::string> split_words(const std::string& s);
+Q parse_quaternion(const std::string& s);
+Matrix<Rational> parse_rotation(const std::string& s);
+/// The rotation of a unit quaternion computed by its action v -> q v q^* on the basis vectors,
+/// not by the closed-form matrix the generator uses.
+Matrix<Rational> rotation_by_action(const Q& q);
+
+// Index of each stored element, keyed by its exact text, and the product table recomputed.
+template <class T, class Key>
+std::vector<std::vector<int>> product_table(const std::vector<T>& elements, Key key, Report& rep) {
+  std::map<std::string, int> index;
+  for (std::size_t i = 0; i < elements.size(); ++i) index[key(elements[i])] = static_cast<int>(i);
+  rep.add(index.size() == elements.size(), "the " + std::to_string(elements.size()) + " stored elements are distinct");
+  std::vector<std::vector<int>> table(elements.size(), std::vector<int>(elements.size(), -1));
+  bool closed = true;
+  for (std::size_t a = 0; a < elements.size(); ++a)
+    for (std::size_t b = 0; b < elements.size(); ++b) {
+      auto it = index.find(key(elements[a] * elements[b]));
+      if (it == index.end()) closed = false;
+      else table[a][b] = it->second;
+    }
+  rep.add(closed, "the stored elements are closed under the product");
+  return table;
+}
+
+struct StoredTable {
+  std::string group;
+  long order = 0;
+  std::vector<std::string> class_names;
+  std::vector<long> class_sizes;
+  std::vector<QSqrt2> w;  // scalar part of a lift of each class representative
+  std::vector<std::string> irrep_names;
+  std::vector<bool> spinorial;
+  std::vector<std::vector<QSqrt2>> irr;
+};
+
+StoredTable parse_table(const Json& j);
+/// (1/|G|) sum_C |C| f(C) g(C); the stored values are real, so no conjugation is needed.
+QSqrt2 inner(const StoredTable& t, const std::vector<QSqrt2>& f, const std::vector<QSqrt2>& g);
+/// The character-table claims: class sizes, counts, degrees, both orthogonality relations.
+void check_table(const StoredTable& t, Report& rep);
+
+// One checker per kind of certificate (one file each).
+void check_cube_groups(const Json& data, Report& rep);
+void check_representations(const Json& data, Report& rep);
+void check_branching(const Json& data, Report& rep);
+void check_periodicity(const Json& data, Report& rep);
+void check_lattice(const Json& data, Report& rep);
+
+}  // namespace cubemono::checker

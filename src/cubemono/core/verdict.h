@@ -1,0 +1,80 @@
+#pragma once
+/// \file verdict.h
+/// The one shape of every check's outcome in cubemono. A Check is one named claim with its
+/// Verdict: it holds, it fails (with the first counterexample in `detail`), or it is inconclusive
+/// (the computation could not decide, with the reason in `detail`; never reported as holding).
+/// A CheckList collects the checks of one run; its verdict fails if any check fails, else is
+/// inconclusive if any check is (or if nothing was checked), else holds. The output layer renders
+/// these; the library only computes them.
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace cubemono {
+
+enum class Verdict { Holds, Fails, Inconclusive };
+
+/// "holds", "fails", "inconclusive" (the JSON spelling).
+inline const char* verdict_name(Verdict v) {
+  switch (v) {
+    case Verdict::Holds: return "holds";
+    case Verdict::Fails: return "fails";
+    case Verdict::Inconclusive: return "inconclusive";
+  }
+  return "?";
+}
+
+struct Check {
+  std::string name;                          // what is claimed, as a sentence fragment
+  Verdict verdict = Verdict::Inconclusive;
+  std::string detail;                        // the counterexample or the reason; empty when it holds
+
+  bool holds() const { return verdict == Verdict::Holds; }
+  bool fails() const { return verdict == Verdict::Fails; }
+};
+
+/// A check decided by `holds`; `failure` says where it failed (kept only when it did).
+inline Check make_check(bool holds, std::string name, std::string failure = {}) {
+  return {std::move(name), holds ? Verdict::Holds : Verdict::Fails, holds ? std::string() : std::move(failure)};
+}
+
+/// A check whose computation returns "" when the claim holds, or the first failure.
+inline Check check_from_failure(std::string name, std::string failure) {
+  const bool holds = failure.empty();
+  return make_check(holds, std::move(name), std::move(failure));
+}
+
+class CheckList {
+ public:
+  void add(Check c) { checks_.push_back(std::move(c)); }
+  void add(bool holds, std::string name, std::string failure = {}) {
+    checks_.push_back(make_check(holds, std::move(name), std::move(failure)));
+  }
+  void append(const CheckList& other) { checks_.insert(checks_.end(), other.checks_.begin(), other.checks_.end()); }
+
+  Verdict verdict() const {
+    if (checks_.empty()) return Verdict::Inconclusive;
+    bool undecided = false;
+    for (const Check& c : checks_) {
+      if (c.verdict == Verdict::Fails) return Verdict::Fails;
+      undecided = undecided || c.verdict == Verdict::Inconclusive;
+    }
+    return undecided ? Verdict::Inconclusive : Verdict::Holds;
+  }
+  bool holds() const { return verdict() == Verdict::Holds; }
+  /// The first check that does not hold, or nullptr.
+  const Check* first_not_holding() const {
+    for (const Check& c : checks_)
+      if (!c.holds()) return &c;
+    return nullptr;
+  }
+  const std::vector<Check>& checks() const& { return checks_; }
+  // A temporary's checks by value, so that `for (const Check& c : f().checks())` is safe.
+  std::vector<Check> checks() && { return std::move(checks_); }
+  std::size_t size() const { return checks_.size(); }
+
+ private:
+  std::vector<Check> checks_;
+};
+
+}  // namespace cubemono

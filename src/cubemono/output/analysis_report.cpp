@@ -1,0 +1,129 @@
+#include "cubemono/output/analysis_report.h"
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+namespace cubemono {
+
+
+std::string text_oracle(const OracleReport& r) {
+  char line[256];
+  std::snprintf(line, sizeof line, "matching tolerance %.3g; largest deviation %.3g\n", r.tolerance, r.max_deviation);
+  std::string out = line;
+  out += "  #  energy        deg  label        found  deviation  verdict\n";
+  for (std::size_t k = 0; k < r.manifolds.size(); ++k) {
+    const OracleManifold& m = r.manifolds[k];
+    std::snprintf(line, sizeof line, "%3zu  %-12.6f %4zu  %-12s %5zu  %-9.2g  %s\n", k + 1, m.energy, m.degeneracy, m.label.c_str(),
+                  m.found, m.max_deviation, m.verdict.c_str());
+    out += line;
+  }
+  for (double v : r.unmatched) {
+    std::snprintf(line, sizeof line, "unmatched: %.12g is within the tolerance of no eigenvalue\n", v);
+    out += line;
+  }
+  if (r.consistent) return out + "verdict: CONSISTENT (every multiplet complete, no ghosts, no strays)\n";
+  out += "verdict: INCONSISTENT:";
+  if (r.missing) out += " " + std::to_string(r.missing) + " partner(s) missing;";
+  if (r.extra) out += " " + std::to_string(r.extra) + " extra copies;";
+  if (r.cut) out += " the list ends inside the top multiplet;";
+  if (!r.unmatched.empty()) out += " " + std::to_string(r.unmatched.size()) + " value(s) match no eigenvalue;";
+  out.back() = '\n';
+  return out;
+}
+
+
+
+nlohmann::ordered_json json_oracle(const OracleReport& r) {
+  nlohmann::ordered_json list = nlohmann::ordered_json::array();
+  for (const OracleManifold& m : r.manifolds)
+    list.push_back({{"energy", m.energy},
+                    {"degeneracy", m.degeneracy},
+                    {"label", m.label},
+                    {"found", m.found},
+                    {"max_deviation", m.max_deviation},
+                    {"verdict", m.verdict}});
+  return {{"consistent", r.consistent}, {"tolerance", r.tolerance}, {"max_deviation", r.max_deviation},
+          {"missing", r.missing},       {"extra", r.extra},         {"cut", r.cut},
+          {"unmatched", r.unmatched},   {"manifolds", list}};
+}
+
+
+
+std::string text_corner_states(const SpectrumResult& s, const CornerReport& r) {
+  std::string out = "corner representations (exact, induced from the gauge phases at the 8 corners): l = 0: " +
+                    r.prediction.induced[0].label + "; l = 1: " + r.prediction.induced[1].label + "; l = 2: " +
+                    r.prediction.induced[2].label + "\n";
+  char line[256];
+  std::snprintf(line, sizeof line, "corner weight: probability within %d links of a corner (an even spread gives %.3f)\n",
+                r.radius, r.even_share);
+  out += line;
+  out += "  #  energy        deg  label        weight  corner-localized\n";
+  for (std::size_t k = 0; k < s.manifolds.size(); ++k) {
+    std::snprintf(line, sizeof line, "%3zu  %-12.6f %4zu  %-12s %-6.3f  %s\n", k + 1, s.manifolds[k].energy,
+                  s.manifolds[k].degeneracy, s.manifolds[k].label.c_str(), r.weight[k], r.localized[k] ? "yes" : "");
+    out += line;
+  }
+  for (std::size_t g = 0; g < r.groups.size(); ++g) {
+    const CornerGroup& group = r.groups[g];
+    out += "corner group " + std::to_string(g + 1) + ": manifolds " + std::to_string(group.manifolds.front() + 1) + "-" +
+           std::to_string(group.manifolds.back() + 1) + ", " + std::to_string(group.states) + " states, " + group.label +
+           (group.matches_l >= 0 ? " (the l = " + std::to_string(group.matches_l) + " representation)" : "") + "\n";
+  }
+  out += r.matches ? "verdict: MATCH (the lowest corner states are eight, carrying " + r.prediction.induced[0].label + ")\n"
+                   : "verdict: NO MATCH: " + r.note + "\n";
+  return out;
+}
+
+
+
+nlohmann::ordered_json json_corner_states(const SpectrumResult& s, const CornerReport& r) {
+  nlohmann::ordered_json list = nlohmann::ordered_json::array(), groups = nlohmann::ordered_json::array(),
+                         induced = nlohmann::ordered_json::array();
+  for (std::size_t k = 0; k < s.manifolds.size(); ++k)
+    list.push_back({{"energy", s.manifolds[k].energy},
+                    {"degeneracy", s.manifolds[k].degeneracy},
+                    {"label", s.manifolds[k].label},
+                    {"corner_weight", r.weight[k]},
+                    {"corner_localized", static_cast<bool>(r.localized[k])}});
+  for (const CornerGroup& g : r.groups) {
+    std::vector<std::size_t> one_based;
+    for (std::size_t k : g.manifolds) one_based.push_back(k + 1);
+    groups.push_back({{"manifolds", one_based}, {"states", g.states}, {"label", g.label}, {"matches_l", g.matches_l}});
+  }
+  for (const CornerInduced& ind : r.prediction.induced)
+    induced.push_back({{"l", ind.l}, {"label", ind.label}, {"character", ind.character}, {"multiplicities", ind.multiplicity}});
+  return {{"M", s.M},
+          {"Nd", s.nd},
+          {"hamiltonian", hamiltonian_kind_name(s.kind)},
+          {"prediction", induced},
+          {"radius", r.radius},
+          {"even_share", r.even_share},
+          {"groups", groups},
+          {"matches", r.matches},
+          {"note", r.note},
+          {"manifolds", list}};
+}
+
+
+
+std::string csv_butterfly(const std::vector<ButterflyColumn>& columns) {
+  std::string out = "M,flux,energy\n";
+  char line[96];
+  for (const ButterflyColumn& c : columns)
+    for (double e : c.energies) {
+      std::snprintf(line, sizeof line, "%ld,%.12g,%.12g\n", c.M, c.flux, e);
+      out += line;
+    }
+  return out;
+}
+
+
+
+nlohmann::ordered_json json_butterfly(int nd, HamiltonianKind kind, const std::vector<ButterflyColumn>& columns) {
+  nlohmann::ordered_json list = nlohmann::ordered_json::array();
+  for (const ButterflyColumn& c : columns) list.push_back({{"M", c.M}, {"flux", c.flux}, {"energies", c.energies}});
+  return {{"Nd", nd}, {"hamiltonian", hamiltonian_kind_name(kind)}, {"columns", list}};
+}
+
+}  // namespace cubemono

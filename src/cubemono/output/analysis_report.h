@@ -1,0 +1,27 @@
+#pragma once
+/// \file analysis_report.h
+/// Text, CSV and JSON renderings (strings; the library never prints).
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "cubemono/analysis/oracle.h"
+#include "cubemono/analysis/corner_states.h"
+#include "cubemono/analysis/butterfly.h"
+
+namespace cubemono {
+
+std::string text_oracle(const OracleReport& r);
+
+nlohmann::ordered_json json_oracle(const OracleReport& r);
+
+std::string text_corner_states(const SpectrumResult& s, const CornerReport& r);
+
+nlohmann::ordered_json json_corner_states(const SpectrumResult& s, const CornerReport& r);
+
+/// CSV rows "M,flux,energy" (one per eigenvalue) and JSON {Nd, hamiltonian, columns: [{M, flux, energies}]}.
+std::string csv_butterfly(const std::vector<ButterflyColumn>& columns);
+
+nlohmann::ordered_json json_butterfly(int nd, HamiltonianKind kind, const std::vector<ButterflyColumn>& columns);
+
+}  // namespace cubemono
