@@ -3,7 +3,6 @@
 #include <cstdlib>
 #include <stdexcept>
 
-#include <nlohmann/json.hpp>
 
 #include "cubemono/exact/rational.h"
 
