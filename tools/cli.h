@@ -135,11 +135,10 @@ int run(CLI::App& app, int argc, char** argv, Body body) {
     app.parse(argc, argv);
     return body();
   } catch (const CLI::CallForHelp&) {
+    // help() shows the subcommand that was given, if any.
     std::cout << app.help();
     return 0;
   } catch (const CLI::ParseError& e) {
-    // A subcommand's --help arrives as CallForHelp from the subcommand; others are usage errors.
-    if (e.get_name() == "CallForHelp" || e.get_name() == "CallForAllHelp") return 0;
     std::string what = e.what();
     for (char& c : what)
       if (c == '\n') c = ' ';

@@ -72,6 +72,11 @@ void add_spectrum_request(CLI::App* sub, SpectrumRequest& r, bool manifolds = tr
 // The exact field of a request, for the analyses that read the operators after the solve.
 GaugeField field_of(int nd, long M) { return gauge_field(std::make_shared<const CubeLattice>(cube_lattice(nd)), Rational(M)); }
 
+Command add_verify_branching(CLI::App& app) {
+  return cli::verify_branching_command(
+      app.add_subcommand("verify-branching", "the exact branching of D^(M/2) for M = 0..N, with every check"));
+}
+
 const CubeGroup& group_named(const std::string& name) { return name == "O" ? cached_octahedral() : cached_binary_octahedral(); }
 
 Command add_character_table(CLI::App& app) {
@@ -323,7 +328,8 @@ Command add_spectrum(CLI::App& app) {
     }
     for (std::size_t i = 0; i < checks.size(); ++i)
       if (!checks[i].agrees) {
-        std::cerr << "spectrum: manifold " << i + 1 << ": the cross-check disagrees with double precision\n";
+        std::cerr << "spectrum: manifold " << i + 1 << ": the cross-check gives " << checks[i].label << ", double precision "
+                  << s.manifolds[i].label << (checks[i].note.empty() ? "" : " (" + checks[i].note + ")") << "\n";
         return 1;
       }
     return 0;
@@ -446,7 +452,7 @@ int main(int argc, char** argv) {
     Command c = adder(app);
     commands.emplace_back(app.get_subcommands({}).back(), std::move(c));
   };
-  add(cli::add_verify_branching);
+  add(add_verify_branching);
   add(add_character_table);
   add(add_branching);
   add(add_make_tables);

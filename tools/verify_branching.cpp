@@ -5,6 +5,6 @@
 int main(int argc, char** argv) {
   CLI::App app("verify-branching: the branching rule of the lowest Landau level, exactly", "verify-branching");
   cubemono::cli::configure(app);
-  auto command = cubemono::cli::add_verify_branching(app);
+  auto command = cubemono::cli::verify_branching_command(&app);
   return cubemono::cli::run(app, argc, argv, command);
 }

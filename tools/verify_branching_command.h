@@ -12,10 +12,9 @@
 
 namespace cubemono::cli {
 
-inline std::function<int()> add_verify_branching(CLI::App& app) {
-  CLI::App* sub = app.get_name() == "verify-branching"
-                      ? &app
-                      : app.add_subcommand("verify-branching", "the exact branching of D^(M/2) for M = 0..N, with every check");
+/// Declares verify-branching's options on `sub` (the root of the verify-branching executable, or
+/// cubemono's subcommand) and returns the command that runs it.
+inline std::function<int()> verify_branching_command(CLI::App* sub) {
   auto mmax = std::make_shared<long>();
   auto format = std::make_shared<std::string>("text");
   auto exact_only = std::make_shared<bool>(false);

@@ -33,6 +33,13 @@ struct Check {
   bool fails() const { return verdict == Verdict::Fails; }
 };
 
+/// The verdict of two claims together: fails if either fails, else inconclusive if either is.
+inline Verdict combine(Verdict a, Verdict b) {
+  if (a == Verdict::Fails || b == Verdict::Fails) return Verdict::Fails;
+  if (a == Verdict::Inconclusive || b == Verdict::Inconclusive) return Verdict::Inconclusive;
+  return Verdict::Holds;
+}
+
 /// A check decided by `holds`; `failure` says where it failed (kept only when it did).
 inline Check make_check(bool holds, std::string name, std::string failure = {}) {
   return {std::move(name), holds ? Verdict::Holds : Verdict::Fails, holds ? std::string() : std::move(failure)};
@@ -54,20 +61,11 @@ class CheckList {
 
   Verdict verdict() const {
     if (checks_.empty()) return Verdict::Inconclusive;
-    bool undecided = false;
-    for (const Check& c : checks_) {
-      if (c.verdict == Verdict::Fails) return Verdict::Fails;
-      undecided = undecided || c.verdict == Verdict::Inconclusive;
-    }
-    return undecided ? Verdict::Inconclusive : Verdict::Holds;
+    Verdict v = Verdict::Holds;
+    for (const Check& c : checks_) v = combine(v, c.verdict);
+    return v;
   }
   bool holds() const { return verdict() == Verdict::Holds; }
-  /// The first check that does not hold, or nullptr.
-  const Check* first_not_holding() const {
-    for (const Check& c : checks_)
-      if (!c.holds()) return &c;
-    return nullptr;
-  }
   const std::vector<Check>& checks() const& { return checks_; }
   // A temporary's checks by value, so that `for (const Check& c : f().checks())` is safe.
   std::vector<Check> checks() && { return std::move(checks_); }

@@ -159,18 +159,14 @@ BranchingVerification verify_branching(long Mmax) {
 }
 
 Verdict BranchingCheck::verdict() const {
-  CheckList all;
-  all.add(dimension);
-  all.add(characters);
-  if (weights) all.add(*weights);
-  return all.verdict();
+  const Verdict v = combine(dimension.verdict, characters.verdict);
+  return weights ? combine(v, weights->verdict) : v;
 }
 
 Verdict BranchingVerification::verdict() const {
-  CheckList all;
-  for (const BranchingCheck& r : rows) all.add({"row M = " + std::to_string(r.row.M), r.verdict(), ""});
-  if (periodicity) all.add(*periodicity);
-  return all.verdict();
+  Verdict v = periodicity ? periodicity->verdict : Verdict::Holds;
+  for (const BranchingCheck& r : rows) v = combine(v, r.verdict());
+  return v;
 }
 
 long dimension(const Branching& b) {

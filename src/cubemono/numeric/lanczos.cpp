@@ -72,8 +72,6 @@ std::string scientific(double x) {
 // Orthonormalizes the columns of w against v.leftCols(m) and each other (classical Gram-Schmidt,
 // twice). Returns the coefficients: w_in = v h + w_out r. A column that vanishes (the Krylov space
 // became invariant) is replaced by a random one orthogonal to everything, with a zero row in r.
-void deflate(const Eigen::MatrixXcd& locked, Eigen::MatrixXcd& w);
-
 void orthonormalize(const Eigen::MatrixXcd& v, std::size_t m, Eigen::MatrixXcd& w, Eigen::MatrixXcd& h,
                     Eigen::MatrixXcd& r, std::mt19937_64& rng, const Eigen::MatrixXcd& locked) {
   const std::size_t b = static_cast<std::size_t>(w.cols());

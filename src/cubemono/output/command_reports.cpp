@@ -13,7 +13,7 @@ using Json = nlohmann::ordered_json;
 
 std::string text_lattice_check(int nd, const Rational& M, const CheckList& checks) {
   return "lattice-check N_d = " + std::to_string(nd) + ", M = " + to_string(M) + " (B = " + pi_multiple_text(M / 3) + ")\n" +
-         text_checks(checks) + "verdict: " + (checks.holds() ? "PASS" : "FAIL") + "\n";
+         text_checks(checks) + "verdict: " + verdict_word(checks.verdict()) + "\n";
 }
 
 Json json_lattice_check(int nd, const Rational& M, const CheckList& checks) {

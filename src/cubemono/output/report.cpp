@@ -87,7 +87,7 @@ std::string text_verification(const BranchingVerification& v) {
         << (v.periodicity->holds() ? "ok" : "FAIL (" + v.periodicity->detail + ")") << "\n";
   else
     out << "periodicity n(M+24) = n(M) + dim: not checked (needs Mmax >= 24)\n";
-  out << "verdict: " << (v.verdict() == Verdict::Holds ? "PASS" : "FAIL") << " - " << v.rows.size() - failed << " of " << v.rows.size()
+  out << "verdict: " << verdict_word(v.verdict()) << " - " << v.rows.size() - failed << " of " << v.rows.size()
       << " decompositions exact with every check passed\n";
   return out.str();
 }

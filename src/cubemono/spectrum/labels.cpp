@@ -1,13 +1,12 @@
 // Manifold labels from the traces of the exact operators, and the one rule that accepts a label.
 #include "cubemono/spectrum/labels.h"
 
-#include "cubemono/lattice/hamiltonian.h"
-
 #include <cmath>
 #include <limits>
 
 #include "cubemono/group/branching.h"
 #include "cubemono/group/character_table.h"
+#include "cubemono/lattice/hamiltonian.h"
 
 namespace cubemono {
 
@@ -22,6 +21,8 @@ std::vector<ClassAction> class_actions(const GaugeField& f, const std::vector<Ga
   return actions;
 }
 
+namespace {
+
 // tr(W^* U W) without forming U W.
 std::complex<double> restricted_trace(const ClassAction& u, const Eigen::MatrixXcd& w) {
   std::complex<double> tr = 0;
@@ -29,6 +30,8 @@ std::complex<double> restricted_trace(const ClassAction& u, const Eigen::MatrixX
     for (Eigen::Index i = 0; i < w.rows(); ++i) tr += std::conj(w(u.image[i], c)) * u.phase[u.image[i]] * w(i, c);
   return tr;
 }
+
+}  // namespace
 
 Manifold label_manifold(const GaugeField& f, const std::vector<GaugeRotation>& ops, const Eigen::MatrixXcd& basis,
                         const Eigen::VectorXd& values, const Eigen::VectorXd& residuals, double gap_below,

@@ -1,11 +1,11 @@
 // The symmetry sectors of the gauge-modified C4 and U_x, with sparse orthonormal bases.
 #include "cubemono/spectrum/sectors.h"
 
-#include "cubemono/lattice/hamiltonian.h"
-
 #include <cmath>
 #include <complex>
 #include <stdexcept>
+
+#include "cubemono/lattice/hamiltonian.h"
 
 namespace cubemono {
 
