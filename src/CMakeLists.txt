@@ -53,7 +53,7 @@ cubemono_module(eigensolver SOURCES ${L}/numeric/lanczos.cpp ${L}/numeric/inerti
 cubemono_module(spectrum SOURCES ${L}/spectrum/sectors.cpp ${L}/spectrum/labels.cpp ${L}/spectrum/spectrum.cpp
                 DEPS cubemono::branching cubemono::eigensolver cubemono::gauge_rotation
                      cubemono::hamiltonian cubemono::character_table)
-cubemono_module(cross_check SOURCES ${L}/spectrum/cross_check.cpp DEPS cubemono::spectrum PkgConfig::MPFR)
+cubemono_module(cross_check SOURCES ${L}/spectrum/cross_check.cpp DEPS cubemono::spectrum PkgConfig::MPFR Boost::boost)
 
 # analysis: the oracle for other solvers, corner states, the butterfly.
 cubemono_module(oracle SOURCES ${L}/analysis/oracle.cpp DEPS cubemono::spectrum)

@@ -4,6 +4,7 @@ add_library(cubemono_test_main STATIC main.cpp)
 target_link_libraries(cubemono_test_main PUBLIC Catch2::Catch2)
 target_include_directories(cubemono_test_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(cubemono_test_main PUBLIC
+  CATCH_CONFIG_ENABLE_OPTIONAL_STRINGMAKER
   CUBEMONO_SOURCE_DIR="${PROJECT_SOURCE_DIR}" CUBEMONO_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
 
 # One test executable per module, mirroring src/.

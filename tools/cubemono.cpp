@@ -327,9 +327,9 @@ Command add_spectrum(CLI::App& app) {
       return 1;
     }
     for (std::size_t i = 0; i < checks.size(); ++i)
-      if (!checks[i].agrees) {
-        std::cerr << "spectrum: manifold " << i + 1 << ": the cross-check gives " << checks[i].label << ", double precision "
-                  << s.manifolds[i].label << (checks[i].note.empty() ? "" : " (" + checks[i].note + ")") << "\n";
+      if (checks[i].agreement != Verdict::Holds) {
+        std::cerr << "spectrum: manifold " << i + 1 << ": the cross-check gives " << label_text(checks[i].label)
+                  << ", double precision " << label_text(s.manifolds[i].label) << (checks[i].note.empty() ? "" : " (" + checks[i].note + ")") << "\n";
         return 1;
       }
     return 0;
@@ -354,7 +354,7 @@ Command add_oracle(CLI::App& app) {
     OracleReport rep = compare_with_spectrum(cli::read_eigenvalues(*file), r->nd, r->M, r->kind(), *tolerance);
     if (*format == "json") print_json(json_oracle_report(rep));
     else print(text_oracle_report(rep));
-    return rep.consistent ? 0 : 1;
+    return rep.consistent() ? 0 : 1;
   };
 }
 
@@ -384,7 +384,7 @@ Command add_corners(CLI::App& app) {
     CornerReport rep = corner_states(s, f, gauge_rotations(f), corner);
     if (*format == "json") print_json(json_corner_states(s, rep));
     else print(text_corners_report(s, rep));
-    return rep.matches ? 0 : 1;
+    return rep.verdict == Verdict::Holds ? 0 : 1;
   };
 }
 

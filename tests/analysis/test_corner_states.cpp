@@ -56,7 +56,7 @@ TEST_CASE("corner states of the Hofstadter cube at N_d = 16: eight, carrying the
     SpectrumResult s = lowest_manifolds(16, M, 12, o);
     CornerReport r = corner_states(s, f, gauge_rotations(f));
     INFO(text_corner_states(s, r));
-    CHECK(r.matches);
+    CHECK(r.verdict == Verdict::Holds);
     REQUIRE_FALSE(r.groups.empty());
     CHECK(r.groups[0].states == 8);
     CHECK(r.groups[0].label == r.prediction.induced[0].label);
@@ -80,7 +80,7 @@ TEST_CASE("corner states: no match is reported as such, and the eigenvectors are
   o.kind = HamiltonianKind::Hofstadter;
   SpectrumResult s = lowest_manifolds(16, 4, 6, o);
   CornerReport r = corner_states(s, f, gauge_rotations(f));
-  CHECK_FALSE(r.matches);
+  CHECK(r.verdict == Verdict::Fails);
   CHECK_FALSE(r.note.empty());
   o.keep_vectors = false;
   SpectrumResult lean = lowest_manifolds(16, 4, 2, o);

@@ -27,11 +27,11 @@ TEST_CASE("oracle: a complete list passes, in any order and perturbed within the
   std::reverse(v.begin(), v.end());
   for (double& x : v) x += 1e-9;  // an external solver's rounding
   OracleReport r = compare_with_spectrum(v, 10, 5, HamiltonianKind::Continuum, 0);
-  CHECK(r.consistent);
+  CHECK(r.consistent());
   REQUIRE(r.manifolds.size() == deg.size());
   for (std::size_t k = 0; k < deg.size(); ++k) {
     CHECK(r.manifolds[k].found == deg[k]);
-    CHECK(r.manifolds[k].verdict == "ok");
+    CHECK(r.manifolds[k].match == Match::Complete);
   }
   CHECK(r.max_deviation < 2e-9);
   CHECK(r.tolerance == Approx(1e-8 * 8 * 81));  // 1e-8 times Gershgorin's 8 (N_d - 1)^2
@@ -46,36 +46,39 @@ TEST_CASE("oracle: names a dropped partner, a cut multiplet, a ghost and a stray
     std::vector<double> w = v;
     w.erase(w.begin() + static_cast<long>(deg[0]));
     OracleReport r = compare_with_spectrum(w, 10, 5, HamiltonianKind::Continuum, 0);
-    CHECK_FALSE(r.consistent);
+    CHECK_FALSE(r.consistent());
     CHECK(r.missing == 1);
-    CHECK(r.manifolds[1].verdict == "missing 1");
+    CHECK(r.manifolds[1].match == Match::Missing);
+    CHECK(r.manifolds[1].found + 1 == r.manifolds[1].degeneracy);
   }
   {  // stop one value short: the top multiplet is cut
     std::vector<double> w(v.begin(), v.end() - 1);
     OracleReport r = compare_with_spectrum(w, 10, 5, HamiltonianKind::Continuum, 0);
-    CHECK_FALSE(r.consistent);
+    CHECK_FALSE(r.consistent());
     CHECK(r.cut);
     CHECK(r.missing == 0);
-    CHECK(r.manifolds.back().verdict.rfind("cut: ", 0) == 0);
+    CHECK(r.manifolds.back().match == Match::Cut);
   }
   {  // a ghost copy of the lowest eigenvalue
     std::vector<double> w = v;
     w.push_back(v[0] + 1e-10);
     OracleReport r = compare_with_spectrum(w, 10, 5, HamiltonianKind::Continuum, 0);
     CHECK(r.extra == 1);
-    CHECK(r.manifolds[0].verdict == "extra 1");
+    CHECK(r.manifolds[0].match == Match::Extra);
+    CHECK(r.manifolds[0].found == r.manifolds[0].degeneracy + 1);
   }
   {  // a value between two manifolds
     std::vector<double> w = v;
     w.push_back(0.5 * (v[0] + v[deg[0]]));
     OracleReport r = compare_with_spectrum(w, 10, 5, HamiltonianKind::Continuum, 0);
     REQUIRE(r.unmatched.size() == 1);
-    CHECK_FALSE(r.consistent);
+    CHECK_FALSE(r.consistent());
   }
   {  // the whole lowest manifold missing
     std::vector<double> w(v.begin() + static_cast<long>(deg[0]), v.end());
     OracleReport r = compare_with_spectrum(w, 10, 5, HamiltonianKind::Continuum, 0);
-    CHECK(r.manifolds[0].verdict == "missing " + std::to_string(deg[0]));
+    CHECK(r.manifolds[0].match == Match::Missing);
+    CHECK(r.manifolds[0].found == 0);
   }
 }
 

@@ -30,8 +30,8 @@ TEST_CASE("the MPFR cross-check confirms every label, and the degeneracies, to h
     std::vector<CrossCheck> c = cross_check_labels(p.s, p.f, p.ops, HamiltonianKind::Continuum, o);
     REQUIRE(c.size() == p.s.manifolds.size());
     for (std::size_t i = 0; i < c.size(); ++i) {
-      INFO("manifold " << i + 1 << ": " << p.s.manifolds[i].label << " / " << c[i].label << " " << c[i].note);
-      CHECK(c[i].agrees);
+      INFO("manifold " << i + 1 << ": " << p.s.manifolds[i].label.value_or("-") << " / " << c[i].label.value_or("-") << " " << c[i].note);
+      CHECK(c[i].agreement == Verdict::Holds);
       CHECK(c[i].label == p.s.manifolds[i].label);
       // 160 bits is 1e-48; the bound is dominated by the allowance d N 2^(40-bits) ~ 1e-32.
       CHECK(c[i].bound < 1e-28);
@@ -63,14 +63,14 @@ TEST_CASE("the refinement recovers the eigenspace from a spoiled basis", "[proje
   const SparseComplex h = build_hamiltonian(p.f);
   for (int c = 0; c < 3; ++c) residuals[c] = (h * q.col(c) - values[c] * q.col(c)).norm();
   Manifold spoiled = label_manifold(p.f, p.ops, q, values, residuals, t2.gap_above, t2.gap_above);
-  CHECK(spoiled.label == "unresolved");
+  CHECK_FALSE(spoiled.label.has_value());
   CrossCheckOptions o;
   o.bits = 128;
   CrossCheck c = cross_check_manifold(p.f, p.ops, HamiltonianKind::Continuum, q, t2.energy,
                                       std::min(t2.gap_below, t2.gap_above), p.s.solver.residual_tolerance, "T2", o);
   INFO(c.note);
   CHECK(c.label == "T2");
-  CHECK(c.agrees);
+  CHECK(c.agreement == Verdict::Holds);
   CHECK(c.bound < 1e-15);
   CHECK(c.iterations > 3);
 }
@@ -85,7 +85,7 @@ TEST_CASE("the cross-check works for the Hofstadter and onsite Hamiltonians too"
     CrossCheckOptions o;
     o.bits = 96;
     for (const CrossCheck& c : cross_check_labels(s, f, gauge_rotations(f), kind, o)) {
-      CHECK(c.agrees);
+      CHECK(c.agreement == Verdict::Holds);
       CHECK(c.bound < 1e-10);
     }
   }

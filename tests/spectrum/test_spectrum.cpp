@@ -21,7 +21,7 @@ TEST_CASE("Table III: all 100 entries at N_d = 18 (energies to 3 decimals, label
     const Manifold& m = columns[M].manifolds[k];
     char energy[32];
     std::snprintf(energy, sizeof energy, "%.3f", m.energy);
-    INFO("M = " << M << ", manifold " << k + 1 << ": " << energy << " " << m.label << " (" << m.degeneracy << ")");
+    INFO("M = " << M << ", manifold " << k + 1 << ": " << energy << " " << m.label.value_or("-") << " (" << m.degeneracy << ")");
     CHECK(std::string(energy) == row[2]);
     CHECK(m.label == row[3]);
     CHECK(std::to_string(m.degeneracy) == row[4]);
@@ -71,7 +71,7 @@ TEST_CASE("onsite = continuum / (N_d-1)^2, and Hofstadter manifolds are labelled
   SpectrumResult h = lowest_manifolds(12, 24, 6, hof);
   REQUIRE(h.solver.status == SolverStatus::Converged);
   for (const Manifold& m : h.manifolds) {
-    CHECK(m.label != "unresolved");
+    CHECK(m.label.has_value());
     CHECK(m.energy >= -4.0);  // Gershgorin: |A_U| row sums are at most 4
   }
 }
@@ -86,13 +86,13 @@ TEST_CASE("a basis that is not an invariant subspace is reported unresolved, nev
   Eigen::VectorXd values = Eigen::VectorXd::Constant(4, 3.0), residuals = Eigen::VectorXd::Constant(4, 1e-14);
   // Claimed tiny residuals, so the bound is small and the non-integer traces decide.
   Manifold m = label_manifold(f, ops, basis, values, residuals, 1.0, 1.0);
-  CHECK(m.label == "unresolved");
+  CHECK_FALSE(m.label.has_value());
   CHECK(m.multiplicity.empty());
   CHECK(m.traces.size() == 8);
   CHECK_FALSE(m.note.empty());
   // And a large residual makes the bound itself too large to decide.
   Manifold loose = label_manifold(f, ops, basis, values, Eigen::VectorXd::Constant(4, 0.5), 1.0, 1.0);
-  CHECK(loose.label == "unresolved");
+  CHECK_FALSE(loose.label.has_value());
   CHECK(loose.label_error_bound >= 0.5);
 }
 
@@ -197,7 +197,7 @@ TEST_CASE("spectrum converges and labels every manifold across N_d in 2..80 and 
     REQUIRE(s.solver.status == SolverStatus::Converged);
     std::size_t states = 0;
     for (const Manifold& m : s.manifolds) {
-      CHECK(m.label != "unresolved");
+      CHECK(m.label.has_value());
       states += m.degeneracy;
     }
     CHECK(s.solver.inertia_count >= static_cast<long>(states));
@@ -215,10 +215,10 @@ TEST_CASE("decide_label: the rule shared by the double and the MPFR labels", "[s
   CHECK(ok.note.empty());
   std::vector<double> one_off = close;
   one_off[2] = 1e-3;
-  CHECK(decide_label(4, e_t2, one_off, 1e-9, 0.0, 5).label == "unresolved");
-  CHECK(decide_label(4, e_t2, close, 0.5, 0.0, 5).label == "unresolved");  // the bound cannot decide
+  CHECK_FALSE(decide_label(4, e_t2, one_off, 1e-9, 0.0, 5).label.has_value());
+  CHECK_FALSE(decide_label(4, e_t2, close, 0.5, 0.0, 5).label.has_value());  // the bound cannot decide
   CHECK(decide_label(4, e_t2, close, 1e-9, 0.0, 6).note == "multiplicities do not add up to the degeneracy");
-  CHECK(decide_label(4, {0, 0, -1, 0, 2}, close, 1e-9, 0.0, 4).label == "unresolved");
+  CHECK_FALSE(decide_label(4, {0, 0, -1, 0, 2}, close, 1e-9, 0.0, 4).label.has_value());
   // 2O irreps: A1, A2, E, T1, T2, G1, G2, H. An odd M admits only G1, G2, H.
   const std::vector<double> close8(8, 1e-12);
   CHECK(decide_label(5, {0, 0, 0, 0, 0, 0, 1, 1}, close8, 1e-9, 0.0, 6).label == "G2+H");

@@ -240,7 +240,10 @@ TEST_CASE("spectrum --cross-check: MPFR labels next to the double ones, in every
   CHECK(r.err.find("cross-check 3/3 manifolds") != std::string::npos);
   auto j = nlohmann::json::parse(run("cubemono spectrum --M 3 --Nd 6 --manifolds 2 --cross-check 96 --format json").out);
   REQUIRE(j["cross_check"]["manifolds"].size() == 2);
-  CHECK(j["cross_check"]["bits"] == 96);
+  // At least the precision asked for, and less than one decimal digit (log2 10 < 4 bits) more: Boost
+  // sets MPFR's precision in decimal digits.
+  CHECK(j["cross_check"]["bits"] >= 96);
+  CHECK(j["cross_check"]["bits"] < 100);
   CHECK(j["cross_check"]["manifolds"][0]["label"] == j["manifolds"][0]["label"]);
   CHECK(j["cross_check"]["manifolds"][0]["agrees"] == true);
   Result csv = run("cubemono spectrum --M 3 --Nd 6 --manifolds 2 --cross-check 96 --format csv");

@@ -131,10 +131,7 @@ CornerReport corner_states(const SpectrumResult& s, const GaugeField& f, const s
     for (std::size_t i = 0; i < group.multiplicity.size(); ++i) group.multiplicity[i] += m.multiplicity[i];
   }
   for (CornerGroup& group : r.groups) {
-    if (group.multiplicity.empty()) {
-      group.label = "unresolved";
-      continue;
-    }
+    if (group.multiplicity.empty()) continue;
     group.label = irrep_label(s.M, group.multiplicity);
     for (const CornerInduced& ind : r.prediction.induced)
       if (group.matches_l < 0 && group.multiplicity == ind.multiplicity) group.matches_l = ind.l;
@@ -143,8 +140,9 @@ CornerReport corner_states(const SpectrumResult& s, const GaugeField& f, const s
   if (r.groups.empty()) r.note = "no manifold is corner-localized at this radius and enrichment";
   else if (r.groups[0].multiplicity.empty()) r.note = "a corner-localized manifold is unresolved";
   else if (r.groups[0].states != 8) r.note = "the lowest corner group has " + std::to_string(r.groups[0].states) + " states, not eight";
-  else if (r.groups[0].matches_l != 0) r.note = "the lowest corner group carries " + r.groups[0].label + ", not " + r.prediction.induced[0].label;
-  r.matches = r.note.empty();
+  else if (r.groups[0].matches_l != 0) r.note = "the lowest corner group carries " + *r.groups[0].label + ", not " + r.prediction.induced[0].label;
+  r.verdict = r.note.empty() ? Verdict::Holds
+              : !r.groups.empty() && r.groups[0].multiplicity.empty() ? Verdict::Inconclusive : Verdict::Fails;
   return r;
 }
 

@@ -24,10 +24,12 @@
 /// spread evenly would have). Consecutive corner-localized manifolds form a group (the corner
 /// states of one gap). The lowest group must hold eight states carrying exactly the l = 0
 /// prediction; each group is also matched against l = 1, 2. Otherwise the report says so (no guess).
+#include <optional>
 #include <string>
 #include <vector>
 
 
+#include "cubemono/core/verdict.h"
 #include "cubemono/spectrum/spectrum.h"
 
 namespace cubemono {
@@ -61,7 +63,7 @@ struct CornerGroup {
   std::vector<std::size_t> manifolds;   // indices into the spectrum's manifolds
   std::size_t states = 0;
   std::vector<long> multiplicity;       // per irrep, summed (empty if a manifold is unresolved)
-  std::string label;
+  std::optional<std::string> label;     // empty if a manifold is undecided
   int matches_l = -1;                   // the l whose induced representation it carries, or -1
 };
 
@@ -72,7 +74,8 @@ struct CornerReport {
   std::vector<double> weight;           // per manifold of the spectrum
   std::vector<bool> localized;          // per manifold
   std::vector<CornerGroup> groups;      // lowest first
-  bool matches = false;                 // the lowest group: eight states carrying induced[0]
+  Verdict verdict = Verdict::Inconclusive;  // Holds: the lowest group is eight states carrying
+                                         // induced[0]; Fails: it is not; Inconclusive: a label is undecided
   std::string note;                     // why not, if not
 };
 

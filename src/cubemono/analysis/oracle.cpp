@@ -73,19 +73,18 @@ OracleReport compare_with_spectrum(std::vector<double> values, int nd, long M, H
     OracleManifold& m = r.manifolds[k];
     const bool top = k + 1 == r.manifolds.size();
     if (m.found == m.degeneracy) {
-      m.verdict = "ok";
+      m.match = Match::Complete;
     } else if (m.found > m.degeneracy) {
-      m.verdict = "extra " + std::to_string(m.found - m.degeneracy);
+      m.match = Match::Extra;
       r.extra += m.found - m.degeneracy;
     } else if (top && m.found > 0) {
-      m.verdict = "cut: " + std::to_string(m.found) + " of " + std::to_string(m.degeneracy);
+      m.match = Match::Cut;
       r.cut = true;
     } else {
-      m.verdict = "missing " + std::to_string(m.degeneracy - m.found);
+      m.match = Match::Missing;
       r.missing += m.degeneracy - m.found;
     }
   }
-  r.consistent = r.missing == 0 && r.extra == 0 && !r.cut && r.unmatched.empty();
   return r;
 }
 

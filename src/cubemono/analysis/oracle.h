@@ -5,21 +5,30 @@
 /// by manifold, naming the failures that trace-labelling codes are prone to: partners of a
 /// multiplet dropped, a multiplet cut by the requested count, ghost copies of an eigenvalue (loss of
 /// orthogonality in Lanczos), and values that are no eigenvalue at all.
+#include <optional>
 #include <string>
 #include <vector>
 
-
+#include "cubemono/core/verdict.h"
 #include "cubemono/spectrum/spectrum.h"
 
 namespace cubemono {
 
+/// How the external values matched to one manifold compare with its degeneracy.
+enum class Match {
+  Complete,  // found == degeneracy
+  Missing,   // fewer, below the top manifold: partners dropped
+  Extra,     // more: ghost copies
+  Cut,       // fewer, in the top manifold: the list ends inside the multiplet
+};
+
 struct OracleManifold {
   double energy = 0;            // cubemono's mean eigenvalue
   std::size_t degeneracy = 0;   // cubemono's (certified by Sylvester's count)
-  std::string label;            // cubemono's irrep label
+  std::optional<std::string> label;  // cubemono's irrep label (empty if undecided)
   std::size_t found = 0;        // external values matched to it
   double max_deviation = 0;     // largest |value - energy| among them
-  std::string verdict;          // "ok", "missing 1", "extra 2", "cut: 2 of 4"
+  Match match = Match::Complete;
 };
 
 struct OracleReport {
@@ -34,7 +43,11 @@ struct OracleReport {
   bool cut = false;                       // the list ends inside the top manifold
   double tolerance = 0;                   // absolute, used for matching
   double max_deviation = 0;               // over all matched values
-  bool consistent = false;                // nothing missing, extra, cut or unmatched
+  /// Holds: nothing missing, extra, cut or unmatched; Fails otherwise.
+  Verdict verdict() const {
+    return missing == 0 && extra == 0 && !cut && unmatched.empty() ? Verdict::Holds : Verdict::Fails;
+  }
+  bool consistent() const { return verdict() == Verdict::Holds; }
 };
 
 /// Matches `values` (the lowest eigenvalues as the other solver found them, in any order) to the

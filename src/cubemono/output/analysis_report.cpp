@@ -6,6 +6,19 @@
 
 namespace cubemono {
 
+namespace {
+
+std::string match_text(const OracleManifold& m) {
+  switch (m.match) {
+    case Match::Complete: return "ok";
+    case Match::Extra: return "extra " + std::to_string(m.found - m.degeneracy);
+    case Match::Cut: return "cut: " + std::to_string(m.found) + " of " + std::to_string(m.degeneracy);
+    case Match::Missing: return "missing " + std::to_string(m.degeneracy - m.found);
+  }
+  return "";
+}
+
+}  // namespace
 
 std::string text_oracle(const OracleReport& r) {
   char line[256];
@@ -14,15 +27,15 @@ std::string text_oracle(const OracleReport& r) {
   out += "  #  energy        deg  label        found  deviation  verdict\n";
   for (std::size_t k = 0; k < r.manifolds.size(); ++k) {
     const OracleManifold& m = r.manifolds[k];
-    std::snprintf(line, sizeof line, "%3zu  %-12.6f %4zu  %-12s %5zu  %-9.2g  %s\n", k + 1, m.energy, m.degeneracy, m.label.c_str(),
-                  m.found, m.max_deviation, m.verdict.c_str());
+    std::snprintf(line, sizeof line, "%3zu  %-12.6f %4zu  %-12s %5zu  %-9.2g  %s\n", k + 1, m.energy, m.degeneracy,
+                  label_text(m.label).c_str(), m.found, m.max_deviation, match_text(m).c_str());
     out += line;
   }
   for (double v : r.unmatched) {
     std::snprintf(line, sizeof line, "unmatched: %.12g is within the tolerance of no eigenvalue\n", v);
     out += line;
   }
-  if (r.consistent) return out + "verdict: CONSISTENT (every multiplet complete, no ghosts, no strays)\n";
+  if (r.consistent()) return out + "verdict: CONSISTENT (every multiplet complete, no ghosts, no strays)\n";
   out += "verdict: INCONSISTENT:";
   if (r.missing) out += " " + std::to_string(r.missing) + " partner(s) missing;";
   if (r.extra) out += " " + std::to_string(r.extra) + " extra copies;";
@@ -39,11 +52,11 @@ nlohmann::ordered_json json_oracle(const OracleReport& r) {
   for (const OracleManifold& m : r.manifolds)
     list.push_back({{"energy", m.energy},
                     {"degeneracy", m.degeneracy},
-                    {"label", m.label},
+                    {"label", label_text(m.label)},
                     {"found", m.found},
                     {"max_deviation", m.max_deviation},
-                    {"verdict", m.verdict}});
-  return {{"consistent", r.consistent}, {"tolerance", r.tolerance}, {"max_deviation", r.max_deviation},
+                    {"verdict", match_text(m)}});
+  return {{"consistent", r.consistent()}, {"tolerance", r.tolerance}, {"max_deviation", r.max_deviation},
           {"missing", r.missing},       {"extra", r.extra},         {"cut", r.cut},
           {"unmatched", r.unmatched},   {"manifolds", list}};
 }
@@ -61,17 +74,18 @@ std::string text_corner_states(const SpectrumResult& s, const CornerReport& r) {
   out += "  #  energy        deg  label        weight  corner-localized\n";
   for (std::size_t k = 0; k < s.manifolds.size(); ++k) {
     std::snprintf(line, sizeof line, "%3zu  %-12.6f %4zu  %-12s %-6.3f  %s\n", k + 1, s.manifolds[k].energy,
-                  s.manifolds[k].degeneracy, s.manifolds[k].label.c_str(), r.weight[k], r.localized[k] ? "yes" : "");
+                  s.manifolds[k].degeneracy, label_text(s.manifolds[k].label).c_str(), r.weight[k], r.localized[k] ? "yes" : "");
     out += line;
   }
   for (std::size_t g = 0; g < r.groups.size(); ++g) {
     const CornerGroup& group = r.groups[g];
     out += "corner group " + std::to_string(g + 1) + ": manifolds " + std::to_string(group.manifolds.front() + 1) + "-" +
-           std::to_string(group.manifolds.back() + 1) + ", " + std::to_string(group.states) + " states, " + group.label +
+           std::to_string(group.manifolds.back() + 1) + ", " + std::to_string(group.states) + " states, " + label_text(group.label) +
            (group.matches_l >= 0 ? " (the l = " + std::to_string(group.matches_l) + " representation)" : "") + "\n";
   }
-  out += r.matches ? "verdict: MATCH (the lowest corner states are eight, carrying " + r.prediction.induced[0].label + ")\n"
-                   : "verdict: NO MATCH: " + r.note + "\n";
+  if (r.verdict == Verdict::Holds)
+    return out + "verdict: MATCH (the lowest corner states are eight, carrying " + r.prediction.induced[0].label + ")\n";
+  return out + (r.verdict == Verdict::Fails ? "verdict: NO MATCH: " : "verdict: UNDECIDED: ") + r.note + "\n";
   return out;
 }
 
@@ -83,13 +97,13 @@ nlohmann::ordered_json json_corner_states(const SpectrumResult& s, const CornerR
   for (std::size_t k = 0; k < s.manifolds.size(); ++k)
     list.push_back({{"energy", s.manifolds[k].energy},
                     {"degeneracy", s.manifolds[k].degeneracy},
-                    {"label", s.manifolds[k].label},
+                    {"label", label_text(s.manifolds[k].label)},
                     {"corner_weight", r.weight[k]},
                     {"corner_localized", static_cast<bool>(r.localized[k])}});
   for (const CornerGroup& g : r.groups) {
     std::vector<std::size_t> one_based;
     for (std::size_t k : g.manifolds) one_based.push_back(k + 1);
-    groups.push_back({{"manifolds", one_based}, {"states", g.states}, {"label", g.label}, {"matches_l", g.matches_l}});
+    groups.push_back({{"manifolds", one_based}, {"states", g.states}, {"label", label_text(g.label)}, {"matches_l", g.matches_l}});
   }
   for (const CornerInduced& ind : r.prediction.induced)
     induced.push_back({{"l", ind.l}, {"label", ind.label}, {"character", ind.character}, {"multiplicities", ind.multiplicity}});
@@ -100,7 +114,8 @@ nlohmann::ordered_json json_corner_states(const SpectrumResult& s, const CornerR
           {"radius", r.radius},
           {"even_share", r.even_share},
           {"groups", groups},
-          {"matches", r.matches},
+          {"matches", r.verdict == Verdict::Holds},
+          {"verdict", verdict_name(r.verdict)},
           {"note", r.note},
           {"manifolds", list}};
 }

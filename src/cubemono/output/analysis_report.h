@@ -8,6 +8,7 @@
 #include "cubemono/analysis/oracle.h"
 #include "cubemono/analysis/corner_states.h"
 #include "cubemono/analysis/butterfly.h"
+#include "cubemono/output/spectrum_report.h"
 
 namespace cubemono {
 

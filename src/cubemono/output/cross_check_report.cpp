@@ -6,15 +6,25 @@
 
 namespace cubemono {
 
+namespace {
+
+std::string agreement_text(Verdict v) {
+  return v == Verdict::Holds ? "" : v == Verdict::Fails ? "  DISAGREES" : "  UNDECIDED";
+}
+
+}  // namespace
+
 std::string text_cross_check(const SpectrumResult& s, const std::vector<CrossCheck>& checks, int bits) {
+  // The precision used, which is at least the one asked for (Boost sets it in decimal digits).
+  if (!checks.empty()) bits = checks.front().bits;
   std::string out = "high-precision cross-check (MPFR, " + std::to_string(bits) +
                     " bits; subspace inverse iteration, bound by Davis-Kahan):\n"
                     "  #  label        hp label     hp bound  residual  spread    energy (30 digits)\n";
   for (std::size_t i = 0; i < checks.size(); ++i) {
     const CrossCheck& c = checks[i];
     char line[512];
-    std::snprintf(line, sizeof line, "%3zu  %-12s %-12s %-9.1e %-9.1e %-9.1e %s%s%s\n", i + 1, s.manifolds[i].label.c_str(),
-                  c.label.c_str(), c.bound, c.residual, c.spread, c.energy.c_str(), c.agrees ? "" : "  DISAGREES",
+    std::snprintf(line, sizeof line, "%3zu  %-12s %-12s %-9.1e %-9.1e %-9.1e %s%s%s\n", i + 1, label_text(s.manifolds[i].label).c_str(),
+                  label_text(c.label).c_str(), c.bound, c.residual, c.spread, c.energy.c_str(), agreement_text(c.agreement).c_str(),
                   c.note.empty() ? "" : ("  (" + c.note + ")").c_str());
     out += line;
   }
@@ -22,9 +32,10 @@ std::string text_cross_check(const SpectrumResult& s, const std::vector<CrossChe
 }
 
 nlohmann::ordered_json json_cross_check(const std::vector<CrossCheck>& checks, int bits) {
+  if (!checks.empty()) bits = checks.front().bits;
   nlohmann::ordered_json list = nlohmann::ordered_json::array();
   for (const CrossCheck& c : checks)
-    list.push_back({{"label", c.label},
+    list.push_back({{"label", label_text(c.label)},
                     {"multiplicities", c.multiplicity},
                     {"bound", c.bound},
                     {"residual", c.residual},
@@ -32,7 +43,8 @@ nlohmann::ordered_json json_cross_check(const std::vector<CrossCheck>& checks, i
                     {"spread", c.spread},
                     {"integer_distance", c.integer_distance},
                     {"iterations", c.iterations},
-                    {"agrees", c.agrees},
+                    {"agrees", c.agreement == Verdict::Holds},
+                    {"agreement", verdict_name(c.agreement)},
                     {"note", c.note}});
   return {{"bits", bits}, {"manifolds", list}};
 }
@@ -48,7 +60,8 @@ std::string csv_with_cross_check(const SpectrumResult& s, const std::vector<Cros
     } else {
       const CrossCheck& c = checks.at(row - 1);
       char tail[160];
-      std::snprintf(tail, sizeof tail, ",%s,%.3g,%s,%.3g,%d\n", c.label.c_str(), c.bound, c.energy.c_str(), c.spread, c.agrees ? 1 : 0);
+      std::snprintf(tail, sizeof tail, ",%s,%.3g,%s,%.3g,%d\n", label_text(c.label).c_str(), c.bound, c.energy.c_str(), c.spread,
+                    c.agreement == Verdict::Holds ? 1 : 0);
       out += tail;
     }
   }

@@ -1,4 +1,5 @@
 #include "cubemono/output/latex.h"
+#include "cubemono/output/spectrum_report.h"
 
 #include "cubemono/output/checks_report.h"
 
@@ -122,7 +123,7 @@ std::string latex_spectrum_table(const std::vector<SpectrumResult>& columns) {
   std::vector<std::string> checks;
   for (const SpectrumResult& c : columns) {
     std::size_t labelled = 0;
-    for (const Manifold& m : c.manifolds) labelled += m.label != "unresolved" ? 1 : 0;
+    for (const Manifold& m : c.manifolds) labelled += m.label ? 1 : 0;
     checks.push_back("M = " + std::to_string(c.M) + ": solver converged, " + std::to_string(labelled) + " of " +
                      std::to_string(c.manifolds.size()) + " manifolds labelled within their trace bounds");
   }
@@ -149,7 +150,7 @@ std::string latex_spectrum_table(const std::vector<SpectrumResult>& columns) {
       }
       const Manifold& m = c.manifolds[r];
       std::snprintf(energy, sizeof energy, "%.3f", m.energy);
-      out << " & \\shortstack{" << energy << "\\\\$" << latex_label(m.label) << "\\,(" << m.degeneracy << ")$}";
+      out << " & \\shortstack{" << energy << "\\\\$" << latex_label(label_text(m.label)) << "\\,(" << m.degeneracy << ")$}";
     }
     out << " \\\\[3pt]\n";
   }

@@ -34,6 +34,8 @@ nlohmann::ordered_json finite_or_null(double x) { return std::isfinite(x) ? nloh
 
 }  // namespace
 
+std::string label_text(const std::optional<std::string>& label) { return label ? *label : "unresolved"; }
+
 std::string solver_status_name(SolverStatus s) {
   switch (s) {
     case SolverStatus::Converged: return "converged";
@@ -59,10 +61,10 @@ std::string text_spectrum(const SpectrumResult& s) {
     const Manifold& m = s.manifolds[i];
     char line[256];
     std::snprintf(line, sizeof line, "%3zu  %-12s  %3zu  %-11s  %-7s  %-8s  %s%s\n", i + 1, fixed(m.energy, 6).c_str(),
-                  m.degeneracy, m.label.c_str(), sci(m.label_error_bound).c_str(), sci(m.max_residual).c_str(),
+                  m.degeneracy, label_text(m.label).c_str(), sci(m.label_error_bound).c_str(), sci(m.max_residual).c_str(),
                   fixed(m.gap_above, 6).c_str(), m.near_degenerate ? "  near-degenerate" : "");
     out += line;
-    if (m.label == "unresolved") {
+    if (!m.label) {
       out += "     " + m.note + "; traces:";
       for (std::size_t c = 0; c < m.traces.size(); ++c)
         out += " " + s.class_names[c] + "=" + fixed(m.traces[c].real(), 6) + (m.traces[c].imag() < 0 ? "" : "+") +
@@ -91,7 +93,7 @@ nlohmann::ordered_json json_spectrum(const SpectrumResult& s) {
     offset += m.degeneracy;
     J entry = {{"energy", m.energy},
                {"degeneracy", m.degeneracy},
-               {"label", m.label},
+               {"label", label_text(m.label)},
                {"multiplicities", mult},
                {"traces", traces},
                {"label_error_bound", m.label_error_bound},
@@ -124,7 +126,7 @@ std::string csv_spectrum(const SpectrumResult& s) {
   for (std::size_t i = 0; i < s.manifolds.size(); ++i) {
     const Manifold& m = s.manifolds[i];
     char line[256];
-    std::snprintf(line, sizeof line, "%zu,%.12g,%zu,%s,%.3g,%.3g,%.12g,%d\n", i + 1, m.energy, m.degeneracy, m.label.c_str(),
+    std::snprintf(line, sizeof line, "%zu,%.12g,%zu,%s,%.3g,%.3g,%.12g,%d\n", i + 1, m.energy, m.degeneracy, label_text(m.label).c_str(),
                   m.label_error_bound, m.max_residual, m.gap_above, m.near_degenerate ? 1 : 0);
     out += line;
   }

@@ -1,6 +1,7 @@
 #pragma once
 /// \file spectrum_report.h
 /// Text, JSON and CSV renderings of a SpectrumResult (strings; the library never prints).
+#include <optional>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -15,5 +16,8 @@ std::string text_spectrum(const SpectrumResult& s);
 nlohmann::ordered_json json_spectrum(const SpectrumResult& s);
 std::string csv_spectrum(const SpectrumResult& s);
 std::string solver_status_name(SolverStatus s);
+/// A label as printed: the label, or "unresolved" where the library could not decide one.
+std::string label_text(const std::optional<std::string>& label);
+
 
 }  // namespace cubemono

@@ -1,12 +1,16 @@
 #include "cubemono/spectrum/cross_check.h"
 
-#include <mpfr.h>
+// Boost.Multiprecision's mpfr_float (Debian libboost-dev) with its Eigen traits for the small dense
+// matrices; the one raw MPFR call left is mpfr_asprintf, for the %Rg format of the energies.
+#include <boost/multiprecision/eigen.hpp>
+#include <boost/multiprecision/gmp.hpp>
+#include <boost/multiprecision/mpfr.hpp>
+#include <boost/math/constants/constants.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
-#include <cstdio>
 #include <stdexcept>
 
 #include <Eigen/SparseLU>
@@ -18,85 +22,84 @@ namespace cubemono {
 
 namespace {
 
-// An MPFR number of a fixed precision (all numbers of one computation share it).
-class Real {
+namespace mp = boost::multiprecision;
+using Real = mp::mpfr_float;
+using RealMatrix = Eigen::Matrix<Real, Eigen::Dynamic, Eigen::Dynamic>;
+
+// Boost's default precision is one process-wide value in Boost 1.74 (not per thread): it is set
+// once, before any number of the computation exists and before the worker threads start, and
+// restored afterwards. Every number of one computation then has the same precision, so no Boost
+// function changes the default on the fly (it does so only for arguments of another precision).
+class PrecisionScope {
  public:
-  explicit Real(mpfr_prec_t bits) {
-    mpfr_init2(v_, bits);
-    mpfr_set_zero(v_, 1);
+  explicit PrecisionScope(int bits) : digits_(Real::default_precision()) {
+    // Boost 1.74 sets precision in decimal digits: the fewest digits that give at least `bits` bits.
+    unsigned digits = 1;
+    while (static_cast<int>(mp::detail::digits10_2_2(digits)) < bits) ++digits;
+    Real::default_precision(digits);
   }
-  Real(const Real& o) {
-    mpfr_init2(v_, mpfr_get_prec(o.v_));
-    mpfr_set(v_, o.v_, MPFR_RNDN);
-  }
-  Real(Real&& o) noexcept {
-    mpfr_init2(v_, MPFR_PREC_MIN);
-    mpfr_swap(v_, o.v_);
-  }
-  Real& operator=(const Real& o) {
-    mpfr_set(v_, o.v_, MPFR_RNDN);
-    return *this;
-  }
-  Real& operator=(Real&& o) noexcept {
-    mpfr_swap(v_, o.v_);
-    return *this;
-  }
-  ~Real() { mpfr_clear(v_); }
-  mpfr_ptr p() { return v_; }
-  mpfr_srcptr p() const { return v_; }
-  double d() const { return mpfr_get_d(v_, MPFR_RNDN); }
+  ~PrecisionScope() { Real::default_precision(digits_); }
+  PrecisionScope(const PrecisionScope&) = delete;
+  PrecisionScope& operator=(const PrecisionScope&) = delete;
 
  private:
-  mpfr_t v_;
+  unsigned digits_;
 };
 
-constexpr mpfr_rnd_t kRound = MPFR_RNDN;
+// The precision a number of this computation actually has, in bits.
+int precision_bits() { return static_cast<int>(mpfr_get_prec(Real(0).backend().data())); }
 
-// Complex vectors and matrices as separate real and imaginary parts.
+Real to_real(const mpq_class& q) { return Real(mp::mpq_rational(q.get_mpq_t())); }
+
+// Complex numbers, vectors and the Hamiltonian hold real and imaginary parts as separate mpfr_float
+// arrays. Measured against Eigen matrices of mpc_complex (the other way Boost offers): those ran the
+// M = 4, N_d = 18 cross-check in 8.5 s against 3.9 s, because every complex product goes through
+// mpc_mul and a heap temporary, where `y += a * b` on mpfr_float is one mpfr_fma in place (Boost's
+// expression templates), which the loops below are written in.
+struct CNumber {
+  Real re, im;
+};
 struct CVec {
   std::vector<Real> re, im;
-  CVec(std::size_t n, mpfr_prec_t bits) : re(n, Real(bits)), im(n, Real(bits)) {}
+  explicit CVec(std::size_t n) : re(n), im(n) {}
   std::size_t size() const { return re.size(); }
 };
 
-// The Hamiltonian in compressed rows with MPFR entries from the exact phases.
+// The Hamiltonian in compressed rows with entries from the exact phases.
 struct HpMatrix {
   std::vector<int> offset, column;
   std::vector<Real> re, im;
 };
 
-// exp(i pi k / D) in MPFR, cached by k (a lattice has few distinct phases).
+// exp(i pi k / D), cached by k (a lattice has few distinct phases).
 class PhaseTable {
  public:
-  PhaseTable(long long D, mpfr_prec_t bits) : D_(D), bits_(bits), pi_(bits) { mpfr_const_pi(pi_.p(), kRound); }
-  const std::pair<Real, Real>& operator()(long long k) {
-    k %= 2 * D_;
-    if (k < 0) k += 2 * D_;
+  explicit PhaseTable(long long D) : D_(D), pi_(boost::math::constants::pi<Real>()) {}
+  const CNumber& operator()(long long k) {
+    k = reduce(k);
     auto it = cache_.find(k);
     if (it != cache_.end()) return it->second;
-    Real angle(bits_), c(bits_), s(bits_);
-    mpfr_mul_si(angle.p(), pi_.p(), static_cast<long>(k), kRound);
-    mpfr_div_si(angle.p(), angle.p(), static_cast<long>(D_), kRound);
-    mpfr_sin_cos(s.p(), c.p(), angle.p(), kRound);
-    return cache_.emplace(k, std::make_pair(std::move(c), std::move(s))).first->second;
+    const Real angle = pi_ * static_cast<long>(k) / static_cast<long>(D_);
+    return cache_.emplace(k, CNumber{cos(angle), sin(angle)}).first->second;
   }
   // A phase filled in before (the table is shared read-only by the threads after that).
-  const std::pair<Real, Real>& at(long long k) const {
-    k %= 2 * D_;
-    if (k < 0) k += 2 * D_;
-    auto it = cache_.find(k);
+  const CNumber& at(long long k) const {
+    auto it = cache_.find(reduce(k));
     if (it == cache_.end()) throw std::logic_error("cross-check: a phase was not tabulated");
     return it->second;
   }
 
  private:
+  long long reduce(long long k) const {
+    k %= 2 * D_;
+    return k < 0 ? k + 2 * D_ : k;
+  }
   long long D_;
-  mpfr_prec_t bits_;
   Real pi_;
-  std::map<long long, std::pair<Real, Real>> cache_;
+  std::map<long long, CNumber> cache_;
 };
 
-HpMatrix hp_hamiltonian(const GaugeField& f, HamiltonianKind kind, PhaseTable& phase, mpfr_prec_t bits) {
+HpMatrix hp_hamiltonian(const GaugeField& f, HamiltonianKind kind, PhaseTable& phase) {
   const CubeLattice& l = *f.lattice;
   const HamiltonianRule rule = hamiltonian_rule(l, kind);
   const long scale = rule.scale;
@@ -107,161 +110,147 @@ HpMatrix hp_hamiltonian(const GaugeField& f, HamiltonianKind kind, PhaseTable& p
   for (int i = 0; i < static_cast<int>(links.site_count()); ++i) {
     if (rule.diagonal) {
       h.column.push_back(i);
-      h.re.emplace_back(bits);
-      h.im.emplace_back(bits);
-      mpfr_set_si(h.re.back().p(), scale * static_cast<long>(links.neighbours(i).size()), kRound);
+      h.re.emplace_back(scale * static_cast<long>(links.neighbours(i).size()));
+      h.im.emplace_back(0);
     }
     for (const auto& [j, signed_link] : links.neighbours(i)) {
       // H_ij = -scale exp(-i pi theta_ij / D), theta read along i -> j.
-      const auto& [c, s] = phase(-theta_along(f, signed_link));
+      const CNumber& z = phase(-theta_along(f, signed_link));
       h.column.push_back(j);
-      h.re.emplace_back(bits);
-      h.im.emplace_back(bits);
-      mpfr_mul_si(h.re.back().p(), c.p(), -scale, kRound);
-      mpfr_mul_si(h.im.back().p(), s.p(), -scale, kRound);
+      h.re.emplace_back(z.re * -scale);
+      h.im.emplace_back(z.im * -scale);
     }
     h.offset.push_back(static_cast<int>(h.column.size()));
   }
   return h;
 }
 
-// y = (H - sigma) x.
-void multiply(const HpMatrix& h, const Real& sigma, const CVec& x, CVec& y, Real& t) {
+// y = (H + shift) x (shift = -sigma for H - sigma). Every update is `a += b * c` on mpfr_float,
+// which Boost's expression templates turn into one mpfr_fma in place.
+void multiply(const HpMatrix& h, const Real& shift, const CVec& x, CVec& y) {
   for (std::size_t i = 0; i + 1 < h.offset.size(); ++i) {
-    mpfr_mul(y.re[i].p(), sigma.p(), x.re[i].p(), kRound);
-    mpfr_neg(y.re[i].p(), y.re[i].p(), kRound);
-    mpfr_mul(y.im[i].p(), sigma.p(), x.im[i].p(), kRound);
-    mpfr_neg(y.im[i].p(), y.im[i].p(), kRound);
+    Real& yr = y.re[i];
+    Real& yi = y.im[i];
+    yr = shift * x.re[i];
+    yi = shift * x.im[i];
     for (int e = h.offset[i]; e < h.offset[i + 1]; ++e) {
-      const int j = h.column[e];
+      const auto j = static_cast<std::size_t>(h.column[e]);
       // (a + ib)(c + id) = (ac - bd) + i(ad + bc)
-      mpfr_fma(y.re[i].p(), h.re[e].p(), x.re[j].p(), y.re[i].p(), kRound);
-      mpfr_mul(t.p(), h.im[e].p(), x.im[j].p(), kRound);
-      mpfr_sub(y.re[i].p(), y.re[i].p(), t.p(), kRound);
-      mpfr_fma(y.im[i].p(), h.re[e].p(), x.im[j].p(), y.im[i].p(), kRound);
-      mpfr_fma(y.im[i].p(), h.im[e].p(), x.re[j].p(), y.im[i].p(), kRound);
+      yr += h.re[e] * x.re[j];
+      yr -= h.im[e] * x.im[j];
+      yi += h.re[e] * x.im[j];
+      yi += h.im[e] * x.re[j];
     }
   }
 }
 
 // <a, b> = sum conj(a_i) b_i.
-void inner(const CVec& a, const CVec& b, Real& re, Real& im, Real& t) {
-  mpfr_set_zero(re.p(), 1);
-  mpfr_set_zero(im.p(), 1);
+CNumber inner(const CVec& a, const CVec& b) {
+  CNumber z{0, 0};
   for (std::size_t i = 0; i < a.size(); ++i) {
-    mpfr_fma(re.p(), a.re[i].p(), b.re[i].p(), re.p(), kRound);
-    mpfr_fma(re.p(), a.im[i].p(), b.im[i].p(), re.p(), kRound);
-    mpfr_fma(im.p(), a.re[i].p(), b.im[i].p(), im.p(), kRound);
-    mpfr_mul(t.p(), a.im[i].p(), b.re[i].p(), kRound);
-    mpfr_sub(im.p(), im.p(), t.p(), kRound);
+    z.re += a.re[i] * b.re[i];
+    z.re += a.im[i] * b.im[i];
+    z.im += a.re[i] * b.im[i];
+    z.im -= a.im[i] * b.re[i];
   }
+  return z;
 }
 
-void norm(const CVec& a, Real& out) {
-  mpfr_set_zero(out.p(), 1);
+Real norm(const CVec& a) {
+  Real s = 0;
   for (std::size_t i = 0; i < a.size(); ++i) {
-    mpfr_fma(out.p(), a.re[i].p(), a.re[i].p(), out.p(), kRound);
-    mpfr_fma(out.p(), a.im[i].p(), a.im[i].p(), out.p(), kRound);
+    s += a.re[i] * a.re[i];
+    s += a.im[i] * a.im[i];
   }
-  mpfr_sqrt(out.p(), out.p(), kRound);
+  return sqrt(s);
 }
 
-// b -= (cr + i ci) a.
-void subtract_multiple(CVec& b, const CVec& a, const Real& cr, const Real& ci, Real& t) {
+// b -= c a.
+void subtract_multiple(CVec& b, const CVec& a, const CNumber& c) {
   for (std::size_t i = 0; i < a.size(); ++i) {
-    mpfr_mul(t.p(), cr.p(), a.re[i].p(), kRound);
-    mpfr_sub(b.re[i].p(), b.re[i].p(), t.p(), kRound);
-    mpfr_mul(t.p(), ci.p(), a.im[i].p(), kRound);
-    mpfr_add(b.re[i].p(), b.re[i].p(), t.p(), kRound);
-    mpfr_mul(t.p(), cr.p(), a.im[i].p(), kRound);
-    mpfr_sub(b.im[i].p(), b.im[i].p(), t.p(), kRound);
-    mpfr_mul(t.p(), ci.p(), a.re[i].p(), kRound);
-    mpfr_sub(b.im[i].p(), b.im[i].p(), t.p(), kRound);
+    b.re[i] -= c.re * a.re[i];
+    b.re[i] += c.im * a.im[i];
+    b.im[i] -= c.re * a.im[i];
+    b.im[i] -= c.im * a.re[i];
   }
 }
 
 // Modified Gram-Schmidt, twice. False if a column vanishes.
-bool orthonormalize(std::vector<CVec>& x, mpfr_prec_t bits) {
-  Real cr(bits), ci(bits), t(bits), nrm(bits);
+bool orthonormalize(std::vector<CVec>& x) {
   for (std::size_t j = 0; j < x.size(); ++j) {
     for (int pass = 0; pass < 2; ++pass)
-      for (std::size_t i = 0; i < j; ++i) {
-        inner(x[i], x[j], cr, ci, t);
-        subtract_multiple(x[j], x[i], cr, ci, t);
-      }
-    norm(x[j], nrm);
-    if (mpfr_zero_p(nrm.p())) return false;
+      for (std::size_t i = 0; i < j; ++i) subtract_multiple(x[j], x[i], inner(x[i], x[j]));
+    const Real nrm = norm(x[j]);
+    if (nrm == 0) return false;
     for (std::size_t i = 0; i < x[j].size(); ++i) {
-      mpfr_div(x[j].re[i].p(), x[j].re[i].p(), nrm.p(), kRound);
-      mpfr_div(x[j].im[i].p(), x[j].im[i].p(), nrm.p(), kRound);
+      x[j].re[i] /= nrm;
+      x[j].im[i] /= nrm;
     }
   }
   return true;
 }
 
 // Solves (H - sigma) x = b to relative residual 2^-target_bits: the double LU gives a correction
-// from the residual, which is formed in MPFR. False if the residual stops falling.
-bool solve(const HpMatrix& h, const Real& sigma, const Eigen::SparseLU<SparseComplex>& lu, const CVec& b, CVec& x,
-           int target_bits, mpfr_prec_t bits) {
+// from the residual, which is formed in high precision. False if the residual stops falling.
+bool solve(const HpMatrix& h, const Real& minus_sigma, const Eigen::SparseLU<SparseComplex>& lu, const CVec& b,
+           CVec& x, int target_bits, int bits) {
   const std::size_t n = b.size();
-  CVec r = b, ax(n, bits);
-  for (std::size_t i = 0; i < n; ++i) {
-    mpfr_set_zero(x.re[i].p(), 1);
-    mpfr_set_zero(x.im[i].p(), 1);
-  }
-  Real bn(bits), rn(bits), t(bits);
-  norm(b, bn);
-  if (mpfr_zero_p(bn.p())) return true;
+  CVec r = b, ax(n);
+  for (std::size_t i = 0; i < n; ++i) x.re[i] = x.im[i] = 0;
+  const Real bn = norm(b);
+  if (bn == 0) return true;
   double previous = std::numeric_limits<double>::infinity();
-  Eigen::VectorXcd rd(n);
+  Eigen::VectorXcd rd(static_cast<Eigen::Index>(n));
+  Real t;  // reused, so that the loops allocate nothing
   for (int step = 0; step < 200; ++step) {
-    norm(r, rn);
-    mpfr_div(t.p(), rn.p(), bn.p(), kRound);
-    const double relative = t.d();
+    const Real rn = norm(r);
+    const double relative = static_cast<double>(Real(rn / bn));
     if (relative == 0 || std::log2(relative) <= -target_bits) return true;
     // No longer contracting: the rounding floor of the residual (about kappa 2^-bits) is reached.
-    if (relative > 0.5 * previous) return std::log2(relative) <= 48 - static_cast<int>(bits);
+    if (relative > 0.5 * previous) return std::log2(relative) <= 48 - bits;
     previous = relative;
     // Scale the residual to unit norm before rounding it to double, so that nothing underflows.
     for (std::size_t i = 0; i < n; ++i) {
-      mpfr_div(t.p(), r.re[i].p(), rn.p(), kRound);
-      const double re = t.d();
-      mpfr_div(t.p(), r.im[i].p(), rn.p(), kRound);
-      rd[static_cast<Eigen::Index>(i)] = {re, t.d()};
+      t = r.re[i] / rn;
+      const double re = static_cast<double>(t);
+      t = r.im[i] / rn;
+      rd[static_cast<Eigen::Index>(i)] = {re, static_cast<double>(t)};
     }
     const Eigen::VectorXcd y = lu.solve(rd);
     for (std::size_t i = 0; i < n; ++i) {
-      mpfr_set_d(t.p(), y[static_cast<Eigen::Index>(i)].real(), kRound);
-      mpfr_fma(x.re[i].p(), t.p(), rn.p(), x.re[i].p(), kRound);
-      mpfr_set_d(t.p(), y[static_cast<Eigen::Index>(i)].imag(), kRound);
-      mpfr_fma(x.im[i].p(), t.p(), rn.p(), x.im[i].p(), kRound);
+      t = y[static_cast<Eigen::Index>(i)].real();
+      x.re[i] += t * rn;
+      t = y[static_cast<Eigen::Index>(i)].imag();
+      x.im[i] += t * rn;
     }
-    multiply(h, sigma, x, ax, t);
+    multiply(h, minus_sigma, x, ax);
     for (std::size_t i = 0; i < n; ++i) {
-      mpfr_sub(r.re[i].p(), b.re[i].p(), ax.re[i].p(), kRound);
-      mpfr_sub(r.im[i].p(), b.im[i].p(), ax.im[i].p(), kRound);
+      r.re[i] = b.re[i] - ax.re[i];
+      r.im[i] = b.im[i] - ax.im[i];
     }
   }
   return false;
 }
 
-// What all manifolds of one Hamiltonian share, built once: H in MPFR and in double, its norm bound,
-// and every phase that H and the class operators use.
+// What all manifolds of one Hamiltonian share, built once: H in high precision and in double, its
+// norm bound, and every phase that H and the class operators use.
 struct HpProblem {
-  mpfr_prec_t bits;
+  PrecisionScope precision;
+  int bits;
   PhaseTable phase;
   HpMatrix h;
   SparseComplex hd;
   double hnorm;
   std::vector<int> class_operators;  // indices into ops, per class of the group of M
   HpProblem(const GaugeField& f, HamiltonianKind kind, const CrossCheckOptions& options)
-      : bits(checked_bits(options)), phase(f.D, bits), h(hp_hamiltonian(f, kind, phase, bits)), hd(build_hamiltonian(f, kind)),
-        hnorm(std::max(gershgorin_norm(hd), 1.0)), class_operators(class_operator_indices(group_for_monopole(f.M.get_num().get_si()))) {}
+      : precision(checked_bits(options)), bits(precision_bits()), phase(f.D), h(hp_hamiltonian(f, kind, phase)),
+        hd(build_hamiltonian(f, kind)), hnorm(std::max(gershgorin_norm(hd), 1.0)),
+        class_operators(class_operator_indices(group_for_monopole(f.M.get_num().get_si()))) {}
   void tabulate_class_phases(const std::vector<GaugeRotation>& ops) {
     for (int e : class_operators)
       for (long long k : ops.at(e).phase) phase(k);
   }
-  static mpfr_prec_t checked_bits(const CrossCheckOptions& options) {
+  static int checked_bits(const CrossCheckOptions& options) {
     if (options.bits < 64 || options.bits > 4096)
       throw std::invalid_argument("cross-check: precision " + std::to_string(options.bits) + " bits is outside 64..4096");
     return options.bits;
@@ -270,182 +259,165 @@ struct HpProblem {
 
 std::string significant(const Real& x, int digits) {
   char* text = nullptr;
-  mpfr_asprintf(&text, "%.*Rg", digits, x.p());
+  mpfr_asprintf(&text, "%.*Rg", digits, x.backend().data());
   std::string out = text ? text : "";
   mpfr_free_str(text);
   return out;
 }
 
-}  // namespace
-
-namespace {
+CrossCheck unresolved(std::string note) {
+  CrossCheck out;
+  out.bits = precision_bits();
+  out.note = std::move(note);
+  return out;
+}
 
 CrossCheck refine_and_label(const HpProblem& p, const GaugeField& f, const std::vector<GaugeRotation>& ops,
                             const Eigen::MatrixXcd& w, double energy, double gap, double neighbour_error,
-                            const std::string& double_label, const CrossCheckOptions& options) {
-  const mpfr_prec_t bits = p.bits;
-  const std::size_t n = f.lattice->sites.size(), d = static_cast<std::size_t>(w.cols());
-  if (static_cast<std::size_t>(w.rows()) != n || d == 0)
-    throw std::invalid_argument("cross-check: the manifold basis does not match the lattice");
+                            const std::optional<std::string>& double_label, const CrossCheckOptions& options) {
+  const Eigen::Index n = static_cast<Eigen::Index>(f.lattice->sites.size()), d = w.cols();
+  if (w.rows() != n || d == 0) throw std::invalid_argument("cross-check: the manifold basis does not match the lattice");
   CrossCheck out;
-  const PhaseTable& phase = p.phase;
-  const HpMatrix& h = p.h;
-  const SparseComplex& hd = p.hd;
+  out.bits = p.bits;
   const double hnorm = p.hnorm;
 
   // The shift: just below the manifold, so that its part of the spectrum dominates by gap/delta.
   if (!std::isfinite(gap)) gap = hnorm;  // a manifold that is the whole spectrum
   const double delta = std::max(1e-3 * gap, 1e-9 * hnorm);
-  Real sigma(bits), zero(bits), t(bits);
-  mpfr_set_d(sigma.p(), energy - delta, kRound);
-  SparseComplex shifted = hd;
+  const Real minus_sigma(delta - energy);
+  SparseComplex shifted = p.hd;
   for (Eigen::Index i = 0; i < shifted.rows(); ++i) shifted.coeffRef(i, i) -= energy - delta;
   shifted.makeCompressed();
   Eigen::SparseLU<SparseComplex> lu;
   lu.compute(shifted);
-  if (lu.info() != Eigen::Success) {
-    out.label = "unresolved";
-    out.note = "the LU factorization of H - sigma failed";
-    return out;
-  }
+  if (lu.info() != Eigen::Success) return unresolved("the LU factorization of H - sigma failed");
 
-  std::vector<CVec> x(d, CVec(n, bits));
-  for (std::size_t c = 0; c < d; ++c)
-    for (std::size_t i = 0; i < n; ++i) {
-      mpfr_set_d(x[c].re[i].p(), w(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(c)).real(), kRound);
-      mpfr_set_d(x[c].im[i].p(), w(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(c)).imag(), kRound);
+  const std::size_t un = static_cast<std::size_t>(n), ud = static_cast<std::size_t>(d);
+  std::vector<CVec> x(ud, CVec(un));
+  for (std::size_t c = 0; c < ud; ++c)
+    for (std::size_t i = 0; i < un; ++i) {
+      const std::complex<double> z = w(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(c));
+      x[c].re[i] = z.real();
+      x[c].im[i] = z.imag();
     }
   // Targets a little above the rounding floor of 2^-bits (sums of N terms, condition numbers).
-  const int target_bits = static_cast<int>(bits) - 32;
-  std::vector<CVec> hx(d, CVec(n, bits));
-  std::vector<std::vector<std::pair<Real, Real>>> g(d, std::vector<std::pair<Real, Real>>(d, {Real(bits), Real(bits)}));
-  Real res(bits), mean(bits), spread(bits), a(bits), b(bits);
+  const int target_bits = p.bits - 32;
+  std::vector<CVec> hx(ud, CVec(un));
+  RealMatrix g_re(d, d), g_im(d, d);  // G = X^* H X
+  Real res;
+  const Real zero = 0;
   auto rayleigh_ritz = [&] {
-    // HX, G = X^* H X and ||HX - XG||_F.
-    for (std::size_t c = 0; c < d; ++c) multiply(h, zero, x[c], hx[c], t);
-    for (std::size_t r = 0; r < d; ++r)
-      for (std::size_t c = 0; c < d; ++c) inner(x[r], hx[c], g[r][c].first, g[r][c].second, t);
-    mpfr_set_zero(res.p(), 1);
-    for (std::size_t c = 0; c < d; ++c) {
+    // HX, G and ||HX - XG||_F.
+    for (std::size_t c = 0; c < ud; ++c) multiply(p.h, zero, x[c], hx[c]);
+    for (std::size_t r = 0; r < ud; ++r)
+      for (std::size_t c = 0; c < ud; ++c) {
+        const CNumber z = inner(x[r], hx[c]);
+        g_re(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) = z.re;
+        g_im(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) = z.im;
+      }
+    Real sum = 0;
+    for (std::size_t c = 0; c < ud; ++c) {
       CVec rc = hx[c];
-      for (std::size_t r = 0; r < d; ++r) subtract_multiple(rc, x[r], g[r][c].first, g[r][c].second, t);
-      norm(rc, a);
-      mpfr_fma(res.p(), a.p(), a.p(), res.p(), kRound);
+      for (std::size_t r = 0; r < ud; ++r)
+        subtract_multiple(rc, x[r], {g_re(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)),
+                                     g_im(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c))});
+      const Real a = norm(rc);
+      sum += a * a;
     }
-    mpfr_sqrt(res.p(), res.p(), kRound);
+    res = sqrt(sum);
   };
-  if (!orthonormalize(x, bits)) {
-    out.label = "unresolved";
-    out.note = "the double-precision basis is not of full rank";
-    return out;
-  }
+  if (!orthonormalize(x)) return unresolved("the double-precision basis is not of full rank");
   rayleigh_ritz();
-  double previous = res.d();
+  double previous = static_cast<double>(res);
   for (int it = 1; it <= options.max_iterations; ++it) {
-    if (res.d() == 0 || std::log2(res.d() / hnorm) <= -target_bits) break;
-    std::vector<CVec> y(d, CVec(n, bits));
+    const double r = static_cast<double>(res);
+    if (r == 0 || std::log2(r / hnorm) <= -target_bits) break;
+    std::vector<CVec> y(ud, CVec(un));
     bool solved = true;
-    for (std::size_t c = 0; c < d && solved; ++c) solved = solve(h, sigma, lu, x[c], y[c], target_bits, bits);
+    for (std::size_t c = 0; c < ud && solved; ++c) solved = solve(p.h, minus_sigma, lu, x[c], y[c], target_bits, p.bits);
     if (!solved) {
       out.note = "the mixed-precision solve stopped contracting (H - sigma too ill-conditioned)";
       break;
     }
     x = std::move(y);
-    if (!orthonormalize(x, bits)) {
+    if (!orthonormalize(x)) {
       out.note = "the iterated basis lost rank";
       break;
     }
     rayleigh_ritz();
     out.iterations = it;
-    if (res.d() > 0.9 * previous) {
+    if (static_cast<double>(res) > 0.9 * previous) {
       out.note = "the residual stopped falling";
       break;
     }
-    previous = res.d();
+    previous = static_cast<double>(res);
   }
-  out.residual = res.d();
+  out.residual = static_cast<double>(res);
 
   // Mean and spread of the Ritz values: eigenvalues of G lie within ||G - mean I||_F of the mean.
-  mpfr_set_zero(mean.p(), 1);
-  for (std::size_t c = 0; c < d; ++c) mpfr_add(mean.p(), mean.p(), g[c][c].first.p(), kRound);
-  mpfr_div_ui(mean.p(), mean.p(), static_cast<unsigned long>(d), kRound);
-  mpfr_set_zero(spread.p(), 1);
-  for (std::size_t r = 0; r < d; ++r)
-    for (std::size_t c = 0; c < d; ++c) {
-      mpfr_set(a.p(), g[r][c].first.p(), kRound);
-      if (r == c) mpfr_sub(a.p(), a.p(), mean.p(), kRound);
-      mpfr_fma(spread.p(), a.p(), a.p(), spread.p(), kRound);
-      mpfr_fma(spread.p(), g[r][c].second.p(), g[r][c].second.p(), spread.p(), kRound);
-    }
-  mpfr_sqrt(spread.p(), spread.p(), kRound);
+  const Real mean = Real(g_re.trace()) / static_cast<long>(d);
+  const RealMatrix centred = g_re - RealMatrix::Identity(d, d) * mean;
+  const Real spread = sqrt(Real(centred.squaredNorm() + g_im.squaredNorm()));
   out.energy = significant(mean, 30);
-  out.spread = spread.d();
+  out.spread = static_cast<double>(spread);
 
-  // Characters of one operator per class, in MPFR.
+  // Characters of one operator per class: tr(X^* U X) with (U x)_{R(i)} = exp(i pi chi(R(i))) x_i.
   const long M = f.M.get_num().get_si();
-  const CubeGroup& grp = group_for_monopole(M);
-  const CharacterTable& table = cached_character_table(grp);
-  std::vector<std::pair<Real, Real>> traces;
+  const CharacterTable& table = cached_character_table(group_for_monopole(M));
+  std::vector<CNumber> traces;
+  Real a, b;
   for (int e : p.class_operators) {
     const GaugeRotation& u = ops.at(e);
-    Real tr(bits), ti(bits);
-    for (std::size_t c = 0; c < d; ++c)
-      for (std::size_t i = 0; i < n; ++i) {
+    CNumber tr{0, 0};
+    for (std::size_t c = 0; c < ud; ++c)
+      for (std::size_t i = 0; i < un; ++i) {
         // conj(x_{R(i)}) exp(i pi chi(R(i))) x_i
-        const int r = u.image[i];
-        const auto& [pc, ps] = phase.at(u.phase[r]);
-        mpfr_mul(a.p(), pc.p(), x[c].re[i].p(), kRound);  // (pc + i ps)(xr + i xi)
-        mpfr_mul(t.p(), ps.p(), x[c].im[i].p(), kRound);
-        mpfr_sub(a.p(), a.p(), t.p(), kRound);
-        mpfr_mul(b.p(), pc.p(), x[c].im[i].p(), kRound);
-        mpfr_fma(b.p(), ps.p(), x[c].re[i].p(), b.p(), kRound);
+        const auto r = static_cast<std::size_t>(u.image[i]);
+        const CNumber& z = p.phase.at(u.phase[r]);
+        a = z.re * x[c].re[i];  // (zr + i zi)(xr + i xi)
+        a -= z.im * x[c].im[i];
+        b = z.re * x[c].im[i];
+        b += z.im * x[c].re[i];
         // conj(yr + i yi)(a + i b) = (yr a + yi b) + i (yr b - yi a)
-        mpfr_fma(tr.p(), x[c].re[r].p(), a.p(), tr.p(), kRound);
-        mpfr_fma(tr.p(), x[c].im[r].p(), b.p(), tr.p(), kRound);
-        mpfr_fma(ti.p(), x[c].re[r].p(), b.p(), ti.p(), kRound);
-        mpfr_mul(t.p(), x[c].im[r].p(), a.p(), kRound);
-        mpfr_sub(ti.p(), ti.p(), t.p(), kRound);
+        tr.re += x[c].re[r] * a;
+        tr.re += x[c].im[r] * b;
+        tr.im += x[c].re[r] * b;
+        tr.im -= x[c].im[r] * a;
       }
-    traces.push_back({std::move(tr), std::move(ti)});
+    traces.push_back(std::move(tr));
   }
 
   // The bound (see the header).
-  const double separation = gap - neighbour_error - out.spread - std::abs(mean.d() - energy);
+  const double separation = gap - neighbour_error - out.spread - std::abs(static_cast<double>(mean) - energy);
   const double dd = static_cast<double>(d);
-  const double rounding = dd * static_cast<double>(n) * std::ldexp(1.0, 40 - static_cast<int>(bits));
+  const double rounding = dd * static_cast<double>(n) * std::ldexp(1.0, 40 - p.bits);
   out.bound = separation > 0 ? 2.0 * dd * out.residual / separation + rounding : std::numeric_limits<double>::infinity();
   std::vector<long> nearest;
   std::vector<double> distance;
-  Real sum_re(bits), sum_im(bits), chi(bits), sqrt2(bits), rounded(bits);
-  mpfr_sqrt_ui(sqrt2.p(), 2, kRound);
-  for (std::size_t irrep = 0; irrep < table.irr.size(); ++irrep) {
-    mpfr_set_zero(sum_re.p(), 1);
-    mpfr_set_zero(sum_im.p(), 1);
+  const Real sqrt2 = sqrt(Real(2));
+  for (const auto& row : table.irr) {
+    CNumber sum{0, 0};
     for (std::size_t c = 0; c < traces.size(); ++c) {
       // chi = (a + b sqrt2) |C|, exact rationals rounded once to this precision.
-      mpfr_set_q(chi.p(), table.irr[irrep][c].sqrt2_part().get_mpq_t(), kRound);
-      mpfr_mul(chi.p(), chi.p(), sqrt2.p(), kRound);
-      mpfr_set_q(t.p(), table.irr[irrep][c].rational_part().get_mpq_t(), kRound);
-      mpfr_add(chi.p(), chi.p(), t.p(), kRound);
-      mpfr_mul_si(chi.p(), chi.p(), table.class_sizes[c], kRound);
-      mpfr_fma(sum_re.p(), chi.p(), traces[c].first.p(), sum_re.p(), kRound);
-      mpfr_fma(sum_im.p(), chi.p(), traces[c].second.p(), sum_im.p(), kRound);
+      const Real chi = (to_real(row[c].rational_part()) + to_real(row[c].sqrt2_part()) * sqrt2) * table.class_sizes[c];
+      sum.re += chi * traces[c].re;
+      sum.im += chi * traces[c].im;
     }
-    mpfr_div_si(sum_re.p(), sum_re.p(), table.order, kRound);
-    mpfr_div_si(sum_im.p(), sum_im.p(), table.order, kRound);
-    mpfr_round(rounded.p(), sum_re.p());
-    nearest.push_back(mpfr_get_si(rounded.p(), kRound));
-    mpfr_sub(a.p(), sum_re.p(), rounded.p(), kRound);
-    mpfr_hypot(a.p(), a.p(), sum_im.p(), kRound);
-    distance.push_back(a.d());
-    out.integer_distance = std::max(out.integer_distance, a.d());
+    sum.re /= table.order;
+    sum.im /= table.order;
+    const Real rounded = round(sum.re);
+    nearest.push_back(rounded.convert_to<long>());
+    const double dist = static_cast<double>(Real(hypot(Real(sum.re - rounded), sum.im)));
+    distance.push_back(dist);
+    out.integer_distance = std::max(out.integer_distance, dist);
   }
   // The rounding of these sums is inside the allowance already.
-  LabelDecision decision = decide_label(M, nearest, distance, out.bound, 0.0, d);
+  LabelDecision decision = decide_label(M, nearest, distance, out.bound, 0.0, static_cast<std::size_t>(d));
   out.label = decision.label;
   out.multiplicity = decision.multiplicity;
   if (!decision.note.empty()) out.note = out.note.empty() ? decision.note : out.note + "; " + decision.note;
-  out.agrees = out.label == double_label;
+  out.agreement = !out.label || !double_label ? Verdict::Inconclusive
+                  : *out.label == *double_label ? Verdict::Holds : Verdict::Fails;
   return out;
 }
 
@@ -453,7 +425,7 @@ CrossCheck refine_and_label(const HpProblem& p, const GaugeField& f, const std::
 
 CrossCheck cross_check_manifold(const GaugeField& f, const std::vector<GaugeRotation>& ops, HamiltonianKind kind,
                                 const Eigen::MatrixXcd& w, double energy, double gap, double neighbour_error,
-                                const std::string& double_label, const CrossCheckOptions& options) {
+                                const std::optional<std::string>& double_label, const CrossCheckOptions& options) {
   HpProblem p(f, kind, options);
   p.tabulate_class_phases(ops);
   return refine_and_label(p, f, ops, w, energy, gap, neighbour_error, double_label, options);

@@ -1,5 +1,5 @@
 #pragma once
-/// \file projection.h
+/// \file cross_check.h
 /// The high-precision cross-check of the double-precision irrep labels (MPFR): each manifold's
 /// eigenspace is refined in multiple precision and its characters are projected there, with an
 /// error bound that says how sure the label is.
@@ -24,24 +24,28 @@
 /// confirmed to that precision. A spread well above it reveals a splitting that double precision
 /// merged into one manifold.
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "cubemono/core/verdict.h"
 #include "cubemono/spectrum/spectrum.h"
 
 namespace cubemono {
 
 struct CrossCheck {
-  std::string label;                  // the high-precision label, or "unresolved"
-  std::vector<long> multiplicity;     // per irrep (empty if unresolved)
+  std::optional<std::string> label;   // the high-precision label; empty if undecided
+  std::vector<long> multiplicity;     // per irrep (empty if undecided)
   double bound = 0;                   // on every character and n_Gamma
   double residual = 0;                // ||H X - X G||_F reached
   std::string energy;                 // mean eigenvalue, 30 significant digits
   double spread = 0;                  // bound on |eigenvalue - mean| inside the manifold
   double integer_distance = 0;        // largest |n_Gamma - nearest integer|
   int iterations = 0;                 // subspace iterations
-  bool agrees = false;                // the same label as the double-precision one
-  std::string note;                   // why unresolved or why the refinement stopped
+  int bits = 0;                       // the precision used: at least CrossCheckOptions::bits
+  Verdict agreement = Verdict::Inconclusive;  // against the double-precision label: Holds if the same,
+                                             // Fails if another, Inconclusive if either is undecided
+  std::string note;                   // why undecided or why the refinement stopped
 };
 
 struct CrossCheckOptions {
@@ -64,6 +68,6 @@ std::vector<CrossCheck> cross_check_labels(const SpectrumResult& s, const GaugeF
 /// eigenvalue; neighbour_error: how far the neighbours' computed eigenvalues may be off.
 CrossCheck cross_check_manifold(const GaugeField& f, const std::vector<GaugeRotation>& ops, HamiltonianKind kind,
                                 const Eigen::MatrixXcd& w, double energy, double gap, double neighbour_error,
-                                const std::string& double_label, const CrossCheckOptions& options = {});
+                                const std::optional<std::string>& double_label, const CrossCheckOptions& options = {});
 
 }  // namespace cubemono

@@ -98,7 +98,6 @@ LabelDecision decide_label(long M, const std::vector<long>& nearest, const std::
     out.note = "multiplicities do not add up to the degeneracy";
   }
   if (!resolved) {
-    out.label = "unresolved";
     if (out.note.empty()) {
       char text[96];
       std::snprintf(text, sizeof text, "traces do not decompose into non-negative integers within the bound %.3g", bound);

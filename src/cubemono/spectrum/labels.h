@@ -12,13 +12,14 @@
 /// sin(Theta) <= ||H W - W Lambda||_F / gap (Davis-Kahan), and |n_Gamma error| <= that bound
 /// (Cauchy-Schwarz: (1/|G|) sum |chi_Gamma| <= 1). A manifold is labelled only if every n_Gamma
 /// is within the bound of a non-negative integer, the dimensions add up and the irreps have the
-/// parity of M; otherwise it is "unresolved", with its traces. Accepting means: each computed
+/// parity of M; otherwise it has no label (an empty optional), only its traces and a note. Accepting means: each computed
 /// n_Gamma lies within the bound of an integer, and the bound is below 1/2, so that integer is the
 /// exact multiplicity.
 /// Near-degenerate neighbours (gap < 1e-3 max(1, |E|), e.g. M = 4 at N_d = 18: T2 at 4.175 and E
 /// at 4.176) are still separate manifolds when the gap exceeds the cluster tolerance: each gets
 /// its own label, certified by its bound, and is flagged near_degenerate with the gap.
 #include <complex>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -33,7 +34,7 @@ struct Manifold {
   double energy = 0;                              // mean eigenvalue
   double spread = 0;                              // max - min eigenvalue inside the manifold
   std::size_t degeneracy = 0;                     // number of states
-  std::string label;                              // "T1", "E+T2", "2H" or "unresolved"
+  std::optional<std::string> label;               // "T1", "E+T2", "2H"; empty if undecided
   std::vector<long> multiplicity;                 // per irrep of the table (empty if unresolved)
   std::vector<std::complex<double>> traces;       // per class of the table
   double label_error_bound = 0;                   // bound on the trace and multiplicity errors
@@ -56,9 +57,9 @@ std::vector<ClassAction> class_actions(const GaugeField& f, const std::vector<Ga
 /// irrep of the group of M the integer nearest the computed n_Gamma and the distance to it, the
 /// label is accepted only if the bound is below 1/2, every distance is within bound + slack (slack:
 /// the rounding of the sum itself), no integer is negative, the irreps have the parity of M and
-/// their dimensions add up to `degeneracy`; otherwise it is "unresolved" with a note saying why.
+/// their dimensions add up to `degeneracy`; otherwise there is no label, and a note says why.
 struct LabelDecision {
-  std::string label;               // "T1", "E+T2", ... or "unresolved"
+  std::optional<std::string> label;  // "T1", "E+T2", ...; empty if undecided
   std::vector<long> multiplicity;  // per irrep (empty if unresolved)
   std::string note;                // why unresolved
 };
