@@ -50,11 +50,17 @@ struct OracleReport {
   bool consistent() const { return verdict() == Verdict::Holds; }
 };
 
-/// Matches `values` (the lowest eigenvalues as the other solver found them, in any order) to the
-/// lowest manifolds of the N_d, M Hamiltonian of `kind`. Each
-/// value goes to the nearest manifold if within tolerance of it (tolerance <= 0: 1e-8 ||H||, the
-/// Gershgorin bound). Throws std::invalid_argument for an empty list, a bad (N_d, M) or a tolerance
-/// not below half the gap between two manifolds in range (matching would be ambiguous).
+/// Judges another solver's eigenvalues against cubemono's certified spectrum. Each value goes to
+/// the nearest manifold if within tolerance of it; every manifold up to the largest value must
+/// then be complete.
+/// \param values the lowest eigenvalues as the other solver found them, in any order.
+/// \param nd, M, kind the Hamiltonian they belong to.
+/// \param tolerance absolute matching tolerance; <= 0 means 1e-8 ||H|| (the Gershgorin bound).
+/// \returns per manifold the values found and how they match; verdict() Holds only if nothing is
+///          missing, extra, cut or unmatched.
+/// \pre values non-empty and finite, (nd, M) valid, and the tolerance below half of every gap
+///      between manifolds in range (matching would be ambiguous); std::invalid_argument otherwise.
+/// Example: examples/oracle.cpp.
 OracleReport compare_with_spectrum(std::vector<double> values, int nd, long M, HamiltonianKind kind, double tolerance);
 
 

@@ -1,3 +1,4 @@
+#include <stdexcept>
 #include <string>
 
 #include "cubemono/group/branching.h"
@@ -191,6 +192,9 @@ CertificateJson lattice_certificate() {
 }  // namespace
 
 std::vector<std::pair<std::string, CertificateJson>> make_certificates(long branching_Mmax) {
+  if (branching_Mmax < 0 || branching_Mmax > kMaxMonopole)
+    throw std::invalid_argument("make_certificates: Mmax = " + std::to_string(branching_Mmax) + " is outside 0.." +
+                                std::to_string(kMaxMonopole));
   return {{"cube_groups.json", cube_groups_certificate()},
           {"character_table_O.json", character_table_certificate(cached_octahedral())},
           {"character_table_2O.json", character_table_certificate(cached_binary_octahedral())},

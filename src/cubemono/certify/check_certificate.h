@@ -14,8 +14,13 @@ namespace cubemono {
 
 using CertificateJson = nlohmann::ordered_json;
 
-/// One check per claim of the certificate, in order; a malformed certificate gives a failing check
-/// saying what is missing. Never throws.
+/// Re-checks a certificate from its stored data alone, with the exact layer and no code of the
+/// generator (the build links nothing else into this target).
+/// \param c a parsed certificate {"kind", ..., "data"}, possibly from an untrusted file.
+/// \returns one check per claim, in order; verdict() Holds only if every claim does. A malformed
+///          certificate gives a failing check saying what is missing.
+/// \pre none: never throws.
+/// Example: examples/certificates.cpp.
 CheckList check_certificate(const CertificateJson& c);
 
 }  // namespace cubemono

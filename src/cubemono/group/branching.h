@@ -39,7 +39,13 @@ ClassFunction su2_character(const CubeGroup& g, long twice_j);
 /// m = -j..j, written as cosines T_2|m|(w) of the half angle (Chebyshev of the first kind).
 ClassFunction su2_character_by_weights(const CubeGroup& g, long twice_j);
 
-/// The decomposition of D^(M/2). Throws std::invalid_argument for M < 0 or M > kMaxMonopole.
+/// The decomposition of the j = M/2 multiplet D^(M/2) of SU(2) into irreps of O (M even) or 2O
+/// (M odd): n_Gamma = (1/|G|) sum_C |C| chi_Gamma(C) chi_j(C), all exact in Q(sqrt2).
+/// \param M the monopole number, 0 <= M <= kMaxMonopole.
+/// \returns the group's name and one multiplicity per irrep in character-table order; the
+///          dimensions weighted by them add up to M + 1.
+/// \pre 0 <= M <= kMaxMonopole (std::invalid_argument otherwise).
+/// Example: examples/branching.cpp.
 Branching branching(long M);
 /// branching(M) for M = 0..Mmax, sharing one Chebyshev recurrence per class: O(Mmax) work.
 std::vector<Branching> branching_table(long Mmax);

@@ -41,7 +41,13 @@ struct CharacterTable {
 /// Z[sqrt2] (the character field of the cube groups) or a common eigenspace is not 1-dimensional.
 std::vector<ClassFunction> burnside_characters(const CubeGroup& g);
 
-/// The named, ordered character table of g.
+/// The named, ordered character table of g, derived (Burnside's algorithm on the class
+/// multiplication coefficients), never typed in.
+/// \param g cached_octahedral() or cached_binary_octahedral() (or group_for_monopole(M)).
+/// \returns the classes in g's order with sizes, orders and inverses, and the irreps A1, A2, E, T1,
+///          T2 (then G1, G2, H for 2O), each named by the characters that define it.
+/// \pre g is one of the two cube groups; throws std::logic_error if a character leaves Z[sqrt2].
+/// Example: examples/character_table.cpp.
 CharacterTable character_table(const CubeGroup& g);
 /// Built once per group.
 const CharacterTable& cached_character_table(const CubeGroup& g);

@@ -123,6 +123,7 @@ GaugeField gauge_field(const CubeLattice& l, const Rational& M) {
 }
 
 GaugeField gauge_field(std::shared_ptr<const CubeLattice> lattice, const Rational& M) {
+  if (!lattice) throw std::invalid_argument("gauge_field: no lattice");
   const CubeLattice& l = *lattice;
   GaugeField f;
   f.lattice = lattice;

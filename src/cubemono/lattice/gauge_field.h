@@ -50,8 +50,13 @@ struct GaugeField {
   Rational phase_over_pi(long long numerator) const { return make_rational(numerator, D); }
 };
 
-/// The gauge field for a rational M (non-integer M is allowed so that the Dirac condition can be
-/// seen to fail).
+/// The two-patch Wu-Yang gauge field of a monopole of flux B = M pi / 3 per face on the lattice l.
+/// \param l the lattice (shared, so that fields of several M can use one).
+/// \param M the monopole number; non-integer M is allowed so that the Dirac condition can be
+///          seen to fail (the seam plaquettes then carry a flux off by a non-multiple of 2 pi).
+/// \returns link phases theta_ij pi / D, exact rationals multiples of pi, one per directed link.
+/// \pre l non-null (std::invalid_argument otherwise).
+/// Example: examples/gauge_field.cpp.
 GaugeField gauge_field(std::shared_ptr<const CubeLattice> l, const Rational& M);
 /// Convenience form that copies the lattice.
 GaugeField gauge_field(const CubeLattice& l, const Rational& M);

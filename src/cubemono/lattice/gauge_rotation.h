@@ -55,8 +55,14 @@ GaugeRotation scalar_operator(std::size_t n, long long k);
 /// for tests that show it swaps A1/A2). \pre M is an integer (std::invalid_argument otherwise).
 std::pair<GaugeRotation, GaugeRotation> gauge_generators(const GaugeField& f, bool flip_sign = false);
 
-/// All 48 operators, indexed like cached_binary_octahedral(), each the product of generators
-/// along a word for its element.
+/// All 48 gauge-modified rotations U(g) = G_g R_g, indexed like cached_binary_octahedral(), each
+/// the product of the generators along a word for its element; every one commutes with the
+/// Hamiltonian and together they form a representation of 2O (of O when M is even).
+/// \param f the gauge field.
+/// \param flip_sign multiply C4 by -1 (the other solution of the relations; for tests only).
+/// \returns per element a site permutation R(i) and exact phases exp(i pi k / D) at the images.
+/// \pre f.M an integer (the Dirac condition); std::invalid_argument otherwise.
+/// Example: examples/gauge_rotations.cpp.
 std::vector<GaugeRotation> gauge_rotations(const GaugeField& f, bool flip_sign = false);
 
 /// For each conjugacy class of g (O or 2O), the index in gauge_rotations(f) of an operator acting

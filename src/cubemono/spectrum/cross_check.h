@@ -53,11 +53,16 @@ struct CrossCheckOptions {
   int max_iterations = 60;            // subspace iterations per manifold
 };
 
-/// Cross-checks the labels of `s` (as from lowest_manifolds with keep_vectors = true, for the same
-/// N_d, M and Hamiltonian kind as `f` and `kind`). One entry per manifold of s; the manifolds are
-/// refined concurrently (one per core). `progress(done, total)`, if given, is called after each
-/// manifold (never concurrently). Throws std::invalid_argument if s has no eigenvectors or bits is
-/// out of range.
+/// Cross-checks the labels of `s` in high precision. The manifolds are refined concurrently (one
+/// per core).
+/// \param s from lowest_manifolds with keep_vectors = true.
+/// \param f, ops, kind the gauge field, gauge_rotations(f) and Hamiltonian kind that s was solved for.
+/// \param options the precision (64..4096 bits) and the iteration limit.
+/// \param progress if given, called after each manifold as progress(done, total), never concurrently.
+/// \returns one CrossCheck per manifold of s: the high-precision label (or none), its bound, and
+///          its agreement with the double-precision label.
+/// \pre s carries eigenvectors and bits is in range (std::invalid_argument otherwise).
+/// Example: examples/cross_check.cpp.
 std::vector<CrossCheck> cross_check_labels(const SpectrumResult& s, const GaugeField& f,
                                            const std::vector<GaugeRotation>& ops, HamiltonianKind kind,
                                            const CrossCheckOptions& options = {},

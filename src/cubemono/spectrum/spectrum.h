@@ -42,9 +42,18 @@ struct SpectrumResult {
   std::vector<std::string> class_names;
 };
 
-/// The lowest `count` manifolds. Asks the solver for more states until `count` complete
-/// manifolds are known. \pre M integer. Throws std::invalid_argument for bad arguments, including
-/// a problem that would not fit in memory (estimated before allocating anything large).
+/// The lowest `count` manifolds of the N_d lattice Hamiltonian of a monopole M, each labelled by
+/// an irrep content of O or 2O with a bound on its error. Asks the solver for more states until
+/// `count` complete manifolds are known.
+/// \param nd lattice points per cube edge (2 <= nd).
+/// \param M the monopole number (0 <= M).
+/// \param count manifolds wanted (>= 1).
+/// \param options the Hamiltonian kind, the solver method, and whether to keep eigenvectors.
+/// \returns the manifolds in ascending energy and the solver's report; check solver.status
+///          before trusting them (a solver that did not converge says so, it does not throw).
+/// \pre nd, M, count in range and the problem fits in memory (estimated before allocating
+///      anything large); std::invalid_argument otherwise.
+/// Example: examples/spectrum.cpp.
 SpectrumResult lowest_manifolds(int nd, long M, std::size_t count, const SpectrumOptions& options = {});
 /// lowest_manifolds for each M in Ms at one N_d (a table such as the paper's Table III), the M
 /// values solved concurrently, one per core (fewer if that many would not fit in memory), each on
