@@ -55,10 +55,12 @@ cubemono_module(spectrum SOURCES ${L}/spectrum/sectors.cpp ${L}/spectrum/labels.
                      cubemono::hamiltonian cubemono::character_table)
 cubemono_module(cross_check SOURCES ${L}/spectrum/cross_check.cpp DEPS cubemono::spectrum PkgConfig::MPFR Boost::boost)
 
-# analysis: the oracle for other solvers, corner states, the butterfly.
+# analysis: the oracle for other solvers, corner states, the butterfly, the lowest Landau level.
 cubemono_module(oracle SOURCES ${L}/analysis/oracle.cpp DEPS cubemono::spectrum)
 cubemono_module(corner_states SOURCES ${L}/analysis/corner_states.cpp DEPS cubemono::spectrum)
 cubemono_module(butterfly SOURCES ${L}/analysis/butterfly.cpp DEPS cubemono::spectrum)
+cubemono_module(lowest_landau_level SOURCES ${L}/analysis/lowest_landau_level.cpp
+                DEPS cubemono::cross_check cubemono::branching)
 
 # certify: certificates, and their independent checker.
 # The checker links only the exact layer and the JSON reader: it cannot call the code it re-checks.
@@ -74,4 +76,5 @@ cubemono_module(output SOURCES ${L}/output/checks_report.cpp ${L}/output/report.
                 ${L}/output/latex.cpp ${L}/output/lattice_export.cpp ${L}/output/cross_check_report.cpp
                 ${L}/output/analysis_report.cpp ${L}/output/lattice_report.cpp ${L}/output/command_reports.cpp
                 DEPS cubemono::branching cubemono::spectrum cubemono::cross_check cubemono::lattice_checks cubemono::oracle
-                     cubemono::corner_states cubemono::butterfly cubemono::certificates nlohmann_json::nlohmann_json)
+                     cubemono::corner_states cubemono::butterfly cubemono::lowest_landau_level cubemono::certificates
+                     nlohmann_json::nlohmann_json)

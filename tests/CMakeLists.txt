@@ -40,3 +40,4 @@ cubemono_test(cross_check SOURCES spectrum/test_cross_check.cpp DEPS cubemono::c
 cubemono_test(oracle SOURCES analysis/test_oracle.cpp DEPS cubemono::oracle cubemono::output)
 cubemono_test(corner_states SOURCES analysis/test_corner_states.cpp DEPS cubemono::corner_states cubemono::output)
 cubemono_test(butterfly SOURCES analysis/test_butterfly.cpp DEPS cubemono::butterfly cubemono::output)
+cubemono_test(lowest_landau_level SOURCES analysis/test_lowest_landau_level.cpp DEPS cubemono::lowest_landau_level)

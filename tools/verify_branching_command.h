@@ -6,11 +6,15 @@
 #include <memory>
 
 #include "cli.h"
+#include "cubemono/analysis/lowest_landau_level.h"
 #include "cubemono/group/branching.h"
 #include "cubemono/output/latex.h"
 #include "cubemono/output/report.h"
 
 namespace cubemono::cli {
+
+/// The default top of the lattice check: the README's quick start runs M = 0..30.
+constexpr long kNumericalMmaxDefault = 60;
 
 /// Declares verify-branching's options on `sub` (the root of the verify-branching executable, or
 /// cubemono's subcommand) and returns the command that runs it.
@@ -18,29 +22,55 @@ inline std::function<int()> verify_branching_command(CLI::App* sub) {
   auto mmax = std::make_shared<long>();
   auto format = std::make_shared<std::string>("text");
   auto exact_only = std::make_shared<bool>(false);
+  auto nd = std::make_shared<int>(0);
+  auto numerical_mmax = std::make_shared<long>(kNumericalMmaxDefault);
+  auto bits = std::make_shared<int>(128);
   sub->add_option("--Mmax", *mmax, "largest M")->required()->check(integer_in(0, kMaxMonopole));
   sub->add_option("--format", *format, "text, json, or latex (Table IV for M = 0..N)")->check(one_of({"text", "json", "latex"}));
-  sub->add_flag("--exact-only", *exact_only, "only the exact checks (today the only ones; the numerical cross-check of\n"
-                                             "the spectrum is added by a later release)");
+  auto* exact = sub->add_flag("--exact-only", *exact_only, "only the exact checks, no lattice spectrum");
+  sub->add_option("--Nd", *nd, "lattice size for every M (default: the smallest on the ladder rule, per M)")
+      ->check(integer_in(2, 60))->excludes(exact);
+  sub->add_option("--numerical-Mmax", *numerical_mmax,
+                  "the lattice check covers M = 0..min(Mmax, this) (default " + std::to_string(kNumericalMmaxDefault) + ")")
+      ->check(integer_in(0, 200))->excludes(exact);
+  sub->add_option("--bits", *bits, "precision of the MPFR cross-check of the labels (default 128)")
+      ->check(integer_in(64, 4096))->excludes(exact);
   sub->footer(
       "Decomposes the SU(2) multiplet D^(j), j = M/2, into irreps of O (M even) or 2O (M odd) for M = 0..N,\n"
       "exactly, and checks each row: integer multiplicities, dimensions summing to M+1, sum n chi_Gamma = chi_j on\n"
       "every class, chi_j by two independent formulas (M <= 500), and the periodicity law n(M+24) = n(M) + dim\n"
       "on the range the rows allow.\n"
-      "Exit status: 0 all checks hold, 1 a check failed, 2 bad input or internal error.");
+      "Then, unless --exact-only, for each M up to --numerical-Mmax: the lowest M+1 states of the continuum lattice\n"
+      "Hamiltonian at the smallest N_d (3..40) where they close a manifold, their certified gap exceeds their width\n"
+      "and every manifold is labelled; each label is confirmed by the MPFR cross-check, and their summed content\n"
+      "must equal the exact decomposition irrep by irrep. Progress on stderr.\n"
+      "Exit status: 0 every check holds and every label is certified and agrees, 1 a check failed, a level\n"
+      "disagrees or a label stays undecided, 2 bad input or internal error.");
   return [=] {
     if (*mmax > 20000) std::cerr << "verify-branching: M = 0.." << *mmax << " (about " << *mmax / 40000 + 1 << " s)\n";
     BranchingVerification v = verify_branching(*mmax);
+    std::vector<LllVerification> numerical;
+    if (!*exact_only && *format != "latex") {
+      LllOptions options;
+      if (*nd > 0) options.nd = *nd;
+      options.bits = *bits;
+      const long top = std::min(*mmax, *numerical_mmax);
+      std::cerr << "verify-branching: lowest Landau levels of M = 0.." << top << " on the lattice\n";
+      numerical = verify_lowest_landau_levels(top, options, [](std::size_t done, std::size_t total) {
+        std::cerr << "verify-branching: numerical " << done << "/" << total << " levels certified\n";
+      });
+    }
     if (*format == "json") {
-      std::cout << json_verification(v).dump(1) << "\n";
+      std::cout << json_verification(v, numerical).dump(1) << "\n";
     } else if (*format == "latex") {
       std::vector<Branching> rows;
       for (const BranchingCheck& r : v.rows) rows.push_back(r.row);
       std::cout << latex_branching_table(rows);
     } else {
-      std::cout << text_verification(v);
+      std::cout << text_verification(v, numerical);
     }
-    return v.verdict() == Verdict::Holds ? 0 : 1;
+    const Verdict all = numerical.empty() ? v.verdict() : combine(v.verdict(), combined_verdict(numerical));
+    return all == Verdict::Holds ? 0 : 1;
   };
 }
 

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <fstream>
 #include <iomanip>
+#include <sstream>
 #include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -78,6 +79,51 @@ TEST_CASE("verify-branching JSON has M, j, group and decomposition without zeros
   CHECK(run("verify-branching --Mmax 30 --exact-only").status == 0);
   Result tex = run("verify-branching --Mmax 12 --format latex");
   CHECK(tex.out.find("\\begin{tabular}{ccl}") != std::string::npos);
+}
+
+TEST_CASE("verify-branching: the lattice's certified lowest Landau level next to the exact rows", "[tools]") {
+  Result r = run("verify-branching --Mmax 30");
+  REQUIRE(r.status == 0);
+  CHECK(r.out.find("31 of 31 lowest Landau levels certified and equal to them") != std::string::npos);
+  CHECK(r.out.find("smallest margin: ") != std::string::npos);
+  CHECK(r.err.find("numerical 31/31 levels certified") != std::string::npos);
+  auto j = nlohmann::json::parse(run("verify-branching --Mmax 12 --format json").out);
+  for (const auto& row : j["rows"]) {
+    const auto& n = row["numerical"];
+    INFO("M = " << row["M"]);
+    CHECK(n["agrees"] == true);
+    CHECK(n["Nd"] >= 3);
+    long states = 0;
+    nlohmann::json content = nlohmann::json::object();
+    for (const auto& m : n["manifolds"]) {
+      states += m["degeneracy"].get<long>();
+      CHECK(m["hp_label"] == m["label"]);
+      CHECK(m["bound"].get<double>() < 0.5);
+      CHECK(m["hp_bound"].get<double>() < m["bound"].get<double>());
+      // The label of one manifold, "E+T2" or "2H", added into the level's content.
+      std::string label = m["label"], part;
+      std::stringstream in(label);
+      while (std::getline(in, part, '+')) {
+        const long k = std::isdigit(static_cast<unsigned char>(part[0])) ? part[0] - '0' : 1;
+        const std::string name = std::isdigit(static_cast<unsigned char>(part[0])) ? part.substr(1) : part;
+        content[name] = content.value(name, 0L) + k;
+      }
+    }
+    CHECK(states == row["M"].get<long>() + 1);
+    CHECK(content == row["decomposition"]);  // the exact row, from the other half of the run
+  }
+  // --exact-only: no lattice; a fixed N_d that cannot hold the level leaves it undecided: exit 1.
+  auto exact = nlohmann::json::parse(run("verify-branching --Mmax 12 --exact-only --format json").out);
+  CHECK_FALSE(exact["rows"][3].contains("numerical"));
+  Result coarse = run("verify-branching --Mmax 10 --Nd 3");
+  CHECK(coarse.status == 0);  // N_d = 3 separates M <= 10
+  Result cut = run("verify-branching --Mmax 30 --Nd 3");
+  CHECK(cut.status == 1);
+  CHECK(cut.out.find("UNDECIDED") != std::string::npos);
+  CHECK(cut.out.find("verdict: UNDECIDED") != std::string::npos);
+  expect_usage_error("verify-branching --Mmax 3 --exact-only --Nd 5", "--Nd");
+  expect_usage_error("verify-branching --Mmax 3 --Nd 1", "1");
+  expect_usage_error("verify-branching --Mmax 3 --bits 10", "10");
 }
 
 TEST_CASE("bad input exits 2 with one line naming the bad value", "[tools]") {

@@ -1,8 +1,12 @@
 #include "cubemono/output/report.h"
 
 #include "cubemono/output/checks_report.h"
+#include "cubemono/output/spectrum_report.h"
 
+#include <cmath>
+#include <cstdio>
 #include <iomanip>
+#include <limits>
 #include <sstream>
 
 namespace cubemono {
@@ -65,7 +69,66 @@ std::string text_branching_row(const Branching& b) {
   return pad(std::to_string(b.M), 6) + pad(spin_text(b.M), 8) + pad(b.group, 4) + decomposition_text(b);
 }
 
-std::string text_verification(const BranchingVerification& v) {
+namespace {
+
+std::string label_list(const LllVerification& l) {
+  std::string out;
+  for (const LllManifold& m : l.manifolds) out += (out.empty() ? "" : " ") + label_text(m.label);
+  return out.empty() ? "-" : out;
+}
+
+std::string text_numerical(const std::vector<LllVerification>& levels) {
+  std::ostringstream out;
+  out << "# numerical: the lowest M+1 states of the lattice Hamiltonian at N_d (README: the ladder rule), each\n"
+      << "#   manifold labelled in double precision and confirmed by the MPFR cross-check; bound: the largest\n"
+      << "#   of the level's label bounds (margin = 1/2 - bound)\n";
+  out << pad("M", 6) << pad("N_d", 5) << pad("labels (ascending energy)", 44) << pad("bound", 10) << "result\n";
+  double smallest = std::numeric_limits<double>::infinity();
+  long at = -1;
+  for (const LllVerification& l : levels) {
+    const double margin = l.margin();
+    char bound[32] = "-";
+    if (!std::isnan(margin)) std::snprintf(bound, sizeof bound, "%.1e", 0.5 - margin);
+    if (!std::isnan(margin) && margin < smallest) {
+      smallest = margin;
+      at = l.M;
+    }
+    const char* result = l.verdict == Verdict::Holds ? "agree" : l.verdict == Verdict::Fails ? "DISAGREE" : "UNDECIDED";
+    out << pad(std::to_string(l.M), 6) << pad(l.nd ? std::to_string(l.nd) : "-", 5) << pad(label_list(l), 44) << pad(bound, 10)
+        << result << (l.verdict == Verdict::Holds ? "" : " (" + l.note + ")") << "\n";
+  }
+  if (at >= 0) {
+    char line[128];
+    std::snprintf(line, sizeof line, "smallest margin: %.12g at M = %ld (bound %.2g)\n", smallest, at, 0.5 - smallest);
+    out << line;
+  }
+  return out.str();
+}
+
+Json json_numerical(const LllVerification& l) {
+  Json manifolds = Json::array();
+  for (const LllManifold& m : l.manifolds)
+    manifolds.push_back({{"energy", m.energy},
+                         {"degeneracy", m.degeneracy},
+                         {"label", label_text(m.label)},
+                         {"bound", m.bound},
+                         {"hp_label", m.cross_checked ? Json(label_text(m.hp_label)) : Json(nullptr)},
+                         {"hp_bound", m.cross_checked ? Json(m.hp_bound) : Json(nullptr)}});
+  const double margin = l.margin();
+  return {{"Nd", l.nd},
+          {"manifolds", manifolds},
+          {"agrees", l.verdict == Verdict::Holds},
+          {"verdict", verdict_name(l.verdict)},
+          {"margin", std::isnan(margin) ? Json(nullptr) : Json(margin)},
+          {"width", l.width},
+          {"certified_gap", l.certified_gap},
+          {"tried", l.tried},
+          {"note", l.note}};
+}
+
+}  // namespace
+
+std::string text_verification(const BranchingVerification& v, const std::vector<LllVerification>& numerical) {
   std::ostringstream out;
   out << "# D^(j), j = M/2, restricted to O (M even) or 2O (M odd); exact arithmetic in Q(sqrt2)\n";
   out << "# per row: multiplicities exact non-negative integers; dimension sum = M+1;\n";
@@ -87,12 +150,22 @@ std::string text_verification(const BranchingVerification& v) {
         << (v.periodicity->holds() ? "ok" : "FAIL (" + v.periodicity->detail + ")") << "\n";
   else
     out << "periodicity n(M+24) = n(M) + dim: not checked (needs Mmax >= 24)\n";
-  out << "verdict: " << verdict_word(v.verdict()) << " - " << v.rows.size() - failed << " of " << v.rows.size()
-      << " decompositions exact with every check passed\n";
+  if (numerical.empty()) {
+    out << "verdict: " << verdict_word(v.verdict()) << " - " << v.rows.size() - failed << " of " << v.rows.size()
+        << " decompositions exact with every check passed\n";
+    return out.str();
+  }
+  out << text_numerical(numerical);
+  const Verdict all = combine(v.verdict(), combined_verdict(numerical));
+  std::size_t agreeing = 0;
+  for (const LllVerification& l : numerical) agreeing += l.verdict == Verdict::Holds ? 1 : 0;
+  out << "verdict: " << verdict_word(all) << " - " << v.rows.size() - failed << " of " << v.rows.size()
+      << " decompositions exact with every check passed; " << agreeing << " of " << numerical.size()
+      << " lowest Landau levels certified and equal to them\n";
   return out.str();
 }
 
-Json json_verification(const BranchingVerification& v) {
+Json json_verification(const BranchingVerification& v, const std::vector<LllVerification>& numerical) {
   Json rows = Json::array();
   for (const BranchingCheck& r : v.rows) {
     Json row = json_branching(r.row);
@@ -100,15 +173,24 @@ Json json_verification(const BranchingVerification& v) {
     row["characters_check"] = r.characters.holds();
     row["weights_checked"] = r.weights.has_value();
     row["weights_check"] = !r.weights || r.weights->holds();
+    const auto M = static_cast<std::size_t>(r.row.M);
+    if (M < numerical.size()) row["numerical"] = json_numerical(numerical[M]);
     rows.push_back(row);
   }
   const bool periodic = !v.periodicity || v.periodicity->holds();
   Json periodicity = {{"checked_up_to", v.periodicity_checked_up_to}, {"holds", periodic}};
   if (!periodic) periodicity["failure"] = v.periodicity->detail;
-  return {{"Mmax", v.rows.empty() ? -1 : v.rows.back().row.M},
-          {"rows", rows},
-          {"periodicity", periodicity},
-          {"verdict", v.verdict() == Verdict::Holds ? "pass" : "fail"}};
+  Json out = {{"Mmax", v.rows.empty() ? -1 : v.rows.back().row.M}, {"rows", rows}, {"periodicity", periodicity}};
+  Verdict all = v.verdict();
+  if (!numerical.empty()) {
+    out["numerical"] = {{"Mmax", numerical.size() - 1},
+                        {"rule", "the smallest N_d from " + std::to_string(kLadderNdMin) + " to " + std::to_string(kLadderNdMax) +
+                                     " at which the lowest M+1 states close a manifold, their certified gap exceeds their "
+                                     "width and every manifold is labelled"}};
+    all = combine(all, combined_verdict(numerical));
+  }
+  out["verdict"] = all == Verdict::Holds ? "pass" : all == Verdict::Fails ? "fail" : "undecided";
+  return out;
 }
 
 }  // namespace cubemono

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cubemono/group/branching.h"
+#include "cubemono/analysis/lowest_landau_level.h"
 #include "cubemono/group/character_table.h"
 
 namespace cubemono {
@@ -24,7 +25,14 @@ Json json_branching(const Branching& b);
 /// "5  5/2  2O  G2 + H" with aligned columns.
 std::string text_branching_row(const Branching& b);
 
-std::string text_verification(const BranchingVerification& v);
-Json json_verification(const BranchingVerification& v);
+/// The exact verification, then (if `numerical` is not empty, one entry per M from 0) one line per
+/// M with N_d, the certified labels, the largest bound and agree / disagree / undecided, and the
+/// combined verdict.
+std::string text_verification(const BranchingVerification& v, const std::vector<LllVerification>& numerical = {});
+/// {"Mmax", "rows": [{json_branching fields, *_check, "numerical": {"Nd", "manifolds": [{energy,
+/// degeneracy, label, bound, hp_label, hp_bound}], "agrees", "verdict", "margin", "width",
+/// "certified_gap", "tried", "note"}}], "periodicity", "numerical": {"Mmax", "rule"} , "verdict"}.
+/// Rows above the numerical range have no "numerical" field.
+Json json_verification(const BranchingVerification& v, const std::vector<LllVerification>& numerical = {});
 
 }  // namespace cubemono

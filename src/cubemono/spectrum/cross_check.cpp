@@ -11,6 +11,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <mutex>
 #include <stdexcept>
 
 #include <Eigen/SparseLU>
@@ -45,6 +46,13 @@ class PrecisionScope {
  private:
   unsigned digits_;
 };
+
+// Held by every cross-check for its whole run, so that no other one changes the default precision
+// under it.
+std::mutex& precision_mutex() {
+  static std::mutex m;
+  return m;
+}
 
 // The precision a number of this computation actually has, in bits.
 int precision_bits() { return static_cast<int>(mpfr_get_prec(Real(0).backend().data())); }
@@ -426,6 +434,7 @@ CrossCheck refine_and_label(const HpProblem& p, const GaugeField& f, const std::
 CrossCheck cross_check_manifold(const GaugeField& f, const std::vector<GaugeRotation>& ops, HamiltonianKind kind,
                                 const Eigen::MatrixXcd& w, double energy, double gap, double neighbour_error,
                                 const std::optional<std::string>& double_label, const CrossCheckOptions& options) {
+  std::lock_guard<std::mutex> lock(precision_mutex());
   HpProblem p(f, kind, options);
   p.tabulate_class_phases(ops);
   return refine_and_label(p, f, ops, w, energy, gap, neighbour_error, double_label, options);
@@ -437,6 +446,7 @@ std::vector<CrossCheck> cross_check_labels(const SpectrumResult& s, const GaugeF
                                            const std::function<void(std::size_t, std::size_t)>& progress) {
   if (s.solver.vectors.cols() != s.solver.values.size() || s.solver.vectors.cols() == 0)
     throw std::invalid_argument("cross-check: the spectrum carries no eigenvectors (keep_vectors = false?)");
+  std::lock_guard<std::mutex> lock(precision_mutex());
   HpProblem p(f, kind, options);
   p.tabulate_class_phases(ops);
   std::vector<Eigen::Index> start(s.manifolds.size(), 0);
@@ -444,7 +454,7 @@ std::vector<CrossCheck> cross_check_labels(const SpectrumResult& s, const GaugeF
     start[i] = start[i - 1] + static_cast<Eigen::Index>(s.manifolds[i - 1].degeneracy);
   std::vector<CrossCheck> out(s.manifolds.size());
   // MPFR keeps constants such as pi in caches that are per thread only when built thread-safe.
-  const unsigned threads = mpfr_buildopt_tls_p() ? 0u : 1u;
+  const unsigned threads = mpfr_buildopt_tls_p() ? options.threads : 1u;
   parallel_for_with_progress(
       s.manifolds.size(), threads,
       [&](std::size_t i) {

@@ -51,6 +51,7 @@ struct CrossCheck {
 struct CrossCheckOptions {
   int bits = 256;                     // MPFR precision (64..4096)
   int max_iterations = 60;            // subspace iterations per manifold
+  unsigned threads = 0;               // manifolds refined at once (0: one per core)
 };
 
 /// Cross-checks the labels of `s` in high precision. The manifolds are refined concurrently (one
@@ -62,6 +63,8 @@ struct CrossCheckOptions {
 /// \returns one CrossCheck per manifold of s: the high-precision label (or none), its bound, and
 ///          its agreement with the double-precision label.
 /// \pre s carries eigenvectors and bits is in range (std::invalid_argument otherwise).
+/// Concurrent calls run one after the other: Boost's default precision, which every number of a
+/// cross-check takes, is one process-wide value in Boost 1.74.
 /// Example: examples/cross_check.cpp.
 std::vector<CrossCheck> cross_check_labels(const SpectrumResult& s, const GaugeField& f,
                                            const std::vector<GaugeRotation>& ops, HamiltonianKind kind,
