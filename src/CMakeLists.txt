@@ -66,7 +66,7 @@ cubemono_module(lowest_landau_level SOURCES ${L}/analysis/lowest_landau_level.cp
 # The checker links only the exact layer and the JSON reader: it cannot call the code it re-checks.
 cubemono_module(checker SOURCES ${L}/certify/check_certificate.cpp ${L}/certify/checker_support.cpp
                 ${L}/certify/check_cube_groups.cpp ${L}/certify/check_representations.cpp ${L}/certify/check_branching.cpp
-                ${L}/certify/check_periodicity.cpp ${L}/certify/check_lattice.cpp
+                ${L}/certify/check_periodicity.cpp ${L}/certify/check_lattice.cpp ${L}/certify/check_names.cpp
                 DEPS cubemono::exact cubemono::core nlohmann_json::nlohmann_json)
 cubemono_module(certificates SOURCES ${L}/certify/certificates.cpp
                 DEPS cubemono::checker cubemono::representation cubemono::branching cubemono::gauge_rotation)

@@ -92,3 +92,90 @@ TEST_CASE("a tampered certificate is refuted", "[certificate]") {
     CHECK(v.checks().back().name.find("malformed") != std::string::npos);
   }
 }
+
+namespace {
+
+// Renames irrep a to b and b to a in a table, and in the rows' decompositions if there are any.
+void swap_irrep_names(CertificateJson& table, const std::string& a, const std::string& b) {
+  for (auto& irrep : table["irreps"]) {
+    if (irrep["name"] == a) irrep["name"] = b;
+    else if (irrep["name"] == b) irrep["name"] = a;
+  }
+}
+
+void swap_in_rows(CertificateJson& rows, const std::string& a, const std::string& b) {
+  for (auto& row : rows) {
+    CertificateJson& d = row["decomposition"];
+    CertificateJson swapped = CertificateJson::object();
+    for (auto& [name, n] : d.items()) swapped[name == a ? b : name == b ? a : name] = n;
+    d = swapped;
+  }
+}
+
+std::size_t class_index(const CertificateJson& table, const std::string& name) {
+  for (std::size_t c = 0; c < table["classes"].size(); ++c)
+    if (table["classes"][c]["name"] == name) return c;
+  FAIL("no class " << name);
+  return 0;
+}
+
+}  // namespace
+
+TEST_CASE("certificates pin down what they name: swapped columns, swapped or renamed irreps are refuted", "[certificate]") {
+  SECTION("character table 2O: the 6C4 and 6C2 character columns swapped") {
+    CertificateJson c = load("character_table_2O.json");
+    auto& t = c["data"];
+    const std::size_t a = class_index(t, "6C4"), b = class_index(t, "6C2");
+    for (auto& irrep : t["irreps"]) std::swap(irrep["characters"][a], irrep["characters"][b]);
+    CHECK(check_certificate(c).verdict() == Verdict::Fails);
+  }
+  SECTION("character table 2O: the 6C4 and 6C2 classes relabelled (names and sizes, not their elements)") {
+    CertificateJson c = load("character_table_2O.json");
+    auto& classes = c["data"]["classes"];
+    const std::size_t a = class_index(c["data"], "6C4"), b = class_index(c["data"], "6C2");
+    std::swap(classes[a]["name"], classes[b]["name"]);
+    std::swap(classes[a]["w"], classes[b]["w"]);
+    CHECK(check_certificate(c).verdict() == Verdict::Fails);
+  }
+  SECTION("character table 2O: G1 and G2 renamed into each other") {
+    CertificateJson c = load("character_table_2O.json");
+    swap_irrep_names(c["data"], "G1", "G2");
+    CHECK(check_certificate(c).verdict() == Verdict::Fails);
+  }
+  SECTION("character table O: T1 and T2 renamed into each other") {
+    CertificateJson c = load("character_table_O.json");
+    swap_irrep_names(c["data"], "T1", "T2");
+    CHECK(check_certificate(c).verdict() == Verdict::Fails);
+  }
+  SECTION("character table O: A1 and A2 renamed, and a spinorial flag set") {
+    CertificateJson c = load("character_table_O.json");
+    swap_irrep_names(c["data"], "A1", "A2");
+    CHECK(check_certificate(c).verdict() == Verdict::Fails);
+    CertificateJson d = load("character_table_O.json");
+    d["data"]["irreps"][2]["spinorial"] = true;
+    CHECK(check_certificate(d).verdict() == Verdict::Fails);
+  }
+  SECTION("branching: G1 and G2 swapped throughout (table and rows)") {
+    CertificateJson c = load("branching.json");
+    swap_irrep_names(c["data"]["tables"][1], "G1", "G2");
+    swap_in_rows(c["data"]["rows"], "G1", "G2");
+    CHECK(check_certificate(c).verdict() == Verdict::Fails);
+  }
+  SECTION("periodicity: T1 and T2 swapped in the O table") {
+    CertificateJson c = load("periodicity.json");
+    swap_irrep_names(c["data"]["tables"][0], "T1", "T2");
+    CHECK(check_certificate(c).verdict() == Verdict::Fails);
+  }
+  SECTION("a representative replaced by another element of the same class still passes (names are bound, not elements)") {
+    CertificateJson c = load("character_table_2O.json");
+    const std::size_t a = class_index(c["data"], "6C4");
+    c["data"]["classes"][a]["representative"] = "1/2*sqrt2 1/2*sqrt2 0 0";  // pi/2 about x, not z
+    CHECK(check_certificate(c).verdict() == Verdict::Holds);
+  }
+  SECTION("a representative of another class is refuted") {
+    CertificateJson c = load("character_table_2O.json");
+    const std::size_t a = class_index(c["data"], "6C4");
+    c["data"]["classes"][a]["representative"] = "0 1 0 0";  // pi about x: 6C2
+    CHECK(check_certificate(c).verdict() == Verdict::Fails);
+  }
+}

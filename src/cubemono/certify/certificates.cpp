@@ -30,7 +30,8 @@ CertificateJson json_table(const CubeGroup& g) {
   for (std::size_t c = 0; c < g.classes.size(); ++c)
     classes.push_back({{"name", t.class_names[c]},
                        {"size", t.class_sizes[c]},
-                       {"w", to_string(g.lifts[g.classes[c].front()].w)}});
+                       {"w", to_string(g.lifts[g.classes[c].front()].w)},
+                       {"representative", to_string(g.lifts[g.classes[c].front()])}});
   CertificateJson irreps = CertificateJson::array();
   for (std::size_t i = 0; i < t.irr.size(); ++i) {
     CertificateJson values = CertificateJson::array();

@@ -37,8 +37,7 @@ void check_decomposition(const StoredTable& t, long M, const Json& decomposition
 }
 
 void check_branching(const Json& data, Report& rep) {
-  StoredTable tables[2] = {parse_table(data.at("tables").at(0)), parse_table(data.at("tables").at(1))};
-  for (const StoredTable& t : tables) check_table(t, rep);
+  const std::array<StoredTable, 2> tables = checked_tables(data, rep);
   long mmax = data.at("Mmax").get<long>();
   bool all = data.at("rows").size() == static_cast<std::size_t>(mmax + 1);
   for (const Json& row : data.at("rows")) {

@@ -20,7 +20,9 @@ CheckList check_certificate(const CertificateJson& c) {
     if (kind == "cube_groups") {
       check_cube_groups(data, rep);
     } else if (kind == "character_table") {
-      check_table(parse_table(data), rep);
+      const StoredTable t = parse_table(data);
+      check_table(t, rep);
+      check_names(t, rep);
     } else if (kind == "representations") {
       check_representations(data, rep);
     } else if (kind == "branching") {

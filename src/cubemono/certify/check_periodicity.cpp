@@ -4,8 +4,7 @@
 namespace cubemono::checker {
 
 void check_periodicity(const Json& data, Report& rep) {
-  StoredTable tables[2] = {parse_table(data.at("tables").at(0)), parse_table(data.at("tables").at(1))};
-  for (const StoredTable& t : tables) check_table(t, rep);
+  const std::array<StoredTable, 2> tables = checked_tables(data, rep);
   // Lemma: U_n(w) is 24-periodic on every class but E and Ebar.
   bool lemma = true;
   for (const StoredTable& t : tables)

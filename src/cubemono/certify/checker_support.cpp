@@ -46,6 +46,7 @@ StoredTable parse_table(const Json& j) {
     t.class_names.push_back(c.at("name").get<std::string>());
     t.class_sizes.push_back(c.at("size").get<long>());
     if (c.contains("w")) t.w.push_back(parse_qsqrt2(c.at("w").get<std::string>()));
+    if (c.contains("representative")) t.representatives.push_back(parse_quaternion(c.at("representative").get<std::string>()));
   }
   for (const Json& i : j.at("irreps")) {
     t.irrep_names.push_back(i.at("name").get<std::string>());
@@ -56,6 +57,16 @@ StoredTable parse_table(const Json& j) {
     t.irr.push_back(values);
   }
   return t;
+}
+
+std::array<StoredTable, 2> checked_tables(const Json& data, Report& rep) {
+  std::array<StoredTable, 2> tables = {parse_table(data.at("tables").at(0)), parse_table(data.at("tables").at(1))};
+  if (tables[0].group != "O" || tables[1].group != "2O") throw std::invalid_argument("the tables are not O and 2O, in that order");
+  for (const StoredTable& t : tables) {
+    check_table(t, rep);
+    check_names(t, rep);
+  }
+  return tables;
 }
 
 QSqrt2 inner(const StoredTable& t, const std::vector<QSqrt2>& f, const std::vector<QSqrt2>& g) {

@@ -55,6 +55,7 @@ struct StoredTable {
   std::vector<std::string> class_names;
   std::vector<long> class_sizes;
   std::vector<QSqrt2> w;  // scalar part of a lift of each class representative
+  std::vector<Q> representatives;  // a stored SU(2) lift of each class representative
   std::vector<std::string> irrep_names;
   std::vector<bool> spinorial;
   std::vector<std::vector<QSqrt2>> irr;
@@ -65,6 +66,11 @@ StoredTable parse_table(const Json& j);
 QSqrt2 inner(const StoredTable& t, const std::vector<QSqrt2>& f, const std::vector<QSqrt2>& g);
 /// The character-table claims: class sizes, counts, degrees, both orthogonality relations.
 void check_table(const StoredTable& t, Report& rep);
+/// What binds the names: each class's name and size from its stored representative, each irrep's
+/// name from its defining characters recomputed on the representatives (check_names.cpp).
+void check_names(const StoredTable& t, Report& rep);
+/// data["tables"][0] (O) and [1] (2O), parsed, each checked by check_table and check_names.
+std::array<StoredTable, 2> checked_tables(const Json& data, Report& rep);
 
 // One checker per kind of certificate (one file each).
 void check_cube_groups(const Json& data, Report& rep);
