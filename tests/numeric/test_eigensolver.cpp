@@ -3,6 +3,7 @@
 
 #include "cubemono/numeric/memory_estimate.h"
 #include "cubemono/numeric/sector_solver.h"
+#include "cubemono/numeric/shift_invert.h"
 #include "test_support.h"
 
 using namespace cubemono;
@@ -149,4 +150,89 @@ TEST_CASE("memory estimate grows with N and refuses the largest lattices", "[eig
   CHECK(small < 1e9);
   CHECK(big > 24e9);
   CHECK(available_memory_bytes() > 0);
+}
+
+TEST_CASE("the LDL^T backward error bound covers the actual backward error of the inertia count", "[eigensolver]") {
+  // A planted indefinite matrix, shifted into the middle of its spectrum, factorized densely here
+  // by the same Eigen LDL^T: the bound must cover || L D L^* - P (H - tau) P^T ||_2, computed
+  // directly, and the count must equal the eigenvalues below tau.
+  Eigen::VectorXd values;
+  const SparseHermitian h = planted(30, 5, values);
+  // Shifts in gaps of the spectrum (its eigenvalues are six-fold), and above all of it.
+  std::vector<double> shifts{values.maxCoeff() + 1.0};
+  for (Eigen::Index i = 10; i + 1 < values.size() && shifts.size() < 3; i += 20) {
+    while (i + 1 < values.size() && values[i + 1] - values[i] < 1e-3) ++i;
+    if (i + 1 < values.size()) shifts.push_back(0.5 * (values[i] + values[i + 1]));
+  }
+  REQUIRE(shifts.size() == 3);
+  for (double tau : shifts) {
+    const detail::InertiaCount c = detail::inertia_below(h, tau);
+    long below = 0;
+    for (Eigen::Index i = 0; i < values.size(); ++i) below += values[i] < tau ? 1 : 0;
+    CHECK(c.negative == below);
+    SparseHermitian shifted = h;
+    for (int i = 0; i < shifted.rows(); ++i) shifted.coeffRef(i, i) -= tau;
+    Eigen::SimplicialLDLT<SparseHermitian, Eigen::Lower, Eigen::AMDOrdering<int>> ldlt(shifted);
+    // L: the unit diagonal and the strictly lower part of the stored factor.
+    const auto& stored = ldlt.matrixL().nestedExpression();
+    Eigen::MatrixXcd l = Eigen::MatrixXcd::Identity(stored.rows(), stored.cols());
+    for (Eigen::Index j = 0; j < stored.outerSize(); ++j)
+      for (SparseHermitian::InnerIterator it(stored, j); it; ++it)
+        if (it.row() > j) l(it.row(), j) = it.value();
+    const Eigen::MatrixXcd rebuilt = l * ldlt.vectorD().asDiagonal() * l.adjoint();
+    const Eigen::MatrixXcd permuted = ldlt.permutationP() * Eigen::MatrixXcd(shifted) * ldlt.permutationP().transpose();
+    const double actual = Eigen::JacobiSVD<Eigen::MatrixXcd>(rebuilt - permuted).singularValues()(0);
+    INFO("tau = " << tau << ": actual " << actual << ", bound " << c.backward_error);
+    CHECK(actual <= c.backward_error);
+    CHECK(c.backward_error < 1e-9 * (1 + std::abs(tau)));  // and it is not vacuous
+  }
+}
+
+TEST_CASE("the sector solver counts every sector at one shift above the top it returns", "[eigensolver]") {
+  // Sectors of a planted matrix: the coordinate blocks of the permutation, as separate sectors.
+  Eigen::VectorXd values;
+  std::mt19937_64 g(7);
+  const SparseHermitian h = planted(60, 4, values, g);
+  const Eigen::Index n = h.rows();
+  std::vector<Sector> sectors(2);
+  // Two sectors that H leaves invariant: the planted 3x3 blocks (the connected components of H's
+  // graph), alternately.
+  std::vector<int> component(n, -1);
+  int count = 0;
+  for (Eigen::Index start = 0; start < n; ++start) {
+    if (component[start] >= 0) continue;
+    std::vector<Eigen::Index> stack{start};
+    component[start] = count;
+    while (!stack.empty()) {
+      Eigen::Index i = stack.back();
+      stack.pop_back();
+      for (SparseHermitian::InnerIterator it(h, i); it; ++it)
+        if (component[it.row()] < 0) {
+          component[it.row()] = count;
+          stack.push_back(it.row());
+        }
+    }
+    ++count;
+  }
+  std::vector<std::vector<Eigen::Triplet<std::complex<double>>>> t(2);
+  std::vector<int> columns(2, 0);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const int s = component[i] % 2;
+    t[s].emplace_back(static_cast<int>(i), columns[s]++, 1.0);
+  }
+  for (int s = 0; s < 2; ++s) {
+    sectors[s].basis.resize(n, columns[s]);
+    sectors[s].basis.setFromTriplets(t[s].begin(), t[s].end());
+  }
+  EigenOptions options;
+  options.dense_limit = 10;  // both sectors by Lanczos and Sylvester
+  const SectorResult r = lowest_eigenpairs_in_sectors(h, sectors, 20, options);
+  REQUIRE(r.result.status == SolverStatus::Converged);
+  const double top = r.result.values.maxCoeff();
+  CHECK(r.result.inertia_shift > top);
+  CHECK(r.result.inertia_shift < r.result.next_value);
+  CHECK(r.result.inertia_count == r.result.values.size());
+  for (const EigenResult& s : r.per_sector) CHECK(s.inertia_shift == r.result.inertia_shift);
+  CHECK(r.result.inertia_backward_error < r.result.inertia_clearance);
+  for (Eigen::Index i = 0; i < r.result.values.size(); ++i) CHECK(std::abs(r.result.values[i] - values[i]) < 1e-8);
 }

@@ -62,7 +62,7 @@ TEST_CASE("the refinement recovers the eigenspace from a spoiled basis", "[proje
   Eigen::VectorXd residuals(3);
   const SparseComplex h = build_hamiltonian(p.f);
   for (int c = 0; c < 3; ++c) residuals[c] = (h * q.col(c) - values[c] * q.col(c)).norm();
-  Manifold spoiled = label_manifold(p.f, p.ops, q, values, residuals, t2.gap_above, t2.gap_above);
+  Manifold spoiled = label_manifold(p.f, p.ops, q, values, residuals, t2.gap_above, t2.gap_above, 0.0);
   CHECK_FALSE(spoiled.label.has_value());
   CrossCheckOptions o;
   o.bits = 128;

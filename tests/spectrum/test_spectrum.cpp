@@ -85,13 +85,13 @@ TEST_CASE("a basis that is not an invariant subspace is reported unresolved, nev
   Eigen::MatrixXcd basis = qr.householderQ() * Eigen::MatrixXcd::Identity(lattice->sites.size(), 4);
   Eigen::VectorXd values = Eigen::VectorXd::Constant(4, 3.0), residuals = Eigen::VectorXd::Constant(4, 1e-14);
   // Claimed tiny residuals, so the bound is small and the non-integer traces decide.
-  Manifold m = label_manifold(f, ops, basis, values, residuals, 1.0, 1.0);
+  Manifold m = label_manifold(f, ops, basis, values, residuals, 1.0, 1.0, 0.0);
   CHECK_FALSE(m.label.has_value());
   CHECK(m.multiplicity.empty());
   CHECK(m.traces.size() == 8);
   CHECK_FALSE(m.note.empty());
   // And a large residual makes the bound itself too large to decide.
-  Manifold loose = label_manifold(f, ops, basis, values, Eigen::VectorXd::Constant(4, 0.5), 1.0, 1.0);
+  Manifold loose = label_manifold(f, ops, basis, values, Eigen::VectorXd::Constant(4, 0.5), 1.0, 1.0, 0.0);
   CHECK_FALSE(loose.label.has_value());
   CHECK(loose.label_error_bound >= 0.5);
 }

@@ -36,7 +36,9 @@ struct EigenOptions {
   unsigned threads = 0;             // sectors solved at once (0: one per core); results do not depend on it
 };
 
-enum class SolverStatus { Converged, NotConverged, InertiaMismatch };
+/// InertiaUndecided: the Sylvester count matches, but the LDL^T backward error bound is not below
+/// the distance from the shift to the spectrum, so the count is not proven exact.
+enum class SolverStatus { Converged, NotConverged, InertiaMismatch, InertiaUndecided };
 
 struct EigenResult {
   Eigen::VectorXd values;           // ascending; k or more (a cut cluster is completed)
@@ -48,6 +50,9 @@ struct EigenResult {
   double cluster_tolerance = 0;     // absolute cluster width
   double shift = 0;                 // sigma
   long inertia_count = -1;          // eigenvalues below tau by Sylvester's law (dense: exact count; -1: not run)
+  double inertia_shift = 0;         // tau (NaN for a dense solve)
+  double inertia_backward_error = 0;  // bound on ||E||_2 of the LDL^T of H - tau (0 for a dense solve)
+  double inertia_clearance = 0;     // distance from tau to the spectrum, by the computed pairs and residuals
   std::size_t iterations = 0;       // block iterations of the last attempt
   std::size_t block_size = 0;       // block size of the last attempt
   SolverStatus status = SolverStatus::NotConverged;

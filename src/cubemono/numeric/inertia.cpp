@@ -9,32 +9,66 @@
 
 namespace cubemono::detail {
 
-// Sylvester's law of inertia: eigenvalues of h below tau = negative pivots of LDL^T(h - tau I).
-long inertia_below(const SparseHermitian& h, double tau) {
+InertiaCount inertia_below(const SparseHermitian& h, double tau) {
   SparseHermitian shifted = h;
   for (int i = 0; i < shifted.rows(); ++i) shifted.coeffRef(i, i) -= tau;
   Eigen::SimplicialLDLT<SparseHermitian, Eigen::Lower, Eigen::AMDOrdering<int>> ldlt(shifted);
-  if (ldlt.info() != Eigen::Success) return -1;
-  long negative = 0;
-  for (int i = 0; i < ldlt.vectorD().size(); ++i) negative += ldlt.vectorD()[i].real() < 0 ? 1 : 0;
-  return negative;
+  InertiaCount out;
+  if (ldlt.info() != Eigen::Success) return out;
+  const Eigen::VectorXcd d = ldlt.vectorD();
+  out.negative = 0;
+  for (Eigen::Index i = 0; i < d.size(); ++i) out.negative += d[i].real() < 0 ? 1 : 0;
+  // max_i (|L||D||L^*| 1)_i, with L unit lower triangular (its diagonal is not stored).
+  const auto& l = ldlt.matrixL().nestedExpression();
+  const Eigen::Index n = d.size();
+  Eigen::VectorXd column_sums = Eigen::VectorXd::Ones(n);  // (|L^*| 1)_j = 1 + sum_{i > j} |L_ij|
+  for (Eigen::Index j = 0; j < l.outerSize(); ++j)
+    for (SparseHermitian::InnerIterator it(l, j); it; ++it)
+      if (it.row() > j) column_sums[j] += std::abs(it.value());
+  const Eigen::VectorXd scaled = column_sums.cwiseProduct(d.cwiseAbs());
+  Eigen::VectorXd rows = scaled;  // (|L| y)_i = y_i + sum_{j < i} |L_ij| y_j
+  for (Eigen::Index j = 0; j < l.outerSize(); ++j)
+    for (SparseHermitian::InnerIterator it(l, j); it; ++it)
+      if (it.row() > j) rows[it.row()] += std::abs(it.value()) * scaled[j];
+  const double c = 4.0 * static_cast<double>(n + 1), u = std::ldexp(1.0, -53);
+  // The products above round too; (1 + 4 c u) covers them with room (they are sums of N terms).
+  out.backward_error = c * u / (1 - c * u) * rows.maxCoeff() * (1 + 4 * c * u);
+  return out;
 }
 
 namespace {
 
-// Sylvester's law of inertia in the gap after the returned pairs; marks a mismatch.
-void certify_inertia(const SparseHermitian& h, EigenResult& r) {
+// Sylvester's law of inertia at tau; marks a mismatch or a count that the backward error leaves
+// undecided.
+void certify_inertia(const SparseHermitian& h, EigenResult& r, double tau) {
   const std::size_t kk = static_cast<std::size_t>(r.values.size());
-  if (kk < static_cast<std::size_t>(h.rows()) && std::isfinite(r.next_value)) {
-    double tau = 0.5 * (r.values[kk - 1] + r.next_value);
-    r.inertia_count = inertia_below(h, tau);
-  } else {
-    r.inertia_count = static_cast<long>(kk);
+  if (kk == static_cast<std::size_t>(h.rows()) || !std::isfinite(r.next_value)) {
+    r.inertia_count = static_cast<long>(kk);  // the whole spectrum is known
+    r.inertia_shift = std::nan("");
+    r.message += "; every eigenvalue found, no count needed";
+    return;
   }
-  r.message += "; Sylvester count " + std::to_string(r.inertia_count) + " below the gap";
-  if (r.inertia_count != static_cast<long>(kk)) r.status = SolverStatus::InertiaMismatch;
+  if (std::isnan(tau)) tau = 0.5 * (r.values[kk - 1] + r.next_value);
+  std::size_t below = 0;
+  double clearance = r.next_value - r.residual_tolerance - tau;  // to the first eigenvalue above
+  for (std::size_t i = 0; i < kk; ++i) {
+    if (r.values[i] < tau) ++below;
+    clearance = std::min(clearance, std::abs(r.values[i] - tau) - r.residuals[i]);
+  }
+  const InertiaCount count = inertia_below(h, tau);
+  r.inertia_count = count.negative;
+  r.inertia_shift = tau;
+  r.inertia_backward_error = count.backward_error;
+  r.inertia_clearance = clearance;
+  r.message += "; Sylvester count " + std::to_string(count.negative) + " below tau = " + scientific(tau);
+  if (count.negative != static_cast<long>(below)) {
+    r.status = SolverStatus::InertiaMismatch;
+  } else if (!(count.backward_error < clearance)) {
+    r.status = SolverStatus::InertiaUndecided;
+    r.message += "; the LDL^T backward error bound " + scientific(count.backward_error) +
+                 " is not below the distance " + scientific(clearance) + " from tau to the spectrum";
+  }
 }
-
 
 // The pairs of `known` and `fresh` (found in the complement of known's vectors) together: the
 // lowest k, a cut cluster completed, and the first value after them.
@@ -73,9 +107,9 @@ EigenResult merge_deflated(const EigenResult& known, const EigenResult& fresh, s
 // complement, where the missed partners are now the lowest (a fresh start with a wider block would
 // have to find every partner at once again). `restarts` (optional) receives how many were needed.
 EigenResult certify_with_restarts(const ShiftInvert& p, EigenResult r, std::size_t k, const EigenOptions& opt,
-                                  std::size_t b, unsigned seed, int* restarts) {
+                                  std::size_t b, unsigned seed, int* restarts, double tau) {
   const SparseHermitian& h = *p.h;
-  certify_inertia(h, r);
+  certify_inertia(h, r, tau);
   int done = 0;
   for (int attempt = 1; attempt < std::max(1, opt.attempts) && r.status == SolverStatus::InertiaMismatch; ++attempt) {
     const EigenResult known = r;
@@ -87,7 +121,7 @@ EigenResult certify_with_restarts(const ShiftInvert& p, EigenResult r, std::size
     if (r.status == SolverStatus::InertiaMismatch) continue;
     r.message = "shift-invert block Lanczos, block " + std::to_string(b) + ", " + std::to_string(done) +
                 " deflated restart(s) after a Sylvester count above the pairs found";
-    certify_inertia(h, r);
+    certify_inertia(h, r, tau);
   }
   if (restarts) *restarts = done;
   if (r.status == SolverStatus::InertiaMismatch)

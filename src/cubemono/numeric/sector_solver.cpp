@@ -106,31 +106,48 @@ SectorResult lowest_eigenpairs_in_sectors(const SparseHermitian& h, const std::v
       }
     }
     if (!complete) continue;
-    // Sylvester's law in every sector: no eigenvalue below its gap was missed (and if one was, the
-    // sector's pairs are completed by deflated restarts).
+    double next = kk < all.size() ? all[kk].first : std::numeric_limits<double>::infinity();
+    for (std::size_t s = 0; s < S; ++s) next = std::min(next, out.per_sector[source(s)].next_value);
+    // Sylvester's law in every sector at one common shift tau above the top of the merged list: a
+    // sector counted at its own, lower shift could hide an eigenvalue between that shift and the
+    // top. Missed eigenvalues below tau are found by deflated restarts.
+    const double tau = std::isfinite(next) ? 0.5 * (top + next) : std::nan("");
     long inertia = 0;
     std::vector<int> restarts(S, 0);
     parallel_for(S, options.threads, [&](std::size_t s) {
       if (sectors[s].mirror_of < 0 && hs[s].rows() > 0 && prepared[s].llt)
         out.per_sector[s] = certify_with_restarts(prepared[s], std::move(out.per_sector[s]), std::max<std::size_t>(want[s], 1),
-                                                  options, block[s], seed[s], &restarts[s]);
+                                                  options, block[s], seed[s], &restarts[s], tau);
     });
+    // Below tau: the count of a dense sector is its computed values there (its whole spectrum is known).
+    auto below_tau = [&](const EigenResult& r) {
+      long c = 0;
+      for (Eigen::Index i = 0; i < r.values.size(); ++i) c += !(r.values[i] >= tau) ? 1 : 0;
+      return c;
+    };
+    double backward_error = 0, clearance = std::numeric_limits<double>::infinity();
     bool restarted = false;
+    std::vector<long> counted(S, 0);
     for (std::size_t s = 0; s < S; ++s) {
-      if (sectors[s].mirror_of >= 0) continue;
-      if (hs[s].rows() == 0 || !prepared[s].llt) {
-        inertia += out.per_sector[s].inertia_count > 0 ? out.per_sector[s].inertia_count : 0;
+      if (sectors[s].mirror_of >= 0 || hs[s].rows() == 0) continue;
+      if (!prepared[s].llt) {
+        counted[s] = below_tau(out.per_sector[s]);
         continue;
       }
       if (out.per_sector[s].status != SolverStatus::Converged) return report_failed_sector(s);
       restarted = restarted || restarts[s] > 0;
-      inertia += out.per_sector[s].inertia_count;
+      counted[s] = std::isnan(tau) ? below_tau(out.per_sector[s]) : out.per_sector[s].inertia_count;
+      backward_error = std::max(backward_error, out.per_sector[s].inertia_backward_error);
+      clearance = std::min(clearance, out.per_sector[s].inertia_clearance);
     }
     if (restarted) continue;  // merge again with the completed sectors, and check them again
-    for (std::size_t s = 0; s < S; ++s)
-      if (sectors[s].mirror_of >= 0) inertia += out.per_sector[source(s)].inertia_count;
-    double next = kk < all.size() ? all[kk].first : std::numeric_limits<double>::infinity();
-    for (std::size_t s = 0; s < S; ++s) next = std::min(next, out.per_sector[source(s)].next_value);
+    for (std::size_t s = 0; s < S; ++s) inertia += counted[source(s)];
+    if (inertia != static_cast<long>(kk) && !std::isnan(tau)) {
+      merged.status = SolverStatus::InertiaMismatch;
+      merged.message = "the sectors' Sylvester counts at tau = " + scientific(tau) + " add up to " + std::to_string(inertia) +
+                       ", not to the " + std::to_string(kk) + " pairs below it";
+      return out;
+    }
     merged.values.resize(kk);
     merged.residuals.resize(kk);
     merged.vectors.resize(n, kk);
@@ -146,6 +163,9 @@ SectorResult lowest_eigenpairs_in_sectors(const SparseHermitian& h, const std::v
     }
     merged.next_value = next;
     merged.inertia_count = inertia;
+    merged.inertia_shift = tau;
+    merged.inertia_backward_error = backward_error;
+    merged.inertia_clearance = clearance;
     merged.status = SolverStatus::Converged;
     merged.block_size = *std::max_element(block.begin(), block.end());
     merged.iterations = 0;
@@ -160,8 +180,15 @@ SectorResult lowest_eigenpairs_in_sectors(const SparseHermitian& h, const std::v
                      " solved, the others their mirror images), shift-invert block Lanczos, block " +
                      std::to_string(merged.block_size) + ", " + std::to_string(merged.iterations) +
                      " block iterations in all" +
-                     (dense_sectors ? " (" + std::to_string(dense_sectors) + " small sectors solved densely)" : "") +
-                     "; Sylvester counts agree in every sector";
+                     (dense_sectors ? " (" + std::to_string(dense_sectors) + " small sectors solved densely: their whole "
+                                      "spectrum is computed, so they are counted by their values)" : "") +
+                     (std::isnan(tau) ? "; every eigenvalue found, no count needed"
+                                      : "; Sylvester counts at the common shift tau = " + scientific(tau) + ": " +
+                                            std::to_string(inertia) + " below it in all, the pairs returned" +
+                                            (solved_sectors > dense_sectors
+                                                 ? " (LDL^T backward error <= " + scientific(backward_error) +
+                                                       ", below the clearance " + scientific(clearance) + ")"
+                                                 : ""));
     return out;
   }
   merged.status = SolverStatus::NotConverged;

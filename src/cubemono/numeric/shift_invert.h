@@ -3,6 +3,7 @@
 /// Internal to the eigensolver (not installed, not for other modules): a Hermitian matrix prepared
 /// for shift-invert Lanczos, the Lanczos run on it, and Sylvester's certification with deflated
 /// restarts. lanczos.cpp, inertia.cpp and sector_solver.cpp share these.
+#include <cmath>
 #include <memory>
 #include <string>
 
@@ -39,12 +40,24 @@ void prepare(ShiftInvert& p, const SparseHermitian& h, const EigenOptions& opt, 
 EigenResult solve_prepared(const ShiftInvert& p, std::size_t k, const EigenOptions& opt, std::size_t b, unsigned seed,
                            const Eigen::MatrixXcd& locked = Eigen::MatrixXcd());
 
-/// Sylvester's law of inertia: the eigenvalues of h below tau, as the negative pivots of an LDL^T
-/// factorization of h - tau I (-1 if it fails).
-long inertia_below(const SparseHermitian& h, double tau);
+/// Sylvester's law of inertia: the negative pivots of the (unpivoted, AMD-ordered) LDL^T
+/// factorization of h - tau I are the eigenvalues of h - tau I + E below 0, exactly (L is unit
+/// triangular). The backward error obeys |E| <= gamma_c |L||D||L^*| entrywise (Higham, Accuracy
+/// and Stability, Thm 10.3 for LDL^T without pivoting; c = 4(N + 1) covers complex arithmetic), so
+/// ||E||_2 <= ||E||_inf <= gamma_c max_i (|L||D||L^*| 1)_i, evaluated with three triangular
+/// products. When that bound is below the distance from tau to the spectrum of h, Weyl's
+/// inequality makes the count exact for h itself. This rests on the IEEE model of rounding (it
+/// is an a-priori bound, not interval arithmetic).
+struct InertiaCount {
+  long negative = -1;          // -1: the factorization failed
+  double backward_error = 0;   // the bound on ||E||_2
+};
+InertiaCount inertia_below(const SparseHermitian& h, double tau);
 /// Sylvester's count for r and, while it exceeds the pairs found, deflated restarts (inertia.cpp).
+/// The count is taken at tau (NaN: midway between the last pair and r.next_value) and must equal
+/// the pairs found below tau, with the backward error below tau's distance to the spectrum.
 /// `restarts` (optional) receives how many were needed.
 EigenResult certify_with_restarts(const ShiftInvert& p, EigenResult r, std::size_t k, const EigenOptions& opt,
-                                  std::size_t b, unsigned seed, int* restarts);
+                                  std::size_t b, unsigned seed, int* restarts, double tau = std::nan(""));
 
 }  // namespace cubemono::detail

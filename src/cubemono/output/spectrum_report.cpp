@@ -41,6 +41,7 @@ std::string solver_status_name(SolverStatus s) {
     case SolverStatus::Converged: return "converged";
     case SolverStatus::NotConverged: return "not converged";
     case SolverStatus::InertiaMismatch: return "Sylvester count mismatch";
+    case SolverStatus::InertiaUndecided: return "Sylvester count undecided (backward error above the clearance)";
   }
   return "?";
 }

@@ -35,13 +35,14 @@ std::complex<double> restricted_trace(const ClassAction& u, const Eigen::MatrixX
 
 Manifold label_manifold(const GaugeField& f, const std::vector<GaugeRotation>& ops, const Eigen::MatrixXcd& basis,
                         const Eigen::VectorXd& values, const Eigen::VectorXd& residuals, double gap_below,
-                        double gap_above) {
+                        double gap_above, double neighbour_error) {
   const CubeGroup& g = group_for_monopole(f.M.get_num().get_si());
-  return label_manifold(f, class_actions(f, ops, g), basis, values, residuals, gap_below, gap_above);
+  return label_manifold(f, class_actions(f, ops, g), basis, values, residuals, gap_below, gap_above, neighbour_error);
 }
 
 Manifold label_manifold(const GaugeField& f, const std::vector<ClassAction>& actions, const Eigen::MatrixXcd& basis,
-                    const Eigen::VectorXd& values, const Eigen::VectorXd& residuals, double gap_below, double gap_above) {
+                    const Eigen::VectorXd& values, const Eigen::VectorXd& residuals, double gap_below, double gap_above,
+                    double neighbour_error) {
   const long M = f.M.get_num().get_si();
   const CubeGroup& g = group_for_monopole(M);
   const CharacterTable& t = cached_character_table(g);
@@ -54,8 +55,10 @@ Manifold label_manifold(const GaugeField& f, const std::vector<ClassAction>& act
   m.gap_above = gap_above;
   for (const ClassAction& a : actions) m.traces.push_back(restricted_trace(a, basis));
   const double d = static_cast<double>(m.degeneracy);
-  const double gap = std::min(gap_below, gap_above);
-  const double sin_theta = std::sqrt(residuals.squaredNorm()) / gap;
+  // The distance from the Ritz values to the exact rest of the spectrum: the computed neighbours
+  // less their own error. A manifold with no such room gets an infinite bound (no label).
+  const double gap = std::min(gap_below, gap_above) - neighbour_error;
+  const double sin_theta = gap > 0 ? std::sqrt(residuals.squaredNorm()) / gap : std::numeric_limits<double>::infinity();
   // Rounding in the inner products: about d N eps per trace.
   const double rounding = d * static_cast<double>(basis.rows()) * 1e-15;
   m.label_error_bound = 2.0 * d * sin_theta + rounding;

@@ -9,7 +9,8 @@
 ///
 /// Labels: chi(C) = tr(W^* U_C W) on the manifold's orthonormal basis W, n_Gamma = (1/|G|)
 /// sum_C |C| chi_Gamma(C) chi(C). The bound on |chi - chi_exact| is 2 d sin(Theta) plus rounding,
-/// sin(Theta) <= ||H W - W Lambda||_F / gap (Davis-Kahan), and |n_Gamma error| <= that bound
+/// sin(Theta) <= ||H W - W Lambda||_F / gap (Davis-Kahan; gap: to the computed neighbours less their
+/// residuals), and |n_Gamma error| <= that bound
 /// (Cauchy-Schwarz: (1/|G|) sum |chi_Gamma| <= 1). A manifold is labelled only if every n_Gamma
 /// is within the bound of a non-negative integer, the dimensions add up and the irreps have the
 /// parity of M; otherwise it has no label (an empty optional), only its traces and a note. Accepting means: each computed
@@ -68,14 +69,18 @@ LabelDecision decide_label(long M, const std::vector<long>& nearest, const std::
 /// The irreps of the group of M with these multiplicities (table order) as a label: "T1", "E+T2", "2H".
 std::string irrep_label(long M, const std::vector<long>& multiplicity);
 
-/// Labels one manifold given its orthonormal basis and its neighbours' distances.
+/// Labels one manifold given its orthonormal basis and its neighbours' distances. gap_below and
+/// gap_above are the raw distances to the computed neighbours; neighbour_error bounds how far each
+/// computed neighbour may lie from an exact eigenvalue (its residual, Weyl), so that the
+/// Davis-Kahan gap is min(gap_below, gap_above) - neighbour_error, the distance from the
+/// manifold's Ritz values to the exact rest of the spectrum (given Sylvester's completeness).
 Manifold label_manifold(const GaugeField& f, const std::vector<GaugeRotation>& ops, const Eigen::MatrixXcd& basis,
                         const Eigen::VectorXd& values, const Eigen::VectorXd& residuals, double gap_below,
-                        double gap_above);
+                        double gap_above, double neighbour_error);
 
 /// label_manifold with the class operators prepared once.
 Manifold label_manifold(const GaugeField& f, const std::vector<ClassAction>& actions, const Eigen::MatrixXcd& basis,
                         const Eigen::VectorXd& values, const Eigen::VectorXd& residuals, double gap_below,
-                        double gap_above);
+                        double gap_above, double neighbour_error);
 
 }  // namespace cubemono

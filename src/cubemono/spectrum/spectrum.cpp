@@ -78,7 +78,7 @@ SpectrumResult lowest_manifolds(int nd, long M, std::size_t count, const Spectru
       double below = b == 0 ? inf : r.values[b] - r.values[b - 1];
       double above = e < static_cast<std::size_t>(r.values.size()) ? r.values[e] - r.values[e - 1] : r.next_value - r.values[e - 1];
       Manifold man = label_manifold(f, actions, r.vectors.middleCols(b, e - b), r.values.segment(b, e - b),
-                                r.residuals.segment(b, e - b), below, above);
+                                r.residuals.segment(b, e - b), below, above, r.residual_tolerance);
       double nearest = std::min(below, above);
       man.near_degenerate = nearest < options.near_degenerate * std::max(1.0, std::abs(man.energy));
       out.manifolds.push_back(man);
