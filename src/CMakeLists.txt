@@ -70,6 +70,10 @@ cubemono_module(checker SOURCES ${L}/certify/check_certificate.cpp ${L}/certify/
                 DEPS cubemono::exact cubemono::core nlohmann_json::nlohmann_json)
 cubemono_module(certificates SOURCES ${L}/certify/certificates.cpp
                 DEPS cubemono::checker cubemono::representation cubemono::branching cubemono::gauge_rotation)
+# The numerical labels' certificates, and their re-check by the full-matrix path.
+cubemono_module(lll_certificates SOURCES ${L}/certify/lll_certificates.cpp DEPS cubemono::lowest_landau_level nlohmann_json::nlohmann_json)
+cubemono_module(lll_recheck SOURCES ${L}/certify/lll_recheck.cpp
+                DEPS cubemono::cross_check cubemono::branching cubemono::core nlohmann_json::nlohmann_json)
 
 # output: every text, JSON, CSV and LaTeX rendering.
 cubemono_module(output SOURCES ${L}/output/checks_report.cpp ${L}/output/report.cpp ${L}/output/spectrum_report.cpp

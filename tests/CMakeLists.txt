@@ -24,6 +24,7 @@ cubemono_test(representation SOURCES group/test_representation.cpp DEPS cubemono
 cubemono_test(branching SOURCES group/test_branching.cpp DEPS cubemono::branching)
 cubemono_test(latex SOURCES output/test_latex.cpp DEPS cubemono::output)
 cubemono_test(certificate SOURCES certify/test_certificates.cpp DEPS cubemono::certificates)
+cubemono_test(lll_certificates SOURCES certify/test_lll_certificates.cpp DEPS cubemono::lll_certificates cubemono::lll_recheck)
 cubemono_test(tools SOURCES tools/test_cli.cpp tools/test_readme.cpp DEPS cubemono::exact nlohmann_json::nlohmann_json)
 add_dependencies(test_tools cubemono verify-branching)
 

@@ -12,6 +12,8 @@
 #include "cubemono/analysis/corner_states.h"
 #include "cubemono/analysis/oracle.h"
 #include "cubemono/certify/certificates.h"
+#include "cubemono/certify/lll_certificates.h"
+#include "cubemono/certify/lll_recheck.h"
 #include "cubemono/group/branching.h"
 #include "cubemono/lattice/gauge_rotation.h"
 #include "cubemono/lattice/lattice_checks.h"
@@ -143,14 +145,22 @@ Command add_make_certificates(CLI::App& app) {
   sub->alias("make-proofs");
   auto out = std::make_shared<std::string>("proofs");
   auto mmax = std::make_shared<long>(kCertificateBranchingMmax);
+  auto lll_mmax = std::make_shared<long>(kLllCertificateMmax);
   sub->add_option("--out", *out, "output directory");
   sub->add_option("--Mmax", *mmax, "the branching certificate covers M = 0..N")->check(cli::integer_in(0, 10000));
+  sub->add_option("--lll-Mmax", *lll_mmax, "DIR/lowest_landau_level/ covers M = 0..N (default " +
+                                               std::to_string(kLllCertificateMmax) + ")")
+      ->check(cli::integer_in(0, 200));
+  sub->footer("Writes the exact certificates into DIR and the numerical lowest-Landau-level ones (one per M, at the\n"
+              "N_d of verify-branching's ladder rule) into DIR/lowest_landau_level/.");
   return [=] {
     std::cerr << "make-certificates: building certificates (a few seconds)\n";
-    std::vector<std::pair<std::string, std::string>> files;
+    std::vector<std::pair<std::string, std::string>> files, levels;
     for (const auto& [name, c] : make_certificates(*mmax)) files.emplace_back(name, serialize_certificate(c));
+    for (const auto& [name, c] : make_lll_certificates(*lll_mmax)) levels.emplace_back(name, serialize_certificate(c));
     cli::write_files(*out, files);
-    print(text_wrote(*out, files));
+    cli::write_files(*out + "/lowest_landau_level", levels);
+    print(text_wrote(*out, files) + text_wrote(*out + "/lowest_landau_level", levels));
     return 0;
   };
 }
@@ -169,7 +179,10 @@ Command add_check_certificate(CLI::App& app) {
       if (!in) throw cli::UsageError("cannot read certificate '" + path + "'");
       CheckList v;
       try {
-        v = check_certificate(CertificateJson::parse(in));
+        const CertificateJson c = CertificateJson::parse(in);
+        // The numerical certificates are re-derived by the full-matrix path; the exact ones by the
+        // independent exact checker.
+        v = c.is_object() && c.value("kind", "") == "lowest_landau_level" ? recheck_lll_certificate(c) : check_certificate(c);
       } catch (const std::exception& e) {
         v.add(false, "not valid JSON: " + std::string(e.what()));
       }

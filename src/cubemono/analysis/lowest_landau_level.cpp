@@ -122,12 +122,25 @@ LllVerification confirm(long M, Level level, std::vector<int> tried, const LllOp
   out.certified_gap = level.certified_gap;
   SpectrumResult& s = level.s;
   s.manifolds.resize(level.manifolds);
+  out.residual_tolerance = s.solver.residual_tolerance;
+  out.sylvester_shift = s.solver.inertia_shift;
+  out.sylvester_count = s.solver.inertia_count;
+  out.sylvester_backward_error = s.solver.inertia_backward_error;
+  out.sylvester_clearance = s.solver.inertia_clearance;
+  Eigen::Index offset = 0;
   for (const Manifold& m : s.manifolds) {
     LllManifold lm;
     lm.energy = m.energy;
     lm.degeneracy = m.degeneracy;
     lm.label = m.label;
     lm.bound = m.label_error_bound;
+    lm.traces = m.traces;
+    lm.gap_below = m.gap_below;
+    lm.gap_above = m.gap_above;
+    for (std::size_t i = 0; i < m.degeneracy; ++i, ++offset) {
+      lm.eigenvalues.push_back(s.solver.values[offset]);
+      lm.residuals.push_back(s.solver.residuals[offset]);
+    }
     out.manifolds.push_back(lm);
   }
   if (!level.separated || !level.labelled) return out;
@@ -145,6 +158,7 @@ LllVerification confirm(long M, Level level, std::vector<int> tried, const LllOp
     lm.cross_checked = true;
     lm.hp_label = checks[i].label;
     lm.hp_bound = checks[i].bound;
+    lm.hp_energy = checks[i].energy;
     if (checks[i].agreement == Verdict::Holds && checks[i].bound < 0.5) {
       lm.multiplicity = checks[i].multiplicity;
       for (std::size_t g = 0; g < content.size(); ++g) content[g] += lm.multiplicity[g];

@@ -18,6 +18,7 @@
 /// cross_check.h). The verdict is Holds when every label is certified and the summed
 /// multiplicities equal branching(M) irrep by irrep, Fails when they are certified and differ,
 /// and Inconclusive when the level is not separated or a label is not certified.
+#include <complex>
 #include <functional>
 #include <optional>
 #include <string>
@@ -48,6 +49,10 @@ struct LllManifold {
   std::optional<std::string> hp_label;         // the cross-check's label
   double hp_bound = 0;                         // its bound
   std::vector<long> multiplicity;              // per irrep, when certified (empty otherwise)
+  std::vector<double> eigenvalues, residuals;  // the double-precision pairs of the manifold
+  std::vector<std::complex<double>> traces;    // per class of the character table
+  double gap_below = 0, gap_above = 0;         // raw distances to the computed neighbours
+  std::string hp_energy;                       // the cross-check's mean eigenvalue (30 digits)
   bool certified() const { return !multiplicity.empty(); }
 };
 
@@ -62,6 +67,10 @@ struct LllVerification {
   std::vector<long> expected;                  // branching(M).multiplicity
   Verdict verdict = Verdict::Inconclusive;
   std::string note;                            // why not Holds, if not
+  double residual_tolerance = 0;               // the solver's residual target (each neighbour's error)
+  double sylvester_shift = 0;                  // tau of the solver's Sylvester count
+  long sylvester_count = -1;                   // eigenvalues below tau
+  double sylvester_backward_error = 0, sylvester_clearance = 0;
   double solve_seconds = 0;                    // wall time of the double-precision solves (every N_d tried)
   double cross_check_seconds = 0;              // wall time of the cross-check
 

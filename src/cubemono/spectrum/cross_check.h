@@ -16,7 +16,9 @@
 /// X G and gap' = the double-precision distance to the neighbouring eigenvalues, less spread and
 /// the neighbours' own error (Sylvester's counts in the solver exclude anything closer), the
 /// Davis-Kahan theorem gives sin Theta <= ||R||_F / gap', so every character and every n_Gamma is
-/// within 2 d sin Theta of its exact value; MPFR rounding adds at most d N 2^(40-bits). The label
+/// within 2 d sin Theta of its exact value, plus an allowance d N 2^(40-bits) for the MPFR rounding
+/// (a rule of thumb, 2^39 times the a-priori bound of the trace sums for an exactly orthonormal
+/// basis; not a proof: the basis is orthonormal only to working precision). The label
 /// is accepted exactly as in double precision (every n_Gamma within the bound of a non-negative
 /// integer, the bound below 1/2, the dimensions adding up, irreps of the parity of M).
 ///

@@ -1,0 +1,116 @@
+#include "cubemono/certify/lll_recheck.h"
+
+#include <cmath>
+#include <memory>
+#include <stdexcept>
+
+#include "cubemono/group/branching.h"
+#include "cubemono/group/character_table.h"
+#include "cubemono/spectrum/cross_check.h"
+#include "cubemono/spectrum/spectrum.h"
+
+namespace cubemono {
+
+namespace {
+
+// The bounds of the work a certificate may ask for.
+constexpr long kRecheckMmax = 200;
+constexpr int kRecheckNdMax = 40;
+
+std::vector<long> multiplicities(const CertificateJson& named, const std::vector<std::string>& names) {
+  std::vector<long> out(names.size(), 0);
+  for (const auto& [name, n] : named.items()) {
+    std::size_t i = 0;
+    while (i < names.size() && names[i] != name) ++i;
+    if (i == names.size()) throw std::invalid_argument("unknown irrep '" + name + "'");
+    if (!n.is_number_integer() || n.get<long>() <= 0) throw std::invalid_argument("multiplicity of " + name + " is not a positive integer");
+    out[i] = n.get<long>();
+  }
+  return out;
+}
+
+void recheck(const CertificateJson& c, CheckList& rep) {
+  rep.add(c.at("kind").get<std::string>() == "lowest_landau_level", "the certificate is of a lowest Landau level");
+  const CertificateJson& data = c.at("data");
+  const long M = data.at("M").get<long>();
+  const int nd = data.at("Nd").get<int>();
+  if (M < 0 || M > kRecheckMmax) throw std::invalid_argument("M = " + std::to_string(M) + " is outside 0.." + std::to_string(kRecheckMmax));
+  if (nd < 2 || nd > kRecheckNdMax) throw std::invalid_argument("N_d = " + std::to_string(nd) + " is outside 2.." + std::to_string(kRecheckNdMax));
+  if (data.at("hamiltonian").get<std::string>() != "continuum") throw std::invalid_argument("only the continuum Hamiltonian is certified");
+  const CharacterTable& t = cached_character_table(group_for_monopole(M));
+  const CertificateJson& stored = data.at("manifolds");
+  if (!stored.is_array() || stored.empty()) throw std::invalid_argument("no manifolds");
+
+  // The other path: the full matrix, one factorization, its own Sylvester count.
+  SpectrumOptions options;
+  options.method = SolverMethod::Full;
+  options.keep_vectors = true;
+  const SpectrumResult s = lowest_manifolds(nd, M, stored.size() + 1, options);
+  rep.add(s.solver.status == SolverStatus::Converged,
+          "the full-matrix solver converges, its Sylvester count certified (" + s.solver.message + ")");
+  if (s.solver.status != SolverStatus::Converged || s.manifolds.size() < stored.size() + 1) return;
+
+  bool degeneracies = true, energies = true, labels = true, bounds = true;
+  std::vector<long> content(t.irrep_names.size(), 0);
+  std::size_t states = 0;
+  for (std::size_t k = 0; k < stored.size(); ++k) {
+    const CertificateJson& m = stored[k];
+    const Manifold& fresh = s.manifolds[k];
+    degeneracies = degeneracies && m.at("degeneracy").get<std::size_t>() == fresh.degeneracy;
+    // Both are within their residuals of exact eigenvalues, and inside a manifold within its spread.
+    double stored_residual = 0, stored_spread = 0;
+    const CertificateJson& values = m.at("eigenvalues");
+    for (const CertificateJson& r : m.at("residuals")) stored_residual = std::max(stored_residual, r.get<double>());
+    if (!values.empty()) stored_spread = values.back().get<double>() - values.front().get<double>();
+    const double allowed = stored_residual + fresh.max_residual + std::abs(stored_spread) + fresh.spread;
+    energies = energies && std::abs(m.at("energy").get<double>() - fresh.energy) <= allowed;
+    labels = labels && fresh.label && *fresh.label == m.at("label").get<std::string>() &&
+             m.at("hp_label").get<std::string>() == *fresh.label;
+    bounds = bounds && fresh.label_error_bound < 0.5 && m.at("bound").get<double>() < 0.5 && m.at("hp_bound").get<double>() < 0.5;
+    const std::vector<long> n = multiplicities(m.at("multiplicities"), t.irrep_names);
+    labels = labels && n == fresh.multiplicity;
+    for (std::size_t i = 0; i < n.size(); ++i) content[i] += n[i];
+    states += fresh.degeneracy;
+  }
+  rep.add(degeneracies && states == static_cast<std::size_t>(M + 1),
+          "the lowest " + std::to_string(M + 1) + " states form the stored manifolds, degeneracy by degeneracy");
+  rep.add(energies, "every stored energy agrees with the full-matrix one within both residuals and spreads");
+  rep.add(labels, "every stored label and its multiplicities are reproduced from the full-matrix basis");
+  rep.add(bounds, "every label bound is below 1/2 (stored double and high precision, and recomputed)");
+
+  // The level's separation, from the fresh values.
+  const auto top = static_cast<Eigen::Index>(M);
+  const double width = s.solver.values[top] - s.solver.values[0];
+  const double gap = s.solver.values[top + 1] - s.solver.values[top] - s.solver.residuals[top] - s.solver.residuals[top + 1];
+  rep.add(gap > width, "the certified gap above the level exceeds its width (recomputed)");
+
+  // The cross-check at another precision, on the full-matrix basis.
+  SpectrumResult level = s;
+  level.manifolds.resize(stored.size());
+  const GaugeField f = gauge_field(std::make_shared<const CubeLattice>(cube_lattice(nd)), Rational(M));
+  CrossCheckOptions cc;
+  cc.bits = 96;
+  bool confirmed = true;
+  for (const CrossCheck& x : cross_check_labels(level, f, gauge_rotations(f), HamiltonianKind::Continuum, cc))
+    confirmed = confirmed && x.agreement == Verdict::Holds && x.bound < 0.5;
+  rep.add(confirmed, "the MPFR cross-check at 96 bits confirms every label");
+
+  const std::vector<long> expected = multiplicities(data.at("expected"), t.irrep_names);
+  rep.add(content == multiplicities(data.at("content"), t.irrep_names) && content == expected,
+          "the manifolds' multiplicities add up to the stored content, which equals the stored expected one");
+  rep.add(expected == branching(M).multiplicity, "the expected content is the branching of D^(M/2)");
+}
+
+}  // namespace
+
+CheckList recheck_lll_certificate(const CertificateJson& c) {
+  CheckList rep;
+  try {
+    recheck(c, rep);
+  } catch (const std::exception& e) {
+    rep.add(false, std::string("malformed certificate: ") + e.what());
+  }
+  return rep;
+}
+
+}  // namespace cubemono
