@@ -57,6 +57,7 @@ cubemono_module(cross_check SOURCES ${L}/spectrum/cross_check.cpp DEPS cubemono:
 
 # analysis: the oracle for other solvers, corner states, the butterfly, the lowest Landau level.
 cubemono_module(oracle SOURCES ${L}/analysis/oracle.cpp DEPS cubemono::spectrum)
+cubemono_module(claims SOURCES ${L}/analysis/claims.cpp DEPS cubemono::oracle cubemono::branching)
 cubemono_module(corner_states SOURCES ${L}/analysis/corner_states.cpp DEPS cubemono::spectrum)
 cubemono_module(butterfly SOURCES ${L}/analysis/butterfly.cpp DEPS cubemono::spectrum)
 cubemono_module(lowest_landau_level SOURCES ${L}/analysis/lowest_landau_level.cpp
@@ -79,6 +80,7 @@ cubemono_module(lll_recheck SOURCES ${L}/certify/lll_recheck.cpp
 cubemono_module(output SOURCES ${L}/output/checks_report.cpp ${L}/output/report.cpp ${L}/output/spectrum_report.cpp
                 ${L}/output/latex.cpp ${L}/output/lattice_export.cpp ${L}/output/cross_check_report.cpp
                 ${L}/output/analysis_report.cpp ${L}/output/lattice_report.cpp ${L}/output/command_reports.cpp
-                DEPS cubemono::branching cubemono::spectrum cubemono::cross_check cubemono::lattice_checks cubemono::oracle
+                ${L}/output/npy.cpp ${L}/output/claims_file.cpp
+                DEPS cubemono::branching cubemono::spectrum cubemono::cross_check cubemono::lattice_checks cubemono::oracle cubemono::claims
                      cubemono::corner_states cubemono::butterfly cubemono::lowest_landau_level cubemono::certificates
                      nlohmann_json::nlohmann_json)

@@ -39,6 +39,7 @@ cubemono_test(eigensolver SOURCES numeric/test_eigensolver.cpp DEPS cubemono::ei
 cubemono_test(spectrum SOURCES spectrum/test_spectrum.cpp DEPS cubemono::spectrum)
 cubemono_test(cross_check SOURCES spectrum/test_cross_check.cpp DEPS cubemono::cross_check)
 cubemono_test(oracle SOURCES analysis/test_oracle.cpp DEPS cubemono::oracle cubemono::output)
+cubemono_test(claims SOURCES analysis/test_claims.cpp DEPS cubemono::claims cubemono::output)
 cubemono_test(corner_states SOURCES analysis/test_corner_states.cpp DEPS cubemono::corner_states cubemono::output)
 cubemono_test(butterfly SOURCES analysis/test_butterfly.cpp DEPS cubemono::butterfly cubemono::output)
 cubemono_test(lowest_landau_level SOURCES analysis/test_lowest_landau_level.cpp DEPS cubemono::lowest_landau_level)

@@ -18,6 +18,7 @@
 #include "cubemono/lattice/gauge_rotation.h"
 #include "cubemono/lattice/lattice_checks.h"
 #include "cubemono/output/analysis_report.h"
+#include "cubemono/output/claims_file.h"
 #include "cubemono/output/command_reports.h"
 #include "cubemono/output/lattice_export.h"
 #include "cubemono/output/lattice_report.h"
@@ -61,14 +62,20 @@ struct SpectrumRequest {
     return hofstadter ? HamiltonianKind::Hofstadter : onsite ? HamiltonianKind::Onsite : HamiltonianKind::Continuum;
   }
 };
-void add_spectrum_request(CLI::App* sub, SpectrumRequest& r, bool manifolds = true) {
-  sub->add_option("--M", r.M, "monopole number m (flux B = m pi/3 per face)")->required()->check(cli::integer_in(0, kMaxLatticeM));
-  sub->add_option("--Nd", r.nd, "grid points per face edge")->required()->check(cli::integer_in(2, kMaxNd));
+// The options of a request (M, N_d, Hamiltonian), for commands that make them optional.
+struct RequestOptions {
+  CLI::Option *M = nullptr, *nd = nullptr, *hofstadter = nullptr, *onsite = nullptr;
+};
+RequestOptions add_spectrum_request(CLI::App* sub, SpectrumRequest& r, bool manifolds = true, bool required = true) {
+  RequestOptions o;
+  o.M = sub->add_option("--M", r.M, "monopole number m (flux B = m pi/3 per face)")->required(required)->check(cli::integer_in(0, kMaxLatticeM));
+  o.nd = sub->add_option("--Nd", r.nd, "grid points per face edge")->required(required)->check(cli::integer_in(2, kMaxNd));
   if (manifolds)
     sub->add_option("--manifolds", r.count, "how many of the lowest manifolds")->required()->check(cli::integer_in(1, 1000000));
-  CLI::Option* h = sub->add_flag("--hofstadter", r.hofstadter, "the pure hopping matrix -A_U (Sec. VI)");
-  CLI::Option* o = sub->add_flag("--onsite", r.onsite, "the hopping matrix with the diagonal restored, D - A_U");
-  h->excludes(o);
+  o.hofstadter = sub->add_flag("--hofstadter", r.hofstadter, "the pure hopping matrix -A_U (Sec. VI)");
+  o.onsite = sub->add_flag("--onsite", r.onsite, "the hopping matrix with the diagonal restored, D - A_U");
+  o.hofstadter->excludes(o.onsite);
+  return o;
 }
 
 // The exact field of a request, for the analyses that read the operators after the solve.
@@ -350,21 +357,37 @@ Command add_spectrum(CLI::App& app) {
 }
 
 Command add_oracle(CLI::App& app) {
-  auto* sub = app.add_subcommand("oracle", "check another solver's eigenvalues against the certified spectrum");
+  auto* sub = app.add_subcommand("oracle", "check another solver's eigenvalues, or labelled claims, against the certified spectrum");
   auto r = std::make_shared<SpectrumRequest>();
   auto file = std::make_shared<std::string>();
+  auto claims = std::make_shared<std::string>();
   auto tolerance = std::make_shared<double>(0);
   auto format = std::make_shared<std::string>();
-  add_spectrum_request(sub, *r, false);
-  sub->add_option("--eigenvalues", *file, "numbers separated by blanks, commas or newlines; '#' comments")->required();
+  const RequestOptions request = add_spectrum_request(sub, *r, false, false);
+  auto* values = sub->add_option("--eigenvalues", *file, "numbers separated by blanks, commas or newlines ('#' comments), or a .npy float64 vector");
+  auto* labelled = sub->add_option("--claims", *claims, "labelled manifolds as JSON (M, Nd, hamiltonian, manifolds; README)");
+  values->excludes(labelled);
+  for (CLI::Option* o : {request.M, request.nd, request.hofstadter, request.onsite}) labelled->excludes(o);
   sub->add_option("--tolerance", *tolerance, "matching tolerance (default 1e-8 ||H||)")->check(cli::positive_number());
   format_option(sub, *format, {"text", "json"});
-  sub->footer("Each value is matched to the nearest manifold within the tolerance, and every manifold up to the\n"
-              "largest value must be complete. Reports partners missing, ghost copies, a multiplet cut by the\n"
-              "list's end, and values that match no eigenvalue.\n"
-              "Exit status: 0 consistent, 1 inconsistent, 2 bad input (including an ambiguous tolerance).");
+  sub->footer("--eigenvalues (with --Nd, --M): each value is matched to the nearest manifold within the tolerance, and\n"
+              "every manifold up to the largest value must be complete. Reports partners missing, ghost copies, a\n"
+              "multiplet cut by the list's end, and values that match no eigenvalue.\n"
+              "--claims: each claimed manifold's energy, degeneracy and label against the certified ones (and, with\n"
+              "its vectors, the label recomputed from them), manifolds claimed by none, and the lowest Landau level\n"
+              "against the branching rule.\n"
+              "Exit status: 0 consistent, 1 inconsistent or undecided, 2 bad input (including an ambiguous tolerance).");
   return [=] {
-    OracleReport rep = compare_with_spectrum(cli::read_eigenvalues(*file), r->nd, r->M, r->kind(), *tolerance);
+    if (!claims->empty()) {
+      const ClaimsReport rep = judge_claims(read_claims(*claims), *tolerance);
+      if (*format == "json") print_json(json_claims(rep));
+      else print(text_claims(rep));
+      return rep.verdict() == Verdict::Holds ? 0 : 1;
+    }
+    if (file->empty()) throw cli::UsageError("oracle: give --eigenvalues FILE (with --Nd and --M) or --claims FILE");
+    if (request.M->count() == 0 || request.nd->count() == 0) throw cli::UsageError("oracle: --eigenvalues needs --Nd and --M");
+    const std::vector<double> list = cli::read_eigenvalues(*file);
+    OracleReport rep = compare_with_spectrum(list, r->nd, r->M, r->kind(), *tolerance);
     if (*format == "json") print_json(json_oracle_report(rep));
     else print(text_oracle_report(rep));
     return rep.consistent() ? 0 : 1;

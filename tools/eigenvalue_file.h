@@ -11,10 +11,18 @@
 #include <vector>
 
 #include "cli.h"
+#include "cubemono/output/npy.h"
 
 namespace cubemono::cli {
 
 inline std::vector<double> read_eigenvalues(const std::string& path) {
+  if (path.size() > 4 && path.compare(path.size() - 4, 4, ".npy") == 0) {
+    const Eigen::VectorXd v = read_npy_real(path);  // throws std::invalid_argument naming the file
+    for (Eigen::Index i = 0; i < v.size(); ++i)
+      if (!std::isfinite(v[i])) throw UsageError(path + ": entry " + std::to_string(i) + " is not a finite number");
+    if (v.size() == 0) throw UsageError("'" + path + "' holds no eigenvalues");
+    return std::vector<double>(v.data(), v.data() + v.size());
+  }
   std::ifstream in(path);
   if (!in) throw UsageError("cannot read eigenvalue file '" + path + "'");
   std::vector<double> values;

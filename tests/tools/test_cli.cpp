@@ -324,7 +324,9 @@ TEST_CASE("oracle: another solver's eigenvalues from a file, with exit status 0 
   expect_usage_error("cubemono oracle --M 2 --Nd 9 --eigenvalues " + dir + "/junk.txt", "'three' is not a number");
   expect_usage_error("cubemono oracle --M 2 --Nd 9 --eigenvalues " + dir + "/none.txt", "cannot read");
   expect_usage_error("cubemono oracle --M 2 --Nd 9 --tolerance -1 --eigenvalues " + dir + "/good.txt", "'-1'");
-  expect_usage_error("cubemono oracle --M 2 --Nd 9", "--eigenvalues is required");
+  expect_usage_error("cubemono oracle --M 2 --Nd 9", "give --eigenvalues FILE");
+  expect_usage_error("cubemono oracle --eigenvalues x.txt --M 2", "needs --Nd and --M");
+  expect_usage_error("cubemono oracle --claims c.json --M 2", "--M");
 }
 
 TEST_CASE("corners: the corner states against their exact irreps, exit 0 on a match and 1 otherwise", "[tools]") {
@@ -365,4 +367,51 @@ TEST_CASE("spectrum: non-convergence exits 1 and prints the residuals reached", 
   CHECK(r.out.find("solver: not converged") != std::string::npos);
   CHECK(r.out.find("largest residual") != std::string::npos);
   CHECK(r.err.find("not converged") != std::string::npos);
+}
+
+TEST_CASE("oracle --claims: the paper's labelled Table III (an independent solver) is confirmed; planted errors exit 1, malformed files 2",
+          "[tools]") {
+  // The paper's M = 3 column at N_d = 18, three decimals: a tolerance of 6e-4 covers its rounding
+  // and stays below half of every gap in range (the closest pair, G1 and G2, is 0.078 apart).
+  std::string manifolds;
+  for (const auto& row : cubemono::test::reference_rows("table3_spectrum.txt")) {
+    if (row[0] != "3" || std::stoi(row[1]) > 6) continue;
+    manifolds += std::string(manifolds.empty() ? "" : ", ") + "{\"energy\": " + row[2] + ", \"degeneracy\": " + row[4] +
+                 ", \"label\": \"" + row[3] + "\"}";
+  }
+  const std::string head = R"({"M": 3, "Nd": 18, "hamiltonian": "continuum", "manifolds": [)";
+  const std::filesystem::path base = fresh_dir("claims");
+  std::filesystem::create_directories(base);
+  const std::string dir = base.string();
+  auto write_text = [](const std::string& path, const std::string& text) { std::ofstream(path) << text; };
+  write_text(dir + "/paper.json", head + manifolds + "]}");
+  Result ok = run("cubemono oracle --claims " + dir + "/paper.json --tolerance 6e-4");
+  CHECK(ok.status == 0);
+  CHECK(ok.out.find("verdict: CONSISTENT") != std::string::npos);
+  CHECK(ok.out.find("lowest Landau level: the claimed content equals the branching") != std::string::npos);
+  auto j = nlohmann::json::parse(run("cubemono oracle --claims " + dir + "/paper.json --tolerance 6e-4 --format json").out);
+  CHECK(j["consistent"] == true);
+  CHECK(j["claims"].size() == 6);
+
+  std::string wrong = manifolds;
+  wrong.replace(wrong.find("\"G2\""), 4, "\"G1\"");  // the first G2 (15.098) called G1
+  write_text(dir + "/wrong.json", head + wrong + "]}");
+  Result refuted = run("cubemono oracle --claims " + dir + "/wrong.json --tolerance 6e-4");
+  CHECK(refuted.status == 1);
+  CHECK(refuted.out.find("REFUTED") != std::string::npos);
+
+  std::string dropped = manifolds;
+  const std::string second = ", {\"energy\": 12.619, \"degeneracy\": 4, \"label\": \"H\"}";
+  REQUIRE(dropped.find(second) != std::string::npos);
+  dropped.erase(dropped.find(second), second.size());
+  write_text(dir + "/dropped.json", head + dropped + "]}");
+  Result missing = run("cubemono oracle --claims " + dir + "/dropped.json --tolerance 6e-4");
+  CHECK(missing.status == 1);
+  CHECK(missing.out.find("missing: cubemono's manifolds #2") != std::string::npos);
+
+  write_text(dir + "/bad.json", head + R"({"energy": 3.133, "degeneracy": 4, "label": "Q"}]})");
+  expect_usage_error("cubemono oracle --claims " + dir + "/bad.json", "manifolds[0].label");
+  write_text(dir + "/short.json", head);
+  expect_usage_error("cubemono oracle --claims " + dir + "/short.json", "not valid JSON");
+  std::filesystem::remove_all(dir);
 }

@@ -7,6 +7,25 @@
 
 namespace cubemono {
 
+SpectrumResult spectrum_through(int nd, long M, HamiltonianKind kind, double top, std::size_t at_least, double tolerance,
+                                double& used_tolerance) {
+  SpectrumOptions options;
+  options.kind = kind;
+  options.keep_vectors = false;
+  const std::size_t n = cube_site_count(nd);
+  std::size_t count = std::min(n, std::max<std::size_t>(at_least, 1));
+  SpectrumResult s;
+  while (true) {
+    s = lowest_manifolds(nd, M, count, options);
+    if (s.solver.status != SolverStatus::Converged) throw std::runtime_error("oracle: cubemono's solver did not converge: " + s.solver.message);
+    used_tolerance = tolerance > 0 ? tolerance : 1e-8 * s.solver.norm_bound;
+    std::size_t states = 0;
+    for (const Manifold& m : s.manifolds) states += m.degeneracy;
+    if (s.manifolds.back().energy > top + used_tolerance || states >= n || count >= n) return s;
+    count = std::min(n, 2 * count);
+  }
+}
+
 OracleReport compare_with_spectrum(std::vector<double> values, int nd, long M, HamiltonianKind kind, double tolerance) {
   if (values.empty()) throw std::invalid_argument("oracle: no eigenvalues to compare");
   for (double v : values)
@@ -25,18 +44,7 @@ OracleReport compare_with_spectrum(std::vector<double> values, int nd, long M, H
   r.M = M;
   r.kind = kind;
   r.values = values.size();
-  // Enough manifolds to pass the largest value (or the whole spectrum).
-  std::size_t count = std::min(n, values.size() + 1);
-  SpectrumResult s;
-  while (true) {
-    s = lowest_manifolds(nd, M, count, options);
-    if (s.solver.status != SolverStatus::Converged) throw std::runtime_error("oracle: cubemono's solver did not converge: " + s.solver.message);
-    r.tolerance = tolerance > 0 ? tolerance : 1e-8 * s.solver.norm_bound;
-    std::size_t states = 0;
-    for (const Manifold& m : s.manifolds) states += m.degeneracy;
-    if (s.manifolds.back().energy > values.back() + r.tolerance || states >= n || count >= n) break;
-    count = std::min(n, 2 * count);
-  }
+  const SpectrumResult s = spectrum_through(nd, M, kind, values.back(), values.size() + 1, tolerance, r.tolerance);
   std::vector<const Manifold*> range;
   for (const Manifold& m : s.manifolds)
     if (m.energy - m.spread <= values.back() + r.tolerance) range.push_back(&m);

@@ -63,5 +63,11 @@ struct OracleReport {
 /// Example: examples/oracle.cpp.
 OracleReport compare_with_spectrum(std::vector<double> values, int nd, long M, HamiltonianKind kind, double tolerance);
 
+/// cubemono's certified spectrum far enough to pass `top` (or the whole spectrum), and the matching
+/// tolerance (tolerance <= 0: 1e-8 ||H||) through `used_tolerance`. Shared by the two oracles.
+/// Throws std::runtime_error if the solver does not converge.
+SpectrumResult spectrum_through(int nd, long M, HamiltonianKind kind, double top, std::size_t at_least, double tolerance,
+                                double& used_tolerance);
+
 
 }  // namespace cubemono

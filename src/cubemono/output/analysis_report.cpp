@@ -63,6 +63,84 @@ nlohmann::ordered_json json_oracle(const OracleReport& r) {
 
 
 
+namespace {
+
+const char* claim_word(Verdict v) { return v == Verdict::Holds ? "ok" : v == Verdict::Fails ? "REFUTED" : "undecided"; }
+
+std::string manifold_list(const std::vector<std::size_t>& ms, const ClaimsReport& r) {
+  std::string out;
+  for (std::size_t m : ms) {
+    char text[64];
+    std::snprintf(text, sizeof text, "%s#%zu (%.6f)", out.empty() ? "" : ", ", m + 1,
+                  m < r.manifold_energies.size() ? r.manifold_energies[m] : NAN);
+    out += text;
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string text_claims(const ClaimsReport& r) {
+  char line[512];
+  std::snprintf(line, sizeof line, "claims: %zu manifolds against cubemono's certified spectrum (N_d = %d, M = %ld, %s); tolerance %.3g\n",
+                r.claims.claims.size(), r.claims.nd, r.claims.M, hamiltonian_kind_name(r.claims.kind).c_str(), r.tolerance);
+  std::string out = line;
+  out += "  #  energy        deg  label        cubemono      energy  degeneracy  label      vectors\n";
+  for (std::size_t i = 0; i < r.findings.size(); ++i) {
+    const Claim& k = r.claims.claims[i];
+    const ClaimFinding& f = r.findings[i];
+    std::string theirs = f.manifold ? label_text(f.cubemono_label) + " (" + std::to_string(f.cubemono_degeneracy) + ")" : "-";
+    std::string vectors = !f.vectors ? "-" : std::string(claim_word(*f.vectors)) + (f.vector_label ? " (" + *f.vector_label + ")" : "");
+    std::snprintf(line, sizeof line, "%3zu  %-12.6f %4zu  %-12s %-13s %-7s %-11s %-10s %s\n", i + 1, k.energy, k.degeneracy,
+                  k.label.c_str(), theirs.c_str(), claim_word(f.energy), f.manifold ? claim_word(f.degeneracy) : "-",
+                  f.manifold ? claim_word(f.label) : "-", vectors.c_str());
+    out += line;
+  }
+  if (!r.unclaimed.empty()) out += "missing: cubemono's manifolds " + manifold_list(r.unclaimed, r) + " are claimed by none\n";
+  if (!r.claimed_twice.empty()) out += "claimed twice: " + manifold_list(r.claimed_twice, r) + "\n";
+  if (r.lowest_landau_level)
+    out += std::string("lowest Landau level: the claimed content ") +
+           (*r.lowest_landau_level == Verdict::Holds ? "equals" : "does NOT equal") + " the branching of D^(M/2)\n";
+  const Verdict v = r.verdict();
+  return out + "verdict: " + (v == Verdict::Holds ? "CONSISTENT" : v == Verdict::Fails ? "INCONSISTENT" : "UNDECIDED") + "\n";
+}
+
+nlohmann::ordered_json json_claims(const ClaimsReport& r) {
+  nlohmann::ordered_json list = nlohmann::ordered_json::array();
+  for (std::size_t i = 0; i < r.findings.size(); ++i) {
+    const Claim& k = r.claims.claims[i];
+    const ClaimFinding& f = r.findings[i];
+    nlohmann::ordered_json e = {{"energy", k.energy},
+                                {"degeneracy", k.degeneracy},
+                                {"label", k.label},
+                                {"matched", f.manifold ? nlohmann::ordered_json(*f.manifold + 1) : nlohmann::ordered_json(nullptr)},
+                                {"deviation", f.deviation},
+                                {"cubemono_degeneracy", f.cubemono_degeneracy},
+                                {"cubemono_label", f.manifold ? nlohmann::ordered_json(label_text(f.cubemono_label)) : nlohmann::ordered_json(nullptr)},
+                                {"energy_check", verdict_name(f.energy)},
+                                {"degeneracy_check", verdict_name(f.degeneracy)},
+                                {"label_check", verdict_name(f.label)},
+                                {"vectors_check", f.vectors ? nlohmann::ordered_json(verdict_name(*f.vectors)) : nlohmann::ordered_json(nullptr)},
+                                {"vector_label", f.vector_label ? nlohmann::ordered_json(*f.vector_label) : nlohmann::ordered_json(nullptr)},
+                                {"vector_bound", f.vectors ? nlohmann::ordered_json(f.vector_bound) : nlohmann::ordered_json(nullptr)},
+                                {"verdict", verdict_name(f.verdict())}};
+    list.push_back(e);
+  }
+  std::vector<std::size_t> missing, twice;
+  for (std::size_t m : r.unclaimed) missing.push_back(m + 1);
+  for (std::size_t m : r.claimed_twice) twice.push_back(m + 1);
+  return {{"M", r.claims.M},
+          {"Nd", r.claims.nd},
+          {"hamiltonian", hamiltonian_kind_name(r.claims.kind)},
+          {"tolerance", r.tolerance},
+          {"claims", list},
+          {"missing", missing},
+          {"claimed_twice", twice},
+          {"lowest_landau_level", r.lowest_landau_level ? nlohmann::ordered_json(verdict_name(*r.lowest_landau_level)) : nlohmann::ordered_json(nullptr)},
+          {"consistent", r.verdict() == Verdict::Holds},
+          {"verdict", verdict_name(r.verdict())}};
+}
+
 std::string text_corner_states(const SpectrumResult& s, const CornerReport& r) {
   std::string out = "corner representations (exact, induced from the gauge phases at the 8 corners): l = 0: " +
                     r.prediction.induced[0].label + "; l = 1: " + r.prediction.induced[1].label + "; l = 2: " +

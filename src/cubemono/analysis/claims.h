@@ -1,0 +1,74 @@
+#pragma once
+/// \file claims.h
+/// The oracle for labelled claims: another solver's manifolds (energy, degeneracy, irrep label,
+/// optionally its eigenvectors) judged one by one against cubemono's certified spectrum of the same
+/// Hamiltonian. Per claim: the energy within the tolerance of a certified manifold; the degeneracy
+/// the sum of the label's irrep dimensions and equal to cubemono's; the label confirmed or refuted
+/// by cubemono's certified one; with eigenvectors, the label recomputed from them with the exact
+/// operators (traces of the gauge-modified rotations on their span, Davis-Kahan bound from
+/// cubemono's H and gaps). Over all claims: cubemono's manifolds below the highest claim that no
+/// claim matches (partners missing), manifolds claimed twice, and, when the claims reach the
+/// lowest Landau level, whether their content there equals the branching rule.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "cubemono/core/verdict.h"
+#include "cubemono/lattice/hamiltonian.h"
+
+namespace cubemono {
+
+struct Claim {
+  double energy = 0;
+  std::size_t degeneracy = 0;
+  std::string label;                       // "T1", "E+T2", "2H"
+  std::optional<Eigen::MatrixXcd> vectors; // N x degeneracy, in the documented site order
+};
+
+struct ClaimSet {
+  long M = 0;
+  int nd = 0;
+  HamiltonianKind kind = HamiltonianKind::Continuum;
+  std::vector<Claim> claims;
+};
+
+struct ClaimFinding {
+  std::optional<std::size_t> manifold;     // cubemono's manifold it matches (index), if any
+  double deviation = 0;                    // |claimed energy - cubemono's|
+  std::size_t cubemono_degeneracy = 0;
+  std::optional<std::string> cubemono_label;
+  Verdict energy = Verdict::Fails;         // within tolerance of a certified manifold
+  Verdict degeneracy = Verdict::Fails;     // = sum of the label's dimensions and = cubemono's
+  Verdict label = Verdict::Inconclusive;   // against cubemono's certified label
+  std::optional<std::string> vector_label; // recomputed from the claimed vectors (if given)
+  double vector_bound = 0;                 // its bound
+  std::optional<Verdict> vectors;          // the claimed label against vector_label (if given)
+  Verdict verdict() const;
+};
+
+struct ClaimsReport {
+  ClaimSet claims;                          // what was judged (vectors dropped)
+  double tolerance = 0;
+  std::vector<ClaimFinding> findings;       // one per claim, in the claims' order
+  std::vector<std::size_t> unclaimed;       // cubemono manifolds at or below the top claim, unmatched
+  std::vector<std::size_t> claimed_twice;   // cubemono manifolds matched by more than one claim
+  std::vector<double> manifold_energies;    // cubemono's manifolds in range, for the report
+  std::optional<Verdict> lowest_landau_level;  // claimed content there vs the branching rule
+  Verdict verdict() const;                  // Holds only if every check holds and nothing is missing
+};
+
+/// The irrep multiplicities of a label such as "E+2T2" in the character-table order of the group of
+/// M. Throws std::invalid_argument naming an unknown or malformed part.
+std::vector<long> parse_label(long M, const std::string& label);
+
+/// Judges the claims.
+/// \param claims as read by read_claims (output/claims_file.h) or built in code.
+/// \param tolerance absolute energy tolerance; <= 0: 1e-8 ||H||.
+/// \returns one finding per claim and the findings over all claims; verdict() is the oracle's answer.
+/// \pre at least one claim, finite energies, degeneracies >= 1, labels of irreps of the group of M,
+///      vectors N x degeneracy; (nd, M) valid; std::invalid_argument otherwise, naming the claim.
+ClaimsReport judge_claims(const ClaimSet& claims, double tolerance);
+
+}  // namespace cubemono

@@ -1,0 +1,18 @@
+#pragma once
+/// \file claims_file.h
+/// The claims file that `cubemono oracle --claims` reads: JSON
+///   {"M": m, "Nd": n, "hamiltonian": "continuum" | "hofstadter" | "onsite",
+///    "manifolds": [{"energy": E, "degeneracy": d, "label": "E+T2", "vectors": "file.npy"}, ...]}
+/// "vectors" is optional: a NumPy complex128 array, N x d, in the documented site order, its path
+/// relative to the claims file. Strict: a missing or unknown key, a wrong type, a non-finite
+/// number, a value out of range or an unreadable vectors file is an std::invalid_argument naming
+/// the file and the place ("claims.json: manifolds[2].degeneracy: ...").
+#include <string>
+
+#include "cubemono/analysis/claims.h"
+
+namespace cubemono {
+
+ClaimSet read_claims(const std::string& path);
+
+}  // namespace cubemono
