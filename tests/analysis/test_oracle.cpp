@@ -1,3 +1,7 @@
+#include <memory>
+
+#include <Eigen/Dense>
+
 #include "cubemono/analysis/oracle.h"
 #include "cubemono/output/analysis_report.h"
 #include "test_support.h"
@@ -6,17 +10,23 @@ using namespace cubemono;
 
 namespace {
 
-// cubemono's own lowest eigenvalues at N_d = 10, M = 5 (2O: doublets and quartets), seven manifolds.
+// The lowest eigenvalues at N_d = 10, M = 5 (2O: doublets and quartets), seven manifolds, from an
+// independent solver: LAPACK-style dense diagonalization of H (Eigen), grouped where neighbours
+// differ by less than 1e-6 (||H|| ~ 650: far above the dense rounding, far below the gaps).
 std::vector<double> own_values(std::vector<std::size_t>& degeneracy) {
-  SpectrumResult s = lowest_manifolds(10, 5, 7);
+  const GaugeField f = gauge_field(std::make_shared<const CubeLattice>(cube_lattice(10)), Rational(5));
+  const Eigen::VectorXd all =
+      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd>(Eigen::MatrixXcd(build_hamiltonian(f)), Eigen::EigenvaluesOnly).eigenvalues();
   degeneracy.clear();
-  std::size_t states = 0;
-  for (const Manifold& m : s.manifolds) {
-    degeneracy.push_back(m.degeneracy);
-    states += m.degeneracy;
+  std::vector<double> out;
+  for (Eigen::Index i = 0; i < all.size() && degeneracy.size() <= 7; ++i) {
+    if (i == 0 || all[i] - all[i - 1] > 1e-6) degeneracy.push_back(0);
+    if (degeneracy.size() > 7) break;
+    ++degeneracy.back();
+    out.push_back(all[i]);
   }
-  // The solver may return more pairs than the manifolds asked for hold.
-  return std::vector<double>(s.solver.values.data(), s.solver.values.data() + states);
+  if (degeneracy.size() > 7) degeneracy.pop_back();
+  return out;
 }
 
 }  // namespace

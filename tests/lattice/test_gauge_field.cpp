@@ -68,10 +68,16 @@ TEST_CASE("Dirac quantization is derived: B in (pi/3) Z for every N_d", "[gauge_
     CubeLattice l = cube_lattice(nd);
     DiracCondition d = derive_dirac_condition(l);
     INFO("N_d = " << nd);
-    CHECK(d.quantum_over_pi == make_rational(1, 3));
-    CHECK(d.belt_winding == 6);
+    // Stokes: the plaquettes tile the closed surface, each carrying B/(N_d-1)^2, so the total flux
+    // is (number of plaquettes)/(N_d-1)^2 B, counted here from the lattice; the seam's winding and
+    // the one constraining plaquette's defect must both equal it (the flux a closed surface leaks).
+    const Rational total = Rational(static_cast<long>(l.plaquettes.size())) / Rational((nd - 1) * (nd - 1));
+    CHECK(total == 6);
+    CHECK(d.belt_winding == total);
     REQUIRE(d.constraints.size() == 1);
-    CHECK(abs(d.constraints[0]) == 6);
+    CHECK(abs(d.constraints[0]) == total);
+    // Dirac: 2 pi / (total B / pi) is the quantum, B in (2/total) pi Z = (pi/3) Z.
+    CHECK(d.quantum_over_pi == Rational(2) / total);
   }
 }
 

@@ -200,7 +200,24 @@ TEST_CASE("spectrum converges and labels every manifold across N_d in 2..80 and 
       CHECK(m.label.has_value());
       states += m.degeneracy;
     }
-    CHECK(s.solver.inertia_count >= static_cast<long>(states));
+    // Sylvester at the reported shift: above every returned value, below the next one, the count
+    // equal to the pairs returned, and the backward error of the count below its clearance.
+    const Eigen::VectorXd& v = s.solver.values;
+    if (std::isfinite(s.solver.inertia_shift)) {
+      CHECK(s.solver.inertia_shift > v.maxCoeff());
+      CHECK(s.solver.inertia_shift < s.solver.next_value);
+    }
+    CHECK(s.solver.inertia_count == v.size());
+    CHECK(s.solver.inertia_backward_error < s.solver.inertia_clearance);
+    // Where a dense solve is affordable, an independent one: the same lowest values, and exactly
+    // inertia_count of them below the shift.
+    if (nd <= 9) {
+      const GaugeField f = gauge_field(std::make_shared<const CubeLattice>(cube_lattice(nd)), Rational(M));
+      const Eigen::VectorXd all =
+          Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd>(Eigen::MatrixXcd(build_hamiltonian(f)), Eigen::EigenvaluesOnly).eigenvalues();
+      for (Eigen::Index i = 0; i < v.size(); ++i) CHECK(std::abs(v[i] - all[i]) < 1e-9 * s.solver.norm_bound);
+      if (std::isfinite(s.solver.inertia_shift)) CHECK((all.array() < s.solver.inertia_shift).count() == s.solver.inertia_count);
+    }
     if (nd > 2) CHECK(s.manifolds.size() == 6);
   }
 }
