@@ -9,8 +9,19 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
-option(CUBEMONO_BUILD_TESTS "Build the Catch2 test suite" ON)
-option(CUBEMONO_BUILD_BENCH "Build the benchmarks in bench/" ON)
+# Tests, benchmarks and examples only when cubemono is the project being built, not when another
+# project adds it with add_subdirectory or FetchContent.
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(CUBEMONO_TOP_LEVEL ON)
+else()
+  set(CUBEMONO_TOP_LEVEL OFF)
+endif()
+option(CUBEMONO_BUILD_TESTS "Build the Catch2 test suite" ${CUBEMONO_TOP_LEVEL})
+option(CUBEMONO_BUILD_BENCH "Build the benchmarks in bench/" ${CUBEMONO_TOP_LEVEL})
+option(CUBEMONO_BUILD_PYTHON "Build the Python module (pybind11) into build/python" ON)
+# The static libraries also go into the Python module, a shared object.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+include(FeatureSummary)
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GMPXX REQUIRED IMPORTED_TARGET gmpxx)
@@ -35,6 +46,9 @@ endif()
 # cubemono is always built from source on the machine that runs it, so the dense kernels of the
 # eigensolver (Eigen's complex GEMM) may use the host's vector units; turn off for portable binaries.
 option(CUBEMONO_NATIVE "Optimize for the build machine (-march=native)" ON)
+add_feature_info(native CUBEMONO_NATIVE "-march=native (off for portable binaries)")
+add_feature_info(tests CUBEMONO_BUILD_TESTS "the Catch2 suite, the examples and the package test")
+add_feature_info(python CUBEMONO_BUILD_PYTHON "the Python module in build/python")
 if(CUBEMONO_NATIVE)
   include(CheckCXXCompilerFlag)
   check_cxx_compiler_flag(-march=native CUBEMONO_HAS_MARCH_NATIVE)
@@ -45,6 +59,17 @@ endif()
 
 add_subdirectory(src)
 add_subdirectory(tools)
+if(CUBEMONO_BUILD_PYTHON)
+  # Debian's python3 (the interpreter that python3-scipy, python3-numpy and python3-pytest serve),
+  # not whatever python3 comes first on PATH.
+  if(EXISTS /usr/bin/python3 AND NOT DEFINED Python_EXECUTABLE)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python 3 COMPONENTS Interpreter Development.Module REQUIRED)
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 2.6 CONFIG REQUIRED)
+  add_subdirectory(python)
+endif()
 if(CUBEMONO_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
@@ -54,3 +79,5 @@ if(CUBEMONO_BUILD_TESTS)
   add_subdirectory(tests)
   add_subdirectory(examples)
 endif()
+
+feature_summary(WHAT PACKAGES_FOUND PACKAGES_NOT_FOUND ENABLED_FEATURES DISABLED_FEATURES)

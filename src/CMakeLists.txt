@@ -6,20 +6,34 @@
 # numeric (the eigensolver) uses only Eigen; the certificate checker (certify/) uses only the
 # exact layer and the JSON reader, so that it cannot call the code whose results it re-checks.
 # Headers are included as "cubemono/<layer>/<file>.h" from src/.
+#
+# Every module is installed and exported as cubemono::<name> (see the package rules at the end).
+include(GNUInstallDirs)
+
+function(cubemono_export name)
+  set_target_properties(cubemono_${name} PROPERTIES EXPORT_NAME ${name})
+  install(TARGETS cubemono_${name} EXPORT cubemonoTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  set_property(GLOBAL APPEND PROPERTY CUBEMONO_MODULES cubemono_${name})
+endfunction()
+
 function(cubemono_module name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
   add_library(cubemono_${name} STATIC ${ARG_SOURCES})
   add_library(cubemono::${name} ALIAS cubemono_${name})
-  target_include_directories(cubemono_${name} PUBLIC ${PROJECT_SOURCE_DIR}/src)
+  target_include_directories(cubemono_${name} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
+                                                     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_link_libraries(cubemono_${name} PUBLIC ${ARG_DEPS})
+  cubemono_export(${name})
 endfunction()
 
 function(cubemono_header_module name)
   cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
   add_library(cubemono_${name} INTERFACE)
   add_library(cubemono::${name} ALIAS cubemono_${name})
-  target_include_directories(cubemono_${name} INTERFACE ${PROJECT_SOURCE_DIR}/src)
+  target_include_directories(cubemono_${name} INTERFACE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
+                                                        $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_link_libraries(cubemono_${name} INTERFACE ${ARG_DEPS})
+  cubemono_export(${name})
 endfunction()
 
 set(L ${CMAKE_CURRENT_SOURCE_DIR}/cubemono)
@@ -84,3 +98,32 @@ cubemono_module(output SOURCES ${L}/output/checks_report.cpp ${L}/output/report.
                 DEPS cubemono::branching cubemono::spectrum cubemono::cross_check cubemono::lattice_checks cubemono::oracle cubemono::claims
                      cubemono::corner_states cubemono::butterfly cubemono::lowest_landau_level cubemono::certificates
                      nlohmann_json::nlohmann_json)
+
+# The umbrella target cubemono::cubemono, every module.
+get_property(modules GLOBAL PROPERTY CUBEMONO_MODULES)
+add_library(cubemono_all INTERFACE)
+add_library(cubemono::cubemono ALIAS cubemono_all)
+target_link_libraries(cubemono_all INTERFACE ${modules})
+set_target_properties(cubemono_all PROPERTIES EXPORT_NAME cubemono)
+# Code that uses Eigen types across cubemono's interfaces is compiled with the same vector units
+# (Eigen's alignment and kernels depend on them), so a native build passes -march=native on.
+if(CUBEMONO_NATIVE AND CUBEMONO_HAS_MARCH_NATIVE)
+  target_compile_options(cubemono_all INTERFACE -march=native)
+endif()
+install(TARGETS cubemono_all EXPORT cubemonoTargets)
+
+# The public headers (the eigensolver's shift_invert.h and the checker's checker_support.h are
+# internal to their modules and stay out).
+install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/cubemono DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+        FILES_MATCHING PATTERN "*.h" PATTERN "shift_invert.h" EXCLUDE PATTERN "checker_support.h" EXCLUDE)
+
+# The package: exported targets, a configuration that finds the dependencies again, and a version
+# file (same major version is compatible).
+include(CMakePackageConfigHelpers)
+set(CUBEMONO_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/cubemono)
+install(EXPORT cubemonoTargets NAMESPACE cubemono:: DESTINATION ${CUBEMONO_CMAKE_DIR})
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/cubemonoConfig.cmake.in
+                              ${CMAKE_CURRENT_BINARY_DIR}/cubemonoConfig.cmake INSTALL_DESTINATION ${CUBEMONO_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/cubemonoConfigVersion.cmake COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/cubemonoConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/cubemonoConfigVersion.cmake
+        DESTINATION ${CUBEMONO_CMAKE_DIR})

@@ -43,3 +43,13 @@ cubemono_test(claims SOURCES analysis/test_claims.cpp DEPS cubemono::claims cube
 cubemono_test(corner_states SOURCES analysis/test_corner_states.cpp DEPS cubemono::corner_states cubemono::output)
 cubemono_test(butterfly SOURCES analysis/test_butterfly.cpp DEPS cubemono::butterfly cubemono::output)
 cubemono_test(lowest_landau_level SOURCES analysis/test_lowest_landau_level.cpp DEPS cubemono::lowest_landau_level)
+
+# The Python module, through pytest with Debian's python3.
+if(CUBEMONO_BUILD_PYTHON)
+  add_test(NAME python:pytest COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python:pytest PROPERTIES ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python" LABELS python)
+endif()
+
+# The installed CMake package, used by examples/oracle_consumer through find_package(cubemono).
+add_test(NAME package:oracle_consumer COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/consumer.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(package:oracle_consumer PROPERTIES LABELS package)

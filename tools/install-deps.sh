@@ -7,11 +7,12 @@ packages=(
   build-essential cmake pkg-config
   libgmp-dev libmpfr-dev libeigen3-dev libboost-dev catch2 nlohmann-json3-dev libcli11-dev
   texlive-latex-base texlive-latex-recommended
+  pybind11-dev python3-pybind11 python3-dev python3-numpy python3-scipy python3-pytest
 )
 
-# --bench adds the peers of the benchmarks: SciPy on OpenBLAS (not needed by the tests).
+# --bench adds the peers' BLAS: SciPy on OpenBLAS (not needed by the tests).
 if [ "${1:-}" = "--bench" ]; then
-  packages+=(python3-scipy libopenblas0-pthread)
+  packages+=(libopenblas0-pthread)
 fi
 
 missing=()

@@ -1,0 +1,224 @@
+// The Python module: cubemono as a test oracle for Python solvers (SciPy, Kwant), a thin layer over
+// the library. Matrices go out as scipy.sparse.csr_matrix in the documented site order; bad input
+// raises ValueError (std::invalid_argument, mapped by pybind11).
+#include <pybind11/eigen.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <memory>
+#include <stdexcept>
+
+#include "cubemono/analysis/claims.h"
+#include "cubemono/analysis/oracle.h"
+#include "cubemono/group/branching.h"
+#include "cubemono/group/character_table.h"
+#include "cubemono/lattice/gauge_rotation.h"
+#include "cubemono/spectrum/spectrum.h"
+
+namespace py = pybind11;
+using namespace cubemono;
+
+namespace {
+
+using CsrMatrix = Eigen::SparseMatrix<std::complex<double>, Eigen::RowMajor>;
+
+HamiltonianKind kind_named(const std::string& name) {
+  if (name == "continuum") return HamiltonianKind::Continuum;
+  if (name == "hofstadter") return HamiltonianKind::Hofstadter;
+  if (name == "onsite") return HamiltonianKind::Onsite;
+  throw std::invalid_argument("kind '" + name + "' is not continuum, hofstadter or onsite");
+}
+
+GaugeField field(long M, int nd) {
+  if (M < 0) throw std::invalid_argument("M = " + std::to_string(M) + " is negative");
+  if (nd < 2 || nd > kMaxNd) throw std::invalid_argument("Nd = " + std::to_string(nd) + " is outside 2.." + std::to_string(kMaxNd));
+  return gauge_field(std::make_shared<const CubeLattice>(cube_lattice(nd)), Rational(M));
+}
+
+py::dict named(long M, const std::vector<long>& multiplicity) {
+  const CharacterTable& t = cached_character_table(group_for_monopole(M));
+  py::dict out;
+  for (std::size_t i = 0; i < multiplicity.size(); ++i)
+    if (multiplicity[i] != 0) out[py::str(t.irrep_names[i])] = multiplicity[i];
+  return out;
+}
+
+py::object label_or_none(const std::optional<std::string>& label) { return label ? py::object(py::str(*label)) : py::none(); }
+
+py::dict branching_py(long M) { return named(M, branching(M).multiplicity); }
+
+py::dict character_table_py(const std::string& group) {
+  if (group != "O" && group != "2O") throw std::invalid_argument("group '" + group + "' is not O or 2O");
+  const CharacterTable& t = cached_character_table(group == "O" ? cached_octahedral() : cached_binary_octahedral());
+  std::vector<std::vector<std::string>> exact;
+  std::vector<std::vector<double>> floating;
+  for (const auto& row : t.irr) {
+    exact.emplace_back();
+    floating.emplace_back();
+    for (const QSqrt2& v : row) {
+      exact.back().push_back(to_string(v));
+      floating.back().push_back(v.to_double());
+    }
+  }
+  py::dict out;
+  out["group"] = t.group;
+  out["order"] = t.order;
+  out["classes"] = t.class_names;
+  out["class_sizes"] = t.class_sizes;
+  out["irreps"] = t.irrep_names;
+  out["characters"] = exact;
+  out["characters_float"] = floating;
+  return out;
+}
+
+CsrMatrix hamiltonian_py(long M, int nd, const std::string& kind) { return CsrMatrix(build_hamiltonian(field(M, nd), kind_named(kind))); }
+
+std::vector<CsrMatrix> gauge_rotations_py(long M, int nd) {
+  const GaugeField f = field(M, nd);
+  std::vector<CsrMatrix> out;
+  for (const GaugeRotation& u : gauge_rotations(f)) {
+    // (U psi)(R(i)) = exp(i pi phase[R(i)] / D) psi(i).
+    std::vector<Eigen::Triplet<std::complex<double>>> t;
+    for (std::size_t i = 0; i < u.image.size(); ++i) {
+      const int r = u.image[i];
+      t.emplace_back(r, static_cast<int>(i), unit_phase(u.phase[r], f.D));
+    }
+    CsrMatrix m(static_cast<Eigen::Index>(u.image.size()), static_cast<Eigen::Index>(u.image.size()));
+    m.setFromTriplets(t.begin(), t.end());
+    out.push_back(std::move(m));
+  }
+  return out;
+}
+
+py::list spectrum_py(long M, int nd, std::size_t manifolds, const std::string& kind, bool vectors) {
+  SpectrumOptions options;
+  options.kind = kind_named(kind);
+  options.keep_vectors = vectors;
+  const SpectrumResult s = lowest_manifolds(nd, M, manifolds, options);
+  if (s.solver.status != SolverStatus::Converged) throw std::runtime_error("the solver did not converge: " + s.solver.message);
+  py::list out;
+  Eigen::Index offset = 0;
+  for (const Manifold& m : s.manifolds) {
+    py::dict d;
+    d["energy"] = m.energy;
+    d["degeneracy"] = m.degeneracy;
+    d["label"] = label_or_none(m.label);
+    d["bound"] = m.label_error_bound;
+    d["multiplicities"] = named(M, m.multiplicity);
+    const auto k = static_cast<Eigen::Index>(m.degeneracy);
+    d["eigenvalues"] = Eigen::VectorXd(s.solver.values.segment(offset, k));
+    d["residuals"] = Eigen::VectorXd(s.solver.residuals.segment(offset, k));
+    if (vectors) d["vectors"] = Eigen::MatrixXcd(s.solver.vectors.middleCols(offset, k));
+    offset += k;
+    out.append(d);
+  }
+  return out;
+}
+
+// The oracle's answer for a list of eigenvalues, as a Python object with attributes.
+struct EigenvalueReport {
+  OracleReport r;
+  bool consistent() const { return r.consistent(); }
+};
+
+struct ClaimsAnswer {
+  ClaimsReport r;
+  bool consistent() const { return r.verdict() == Verdict::Holds; }
+  std::vector<std::size_t> refuted_labels() const {
+    std::vector<std::size_t> out;
+    for (std::size_t i = 0; i < r.findings.size(); ++i)
+      if (r.findings[i].label == Verdict::Fails || (r.findings[i].vectors && *r.findings[i].vectors == Verdict::Fails)) out.push_back(i);
+    return out;
+  }
+};
+
+py::object oracle_py(long M, int nd, std::optional<std::vector<double>> eigenvalues, std::optional<py::list> claims,
+                     const std::string& kind, double tolerance) {
+  if (eigenvalues.has_value() == claims.has_value()) throw std::invalid_argument("give exactly one of eigenvalues= and claims=");
+  if (eigenvalues) return py::cast(EigenvalueReport{compare_with_spectrum(*eigenvalues, nd, M, kind_named(kind), tolerance)});
+  ClaimSet set;
+  set.M = M;
+  set.nd = nd;
+  set.kind = kind_named(kind);
+  for (std::size_t i = 0; i < claims->size(); ++i) {
+    const py::dict c = (*claims)[i].cast<py::dict>();
+    const std::string where = "claims[" + std::to_string(i) + "]";
+    for (const char* key : {"energy", "degeneracy", "label"})
+      if (!c.contains(key)) throw std::invalid_argument(where + ": the key '" + std::string(key) + "' is missing");
+    Claim k;
+    k.energy = c["energy"].cast<double>();
+    k.degeneracy = c["degeneracy"].cast<std::size_t>();
+    k.label = c["label"].cast<std::string>();
+    if (c.contains("vectors")) k.vectors = c["vectors"].cast<Eigen::MatrixXcd>();
+    set.claims.push_back(std::move(k));
+  }
+  return py::cast(ClaimsAnswer{judge_claims(set, tolerance)});
+}
+
+}  // namespace
+
+PYBIND11_MODULE(cubemono, m) {
+  m.doc() = "cubemono: the exact group theory and a certified spectrum of Landau levels on the surface of a cube, "
+            "as a test oracle for other solvers";
+  m.def("branching", &branching_py, py::arg("M"), "The decomposition of D^(M/2) into irreps of O (M even) or 2O (M odd).");
+  m.def("character_table", &character_table_py, py::arg("group"), "The character table of 'O' or '2O', derived exactly.");
+  m.def("hamiltonian", &hamiltonian_py, py::arg("M"), py::arg("Nd"), py::arg("kind") = "continuum",
+        "The lattice Hamiltonian as a scipy.sparse.csr_matrix in the documented site order.");
+  m.def("gauge_rotations", &gauge_rotations_py, py::arg("M"), py::arg("Nd"),
+        "The 48 gauge-modified rotations (indexed like 2O) as scipy.sparse.csr_matrix.");
+  m.def("spectrum", &spectrum_py, py::arg("M"), py::arg("Nd"), py::arg("manifolds"), py::arg("kind") = "continuum",
+        py::arg("vectors") = false,
+        "The lowest manifolds: energy, degeneracy, label (None if undecided), bound, multiplicities, eigenvalues, "
+        "residuals, and vectors (N x degeneracy) if asked for.");
+  py::class_<EigenvalueReport>(m, "OracleReport")
+      .def_property_readonly("consistent", &EigenvalueReport::consistent)
+      .def_property_readonly("missing", [](const EigenvalueReport& e) { return e.r.missing; })
+      .def_property_readonly("extra", [](const EigenvalueReport& e) { return e.r.extra; })
+      .def_property_readonly("cut", [](const EigenvalueReport& e) { return e.r.cut; })
+      .def_property_readonly("unmatched", [](const EigenvalueReport& e) { return e.r.unmatched; })
+      .def_property_readonly("tolerance", [](const EigenvalueReport& e) { return e.r.tolerance; })
+      .def_property_readonly("max_deviation", [](const EigenvalueReport& e) { return e.r.max_deviation; })
+      .def_property_readonly("manifolds", [](const EigenvalueReport& e) {
+        py::list out;
+        for (const OracleManifold& om : e.r.manifolds) {
+          py::dict d;
+          d["energy"] = om.energy;
+          d["degeneracy"] = om.degeneracy;
+          d["label"] = label_or_none(om.label);
+          d["found"] = om.found;
+          out.append(d);
+        }
+        return out;
+      })
+      .def("__bool__", &EigenvalueReport::consistent);
+  py::class_<ClaimsAnswer>(m, "ClaimsReport")
+      .def_property_readonly("consistent", &ClaimsAnswer::consistent)
+      .def_property_readonly("missing", [](const ClaimsAnswer& a) { return a.r.unclaimed; })
+      .def_property_readonly("claimed_twice", [](const ClaimsAnswer& a) { return a.r.claimed_twice; })
+      .def_property_readonly("refuted_labels", &ClaimsAnswer::refuted_labels)
+      .def_property_readonly("lowest_landau_level", [](const ClaimsAnswer& a) -> py::object {
+        if (!a.r.lowest_landau_level) return py::none();
+        return py::bool_(*a.r.lowest_landau_level == Verdict::Holds);
+      })
+      .def_property_readonly("findings", [](const ClaimsAnswer& a) {
+        py::list out;
+        for (const ClaimFinding& f : a.r.findings) {
+          py::dict d;
+          d["matched"] = f.manifold ? py::object(py::int_(*f.manifold)) : py::none();
+          d["energy"] = verdict_name(f.energy);
+          d["degeneracy"] = verdict_name(f.degeneracy);
+          d["label"] = verdict_name(f.label);
+          d["cubemono_label"] = label_or_none(f.cubemono_label);
+          d["vectors"] = f.vectors ? py::object(py::str(verdict_name(*f.vectors))) : py::none();
+          d["vector_label"] = label_or_none(f.vector_label);
+          out.append(d);
+        }
+        return out;
+      })
+      .def("__bool__", &ClaimsAnswer::consistent);
+  m.def("oracle", &oracle_py, py::arg("M"), py::arg("Nd"), py::kw_only(), py::arg("eigenvalues") = py::none(),
+        py::arg("claims") = py::none(), py::arg("kind") = "continuum", py::arg("tolerance") = 0.0,
+        "Judge another solver's eigenvalues (a list) or labelled claims (a list of dicts with energy, degeneracy, "
+        "label and optionally vectors) against cubemono's certified spectrum; the report's `consistent` says whether "
+        "they pass.");
+}

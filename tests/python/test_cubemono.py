@@ -1,0 +1,77 @@
+"""cubemono's Python module as a test oracle: run by the test suite (ctest -> pytest) with
+PYTHONPATH=build/python and Debian's python3 (scipy, numpy, pytest from Debian packages)."""
+import numpy as np
+import pytest
+import scipy.sparse
+import scipy.sparse.linalg as sla
+
+import cubemono
+
+
+def small_scipy_solver(h, k):
+    """Someone's SciPy script: the k lowest eigenvalues by shift-invert Lanczos."""
+    return np.sort(sla.eigsh(h, k=k, sigma=-1.0, return_eigenvectors=False))
+
+
+def test_branching_and_character_tables_match_the_paper():
+    # Table IV of the paper (M = 0..5) and the irreps of Tables I and II.
+    assert [cubemono.branching(M) for M in range(6)] == [
+        {"A1": 1}, {"G1": 1}, {"T1": 1}, {"H": 1}, {"E": 1, "T2": 1}, {"G2": 1, "H": 1}]
+    assert cubemono.character_table("O")["irreps"] == ["A1", "A2", "E", "T1", "T2"]
+    t = cubemono.character_table("2O")
+    assert t["order"] == 48 and sum(t["class_sizes"]) == 48
+    assert t["characters"][t["irreps"].index("G1")][t["classes"].index("6C4")] == "sqrt2"
+
+
+def test_hamiltonian_is_hermitian_csr_and_the_rotations_commute_with_it():
+    h = cubemono.hamiltonian(3, 6)
+    assert isinstance(h, scipy.sparse.csr_matrix)
+    assert h.shape == (152, 152)
+    assert abs(h - h.getH()).max() < 1e-12  # entries are rounded once from exact phases
+    for u in cubemono.gauge_rotations(3, 6):
+        assert abs(u @ h - h @ u).max() < 1e-9  # ||H|| ~ 200: a few ulps
+
+
+def test_round_trip_hamiltonian_eigsh_oracle_and_a_dropped_partner():
+    h = cubemono.hamiltonian(4, 18)
+    w = small_scipy_solver(h, 6)
+    report = cubemono.oracle(4, 18, eigenvalues=list(w[:5]))  # T2 (3) and E (2)
+    assert report.consistent
+    dropped = cubemono.oracle(4, 18, eigenvalues=[w[0], w[2], w[3], w[4]])
+    assert not dropped.consistent
+    assert dropped.missing == 1
+
+
+def test_spectrum_labels_and_vectors():
+    levels = cubemono.spectrum(4, 12, 3, vectors=True)
+    assert [m["label"] for m in levels[:2]] == ["T2", "E"]
+    v = levels[0]["vectors"]
+    assert v.shape == (728, 3)
+    assert np.allclose(v.conj().T @ v, np.eye(3), atol=1e-10)
+    h = cubemono.hamiltonian(4, 12)
+    assert np.linalg.norm(h @ v - v * levels[0]["eigenvalues"]) < 1e-6
+
+
+def test_claims_a_planted_wrong_label_is_refuted_by_the_vectors_too():
+    levels = cubemono.spectrum(3, 8, 2, vectors=True)
+    claims = [{"energy": m["energy"], "degeneracy": m["degeneracy"], "label": m["label"], "vectors": m["vectors"]}
+              for m in levels]
+    assert cubemono.oracle(3, 8, claims=claims).consistent
+    claims[0]["label"] = "G1+G2"  # same dimension as H, the wrong irreps
+    report = cubemono.oracle(3, 8, claims=claims)
+    assert not report.consistent
+    assert report.refuted_labels == [0]
+    assert report.findings[0]["vector_label"] == "H"
+
+
+def test_bad_input_raises_value_error():
+    with pytest.raises(ValueError):
+        cubemono.hamiltonian(4, 1)
+    with pytest.raises(ValueError):
+        cubemono.hamiltonian(4, 6, kind="magnetic")
+    with pytest.raises(ValueError):
+        cubemono.oracle(4, 6, eigenvalues=[1.0], claims=[])
+    with pytest.raises(ValueError):
+        cubemono.oracle(3, 6, claims=[{"energy": 1.0, "degeneracy": 4, "label": "T9"}])
+    with pytest.raises(ValueError):
+        cubemono.character_table("D4")
