@@ -67,6 +67,7 @@ cubemono_module(eigensolver SOURCES ${L}/numeric/lanczos.cpp ${L}/numeric/inerti
 cubemono_module(spectrum SOURCES ${L}/spectrum/sectors.cpp ${L}/spectrum/labels.cpp ${L}/spectrum/spectrum.cpp
                 DEPS cubemono::branching cubemono::eigensolver cubemono::gauge_rotation
                      cubemono::hamiltonian cubemono::character_table)
+cubemono_module(c4_eigenbasis SOURCES ${L}/spectrum/c4_eigenbasis.cpp DEPS cubemono::hamiltonian cubemono::gauge_rotation)
 cubemono_module(cross_check SOURCES ${L}/spectrum/cross_check.cpp DEPS cubemono::spectrum PkgConfig::MPFR Boost::boost)
 
 # analysis: the oracle for other solvers, corner states, the butterfly, the lowest Landau level.
@@ -94,8 +95,8 @@ cubemono_module(lll_recheck SOURCES ${L}/certify/lll_recheck.cpp
 cubemono_module(output SOURCES ${L}/output/checks_report.cpp ${L}/output/report.cpp ${L}/output/spectrum_report.cpp
                 ${L}/output/latex.cpp ${L}/output/lattice_export.cpp ${L}/output/cross_check_report.cpp
                 ${L}/output/analysis_report.cpp ${L}/output/lattice_report.cpp ${L}/output/command_reports.cpp
-                ${L}/output/npy.cpp ${L}/output/claims_file.cpp
-                DEPS cubemono::branching cubemono::spectrum cubemono::cross_check cubemono::lattice_checks cubemono::oracle cubemono::claims
+                ${L}/output/npy.cpp ${L}/output/claims_file.cpp ${L}/output/vectors_export.cpp
+                DEPS cubemono::branching cubemono::spectrum cubemono::cross_check cubemono::lattice_checks cubemono::oracle cubemono::claims cubemono::c4_eigenbasis
                      cubemono::corner_states cubemono::butterfly cubemono::lowest_landau_level cubemono::certificates
                      nlohmann_json::nlohmann_json)
 

@@ -23,6 +23,7 @@ cubemono_test(character_table SOURCES group/test_character_table.cpp DEPS cubemo
 cubemono_test(representation SOURCES group/test_representation.cpp DEPS cubemono::representation cubemono::branching)
 cubemono_test(branching SOURCES group/test_branching.cpp DEPS cubemono::branching)
 cubemono_test(latex SOURCES output/test_latex.cpp DEPS cubemono::output)
+cubemono_test(vectors_export SOURCES output/test_vectors_export.cpp DEPS cubemono::output)
 cubemono_test(certificate SOURCES certify/test_certificates.cpp DEPS cubemono::certificates)
 cubemono_test(lll_certificates SOURCES certify/test_lll_certificates.cpp DEPS cubemono::lll_certificates cubemono::lll_recheck)
 cubemono_test(tools SOURCES tools/test_cli.cpp tools/test_readme.cpp DEPS cubemono::exact nlohmann_json::nlohmann_json)

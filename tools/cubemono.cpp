@@ -25,6 +25,7 @@
 #include "cubemono/output/latex.h"
 #include "cubemono/output/report.h"
 #include "cubemono/output/spectrum_report.h"
+#include "cubemono/output/vectors_export.h"
 #include "cubemono/spectrum/cross_check.h"
 #include "eigenvalue_file.h"
 #include "verify_branching_command.h"
@@ -310,6 +311,8 @@ Command add_spectrum(CLI::App& app) {
   sub->add_option("--method", *method, "per symmetry sector, or the full matrix")->check(cli::one_of({"sectors", "full"}));
   sub->add_option("--max-basis", *max_basis, "cap on the Lanczos basis per solve (memory)")->check(cli::integer_in(4, 100000));
   sub->add_option("--cross-check", *bits, "refine and relabel every manifold in MPFR at BITS")->check(cli::integer_in(64, 4096));
+  auto vectors = std::make_shared<std::string>();
+  sub->add_option("--vectors", *vectors, "write each manifold's C4 eigenbasis as .npy, with index.json and sites.csv, into DIR");
   sub->footer(
       "The k lowest manifolds of H = (N_d-1)^2 (D - A_U) (or -A_U, or D - A_U), each with its energy, degeneracy,\n"
       "irrep label of O (m even) or 2O (m odd) from the traces of the gauge-modified rotations, the bound on those\n"
@@ -324,7 +327,7 @@ Command add_spectrum(CLI::App& app) {
     options.method = *method == "full" ? SolverMethod::Full : SolverMethod::Sectors;
     options.eigen.max_basis = static_cast<std::size_t>(*max_basis);
     // The reports print energies, labels, traces and residuals; only the cross-check reads vectors.
-    options.keep_vectors = *bits > 0;
+    options.keep_vectors = *bits > 0 || !vectors->empty();
     const std::size_t count = static_cast<std::size_t>(r->count);
     check_spectrum_request(r->nd, count, options);
     if (r->nd >= 40)
@@ -338,6 +341,11 @@ Command add_spectrum(CLI::App& app) {
       checks = cross_check_labels(s, f, gauge_rotations(f), options.kind, cc, [](std::size_t done, std::size_t total) {
         std::cerr << "spectrum: cross-check " << done << "/" << total << " manifolds\n";
       });
+    }
+    if (!vectors->empty() && s.solver.status == SolverStatus::Converged) {
+      const auto files = vectors_export_files(s, field_of(r->nd, r->M));
+      cli::write_files(*vectors, files);
+      std::cerr << text_wrote(*vectors, files);
     }
     if (*format == "json") print_json(json_spectrum_report(s, checks, static_cast<int>(*bits)));
     else if (*format == "csv") print(csv_spectrum_report(s, checks));

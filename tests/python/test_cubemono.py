@@ -75,3 +75,18 @@ def test_bad_input_raises_value_error():
         cubemono.oracle(3, 6, claims=[{"energy": 1.0, "degeneracy": 4, "label": "T9"}])
     with pytest.raises(ValueError):
         cubemono.character_table("D4")
+
+
+def test_vectors_written_by_the_cli_load_in_numpy(tmp_path):
+    """spectrum --vectors DIR: numpy reads the .npy files; orthonormal, with the stated residual."""
+    import json, os, subprocess
+    binary = os.path.join(os.path.dirname(cubemono.__file__), "..", "bin", "cubemono")
+    subprocess.run([binary, "spectrum", "--M", "4", "--Nd", "10", "--manifolds", "3", "--vectors", str(tmp_path)],
+                   check=True, capture_output=True)
+    index = json.loads((tmp_path / "index.json").read_text())
+    h = cubemono.hamiltonian(4, 10)
+    for m in index["manifolds"]:
+        v = np.load(tmp_path / m["file"])
+        assert v.dtype == np.complex128 and v.shape == (488, m["degeneracy"])
+        assert np.allclose(v.conj().T @ v, np.eye(v.shape[1]), atol=1e-12)
+        assert np.linalg.norm(h @ v - m["energy"] * v) < 1e-6
