@@ -126,18 +126,29 @@ inline void write_files(const std::string& dir, const std::vector<std::pair<std:
 
 /// Parses argv into `app` and runs `body` (the chosen command), mapping the outcomes to the exit
 /// contract: --help exits 0; a parse or validation error, a UsageError or std::invalid_argument
-/// exits 2 with one line "<prog>: <message>"; any other exception is an internal error, exit 2.
+/// exits 2 with one line "<prog>: <message>"; running out of memory and output that cannot be
+/// written exit 2 saying so; any other exception is an internal error, exit 2.
 template <class Body>
 int run(CLI::App& app, int argc, char** argv, Body body) {
   keep_freed_memory();
   const std::string prog = app.get_name();
+  // Output that could not be written (a full disk, a closed pipe, /dev/full) is a failure, exit 2.
+  auto written = [&](int status) {
+    std::cout.flush();
+    if (std::cout.good()) return status;
+    std::cerr << prog << ": cannot write the output to stdout\n";
+    return 2;
+  };
   try {
     app.parse(argc, argv);
-    return body();
+    return written(body());
   } catch (const CLI::CallForHelp&) {
     // help() shows the subcommand that was given, if any.
     std::cout << app.help();
-    return 0;
+    return written(0);
+  } catch (const std::bad_alloc&) {
+    std::cerr << prog << ": out of memory (the problem is too large for this process's memory)\n";
+    return 2;
   } catch (const CLI::ParseError& e) {
     std::string what = e.what();
     for (char& c : what)

@@ -415,3 +415,13 @@ TEST_CASE("oracle --claims: the paper's labelled Table III (an independent solve
   expect_usage_error("cubemono oracle --claims " + dir + "/short.json", "not valid JSON");
   std::filesystem::remove_all(dir);
 }
+
+TEST_CASE("output that cannot be written exits 2 and says so", "[tools]") {
+  if (!std::filesystem::exists("/dev/full")) return;
+  for (const char* command : {"cubemono branching --M 3", "verify-branching --Mmax 3 --exact-only", "cubemono character-table --group O"}) {
+    INFO(command);
+    Result r = run(std::string(command) + " >/dev/full");
+    CHECK(r.status == 2);
+    CHECK(r.err.find("cannot write the output") != std::string::npos);
+  }
+}
