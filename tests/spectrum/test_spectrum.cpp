@@ -241,3 +241,20 @@ TEST_CASE("decide_label: the rule shared by the double and the MPFR labels", "[s
   CHECK(decide_label(5, {0, 0, 0, 0, 0, 0, 1, 1}, close8, 1e-9, 0.0, 6).label == "G2+H");
   CHECK(decide_label(5, {1, 0, 0, 0, 0, 0, 0, 1}, close8, 1e-9, 0.0, 5).note == "an irrep of the wrong parity appears");
 }
+
+TEST_CASE("manifolds are resolved by the residuals: M = 4 at N_d = 160 is T2 and E, 1.3e-5 apart, each labelled", "[spectrum]") {
+  // Before, one manifold width of 1e-10 ||H|| (2e-5 here) merged them into "E+T2". Each value is
+  // within its residual (about 4e-11) of an exact eigenvalue, so 1.3e-5 is a resolved splitting.
+  SpectrumOptions options;
+  options.keep_vectors = false;
+  const SpectrumResult s = lowest_manifolds(160, 4, 2, options);
+  REQUIRE(s.solver.status == SolverStatus::Converged);
+  REQUIRE(s.manifolds.size() == 2);
+  CHECK(s.manifolds[0].label == std::optional<std::string>("T2"));
+  CHECK(s.manifolds[1].label == std::optional<std::string>("E"));
+  const double split = s.manifolds[1].energy - s.manifolds[0].energy;
+  CHECK(split > 1e-5);
+  CHECK(split < 2e-5);
+  CHECK(s.manifolds[0].label_error_bound < 1e-3);
+  CHECK(s.manifolds[1].label_error_bound < 1e-3);
+}

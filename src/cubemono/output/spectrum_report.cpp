@@ -50,7 +50,8 @@ std::string text_spectrum(const SpectrumResult& s) {
   std::string out = "spectrum N_d = " + std::to_string(s.nd) + ", M = " + std::to_string(s.M) + ", " +
                     hamiltonian_kind_name(s.kind) + " Hamiltonian, labels by " + s.group + "\n";
   out += "solver: " + solver_status_name(s.solver.status) + "; " + s.solver.message + "\n";
-  out += "residual target " + sci(s.solver.residual_tolerance) + ", manifold width " + sci(s.solver.cluster_tolerance) + "\n";
+  out += "residual target " + sci(s.solver.residual_tolerance) + "; manifolds: values within the sum of their residuals (+" +
+         sci(100 * std::numeric_limits<double>::epsilon() * s.solver.norm_bound) + ")\n";
   if (s.solver.status != SolverStatus::Converged) {
     out += "reached (eigenvalue, residual):";
     for (Eigen::Index i = 0; i < s.solver.values.size(); ++i)

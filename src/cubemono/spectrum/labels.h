@@ -2,10 +2,7 @@
 /// \file labels.h
 /// Manifolds of the spectrum and their irrep labels of O (M even) or 2O (M odd).
 ///
-/// Manifolds: consecutive eigenvalues closer than the solver's cluster tolerance
-/// (1e-10 ||H||, a hundred times the residual target: degenerate partners agree to within two
-/// residuals, Hermitian perturbation theory) form one manifold. Splittings below it are beyond
-/// double precision at this matrix scale and are reported merged, with a compound label.
+/// Manifolds: see spectrum.h (consecutive eigenvalues whose residual intervals overlap form one).
 ///
 /// Labels: chi(C) = tr(W^* U_C W) on the manifold's orthonormal basis W, n_Gamma = (1/|G|)
 /// sum_C |C| chi_Gamma(C) chi(C). The bound on |chi - chi_exact| is 2 d sin(Theta) plus rounding,

@@ -4,10 +4,12 @@
 /// by irreps of O (M even) or 2O (M odd) through the traces of the exact gauge-modified
 /// rotations restricted to each manifold (paper Secs. IV-VI).
 ///
-/// Manifolds: consecutive eigenvalues closer than the solver's cluster tolerance
-/// (1e-10 ||H||, a hundred times the residual target: degenerate partners agree to within two
-/// residuals, Hermitian perturbation theory) form one manifold. Splittings below it are beyond
-/// double precision at this matrix scale and are reported merged, with a compound label.
+/// Manifolds: consecutive computed eigenvalues that differ by at most the sum of their residuals
+/// (plus 100 eps ||H|| for the rounding of the residuals themselves) form one manifold: each value
+/// lies within its residual of an exact eigenvalue (Weyl), so two values of one exact eigenvalue can
+/// differ by no more, and neighbours farther apart are resolved, whatever ||H|| (M = 4 at N_d = 160:
+/// T2 and E, 1.3e-5 apart, residuals about 4e-11). Splittings below that are reported merged,
+/// with a compound label.
 ///
 /// Labels: see labels.h.
 #include <complex>
