@@ -14,7 +14,7 @@
 /// n_Gamma lies within the bound of an integer, and the bound is below 1/2, so that integer is the
 /// exact multiplicity.
 /// Near-degenerate neighbours (gap < 1e-3 max(1, |E|), e.g. M = 4 at N_d = 18: T2 at 4.175 and E
-/// at 4.176) are still separate manifolds when the gap exceeds the cluster tolerance: each gets
+/// at 4.176) are still separate manifolds when the gap exceeds their residuals: each gets
 /// its own label, certified by its bound, and is flagged near_degenerate with the gap.
 #include <complex>
 #include <optional>
