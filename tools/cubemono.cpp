@@ -179,20 +179,27 @@ Command add_check_certificate(CLI::App& app) {
   auto format = std::make_shared<std::string>();
   sub->add_option("FILE", *files, "certificate files")->required();
   format_option(sub, *format, {"text", "json"});
-  sub->footer("Exit status: 0 all hold, 1 one fails, 2 a file cannot be read.");
+  sub->footer("Exit status: 0 all hold, 1 one fails, 2 a file cannot be read or is not JSON.");
   return [=] {
     CertificateResults results;
     for (const std::string& path : *files) {
+      if (std::filesystem::is_directory(path)) throw cli::UsageError("certificate '" + path + "' is a directory");
       std::ifstream in(path);
       if (!in) throw cli::UsageError("cannot read certificate '" + path + "'");
+      CertificateJson c;
+      try {
+        c = CertificateJson::parse(in);
+      } catch (const std::exception& e) {
+        // Unreadable input is bad input (exit 2), not a refuted claim (exit 1).
+        throw cli::UsageError("certificate '" + path + "' is not valid JSON: " + e.what());
+      }
       CheckList v;
       try {
-        const CertificateJson c = CertificateJson::parse(in);
         // The numerical certificates are re-derived by the full-matrix path; the exact ones by the
         // independent exact checker.
         v = c.is_object() && c.value("kind", "") == "lowest_landau_level" ? recheck_lll_certificate(c) : check_certificate(c);
       } catch (const std::exception& e) {
-        v.add(false, "not valid JSON: " + std::string(e.what()));
+        v.add(false, "malformed certificate: " + std::string(e.what()));
       }
       results.emplace_back(path, v);
     }

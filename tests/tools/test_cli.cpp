@@ -222,6 +222,12 @@ TEST_CASE("check-certificate refutes a tampered file with exit 1", "[tools]") {
   CHECK(good.status == 0);
   Result missing = run("cubemono check-certificate /nonexistent/x.json");
   CHECK(missing.status == 2);
+  // Unreadable or non-JSON input is bad input (2), not a refuted claim (1).
+  std::ofstream(dir / "empty.json").close();
+  expect_usage_error("cubemono check-certificate " + (dir / "empty.json").string(), "is not valid JSON");
+  expect_usage_error("cubemono check-certificate " + dir.string(), "is a directory");
+  std::ofstream(dir / "cut.json") << text.substr(0, text.size() / 2);
+  expect_usage_error("cubemono check-certificate " + (dir / "cut.json").string(), "is not valid JSON");
   fs::remove_all(dir);
 }
 
