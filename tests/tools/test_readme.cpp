@@ -6,6 +6,9 @@
 #include <cstdio>
 #include <sstream>
 
+#include <cmath>
+#include <cstdlib>
+
 #include <nlohmann/json.hpp>
 
 #include "test_support.h"
@@ -39,6 +42,29 @@ std::vector<Sample> readme_samples() {
 }
 
 // Markdown does not keep trailing blanks, so lines are compared without them.
+// A sample line against the output: the same words, except that numbers at rounding level (bounds
+// and residuals below 1e-6, printed to two digits) may differ by a factor of up to 3: they are sums
+// of rounding errors, which vary between compilers, optimization levels and vector units (the
+// sanitizer build prints 5.9e-13 where the default build prints 4.8e-13). Everything else must
+// match exactly.
+bool same_line(const std::string& got, const std::string& want) {
+  if (got == want) return true;
+  std::istringstream a(got), b(want);
+  std::vector<std::string> x, y;
+  for (std::string w; a >> w;) x.push_back(w);
+  for (std::string w; b >> w;) y.push_back(w);
+  if (x.size() != y.size()) return false;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    if (x[i] == y[i]) continue;
+    char *ex = nullptr, *ey = nullptr;
+    const double u = std::strtod(x[i].c_str(), &ex), v = std::strtod(y[i].c_str(), &ey);
+    const bool numbers = *ex == '\0' && *ey == '\0' && ex != x[i].c_str() && ey != y[i].c_str();
+    if (!numbers || std::abs(u) >= 1e-6 || std::abs(v) >= 1e-6 || u * v <= 0 || std::abs(std::log(u / v)) > std::log(3.0))
+      return false;
+  }
+  return true;
+}
+
 std::string rtrim(std::string s) {
   while (!s.empty() && s.back() == ' ') s.pop_back();
   return s;
@@ -82,9 +108,9 @@ TEST_CASE("every sample output in the README is what the command prints", "[tool
       }
       INFO("expected line: " << want);
       if (skipping)
-        while (at < got.size() && got[at] != want) ++at;
+        while (at < got.size() && !same_line(got[at], want)) ++at;
       REQUIRE(at < got.size());
-      CHECK(got[at] == want);
+      CHECK(same_line(got[at], want));
       ++at;
       skipping = false;
     }

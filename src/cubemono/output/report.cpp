@@ -99,7 +99,7 @@ std::string text_numerical(const std::vector<LllVerification>& levels) {
   }
   if (at >= 0) {
     char line[128];
-    std::snprintf(line, sizeof line, "smallest margin: %.12g at M = %ld (bound %.2g)\n", smallest, at, 0.5 - smallest);
+    std::snprintf(line, sizeof line, "smallest margin: 1/2 - %.1e at M = %ld (its largest label bound)\n", 0.5 - smallest, at);
     out << line;
   }
   return out.str();
