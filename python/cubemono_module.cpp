@@ -76,17 +76,7 @@ CsrMatrix hamiltonian_py(long M, int nd, const std::string& kind) { return CsrMa
 std::vector<CsrMatrix> gauge_rotations_py(long M, int nd) {
   const GaugeField f = field(M, nd);
   std::vector<CsrMatrix> out;
-  for (const GaugeRotation& u : gauge_rotations(f)) {
-    // (U psi)(R(i)) = exp(i pi phase[R(i)] / D) psi(i).
-    std::vector<Eigen::Triplet<std::complex<double>>> t;
-    for (std::size_t i = 0; i < u.image.size(); ++i) {
-      const int r = u.image[i];
-      t.emplace_back(r, static_cast<int>(i), unit_phase(u.phase[r], f.D));
-    }
-    CsrMatrix m(static_cast<Eigen::Index>(u.image.size()), static_cast<Eigen::Index>(u.image.size()));
-    m.setFromTriplets(t.begin(), t.end());
-    out.push_back(std::move(m));
-  }
+  for (const GaugeRotation& u : gauge_rotations(f)) out.emplace_back(operator_matrix(f, u));
   return out;
 }
 

@@ -55,7 +55,7 @@ cubemono_module(branching SOURCES ${L}/group/branching.cpp DEPS cubemono::charac
 cubemono_module(cube_lattice SOURCES ${L}/lattice/cube_lattice.cpp DEPS cubemono::exact)
 cubemono_module(gauge_field SOURCES ${L}/lattice/gauge_field.cpp DEPS cubemono::cube_lattice)
 cubemono_module(gauge_rotation SOURCES ${L}/lattice/gauge_rotation.cpp DEPS cubemono::gauge_field cubemono::group)
-cubemono_module(hamiltonian SOURCES ${L}/lattice/hamiltonian.cpp DEPS cubemono::gauge_field Eigen3::Eigen)
+cubemono_module(hamiltonian SOURCES ${L}/lattice/hamiltonian.cpp DEPS cubemono::gauge_rotation Eigen3::Eigen)
 cubemono_module(lattice_checks SOURCES ${L}/lattice/lattice_checks.cpp DEPS cubemono::gauge_rotation)
 
 # numeric: the certified sparse eigensolver and the parallel loop (Eigen and threads only).

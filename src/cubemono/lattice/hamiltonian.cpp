@@ -55,4 +55,16 @@ std::string hamiltonian_kind_name(HamiltonianKind k) {
   return "?";
 }
 
+SparseComplex operator_matrix(const GaugeField& f, const GaugeRotation& u) {
+  const auto n = static_cast<Eigen::Index>(u.image.size());
+  std::vector<Eigen::Triplet<std::complex<double>>> t;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const int r = u.image[static_cast<std::size_t>(i)];
+    t.emplace_back(r, i, unit_phase(u.phase[static_cast<std::size_t>(r)], f.D));
+  }
+  SparseComplex m(n, n);
+  m.setFromTriplets(t.begin(), t.end());
+  return m;
+}
+
 }  // namespace cubemono

@@ -13,6 +13,7 @@
 #include <Eigen/SparseCore>
 
 #include "cubemono/lattice/gauge_field.h"
+#include "cubemono/lattice/gauge_rotation.h"
 
 namespace cubemono {
 
@@ -36,6 +37,10 @@ HamiltonianRule hamiltonian_rule(const CubeLattice& l, HamiltonianKind kind);
 std::string hamiltonian_kind_name(HamiltonianKind k);
 
 SparseComplex build_hamiltonian(const GaugeField& f, HamiltonianKind kind = HamiltonianKind::Continuum);
+
+/// A gauge-modified rotation as a sparse N x N unitary in double precision:
+/// U[R(i), i] = exp(i pi phase[R(i)] / D), i.e. (U psi)(R(i)) = exp(i pi chi(R(i))) psi(i).
+SparseComplex operator_matrix(const GaugeField& f, const GaugeRotation& u);
 
 
 }  // namespace cubemono

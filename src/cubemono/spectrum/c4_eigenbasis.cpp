@@ -7,13 +7,7 @@
 namespace cubemono {
 
 C4Eigenbasis c4_eigenbasis(const GaugeField& f, const GaugeRotation& c4, const Eigen::MatrixXcd& w) {
-  // U_4 W: (U psi)(R(i)) = exp(i pi phase[R(i)] / D) psi(i).
-  Eigen::MatrixXcd uw = Eigen::MatrixXcd::Zero(w.rows(), w.cols());
-  for (Eigen::Index i = 0; i < w.rows(); ++i) {
-    const int r = c4.image[static_cast<std::size_t>(i)];
-    uw.row(r) = unit_phase(c4.phase[static_cast<std::size_t>(r)], f.D) * w.row(i);
-  }
-  const Eigen::MatrixXcd c = w.adjoint() * uw;
+  const Eigen::MatrixXcd c = w.adjoint() * (operator_matrix(f, c4) * w);
   Eigen::ComplexSchur<Eigen::MatrixXcd> schur(c);
   C4Eigenbasis out;
   out.basis = w * schur.matrixU();

@@ -65,13 +65,7 @@ namespace {
 // The gauge-modified rotation by pi about x (the quaternion i) as a sparse N x N unitary.
 Eigen::SparseMatrix<std::complex<double>> c2x_matrix(const GaugeField& f, const std::vector<GaugeRotation>& ops) {
   const Quat cx{QSqrt2(), QSqrt2(1), QSqrt2(), QSqrt2()};
-  const GaugeRotation& ux = ops.at(element_index(cached_binary_octahedral(), cx));
-  const Eigen::Index n = static_cast<Eigen::Index>(ux.image.size());
-  std::vector<Eigen::Triplet<std::complex<double>>> t;
-  for (Eigen::Index i = 0; i < n; ++i) t.emplace_back(ux.image[i], i, unit_phase(ux.phase[ux.image[i]], f.D));
-  Eigen::SparseMatrix<std::complex<double>> w(n, n);
-  w.setFromTriplets(t.begin(), t.end());
-  return w;
+  return operator_matrix(f, ops.at(element_index(cached_binary_octahedral(), cx)));
 }
 
 void mark_mirrors(const Eigen::SparseMatrix<std::complex<double>>& w, std::vector<Sector>& sectors) {
