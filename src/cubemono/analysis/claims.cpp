@@ -21,29 +21,6 @@ long dimension_of(long M, const std::vector<long>& multiplicity) {
   return d;
 }
 
-void check_claims(const ClaimSet& c) {
-  if (c.claims.empty()) throw std::invalid_argument("claims: no manifolds claimed");
-  const std::size_t n = cube_site_count(c.nd);
-  for (std::size_t i = 0; i < c.claims.size(); ++i) {
-    const Claim& k = c.claims[i];
-    const std::string where = "claims: manifolds[" + std::to_string(i) + "]";
-    if (!std::isfinite(k.energy)) throw std::invalid_argument(where + ".energy is not a finite number");
-    if (k.degeneracy == 0) throw std::invalid_argument(where + ".degeneracy must be at least 1");
-    try {
-      parse_label(c.M, k.label);
-    } catch (const std::invalid_argument& e) {
-      throw std::invalid_argument(where + ".label: " + e.what());
-    }
-    if (k.vectors && (static_cast<std::size_t>(k.vectors->rows()) != n ||
-                      static_cast<std::size_t>(k.vectors->cols()) != k.degeneracy))
-      throw std::invalid_argument(where + ".vectors: " + std::to_string(k.vectors->rows()) + " x " +
-                                  std::to_string(k.vectors->cols()) + ", but the N_d = " + std::to_string(c.nd) +
-                                  " lattice has " + std::to_string(n) + " sites and the degeneracy is " +
-                                  std::to_string(k.degeneracy));
-    if (k.vectors && !k.vectors->allFinite()) throw std::invalid_argument(where + ".vectors: not all entries are finite");
-  }
-}
-
 // The claimed vectors' own label: their span, orthonormalized, with cubemono's H and gaps.
 void label_vectors(const Claim& k, const Manifold& m, const GaugeField& f, const std::vector<ClassAction>& actions,
                    const SparseComplex& h, double neighbour_error, ClaimFinding& out) {
@@ -68,6 +45,29 @@ void label_vectors(const Claim& k, const Manifold& m, const GaugeField& f, const
 }
 
 }  // namespace
+
+void check_claims(const ClaimSet& c) {
+  if (c.claims.empty()) throw std::invalid_argument("claims: no manifolds claimed");
+  const std::size_t n = cube_site_count(c.nd);
+  for (std::size_t i = 0; i < c.claims.size(); ++i) {
+    const Claim& k = c.claims[i];
+    const std::string where = "claims: manifolds[" + std::to_string(i) + "]";
+    if (!std::isfinite(k.energy)) throw std::invalid_argument(where + ".energy is not a finite number");
+    if (k.degeneracy == 0) throw std::invalid_argument(where + ".degeneracy must be at least 1");
+    try {
+      parse_label(c.M, k.label);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(where + ".label: " + e.what());
+    }
+    if (k.vectors && (static_cast<std::size_t>(k.vectors->rows()) != n ||
+                      static_cast<std::size_t>(k.vectors->cols()) != k.degeneracy))
+      throw std::invalid_argument(where + ".vectors: " + std::to_string(k.vectors->rows()) + " x " +
+                                  std::to_string(k.vectors->cols()) + ", but the N_d = " + std::to_string(c.nd) +
+                                  " lattice has " + std::to_string(n) + " sites and the degeneracy is " +
+                                  std::to_string(k.degeneracy));
+    if (k.vectors && !k.vectors->allFinite()) throw std::invalid_argument(where + ".vectors: not all entries are finite");
+  }
+}
 
 std::vector<long> parse_label(long M, const std::string& label) {
   const CharacterTable& t = cached_character_table(group_for_monopole(M));

@@ -63,6 +63,11 @@ struct ClaimsReport {
 /// M. Throws std::invalid_argument naming an unknown or malformed part.
 std::vector<long> parse_label(long M, const std::string& label);
 
+/// The checks judge_claims makes before any work: at least one claim, finite energies, degeneracies
+/// >= 1, labels of irreps of the group of M, vectors N x degeneracy and finite. Throws
+/// std::invalid_argument naming the claim ("claims: manifolds[2].label: ...").
+void check_claims(const ClaimSet& claims);
+
 /// Judges the claims.
 /// \param claims as read by read_claims (output/claims_file.h) or built in code.
 /// \param tolerance absolute energy tolerance; <= 0: 1e-8 ||H||.

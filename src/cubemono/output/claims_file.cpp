@@ -78,11 +78,6 @@ ClaimSet read_claims(const std::string& path) {
     const Json& l = required(m, "label", where);
     if (!l.is_string()) bad(where + ".label", "expected a string");
     k.label = l.get<std::string>();
-    try {
-      parse_label(c.M, k.label);
-    } catch (const std::invalid_argument& err) {
-      bad(where + ".label", err.what());
-    }
     if (m.contains("vectors")) {
       if (!m.at("vectors").is_string()) bad(where + ".vectors", "expected the path of a .npy file");
       const std::filesystem::path file = std::filesystem::path(path).parent_path() / m.at("vectors").get<std::string>();
@@ -91,12 +86,14 @@ ClaimSet read_claims(const std::string& path) {
       } catch (const std::invalid_argument& err) {
         bad(where + ".vectors", err.what());
       }
-      if (static_cast<std::size_t>(k.vectors->rows()) != sites || static_cast<std::size_t>(k.vectors->cols()) != k.degeneracy)
-        bad(where + ".vectors", std::to_string(k.vectors->rows()) + " x " + std::to_string(k.vectors->cols()) +
-                                    ", but the lattice has " + std::to_string(sites) + " sites and the degeneracy is " +
-                                    std::to_string(k.degeneracy));
     }
     c.claims.push_back(std::move(k));
+  }
+  // The labels and the vectors' shapes: the same checks as for claims built in code.
+  try {
+    check_claims(c);
+  } catch (const std::invalid_argument& err) {
+    bad(path, err.what());
   }
   return c;
 }
