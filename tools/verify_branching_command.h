@@ -13,7 +13,7 @@
 
 namespace cubemono::cli {
 
-/// The default top of the lattice check: the README's quick start runs M = 0..30.
+/// The default top of the lattice check, M = 0..60 (the README's quick start asks for M = 0..30).
 constexpr long kNumericalMmaxDefault = 60;
 
 /// Declares verify-branching's options on `sub` (the root of the verify-branching executable, or

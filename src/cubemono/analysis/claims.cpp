@@ -22,8 +22,8 @@ long dimension_of(long M, const std::vector<long>& multiplicity) {
 }
 
 // The claimed vectors' own label: their span, orthonormalized, with cubemono's H and gaps.
-void label_vectors(const Claim& k, const Manifold& m, const GaugeField& f, const std::vector<ClassAction>& actions,
-                   const SparseComplex& h, double neighbour_error, ClaimFinding& out) {
+void label_vectors(const Claim& k, const std::vector<long>& claimed, const Manifold& m, const GaugeField& f,
+                   const std::vector<ClassAction>& actions, const SparseComplex& h, double neighbour_error, ClaimFinding& out) {
   Eigen::HouseholderQR<Eigen::MatrixXcd> qr(*k.vectors);
   const Eigen::MatrixXcd q = qr.householderQ() * Eigen::MatrixXcd::Identity(k.vectors->rows(), k.vectors->cols());
   const Eigen::MatrixXcd hq = h * q;
@@ -41,7 +41,7 @@ void label_vectors(const Claim& k, const Manifold& m, const GaugeField& f, const
   out.vector_label = own.label;
   out.vector_bound = own.label_error_bound;
   if (!own.label) out.vectors = Verdict::Inconclusive;
-  else out.vectors = own.multiplicity == parse_label(f.M.get_num().get_si(), k.label) ? Verdict::Holds : Verdict::Fails;
+  else out.vectors = own.multiplicity == claimed ? Verdict::Holds : Verdict::Fails;
 }
 
 }  // namespace
@@ -129,6 +129,7 @@ ClaimsReport judge_claims(const ClaimSet& claims, double tolerance) {
   }
 
   std::vector<int> matches(s.manifolds.size(), 0);
+  std::vector<std::vector<long>> claimed_all;  // each claim's multiplicities, parsed once
   for (const Claim& k : claims.claims) {
     ClaimFinding out;
     std::size_t best = 0;
@@ -136,7 +137,7 @@ ClaimsReport judge_claims(const ClaimSet& claims, double tolerance) {
       if (std::abs(k.energy - s.manifolds[m].energy) < std::abs(k.energy - s.manifolds[best].energy)) best = m;
     const Manifold& m = s.manifolds[best];
     out.deviation = std::abs(k.energy - m.energy);
-    const std::vector<long> claimed = parse_label(claims.M, k.label);
+    const std::vector<long>& claimed = claimed_all.emplace_back(parse_label(claims.M, k.label));
     if (out.deviation <= r.tolerance + m.spread) {
       out.manifold = best;
       ++matches[best];
@@ -146,7 +147,7 @@ ClaimsReport judge_claims(const ClaimSet& claims, double tolerance) {
       const bool sums = dimension_of(claims.M, claimed) == static_cast<long>(k.degeneracy);
       out.degeneracy = sums && k.degeneracy == m.degeneracy ? Verdict::Holds : Verdict::Fails;
       out.label = !m.label ? Verdict::Inconclusive : claimed == m.multiplicity ? Verdict::Holds : Verdict::Fails;
-      if (k.vectors) label_vectors(k, m, *f, actions, h, s.solver.residual_tolerance, out);
+      if (k.vectors) label_vectors(k, claimed, m, *f, actions, h, s.solver.residual_tolerance, out);
     } else if (k.vectors) {
       out.vectors = Verdict::Inconclusive;  // no certified manifold to compare the span with
     }
@@ -165,10 +166,8 @@ ClaimsReport judge_claims(const ClaimSet& claims, double tolerance) {
     bool complete = true;
     for (std::size_t m = 0; m < level; ++m) complete = complete && matches[m] == 1;
     for (std::size_t i = 0; i < claims.claims.size(); ++i)
-      if (r.findings[i].manifold && *r.findings[i].manifold < level) {
-        const std::vector<long> claimed = parse_label(claims.M, claims.claims[i].label);
-        for (std::size_t g = 0; g < content.size(); ++g) content[g] += claimed[g];
-      }
+      if (r.findings[i].manifold && *r.findings[i].manifold < level)
+        for (std::size_t g = 0; g < content.size(); ++g) content[g] += claimed_all[i][g];
     r.lowest_landau_level = complete && content == branching(claims.M).multiplicity ? Verdict::Holds : Verdict::Fails;
   }
   return r;
