@@ -62,6 +62,7 @@ cubemono_module(lattice_checks SOURCES ${L}/lattice/lattice_checks.cpp DEPS cube
 cubemono_header_module(parallel DEPS Threads::Threads)
 cubemono_module(eigensolver SOURCES ${L}/numeric/lanczos.cpp ${L}/numeric/inertia.cpp
                 ${L}/numeric/sector_solver.cpp ${L}/numeric/memory_estimate.cpp DEPS Eigen3::Eigen cubemono::parallel)
+cubemono_module(extrapolation SOURCES ${L}/numeric/extrapolation.cpp DEPS Eigen3::Eigen)
 
 # spectrum: symmetry sectors, manifolds and their labels, the high-precision cross-check.
 cubemono_module(spectrum SOURCES ${L}/spectrum/sectors.cpp ${L}/spectrum/labels.cpp ${L}/spectrum/spectrum.cpp
@@ -77,6 +78,7 @@ cubemono_module(corner_states SOURCES ${L}/analysis/corner_states.cpp DEPS cubem
 cubemono_module(butterfly SOURCES ${L}/analysis/butterfly.cpp DEPS cubemono::spectrum)
 cubemono_module(lowest_landau_level SOURCES ${L}/analysis/lowest_landau_level.cpp
                 DEPS cubemono::cross_check cubemono::branching)
+cubemono_module(continuum SOURCES ${L}/analysis/continuum.cpp DEPS cubemono::spectrum cubemono::extrapolation cubemono::branching)
 
 # certify: certificates, and their independent checker.
 # The checker links only the exact layer and the JSON reader: it cannot call the code it re-checks.
@@ -95,9 +97,9 @@ cubemono_module(lll_recheck SOURCES ${L}/certify/lll_recheck.cpp
 cubemono_module(output SOURCES ${L}/output/checks_report.cpp ${L}/output/report.cpp ${L}/output/spectrum_report.cpp
                 ${L}/output/latex.cpp ${L}/output/lattice_export.cpp ${L}/output/cross_check_report.cpp
                 ${L}/output/analysis_report.cpp ${L}/output/lattice_report.cpp ${L}/output/command_reports.cpp
-                ${L}/output/npy.cpp ${L}/output/claims_file.cpp ${L}/output/vectors_export.cpp
+                ${L}/output/npy.cpp ${L}/output/claims_file.cpp ${L}/output/vectors_export.cpp ${L}/output/continuum_report.cpp
                 DEPS cubemono::branching cubemono::spectrum cubemono::cross_check cubemono::lattice_checks cubemono::oracle cubemono::claims cubemono::c4_eigenbasis
-                     cubemono::corner_states cubemono::butterfly cubemono::lowest_landau_level cubemono::certificates
+                     cubemono::corner_states cubemono::butterfly cubemono::lowest_landau_level cubemono::continuum cubemono::certificates
                      nlohmann_json::nlohmann_json)
 
 # The umbrella target cubemono::cubemono, every module.

@@ -37,12 +37,14 @@ cubemono_test(gauge_field SOURCES lattice/test_gauge_field.cpp DEPS cubemono::ga
 cubemono_test(gauge_rotation SOURCES lattice/test_gauge_rotation.cpp DEPS cubemono::lattice_checks cubemono::hamiltonian cubemono::branching)
 cubemono_test(hamiltonian SOURCES lattice/test_hamiltonian.cpp DEPS cubemono::hamiltonian cubemono::output)
 cubemono_test(eigensolver SOURCES numeric/test_eigensolver.cpp DEPS cubemono::eigensolver)
+cubemono_test(extrapolation SOURCES numeric/test_extrapolation.cpp DEPS cubemono::extrapolation)
 cubemono_test(spectrum SOURCES spectrum/test_spectrum.cpp DEPS cubemono::spectrum)
 cubemono_test(cross_check SOURCES spectrum/test_cross_check.cpp DEPS cubemono::cross_check)
 cubemono_test(oracle SOURCES analysis/test_oracle.cpp DEPS cubemono::oracle cubemono::output)
 cubemono_test(claims SOURCES analysis/test_claims.cpp DEPS cubemono::claims cubemono::output)
 cubemono_test(corner_states SOURCES analysis/test_corner_states.cpp DEPS cubemono::corner_states cubemono::output)
 cubemono_test(butterfly SOURCES analysis/test_butterfly.cpp DEPS cubemono::butterfly cubemono::output)
+cubemono_test(continuum SOURCES analysis/test_continuum.cpp DEPS cubemono::continuum cubemono::output)
 cubemono_test(lowest_landau_level SOURCES analysis/test_lowest_landau_level.cpp DEPS cubemono::lowest_landau_level)
 
 # The Python module, through pytest with Debian's python3.

@@ -9,6 +9,7 @@
 
 #include "cli.h"
 #include "cubemono/analysis/butterfly.h"
+#include "cubemono/analysis/continuum.h"
 #include "cubemono/analysis/corner_states.h"
 #include "cubemono/analysis/oracle.h"
 #include "cubemono/certify/certificates.h"
@@ -20,6 +21,7 @@
 #include "cubemono/output/analysis_report.h"
 #include "cubemono/output/claims_file.h"
 #include "cubemono/output/command_reports.h"
+#include "cubemono/output/continuum_report.h"
 #include "cubemono/output/lattice_export.h"
 #include "cubemono/output/lattice_report.h"
 #include "cubemono/output/latex.h"
@@ -489,6 +491,92 @@ Command add_butterfly(CLI::App& app) {
   };
 }
 
+// "17,21,25": strictly ascending N_d values, each checked like --Nd.
+std::vector<int> parse_ladder(const std::string& list) {
+  std::vector<int> out;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = list.find(',', start);
+    std::string item = list.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    const std::string bad = cli::integer_in(3, kMaxNd)(item);
+    if (!bad.empty()) throw cli::UsageError("--Nd: each N_d " + bad);
+    out.push_back(std::stoi(item));
+    if (out.size() > 1 && out.back() <= out[out.size() - 2])
+      throw cli::UsageError("--Nd must be strictly ascending, got '" + list + "'");
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  if (out.size() < kMinExtrapolationPoints)
+    throw cli::UsageError("--Nd needs at least " + std::to_string(kMinExtrapolationPoints) + " values to extrapolate, got '" + list + "'");
+  return out;
+}
+
+Command add_continuum(CLI::App& app) {
+  auto* sub = app.add_subcommand("continuum", "the lowest levels at a ladder of N_d, extrapolated to the continuum");
+  auto M = std::make_shared<long>(0);
+  auto mmax = std::make_shared<long>(0);
+  auto count = std::make_shared<long>(0);
+  auto ladder = std::make_shared<std::string>();
+  auto tables = std::make_shared<std::string>();
+  auto format = std::make_shared<std::string>();
+  CLI::Option* one = sub->add_option("--M", *M, "monopole number m")->check(cli::integer_in(0, kMaxLatticeM));
+  CLI::Option* many = sub->add_option("--Mmax", *mmax, "every M = 0..N (with --tables: the table of the lowest Landau level)")
+                          ->check(cli::integer_in(0, 100));
+  one->excludes(many);
+  sub->add_option("--manifolds", *count, "levels to follow (default: the lowest Landau level's manifolds and four more)")
+      ->check(cli::integer_in(1, 1000));
+  sub->add_option("--Nd", *ladder, "comma-separated ascending N_d ladder (default 17,21,25,33,41,49,65,81)");
+  sub->add_option("--tables", *tables, "with --Mmax: write continuum_lll.tex and continuum_lll.csv into DIR");
+  format_option(sub, *format, {"text", "json"});
+  sub->footer(
+      "For each level: its energy at every N_d of the ladder (matched by label and order), the continuum value\n"
+      "from least-squares fits in powers of h = 1/(N_d - 1) (h^2 + h^3 + h^4, h^2 log h + ..., or the observed\n"
+      "order; the family with the smallest residual), the observed order (from the three finest N_d), and an error\n"
+      "bar from the fit and its stability (dropping the coarsest N_d, one term more, the other models the data\n"
+      "allows). The same for each splitting inside the lowest Landau level and for its mean minus pi M/3, with a\n"
+      "verdict: split, degenerate, or undecided. Error bars are estimates, not bounds. Progress on stderr.\n"
+      "Exit status: 0 every quantity extrapolated and a verdict reached, 1 undecided, 2 bad input.");
+  return [=] {
+    if (one->count() == 0 && many->count() == 0) throw cli::UsageError("continuum: give --M m or --Mmax N");
+    if (!tables->empty() && many->count() == 0) throw cli::UsageError("continuum: --tables needs --Mmax");
+    ContinuumOptions options;
+    if (!ladder->empty()) options.ladder = parse_ladder(*ladder);
+    options.manifolds = static_cast<std::size_t>(*count);
+    std::vector<long> Ms;
+    if (one->count()) Ms.push_back(*M);
+    else
+      for (long m = 0; m <= *mmax; ++m) Ms.push_back(m);
+    std::vector<ContinuumStudy> studies;
+    for (long m : Ms) {
+      studies.push_back(continuum_limit(m, options, [m](std::size_t done, std::size_t total) {
+        std::cerr << "continuum: M = " << m << ": N_d " << done << "/" << total << "\n";
+      }));
+    }
+    if (!tables->empty()) {
+      const std::vector<std::pair<std::string, std::string>> files = {{"continuum_lll.tex", latex_continuum_table(studies)},
+                                                                      {"continuum_lll.csv", csv_continuum_table(studies)}};
+      cli::write_files(*tables, files);
+      std::cerr << text_wrote(*tables, files);
+    }
+    if (*format == "json") {
+      if (studies.size() == 1) print_json(json_continuum(studies.front()));
+      else {
+        nlohmann::ordered_json all = nlohmann::ordered_json::array();
+        for (const ContinuumStudy& s : studies) all.push_back(json_continuum(s));
+        print_json(all);
+      }
+    } else {
+      for (const ContinuumStudy& s : studies) print(text_continuum(s));
+    }
+    for (const ContinuumStudy& s : studies) {
+      if (s.lll.verdict == "undecided") return 1;
+      for (const ContinuumLevel& l : s.levels)
+        if (!l.fit.ok) return 1;
+    }
+    return 0;
+  };
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -517,6 +605,7 @@ int main(int argc, char** argv) {
   add(add_oracle);
   add(add_corners);
   add(add_butterfly);
+  add(add_continuum);
   if (argc < 2) {
     std::cout << app.help();
     return 2;

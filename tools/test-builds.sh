@@ -5,6 +5,9 @@
 #   clang     clang++ and a portable build (CUBEMONO_NATIVE=OFF): installed libraries and the Python
 #             module as a distribution would build them.
 # Usage: bash tools/test-builds.sh [sanitize|clang]...   (default: both). Build trees in build/<name>/.
+# The regeneration of tables/continuum_lll.* is left to the default build: the committed table is
+# that build's output, and its last printed digits (two-digit error bars of extrapolated values)
+# may round differently under other compilers and vector units.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/install-deps.sh
@@ -28,6 +31,6 @@ for name in "${builds[@]}"; do
   echo "test-builds: $name: configuring and building in $dir" >&2
   cmake -S . -B "$dir" "${config[@]}" > "$dir.configure.log" 2>&1 || { cat "$dir.configure.log" >&2; exit 1; }
   cmake --build "$dir" -j"$jobs" > "$dir.build.log" 2>&1 || { tail -50 "$dir.build.log" >&2; exit 1; }
-  (cd "$dir" && ctest --output-on-failure -j"$jobs")
+  (cd "$dir" && ctest --output-on-failure -j"$jobs" -E "continuum table")
   echo "test-builds: $name: passed in $(( $(date +%s) - start )) s" >&2
 done

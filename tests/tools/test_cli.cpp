@@ -154,7 +154,7 @@ TEST_CASE("every command answers --help", "[tools]") {
   for (const char* c : {"verify-branching --help", "cubemono --help", "cubemono chartable --help", "cubemono branching --help",
                         "cubemono make-tables --help", "cubemono make-proofs --help", "cubemono check-certificate --help",
                         "cubemono lattice-check --help", "cubemono lattice-sweep --help", "cubemono dirac --help",
-                        "cubemono lattice --help", "cubemono spectrum --help"}) {
+                        "cubemono lattice --help", "cubemono spectrum --help", "cubemono continuum --help"}) {
     INFO(c);
     Result r = run(c);
     CHECK(r.status == 0);
@@ -430,4 +430,58 @@ TEST_CASE("output that cannot be written exits 2 and says so", "[tools]") {
     CHECK(r.status == 2);
     CHECK(r.err.find("cannot write the output") != std::string::npos);
   }
+}
+
+TEST_CASE("continuum prints the documented JSON and refuses bad ladders with exit 2", "[tools]") {
+  Result r = run("cubemono continuum --M 2 --Nd 9,11,13,15,17 --format json");
+  REQUIRE(r.status == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["M"] == 2);
+  CHECK(j["Nd"] == nlohmann::json({9, 11, 13, 15, 17}));
+  REQUIRE(!j["levels"].empty());
+  CHECK(j["levels"][0]["label"] == "T1");
+  CHECK(j["levels"][0]["degeneracy"] == 3);
+  CHECK(j["levels"][0]["energies"].size() == 5);
+  for (const char* key : {"continuum", "error", "order"}) CHECK(j["levels"][0][key].is_number());
+  CHECK(j["lll"]["verdict"] == "degenerate");
+  CHECK(r.err.find("N_d 5/5") != std::string::npos);  // progress on stderr
+
+  for (const std::string& bad : {"--M 2 --Nd 9,8,10,11,12", "--M 2 --Nd 9,11", "--M 2 --Nd 9,x,10,11,12",
+                                 "--M 2 --Nd 2,9,10,11,12", "--M 2 --tables /tmp/x", "--M 2 --Mmax 3", ""}) {
+    INFO(bad);
+    Result b = run("cubemono continuum " + bad);
+    CHECK(b.status == 2);
+    CHECK(b.out.empty());
+  }
+  CHECK(run("cubemono continuum --M 2 --Nd 9,x,10,11,12").err.find("'x'") != std::string::npos);
+}
+
+TEST_CASE("continuum table: --Mmax 12 --tables regenerates tables/continuum_lll.* byte for byte", "[tools]") {
+  // A regression guard (same generator); the real checks are tests/analysis/test_continuum.cpp
+  // (2 pi^2, the M = 4 level at B) and the one below, against the continuum theory: the mean of
+  // the lowest Landau level tends to B = pi M / 3 (paper Sec. V), for every M in the table.
+  namespace fs = std::filesystem;
+  fs::path out = fresh_dir("continuum_tables");
+  Result r = run("cubemono continuum --Mmax 12 --tables " + out.string());
+  REQUIRE(r.status == 0);
+  for (const char* name : {"continuum_lll.tex", "continuum_lll.csv"}) {
+    INFO(name);
+    CHECK(cubemono::test::read_file((out / name).string()) ==
+          cubemono::test::read_file(std::string(CUBEMONO_SOURCE_DIR) + "/tables/" + name));
+  }
+  std::istringstream csv(cubemono::test::read_file((out / "continuum_lll.csv").string()));
+  std::string line;
+  std::getline(csv, line);
+  int means = 0;
+  while (std::getline(csv, line)) {
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
+    if (f.size() < 8 || f[1] != "mean_minus_B") continue;
+    ++means;
+    INFO(line);
+    CHECK(std::abs(std::stod(f[5])) <= 2 * std::stod(f[6]));
+  }
+  CHECK(means == 13);
+  fs::remove_all(out);
 }

@@ -1,0 +1,253 @@
+#include "cubemono/analysis/continuum.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <numeric>
+#include <stdexcept>
+
+#include "cubemono/group/branching.h"
+#include "cubemono/spectrum/spectrum.h"
+
+namespace cubemono {
+namespace {
+
+constexpr long kMaxContinuumM = 1000;
+// Levels beyond those reported that are solved too, so that a level that moves past its
+// neighbour between two N_d is still among the manifolds found.
+constexpr std::size_t kSpareManifolds = 2;
+// The default number of levels beyond the lowest Landau level's manifolds.
+constexpr std::size_t kLevelsAboveLll = 4;
+
+// A manifold's name across N_d: its label and which occurrence of it, counted in ascending energy.
+using LevelKey = std::pair<std::string, std::size_t>;
+
+// The key of each manifold of one spectrum (unlabelled manifolds get none: they cannot be matched).
+std::vector<std::optional<LevelKey>> level_keys(const std::vector<Manifold>& ms) {
+  std::map<std::string, std::size_t> seen;
+  std::vector<std::optional<LevelKey>> keys;
+  for (const Manifold& m : ms) {
+    if (!m.label) {
+      keys.emplace_back();
+      continue;
+    }
+    keys.emplace_back(LevelKey{*m.label, ++seen[*m.label]});
+  }
+  return keys;
+}
+
+// Index of the manifold with this key, if any.
+std::optional<std::size_t> find_level(const std::vector<std::optional<LevelKey>>& keys, const LevelKey& key) {
+  for (std::size_t i = 0; i < keys.size(); ++i)
+    if (keys[i] && *keys[i] == key) return i;
+  return std::nullopt;
+}
+
+// How many of the lowest manifolds make up exactly M + 1 states (nullopt: the count cuts one).
+std::optional<std::size_t> lll_manifolds(const std::vector<Manifold>& ms, long M) {
+  std::size_t states = 0;
+  for (std::size_t i = 0; i < ms.size(); ++i) {
+    states += ms[i].degeneracy;
+    if (states == static_cast<std::size_t>(M) + 1) return i + 1;
+    if (states > static_cast<std::size_t>(M) + 1) return std::nullopt;
+  }
+  return std::nullopt;
+}
+
+// The points of a per-N_d series that exist, as (h, value) columns for the fit.
+Extrapolation fit_series(const std::vector<double>& h, const std::vector<std::optional<double>>& v,
+                         const std::vector<double>& value_error) {
+  std::vector<double> hs, vs;
+  double err = 0;
+  for (std::size_t i = 0; i < h.size(); ++i)
+    if (v[i]) {
+      hs.push_back(h[i]);
+      vs.push_back(*v[i]);
+      err = std::max(err, value_error[i]);
+    }
+  return extrapolate_to_zero(hs, vs, err);
+}
+
+std::string format_number(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2g", x);
+  return buf;
+}
+
+void judge_lll(ContinuumLll& lll) {
+  if (lll.manifolds == 1) {
+    lll.verdict = "degenerate";
+    lll.note = "one irrep: degenerate by symmetry";
+    return;
+  }
+  if (lll.splittings.empty()) {
+    lll.verdict = "undecided";
+    lll.note = "the lowest M + 1 states cut a multiplet at the finest N_d";
+    return;
+  }
+  bool all_small = true;
+  for (const LllSplitting& s : lll.splittings) {
+    if (!s.fit.ok) {
+      lll.verdict = "undecided";
+      lll.note = s.lower + "-" + s.upper + ": " + s.fit.note;
+      return;
+    }
+    if (std::abs(s.fit.value) > kSplitSigma * s.fit.error) {
+      lll.verdict = "split";
+      lll.note = s.lower + "-" + s.upper + " = " + format_number(s.fit.value) + " +- " + format_number(s.fit.error) +
+                 " in the continuum";
+      return;
+    }
+    double finest = 0;
+    for (auto it = s.values.rbegin(); it != s.values.rend(); ++it)
+      if (*it) {
+        finest = std::abs(**it);
+        break;
+      }
+    if (!(std::abs(s.fit.value) <= kDegenerateSigma * s.fit.error && s.fit.error <= kResolvedFraction * finest))
+      all_small = false;
+  }
+  lll.verdict = all_small ? "degenerate" : "undecided";
+  lll.note = all_small ? "every splitting extrapolates to 0 within its error bar, far below its value at the finest N_d"
+                       : "a splitting is neither resolved from 0 nor shown to vanish";
+}
+
+}  // namespace
+
+std::vector<int> default_continuum_ladder() { return {17, 21, 25, 33, 41, 49, 65, 81}; }
+
+std::string level_name(const std::optional<std::string>& label, std::size_t occurrence) {
+  static const char* const kOrdinal[] = {"", "", "2nd ", "3rd "};
+  const std::string name = label ? *label : std::string("unresolved");
+  if (occurrence <= 1) return name;
+  return (occurrence < 4 ? std::string(kOrdinal[occurrence]) : std::to_string(occurrence) + "th ") + name;
+}
+
+ContinuumStudy continuum_limit(long M, const ContinuumOptions& options,
+                               const std::function<void(std::size_t, std::size_t)>& progress) {
+  if (M < 0 || M > kMaxContinuumM)
+    throw std::invalid_argument("continuum: M = " + std::to_string(M) + " outside 0.." + std::to_string(kMaxContinuumM));
+  const std::vector<int>& ladder = options.ladder;
+  if (ladder.empty()) throw std::invalid_argument("continuum: the N_d ladder is empty");
+  for (std::size_t i = 0; i < ladder.size(); ++i) {
+    if (ladder[i] < 3 || ladder[i] > kMaxNd)
+      throw std::invalid_argument("continuum: N_d = " + std::to_string(ladder[i]) + " outside 3.." + std::to_string(kMaxNd));
+    if (i > 0 && ladder[i] <= ladder[i - 1])
+      throw std::invalid_argument("continuum: the N_d ladder must be strictly ascending (" + std::to_string(ladder[i - 1]) +
+                                  " then " + std::to_string(ladder[i]) + ")");
+  }
+  const Branching row = branching(M);
+  const std::size_t lll_count = static_cast<std::size_t>(std::accumulate(row.multiplicity.begin(), row.multiplicity.end(), 0L));
+  const std::size_t wanted = options.manifolds > 0 ? options.manifolds : lll_count + kLevelsAboveLll;
+  const std::size_t solved = std::max(wanted, lll_count) + kSpareManifolds;
+  SpectrumOptions so;
+  so.kind = options.kind;
+  so.keep_vectors = false;
+  check_spectrum_request(ladder.back(), solved, so);
+
+  ContinuumStudy study;
+  study.M = M;
+  study.kind = options.kind;
+  study.ladder = ladder;
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<SpectrumResult> spectra;
+  for (std::size_t i = 0; i < ladder.size(); ++i) {
+    study.h.push_back(1.0 / (ladder[i] - 1));
+    // Small N_d have fewer states than asked for: take what there is.
+    const std::size_t sites = cube_site_count(ladder[i]);
+    spectra.push_back(lowest_manifolds(ladder[i], M, std::min(solved, sites / 2), so));
+    if (spectra.back().solver.status != SolverStatus::Converged)
+      throw std::runtime_error("continuum: the solver did not converge at N_d = " + std::to_string(ladder[i]) + ": " +
+                               spectra.back().solver.message);
+    if (progress) progress(i + 1, ladder.size());
+  }
+  study.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  std::vector<std::vector<std::optional<LevelKey>>> keys;
+  for (const SpectrumResult& s : spectra) keys.push_back(level_keys(s.manifolds));
+  const std::vector<Manifold>& finest = spectra.back().manifolds;
+  const auto& finest_keys = keys.back();
+  const std::size_t n = ladder.size();
+
+  // Each level's energy per N_d; its error bound is the manifold's largest residual (Weyl).
+  auto follow = [&](const LevelKey& key, std::vector<std::optional<double>>& values, std::vector<double>& errors) {
+    values.assign(n, std::nullopt);
+    errors.assign(n, 0.0);
+    for (std::size_t i = 0; i < n; ++i)
+      if (auto j = find_level(keys[i], key)) {
+        values[i] = spectra[i].manifolds[*j].energy;
+        errors[i] = spectra[i].manifolds[*j].max_residual;
+      }
+  };
+  const double B = M * M_PI / 3;
+  for (std::size_t l = 0; l < std::min(wanted, finest.size()); ++l) {
+    ContinuumLevel level;
+    level.label = finest[l].label;
+    level.degeneracy = finest[l].degeneracy;
+    std::vector<double> errors(n, 0.0);
+    if (finest_keys[l]) {
+      level.occurrence = finest_keys[l]->second;
+      follow(*finest_keys[l], level.energies, errors);
+    } else {
+      level.energies.assign(n, std::nullopt);
+      level.energies.back() = finest[l].energy;
+    }
+    level.fit = fit_series(study.h, level.energies, errors);
+    if (M > 0 && level.fit.ok) {
+      level.landau_n = std::max(0L, std::lround((level.fit.value / B - 1) / 2));
+      level.landau_offset = level.fit.value - B * (2 * level.landau_n + 1);
+    }
+    study.levels.push_back(std::move(level));
+  }
+
+  // The lowest Landau level.
+  ContinuumLll& lll = study.lll;
+  const auto top = lll_manifolds(finest, M);
+  lll.manifolds = top.value_or(0);
+  lll.mean_minus_B.assign(n, std::nullopt);
+  std::vector<double> mean_errors(n, 0.0);
+  for (std::size_t i = 0; i < n; ++i)
+    if (auto c = lll_manifolds(spectra[i].manifolds, M)) {
+      double sum = 0, err = 0;
+      for (std::size_t j = 0; j < *c; ++j) {
+        sum += spectra[i].manifolds[j].degeneracy * spectra[i].manifolds[j].energy;
+        err = std::max(err, spectra[i].manifolds[j].max_residual);
+      }
+      lll.mean_minus_B[i] = sum / static_cast<double>(M + 1) - B;
+      mean_errors[i] = err;
+    }
+  lll.mean_fit = fit_series(study.h, lll.mean_minus_B, mean_errors);
+  bool unlabelled = false;
+  if (top && *top > 1) {
+    for (std::size_t j = 0; j + 1 < *top; ++j) {
+      if (!finest_keys[j] || !finest_keys[j + 1]) {
+        unlabelled = true;
+        continue;
+      }
+      LllSplitting s;
+      s.lower = level_name(finest_keys[j]->first, finest_keys[j]->second);
+      s.upper = level_name(finest_keys[j + 1]->first, finest_keys[j + 1]->second);
+      std::vector<std::optional<double>> lo, hi;
+      std::vector<double> elo, ehi, errors(n, 0.0);
+      follow(*finest_keys[j], lo, elo);
+      follow(*finest_keys[j + 1], hi, ehi);
+      s.values.assign(n, std::nullopt);
+      for (std::size_t i = 0; i < n; ++i)
+        if (lo[i] && hi[i]) {
+          s.values[i] = *hi[i] - *lo[i];
+          errors[i] = elo[i] + ehi[i];
+        }
+      s.fit = fit_series(study.h, s.values, errors);
+      lll.splittings.push_back(std::move(s));
+    }
+  }
+  judge_lll(lll);
+  if (unlabelled) {
+    lll.verdict = "undecided";
+    lll.note = "a manifold of the lowest Landau level has no label at the finest N_d";
+  }
+  return study;
+}
+
+}  // namespace cubemono

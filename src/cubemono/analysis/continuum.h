@@ -1,0 +1,97 @@
+#pragma once
+/// \file continuum.h
+/// The continuum limit of the lattice spectrum: the lowest manifolds of monopole M at a ladder of
+/// lattice sizes N_d, matched across N_d, each energy extrapolated to h = 1/(N_d - 1) -> 0 with an
+/// error bar (numeric/extrapolation.h), and the same for the splittings inside the lowest Landau
+/// level and for its mean energy minus B = pi M / 3.
+///
+/// Matching. A level is a manifold of the finest N_d, named by its label and which occurrence of
+/// that label it is in ascending energy ("the second T1"); at every other N_d the manifold with the
+/// same label and occurrence is the same level. More manifolds than asked for are solved, so that a
+/// level that moves past another between N_d is still found. A level missing at some N_d (merged,
+/// unlabelled, or beyond the manifolds solved) is fitted on the N_d where it is found.
+///
+/// Lowest Landau level: at each N_d, the lowest manifolds whose degeneracies add up to exactly
+/// M + 1. A splitting is the energy difference of two consecutive LLL manifolds of the finest N_d,
+/// followed through the ladder. Verdict:
+///   "split"      some splitting's continuum value exceeds kSplitSigma error bars;
+///   "degenerate" the LLL is one irrep (degenerate by symmetry), or every splitting's continuum
+///                value is within kDegenerateSigma error bars of 0 and each error bar is below
+///                kResolvedFraction of that splitting at the finest N_d (the data shows it shrinking);
+///   "undecided"  otherwise (a fit that failed, or error bars too wide to tell).
+/// Everything rests on the extrapolation's error estimate, which is not a rigorous bound.
+#include <cstddef>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cubemono/lattice/hamiltonian.h"
+#include "cubemono/numeric/extrapolation.h"
+
+namespace cubemono {
+
+constexpr double kSplitSigma = 3.0;
+constexpr double kDegenerateSigma = 2.0;
+constexpr double kResolvedFraction = 0.2;
+
+/// The default ladder: N_d - 1 = 16, 20, 24, 32, 40, 48, 64, 80 (eight points, h from 1/16 to
+/// 1/80; the finest solve takes about a second).
+std::vector<int> default_continuum_ladder();
+
+struct ContinuumOptions {
+  std::vector<int> ladder = default_continuum_ladder();  // N_d values, ascending
+  std::size_t manifolds = 0;   // levels wanted; 0: the LLL's manifolds plus four
+  HamiltonianKind kind = HamiltonianKind::Continuum;
+};
+
+struct ContinuumLevel {
+  std::optional<std::string> label;    // at the finest N_d (empty: unresolved there)
+  std::size_t occurrence = 1;          // 1 for the lowest manifold with this label, 2 for the next...
+  std::size_t degeneracy = 0;
+  std::vector<std::optional<double>> energies;  // per N_d of the ladder (empty where not found)
+  Extrapolation fit;
+  long landau_n = -1;                  // nearest continuum Landau level n (M > 0), -1 for M = 0
+  double landau_offset = 0;            // continuum - (pi/3)(2n+1)M
+};
+
+struct LllSplitting {
+  std::string lower, upper;            // the two manifolds' names ("T2", "E", "2nd T1")
+  std::vector<std::optional<double>> values;   // upper - lower per N_d
+  Extrapolation fit;
+};
+
+struct ContinuumLll {
+  std::size_t manifolds = 0;           // at the finest N_d
+  std::vector<LllSplitting> splittings;
+  std::vector<std::optional<double>> mean_minus_B;   // per N_d
+  Extrapolation mean_fit;
+  std::string verdict = "undecided";   // "split", "degenerate" or "undecided"
+  std::string note;                    // the reason for the verdict
+};
+
+struct ContinuumStudy {
+  long M = 0;
+  HamiltonianKind kind = HamiltonianKind::Continuum;
+  std::vector<int> ladder;
+  std::vector<double> h;               // 1/(N_d - 1)
+  std::vector<ContinuumLevel> levels;
+  ContinuumLll lll;
+  double seconds = 0;                  // wall time of the solves
+};
+
+/// The continuum study of monopole M.
+/// \param M the monopole number (0 <= M <= 1000).
+/// \param options the ladder, how many levels, the Hamiltonian.
+/// \param progress called after each N_d with (done, total).
+/// \returns levels and LLL, each with its extrapolation; a solver that does not converge at some
+///          N_d throws std::runtime_error naming it.
+/// \pre M in range; the ladder strictly ascending, each N_d in 3..kMaxNd, and the largest fitting
+///      in memory (std::invalid_argument otherwise).
+ContinuumStudy continuum_limit(long M, const ContinuumOptions& options = {},
+                               const std::function<void(std::size_t, std::size_t)>& progress = {});
+
+/// The name of a level for people: its label, prefixed by its occurrence when above 1 ("2nd T1").
+std::string level_name(const std::optional<std::string>& label, std::size_t occurrence);
+
+}  // namespace cubemono

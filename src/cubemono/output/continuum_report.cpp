@@ -1,0 +1,219 @@
+#include "cubemono/output/continuum_report.h"
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "cubemono/output/latex.h"
+#include "cubemono/output/spectrum_report.h"
+
+namespace cubemono {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+std::string group_of(long M) { return M % 2 == 0 ? "O" : "2O"; }
+
+std::string fmt(const char* f, double x) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, f, x);
+  return buf;
+}
+
+std::string fmt(const char* f, const char* text) {
+  char buf[128];
+  std::snprintf(buf, sizeof buf, f, text);
+  return buf;
+}
+
+Json optional_number(const std::optional<double>& x) { return x ? Json(*x) : Json(nullptr); }
+
+Json json_series(const std::vector<std::optional<double>>& v) {
+  Json a = Json::array();
+  for (const auto& x : v) a.push_back(optional_number(x));
+  return a;
+}
+
+// The continuum fields of one extrapolated quantity.
+void put_fit(Json& j, const Extrapolation& e) {
+  j["continuum"] = e.ok ? Json(e.value) : Json(nullptr);
+  j["error"] = e.ok ? Json(e.error) : Json(nullptr);
+  j["order"] = std::isfinite(e.order) ? Json(e.order) : Json(nullptr);
+  Json orders = Json::array();
+  for (double p : e.local_orders) orders.push_back(std::isfinite(p) ? Json(p) : Json(nullptr));
+  j["local_orders"] = orders;
+  j["model"] = e.model;
+  j["error_parts"] = {{"fit", e.fit_error}, {"drop_coarsest", e.drop_shift}, {"order", e.order_shift}, {"model", e.model_shift}};
+  if (!e.ok) j["note"] = e.note;
+}
+
+std::string fit_text(const Extrapolation& e) {
+  if (!e.ok) return "no fit (" + e.note + ")";
+  return format_with_error(e.value, e.error);
+}
+
+std::string order_text(const Extrapolation& e) { return std::isfinite(e.order) ? fmt("%.2f", e.order) : "-"; }
+
+std::optional<double> last_value(const std::vector<std::optional<double>>& v) {
+  for (auto it = v.rbegin(); it != v.rend(); ++it)
+    if (*it) return *it;
+  return std::nullopt;
+}
+
+std::string latex_level_name(const std::string& name) {
+  // "2nd T1" -> "2nd $T_1$"
+  const std::size_t space = name.rfind(' ');
+  const std::string label = space == std::string::npos ? name : name.substr(space + 1);
+  const std::string prefix = space == std::string::npos ? "" : name.substr(0, space + 1);
+  return prefix + "$" + latex_label(label) + "$";
+}
+
+}  // namespace
+
+std::string format_with_error(double value, double error, bool latex) {
+  const char* pm = latex ? "\\pm" : "+-";
+  if (!std::isfinite(value)) return "nan";
+  if (!(error > 0) || !std::isfinite(error)) return fmt("%.10g", value);
+  const int k = static_cast<int>(std::floor(std::log10(error)));
+  char buf[96];
+  if (k >= -3 || std::abs(value) >= 1e-3) {
+    const int decimals = std::max(0, 1 - k);
+    std::snprintf(buf, sizeof buf, "%.*f %s %.*f", decimals, value, pm, decimals, error);
+  } else {
+    // In units of 10^k: the error has two significant digits, the value the same last digit.
+    const double unit = std::pow(10.0, k);
+    if (latex) std::snprintf(buf, sizeof buf, "(%.1f %s %.1f)\\times 10^{%d}", value / unit, pm, error / unit, k);
+    else std::snprintf(buf, sizeof buf, "(%.1f %s %.1f)e%+03d", value / unit, pm, error / unit, k);
+  }
+  return buf;
+}
+
+std::string text_continuum(const ContinuumStudy& s) {
+  std::ostringstream out;
+  out << "continuum limit, M = " << s.M << ", " << hamiltonian_kind_name(s.kind) << " Hamiltonian, labels by " << group_of(s.M)
+      << "; h = 1/(N_d - 1)\n";
+  out << "# each energy extrapolated to h -> 0 by least squares in powers of h; error bar = fit + stability\n"
+         "# (drop the coarsest N_d, one term more, other models the data allows): an estimate, not a bound\n";
+  out << "level        deg";
+  for (int nd : s.ladder) out << fmt("  %11s", ("N_d=" + std::to_string(nd)).c_str());
+  out << "  continuum                  order  model";
+  if (s.M > 0) out << "                 vs E_n = (pi/3)(2n+1)M";
+  out << "\n";
+  for (const ContinuumLevel& l : s.levels) {
+    out << fmt("%-12s", level_name(l.label, l.occurrence).c_str()) << fmt(" %3.0f", static_cast<double>(l.degeneracy));
+    for (const auto& e : l.energies) out << (e ? fmt("  %11.6f", *e) : fmt("  %11s", "-"));
+    out << "  " << fmt("%-25s", fit_text(l.fit).c_str()) << "  " << fmt("%5s", order_text(l.fit).c_str()) << "  "
+        << fmt("%-21s", l.fit.model.c_str());
+    if (s.M > 0 && l.landau_n >= 0) out << "  n = " << l.landau_n << ", offset " << fmt("%+.4g", l.landau_offset);
+    out << "\n";
+  }
+  const ContinuumLll& lll = s.lll;
+  out << "lowest Landau level (" << s.M + 1 << (s.M == 0 ? " state, " : " states, ") << lll.manifolds << " manifold" << (lll.manifolds == 1 ? "" : "s")
+      << " at N_d = " << s.ladder.back() << "):\n";
+  for (const LllSplitting& sp : lll.splittings) {
+    const auto finest = last_value(sp.values);
+    out << "  " << sp.upper << " - " << sp.lower << ": " << (finest ? fmt("%.4g", *finest) : "-") << " at the finest N_d, "
+        << fit_text(sp.fit) << " in the continuum (order " << order_text(sp.fit) << ")\n";
+  }
+  out << "  mean - pi M/3: " << fit_text(lll.mean_fit) << " in the continuum (order " << order_text(lll.mean_fit) << ")\n";
+  out << "verdict: " << lll.verdict << " (" << lll.note << ")\n";
+  out << fmt("solves: %.2f s\n", s.seconds);
+  return out.str();
+}
+
+Json json_continuum(const ContinuumStudy& s) {
+  Json j;
+  j["M"] = s.M;
+  j["hamiltonian"] = hamiltonian_kind_name(s.kind);
+  j["group"] = group_of(s.M);
+  j["Nd"] = s.ladder;
+  j["h"] = s.h;
+  Json levels = Json::array();
+  for (const ContinuumLevel& l : s.levels) {
+    Json x;
+    x["label"] = l.label ? Json(*l.label) : Json(nullptr);
+    x["occurrence"] = l.occurrence;
+    x["degeneracy"] = l.degeneracy;
+    x["energies"] = json_series(l.energies);
+    put_fit(x, l.fit);
+    if (s.M > 0 && l.landau_n >= 0) {
+      x["landau_n"] = l.landau_n;
+      x["landau_offset"] = l.landau_offset;
+    }
+    levels.push_back(x);
+  }
+  j["levels"] = levels;
+  Json lll;
+  lll["manifolds"] = s.lll.manifolds;
+  Json splittings = Json::array();
+  for (const LllSplitting& sp : s.lll.splittings) {
+    Json x;
+    x["between"] = {sp.lower, sp.upper};
+    x["values"] = json_series(sp.values);
+    put_fit(x, sp.fit);
+    splittings.push_back(x);
+  }
+  lll["splittings"] = splittings;
+  Json mean;
+  mean["values"] = json_series(s.lll.mean_minus_B);
+  put_fit(mean, s.lll.mean_fit);
+  lll["mean_minus_B"] = mean;
+  lll["verdict"] = s.lll.verdict;
+  lll["note"] = s.lll.note;
+  j["lll"] = lll;
+  j["seconds"] = s.seconds;
+  return j;
+}
+
+std::string latex_continuum_table(const std::vector<ContinuumStudy>& studies) {
+  std::ostringstream out;
+  const std::vector<int> ladder = studies.empty() ? std::vector<int>{} : studies.front().ladder;
+  out << "% Continuum limit of the lowest Landau level, M = " << (studies.empty() ? 0 : studies.front().M) << ".."
+      << (studies.empty() ? 0 : studies.back().M) << ", N_d =";
+  for (int nd : ladder) out << " " << nd;
+  out << "\n% Generated by: cubemono continuum --Mmax 12 --tables tables (do not edit by hand)\n"
+         "% Error bars: least-squares extrapolation in h = 1/(N_d-1), fit + stability (an estimate, not a bound).\n";
+  out << "\\begin{table}[hbt!]\n\\centering\n\\small\n";
+  out << "\\caption{Continuum limit of the lowest Landau level. For each $M$: its irreps, the largest splitting at $N_d="
+      << (ladder.empty() ? 0 : ladder.back())
+      << "$, each splitting and the mean energy minus $B=\\pi M/3$ extrapolated to $h=1/(N_d-1)\\to 0$ with error bars, "
+         "and the verdict.}\n";
+  out << "\\label{tab:continuum_lll}\n\\begin{tabular}{rllll}\n\\hline\\hline\n"
+         "$M$ & LLL & splittings (continuum) & $\\bar E-\\pi M/3$ & verdict \\\\\n\\hline\n";
+  for (const ContinuumStudy& s : studies) {
+    std::string irreps, splittings;
+    for (std::size_t i = 0; i < s.lll.manifolds && i < s.levels.size(); ++i)
+      irreps += (i ? ", " : "") + latex_level_name(level_name(s.levels[i].label, s.levels[i].occurrence));
+    double largest = 0;
+    for (const LllSplitting& sp : s.lll.splittings) {
+      if (auto v = last_value(sp.values)) largest = std::max(largest, std::abs(*v));
+      if (!splittings.empty()) splittings += "; ";
+      splittings += sp.fit.ok ? "$" + format_with_error(sp.fit.value, sp.fit.error, true) + "$" : "no fit";
+    }
+    if (splittings.empty()) splittings = "--";
+    else splittings = fmt("%.2e", largest) + ": " + splittings;
+    const std::string mean = s.lll.mean_fit.ok ? "$" + format_with_error(s.lll.mean_fit.value, s.lll.mean_fit.error, true) + "$" : "no fit";
+    out << s.M << " & " << irreps << " & " << splittings << " & " << mean << " & " << s.lll.verdict << " \\\\\n";
+  }
+  out << "\\hline\\hline\n\\end{tabular}\n\\end{table}\n";
+  return out.str();
+}
+
+std::string csv_continuum_table(const std::vector<ContinuumStudy>& studies) {
+  std::ostringstream out;
+  out << "M,quantity,between,finest_Nd,at_finest_Nd,continuum,error,order,verdict\n";
+  auto row = [&](const ContinuumStudy& s, const std::string& quantity, const std::string& between,
+                 const std::vector<std::optional<double>>& values, const Extrapolation& e) {
+    const auto finest = last_value(values);
+    out << s.M << "," << quantity << "," << between << "," << s.ladder.back() << "," << (finest ? fmt("%.6e", *finest) : "")
+        << "," << (e.ok ? fmt("%.2e", e.value) : "") << "," << (e.ok ? fmt("%.2e", e.error) : "") << ","
+        << (std::isfinite(e.order) ? fmt("%.2f", e.order) : "") << "," << s.lll.verdict << "\n";
+  };
+  for (const ContinuumStudy& s : studies) {
+    for (const LllSplitting& sp : s.lll.splittings) row(s, "splitting", sp.upper + " - " + sp.lower, sp.values, sp.fit);
+    row(s, "mean_minus_B", "", s.lll.mean_minus_B, s.lll.mean_fit);
+  }
+  return out.str();
+}
+
+}  // namespace cubemono

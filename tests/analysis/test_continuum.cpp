@@ -1,0 +1,91 @@
+#include <cmath>
+
+#include "cubemono/analysis/continuum.h"
+#include "cubemono/output/continuum_report.h"
+#include "test_support.h"
+
+using namespace cubemono;
+
+TEST_CASE("M = 0: the A2 level extrapolates to 2 pi^2 within an error bar below 1e-4", "[continuum]") {
+  // sin(pi x) sin(pi y) sin(pi z) restricted to the surface of the cube [-1/2, 1/2]^3 is an
+  // eigenfunction of the surface Laplacian with eigenvalue 2 pi^2 (on each face it is
+  // +-sin(pi u) sin(pi v), continuous across the edges with its normal derivative): the exact
+  // continuum value, computed nowhere in cubemono. This is the check that the error bars are honest.
+  const ContinuumStudy s = continuum_limit(0);
+  REQUIRE(s.levels.size() == 5);
+  const ContinuumLevel* a2 = nullptr;
+  for (const ContinuumLevel& l : s.levels)
+    if (l.label == std::optional<std::string>("A2")) a2 = &l;
+  REQUIRE(a2 != nullptr);
+  REQUIRE(a2->fit.ok);
+  const double exact = 2 * M_PI * M_PI;
+  INFO("A2: " << a2->fit.value << " +- " << a2->fit.error << ", exact " << exact);
+  CHECK(std::abs(a2->fit.value - exact) <= a2->fit.error);
+  CHECK(a2->fit.error < 1e-4);
+  CHECK(a2->fit.order == Approx(2).margin(0.05));
+  // The A1 ground state is the constant, exactly 0 at every N_d.
+  CHECK(std::abs(s.levels.front().fit.value) < 1e-9);
+  CHECK(s.lll.verdict == "degenerate");
+}
+
+TEST_CASE("M = 4: T2 and E extrapolate to one level at B = 4 pi/3", "[continuum]") {
+  const ContinuumStudy s = continuum_limit(4);
+  REQUIRE(s.lll.manifolds == 2);
+  REQUIRE(s.lll.splittings.size() == 1);
+  const LllSplitting& split = s.lll.splittings.front();
+  CHECK(split.lower == "T2");
+  CHECK(split.upper == "E");
+  // Resolved at every N_d of the ladder, and shrinking like h^2.
+  for (const auto& v : split.values) {
+    REQUIRE(v);
+    CHECK(*v > 0);
+  }
+  REQUIRE(split.fit.ok);
+  CHECK(std::abs(split.fit.value) <= kDegenerateSigma * split.fit.error);
+  CHECK(split.fit.error < 1e-5);
+  CHECK(s.lll.verdict == "degenerate");
+  // The mean of the level tends to B = pi M / 3, the continuum lowest Landau level.
+  REQUIRE(s.lll.mean_fit.ok);
+  CHECK(std::abs(s.lll.mean_fit.value) <= kDegenerateSigma * s.lll.mean_fit.error);
+  for (std::size_t i = 0; i < 2; ++i) {
+    CHECK(s.levels[i].landau_n == 0);
+    CHECK(std::abs(s.levels[i].landau_offset) < 1e-5);
+  }
+}
+
+TEST_CASE("continuum JSON carries the documented fields", "[continuum]") {
+  ContinuumOptions o;
+  o.ladder = {9, 11, 13, 15, 17, 19};
+  const ContinuumStudy s = continuum_limit(3, o);
+  const auto j = json_continuum(s);
+  CHECK(j["M"] == 3);
+  CHECK(j["group"] == "2O");
+  CHECK(j["Nd"].size() == 6);
+  REQUIRE(!j["levels"].empty());
+  for (const char* key : {"label", "degeneracy", "energies", "continuum", "error", "order", "model"})
+    CHECK(j["levels"][0].contains(key));
+  CHECK(j["levels"][0]["label"] == "H");
+  CHECK(j["levels"][0]["energies"].size() == 6);
+  CHECK(j["lll"]["splittings"].empty());       // one irrep, H
+  CHECK(j["lll"]["verdict"] == "degenerate");
+  CHECK(j["lll"]["mean_minus_B"].contains("continuum"));
+}
+
+TEST_CASE("continuum requests out of range are refused before any solve", "[continuum]") {
+  ContinuumOptions o;
+  o.ladder = {9, 8, 10, 11, 12};
+  CHECK_THROWS_AS(continuum_limit(2, o), std::invalid_argument);
+  o.ladder = {2, 9, 10, 11, 12};
+  CHECK_THROWS_AS(continuum_limit(2, o), std::invalid_argument);
+  CHECK_THROWS_AS(continuum_limit(-1), std::invalid_argument);
+  o.ladder = {};
+  CHECK_THROWS_AS(continuum_limit(2, o), std::invalid_argument);
+}
+
+TEST_CASE("values are printed to the digit their error bar supports", "[continuum]") {
+  CHECK(format_with_error(19.73920653, 7.8e-6) == "19.7392065 +- 0.0000078");
+  CHECK(format_with_error(-1.1e-6, 2.4e-6) == "(-1.1 +- 2.4)e-06");
+  CHECK(format_with_error(4.18, 0.012) == "4.180 +- 0.012");
+  CHECK(format_with_error(2.5, 0) == "2.5");
+  CHECK(format_with_error(-1.1e-6, 2.4e-6, true) == "(-1.1 \\pm 2.4)\\times 10^{-6}");
+}
