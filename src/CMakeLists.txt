@@ -98,6 +98,7 @@ cubemono_module(output SOURCES ${L}/output/checks_report.cpp ${L}/output/report.
                 ${L}/output/latex.cpp ${L}/output/lattice_export.cpp ${L}/output/cross_check_report.cpp
                 ${L}/output/analysis_report.cpp ${L}/output/lattice_report.cpp ${L}/output/command_reports.cpp
                 ${L}/output/npy.cpp ${L}/output/claims_file.cpp ${L}/output/vectors_export.cpp ${L}/output/continuum_report.cpp
+                ${L}/output/figure_data.cpp
                 DEPS cubemono::branching cubemono::spectrum cubemono::cross_check cubemono::lattice_checks cubemono::oracle cubemono::claims cubemono::c4_eigenbasis
                      cubemono::corner_states cubemono::butterfly cubemono::lowest_landau_level cubemono::continuum cubemono::certificates
                      nlohmann_json::nlohmann_json)

@@ -47,6 +47,16 @@ cubemono_test(butterfly SOURCES analysis/test_butterfly.cpp DEPS cubemono::butte
 cubemono_test(continuum SOURCES analysis/test_continuum.cpp DEPS cubemono::continuum cubemono::output)
 cubemono_test(lowest_landau_level SOURCES analysis/test_lowest_landau_level.cpp DEPS cubemono::lowest_landau_level)
 
+# Every figure's data and images at small sizes, checked one property per figure (tests/tools/check_figures.py).
+if(EXISTS /usr/bin/python3)
+  set(CUBEMONO_TEST_PYTHON /usr/bin/python3)
+else()
+  set(CUBEMONO_TEST_PYTHON python3)
+endif()
+add_test(NAME figures:quick COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/figures_quick.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
+                                    ${PROJECT_SOURCE_DIR} ${CUBEMONO_TEST_PYTHON})
+set_tests_properties(figures:quick PROPERTIES LABELS figures)
+
 # The Python module, through pytest with Debian's python3.
 if(CUBEMONO_BUILD_PYTHON)
   add_test(NAME python:pytest COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)

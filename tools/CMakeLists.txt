@@ -1,6 +1,18 @@
 # Thin executables over the library; all land in build/bin/.
 add_executable(cubemono cubemono.cpp)
 target_link_libraries(cubemono PRIVATE CLI11::CLI11 cubemono::certificates cubemono::lattice_checks cubemono::output cubemono::spectrum cubemono::cross_check cubemono::oracle cubemono::corner_states cubemono::butterfly cubemono::lowest_landau_level cubemono::lll_certificates cubemono::lll_recheck)
+# The figures' plotting script and the interpreter that runs it (Debian's python3 with
+# python3-matplotlib, as for the Python module; $CUBEMONO_PYTHON overrides it at run time).
+if(EXISTS /usr/bin/python3)
+  set(CUBEMONO_PLOT_PYTHON /usr/bin/python3)
+else()
+  set(CUBEMONO_PLOT_PYTHON python3)
+endif()
+target_compile_definitions(cubemono PRIVATE
+  CUBEMONO_PLOT_PYTHON="${CUBEMONO_PLOT_PYTHON}"
+  CUBEMONO_PLOT_SCRIPT_SOURCE="${CMAKE_CURRENT_SOURCE_DIR}/plot_figures.py"
+  CUBEMONO_PLOT_SCRIPT_INSTALLED="${CMAKE_INSTALL_FULL_DATADIR}/cubemono/plot_figures.py")
+install(FILES plot_figures.py DESTINATION ${CMAKE_INSTALL_DATADIR}/cubemono)
 add_executable(verify-branching verify_branching.cpp)
 target_link_libraries(verify-branching PRIVATE CLI11::CLI11 cubemono::output cubemono::lowest_landau_level)
 install(TARGETS cubemono verify-branching RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -30,6 +30,7 @@
 #include "cubemono/output/vectors_export.h"
 #include "cubemono/spectrum/cross_check.h"
 #include "eigenvalue_file.h"
+#include "figures_command.h"
 #include "verify_branching_command.h"
 
 using namespace cubemono;
@@ -511,6 +512,10 @@ std::vector<int> parse_ladder(const std::string& list) {
   return out;
 }
 
+Command add_figures(CLI::App& app) {
+  return cli::figures_command(app.add_subcommand("figures", "every figure of the paper (and new ones), data and PNG/PDF, into DIR"));
+}
+
 Command add_continuum(CLI::App& app) {
   auto* sub = app.add_subcommand("continuum", "the lowest levels at a ladder of N_d, extrapolated to the continuum");
   auto M = std::make_shared<long>(0);
@@ -606,6 +611,7 @@ int main(int argc, char** argv) {
   add(add_corners);
   add(add_butterfly);
   add(add_continuum);
+  add(add_figures);
   if (argc < 2) {
     std::cout << app.help();
     return 2;

@@ -8,6 +8,7 @@ packages=(
   libgmp-dev libmpfr-dev libeigen3-dev libboost-dev catch2 nlohmann-json3-dev libcli11-dev
   texlive-latex-base texlive-latex-recommended
   pybind11-dev python3-pybind11 python3-dev python3-numpy python3-scipy python3-pytest
+  python3-matplotlib
 )
 
 # --bench adds the peers' BLAS: SciPy on OpenBLAS (not needed by the tests).

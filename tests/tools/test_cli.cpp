@@ -154,7 +154,8 @@ TEST_CASE("every command answers --help", "[tools]") {
   for (const char* c : {"verify-branching --help", "cubemono --help", "cubemono chartable --help", "cubemono branching --help",
                         "cubemono make-tables --help", "cubemono make-proofs --help", "cubemono check-certificate --help",
                         "cubemono lattice-check --help", "cubemono lattice-sweep --help", "cubemono dirac --help",
-                        "cubemono lattice --help", "cubemono spectrum --help", "cubemono continuum --help"}) {
+                        "cubemono lattice --help", "cubemono spectrum --help", "cubemono continuum --help",
+                        "cubemono figures --help"}) {
     INFO(c);
     Result r = run(c);
     CHECK(r.status == 0);
@@ -483,5 +484,23 @@ TEST_CASE("continuum table: --Mmax 12 --tables regenerates tables/continuum_lll.
     CHECK(std::abs(std::stod(f[5])) <= 2 * std::stod(f[6]));
   }
   CHECK(means == 13);
+  fs::remove_all(out);
+}
+
+TEST_CASE("figures refuses unknown names and leaves nothing behind when drawing fails", "[tools]") {
+  namespace fs = std::filesystem;
+  fs::path out = fresh_dir("figures");
+  Result bad = run("cubemono figures --quick --out " + out.string() + " --only link_variables,nope");
+  CHECK(bad.status == 2);
+  CHECK(bad.err.find("'nope'") != std::string::npos);
+  CHECK(!fs::exists(out / "link_variables"));
+  // A plotting step that fails: exit 2, and neither the figure's folder nor its staging folder stays.
+  ::setenv("CUBEMONO_PYTHON", "/bin/false", 1);
+  Result failed = run("cubemono figures --quick --out " + out.string() + " --only link_variables");
+  ::unsetenv("CUBEMONO_PYTHON");
+  CHECK(failed.status == 2);
+  CHECK(failed.err.find("could not be drawn") != std::string::npos);
+  CHECK(!fs::exists(out / "link_variables"));
+  CHECK(!fs::exists(out / ".link_variables.staging"));
   fs::remove_all(out);
 }

@@ -76,22 +76,17 @@ CornerPrediction corner_prediction(const GaugeField& f, const std::vector<GaugeR
   return p;
 }
 
-CornerReport corner_states(const SpectrumResult& s, const GaugeField& f, const std::vector<GaugeRotation>& ops,
-                           const CornerOptions& options) {
-  const CubeLattice& l = *f.lattice;
-  const std::size_t n = l.sites.size();
-  if (s.solver.vectors.cols() != s.solver.values.size() || static_cast<std::size_t>(s.solver.vectors.rows()) != n)
-    throw std::invalid_argument("corner states: the spectrum carries no eigenvectors of this lattice (keep_vectors = false?)");
-  CornerReport r;
-  r.prediction = corner_prediction(f, ops);
-  r.radius = options.radius > 0 ? options.radius : std::max(1, static_cast<int>(std::lround((l.n) / 5.0)));
-  // Graph distance to the nearest corner, breadth first from all eight.
+std::vector<int> corner_region(const CubeLattice& l, int radius) {
+  // Graph distance to the nearest corner (the sites with three links), breadth first from all eight.
   const LinkIndex links(l);
+  const std::size_t n = l.sites.size();
   std::vector<int> distance(n, -1);
   std::deque<int> queue;
-  for (int c : r.prediction.corners) {
-    distance[c] = 0;
-    queue.push_back(c);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (links.neighbours(static_cast<int>(i)).size() == 3) {
+      distance[i] = 0;
+      queue.push_back(static_cast<int>(i));
+    }
   }
   while (!queue.empty()) {
     const int i = queue.front();
@@ -104,7 +99,22 @@ CornerReport corner_states(const SpectrumResult& s, const GaugeField& f, const s
   }
   std::vector<int> region;
   for (std::size_t i = 0; i < n; ++i)
-    if (distance[i] <= r.radius) region.push_back(static_cast<int>(i));
+    if (distance[i] <= radius) region.push_back(static_cast<int>(i));
+  return region;
+}
+
+int default_corner_radius(int nd) { return std::max(1, static_cast<int>(std::lround((nd - 1) / 5.0))); }
+
+CornerReport corner_states(const SpectrumResult& s, const GaugeField& f, const std::vector<GaugeRotation>& ops,
+                           const CornerOptions& options) {
+  const CubeLattice& l = *f.lattice;
+  const std::size_t n = l.sites.size();
+  if (s.solver.vectors.cols() != s.solver.values.size() || static_cast<std::size_t>(s.solver.vectors.rows()) != n)
+    throw std::invalid_argument("corner states: the spectrum carries no eigenvectors of this lattice (keep_vectors = false?)");
+  CornerReport r;
+  r.prediction = corner_prediction(f, ops);
+  r.radius = options.radius > 0 ? options.radius : default_corner_radius(l.nd);
+  const std::vector<int> region = corner_region(l, r.radius);
   r.even_share = static_cast<double>(region.size()) / static_cast<double>(n);
   const CharacterTable& t = cached_character_table(group_for_monopole(s.M));
   Eigen::Index start = 0;

@@ -53,6 +53,11 @@ struct CornerPrediction {
 /// root of unity or the character does not decompose (neither can happen for a valid field).
 CornerPrediction corner_prediction(const GaugeField& f, const std::vector<GaugeRotation>& ops);
 
+/// The sites within graph distance `radius` of a corner (a site with three links), ascending.
+std::vector<int> corner_region(const CubeLattice& l, int radius);
+/// The radius the corner analysis uses by default: max(1, round((N_d - 1) / 5)).
+int default_corner_radius(int nd);
+
 struct CornerOptions {
   int radius = 0;            // graph distance from a corner; 0: max(1, round((N_d - 1) / 5))
   double enrichment = 2.0;   // weight over the even share that marks a manifold corner-localized

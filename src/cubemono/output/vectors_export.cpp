@@ -13,7 +13,8 @@
 
 namespace cubemono {
 
-std::vector<std::pair<std::string, std::string>> vectors_export_files(const SpectrumResult& s, const GaugeField& f) {
+std::vector<std::pair<std::string, std::string>> vectors_export_files(const SpectrumResult& s, const GaugeField& f,
+                                                                  const std::string& prefix) {
   if (s.solver.vectors.cols() != s.solver.values.size() || s.solver.vectors.cols() == 0)
     throw std::invalid_argument("--vectors: the spectrum carries no eigenvectors");
   if (static_cast<std::size_t>(s.solver.vectors.rows()) != f.lattice->sites.size())
@@ -28,14 +29,15 @@ std::vector<std::pair<std::string, std::string>> vectors_export_files(const Spec
     const C4Eigenbasis b = c4_eigenbasis(f, c4, s.solver.vectors.middleCols(offset, d));
     char name[32];
     std::snprintf(name, sizeof name, "manifold_%02zu.npy", k + 1);
-    files.emplace_back(name, npy_bytes(b.basis));
+    const std::string file = prefix + name;
+    files.emplace_back(file, npy_bytes(b.basis));
     nlohmann::ordered_json lambda = nlohmann::ordered_json::array(), phase = nlohmann::ordered_json::array();
     for (const std::complex<double>& z : b.lambda) {
       lambda.push_back({z.real(), z.imag()});
       phase.push_back(std::arg(z) / M_PI);
     }
     std::vector<double> values(s.solver.values.data() + offset, s.solver.values.data() + offset + d);
-    list.push_back({{"file", name},
+    list.push_back({{"file", file},
                     {"energy", m.energy},
                     {"degeneracy", m.degeneracy},
                     {"label", label_text(m.label)},
@@ -54,7 +56,7 @@ std::vector<std::pair<std::string, std::string>> vectors_export_files(const Spec
                      "lambda[j], (U psi)(R r) = exp(i pi chi(R r)) psi(r); the columns are orthonormal"},
       {"manifolds", list}};
   files.emplace_back("sites.csv", site_table_csv(*f.lattice));
-  files.emplace_back("index.json", index.dump(1) + "\n");
+  files.emplace_back(prefix + "index.json", index.dump(1) + "\n");
   return files;
 }
 

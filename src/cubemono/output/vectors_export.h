@@ -15,6 +15,9 @@
 namespace cubemono {
 
 /// \pre s from lowest_manifolds with keep_vectors = true for f's N_d and M (std::invalid_argument otherwise).
-std::vector<std::pair<std::string, std::string>> vectors_export_files(const SpectrumResult& s, const GaugeField& f);
+/// `prefix` goes before the name of every .npy file and of the index (several spectra in one
+/// folder: "M04_index.json", "M04_manifold_01.npy"); sites.csv is shared and keeps its name.
+std::vector<std::pair<std::string, std::string>> vectors_export_files(const SpectrumResult& s, const GaugeField& f,
+                                                                  const std::string& prefix = "");
 
 }  // namespace cubemono

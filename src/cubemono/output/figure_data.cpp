@@ -1,0 +1,546 @@
+#include "cubemono/output/figure_data.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <numeric>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+
+#include <Eigen/Dense>
+#include <nlohmann/json.hpp>
+
+#include "cubemono/analysis/butterfly.h"
+#include "cubemono/analysis/continuum.h"
+#include "cubemono/analysis/corner_states.h"
+#include "cubemono/group/branching.h"
+#include "cubemono/group/character_table.h"
+#include "cubemono/group/cube_groups.h"
+#include "cubemono/lattice/gauge_rotation.h"
+#include "cubemono/lattice/hamiltonian.h"
+#include "cubemono/numeric/parallel_for.h"
+#include "cubemono/output/lattice_report.h"
+#include "cubemono/output/npy.h"
+#include "cubemono/output/spectrum_report.h"
+#include "cubemono/output/vectors_export.h"
+#include "cubemono/spectrum/c4_eigenbasis.h"
+#include "cubemono/spectrum/spectrum.h"
+
+namespace cubemono {
+namespace {
+
+using Json = nlohmann::ordered_json;
+using Files = std::vector<std::pair<std::string, std::string>>;
+using Progress = std::function<void(const std::string&)>;
+
+std::string num(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.10g", x);
+  return buf;
+}
+
+std::string fixed(double x, int digits) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, x);
+  return buf;
+}
+
+void say(const Progress& p, const std::string& message) {
+  if (p) p(message);
+}
+
+std::shared_ptr<const CubeLattice> shared_lattice(int nd) { return std::make_shared<const CubeLattice>(cube_lattice(nd)); }
+
+// The figure's folder: figure.json first, then caption.txt, then the data files.
+FigureData assemble(const std::string& name, const std::string& paper, Json parameters, Json numbers, Json checks,
+                    const std::string& caption, Files data) {
+  Json files = Json::array();
+  for (const auto& f : data) files.push_back(f.first);
+  Json figure = {{"name", name}, {"paper_figure", paper}, {"parameters", std::move(parameters)},
+                 {"numbers", std::move(numbers)}, {"checks", std::move(checks)}, {"files", files}};
+  FigureData out;
+  out.name = name;
+  out.caption = caption;
+  out.files.emplace_back("figure.json", figure.dump(1) + "\n");
+  out.files.emplace_back("caption.txt", caption + "\n");
+  for (auto& f : data) out.files.push_back(std::move(f));
+  return out;
+}
+
+// "M,flux,energy" rows of butterfly columns.
+std::string butterfly_csv(const std::vector<ButterflyColumn>& columns) {
+  std::ostringstream out;
+  out << "M,flux,energy\n";
+  for (const ButterflyColumn& c : columns)
+    for (double e : c.energies) out << c.M << "," << num(c.flux) << "," << num(e) << "\n";
+  return out.str();
+}
+
+// ---- link variables -------------------------------------------------------------------------
+
+FigureData link_variables(const FigureOptions&, const Progress& progress) {
+  constexpr int nd = 4;
+  constexpr long M = 1;
+  say(progress, "exact gauge field, N_d = 4, M = 1");
+  const GaugeField f = gauge_field(shared_lattice(nd), Rational(M));
+  const CubeLattice& l = *f.lattice;
+  std::ostringstream links;
+  links << "from,to,axis,theta_over_pi,theta_over_pi_float,seam\n";
+  std::size_t seam = 0;
+  for (std::size_t e = 0; e < l.links.size(); ++e) {
+    const auto [a, b] = l.links[e];
+    const bool cut = site_gauge(l, a) != site_gauge(l, b);
+    seam += cut ? 1 : 0;
+    const Rational t = f.phase_over_pi(f.theta[e]);
+    links << a << "," << b << "," << l.link_axis[e] << "," << to_string(t) << "," << num(t.get_d()) << "," << (cut ? 1 : 0) << "\n";
+  }
+  // Each plaquette's oriented phase sum, exactly, reduced to [0, 2 pi): all must be B/(N_d-1)^2.
+  const LinkIndex index(l);
+  std::ostringstream plaquettes;
+  plaquettes << "a,b,c,d,face,flux_over_pi,cut\n";
+  std::size_t wrong = 0, cut_plaquettes = 0;
+  for (std::size_t p = 0; p < l.plaquettes.size(); ++p) {
+    const auto& q = l.plaquettes[p];
+    long long sum = 0;
+    bool cut = false;
+    for (int k = 0; k < 4; ++k) {
+      sum += oriented_theta(f, index, q[k], q[(k + 1) % 4]);
+      cut = cut || site_gauge(l, q[k]) != site_gauge(l, q[(k + 1) % 4]);
+    }
+    sum = reduce_phase(sum, f.D);
+    wrong += sum == f.flux_per_plaquette() ? 0 : 1;
+    cut_plaquettes += cut ? 1 : 0;
+    plaquettes << q[0] << "," << q[1] << "," << q[2] << "," << q[3] << "," << l.plaquette_face[p] << ","
+               << to_string(f.phase_over_pi(sum)) << "," << (cut ? 1 : 0) << "\n";
+  }
+  const std::string phi = pi_multiple_text(f.phase_over_pi(f.flux_per_plaquette()));
+  std::ostringstream caption;
+  caption << "Link variables and Wu-Yang patch stitching, N_d = 4, M = 1 (B = pi/3 per face): " << l.plaquettes.size()
+          << " plaquettes, 9 per face, each with oriented phase sum phi = B/9 = " << phi << " (checked exactly; "
+          << wrong << " differ); " << l.links.size() << " links, " << seam << " of them cross the cut z = 0 (red), "
+          << cut_plaquettes << " plaquettes are cut. Colour: the link phase theta/pi; arrows: the direction i -> j "
+          << "in which theta_ij is accumulated.";
+  return assemble("link_variables", "link variables, N_d = 4", {{"Nd", nd}, {"M", M}},
+                  {{"plaquettes", l.plaquettes.size()}, {"links", l.links.size()}, {"seam_links", seam},
+                   {"cut_plaquettes", cut_plaquettes}, {"flux_per_plaquette", phi}},
+                  {{"plaquettes_with_flux_phi", l.plaquettes.size() - wrong}}, caption.str(),
+                  {{"sites.csv", site_table_csv(l)}, {"links.csv", links.str()}, {"plaquettes.csv", plaquettes.str()}});
+}
+
+// ---- spectra against M ----------------------------------------------------------------------
+
+std::string manifolds_csv(const std::vector<SpectrumResult>& columns) {
+  std::ostringstream out;
+  out << "M,index,energy,degeneracy,label\n";
+  for (const SpectrumResult& s : columns)
+    for (std::size_t k = 0; k < s.manifolds.size(); ++k)
+      out << s.M << "," << k + 1 << "," << num(s.manifolds[k].energy) << "," << s.manifolds[k].degeneracy << ","
+          << label_text(s.manifolds[k].label) << "\n";
+  return out.str();
+}
+
+std::vector<long> range_of_M(long first, long last) {
+  std::vector<long> Ms(static_cast<std::size_t>(last - first + 1));
+  std::iota(Ms.begin(), Ms.end(), first);
+  return Ms;
+}
+
+void require_converged(const std::vector<SpectrumResult>& columns) {
+  for (const SpectrumResult& c : columns)
+    if (c.solver.status != SolverStatus::Converged)
+      throw std::runtime_error("figures: the solver did not converge at N_d = " + std::to_string(c.nd) + ", M = " + std::to_string(c.M));
+}
+
+FigureData low_energy_irreps(const FigureOptions& o, const Progress& progress) {
+  const int nd = o.quick ? 8 : 18;
+  const long mmax = o.quick ? 5 : 9;
+  const std::size_t count = o.quick ? 6 : 10;
+  say(progress, "lowest " + std::to_string(count) + " manifolds, N_d = " + std::to_string(nd));
+  SpectrumOptions so;
+  so.keep_vectors = false;
+  const auto columns = lowest_manifolds_for_each(nd, range_of_M(0, mmax), count, so);
+  require_converged(columns);
+  std::size_t labelled = 0, total = 0;
+  for (const auto& c : columns)
+    for (const Manifold& m : c.manifolds) {
+      ++total;
+      labelled += m.label ? 1 : 0;
+    }
+  std::ostringstream caption;
+  caption << "The " << count << " lowest manifolds for M = 0.." << mmax << " at N_d = " << nd
+          << ", one symbol per irrep of O (M even) or 2O (M odd); " << labelled << " of " << total
+          << " manifolds labelled within their trace bounds (Table III).";
+  return assemble("low_energy_irreps", "low-energy irreps", {{"Nd", nd}, {"Mmax", mmax}, {"manifolds", count}},
+                  {{"manifolds", total}}, {{"labelled", labelled}}, caption.str(), {{"manifolds.csv", manifolds_csv(columns)}});
+}
+
+FigureData landau_levels(const FigureOptions& o, const Progress& progress) {
+  const int nd = o.quick ? 10 : 18;
+  const long mmax = o.quick ? 12 : 30;
+  const double scale = static_cast<double>((nd - 1) * (nd - 1));
+  say(progress, "whole spectra, N_d = " + std::to_string(nd) + ", M = 0.." + std::to_string(mmax));
+  // The continuum H is (N_d-1)^2 (D - A_U): the onsite hopping matrix's spectrum, scaled.
+  const auto columns = hofstadter_butterfly(nd, 0, mmax, HamiltonianKind::Onsite);
+  const double top = M_PI / 3 * 7 * static_cast<double>(std::max<long>(mmax, 1));  // E_3 at Mmax
+  std::ostringstream spectrum, counts;
+  spectrum << "M,energy\n";
+  counts << "M,lll_states,expected,between_n1_n2,E0,E1,E2\n";
+  Json rows = Json::array();
+  std::size_t lll_ok = 0;
+  for (const ButterflyColumn& c : columns) {
+    const double B = M_PI / 3 * static_cast<double>(c.M), e0 = B, e1 = 3 * B, e2 = 5 * B;
+    std::vector<double> e;
+    for (double x : c.energies) e.push_back(x * scale);
+    for (double x : e)
+      if (x <= top) spectrum << c.M << "," << num(x) << "\n";
+    // The broadened lowest level: the states below the midpoint of E_0 and E_1. Between the n = 1
+    // and n = 2 levels: the states a quarter of the spacing 2B or more away from both lines, where
+    // neither broadened level reaches.
+    const long lll = std::count_if(e.begin(), e.end(), [&](double x) { return x < (e0 + e1) / 2; });
+    const double q = (e2 - e1) / 4;
+    const long between = std::count_if(e.begin(), e.end(), [&](double x) { return x > e1 + q && x < e2 - q; });
+    lll_ok += lll == c.M + 1 ? 1 : 0;
+    counts << c.M << "," << lll << "," << c.M + 1 << "," << between << "," << num(e0) << "," << num(e1) << "," << num(e2) << "\n";
+    rows.push_back({{"M", c.M}, {"lll_states", lll}, {"between_n1_n2", between}});
+  }
+  // From which M on the in-gap count is eight at every M (the paper's corner octet).
+  long eight_from = -1;
+  for (auto it = rows.rbegin(); it != rows.rend() && (*it)["between_n1_n2"] == 8; ++it) eight_from = (*it)["M"];
+  std::ostringstream caption;
+  caption << "Spectrum up to M = " << mmax << " at N_d = " << nd << " with the continuum Landau levels E_n = (pi/3)(2n+1)M, "
+          << "n = 0, 1, 2 (dashed). The broadened lowest level (states below (E_0 + E_1)/2) holds M + 1 states for "
+          << lll_ok << " of " << columns.size() << " values of M; the states a quarter spacing or more away from both the "
+          << "n = 1 and n = 2 lines are eight, the corner octet of Sec. VI, for every M from " << eight_from << " to " << mmax
+          << " (fewer below, where the levels are too close to leave that gap).";
+  return assemble("landau_levels", "Landau levels", {{"Nd", nd}, {"Mmax", mmax}, {"energy_max", top}},
+                  {{"counts", rows}, {"eight_in_gap_from_M", eight_from}},
+                  {{"lll_is_M_plus_1", lll_ok}, {"of", columns.size()}}, caption.str(),
+                  {{"spectrum.csv", spectrum.str()}, {"counts.csv", counts.str()}});
+}
+
+FigureData lll_splitting(const FigureOptions& o, const Progress& progress) {
+  const int nd = o.quick ? 12 : 28;
+  const long mmax = o.quick ? 6 : 12;
+  std::ostringstream csv, cont;
+  csv << "M,manifold,energy,minus_B,minus_mean,degeneracy,label\n";
+  cont << "M,label,continuum_minus_B,error\n";
+  Json agree = Json::array();
+  std::size_t matching = 0;
+  for (long M = 0; M <= mmax; ++M) {
+    say(progress, "lowest Landau level, N_d = " + std::to_string(nd) + ", M = " + std::to_string(M));
+    const Branching row = branching(M);
+    const std::size_t lll_manifolds = static_cast<std::size_t>(std::accumulate(row.multiplicity.begin(), row.multiplicity.end(), 0L));
+    SpectrumOptions so;
+    so.keep_vectors = false;
+    const SpectrumResult s = lowest_manifolds(nd, M, lll_manifolds + 1, so);
+    require_converged({s});
+    const double B = M_PI / 3 * static_cast<double>(M);
+    // The level: the manifolds up to M + 1 states, their summed multiplicities against the branching.
+    std::size_t states = 0, k = 0;
+    double mean = 0;
+    std::vector<long> content(row.multiplicity.size(), 0);
+    bool labelled = true;
+    for (; k < s.manifolds.size() && states < static_cast<std::size_t>(M) + 1; ++k) {
+      states += s.manifolds[k].degeneracy;
+      mean += s.manifolds[k].energy * static_cast<double>(s.manifolds[k].degeneracy);
+      if (s.manifolds[k].multiplicity.empty()) labelled = false;
+      else
+        for (std::size_t i = 0; i < content.size(); ++i) content[i] += s.manifolds[k].multiplicity[i];
+    }
+    mean /= static_cast<double>(M + 1);
+    const bool match = labelled && states == static_cast<std::size_t>(M) + 1 && content == row.multiplicity;
+    matching += match ? 1 : 0;
+    agree.push_back({{"M", M}, {"matches_branching", match}});
+    for (std::size_t j = 0; j < k; ++j) {
+      const Manifold& m = s.manifolds[j];
+      csv << M << "," << j + 1 << "," << num(m.energy) << "," << num(m.energy - B) << "," << num(m.energy - mean) << ","
+          << m.degeneracy << "," << label_text(m.label) << "\n";
+    }
+    // The continuum values (a short ladder in the quick run).
+    ContinuumOptions co;
+    if (o.quick) co.ladder = {9, 11, 13, 15, 17};
+    co.manifolds = lll_manifolds;
+    const ContinuumStudy study = continuum_limit(M, co);
+    for (std::size_t j = 0; j < study.lll.manifolds && j < study.levels.size(); ++j) {
+      const ContinuumLevel& l = study.levels[j];
+      if (l.fit.ok) cont << M << "," << label_text(l.label) << "," << num(l.fit.value - B) << "," << num(l.fit.error) << "\n";
+    }
+  }
+  std::ostringstream caption;
+  caption << "The lowest Landau level for M = 0.." << mmax << " at N_d = " << nd << ", E - pi M/3 per manifold (left) and "
+          << "relative to the level's mean (right), one symbol per irrep; the labels add up to the branching of D^(M/2) for "
+          << matching << " of " << mmax + 1 << " values of M. Black: the continuum extrapolation (cubemono continuum) "
+          << "with its error bars: every splitting vanishes there within them.";
+  return assemble("lll_splitting", "LLL splitting", {{"Nd", nd}, {"Mmax", mmax}}, {{"rows", agree}},
+                  {{"matches_branching", matching}, {"of", mmax + 1}}, caption.str(),
+                  {{"lll.csv", csv.str()}, {"continuum.csv", cont.str()}});
+}
+
+// ---- Hofstadter spectra ---------------------------------------------------------------------
+
+struct WeightedColumn {
+  long M = 0;
+  double flux = 0;
+  std::vector<double> energies, corner_weight;
+};
+
+// Dense eigenpairs of -A_U at each M, with each state's probability in the corner region.
+std::vector<WeightedColumn> corner_weighted_butterfly(int nd, long mmin, long mmax, const Progress& progress) {
+  const auto lattice = shared_lattice(nd);
+  const std::vector<int> region = corner_region(*lattice, default_corner_radius(nd));
+  std::vector<WeightedColumn> out(static_cast<std::size_t>(mmax - mmin + 1));
+  const double period = 6.0 * (nd - 1) * (nd - 1);
+  parallel_for_with_progress(out.size(), 0, [&](std::size_t i) {
+    const long M = mmin + static_cast<long>(i);
+    const GaugeField f = gauge_field(lattice, Rational(M));
+    const Eigen::MatrixXcd H = Eigen::MatrixXcd(build_hamiltonian(f, HamiltonianKind::Hofstadter));
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd> eig(H);
+    WeightedColumn& c = out[i];
+    c.M = M;
+    c.flux = static_cast<double>(M) / period;
+    for (Eigen::Index k = 0; k < H.rows(); ++k) {
+      c.energies.push_back(eig.eigenvalues()(k));
+      double w = 0;
+      for (int s : region) w += std::norm(eig.eigenvectors()(s, k));
+      c.corner_weight.push_back(w);
+    }
+  }, std::function<void(std::size_t, std::size_t)>([&](std::size_t done, std::size_t total) {
+    if (done % 50 == 0 || done == total) say(progress, "corner weights: " + std::to_string(done) + "/" + std::to_string(total) + " values of M");
+  }));
+  return out;
+}
+
+std::string weighted_csv(const std::vector<WeightedColumn>& columns) {
+  std::ostringstream out;
+  out << "M,flux,energy,corner_weight\n";
+  for (const WeightedColumn& c : columns)
+    for (std::size_t k = 0; k < c.energies.size(); ++k)
+      out << c.M << "," << num(c.flux) << "," << num(c.energies[k]) << "," << fixed(c.corner_weight[k], 4) << "\n";
+  return out.str();
+}
+
+double even_share(int nd) {
+  const CubeLattice l = cube_lattice(nd);
+  return static_cast<double>(corner_region(l, default_corner_radius(nd)).size()) / static_cast<double>(l.sites.size());
+}
+
+FigureData cube_vs_torus(const FigureOptions& o, const Progress& progress) {
+  const int nd = o.quick ? 6 : 12;
+  const int lx = o.quick ? 10 : 22, ly = o.quick ? 15 : 33;
+  const long period = 6L * (nd - 1) * (nd - 1);  // = lx * ly plaquettes
+  const long window = period / 6;                 // the low-M interval enlarged below
+  say(progress, "cube butterfly, N_d = " + std::to_string(nd));
+  const auto cube = hofstadter_butterfly(nd, 0, period, HamiltonianKind::Hofstadter);
+  say(progress, "torus butterfly, " + std::to_string(lx) + "x" + std::to_string(ly));
+  const auto torus = torus_butterfly(lx, ly, 0, period, [&](std::size_t done, std::size_t total) {
+    if (done % 100 == 0 || done == total) say(progress, "torus: " + std::to_string(done) + "/" + std::to_string(total));
+  });
+  const auto marked = corner_weighted_butterfly(nd, 0, window, progress);
+  const double share = even_share(nd), threshold = 2 * share;
+  std::size_t corner_states = 0;
+  for (const auto& c : marked)
+    for (double w : c.corner_weight) corner_states += w >= threshold ? 1 : 0;
+  std::ostringstream caption;
+  caption << "Hofstadter spectra of the N_d = " << nd << " cube (" << cube_site_count(nd) << " sites, " << period
+          << " plaquettes; red) and the " << lx << "x" << ly << " torus (" << lx * ly << " sites; purple), against the flux per "
+          << "plaquette; pure hopping -A_U. Below: M = 0.." << window << " enlarged, with the cube states whose corner weight is at "
+          << "least twice an even spread's (" << fixed(threshold, 3) << ") marked: " << corner_states << " such states.";
+  return assemble("cube_vs_torus", "cube vs torus", {{"Nd", nd}, {"torus", {lx, ly}}, {"period", period}, {"window", window}},
+                  {{"corner_threshold", threshold}, {"marked_states", corner_states}},
+                  {{"cube_states_per_M", cube_site_count(nd)}, {"torus_states_per_M", lx * ly}}, caption.str(),
+                  {{"cube.csv", butterfly_csv(cube)}, {"torus.csv", butterfly_csv(torus)}, {"window.csv", weighted_csv(marked)}});
+}
+
+FigureData onsite(const FigureOptions& o, const Progress& progress) {
+  const int nd = o.quick ? 6 : 12;
+  const long period = 6L * (nd - 1) * (nd - 1);
+  say(progress, "onsite butterfly, N_d = " + std::to_string(nd));
+  const auto columns = hofstadter_butterfly(nd, 0, period, HamiltonianKind::Onsite);
+  // The hopping part alone is bipartite (E -> -E); the onsite terms 4 and 3 break it: the largest
+  // |E + E'| over mirrored pairs (sorted spectrum against its reverse, about 4) shows by how much.
+  double asymmetry = 0;
+  for (const auto& c : columns) {
+    const std::size_t n = c.energies.size();
+    for (std::size_t k = 0; k < n; ++k) asymmetry = std::max(asymmetry, std::abs(c.energies[k] + c.energies[n - 1 - k] - 8));
+  }
+  std::ostringstream caption;
+  caption << "Hofstadter spectrum of the N_d = " << nd << " cube with the onsite terms of the graph Laplacian restored "
+          << "(D - A_U: 4 at ordinary sites, 3 at the eight corners). Without the corners' 3 the spectrum would be symmetric "
+          << "about E = 4; the largest |E_k + E_(N-1-k) - 8| is " << fixed(asymmetry, 4) << ".";
+  return assemble("onsite", "onsite", {{"Nd", nd}, {"period", period}}, {{"asymmetry_about_4", asymmetry}}, Json::object(),
+                  caption.str(), {{"spectrum.csv", butterfly_csv(columns)}});
+}
+
+FigureData butterfly_corners(const FigureOptions& o, const Progress& progress) {
+  const int nd = o.quick ? 5 : 12;
+  const long period = 6L * (nd - 1) * (nd - 1);
+  say(progress, "corner-weighted butterfly, N_d = " + std::to_string(nd));
+  const auto columns = corner_weighted_butterfly(nd, 0, period, progress);
+  const double share = even_share(nd);
+  std::size_t localized = 0, total = 0;
+  for (const auto& c : columns)
+    for (double w : c.corner_weight) {
+      ++total;
+      localized += w >= 2 * share ? 1 : 0;
+    }
+  std::ostringstream caption;
+  caption << "The Hofstadter butterfly of the N_d = " << nd << " cube, each state coloured by its corner weight (probability "
+          << "within " << default_corner_radius(nd) << " links of a corner; an even spread gives " << fixed(share, 3) << "). "
+          << localized << " of " << total << " states carry at least twice that: the corner states, in the gaps.";
+  return assemble("butterfly_corners", "new: butterfly by corner weight", {{"Nd", nd}, {"period", period}},
+                  {{"even_share", share}, {"localized", localized}, {"states", total}}, Json::object(), caption.str(),
+                  {{"butterfly.csv", weighted_csv(columns)}});
+}
+
+// ---- states ---------------------------------------------------------------------------------
+
+// The manifolds `keep` of s, with their vectors, as a spectrum of their own (for the vectors export).
+SpectrumResult select_manifolds(const SpectrumResult& s, const std::vector<std::size_t>& keep) {
+  SpectrumResult out = s;
+  out.manifolds.clear();
+  std::vector<Eigen::Index> offset(s.manifolds.size() + 1, 0);
+  for (std::size_t k = 0; k < s.manifolds.size(); ++k) offset[k + 1] = offset[k] + static_cast<Eigen::Index>(s.manifolds[k].degeneracy);
+  Eigen::Index cols = 0;
+  for (std::size_t k : keep) cols += static_cast<Eigen::Index>(s.manifolds[k].degeneracy);
+  out.solver.vectors.resize(s.solver.vectors.rows(), cols);
+  out.solver.values.resize(cols);
+  out.solver.residuals.resize(cols);
+  Eigen::Index at = 0;
+  for (std::size_t k : keep) {
+    const auto d = static_cast<Eigen::Index>(s.manifolds[k].degeneracy);
+    out.solver.vectors.middleCols(at, d) = s.solver.vectors.middleCols(offset[k], d);
+    out.solver.values.segment(at, d) = s.solver.values.segment(offset[k], d);
+    out.solver.residuals.segment(at, d) = s.solver.residuals.segment(offset[k], d);
+    out.manifolds.push_back(s.manifolds[k]);
+    at += d;
+  }
+  return out;
+}
+
+FigureData corner_state(const FigureOptions& o, const Progress& progress) {
+  // Smaller lattices show no clean corner octet (N_d = 8, 10: groups of 1 to 3 states), so the
+  // quick run keeps M = 24 at N_d = 12 alone.
+  const long M = 24;
+  const std::vector<int> nds = o.quick ? std::vector<int>{12} : std::vector<int>{12, 16};
+  Files files;
+  Json states = Json::array();
+  std::ostringstream caption;
+  caption << "Probability density |psi|^2 of the lambda = i state of the T2 corner multiplet, M = " << M
+          << ", pure hopping -A_U:";
+  std::size_t found = 0;
+  for (int nd : nds) {
+    say(progress, "corner states, N_d = " + std::to_string(nd) + ", M = " + std::to_string(M));
+    SpectrumOptions so;
+    so.kind = HamiltonianKind::Hofstadter;
+    const SpectrumResult s = lowest_manifolds(nd, M, 24, so);
+    require_converged({s});
+    const GaugeField f = gauge_field(shared_lattice(nd), Rational(M));
+    const auto ops = gauge_rotations(f);
+    const CornerReport r = corner_states(s, f, ops);
+    if (r.groups.empty()) throw std::runtime_error("figures: no corner states found at N_d = " + std::to_string(nd));
+    std::optional<std::size_t> t2;
+    for (std::size_t k : r.groups.front().manifolds)
+      if (s.manifolds[k].label == std::optional<std::string>("T2")) t2 = k;
+    if (!t2) throw std::runtime_error("figures: the lowest corner group has no T2 manifold at N_d = " + std::to_string(nd));
+    Eigen::Index offset = 0;
+    for (std::size_t k = 0; k < *t2; ++k) offset += static_cast<Eigen::Index>(s.manifolds[k].degeneracy);
+    const C4Eigenbasis b = c4_eigenbasis(f, gauge_generators(f).first, s.solver.vectors.middleCols(offset, 3));
+    std::size_t pick = 0;
+    for (std::size_t j = 1; j < b.lambda.size(); ++j)
+      if (std::abs(b.lambda[j] - std::complex<double>(0, 1)) < std::abs(b.lambda[pick] - std::complex<double>(0, 1))) pick = j;
+    std::ostringstream density;
+    density << "site,density\n";
+    for (Eigen::Index i = 0; i < b.basis.rows(); ++i) density << i << "," << num(std::norm(b.basis(i, static_cast<Eigen::Index>(pick)))) << "\n";
+    const std::string tag = "Nd" + std::to_string(nd);
+    files.emplace_back("sites_" + tag + ".csv", site_table_csv(*f.lattice));
+    files.emplace_back("density_" + tag + ".csv", density.str());
+    const Manifold& m = s.manifolds[*t2];
+    states.push_back({{"Nd", nd}, {"energy", m.energy}, {"label", "T2"}, {"lambda", {b.lambda[pick].real(), b.lambda[pick].imag()}},
+                      {"corner_weight", r.weight[*t2]}, {"even_share", r.even_share}, {"group_label", label_text(r.groups.front().label)},
+                      {"density", "density_" + tag + ".csv"}, {"sites", "sites_" + tag + ".csv"}});
+    caption << " N_d = " << nd << ": E = " << fixed(m.energy, 4) << ", corner weight " << fixed(r.weight[*t2], 3) << " (even spread "
+            << fixed(r.even_share, 3) << "), group " << label_text(r.groups.front().label) << ";";
+    ++found;
+  }
+  if (!o.quick)
+    caption << " the paper's caption says N_d = 16 and E = -3.77: the energy is that of N_d = 12 (the lattice of its Hofstadter "
+               "figures); N_d = 16 gives -3.8754.";
+  return assemble("corner_state", "corner state", {{"M", M}, {"Nd", nds}}, {{"states", states}}, {{"found", found}},
+                  caption.str(), std::move(files));
+}
+
+FigureData gallery(const FigureOptions& o, const Progress& progress) {
+  const int nd = o.quick ? 8 : 16;
+  const std::vector<long> Ms = o.quick ? std::vector<long>{0, 1} : std::vector<long>{0, 1, 4, 5};
+  Files files;
+  bool have_sites = false;
+  Json spectra = Json::array();
+  std::ostringstream caption;
+  caption << "Wavefunction gallery, N_d = " << nd << ": for each M the lowest manifold of each irrep, in the eigenbasis of "
+          << "the gauge-modified C4 (lambda per state). Left: |psi|^2 on the closed cube (grayscale); right: the planar cross "
+          << "unfolding, hue = arg psi from -pi to pi, brightness from |psi|.";
+  for (long M : Ms) {
+    say(progress, "gallery, N_d = " + std::to_string(nd) + ", M = " + std::to_string(M));
+    SpectrumOptions so;
+    const SpectrumResult s = lowest_manifolds(nd, M, o.quick ? 12 : 20, so);
+    require_converged({s});
+    const CharacterTable& t = cached_character_table(group_for_monopole(M));
+    std::vector<std::size_t> keep;
+    std::vector<std::string> seen;
+    for (std::size_t k = 0; k < s.manifolds.size(); ++k) {
+      const auto& label = s.manifolds[k].label;
+      // One irrep only, and the first of its kind.
+      if (!label || std::find(t.irrep_names.begin(), t.irrep_names.end(), *label) == t.irrep_names.end()) continue;
+      if (std::find(seen.begin(), seen.end(), *label) != seen.end()) continue;
+      seen.push_back(*label);
+      keep.push_back(k);
+    }
+    const GaugeField f = gauge_field(shared_lattice(nd), Rational(M));
+    char prefix[16];
+    std::snprintf(prefix, sizeof prefix, "M%02ld_", M);
+    for (auto& file : vectors_export_files(select_manifolds(s, keep), f, prefix)) {
+      if (file.first == "sites.csv" && have_sites) continue;  // one lattice for every M
+      have_sites = have_sites || file.first == "sites.csv";
+      files.push_back(std::move(file));
+    }
+    spectra.push_back({{"M", M}, {"index", std::string(prefix) + "index.json"}, {"irreps", seen}});
+    caption << " M = " << M << ":";
+    for (std::size_t k : keep) caption << " " << label_text(s.manifolds[k].label) << " " << fixed(s.manifolds[k].energy, 3);
+    caption << ";";
+  }
+  return assemble("gallery", "appendix gallery", {{"Nd", nd}, {"M", Ms}}, {{"spectra", spectra}}, Json::object(), caption.str(),
+                  std::move(files));
+}
+
+using Builder = FigureData (*)(const FigureOptions&, const Progress&);
+
+const std::vector<std::pair<std::string, Builder>>& builders() {
+  static const std::vector<std::pair<std::string, Builder>> b = {
+      {"link_variables", link_variables}, {"low_energy_irreps", low_energy_irreps}, {"landau_levels", landau_levels},
+      {"lll_splitting", lll_splitting},   {"cube_vs_torus", cube_vs_torus},         {"corner_state", corner_state},
+      {"onsite", onsite},                 {"gallery", gallery},                     {"butterfly_corners", butterfly_corners}};
+  return b;
+}
+
+}  // namespace
+
+const std::vector<std::string>& figure_names() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for (const auto& b : builders()) n.push_back(b.first);
+    return n;
+  }();
+  return names;
+}
+
+FigureData figure_data(const std::string& name, const FigureOptions& options, const Progress& progress) {
+  for (const auto& [n, build] : builders())
+    if (n == name) return build(options, progress);
+  std::string known;
+  for (const std::string& n : figure_names()) known += (known.empty() ? "" : ", ") + n;
+  throw std::invalid_argument("unknown figure '" + name + "' (one of " + known + ")");
+}
+
+}  // namespace cubemono

@@ -1,0 +1,114 @@
+#pragma once
+// cubemono figures: the library computes each figure's data (output/figure_data.h), this writes it
+// into DIR/<name>/ and runs the plotting script (tools/plot_figures.py, matplotlib), which only
+// draws <name>.png and <name>.pdf from those files. Each figure's folder is staged and renamed
+// into place only when its data and both images exist: a failed figure leaves no partial folder.
+#include <sys/wait.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <functional>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cli.h"
+#include "cubemono/output/figure_data.h"
+
+namespace cubemono::cli {
+
+/// The interpreter and the script: $CUBEMONO_PYTHON and $CUBEMONO_PLOT_SCRIPT if set, else the
+/// interpreter found at configure time and the script in the source's tools/ (where it was built
+/// from), or the installed copy when the source tree is gone.
+inline std::string plot_python() {
+  const char* env = std::getenv("CUBEMONO_PYTHON");
+  return env && *env ? env : CUBEMONO_PLOT_PYTHON;
+}
+inline std::string plot_script() {
+  const char* env = std::getenv("CUBEMONO_PLOT_SCRIPT");
+  if (env && *env) return env;
+  if (std::filesystem::exists(CUBEMONO_PLOT_SCRIPT_SOURCE)) return CUBEMONO_PLOT_SCRIPT_SOURCE;
+  return CUBEMONO_PLOT_SCRIPT_INSTALLED;
+}
+
+inline std::string shell_quote(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+inline std::vector<std::string> figure_list(const std::string& only) {
+  if (only.empty()) return figure_names();
+  std::vector<std::string> out;
+  std::stringstream in(only);
+  for (std::string name; std::getline(in, name, ',');) {
+    bool known = false;
+    for (const std::string& n : figure_names()) known = known || n == name;
+    if (!known) {
+      std::string all;
+      for (const std::string& n : figure_names()) all += (all.empty() ? "" : ", ") + n;
+      throw UsageError("--only: unknown figure '" + name + "' (one of " + all + ")");
+    }
+    out.push_back(name);
+  }
+  if (out.empty()) throw UsageError("--only: no figure named");
+  return out;
+}
+
+inline std::function<int()> figures_command(CLI::App* sub) {
+  auto out = std::make_shared<std::string>();
+  auto quick = std::make_shared<bool>(false);
+  auto only = std::make_shared<std::string>();
+  sub->add_option("--out", *out, "output directory (one folder per figure)")->required();
+  sub->add_flag("--quick", *quick, "small lattices and few M (seconds; what the test suite runs)");
+  sub->add_option("--only", *only, "comma-separated figure names (default: all)");
+  std::string names;
+  for (const std::string& n : figure_names()) names += "  " + n + "\n";
+  sub->footer("Each figure goes to DIR/<name>/: figure.json (parameters, key numbers, checks), caption.txt, the data\n"
+              "(CSV, JSON, .npy) and <name>.png and <name>.pdf drawn from it by tools/plot_figures.py (matplotlib;\n"
+              "$CUBEMONO_PYTHON and $CUBEMONO_PLOT_SCRIPT override the interpreter and the script). Progress on stderr.\n"
+              "The figures:\n" + names +
+              "Exit status: 0 every figure written, 2 bad input or a figure that could not be computed or drawn\n"
+              "(the figures before it stay written; that one leaves nothing behind).");
+  return [=] {
+    namespace fs = std::filesystem;
+    const std::vector<std::string> list = figure_list(*only);
+    FigureOptions options;
+    options.quick = *quick;
+    std::error_code ec;
+    fs::create_directories(*out, ec);
+    if (!fs::is_directory(*out)) throw UsageError("cannot create output directory '" + *out + "'");
+    for (const std::string& name : list) {
+      const auto start = std::chrono::steady_clock::now();
+      std::cerr << "figures: " << name << ": computing\n";
+      const FigureData data = figure_data(name, options, [&](const std::string& m) { std::cerr << "figures: " << name << ": " << m << "\n"; });
+      const fs::path final_dir = fs::path(*out) / name, stage = fs::path(*out) / ("." + name + ".staging");
+      fs::remove_all(stage, ec);
+      write_files(stage.string(), data.files);
+      std::cerr << "figures: " << name << ": drawing\n";
+      const std::string command = shell_quote(plot_python()) + " " + shell_quote(plot_script()) + " " + shell_quote(stage.string()) + " 1>&2";
+      const int status = std::system(command.c_str());
+      const bool drawn = status != -1 && WIFEXITED(status) && WEXITSTATUS(status) == 0;
+      const fs::path png = stage / (name + ".png"), pdf = stage / (name + ".pdf");
+      if (!drawn || !fs::exists(png) || !fs::exists(pdf) || fs::file_size(png) == 0 || fs::file_size(pdf) == 0) {
+        fs::remove_all(stage, ec);
+        throw UsageError("figure '" + name + "' could not be drawn (" + command + " exited " +
+                         std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) +
+                         "; its messages are above; tools/install-deps.sh installs python3-matplotlib)");
+      }
+      fs::remove_all(final_dir, ec);
+      fs::rename(stage, final_dir);
+      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      char took[32];
+      std::snprintf(took, sizeof took, "%.1f s", seconds);
+      std::cout << name << ": " << (final_dir / (name + ".png")).string() << ", " << (final_dir / (name + ".pdf")).string() << " ("
+                << data.files.size() << " data files, " << took << ")\n  " << data.caption << "\n";
+    }
+    return 0;
+  };
+}
+
+}  // namespace cubemono::cli

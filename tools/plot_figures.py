@@ -1,0 +1,406 @@
+#!/usr/bin/env python3
+"""Draws one figure of `cubemono figures` from the data files in its folder.
+
+Usage: plot_figures.py DIR   (DIR holds figure.json and the data it lists; writes DIR/<name>.png
+and DIR/<name>.pdf). cubemono computes everything; this script only reads the files and draws:
+the unfolding of the cube below is a drawing convention, not a computation of the model.
+"""
+import csv
+import json
+import math
+import os
+import sys
+from fractions import Fraction
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+from matplotlib.backends.backend_pdf import PdfPages  # noqa: E402
+from matplotlib.colors import hsv_to_rgb  # noqa: E402
+
+plt.rcParams.update({"font.size": 9, "axes.titlesize": 9, "legend.fontsize": 7, "savefig.dpi": 150})
+
+IRREP_STYLE = {  # one symbol per irrep, as in the paper's figures
+    "A1": ("o", "tab:blue"), "A2": ("s", "tab:orange"), "E": ("D", "tab:green"), "T1": ("^", "tab:red"),
+    "T2": ("v", "tab:purple"), "G1": ("o", "tab:brown"), "G2": ("s", "tab:pink"), "H": ("*", "tab:olive"),
+}
+
+
+def read_csv(path):
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def irrep_of(label):
+    """The irrep of a single-irrep label ("T1", "2H" -> "H"); None for compound or unresolved labels."""
+    if label is None or "+" in label or label == "unresolved":
+        return None
+    return label.lstrip("0123456789")
+
+
+def save(fig, folder, name):
+    fig.savefig(os.path.join(folder, name + ".png"), bbox_inches="tight")
+    fig.savefig(os.path.join(folder, name + ".pdf"), bbox_inches="tight")
+    plt.close(fig)
+
+
+# ---- the cube's surface, unfolded into a cross, and in 3D ----------------------------------------
+
+# Each face: (axis, sign) of its outward normal and the map of a surface point to the plane of the
+# cross (front y = -1/2 in the middle, top above it, bottom below, left and right beside it, back at
+# the far right), so that faces sharing an edge in the cross share it on the cube.
+NET = {
+    ("y", -1): lambda x, y, z: (x, z),
+    ("z", +1): lambda x, y, z: (x, 1 + y),
+    ("z", -1): lambda x, y, z: (x, -1 - y),
+    ("x", +1): lambda x, y, z: (1 + y, z),
+    ("y", +1): lambda x, y, z: (2 - x, z),
+    ("x", -1): lambda x, y, z: (-1 - y, z),
+}
+
+
+def read_sites(path):
+    rows = read_csv(path)
+    return np.array([[float(Fraction(r[k])) for k in ("x", "y", "z")] for r in rows])
+
+
+def on_face(p, axis, sign):
+    return abs(p["xyz".index(axis)] - sign * 0.5) < 1e-9
+
+
+def faces_of(points):
+    """For each face, the indices of the sites on it."""
+    return {face: [i for i, p in enumerate(points) if on_face(p, *face)] for face in NET}
+
+
+def net_raster(points, values, nd):
+    """The values on the cross: an image of (3 n + 1) x (4 n + 1) pixels, NaN outside the net."""
+    n = nd - 1
+    shape = (3 * n + 1, 4 * n + 1) + np.shape(values)[1:]
+    image = np.full(shape, np.nan, dtype=np.result_type(values, float))
+    for face, members in faces_of(points).items():
+        for i in members:
+            u, v = NET[face](*points[i])
+            col, row = int(round((u + 1.5) * n)), int(round((v + 1.5) * n))
+            image[row, col] = values[i]
+    return image
+
+
+# The faces seen from the 3D view below (azimuth -60, elevation 25): mplot3d orders polygons
+# within one surface only, so the hidden faces are left out rather than drawn over the seen ones.
+VISIBLE = (("x", +1), ("y", -1), ("z", +1))
+
+
+def draw_cube_3d(ax, points, density, nd, cmap="gray_r"):
+    """|psi|^2 on the closed cube, seen from outside: each visible face a surface coloured by the
+    mean of its cells' four corners (darker = larger)."""
+    vmax = float(np.max(density)) or 1.0
+    colormap = plt.get_cmap(cmap)
+    coords = np.round((points + 0.5) * (nd - 1)).astype(int)
+    for face, members in faces_of(points).items():
+        if face not in VISIBLE:
+            continue
+        axis = "xyz".index(face[0])
+        others = [a for a in range(3) if a != axis]
+        grid = np.zeros((nd, nd))
+        X, Y, Z = (np.zeros((nd, nd)) for _ in range(3))
+        for i in members:
+            a, b = coords[i][others[0]], coords[i][others[1]]
+            grid[a, b] = density[i]
+            X[a, b], Y[a, b], Z[a, b] = points[i]
+        cells = (grid[:-1, :-1] + grid[1:, :-1] + grid[:-1, 1:] + grid[1:, 1:]) / 4
+        ax.plot_surface(X, Y, Z, facecolors=colormap(cells / vmax), shade=False, linewidth=0, antialiased=False)
+    ax.set_box_aspect((1, 1, 1))
+    ax.view_init(elev=25, azim=-60)
+    ax.set_axis_off()
+
+
+def domain_colour(psi):
+    """hue = arg psi from -pi to pi, brightness from |psi| (relative to its maximum)."""
+    amp = np.abs(psi)
+    top = np.nanmax(amp) or 1.0
+    hue = (np.angle(psi) + np.pi) / (2 * np.pi)
+    hsv = np.stack([np.nan_to_num(hue), np.ones_like(amp), np.nan_to_num(np.sqrt(amp / top))], axis=-1)
+    rgb = hsv_to_rgb(hsv)
+    alpha = np.where(np.isnan(amp), 0.0, 1.0)
+    return np.concatenate([rgb, alpha[..., None]], axis=-1)
+
+
+# ---- the figures -------------------------------------------------------------------------------
+
+def signed_pi_fraction(text):
+    """theta/pi in [0, 2) as the equivalent value in (-1, 1], exactly (for the labels)."""
+    t = Fraction(text)
+    return t - 2 if t > 1 else t
+
+
+def link_variables(folder, fig_json):
+    points = read_sites(os.path.join(folder, "sites.csv"))
+    links = read_csv(os.path.join(folder, "links.csv"))
+    nd = fig_json["parameters"]["Nd"]
+    fig, ax = plt.subplots(figsize=(8.5, 6.5))
+    ordinary = [abs(float(signed_pi_fraction(l["theta_over_pi"]))) for l in links if l["seam"] == "0"]
+    scale = max(ordinary) if ordinary and max(ordinary) > 0 else 1.0
+    cmap = plt.get_cmap("PuOr")
+    norm = plt.Normalize(-scale, scale)
+    for face, f in NET.items():
+        corners = [f(*p) for p in points if on_face(p, *face)]
+        us, vs = zip(*corners)
+        ax.add_patch(plt.Rectangle((min(us), min(vs)), max(us) - min(us), max(vs) - min(vs), fill=True,
+                                   facecolor="#f6f6f6", edgecolor="0.3", linewidth=0.8, zorder=0))
+    for link in links:
+        a, b = int(link["from"]), int(link["to"])
+        theta = signed_pi_fraction(link["theta_over_pi"])
+        seam = link["seam"] == "1"
+        for face, f in NET.items():
+            if not (on_face(points[a], *face) and on_face(points[b], *face)):
+                continue
+            (u0, v0), (u1, v1) = f(*points[a]), f(*points[b])
+            colour = "red" if seam else cmap(norm(float(theta)))
+            ax.annotate("", xy=(u1, v1), xytext=(u0, v0),
+                        arrowprops=dict(arrowstyle="<|-|>" if seam else "-|>", color=colour,
+                                        lw=2.4 if seam else 1.8, shrinkA=4, shrinkB=4))
+            ax.text((u0 + u1) / 2, (v0 + v1) / 2, str(theta), fontsize=5, ha="center", va="center",
+                    color="darkred" if seam else "k", bbox=dict(boxstyle="round,pad=0.1", fc="white", ec="none", alpha=0.75))
+    for label, face in (("front y=-1/2", ("y", -1)), ("top z=+1/2", ("z", 1)), ("bottom z=-1/2", ("z", -1)),
+                        ("right x=+1/2", ("x", 1)), ("back y=+1/2", ("y", 1)), ("left x=-1/2", ("x", -1))):
+        u, v = NET[face](*(0.5 * np.array([1 if a == face[0] else 0 for a in "xyz"]) * face[1]))
+        ax.text(u, v + 0.08, label, ha="center", fontsize=6.5, color="0.45", style="italic")
+    sm = plt.cm.ScalarMappable(cmap=cmap, norm=norm)
+    fig.colorbar(sm, ax=ax, shrink=0.6, label=r"link phase $\theta_{ij}/\pi$ in $(-1, 1]$ (labels: exact)")
+    ax.plot([], [], color="red", lw=2.4, label="links across the cut z = 0: Wu-Yang factor $\Lambda(s) = 3Bs/2$")
+    ax.legend(loc="lower right")
+    ax.set_xlim(-1.6, 2.6)
+    ax.set_ylim(-1.6, 1.6)
+    ax.set_aspect("equal")
+    ax.set_title(f"Link variables on the unfolded N_d = {nd} cube, M = {fig_json['parameters']['M']} (B = M pi/3): "
+                 f"every plaquette carries phi = B/9 = {fig_json['numbers']['flux_per_plaquette']}\n"
+                 "arrow: the direction i -> j in which theta_ij is accumulated")
+    ax.set_axis_off()
+    save(fig, folder, "link_variables")
+
+
+def scatter_by_irrep(ax, xs, ys, labels, size=18):
+    seen = set()
+    for x, y, label in zip(xs, ys, labels):
+        irrep = irrep_of(label)
+        marker, colour = IRREP_STYLE.get(irrep, ("x", "k"))
+        name = irrep if irrep else "compound / unresolved"
+        ax.scatter([x], [y], marker=marker, color=colour, s=size, label=None if name in seen else name,
+                   edgecolors="none" if marker != "x" else None, zorder=3)
+        seen.add(name)
+    order = ["A1", "A2", "E", "T1", "T2", "G1", "G2", "H", "compound / unresolved"]
+    handles, names = ax.get_legend_handles_labels()
+    pairs = sorted(zip(handles, names), key=lambda p: order.index(p[1]) if p[1] in order else 99)
+    ax.legend([h for h, _ in pairs], [n for _, n in pairs], loc="best", ncol=2)
+
+
+def low_energy_irreps(folder, fig_json):
+    rows = read_csv(os.path.join(folder, "manifolds.csv"))
+    p = fig_json["parameters"]
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    scatter_by_irrep(ax, [int(r["M"]) for r in rows], [float(r["energy"]) for r in rows], [r["label"] for r in rows], 30)
+    ax.set_xlabel("monopole number M")
+    ax.set_ylabel("energy E")
+    ax.set_title(f"The {p['manifolds']} lowest manifolds, N_d = {p['Nd']} (irreps of O for even M, 2O for odd M)")
+    save(fig, folder, "low_energy_irreps")
+
+
+def landau_levels(folder, fig_json):
+    rows = read_csv(os.path.join(folder, "spectrum.csv"))
+    counts = read_csv(os.path.join(folder, "counts.csv"))
+    p = fig_json["parameters"]
+    fig, (ax, bx) = plt.subplots(2, 1, figsize=(6.5, 7), gridspec_kw={"height_ratios": [3, 1.2]}, sharex=True)
+    ax.scatter([int(r["M"]) for r in rows], [float(r["energy"]) for r in rows], s=40, color="k", marker="_", lw=0.7)
+    Ms = np.linspace(0, p["Mmax"], 200)
+    for n, colour in ((0, "tab:blue"), (1, "tab:orange"), (2, "tab:green")):
+        ax.plot(Ms, math.pi / 3 * (2 * n + 1) * Ms, "--", color=colour, lw=1, label=f"$E_{n}=(\\pi/3)({2*n+1})M$")
+    ax.set_ylim(0, p["energy_max"])
+    ax.set_ylabel("energy E")
+    ax.legend(loc="upper left")
+    ax.set_title(f"Spectrum up to M = {p['Mmax']}, N_d = {p['Nd']}, with the continuum Landau levels")
+    M = [int(c["M"]) for c in counts]
+    bx.plot(M, [int(c["lll_states"]) for c in counts], "o", ms=3, label="states in the broadened LLL")
+    bx.plot(M, [int(c["expected"]) for c in counts], "-", color="tab:blue", lw=0.8, label="M + 1")
+    bx.plot(M, [int(c["between_n1_n2"]) for c in counts], "s", ms=3, color="tab:red", label="states between n = 1 and n = 2")
+    bx.axhline(8, color="tab:red", lw=0.6, ls=":", label="eight (the corner octet)")
+    bx.set_xlabel("monopole number M")
+    bx.set_ylabel("count")
+    bx.legend(loc="upper left")
+    save(fig, folder, "landau_levels")
+
+
+def lll_splitting(folder, fig_json):
+    rows = read_csv(os.path.join(folder, "lll.csv"))
+    cont = read_csv(os.path.join(folder, "continuum.csv"))
+    p = fig_json["parameters"]
+    fig, (ax, bx, cx) = plt.subplots(1, 3, figsize=(13, 4.2))
+    scatter_by_irrep(ax, [int(r["M"]) for r in rows], [float(r["minus_B"]) for r in rows], [r["label"] for r in rows], 30)
+    ax.axhline(0, color="0.5", lw=0.6)
+    ax.set_xlabel("monopole number M")
+    ax.set_ylabel(r"$E - \pi M/3$")
+    ax.set_title(f"(a) N_d = {p['Nd']}")
+    scatter_by_irrep(bx, [int(r["M"]) for r in rows], [float(r["minus_mean"]) for r in rows], [r["label"] for r in rows], 30)
+    bx.axhline(0, color="0.5", lw=0.6)
+    bx.set_xlabel("monopole number M")
+    bx.set_ylabel(r"$E - \bar E_{\rm LLL}$")
+    bx.set_title(f"(b) N_d = {p['Nd']}, relative to the level's mean")
+    # (c) the continuum limit: each LLL manifold's extrapolated E - pi M/3 with its error bar.
+    for c in cont:
+        irrep = irrep_of(c["label"])
+        marker, colour = IRREP_STYLE.get(irrep, ("x", "k"))
+        offset = 0.1 * (list(IRREP_STYLE).index(irrep) - 3.5) if irrep in IRREP_STYLE else 0
+        cx.errorbar([int(c["M"]) + offset], [1e6 * float(c["continuum_minus_B"])], yerr=[1e6 * float(c["error"])],
+                    fmt=marker, color=colour, ms=4, capsize=2, lw=0.8)
+    cx.axhline(0, color="0.5", lw=0.6)
+    cx.set_xlabel("monopole number M")
+    cx.set_ylabel(r"continuum $E - \pi M/3$  $(\times 10^{-6})$")
+    cx.set_title("(c) extrapolated to h -> 0, with error bars")
+    fig.suptitle("Splitting of the lowest Landau level by the cube: at finite N_d (a, b), and in the continuum (c)", y=1.02)
+    fig.tight_layout()
+    save(fig, folder, "lll_splitting")
+
+
+def butterfly_points(path):
+    rows = read_csv(path)
+    return np.array([float(r["flux"]) for r in rows]), np.array([float(r["energy"]) for r in rows]), rows
+
+
+def cube_vs_torus(folder, fig_json):
+    p = fig_json["parameters"]
+    cf, ce, _ = butterfly_points(os.path.join(folder, "cube.csv"))
+    tf, te, _ = butterfly_points(os.path.join(folder, "torus.csv"))
+    wf, we, wrows = butterfly_points(os.path.join(folder, "window.csv"))
+    weight = np.array([float(r["corner_weight"]) for r in wrows])
+    threshold = fig_json["numbers"]["corner_threshold"]
+    fig, (ax, bx) = plt.subplots(2, 1, figsize=(7, 8))
+    ax.scatter(tf, te, s=0.3, color="purple", lw=0, label=f"torus {p['torus'][0]}x{p['torus'][1]}")
+    ax.scatter(cf, ce, s=0.3, color="red", lw=0, alpha=0.6, label=f"cube N_d = {p['Nd']}")
+    top = p["window"] / p["period"]
+    ax.add_patch(plt.Rectangle((0, -4.1), top, 8.2, fill=False, ec="k", lw=0.8))
+    ax.add_patch(plt.Rectangle((1 - top, -4.1), top, 8.2, fill=False, ec="k", lw=0.8))
+    ax.set_xlabel(r"flux per plaquette $\phi/2\pi$")
+    ax.set_ylabel("energy E")
+    ax.set_title("Hofstadter spectra of the cube and the torus (pure hopping)")
+    ax.legend(loc="upper right", markerscale=15)
+    sel_t = tf <= top + 1e-12
+    bx.scatter(tf[sel_t], te[sel_t], s=1.5, color="purple", lw=0, label="torus")
+    sel_c = cf <= top + 1e-12
+    bx.scatter(cf[sel_c], ce[sel_c], s=1.5, color="red", lw=0, alpha=0.6, label="cube")
+    loc = weight >= threshold
+    bx.scatter(wf[loc], we[loc], s=12, facecolors="none", edgecolors="k", lw=0.6,
+               label=f"cube, corner-localized (weight >= {threshold:.3f})")
+    bx.set_xlim(0, top)
+    bx.set_xlabel(r"flux per plaquette $\phi/2\pi$ (M = 0..%d)" % p["window"])
+    bx.set_ylabel("energy E")
+    bx.legend(loc="upper right", markerscale=3)
+    save(fig, folder, "cube_vs_torus")
+
+
+def onsite(folder, fig_json):
+    f, e, _ = butterfly_points(os.path.join(folder, "spectrum.csv"))
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    ax.scatter(f, e, s=0.3, color="k", lw=0)
+    ax.axhline(4, color="tab:blue", lw=0.6, ls=":", label="E = 4 (the centre without the corners' onsite 3)")
+    ax.set_xlabel(r"flux per plaquette $\phi/2\pi$")
+    ax.set_ylabel("energy E")
+    ax.set_title(f"Hofstadter spectrum with the onsite terms, D - A_U, N_d = {fig_json['parameters']['Nd']}")
+    ax.legend(loc="upper right")
+    save(fig, folder, "onsite")
+
+
+def butterfly_corners(folder, fig_json):
+    f, e, rows = butterfly_points(os.path.join(folder, "butterfly.csv"))
+    w = np.array([float(r["corner_weight"]) for r in rows])
+    order = np.argsort(w)
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    sc = ax.scatter(f[order], e[order], c=w[order], s=0.6, lw=0, cmap="viridis", vmin=0, vmax=max(0.3, float(w.max())))
+    fig.colorbar(sc, ax=ax, label="corner weight (probability within %d links of a corner)" % round((fig_json["parameters"]["Nd"] - 1) / 5))
+    ax.set_xlabel(r"flux per plaquette $\phi/2\pi$")
+    ax.set_ylabel("energy E")
+    ax.set_title(f"Hofstadter butterfly of the N_d = {fig_json['parameters']['Nd']} cube, coloured by corner weight "
+                 f"(even spread {fig_json['numbers']['even_share']:.3f})")
+    save(fig, folder, "butterfly_corners")
+
+
+def corner_state(folder, fig_json):
+    states = fig_json["numbers"]["states"]
+    fig = plt.figure(figsize=(4.5 * len(states), 4.5))
+    for k, s in enumerate(states):
+        points = read_sites(os.path.join(folder, s["sites"]))
+        density = np.array([float(r["density"]) for r in read_csv(os.path.join(folder, s["density"]))])
+        ax = fig.add_subplot(1, len(states), k + 1, projection="3d")
+        draw_cube_3d(ax, points, density, s["Nd"])
+        lam = complex(*s["lambda"])
+        ax.set_title(f"N_d = {s['Nd']}: T2 corner multiplet, E = {s['energy']:.4f}, "
+                     f"$\\lambda$ = {lam.real:+.2f}{lam.imag:+.2f}i\ncorner weight {s['corner_weight']:.3f} "
+                     f"(even spread {s['even_share']:.3f})")
+    fig.suptitle(f"$|\\psi|^2$ of a corner state, M = {fig_json['parameters']['M']}, pure hopping (darker: larger)", y=1.05)
+    save(fig, folder, "corner_state")
+
+
+def gallery_page(folder, spectrum, nd):
+    index = json.load(open(os.path.join(folder, spectrum["index"])))
+    points = read_sites(os.path.join(folder, "sites.csv"))
+    panels = []
+    for m in index["manifolds"]:
+        V = np.load(os.path.join(folder, m["file"]))
+        for j in range(V.shape[1]):
+            panels.append((m, j, V[:, j]))
+    cols = 4  # two states per row, each as 3D density and unfolded phase
+    rows = (len(panels) + 1) // 2
+    fig = plt.figure(figsize=(11, 2.6 * rows))
+    for k, (m, j, psi) in enumerate(panels):
+        lam = m["lambda_phase_over_pi"][j]
+        title = f"{m['label']}  E = {m['eigenvalues'][j]:.3f}  $\\lambda = e^{{i\\pi({lam:+.2f})}}$"
+        ax = fig.add_subplot(rows, cols, 2 * k + 1, projection="3d")
+        draw_cube_3d(ax, points, np.abs(psi) ** 2, nd)
+        ax.set_title(title, fontsize=7)
+        bx = fig.add_subplot(rows, cols, 2 * k + 2)
+        bx.imshow(domain_colour(net_raster(points, psi, nd)), origin="lower", interpolation="nearest",
+                  extent=(-1.5 - 0.5 / (nd - 1), 2.5 + 0.5 / (nd - 1), -1.5 - 0.5 / (nd - 1), 1.5 + 0.5 / (nd - 1)))
+        bx.set_aspect("equal")
+        bx.set_axis_off()
+        bx.set_title("unfolded: hue = arg psi, brightness |psi|", fontsize=6)
+    fig.suptitle(f"Wavefunction gallery, M = {index['M']}, N_d = {nd}: the lowest manifold of each irrep, C4 eigenbasis",
+                 y=1.0)
+    fig.tight_layout()
+    return fig
+
+
+def gallery(folder, fig_json):
+    nd = fig_json["parameters"]["Nd"]
+    spectra = fig_json["numbers"]["spectra"]
+    main = next((s for s in spectra if s["M"] == 4), spectra[-1])
+    with PdfPages(os.path.join(folder, "gallery.pdf")) as pdf:
+        for s in spectra:
+            fig = gallery_page(folder, s, nd)
+            fig.savefig(os.path.join(folder, "gallery_M%02d.png" % s["M"]), bbox_inches="tight")
+            pdf.savefig(fig, bbox_inches="tight")
+            if s is main:
+                fig.savefig(os.path.join(folder, "gallery.png"), bbox_inches="tight")
+            plt.close(fig)
+
+
+FIGURES = {f.__name__: f for f in (link_variables, low_energy_irreps, landau_levels, lll_splitting, cube_vs_torus,
+                                   corner_state, onsite, gallery, butterfly_corners)}
+
+
+def main():
+    if len(sys.argv) != 2:
+        print("usage: plot_figures.py DIR", file=sys.stderr)
+        return 2
+    folder = sys.argv[1]
+    fig_json = json.load(open(os.path.join(folder, "figure.json")))
+    name = fig_json["name"]
+    if name not in FIGURES:
+        print(f"plot_figures.py: unknown figure '{name}'", file=sys.stderr)
+        return 2
+    FIGURES[name](folder, fig_json)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
