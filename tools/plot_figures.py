@@ -272,30 +272,31 @@ def cube_vs_torus(folder, fig_json):
     p = fig_json["parameters"]
     cf, ce, _ = butterfly_points(os.path.join(folder, "cube.csv"))
     tf, te, _ = butterfly_points(os.path.join(folder, "torus.csv"))
-    wf, we, wrows = butterfly_points(os.path.join(folder, "window.csv"))
-    weight = np.array([float(r["corner_weight"]) for r in wrows])
-    threshold = fig_json["numbers"]["corner_threshold"]
-    fig, (ax, bx) = plt.subplots(2, 1, figsize=(7, 8))
-    ax.scatter(tf, te, s=0.3, color="purple", lw=0, label=f"torus {p['torus'][0]}x{p['torus'][1]}")
-    ax.scatter(cf, ce, s=0.3, color="red", lw=0, alpha=0.6, label=f"cube N_d = {p['Nd']}")
+    marked = read_csv(os.path.join(folder, "marked.csv"))
+    fig = plt.figure(figsize=(9, 8))
+    grid = fig.add_gridspec(2, 2, height_ratios=[1, 1.15])
     top = p["window"] / p["period"]
-    ax.add_patch(plt.Rectangle((0, -4.1), top, 8.2, fill=False, ec="k", lw=0.8))
-    ax.add_patch(plt.Rectangle((1 - top, -4.1), top, 8.2, fill=False, ec="k", lw=0.8))
-    ax.set_xlabel(r"flux per plaquette $\phi/2\pi$")
-    ax.set_ylabel("energy E")
-    ax.set_title("Hofstadter spectra of the cube and the torus (pure hopping)")
-    ax.legend(loc="upper right", markerscale=15)
-    sel_t = tf <= top + 1e-12
-    bx.scatter(tf[sel_t], te[sel_t], s=1.5, color="purple", lw=0, label="torus")
-    sel_c = cf <= top + 1e-12
-    bx.scatter(cf[sel_c], ce[sel_c], s=1.5, color="red", lw=0, alpha=0.6, label="cube")
-    loc = weight >= threshold
-    bx.scatter(wf[loc], we[loc], s=12, facecolors="none", edgecolors="k", lw=0.6,
-               label=f"cube, corner-localized (weight >= {threshold:.3f})")
+    for k, (f, e, colour, name) in enumerate(((tf, te, "purple", f"torus {p['torus'][0]}x{p['torus'][1]}"),
+                                               (cf, ce, "red", f"cube N_d = {p['Nd']}"))):
+        ax = fig.add_subplot(grid[0, k])
+        ax.scatter(f, e, s=0.15, color=colour, lw=0)
+        for x0 in (0, 1 - top):
+            ax.add_patch(plt.Rectangle((x0, -4.1), top, 8.2, fill=False, ec="k", lw=0.8))
+        ax.set_xlabel(r"flux per plaquette $\phi/2\pi$")
+        ax.set_ylabel("energy E")
+        ax.set_title(name + " (pure hopping)")
+    bx = fig.add_subplot(grid[1, :])
+    sel_t, sel_c = tf <= top + 1e-12, cf <= top + 1e-12
+    bx.scatter(cf[sel_c], ce[sel_c], s=2.0, color="red", lw=0, label="cube")
+    bx.scatter(tf[sel_t], te[sel_t], s=0.8, color="purple", lw=0, label="torus (drawn over the cube)")
+    bx.scatter([float(r["flux"]) for r in marked], [float(r["energy"]) for r in marked], s=14, facecolors="none",
+               edgecolors="k", lw=0.6, label="cube, in a torus gap and corner-localized")
     bx.set_xlim(0, top)
     bx.set_xlabel(r"flux per plaquette $\phi/2\pi$ (M = 0..%d)" % p["window"])
     bx.set_ylabel("energy E")
+    bx.set_title("the boxed low-M window, overlaid")
     bx.legend(loc="upper right", markerscale=3)
+    fig.tight_layout()
     save(fig, folder, "cube_vs_torus")
 
 
@@ -334,9 +335,9 @@ def corner_state(folder, fig_json):
         ax = fig.add_subplot(1, len(states), k + 1, projection="3d")
         draw_cube_3d(ax, points, density, s["Nd"])
         lam = complex(*s["lambda"])
-        ax.set_title(f"N_d = {s['Nd']}: T2 corner multiplet, E = {s['energy']:.4f}, "
-                     f"$\\lambda$ = {lam.real:+.2f}{lam.imag:+.2f}i\ncorner weight {s['corner_weight']:.3f} "
-                     f"(even spread {s['even_share']:.3f})")
+        ax.set_title(f"N_d = {s['Nd']}: T2 corner multiplet ({s['group_label']})\n"
+                     f"E = {s['energy']:.4f}, $\\lambda$ = {lam.real:+.2f}{lam.imag:+.2f}i\n"
+                     f"corner weight {s['corner_weight']:.3f} (even spread {s['even_share']:.3f})", fontsize=8)
     fig.suptitle(f"$|\\psi|^2$ of a corner state, M = {fig_json['parameters']['M']}, pure hopping (darker: larger)", y=1.05)
     save(fig, folder, "corner_state")
 

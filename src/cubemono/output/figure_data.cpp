@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <memory>
 #include <numeric>
 #include <optional>
@@ -337,20 +338,40 @@ FigureData cube_vs_torus(const FigureOptions& o, const Progress& progress) {
   const auto torus = torus_butterfly(lx, ly, 0, period, [&](std::size_t done, std::size_t total) {
     if (done % 100 == 0 || done == total) say(progress, "torus: " + std::to_string(done) + "/" + std::to_string(total));
   });
-  const auto marked = corner_weighted_butterfly(nd, 0, window, progress);
+  const auto weighted = corner_weighted_butterfly(nd, 0, window, progress);
+  // A cube state is marked as an in-gap corner state when its corner weight is at least twice an
+  // even spread's and it lies in a gap of the torus at the same flux: farther than kTorusGap from
+  // every torus level (the torus has no corners; the paper: its empty gaps hold the extra cube states).
+  constexpr double kTorusGap = 0.05;
   const double share = even_share(nd), threshold = 2 * share;
   std::size_t corner_states = 0;
-  for (const auto& c : marked)
-    for (double w : c.corner_weight) corner_states += w >= threshold ? 1 : 0;
+  std::ostringstream marked;
+  marked << "M,flux,energy,corner_weight,torus_distance\n";
+  for (const auto& c : weighted) {
+    const std::vector<double>& t = torus[static_cast<std::size_t>(c.M)].energies;  // ascending
+    for (std::size_t k = 0; k < c.energies.size(); ++k) {
+      const double e = c.energies[k];
+      const auto it = std::lower_bound(t.begin(), t.end(), e);
+      double d = std::numeric_limits<double>::infinity();
+      if (it != t.end()) d = std::min(d, *it - e);
+      if (it != t.begin()) d = std::min(d, e - *(it - 1));
+      if (c.corner_weight[k] >= threshold && d > kTorusGap) {
+        ++corner_states;
+        marked << c.M << "," << num(c.flux) << "," << num(e) << "," << fixed(c.corner_weight[k], 4) << "," << num(d) << "\n";
+      }
+    }
+  }
   std::ostringstream caption;
   caption << "Hofstadter spectra of the N_d = " << nd << " cube (" << cube_site_count(nd) << " sites, " << period
           << " plaquettes; red) and the " << lx << "x" << ly << " torus (" << lx * ly << " sites; purple), against the flux per "
-          << "plaquette; pure hopping -A_U. Below: M = 0.." << window << " enlarged, with the cube states whose corner weight is at "
-          << "least twice an even spread's (" << fixed(threshold, 3) << ") marked: " << corner_states << " such states.";
+          << "plaquette; pure hopping -A_U. Below: M = 0.." << window << " enlarged, with the cube states that lie in a gap of the "
+          << "torus (farther than " << kTorusGap << " from every torus level at the same flux) and carry at least twice an even "
+          << "spread's corner weight (" << fixed(threshold, 3) << ") circled: " << corner_states << " such states.";
   return assemble("cube_vs_torus", "cube vs torus", {{"Nd", nd}, {"torus", {lx, ly}}, {"period", period}, {"window", window}},
-                  {{"corner_threshold", threshold}, {"marked_states", corner_states}},
+                  {{"corner_threshold", threshold}, {"torus_gap", kTorusGap}, {"marked_states", corner_states}},
                   {{"cube_states_per_M", cube_site_count(nd)}, {"torus_states_per_M", lx * ly}}, caption.str(),
-                  {{"cube.csv", butterfly_csv(cube)}, {"torus.csv", butterfly_csv(torus)}, {"window.csv", weighted_csv(marked)}});
+                  {{"cube.csv", butterfly_csv(cube)}, {"torus.csv", butterfly_csv(torus)}, {"window.csv", weighted_csv(weighted)},
+                   {"marked.csv", marked.str()}});
 }
 
 FigureData onsite(const FigureOptions& o, const Progress& progress) {
