@@ -1,4 +1,5 @@
 #include <filesystem>
+#include <functional>
 #include <fstream>
 
 #include "cubemono/certify/certificates.h"
@@ -177,5 +178,32 @@ TEST_CASE("certificates pin down what they name: swapped columns, swapped or ren
     const std::size_t a = class_index(c["data"], "6C4");
     c["data"]["classes"][a]["representative"] = "0 1 0 0";  // pi about x: 6C2
     CHECK(check_certificate(c).verdict() == Verdict::Fails);
+  }
+}
+
+TEST_CASE("a character table's sizes and counts are validated before any arithmetic", "[certificate]") {
+  // Each edit once crashed the checker (SIGFPE on a class of size 0, a huge order narrowed to
+  // int); now each is a failing check that names the field.
+  struct Edit {
+    std::function<void(CertificateJson&)> apply;
+    std::string names;
+  };
+  const std::vector<Edit> edits = {
+      {[](CertificateJson& c) { c["data"]["classes"][3]["size"] = 0; }, "classes[3].size"},
+      {[](CertificateJson& c) { c["data"]["classes"][1]["size"] = -8; }, "classes[1].size"},
+      {[](CertificateJson& c) { c["data"]["classes"][1]["size"] = 2.5; }, "classes[1].size"},
+      {[](CertificateJson& c) { c["data"]["order"] = 4294967320ULL; }, "order"},
+      {[](CertificateJson& c) { c["data"]["classes"] = CertificateJson::array(); }, "classes"},
+      {[](CertificateJson& c) { c["data"]["irreps"] = CertificateJson::array(); }, "irreps"},
+  };
+  for (const Edit& e : edits) {
+    CertificateJson c = load("character_table_O.json");
+    e.apply(c);
+    const CheckList v = check_certificate(c);
+    CHECK(v.verdict() == Verdict::Fails);
+    bool named = false;
+    for (const Check& k : v.checks()) named = named || (k.fails() && k.name.find(e.names) != std::string::npos);
+    INFO(e.names);
+    CHECK(named);
   }
 }

@@ -10,6 +10,37 @@ std::vector<std::string> split_words(const std::string& s) {
   return words;
 }
 
+long bounded_integer(const Json& j, const std::string& key, long lo, long hi, const std::string& where) {
+  const std::string at = where + "." + key;
+  if (!j.is_object() || !j.contains(key)) throw std::invalid_argument(at + ": missing");
+  const Json& v = j.at(key);
+  if (!v.is_number_integer()) throw std::invalid_argument(at + ": expected an integer, got " + v.dump());
+  // nlohmann keeps integers as int64 or uint64: a large unsigned is compared as unsigned, never
+  // converted to a (negative) long first.
+  bool in_range = false;
+  long long value = 0;
+  if (v.is_number_unsigned()) {
+    const unsigned long long u = v.get<unsigned long long>();
+    in_range = hi >= 0 && u <= static_cast<unsigned long long>(hi) && static_cast<long long>(u) >= lo;
+    value = in_range ? static_cast<long long>(u) : 0;
+  } else {
+    value = v.get<long long>();
+    in_range = value >= lo && value <= hi;
+  }
+  if (!in_range)
+    throw std::invalid_argument(at + ": expected an integer in " + std::to_string(lo) + ".." + std::to_string(hi) + ", got " + v.dump());
+  return static_cast<long>(value);
+}
+
+const Json& bounded_array(const Json& j, const std::string& key, std::size_t lo, std::size_t hi, const std::string& where) {
+  const std::string at = where + "." + key;
+  if (!j.is_object() || !j.contains(key)) throw std::invalid_argument(at + ": missing");
+  const Json& v = j.at(key);
+  if (!v.is_array() || v.size() < lo || v.size() > hi)
+    throw std::invalid_argument(at + ": expected an array of " + std::to_string(lo) + ".." + std::to_string(hi) + " entries");
+  return v;
+}
+
 Q parse_quaternion(const std::string& s) {
   std::vector<std::string> w = split_words(s);
   if (w.size() != 4) throw std::invalid_argument("not a quaternion: '" + s + "'");
@@ -39,16 +70,23 @@ Matrix<Rational> rotation_by_action(const Q& q) {
 }
 
 StoredTable parse_table(const Json& j) {
+  // The cube groups have order 24 and 48 and at most 8 classes: bounds that keep every later
+  // division and index in range (a class of size 0 would divide by zero in the column relations).
+  constexpr long kMaxOrder = 48;
+  constexpr std::size_t kMaxClasses = 8;
   StoredTable t;
   t.group = j.at("group").get<std::string>();
-  t.order = j.at("order").get<long>();
-  for (const Json& c : j.at("classes")) {
+  const std::string where = "table " + t.group;
+  t.order = bounded_integer(j, "order", 1, kMaxOrder, where);
+  const Json& classes = bounded_array(j, "classes", 1, kMaxClasses, where);
+  for (std::size_t k = 0; k < classes.size(); ++k) {
+    const Json& c = classes[k];
     t.class_names.push_back(c.at("name").get<std::string>());
-    t.class_sizes.push_back(c.at("size").get<long>());
+    t.class_sizes.push_back(bounded_integer(c, "size", 1, t.order, where + ".classes[" + std::to_string(k) + "]"));
     if (c.contains("w")) t.w.push_back(parse_qsqrt2(c.at("w").get<std::string>()));
     if (c.contains("representative")) t.representatives.push_back(parse_quaternion(c.at("representative").get<std::string>()));
   }
-  for (const Json& i : j.at("irreps")) {
+  for (const Json& i : bounded_array(j, "irreps", 1, kMaxClasses, where)) {
     t.irrep_names.push_back(i.at("name").get<std::string>());
     t.spinorial.push_back(i.value("spinorial", false));
     std::vector<QSqrt2> values;

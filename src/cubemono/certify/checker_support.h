@@ -25,6 +25,11 @@ using Json = CertificateJson;
 using Report = CheckList;
 
 std::vector<std::string> split_words(const std::string& s);
+/// j[key] as an integer in lo..hi, read without narrowing; std::invalid_argument naming `where`.key
+/// and what was found otherwise (a missing key, a non-integer, a value out of range).
+long bounded_integer(const Json& j, const std::string& key, long lo, long hi, const std::string& where);
+/// j[key] as an array of lo..hi entries; std::invalid_argument naming `where`.key otherwise.
+const Json& bounded_array(const Json& j, const std::string& key, std::size_t lo, std::size_t hi, const std::string& where);
 Q parse_quaternion(const std::string& s);
 Matrix<Rational> parse_rotation(const std::string& s);
 /// The rotation of a unit quaternion computed by its action v -> q v q^* on the basis vectors,
