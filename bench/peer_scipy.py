@@ -69,7 +69,7 @@ def eval_fraction(text):
 def main():
     work, root = sys.argv[1], sys.argv[2]
     print("peer: SciPy %s, NumPy %s; BLAS/LAPACK: %s" % (scipy.__version__, np.__version__, blas_in_use()))
-    if work == "nd80":
+    if work in ("nd80", "lowest10"):
         H = scipy.io.mmread(root + "/hamiltonian.mtx").tocsc()
         t0 = time.perf_counter()
         vals = sla.eigsh(H, k=10, sigma=-1.0, which="LM", return_eigenvectors=True)[0]

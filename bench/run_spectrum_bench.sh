@@ -36,3 +36,17 @@ c=$($bin/bench_spectrum nd80); echo "$c"
 c1=$($bin/bench_spectrum nd80 --threads 1); echo "$c1" | tail -1
 p=$(peer nd80 "$work/nd80"); echo "$p"
 echo "ratio scipy/cubemono: $(ratio "$(echo "$p" | time_of | tail -1)" "$(echo "$c" | time_of)") (cubemono on one core: $(ratio "$(echo "$p" | time_of | tail -1)" "$(echo "$c1" | time_of)"))"
+
+# As a user runs it: the whole `cubemono spectrum` process (building H and the operators, the
+# solve, the labels; five manifolds of M = 4 are 12 states) against SciPy's eigsh for the lowest 10
+# on the matrix cubemono exports (loaded before the clock starts; the factorization is timed).
+for nd in 80 160; do
+  echo "== as a user runs it: cubemono spectrum --M 4 --Nd $nd --manifolds 5 (whole process) vs SciPy eigsh k = 10"
+  $bin/cubemono lattice --Nd $nd --M 4 --export "$work/u$nd" > /dev/null
+  start=$(date +%s.%N)
+  $bin/cubemono spectrum --M 4 --Nd $nd --manifolds 5 > /dev/null 2>&1
+  c=$(awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN { printf "%.3f", b - a }')
+  echo "cubemono spectrum N_d = $nd: time_s $c (whole process)"
+  p=$(peer lowest10 "$work/u$nd"); echo "$p"
+  echo "ratio scipy/cubemono: $(ratio "$(echo "$p" | time_of | tail -1)" "$c")"
+done
