@@ -100,28 +100,69 @@ inline void configure(CLI::App& app) {
   app.set_help_flag("-h,--help", "print this help and exit");
 }
 
-/// Writes every (name, content) into `dir` only after all of them are computed: each goes to a
-/// temporary file first and is renamed into place, so no half-written file is ever visible.
+/// Writes every (name, content) into `dir` all or nothing. A name may hold subfolders
+/// ("lowest_landau_level/M_00.json"), so that one call covers a tree. Each file is first written
+/// in full to a temporary file beside its final place; only when all are written are they renamed
+/// into place, each old file moved aside first; if any step fails, the files already renamed are
+/// taken back, the old ones restored and every temporary removed, so the folder is as it was.
+/// $CUBEMONO_FAULT_RENAME=<name> makes the rename of that file fail (fault injection, for the test
+/// of this rollback).
 inline void write_files(const std::string& dir, const std::vector<std::pair<std::string, std::string>>& files) {
   namespace fs = std::filesystem;
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (!fs::is_directory(dir)) throw UsageError("cannot create output directory '" + dir + "'");
-  std::vector<std::pair<fs::path, fs::path>> staged;
+  struct Entry {
+    fs::path tmp, final_path, backup;
+    bool had_old = false, moved_old = false, placed = false;
+  };
+  std::vector<Entry> entries;
+  auto discard = [&] {
+    std::error_code e;
+    for (auto it = entries.rbegin(); it != entries.rend(); ++it) {
+      if (it->placed) fs::remove(it->final_path, e);
+      if (it->moved_old) fs::rename(it->backup, it->final_path, e);
+      fs::remove(it->tmp, e);
+    }
+  };
   for (const auto& [name, content] : files) {
-    fs::path final_path = fs::path(dir) / name;
-    fs::path tmp = fs::path(dir) / ("." + name + ".tmp");
-    std::ofstream out(tmp, std::ios::binary);
+    Entry x;
+    x.final_path = fs::path(dir) / name;
+    const fs::path parent = x.final_path.parent_path();
+    fs::create_directories(parent, ec);
+    x.tmp = parent / ("." + x.final_path.filename().string() + ".tmp");
+    x.backup = parent / ("." + x.final_path.filename().string() + ".old");
+    if (fs::is_directory(x.final_path)) {
+      discard();
+      throw UsageError("cannot write '" + x.final_path.string() + "': a folder of that name is in the way");
+    }
+    std::ofstream out(x.tmp, std::ios::binary);
     out << content;
     out.close();
+    entries.push_back(x);
     if (!out) {
-      for (auto& s : staged) fs::remove(s.first, ec);
-      fs::remove(tmp, ec);
-      throw UsageError("cannot write '" + final_path.string() + "'");
+      discard();
+      throw UsageError("cannot write '" + x.final_path.string() + "'");
     }
-    staged.emplace_back(tmp, final_path);
   }
-  for (auto& [tmp, final_path] : staged) fs::rename(tmp, final_path);
+  const char* fault = std::getenv("CUBEMONO_FAULT_RENAME");
+  for (Entry& x : entries) {
+    std::error_code e;
+    x.had_old = fs::exists(x.final_path);
+    if (x.had_old) {
+      fs::rename(x.final_path, x.backup, e);
+      x.moved_old = !e;
+    }
+    if (!e && fault && x.final_path.filename() == fault) e = std::make_error_code(std::errc::io_error);
+    if (!e) fs::rename(x.tmp, x.final_path, e);
+    if (e) {
+      discard();
+      throw UsageError("cannot write '" + x.final_path.string() + "' (" + e.message() + "); nothing was changed");
+    }
+    x.placed = true;
+  }
+  for (const Entry& x : entries)
+    if (x.moved_old) fs::remove(x.backup, ec);
 }
 
 /// Parses argv into `app` and runs `body` (the chosen command), mapping the outcomes to the exit

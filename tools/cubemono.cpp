@@ -169,8 +169,10 @@ Command add_make_certificates(CLI::App& app) {
     std::vector<std::pair<std::string, std::string>> files, levels;
     for (const auto& [name, c] : make_certificates(*mmax)) files.emplace_back(name, serialize_certificate(c));
     for (const auto& [name, c] : make_lll_certificates(*lll_mmax)) levels.emplace_back(name, serialize_certificate(c));
-    cli::write_files(*out, files);
-    cli::write_files(*out + "/lowest_landau_level", levels);
+    // One write for both folders, so that a failure leaves neither changed.
+    std::vector<std::pair<std::string, std::string>> all = files;
+    for (const auto& [name, content] : levels) all.emplace_back("lowest_landau_level/" + name, content);
+    cli::write_files(*out, all);
     print(text_wrote(*out, files) + text_wrote(*out + "/lowest_landau_level", levels));
     return 0;
   };

@@ -504,3 +504,21 @@ TEST_CASE("figures refuses unknown names and leaves nothing behind when drawing 
   CHECK(!fs::exists(out / ".link_variables.staging"));
   fs::remove_all(out);
 }
+
+TEST_CASE("a multi-file write that fails at its last rename leaves the folder as it was", "[tools]") {
+  namespace fs = std::filesystem;
+  fs::path out = fresh_dir("rollback");
+  fs::create_directories(out);
+  std::ofstream(out / "table1_O_character_table.tex") << "OLD";
+  // Table IV is the last file make-tables renames into place; make that rename fail.
+  ::setenv("CUBEMONO_FAULT_RENAME", "table4_lll_branching.tex", 1);
+  Result r = run("cubemono make-tables --out " + out.string());
+  ::unsetenv("CUBEMONO_FAULT_RENAME");
+  CHECK(r.status == 2);
+  CHECK(r.err.find("nothing was changed") != std::string::npos);
+  CHECK(cubemono::test::read_file((out / "table1_O_character_table.tex").string()) == "OLD");
+  std::vector<std::string> left;
+  for (const auto& e : fs::directory_iterator(out)) left.push_back(e.path().filename().string());
+  CHECK(left == std::vector<std::string>{"table1_O_character_table.tex"});
+  fs::remove_all(out);
+}
