@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <iomanip>
 #include <sstream>
@@ -521,4 +522,23 @@ TEST_CASE("a multi-file write that fails at its last rename leaves the folder as
   for (const auto& e : fs::directory_iterator(out)) left.push_back(e.path().filename().string());
   CHECK(left == std::vector<std::string>{"table1_O_character_table.tex"});
   fs::remove_all(out);
+}
+
+TEST_CASE("spectrum respects the process's own memory limit (ulimit -v)", "[tools]") {
+  // AddressSanitizer maps terabytes of shadow memory and cannot start under ulimit -v.
+  if (std::getenv("ASAN_OPTIONS")) return;
+  // N_d = 160 is estimated at about 3 GB: under a 400 MB address-space limit it must be refused
+  // up front with exit 2, not die allocating.
+  const std::string cmd = "bash -c 'ulimit -v 400000; exec " + std::string(CUBEMONO_BIN_DIR) +
+                          "/cubemono spectrum --M 4 --Nd 160 --manifolds 5' 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  REQUIRE(p != nullptr);
+  std::string out;
+  std::array<char, 4096> buf;
+  for (std::size_t n; (n = fread(buf.data(), 1, buf.size(), p)) > 0;) out.append(buf.data(), n);
+  const int status = pclose(p);
+  INFO(out);
+  CHECK(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 2);
+  CHECK(out.find("refused before allocating") != std::string::npos);
 }

@@ -3,8 +3,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <string>
+
+#include <sys/resource.h>
+#include <unistd.h>
 
 #include "cubemono/numeric/shift_invert.h"
 
@@ -17,7 +21,8 @@ double estimated_solver_bytes(std::size_t n, std::size_t k, const EigenOptions& 
   // AMD on a surface mesh: fill grows like N log N. Measured (peak RSS of `spectrum --M 4
   // --manifolds 5`, everything included): 2.9, 2.4, 2.3 and 2.2 kB per site at N_d = 40, 80, 160,
   // 240, i.e. about 4 N log2 N factor entries; 8 N log2 N keeps a factor of two in hand (40 before
-  // refused N_d = 320, which needs about 1.5 GB, as 27 GB).
+  // refused N_d = 320, which needs about 1.5 GB, as 27 GB). The whole estimate stays 6-10 times the
+  // measured peak, because the basis term below reserves the basis at its cap.
   double factor = 8.0 * n * logn * (bytes + 4);
   std::size_t b = opt.block_size;
   double basis = static_cast<double>(opt.max_basis ? opt.max_basis : detail::automatic_basis(n, k, b)) * n * bytes;
@@ -26,13 +31,33 @@ double estimated_solver_bytes(std::size_t n, std::size_t k, const EigenOptions& 
 }
 
 double available_memory_bytes() {
-  std::ifstream in("/proc/meminfo");
-  std::string key;
-  double value;
-  std::string unit;
-  while (in >> key >> value >> unit)
-    if (key == "MemAvailable:") return value * 1024.0;
-  return 0;
+  double have = 0;
+  {
+    std::ifstream in("/proc/meminfo");
+    std::string key, unit;
+    double value;
+    while (in >> key >> value >> unit)
+      if (key == "MemAvailable:") have = value * 1024.0;
+  }
+  auto at_most = [&](double limit) { have = have > 0 ? std::min(have, limit) : limit; };
+  // The process's own address-space limit (ulimit -v), less what it already maps.
+  rlimit r{};
+  if (getrlimit(RLIMIT_AS, &r) == 0 && r.rlim_cur != RLIM_INFINITY) {
+    std::ifstream statm("/proc/self/statm");
+    double pages = 0;
+    statm >> pages;
+    at_most(std::max(0.0, static_cast<double>(r.rlim_cur) - pages * static_cast<double>(sysconf(_SC_PAGESIZE))));
+  }
+  // The cgroup's limit (v2: memory.max, "max" when unlimited), less what the group already uses.
+  std::ifstream max_file("/sys/fs/cgroup/memory.max"), current_file("/sys/fs/cgroup/memory.current");
+  std::string max_text;
+  double current = 0;
+  if (max_file >> max_text && max_text != "max" && current_file >> current) {
+    char* end = nullptr;
+    const double limit = std::strtod(max_text.c_str(), &end);
+    if (end && *end == '\0') at_most(std::max(0.0, limit - current));
+  }
+  return have;
 }
 
 }  // namespace cubemono

@@ -12,7 +12,9 @@ namespace cubemono {
 /// factor with an allowance for fill-in, the Lanczos basis and the Ritz vectors): an estimate for
 /// refusing a problem before allocating it.
 double estimated_solver_bytes(std::size_t n, std::size_t k, const EigenOptions& options = {});
-/// MemAvailable from /proc/meminfo in bytes (0 if unknown).
+/// The memory this process may still take, in bytes: MemAvailable from /proc/meminfo, capped by
+/// the process's address-space limit (RLIMIT_AS, less what it maps already) and by its cgroup's
+/// memory.max (less memory.current); 0 if none is known.
 double available_memory_bytes();
 
 }  // namespace cubemono

@@ -270,10 +270,10 @@ FigureData lll_splitting(const FigureOptions& o, const Progress& progress) {
     }
   }
   std::ostringstream caption;
-  caption << "The lowest Landau level for M = 0.." << mmax << " at N_d = " << nd << ", E - pi M/3 per manifold (left) and "
-          << "relative to the level's mean (right), one symbol per irrep; the labels add up to the branching of D^(M/2) for "
-          << matching << " of " << mmax + 1 << " values of M. Black: the continuum extrapolation (cubemono continuum) "
-          << "with its error bars: every splitting vanishes there within them.";
+  caption << "The lowest Landau level for M = 0.." << mmax << " at N_d = " << nd << ": (a) E - pi M/3 per manifold and (b) "
+          << "relative to the level's mean, one symbol per irrep; the labels add up to the branching of D^(M/2) for "
+          << matching << " of " << mmax + 1 << " values of M. (c) The continuum extrapolation of each manifold "
+          << "(cubemono continuum) minus pi M/3, with its error bar (an estimate, not a bound).";
   return assemble("lll_splitting", "LLL splitting", {{"Nd", nd}, {"Mmax", mmax}}, {{"rows", agree}},
                   {{"matches_branching", matching}, {"of", mmax + 1}}, caption.str(),
                   {{"lll.csv", csv.str()}, {"continuum.csv", cont.str()}});
@@ -409,7 +409,8 @@ FigureData butterfly_corners(const FigureOptions& o, const Progress& progress) {
   std::ostringstream caption;
   caption << "The Hofstadter butterfly of the N_d = " << nd << " cube, each state coloured by its corner weight (probability "
           << "within " << default_corner_radius(nd) << " links of a corner; an even spread gives " << fixed(share, 3) << "). "
-          << localized << " of " << total << " states carry at least twice that: the corner states, in the gaps.";
+          << localized << " of " << total << " states carry at least twice that; the bright branches inside the gaps are the "
+          << "corner states.";
   return assemble("butterfly_corners", "new: butterfly by corner weight", {{"Nd", nd}, {"period", period}},
                   {{"even_share", share}, {"localized", localized}, {"states", total}}, Json::object(), caption.str(),
                   {{"butterfly.csv", weighted_csv(columns)}});

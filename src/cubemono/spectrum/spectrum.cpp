@@ -2,6 +2,7 @@
 #include "cubemono/spectrum/spectrum.h"
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <stdexcept>
 #include <thread>
@@ -26,9 +27,12 @@ std::size_t checked_problems_that_fit(int nd, std::size_t count, const SpectrumO
   double have = available_memory_bytes();
   if (have <= 0 || need <= 0) return std::numeric_limits<std::size_t>::max();
   if (need > 0.8 * have)
-    throw std::invalid_argument("lowest_manifolds: N_d = " + std::to_string(nd) + " needs about " +
-                             std::to_string(static_cast<long>(need / 1e9)) + " GB, more than 80% of the " +
-                             std::to_string(static_cast<long>(have / 1e9)) + " GB available; refused before allocating");
+  {
+    char text[160];
+    std::snprintf(text, sizeof text, "needs about %.2g GB, more than 80%% of the %.2g GB available", need / 1e9, have / 1e9);
+    throw std::invalid_argument("lowest_manifolds: N_d = " + std::to_string(nd) + " " + text +
+                                " (memory, ulimit -v and cgroup limit); refused before allocating");
+  }
   return static_cast<std::size_t>(std::floor(0.8 * have / need));
 }
 
