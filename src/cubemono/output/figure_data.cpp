@@ -199,7 +199,10 @@ FigureData landau_levels(const FigureOptions& o, const Progress& progress) {
     // The broadened lowest level: the states below the midpoint of E_0 and E_1. Between the n = 1
     // and n = 2 levels: the states a quarter of the spacing 2B or more away from both lines, where
     // neither broadened level reaches.
-    const long lll = std::count_if(e.begin(), e.end(), [&](double x) { return x < (e0 + e1) / 2; });
+    // At M = 0 the midpoint is 0 itself, the exact ground state: the eigenvalues' rounding (1e-13 ||H||
+    // here, ||H|| <= 8 (N_d-1)^2) must not decide, so the cut sits 1e-9 ||H|| higher.
+    const double rounding = 1e-9 * 8 * scale;
+    const long lll = std::count_if(e.begin(), e.end(), [&](double x) { return x < (e0 + e1) / 2 + rounding; });
     const double q = (e2 - e1) / 4;
     const long between = std::count_if(e.begin(), e.end(), [&](double x) { return x > e1 + q && x < e2 - q; });
     lll_ok += lll == c.M + 1 ? 1 : 0;
@@ -213,8 +216,12 @@ FigureData landau_levels(const FigureOptions& o, const Progress& progress) {
   caption << "Spectrum up to M = " << mmax << " at N_d = " << nd << " with the continuum Landau levels E_n = (pi/3)(2n+1)M, "
           << "n = 0, 1, 2 (dashed). The broadened lowest level (states below (E_0 + E_1)/2) holds M + 1 states for "
           << lll_ok << " of " << columns.size() << " values of M; the states a quarter spacing or more away from both the "
-          << "n = 1 and n = 2 lines are eight, the corner octet of Sec. VI, for every M from " << eight_from << " to " << mmax
-          << " (fewer below, where the levels are too close to leave that gap).";
+          << "n = 1 and n = 2 lines are ";
+  if (eight_from >= 0)
+    caption << "eight, the corner octet of Sec. VI, for every M from " << eight_from << " to " << mmax
+            << " (fewer below, where the levels are too close to leave that gap).";
+  else
+    caption << "counted per M in counts.csv (not eight at M = " << mmax << " on this lattice).";
   return assemble("landau_levels", "Landau levels", {{"Nd", nd}, {"Mmax", mmax}, {"energy_max", top}},
                   {{"counts", rows}, {"eight_in_gap_from_M", eight_from}},
                   {{"lll_is_M_plus_1", lll_ok}, {"of", columns.size()}}, caption.str(),
