@@ -114,7 +114,7 @@ inline void write_files(const std::string& dir, const std::vector<std::pair<std:
   if (!fs::is_directory(dir)) throw UsageError("cannot create output directory '" + dir + "'");
   struct Entry {
     fs::path tmp, final_path, backup;
-    bool had_old = false, moved_old = false, placed = false;
+    bool moved_old = false, placed = false;
   };
   std::vector<Entry> entries;
   auto discard = [&] {
@@ -148,8 +148,7 @@ inline void write_files(const std::string& dir, const std::vector<std::pair<std:
   const char* fault = std::getenv("CUBEMONO_FAULT_RENAME");
   for (Entry& x : entries) {
     std::error_code e;
-    x.had_old = fs::exists(x.final_path);
-    if (x.had_old) {
+    if (fs::exists(x.final_path)) {
       fs::rename(x.final_path, x.backup, e);
       x.moved_old = !e;
     }

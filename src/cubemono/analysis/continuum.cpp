@@ -44,17 +44,6 @@ std::optional<std::size_t> find_level(const std::vector<std::optional<LevelKey>>
   return std::nullopt;
 }
 
-// How many of the lowest manifolds make up exactly M + 1 states (nullopt: the count cuts one).
-std::optional<std::size_t> lll_manifolds(const std::vector<Manifold>& ms, long M) {
-  std::size_t states = 0;
-  for (std::size_t i = 0; i < ms.size(); ++i) {
-    states += ms[i].degeneracy;
-    if (states == static_cast<std::size_t>(M) + 1) return i + 1;
-    if (states > static_cast<std::size_t>(M) + 1) return std::nullopt;
-  }
-  return std::nullopt;
-}
-
 // The points of a per-N_d series that exist, as (h, value) columns for the fit.
 Extrapolation fit_series(const std::vector<double>& h, const std::vector<std::optional<double>>& v,
                          const std::vector<double>& value_error) {
@@ -75,7 +64,14 @@ std::string format_number(double x) {
   return buf;
 }
 
-void judge_lll(ContinuumLll& lll) {
+// `unlabelled`: a manifold of the level has no label at the finest N_d, so not every splitting
+// could be followed.
+void judge_lll(ContinuumLll& lll, bool unlabelled) {
+  if (unlabelled) {
+    lll.verdict = "undecided";
+    lll.note = "a manifold of the lowest Landau level has no label at the finest N_d";
+    return;
+  }
   if (lll.manifolds == 1) {
     lll.verdict = "degenerate";
     lll.note = "one irrep: degenerate by symmetry";
@@ -99,12 +95,7 @@ void judge_lll(ContinuumLll& lll) {
                  " in the continuum";
       return;
     }
-    double finest = 0;
-    for (auto it = s.values.rbegin(); it != s.values.rend(); ++it)
-      if (*it) {
-        finest = std::abs(**it);
-        break;
-      }
+    const double finest = std::abs(finest_value(s.values).value_or(0.0));
     if (!(std::abs(s.fit.value) <= kDegenerateSigma * s.fit.error && s.fit.error <= kResolvedFraction * finest))
       all_small = false;
   }
@@ -114,6 +105,12 @@ void judge_lll(ContinuumLll& lll) {
 }
 
 }  // namespace
+
+std::optional<double> finest_value(const std::vector<std::optional<double>>& values) {
+  for (auto it = values.rbegin(); it != values.rend(); ++it)
+    if (*it) return *it;
+  return std::nullopt;
+}
 
 std::vector<int> default_continuum_ladder() { return {17, 21, 25, 33, 41, 49, 65, 81}; }
 
@@ -203,12 +200,12 @@ ContinuumStudy continuum_limit(long M, const ContinuumOptions& options,
 
   // The lowest Landau level.
   ContinuumLll& lll = study.lll;
-  const auto top = lll_manifolds(finest, M);
+  const auto top = manifolds_covering(finest, static_cast<std::size_t>(M) + 1);
   lll.manifolds = top.value_or(0);
   lll.mean_minus_B.assign(n, std::nullopt);
   std::vector<double> mean_errors(n, 0.0);
   for (std::size_t i = 0; i < n; ++i)
-    if (auto c = lll_manifolds(spectra[i].manifolds, M)) {
+    if (auto c = manifolds_covering(spectra[i].manifolds, static_cast<std::size_t>(M) + 1)) {
       double sum = 0, err = 0;
       for (std::size_t j = 0; j < *c; ++j) {
         sum += spectra[i].manifolds[j].degeneracy * spectra[i].manifolds[j].energy;
@@ -242,11 +239,7 @@ ContinuumStudy continuum_limit(long M, const ContinuumOptions& options,
       lll.splittings.push_back(std::move(s));
     }
   }
-  judge_lll(lll);
-  if (unlabelled) {
-    lll.verdict = "undecided";
-    lll.note = "a manifold of the lowest Landau level has no label at the finest N_d";
-  }
+  judge_lll(lll, unlabelled);
   return study;
 }
 

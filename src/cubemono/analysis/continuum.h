@@ -91,6 +91,9 @@ struct ContinuumStudy {
 ContinuumStudy continuum_limit(long M, const ContinuumOptions& options = {},
                                const std::function<void(std::size_t, std::size_t)>& progress = {});
 
+/// The last value of a per-N_d series that exists (the finest N_d where the quantity was found).
+std::optional<double> finest_value(const std::vector<std::optional<double>>& values);
+
 /// The name of a level for people: its label, prefixed by its occurrence when above 1 ("2nd T1").
 std::string level_name(const std::optional<std::string>& label, std::size_t occurrence);
 

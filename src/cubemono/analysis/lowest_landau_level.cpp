@@ -56,13 +56,12 @@ Level examine(int nd, long M, HamiltonianKind kind) {
     out.note = "fewer than M + 2 states at N_d = " + std::to_string(nd);
     return out;
   }
-  std::size_t covered = 0;
-  while (out.manifolds < out.s.manifolds.size() && covered < states) covered += out.s.manifolds[out.manifolds++].degeneracy;
-  if (covered != states) {
-    out.manifolds = 0;
+  const auto covering = manifolds_covering(out.s.manifolds, states);
+  if (!covering) {
     out.note = "the lowest M + 1 states end inside a multiplet at N_d = " + std::to_string(nd);
     return out;
   }
+  out.manifolds = *covering;
   const auto top = static_cast<Eigen::Index>(states - 1);
   out.width = r.values[top] - r.values[0];
   out.certified_gap = r.values[top + 1] - r.values[top] - r.residuals[top] - r.residuals[top + 1];

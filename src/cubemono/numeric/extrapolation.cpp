@@ -77,7 +77,6 @@ std::string power_name(double p) {
 }
 
 struct FamilySpec {
-  std::string name;
   Family basis;
   std::function<std::string(int k)> term_name;
 };
@@ -110,13 +109,14 @@ Extrapolation extrapolate_to_zero(const std::vector<double>& h, const std::vecto
   e.local_orders = local_orders(h, v);
   e.order = e.local_orders.back();
 
+  // The families of the file comment: powers, log, and (below) the observed order.
   std::vector<FamilySpec> families = {
-      {"powers", [](double x, int k) { return std::pow(x, 2 + k); }, [](int k) { return power_name(2 + k); }},
-      {"log", [](double x, int k) { return k == 0 ? x * x * std::log(x) : std::pow(x, 1 + k); },
+      {[](double x, int k) { return std::pow(x, 2 + k); }, [](int k) { return power_name(2 + k); }},
+      {[](double x, int k) { return k == 0 ? x * x * std::log(x) : std::pow(x, 1 + k); },
        [](int k) { return k == 0 ? std::string("h^2 log h") : power_name(1 + k); }}};
   const double p = e.order;
   if (std::isfinite(p))
-    families.push_back({"observed", [p](double x, int k) { return std::pow(x, p + k); }, [p](int k) { return power_name(p + k); }});
+    families.push_back({[p](double x, int k) { return std::pow(x, p + k); }, [p](int k) { return power_name(p + k); }});
 
   const int terms = static_cast<int>(std::min<std::size_t>(3, n - 2));
   std::vector<Fit> base;

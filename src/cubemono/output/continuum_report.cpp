@@ -54,12 +54,6 @@ std::string fit_text(const Extrapolation& e) {
 
 std::string order_text(const Extrapolation& e) { return std::isfinite(e.order) ? fmt("%.2f", e.order) : "-"; }
 
-std::optional<double> last_value(const std::vector<std::optional<double>>& v) {
-  for (auto it = v.rbegin(); it != v.rend(); ++it)
-    if (*it) return *it;
-  return std::nullopt;
-}
-
 std::string latex_level_name(const std::string& name) {
   // "2nd T1" -> "2nd $T_1$"
   const std::size_t space = name.rfind(' ');
@@ -111,7 +105,7 @@ std::string text_continuum(const ContinuumStudy& s) {
   out << "lowest Landau level (" << s.M + 1 << (s.M == 0 ? " state, " : " states, ") << lll.manifolds << " manifold" << (lll.manifolds == 1 ? "" : "s")
       << " at N_d = " << s.ladder.back() << "):\n";
   for (const LllSplitting& sp : lll.splittings) {
-    const auto finest = last_value(sp.values);
+    const auto finest = finest_value(sp.values);
     out << "  " << sp.upper << " - " << sp.lower << ": " << (finest ? fmt("%.4g", *finest) : "-") << " at the finest N_d, "
         << fit_text(sp.fit) << " in the continuum (order " << order_text(sp.fit) << ")\n";
   }
@@ -186,7 +180,7 @@ std::string latex_continuum_table(const std::vector<ContinuumStudy>& studies) {
       irreps += (i ? ", " : "") + latex_level_name(level_name(s.levels[i].label, s.levels[i].occurrence));
     double largest = 0;
     for (const LllSplitting& sp : s.lll.splittings) {
-      if (auto v = last_value(sp.values)) largest = std::max(largest, std::abs(*v));
+      if (auto v = finest_value(sp.values)) largest = std::max(largest, std::abs(*v));
       if (!splittings.empty()) splittings += "; ";
       splittings += sp.fit.ok ? "$" + format_with_error(sp.fit.value, sp.fit.error, true) + "$" : "no fit";
     }
@@ -204,7 +198,7 @@ std::string csv_continuum_table(const std::vector<ContinuumStudy>& studies) {
   out << "M,quantity,between,finest_Nd,at_finest_Nd,continuum,error,order,verdict\n";
   auto row = [&](const ContinuumStudy& s, const std::string& quantity, const std::string& between,
                  const std::vector<std::optional<double>>& values, const Extrapolation& e) {
-    const auto finest = last_value(values);
+    const auto finest = finest_value(values);
     out << s.M << "," << quantity << "," << between << "," << s.ladder.back() << "," << (finest ? fmt("%.6e", *finest) : "")
         << "," << (e.ok ? fmt("%.2e", e.value) : "") << "," << (e.ok ? fmt("%.2e", e.error) : "") << ","
         << (std::isfinite(e.order) ? fmt("%.2f", e.order) : "") << "," << s.lll.verdict << "\n";

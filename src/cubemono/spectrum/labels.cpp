@@ -10,6 +10,16 @@
 
 namespace cubemono {
 
+std::optional<std::size_t> manifolds_covering(const std::vector<Manifold>& ms, std::size_t states) {
+  std::size_t covered = 0;
+  for (std::size_t i = 0; i < ms.size(); ++i) {
+    covered += ms[i].degeneracy;
+    if (covered == states) return i + 1;
+    if (covered > states) return std::nullopt;
+  }
+  return std::nullopt;
+}
+
 std::vector<ClassAction> class_actions(const GaugeField& f, const std::vector<GaugeRotation>& ops, const CubeGroup& g) {
   std::vector<ClassAction> actions;
   for (int e : class_operator_indices(g)) {

@@ -42,6 +42,11 @@ struct Manifold {
   std::string note;                               // why a label is unresolved, if it is
 };
 
+/// How many of the lowest manifolds (ascending, as a spectrum lists them) hold exactly `states`
+/// states; nullopt if that count ends inside a manifold or the list holds fewer. The lowest Landau
+/// level of monopole M is the first manifolds_covering(ms, M + 1) manifolds.
+std::optional<std::size_t> manifolds_covering(const std::vector<Manifold>& ms, std::size_t states);
+
 /// The class representatives as (image, exp(i pi phase)) pairs, the phases evaluated once, so that
 /// the manifolds of one spectrum share them.
 struct ClassAction {
