@@ -83,6 +83,7 @@ cubemono_module(continuum SOURCES ${L}/analysis/continuum.cpp DEPS cubemono::spe
 # certify: certificates, and their independent checker.
 # The checker links only the exact layer and the JSON reader: it cannot call the code it re-checks.
 cubemono_module(checker SOURCES ${L}/certify/check_certificate.cpp ${L}/certify/checker_support.cpp
+                ${L}/certify/json_schema.cpp ${L}/certify/certificate_schemas.cpp
                 ${L}/certify/check_cube_groups.cpp ${L}/certify/check_representations.cpp ${L}/certify/check_branching.cpp
                 ${L}/certify/check_periodicity.cpp ${L}/certify/check_lattice.cpp ${L}/certify/check_names.cpp
                 DEPS cubemono::exact cubemono::core nlohmann_json::nlohmann_json)
@@ -91,7 +92,7 @@ cubemono_module(certificates SOURCES ${L}/certify/certificates.cpp
 # The numerical labels' certificates, and their re-check by the full-matrix path.
 cubemono_module(lll_certificates SOURCES ${L}/certify/lll_certificates.cpp DEPS cubemono::lowest_landau_level nlohmann_json::nlohmann_json)
 cubemono_module(lll_recheck SOURCES ${L}/certify/lll_recheck.cpp
-                DEPS cubemono::cross_check cubemono::branching cubemono::core nlohmann_json::nlohmann_json)
+                DEPS cubemono::checker cubemono::cross_check cubemono::branching cubemono::core nlohmann_json::nlohmann_json)
 
 # output: every text, JSON, CSV and LaTeX rendering.
 cubemono_module(output SOURCES ${L}/output/checks_report.cpp ${L}/output/report.cpp ${L}/output/spectrum_report.cpp

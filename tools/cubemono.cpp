@@ -182,10 +182,24 @@ Command add_check_certificate(CLI::App& app) {
   auto* sub = app.add_subcommand("check-certificate", "re-check certificates through the independent checker");
   auto files = std::make_shared<std::vector<std::string>>();
   auto format = std::make_shared<std::string>();
-  sub->add_option("FILE", *files, "certificate files")->required();
+  auto schema = std::make_shared<std::string>();
+  std::string kinds;
+  for (const std::string& k : certificate_kinds()) kinds += (kinds.empty() ? "" : ", ") + k;
+  sub->add_option("FILE", *files, "certificate files");
+  sub->add_option("--schema", *schema, "print the JSON Schema of a certificate kind and exit (" + kinds + ")")
+      ->check(CLI::IsMember(certificate_kinds()));
   format_option(sub, *format, {"text", "json"});
-  sub->footer("Exit status: 0 all hold, 1 one fails, 2 a file cannot be read or is not JSON.");
+  sub->footer("Each file is first validated against its kind's schema (fields, types, lengths, ranges, indices),\n"
+              "then every claim is recomputed. Exit status: 0 all hold, 1 a well-formed certificate's claim fails,\n"
+              "2 a file cannot be read, is not JSON or is not a well-formed certificate (the message names the\n"
+              "file, the JSON pointer of the first bad value and what was expected there).");
   return [=] {
+    if (!schema->empty()) {
+      if (!files->empty()) throw cli::UsageError("--schema takes no certificate files");
+      print(certificate_schema(*schema).dump(2) + "\n");
+      return 0;
+    }
+    if (files->empty()) throw cli::UsageError("no certificate files given (FILE is required)");
     CertificateResults results;
     for (const std::string& path : *files) {
       if (std::filesystem::is_directory(path)) throw cli::UsageError("certificate '" + path + "' is a directory");
@@ -194,19 +208,16 @@ Command add_check_certificate(CLI::App& app) {
       CertificateJson c;
       try {
         c = CertificateJson::parse(in);
-      } catch (const std::exception& e) {
+        validate_certificate(c);
+      } catch (const MalformedCertificate& e) {
         // Unreadable input is bad input (exit 2), not a refuted claim (exit 1).
+        throw cli::UsageError("certificate '" + path + "' is malformed at " + e.what());
+      } catch (const std::exception& e) {
         throw cli::UsageError("certificate '" + path + "' is not valid JSON: " + e.what());
       }
-      CheckList v;
-      try {
-        // The numerical certificates are re-derived by the full-matrix path; the exact ones by the
-        // independent exact checker.
-        v = c.is_object() && c.value("kind", "") == "lowest_landau_level" ? recheck_lll_certificate(c) : check_certificate(c);
-      } catch (const std::exception& e) {
-        v.add(false, "malformed certificate: " + std::string(e.what()));
-      }
-      results.emplace_back(path, v);
+      // The numerical certificates are re-derived by the full-matrix path; the exact ones by the
+      // independent exact checker. Neither throws.
+      results.emplace_back(path, c.at("kind") == "lowest_landau_level" ? recheck_lll_certificate(c) : check_certificate(c));
     }
     if (*format == "json") print_json(json_certificate_checks(results));
     else print(text_certificate_checks(results));
@@ -586,7 +597,9 @@ Command add_continuum(CLI::App& app) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+// The whole command line; with execute false, only parsed and validated (the option fuzzer,
+// tests/fuzz/fuzz_options.cpp, drives it that way).
+int cubemono_main(int argc, char** argv, bool execute) {
   CLI::App app("cubemono: exact group theory, lattice gauge fields and certified spectra for Landau levels on the\n"
                "surface of a cube (cubemono <command> --help for each)",
                "cubemono");
@@ -629,7 +642,11 @@ int main(int argc, char** argv) {
   }
   return cli::run(app, argc, argv, [&]() -> int {
     for (auto& [sub, command] : commands)
-      if (sub->parsed()) return command();
+      if (sub->parsed()) return execute ? command() : 0;
     throw cli::UsageError("no command given");
   });
 }
+
+#ifndef CUBEMONO_NO_MAIN
+int main(int argc, char** argv) { return cubemono_main(argc, argv, true); }
+#endif

@@ -90,7 +90,8 @@ TEST_CASE("a tampered certificate is refuted", "[certificate]") {
     c.erase("data");
     CheckList v = check_certificate(c);
     CHECK(v.verdict() == Verdict::Fails);
-    CHECK(v.checks().back().name.find("malformed") != std::string::npos);
+    CHECK(v.checks().back().name == "the certificate is well-formed");
+    CHECK(v.checks().back().detail == "/: expected the field \"data\"");
   }
 }
 
@@ -183,18 +184,18 @@ TEST_CASE("certificates pin down what they name: swapped columns, swapped or ren
 
 TEST_CASE("a character table's sizes and counts are validated before any arithmetic", "[certificate]") {
   // Each edit once crashed the checker (SIGFPE on a class of size 0, a huge order narrowed to
-  // int); now each is a failing check that names the field.
+  // int); now each is refused as malformed, naming the field's JSON pointer.
   struct Edit {
     std::function<void(CertificateJson&)> apply;
     std::string names;
   };
   const std::vector<Edit> edits = {
-      {[](CertificateJson& c) { c["data"]["classes"][3]["size"] = 0; }, "classes[3].size"},
-      {[](CertificateJson& c) { c["data"]["classes"][1]["size"] = -8; }, "classes[1].size"},
-      {[](CertificateJson& c) { c["data"]["classes"][1]["size"] = 2.5; }, "classes[1].size"},
-      {[](CertificateJson& c) { c["data"]["order"] = 4294967320ULL; }, "order"},
-      {[](CertificateJson& c) { c["data"]["classes"] = CertificateJson::array(); }, "classes"},
-      {[](CertificateJson& c) { c["data"]["irreps"] = CertificateJson::array(); }, "irreps"},
+      {[](CertificateJson& c) { c["data"]["classes"][3]["size"] = 0; }, "/data/classes/3/size"},
+      {[](CertificateJson& c) { c["data"]["classes"][1]["size"] = -8; }, "/data/classes/1/size"},
+      {[](CertificateJson& c) { c["data"]["classes"][1]["size"] = 2.5; }, "/data/classes/1/size"},
+      {[](CertificateJson& c) { c["data"]["order"] = 4294967320ULL; }, "/data/order"},
+      {[](CertificateJson& c) { c["data"]["classes"] = CertificateJson::array(); }, "/data/classes"},
+      {[](CertificateJson& c) { c["data"]["irreps"] = CertificateJson::array(); }, "/data/irreps"},
   };
   for (const Edit& e : edits) {
     CertificateJson c = load("character_table_O.json");
@@ -202,8 +203,9 @@ TEST_CASE("a character table's sizes and counts are validated before any arithme
     const CheckList v = check_certificate(c);
     CHECK(v.verdict() == Verdict::Fails);
     bool named = false;
-    for (const Check& k : v.checks()) named = named || (k.fails() && k.name.find(e.names) != std::string::npos);
+    for (const Check& k : v.checks()) named = named || (k.fails() && k.detail.find(e.names + ":") == 0);
     INFO(e.names);
     CHECK(named);
+    CHECK_THROWS_AS(validate_certificate(c), MalformedCertificate);
   }
 }

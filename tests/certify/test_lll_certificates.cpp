@@ -86,7 +86,8 @@ TEST_CASE("a tampered lowest-Landau-level certificate is refuted", "[lll_certifi
     c["data"].erase("manifolds");
     CheckList v = recheck_lll_certificate(c);
     CHECK(v.verdict() == Verdict::Fails);
-    CHECK(v.checks().back().name.find("malformed") != std::string::npos);
+    CHECK(v.checks().back().name == "the certificate is well-formed");
+    CHECK(v.checks().back().detail == "/data: expected the field \"manifolds\"");
     CertificateJson big = load(3);
     big["data"]["Nd"] = 1000;
     CHECK(recheck(big) == Verdict::Fails);

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <iomanip>
 #include <sstream>
 #include <cstdio>
@@ -230,6 +231,86 @@ TEST_CASE("check-certificate refutes a tampered file with exit 1", "[tools]") {
   expect_usage_error("cubemono check-certificate " + dir.string(), "is a directory");
   std::ofstream(dir / "cut.json") << text.substr(0, text.size() / 2);
   expect_usage_error("cubemono check-certificate " + (dir / "cut.json").string(), "is not valid JSON");
+  fs::remove_all(dir);
+}
+
+TEST_CASE("check-certificate: the edits that once crashed, hung or passed are refused (issue 13)", "[tools]") {
+  namespace fs = std::filesystem;
+  using Json = nlohmann::ordered_json;
+  fs::path dir = fresh_dir("hardened");
+  fs::create_directories(dir);
+  auto load = [](const std::string& name) {
+    return Json::parse(cubemono::test::read_file(std::string(CUBEMONO_SOURCE_DIR) + "/proofs/" + name));
+  };
+  struct Edit {
+    std::string file;
+    std::function<void(Json&)> apply;
+    int status;
+    std::string named;  // the JSON pointer for exit 2, a failing check's words for exit 1
+  };
+  const std::vector<Edit> edits = {
+      // once SIGFPE
+      {"character_table_O.json", [](Json& c) { c["data"]["classes"][2]["size"] = 0; }, 2, "/data/classes/2/size"},
+      {"lattice.json", [](Json& c) { c["data"]["lattices"][1]["fields"][1]["D"] = 0; }, 2, "/data/lattices/1/fields/1/D"},
+      {"lattice.json", [](Json& c) { c["data"]["lattices"][0]["N_d"] = 1; }, 2, "/data/lattices/0/N_d"},
+      // once SIGSEGV or SIGABRT
+      {"character_table_2O.json", [](Json& c) { c["data"]["classes"] = Json::array(); }, 2, "/data/classes"},
+      {"character_table_2O.json", [](Json& c) { c["data"]["classes"][3].erase("w"); }, 2, "/data/classes/3"},
+      {"branching.json", [](Json& c) { c["data"]["rows"][3]["M"] = -1; }, 2, "/data/rows/3/M"},
+      {"lattice.json", [](Json& c) { c["data"]["lattices"][2]["fields"][3]["C4"]["image"][5] = -1; }, 2,
+       "/data/lattices/2/fields/3/C4/image/5"},
+      // once hung
+      {"branching.json", [](Json& c) { c["data"]["rows"][7]["M"] = 100000000; }, 2, "/data/rows/7/M"},
+      {"periodicity.json", [](Json& c) { c["data"]["direct_check_Mmax"] = 1000000000; }, 2, "/data/direct_check_Mmax"},
+      // once read out of bounds
+      {"lattice.json", [](Json& c) { c["data"]["lattices"][1]["fields"][2]["theta"].erase(0); }, 2, "/data/lattices/1/fields/2/theta"},
+      {"lattice.json", [](Json& c) { c["data"]["lattices"][1]["fields"][2]["C3"]["phase"].erase(0); }, 2,
+       "/data/lattices/1/fields/2/C3/phase"},
+      // once narrowed to int and passed
+      {"lattice.json", [](Json& c) { c["data"]["lattices"][0]["links"][0][0] = 4294967296LL; }, 2, "/data/lattices/0/links/0/0"},
+      {"character_table_O.json", [](Json& c) { c["data"]["order"] = 4294967320LL; }, 2, "/data/order"},
+      // once passed: names, the angle w, the spinorial flag, the generators, O's class names
+      {"character_table_O.json", [](Json& c) { c["data"]["irreps"][3]["name"] = "T2"; c["data"]["irreps"][4]["name"] = "T1"; }, 1, "define its name"},
+      {"character_table_2O.json", [](Json& c) { c["data"]["classes"][5]["w"] = "1/2*sqrt2"; }, 1, "scalar part of its representative"},
+      {"character_table_2O.json", [](Json& c) { c["data"]["irreps"][5]["spinorial"] = !c["data"]["irreps"][5]["spinorial"].get<bool>(); }, 1, "spinorial"},
+      {"cube_groups.json", [](Json& c) { c["data"]["generators"][1] = "1/2 1/2 1/2 -1/2"; }, 1, "stored generators"},
+      {"cube_groups.json", [](Json& c) { c["data"]["class_sizes_O"][3]["name"] = "6C2p"; c["data"]["class_sizes_O"][4]["name"] = "3C2"; }, 1, "named by their rotations"},
+      {"representations_2O.json", [](Json& c) { std::swap(c["data"]["irreps"][5]["name"], c["data"]["irreps"][6]["name"]); }, 1, "define its name"},
+      {"representations_O.json", [](Json& c) { c["data"]["irreps"][1]["name"] = "A1"; }, 1, "named A1, A2, E, T1, T2, once each"},
+      {"branching.json", [](Json& c) { c["data"]["rows"][9] = c["data"]["rows"][7]; }, 1, "every decomposition"},
+      // a format string is what the checker reads by
+      {"lattice.json", [](Json& c) { c["data"]["phase_format"] = "degrees"; }, 2, "/data/phase_format"},
+  };
+  for (std::size_t k = 0; k < edits.size(); ++k) {
+    const Edit& e = edits[k];
+    Json c = load(e.file);
+    e.apply(c);
+    const fs::path f = dir / ("edit" + std::to_string(k) + ".json");
+    std::ofstream(f) << c.dump();
+    Result r = run("cubemono check-certificate " + f.string());
+    INFO(e.file << ": " << e.named << "\n" << r.err << r.out.substr(0, 2000));
+    CHECK(r.status == e.status);
+    if (e.status == 2) {
+      CHECK(r.err.find("malformed at " + e.named + ":") != std::string::npos);
+      CHECK(r.out.empty());
+    } else {
+      CHECK(r.out.find("FAIL") != std::string::npos);
+      CHECK(r.out.find(e.named) != std::string::npos);
+    }
+  }
+  // Checking scales like making: the M = 0..10000 branching certificate is re-checked (the run
+  // time is measured in the closing note; the tests only require that it holds).
+  Result made = run("cubemono make-certificates --out " + (dir / "big").string() + " --Mmax 10000 --lll-Mmax 0");
+  REQUIRE(made.status == 0);
+  CHECK(run("cubemono check-certificate " + (dir / "big" / "branching.json").string()).status == 0);
+  // The schemas are printed for writers of certificates.
+  Result schema = run("cubemono check-certificate --schema branching");
+  CHECK(schema.status == 0);
+  const Json s = Json::parse(schema.out);
+  CHECK(s.at("properties").at("data").at("properties").at("Mmax").at("maximum") == 100000);
+  CHECK(s.at("$defs").contains("table"));
+  expect_usage_error("cubemono check-certificate --schema nonsense", "nonsense");
+  expect_usage_error("cubemono check-certificate", "FILE is required");
   fs::remove_all(dir);
 }
 
@@ -524,21 +605,34 @@ TEST_CASE("a multi-file write that fails at its last rename leaves the folder as
   fs::remove_all(out);
 }
 
-TEST_CASE("spectrum respects the process's own memory limit (ulimit -v)", "[tools]") {
-  // AddressSanitizer maps terabytes of shadow memory and cannot start under ulimit -v.
-  if (std::getenv("ASAN_OPTIONS")) return;
-  // N_d = 160 is estimated at about 3 GB: under a 400 MB address-space limit it must be refused
-  // up front with exit 2, not die allocating.
-  const std::string cmd = "bash -c 'ulimit -v 400000; exec " + std::string(CUBEMONO_BIN_DIR) +
-                          "/cubemono spectrum --M 4 --Nd 160 --manifolds 5' 2>&1";
+namespace {
+
+// A command run under an address-space limit, with its status and its merged output.
+std::pair<int, std::string> run_limited(const std::string& args, long kilobytes) {
+  const std::string cmd = "bash -c 'ulimit -v " + std::to_string(kilobytes) + "; exec " + std::string(CUBEMONO_BIN_DIR) +
+                          "/cubemono " + args + "' 2>&1";
   FILE* p = popen(cmd.c_str(), "r");
-  REQUIRE(p != nullptr);
+  if (p == nullptr) return {-1, "popen failed"};
   std::string out;
   std::array<char, 4096> buf;
   for (std::size_t n; (n = fread(buf.data(), 1, buf.size(), p)) > 0;) out.append(buf.data(), n);
   const int status = pclose(p);
-  INFO(out);
-  CHECK(WIFEXITED(status));
-  CHECK(WEXITSTATUS(status) == 2);
-  CHECK(out.find("refused before allocating") != std::string::npos);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+}  // namespace
+
+TEST_CASE("spectrum and butterfly respect the process's own memory limit (ulimit -v)", "[tools]") {
+  // AddressSanitizer maps terabytes of shadow memory and cannot start under ulimit -v.
+  if (std::getenv("ASAN_OPTIONS")) return;
+  // Each is estimated above the limit and must be refused up front with exit 2, not die allocating:
+  // N_d = 160 at about 3 GB; the 120 x 120 torus at about 6.6 GB per dense solve (its measured
+  // peak at 50 x 50 is the estimate's 200 MB).
+  for (const std::string args : {"spectrum --M 4 --Nd 160 --manifolds 5", "butterfly --torus 120x120 --Mmax 0",
+                                 "butterfly --Nd 24 --Mmax 3000"}) {
+    const auto [status, out] = run_limited(args, 400000);
+    INFO(args << "\n" << out);
+    CHECK(status == 2);
+    CHECK(out.find("refused before allocating") != std::string::npos);
+  }
 }

@@ -4,15 +4,25 @@
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
+#include <string>
+#include <thread>
 
 #include <Eigen/Dense>
 
+#include "cubemono/numeric/memory_estimate.h"
 #include "cubemono/numeric/parallel_for.h"
 #include "cubemono/spectrum/spectrum.h"
 
 namespace cubemono {
 
 namespace {
+
+// The dense solves in flight (one per core) and every eigenvalue kept, against the memory there is.
+void require_butterfly_memory(std::size_t largest_matrix, std::size_t sites, long Mmin, long Mmax, const std::string& what) {
+  const std::size_t columns = static_cast<std::size_t>(Mmax - Mmin + 1);
+  const std::size_t concurrent = std::min<std::size_t>(columns, std::max(1u, std::thread::hardware_concurrency()));
+  require_memory(estimated_dense_bytes(largest_matrix, concurrent, columns * sites), what);
+}
 
 // The columns M = Mmin..Mmax, one per core at a time.
 template <class Column>
@@ -63,6 +73,9 @@ std::vector<ButterflyColumn> hofstadter_butterfly(int nd, long Mmin, long Mmax, 
                                                   const std::function<void(std::size_t, std::size_t)>& progress) {
   if (Mmin > Mmax) throw std::invalid_argument("butterfly: Mmin = " + std::to_string(Mmin) + " exceeds Mmax = " + std::to_string(Mmax));
   full_spectrum(nd, Mmax, kind);  // the argument checks before the long part (and a column we redo: cheap)
+  // The sectors are at most a quarter of the sites, but the whole-lattice bound is the safe side.
+  const std::size_t sites = cube_site_count(nd);
+  require_butterfly_memory(sites, sites, Mmin, Mmax, "butterfly: N_d = " + std::to_string(nd) + ", M = " + std::to_string(Mmin) + ".." + std::to_string(Mmax));
   return columns_for(Mmin, Mmax, progress, [&](long M) { return full_spectrum(nd, M, kind); });
 }
 
@@ -136,6 +149,9 @@ std::vector<ButterflyColumn> torus_butterfly(int lx, int ly, long Mmin, long Mma
                                              const std::function<void(std::size_t, std::size_t)>& progress) {
   if (Mmin > Mmax) throw std::invalid_argument("torus: Mmin = " + std::to_string(Mmin) + " exceeds Mmax = " + std::to_string(Mmax));
   torus_field(lx, ly, Mmax);  // the argument checks first
+  const std::size_t sites = static_cast<std::size_t>(lx) * static_cast<std::size_t>(ly);
+  require_butterfly_memory(sites, sites, Mmin, Mmax,
+                           "torus: " + std::to_string(lx) + " x " + std::to_string(ly) + ", M = " + std::to_string(Mmin) + ".." + std::to_string(Mmax));
   return columns_for(Mmin, Mmax, progress, [&](long M) { return torus_spectrum(lx, ly, M); });
 }
 

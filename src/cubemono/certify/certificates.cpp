@@ -66,7 +66,7 @@ CertificateJson cube_groups_certificate() {
       "sizes 1, 1, 8, 8, 6, 6, 6, 12; its image under q -> (v -> q v q^*) is a group O of 24 rotations with kernel "
       "{+1,-1} and five classes E, 8C3, 6C4, 3C2, 6C2p of sizes 1, 8, 6, 3, 6.");
   std::vector<int> orders = element_orders(two_o.table);
-  c["data"] = {{"quaternion_format", "w x y z for q = w + x i + y j + z k, components in Q(sqrt2)"},
+  c["data"] = {{"quaternion_format", certificate_format::quaternion},
                {"generators", {to_string(generator_q4()), to_string(generator_q3())}},
                {"elements_2O", json_elements(two_o)},
                {"element_orders_2O", orders},
@@ -116,8 +116,8 @@ CertificateJson representations_certificate(const CubeGroup& g) {
     irreps.push_back({{"name", t.irrep_names[i]}, {"characters", values}, {"matrices", matrices}});
   }
   c["data"] = {{"group", g.name},
-               {"element_format", g.name == "2O" ? "quaternion w x y z" : "rotation matrix, 9 rationals row by row"},
-               {"entry_format", "re|im with re, im in Q(sqrt2); a lone value is real"},
+               {"element_format", g.name == "2O" ? certificate_format::element_2O : certificate_format::element_O},
+               {"entry_format", certificate_format::entry},
                {"elements", json_elements(g)},
                {"element_class", g.class_of},
                {"irreps", irreps}};
@@ -183,8 +183,8 @@ CertificateJson lattice_certificate() {
     }
     lattices.push_back({{"N_d", nd}, {"sites", l.sites}, {"links", l.links}, {"plaquettes", l.plaquettes}, {"fields", fields}});
   }
-  c["data"] = {{"phase_format", "integers k for the exact phase k pi / D; theta per link i -> j as listed"},
-               {"operator_format", "(U psi)(r) = exp(i pi phase[r] / D) psi(R^-1 r); image[i] = index of R(site i)"},
+  c["data"] = {{"phase_format", certificate_format::phase},
+               {"operator_format", certificate_format::lattice_operator},
                {"hamiltonian", "H_ij = -(N_d-1)^2 exp(-i pi theta_ij / D) for links, H_ii = (N_d-1)^2 deg(i)"},
                {"lattices", lattices}};
   return c;

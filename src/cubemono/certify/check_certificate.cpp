@@ -13,6 +13,12 @@ using namespace checker;
 CheckList check_certificate(const CertificateJson& c) {
   Report rep;
   try {
+    validate_certificate(c);
+  } catch (const MalformedCertificate& e) {
+    rep.add(false, "the certificate is well-formed", e.what());
+    return rep;
+  }
+  try {
     std::string kind = c.at("kind").get<std::string>();
     rep.add(!c.at("claim").get<std::string>().empty() && !c.at("recheck").get<std::string>().empty(),
               "the certificate states its claim and its re-check command");
@@ -32,10 +38,11 @@ CheckList check_certificate(const CertificateJson& c) {
     } else if (kind == "lattice") {
       check_lattice(data, rep);
     } else {
-      rep.add(false, "unknown certificate kind '" + kind + "'");
+      rep.add(false, "an exact certificate", "'" + kind + "' is re-derived numerically (recheck_lll_certificate), not here");
     }
   } catch (const std::exception& e) {
-    rep.add(false, std::string("malformed certificate: ") + e.what());
+    // A well-formed file whose data still stops a check (a rotated site that is not listed, say).
+    rep.add(false, "the checks run to the end", e.what());
   }
   return rep;
 }

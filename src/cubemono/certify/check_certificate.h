@@ -6,19 +6,57 @@
 /// of its own (cubemono::checker) that links only cubemono::exact and the JSON reader: that it
 /// never calls the group, character-table, representation, branching or lattice code whose
 /// results it re-checks is a fact of the build, not of a comment.
+#include <string>
+#include <vector>
+
 #include <nlohmann/json.hpp>
 
+#include "cubemono/certify/json_schema.h"
 #include "cubemono/core/verdict.h"
 
 namespace cubemono {
 
 using CertificateJson = nlohmann::ordered_json;
 
+/// A certificate that is not well-formed: pointer() is the JSON pointer of the first offending value
+/// and expected() what should have been there. Unlike a claim that does not hold, this says the
+/// file cannot be read as a certificate at all (the command line's exit status 2, not 1).
+using MalformedCertificate = SchemaViolation;
+
+/// The certificate kinds, each with a schema: cube_groups, character_table, representations,
+/// branching, periodicity, lattice (exact, re-checked here) and lowest_landau_level (numerical,
+/// re-derived by lll_recheck.h).
+std::vector<std::string> certificate_kinds();
+/// The JSON Schema (draft 2020-12 subset of json_schema.h) of a kind: every field required, no
+/// other field allowed, every integer and length bounded by what the kind allows, every exact value
+/// a string in its format. Fields marked "prose for the reader" are not read by any check.
+/// Throws std::invalid_argument for an unknown kind.
+const CertificateJson& certificate_schema(const std::string& kind);
+/// Validates a certificate before any arithmetic: its kind's schema, then the rules a schema cannot
+/// state (arrays whose lengths must agree, indices below a count of the same file, the groups of
+/// the two tables, a decomposition's irreps among its table's). Throws MalformedCertificate at the
+/// first violation.
+/// The work a valid certificate asks for is bounded by the schema's limits: branching up to
+/// M = 100000 (O(1) per row), lattices up to N_d = 16 with 16 fields each, levels up to M = 200 at
+/// N_d <= 40.
+void validate_certificate(const CertificateJson& c);
+
+/// The format strings a certificate declares and the checker reads by (the generator writes these).
+namespace certificate_format {
+extern const char* const quaternion;
+extern const char* const element_2O;
+extern const char* const element_O;
+extern const char* const entry;
+extern const char* const phase;
+extern const char* const lattice_operator;
+}  // namespace certificate_format
+
 /// Re-checks a certificate from its stored data alone, with the exact layer and no code of the
 /// generator (the build links nothing else into this target).
 /// \param c a parsed certificate {"kind", ..., "data"}, possibly from an untrusted file.
 /// \returns one check per claim, in order; verdict() Holds only if every claim does. A malformed
-///          certificate gives a failing check saying what is missing.
+///          certificate (validate_certificate) gives a single failing check "the certificate is
+///          well-formed" with the place and what was expected.
 /// \pre none: never throws.
 /// Example: examples/certificates.cpp.
 CheckList check_certificate(const CertificateJson& c);

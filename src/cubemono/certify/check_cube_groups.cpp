@@ -10,6 +10,9 @@ void check_cube_groups(const Json& data, Report& rep) {
   const Q q4{QSqrt2(Rational(0), make_rational(1, 2)), QSqrt2(), QSqrt2(), QSqrt2(Rational(0), make_rational(1, 2))};
   const Q q3{QSqrt2(make_rational(1, 2)), QSqrt2(make_rational(1, 2)), QSqrt2(make_rational(1, 2)), QSqrt2(make_rational(1, 2))};
   rep.add(elements.size() == 48, "2O has 48 stored elements");
+  const Json& generators = data.at("generators");
+  rep.add(parse_quaternion(generators[0].get<std::string>()) == q4 && parse_quaternion(generators[1].get<std::string>()) == q3,
+          "the stored generators are q4 = (1+k)/sqrt2 and q3 = (1+i+j+k)/2");
   bool unit = true;
   for (const Q& q : elements) unit = unit && q.norm2() == QSqrt2(1);
   rep.add(unit, "every element is a unit quaternion");
@@ -95,6 +98,17 @@ void check_cube_groups(const Json& data, Report& rep) {
   rep.add(image.size() == 24 && kernel == 2, "the image O has 24 rotations and the kernel has 2 elements");
   std::vector<Matrix<Rational>> rots;
   for (auto& kv : image) rots.push_back(kv.second);
+  // Each class of O named by its rotations: trace 3 (E), 0 (8C3), 1 (6C4), -1 about a coordinate
+  // axis (3C2, a diagonal matrix) or about a face diagonal (6C2p).
+  auto o_class_name = [](const Matrix<Rational>& r) {
+    const Rational tr = r(0, 0) + r(1, 1) + r(2, 2);
+    if (tr == 3) return std::string("E");
+    if (tr == 0) return std::string("8C3");
+    if (tr == 1) return std::string("6C4");
+    const bool diagonal = r(0, 1) == 0 && r(0, 2) == 0 && r(1, 2) == 0 && r(1, 0) == 0 && r(2, 0) == 0 && r(2, 1) == 0;
+    return std::string(tr == -1 ? (diagonal ? "3C2" : "6C2p") : "?");
+  };
+  std::multiset<std::pair<std::string, std::size_t>> classes_o;
   std::multiset<std::size_t> class_sizes;
   std::set<std::string> seen;
   for (const auto& kv : image) {
@@ -112,11 +126,12 @@ void check_cube_groups(const Json& data, Report& rep) {
     }
     seen.insert(orbit.begin(), orbit.end());
     class_sizes.insert(orbit.size());
+    classes_o.insert({o_class_name(kv.second), orbit.size()});
   }
-  std::multiset<std::size_t> expected_o;
-  for (const Json& c : data.at("class_sizes_O")) expected_o.insert(c.at("size").get<std::size_t>());
-  rep.add(class_sizes == std::multiset<std::size_t>{1, 3, 6, 6, 8} && class_sizes == expected_o,
-            "O has five classes of sizes 1, 8, 6, 3, 6");
+  std::multiset<std::pair<std::string, std::size_t>> stored_o;
+  for (const Json& c : data.at("class_sizes_O")) stored_o.insert({c.at("name").get<std::string>(), c.at("size").get<std::size_t>()});
+  rep.add(class_sizes == std::multiset<std::size_t>{1, 3, 6, 6, 8} && classes_o == stored_o,
+          "O has five classes E, 8C3, 6C4, 3C2, 6C2p of sizes 1, 8, 6, 3, 6, named by their rotations as stored");
 }
 
 }  // namespace cubemono::checker

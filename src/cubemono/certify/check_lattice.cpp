@@ -89,8 +89,11 @@ void check_one_lattice(const Json& lat, Report& rep) {
     outward = outward && ok;
   }
   rep.add(outward, tag + "plaquettes are unit squares on the faces, counterclockwise about the outward normal");
-  auto theta_of = [&](const std::vector<long long>& theta, int a, int b, long long D) {
-    int e = link_of.at({a, b});
+  // The phase on i -> j, or -1 when the stored links do not join them (the claim then fails).
+  auto theta_of = [&](const std::vector<long long>& theta, int a, int b, long long D) -> long long {
+    auto it = link_of.find({a, b});
+    if (it == link_of.end()) return -1;
+    const int e = it->second;
     return e > 0 ? theta[e - 1] : mod2d(-theta[-e - 1], D);
   };
   // The rotations of the generators, on centred coordinates u = 2X - n.
@@ -119,7 +122,11 @@ void check_one_lattice(const Json& lat, Report& rep) {
     long long phi_k = flux ? mod2d(phi.get_num().get_si(), D) : 0;
     for (const auto& p : plaquettes) {
       long long sum = 0;
-      for (int k = 0; k < 4 && flux; ++k) sum += theta_of(theta, p[k], p[(k + 1) % 4], D);
+      for (int k = 0; k < 4 && flux; ++k) {
+        const long long t = theta_of(theta, p[k], p[(k + 1) % 4], D);
+        flux = t >= 0;
+        sum += t;
+      }
       flux = flux && mod2d(sum, D) == phi_k;
     }
     rep.add(flux, ftag + "every plaquette carries B/(N_d-1)^2 = M pi/(3(N_d-1)^2) mod 2pi");
@@ -129,10 +136,13 @@ void check_one_lattice(const Json& lat, Report& rep) {
       const Json& op = field.at(g == 0 ? "C4" : "C3");
       gens[g].image = op.at("image").get<std::vector<int>>();
       gens[g].phase = op.at("phase").get<std::vector<long long>>();
-      for (std::size_t i = 0; i < sites.size(); ++i) commute = commute && gens[g].image.at(i) == where.at(rotate(sites[i], g == 0));
+      for (std::size_t i = 0; i < sites.size(); ++i) {
+        auto it = where.find(rotate(sites[i], g == 0));
+        commute = commute && it != where.end() && gens[g].image[i] == it->second;
+      }
       for (std::size_t e = 0; e < links.size() && commute; ++e) {
         int i = links[e][0], j = links[e][1], ri = gens[g].image[i], rj = gens[g].image[j];
-        commute = link_of.count({ri, rj}) &&
+        commute = theta_of(theta, ri, rj, D) >= 0 &&
                   mod2d(theta_of(theta, ri, rj, D) - theta[e] - gens[g].phase[rj] + gens[g].phase[ri], D) == 0 &&
                   degree[ri] == degree[i];
       }

@@ -111,7 +111,7 @@ void check_names(const StoredTable& t, Report& rep) {
     const Q& q = t.representatives[c];
     unit = unit && q.norm2() == QSqrt2(1);
     named = named && class_name_of(q, binary) == t.class_names[c];
-    if (c < t.w.size()) w_matches = w_matches && (binary ? t.w[c] == q.w : (t.w[c] == q.w || t.w[c] == -q.w));
+    if (c < t.w.size()) w_matches = w_matches && t.w[c] == q.w;
   }
   rep.add(unit, t.group + ": every class representative is a unit quaternion");
   if (!unit) return;
@@ -138,25 +138,30 @@ void check_names(const StoredTable& t, Report& rep) {
   }
   rep.add(sizes, t.group + ": each class size is the size of its representative's conjugacy class");
 
-  // Irrep names by their defining characters.
+  check_irrep_names(t.group, t.representatives, t.irrep_names, t.irr, &t.spinorial, rep);
+}
+
+void check_irrep_names(const std::string& group, const std::vector<Q>& representatives, const std::vector<std::string>& names,
+                       const std::vector<std::vector<QSqrt2>>& irr, const std::vector<bool>* spinorial_flags, Report& rep) {
+  const bool binary = group == "2O";
   std::vector<std::map<std::string, QSqrt2>> defined;
-  for (const Q& q : t.representatives) defined.push_back(defining_characters(q));
+  for (const Q& q : representatives) defined.push_back(defining_characters(q));
   const std::set<std::string> expected = binary ? std::set<std::string>{"A1", "A2", "E", "T1", "T2", "G1", "G2", "H"}
                                                 : std::set<std::string>{"A1", "A2", "E", "T1", "T2"};
-  const std::set<std::string> given(t.irrep_names.begin(), t.irrep_names.end());
-  rep.add(given == expected && given.size() == t.irrep_names.size(),
-          t.group + ": the irreps are named " + (binary ? "A1, A2, E, T1, T2, G1, G2, H" : "A1, A2, E, T1, T2") + ", once each");
+  const std::set<std::string> given(names.begin(), names.end());
+  rep.add(given == expected && given.size() == names.size(),
+          group + ": the irreps are named " + (binary ? "A1, A2, E, T1, T2, G1, G2, H" : "A1, A2, E, T1, T2") + ", once each");
   bool characters = true, flags = true;
-  for (std::size_t i = 0; i < t.irr.size(); ++i) {
-    const std::string& name = t.irrep_names[i];
+  for (std::size_t i = 0; i < irr.size(); ++i) {
+    const std::string& name = names[i];
     if (!expected.count(name)) continue;
-    for (std::size_t c = 0; c < t.irr[i].size(); ++c) characters = characters && t.irr[i][c] == defined[c].at(name);
+    for (std::size_t c = 0; c < irr[i].size(); ++c) characters = characters && c < defined.size() && irr[i][c] == defined[c].at(name);
     const bool spinorial = name == "G1" || name == "G2" || name == "H";
-    flags = flags && t.spinorial[i] == spinorial;
+    if (spinorial_flags) flags = flags && (*spinorial_flags)[i] == spinorial;
   }
-  rep.add(characters, t.group + ": each irrep's characters are those that define its name (A1 trivial, A2 the "
+  rep.add(characters, group + ": each irrep's characters are those that define its name (A1 trivial, A2 the "
                       "body-diagonal sign, T1 = tr R, G1 = tr q, H = tr Sym^3 q, and E, T2, G2 from them)");
-  rep.add(flags, binary ? "2O: exactly G1, G2 and H are flagged spinorial" : "O: no irrep is flagged spinorial");
+  if (spinorial_flags) rep.add(flags, binary ? "2O: exactly G1, G2 and H are flagged spinorial" : "O: no irrep is flagged spinorial");
 }
 
 }  // namespace cubemono::checker

@@ -1,12 +1,35 @@
 // The representations certificates: every stored irrep matrix a homomorphism with its character.
+#include <algorithm>
+
 #include "cubemono/certify/checker_support.h"
 
 namespace cubemono::checker {
 
+// An SU(2) lift of each element, for the names' defining characters.
+Q lift(const Q& q) { return q; }
+Q lift(const Matrix<Rational>& r) { return lift_rotation(r); }
+
 template <class T, class Key>
 void check_representations_on(const std::vector<T>& elements, Key key, const Json& data, const StoredTable& t, Report& rep) {
   auto table = product_table(elements, key, rep);
-  std::vector<int> element_class = data.at("element_class").get<std::vector<int>>();
+  const std::vector<std::size_t> element_class = data.at("element_class").get<std::vector<std::size_t>>();
+  // The names, bound by the defining characters on the first element of each class.
+  std::vector<Q> representatives(data.at("irreps")[0].at("characters").size());
+  std::vector<bool> represented(representatives.size(), false);
+  for (std::size_t e = 0; e < elements.size(); ++e)
+    if (!represented[element_class[e]]) {
+      representatives[element_class[e]] = lift(elements[e]);
+      represented[element_class[e]] = true;
+    }
+  std::vector<std::string> names;
+  std::vector<std::vector<QSqrt2>> characters;
+  for (const Json& irrep : data.at("irreps")) {
+    names.push_back(irrep.at("name").get<std::string>());
+    characters.emplace_back();
+    for (const Json& v : irrep.at("characters")) characters.back().push_back(parse_qsqrt2(v.get<std::string>()));
+  }
+  rep.add(std::find(represented.begin(), represented.end(), false) == represented.end(), t.group + ": every class has an element");
+  check_irrep_names(t.group, representatives, names, characters, nullptr, rep);
   for (const Json& irrep : data.at("irreps")) {
     std::string name = irrep.at("name").get<std::string>();
     std::vector<Matrix<Cyc8>> rho;

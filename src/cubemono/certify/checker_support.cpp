@@ -10,37 +10,6 @@ std::vector<std::string> split_words(const std::string& s) {
   return words;
 }
 
-long bounded_integer(const Json& j, const std::string& key, long lo, long hi, const std::string& where) {
-  const std::string at = where + "." + key;
-  if (!j.is_object() || !j.contains(key)) throw std::invalid_argument(at + ": missing");
-  const Json& v = j.at(key);
-  if (!v.is_number_integer()) throw std::invalid_argument(at + ": expected an integer, got " + v.dump());
-  // nlohmann keeps integers as int64 or uint64: a large unsigned is compared as unsigned, never
-  // converted to a (negative) long first.
-  bool in_range = false;
-  long long value = 0;
-  if (v.is_number_unsigned()) {
-    const unsigned long long u = v.get<unsigned long long>();
-    in_range = hi >= 0 && u <= static_cast<unsigned long long>(hi) && static_cast<long long>(u) >= lo;
-    value = in_range ? static_cast<long long>(u) : 0;
-  } else {
-    value = v.get<long long>();
-    in_range = value >= lo && value <= hi;
-  }
-  if (!in_range)
-    throw std::invalid_argument(at + ": expected an integer in " + std::to_string(lo) + ".." + std::to_string(hi) + ", got " + v.dump());
-  return static_cast<long>(value);
-}
-
-const Json& bounded_array(const Json& j, const std::string& key, std::size_t lo, std::size_t hi, const std::string& where) {
-  const std::string at = where + "." + key;
-  if (!j.is_object() || !j.contains(key)) throw std::invalid_argument(at + ": missing");
-  const Json& v = j.at(key);
-  if (!v.is_array() || v.size() < lo || v.size() > hi)
-    throw std::invalid_argument(at + ": expected an array of " + std::to_string(lo) + ".." + std::to_string(hi) + " entries");
-  return v;
-}
-
 Q parse_quaternion(const std::string& s) {
   std::vector<std::string> w = split_words(s);
   if (w.size() != 4) throw std::invalid_argument("not a quaternion: '" + s + "'");
@@ -69,29 +38,67 @@ Matrix<Rational> rotation_by_action(const Q& q) {
   return r;
 }
 
+namespace {
+
+// sqrt(r) in Q(sqrt2) for a rational r >= 0 that is a square there: r = (p/q)^2, or r = p^2/(2q^2)
+// with root (p/2q) sqrt2.
+QSqrt2 sqrt_in_qsqrt2(const Rational& r) {
+  auto square_root = [](const Rational& x, Rational& root) {
+    if (sgn(x) < 0 || !mpz_perfect_square_p(x.get_num_mpz_t()) || !mpz_perfect_square_p(x.get_den_mpz_t())) return false;
+    root = Rational(sqrt(mpz_class(x.get_num())), sqrt(mpz_class(x.get_den())));
+    root.canonicalize();
+    return true;
+  };
+  Rational root;
+  if (square_root(r, root)) return QSqrt2(root);
+  if (square_root(r * 2, root)) return QSqrt2(Rational(0), root / 2);
+  throw std::invalid_argument("not a rotation of the cube (an entry of its lift is not in Q(sqrt2))");
+}
+
+}  // namespace
+
+Q lift_rotation(const Matrix<Rational>& r) {
+  // R = (w^2 - |v|^2) I + 2 v v^T + 2 w [v]_x, so tr R = 4w^2 - 1, R_ii = 2w^2 - 1 + 2 v_i^2 and
+  // R_32 - R_23 = 4 w v_1 (cyclically); for w = 0, R_ij = 2 v_i v_j.
+  const Rational tr = r(0, 0) + r(1, 1) + r(2, 2);
+  Q q;
+  q.w = sqrt_in_qsqrt2((tr + 1) / 4);
+  if (!q.w.is_zero()) {
+    const QSqrt2 four_w = QSqrt2(4) * q.w;
+    q.x = QSqrt2(r(2, 1) - r(1, 2)) / four_w;
+    q.y = QSqrt2(r(0, 2) - r(2, 0)) / four_w;
+    q.z = QSqrt2(r(1, 0) - r(0, 1)) / four_w;
+  } else {
+    int lead = 0;
+    for (int i = 1; i < 3; ++i)
+      if (r(i, i) > r(lead, lead)) lead = i;
+    QSqrt2* v[3] = {&q.x, &q.y, &q.z};
+    *v[lead] = sqrt_in_qsqrt2((r(lead, lead) + 1) / 2);
+    if (v[lead]->is_zero()) throw std::invalid_argument("not a rotation (no axis)");
+    for (int j = 0; j < 3; ++j)
+      if (j != lead) *v[j] = QSqrt2(r(lead, j)) / (QSqrt2(2) * *v[lead]);
+  }
+  if (q.norm2() != QSqrt2(1) || rotation_by_action(q) != r) throw std::invalid_argument("not a rotation of the cube");
+  return q;
+}
+
 StoredTable parse_table(const Json& j) {
-  // The cube groups have order 24 and 48 and at most 8 classes: bounds that keep every later
-  // division and index in range (a class of size 0 would divide by zero in the column relations).
-  constexpr long kMaxOrder = 48;
-  constexpr std::size_t kMaxClasses = 8;
+  // The shape, the bounds (order 1..48, 1..8 classes, sizes 1..48, one character value per class)
+  // and the formats were validated before any check runs (validate_certificate).
   StoredTable t;
   t.group = j.at("group").get<std::string>();
-  const std::string where = "table " + t.group;
-  t.order = bounded_integer(j, "order", 1, kMaxOrder, where);
-  const Json& classes = bounded_array(j, "classes", 1, kMaxClasses, where);
-  for (std::size_t k = 0; k < classes.size(); ++k) {
-    const Json& c = classes[k];
+  t.order = j.at("order").get<long>();
+  for (const Json& c : j.at("classes")) {
     t.class_names.push_back(c.at("name").get<std::string>());
-    t.class_sizes.push_back(bounded_integer(c, "size", 1, t.order, where + ".classes[" + std::to_string(k) + "]"));
-    if (c.contains("w")) t.w.push_back(parse_qsqrt2(c.at("w").get<std::string>()));
-    if (c.contains("representative")) t.representatives.push_back(parse_quaternion(c.at("representative").get<std::string>()));
+    t.class_sizes.push_back(c.at("size").get<long>());
+    t.w.push_back(parse_qsqrt2(c.at("w").get<std::string>()));
+    t.representatives.push_back(parse_quaternion(c.at("representative").get<std::string>()));
   }
-  for (const Json& i : bounded_array(j, "irreps", 1, kMaxClasses, where)) {
+  for (const Json& i : j.at("irreps")) {
     t.irrep_names.push_back(i.at("name").get<std::string>());
-    t.spinorial.push_back(i.value("spinorial", false));
+    t.spinorial.push_back(i.at("spinorial").get<bool>());
     std::vector<QSqrt2> values;
     for (const Json& v : i.at("characters")) values.push_back(parse_qsqrt2(v.get<std::string>()));
-    if (values.size() != t.class_names.size()) throw std::invalid_argument("a character has the wrong length");
     t.irr.push_back(values);
   }
   return t;
@@ -119,13 +126,14 @@ void check_table(const StoredTable& t, Report& rep) {
   for (long s : t.class_sizes) total += s;
   rep.add(total == t.order, t.group + ": class sizes sum to |G| = " + std::to_string(t.order));
   rep.add(t.irr.size() == k, t.group + ": " + std::to_string(t.irr.size()) + " irreps for " + std::to_string(k) + " classes");
-  long d2 = 0;
+  // In GMP integers: a stored degree may be any value, and its square must not wrap.
+  QSqrt2 d2;
   bool integral = true;
   for (const auto& chi : t.irr) {
-    d2 += chi[0].rational_part().get_num().get_si() * chi[0].rational_part().get_num().get_si();
+    d2 += chi[0] * chi[0];
     for (const QSqrt2& v : chi) integral = integral && is_integer(v.rational_part()) && is_integer(v.sqrt2_part());
   }
-  rep.add(d2 == t.order, t.group + ": squared degrees sum to |G|");
+  rep.add(d2 == QSqrt2(t.order), t.group + ": squared degrees sum to |G|");
   rep.add(integral, t.group + ": every value lies in Z[sqrt2]");
   bool rows = true, cols = true;
   for (std::size_t i = 0; i < t.irr.size(); ++i)

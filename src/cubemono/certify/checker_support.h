@@ -25,11 +25,6 @@ using Json = CertificateJson;
 using Report = CheckList;
 
 std::vector<std::string> split_words(const std::string& s);
-/// j[key] as an integer in lo..hi, read without narrowing; std::invalid_argument naming `where`.key
-/// and what was found otherwise (a missing key, a non-integer, a value out of range).
-long bounded_integer(const Json& j, const std::string& key, long lo, long hi, const std::string& where);
-/// j[key] as an array of lo..hi entries; std::invalid_argument naming `where`.key otherwise.
-const Json& bounded_array(const Json& j, const std::string& key, std::size_t lo, std::size_t hi, const std::string& where);
 Q parse_quaternion(const std::string& s);
 Matrix<Rational> parse_rotation(const std::string& s);
 /// The rotation of a unit quaternion computed by its action v -> q v q^* on the basis vectors,
@@ -74,6 +69,15 @@ void check_table(const StoredTable& t, Report& rep);
 /// What binds the names: each class's name and size from its stored representative, each irrep's
 /// name from its defining characters recomputed on the representatives (check_names.cpp).
 void check_names(const StoredTable& t, Report& rep);
+/// What binds irrep names to characters: each named irrep's values on the class representatives
+/// equal its defining characters there, and the names are the group's, once each; with flags, the
+/// spinorial flags are those of G1, G2 and H.
+void check_irrep_names(const std::string& group, const std::vector<Q>& representatives, const std::vector<std::string>& names,
+                       const std::vector<std::vector<QSqrt2>>& irr, const std::vector<bool>* spinorial_flags, Report& rep);
+/// An SU(2) lift q of a rotation R of the cube group (v -> q v q^* is R), one of the two, exactly:
+/// the entries of q lie in Q(sqrt2)/2 for these rotations. Throws std::invalid_argument if R has no
+/// such lift (it is not a rotation of the cube).
+Q lift_rotation(const Matrix<Rational>& r);
 /// data["tables"][0] (O) and [1] (2O), parsed, each checked by check_table and check_names.
 std::array<StoredTable, 2> checked_tables(const Json& data, Report& rep);
 

@@ -50,13 +50,55 @@ void recheck(const CertificateJson& c, CheckList& rep) {
           "the full-matrix solver converges, its Sylvester count certified (" + s.solver.message + ")");
   if (s.solver.status != SolverStatus::Converged || s.manifolds.size() < stored.size() + 1) return;
 
-  bool degeneracies = true, energies = true, labels = true, bounds = true;
+  bool degeneracies = true, energies = true, labels = true, bounds = true, values_bound = true, traces_bound = true;
   std::vector<long> content(t.irrep_names.size(), 0);
   std::size_t states = 0;
+  // Floating-point slack of a comparison of two doubles that each carry a residual bound: the
+  // rounding of the stored 17 digits and of the sums of bounds, far below any residual reached.
+  auto slack = [](double x) { return 1e-12 * (1.0 + std::abs(x)); };
+  const double tolerance = data.at("residual_tolerance").get<double>();
+  // The stored tolerance is the method's parameter (the relative tolerance times the Gershgorin
+  // norm bound of the same matrix), so the full-matrix path must have used the same one.
+  const bool same_tolerance = std::abs(tolerance - s.solver.residual_tolerance) <= slack(s.solver.residual_tolerance) * 1e-3;
+  double stored_max_residual = 0;
   for (std::size_t k = 0; k < stored.size(); ++k) {
     const CertificateJson& m = stored[k];
     const Manifold& fresh = s.manifolds[k];
     degeneracies = degeneracies && m.at("degeneracy").get<std::size_t>() == fresh.degeneracy;
+    // Each stored eigenvalue within both residuals of the fresh one (Weyl: each is within its
+    // residual of an exact eigenvalue), and each stored residual a non-negative value below the
+    // method's tolerance.
+    const CertificateJson& stored_values = m.at("eigenvalues");
+    const CertificateJson& stored_residuals = m.at("residuals");
+    for (std::size_t i = 0; i < stored_values.size() && degeneracies; ++i) {
+      const auto row = static_cast<Eigen::Index>(states + i);
+      const double r = stored_residuals[i].get<double>();
+      stored_max_residual = std::max(stored_max_residual, r);
+      values_bound = values_bound && r >= 0 && r <= tolerance &&
+                     std::abs(stored_values[i].get<double>() - s.solver.values[row]) <= r + s.solver.residuals[row] + slack(s.solver.values[row]);
+    }
+    // The neighbours' distances, within the residuals of the four values they are made of.
+    auto same_gap = [&](const CertificateJson& stored_gap, double fresh_gap) {
+      if (!std::isfinite(fresh_gap)) return stored_gap.is_null();
+      return stored_gap.is_number() && std::abs(stored_gap.get<double>() - fresh_gap) <= 2 * (stored_max_residual + fresh.max_residual) +
+                                                                                         2 * s.solver.residuals.maxCoeff() + slack(fresh_gap);
+    };
+    values_bound = values_bound && same_gap(m.at("gap_below"), fresh.gap_below) && same_gap(m.at("gap_above"), fresh.gap_above);
+    // The stored traces are within the stored bound of the label's characters, the bound that
+    // makes the label; the high-precision energy within both residuals of the fresh one.
+    const double bound = m.at("bound").get<double>();
+    if (fresh.label && *fresh.label == m.at("label").get<std::string>()) {
+      for (std::size_t c = 0; c < t.class_names.size(); ++c) {
+        double chi = 0;
+        for (std::size_t i = 0; i < t.irrep_names.size(); ++i) chi += static_cast<double>(fresh.multiplicity[i]) * t.irr[i][c].to_double();
+        const CertificateJson& tr = m.at("traces").contains(t.class_names[c]) ? m.at("traces").at(t.class_names[c]) : CertificateJson();
+        traces_bound = traces_bound && tr.is_array() && std::abs(std::complex<double>(tr[0].get<double>(), tr[1].get<double>()) - chi) <= bound + slack(chi);
+      }
+      traces_bound = traces_bound && m.at("traces").size() == t.class_names.size();
+    }
+    const double hp_energy = std::stod(m.at("hp_energy").get<std::string>());
+    values_bound = values_bound && std::abs(hp_energy - fresh.energy) <= stored_max_residual + fresh.max_residual + fresh.spread + slack(hp_energy);
+    bounds = bounds && bound >= 0 && m.at("hp_bound").get<double>() >= 0;
     // Both are within their residuals of exact eigenvalues, and inside a manifold within its spread.
     double stored_residual = 0, stored_spread = 0;
     const CertificateJson& values = m.at("eigenvalues");
@@ -77,12 +119,20 @@ void recheck(const CertificateJson& c, CheckList& rep) {
   rep.add(energies, "every stored energy agrees with the full-matrix one within both residuals and spreads");
   rep.add(labels, "every stored label and its multiplicities are reproduced from the full-matrix basis");
   rep.add(bounds, "every label bound is below 1/2 (stored double and high precision, and recomputed)");
+  rep.add(values_bound && same_tolerance,
+          "every stored eigenvalue, neighbour gap and high-precision energy agrees with the full-matrix one within the "
+          "residuals, and every stored residual is below the method's tolerance (" + std::to_string(s.solver.residual_tolerance) + ")");
+  rep.add(traces_bound, "every stored trace lies within its stored bound of the label's character");
 
   // The level's separation, from the fresh values.
   const auto top = static_cast<Eigen::Index>(M);
   const double width = s.solver.values[top] - s.solver.values[0];
   const double gap = s.solver.values[top + 1] - s.solver.values[top] - s.solver.residuals[top] - s.solver.residuals[top + 1];
   rep.add(gap > width, "the certified gap above the level exceeds its width (recomputed)");
+  const double value_error = 2 * (stored_max_residual + s.solver.residuals.head(top + 2).maxCoeff());
+  rep.add(std::abs(data.at("width").get<double>() - width) <= value_error + slack(width) &&
+              std::abs(data.at("certified_gap").get<double>() - gap) <= 2 * value_error + slack(gap),
+          "the stored width and certified gap agree with the recomputed ones within the residuals");
 
   // The cross-check at another precision, on the full-matrix basis.
   SpectrumResult level = s;
@@ -106,9 +156,15 @@ void recheck(const CertificateJson& c, CheckList& rep) {
 CheckList recheck_lll_certificate(const CertificateJson& c) {
   CheckList rep;
   try {
+    validate_certificate(c);
+  } catch (const MalformedCertificate& e) {
+    rep.add(false, "the certificate is well-formed", e.what());
+    return rep;
+  }
+  try {
     recheck(c, rep);
   } catch (const std::exception& e) {
-    rep.add(false, std::string("malformed certificate: ") + e.what());
+    rep.add(false, "the re-derivation runs to the end", e.what());
   }
   return rep;
 }

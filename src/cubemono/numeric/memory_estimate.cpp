@@ -3,7 +3,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
+#include <stdexcept>
 #include <fstream>
 #include <string>
 
@@ -58,6 +60,19 @@ double available_memory_bytes() {
     if (end && *end == '\0') at_most(std::max(0.0, limit - current));
   }
   return have;
+}
+
+void require_memory(double need, const std::string& what) {
+  const double have = available_memory_bytes();
+  if (have <= 0 || need <= 0.8 * have) return;
+  char text[160];
+  std::snprintf(text, sizeof text, " needs about %.2g GB, more than 80%% of the %.2g GB available", need / 1e9, have / 1e9);
+  throw std::invalid_argument(what + text + " (memory, ulimit -v and cgroup limit); refused before allocating");
+}
+
+double estimated_dense_bytes(std::size_t n, std::size_t concurrent, std::size_t kept) {
+  const double nn = static_cast<double>(n) * static_cast<double>(n);
+  return static_cast<double>(concurrent) * 2.0 * nn * 16.0 + static_cast<double>(kept) * (8.0 + 24.0);
 }
 
 }  // namespace cubemono

@@ -26,13 +26,7 @@ std::size_t checked_problems_that_fit(int nd, std::size_t count, const SpectrumO
   double need = estimated_solver_bytes(n, 4 * count, options.eigen);
   double have = available_memory_bytes();
   if (have <= 0 || need <= 0) return std::numeric_limits<std::size_t>::max();
-  if (need > 0.8 * have)
-  {
-    char text[160];
-    std::snprintf(text, sizeof text, "needs about %.2g GB, more than 80%% of the %.2g GB available", need / 1e9, have / 1e9);
-    throw std::invalid_argument("lowest_manifolds: N_d = " + std::to_string(nd) + " " + text +
-                                " (memory, ulimit -v and cgroup limit); refused before allocating");
-  }
+  require_memory(need, "lowest_manifolds: N_d = " + std::to_string(nd));
   return static_cast<std::size_t>(std::floor(0.8 * have / need));
 }
 

@@ -1,0 +1,386 @@
+// The schema of every certificate kind, and the structural rules a schema cannot state (lengths
+// that must agree, indices below a count read from the same file). Both run before any arithmetic.
+#include <map>
+
+#include "cubemono/certify/checker_support.h"
+#include "cubemono/certify/json_schema.h"
+
+namespace cubemono {
+
+namespace certificate_format {
+const char* const quaternion = "w x y z for q = w + x i + y j + z k, components in Q(sqrt2)";
+const char* const element_2O = "quaternion w x y z";
+const char* const element_O = "rotation matrix, 9 rationals row by row";
+const char* const entry = "re|im with re, im in Q(sqrt2); a lone value is real";
+const char* const phase = "integers k for the exact phase k pi / D; theta per link i -> j as listed";
+const char* const lattice_operator = "(U psi)(r) = exp(i pi phase[r] / D) psi(R^-1 r); image[i] = index of R(site i)";
+}  // namespace certificate_format
+
+namespace {
+
+using Json = CertificateJson;
+
+// --- schema builders: every listed field required, no others allowed --------------------------
+
+Json integer(long long lo, long long hi) { return {{"type", "integer"}, {"minimum", lo}, {"maximum", hi}}; }
+Json number() { return {{"type", "number"}}; }
+Json boolean() { return {{"type", "boolean"}}; }
+Json prose() { return {{"type", "string"}, {"maxLength", 10000}, {"description", "prose for the reader; not read by the checker"}}; }
+// A number the generating solver reports about its own run; the re-derivation makes its own run
+// and does not compare this one.
+Json reported(Json type) {
+  type["description"] = "reported by the generating solver; not compared by the recheck, which makes its own run";
+  return type;
+}
+Json constant(const std::string& s) { return {{"const", s}}; }
+Json one_of(const std::vector<std::string>& values) { return {{"enum", values}}; }
+Json ref(const std::string& name) { return {{"$ref", "#/$defs/" + name}}; }
+// An exact value as text; the length bound keeps GMP's work per value small.
+Json exact(const std::string& format, std::size_t max_length = 400) {
+  return {{"type", "string"}, {"minLength", 1}, {"maxLength", max_length}, {"format", format}};
+}
+Json array(Json items, std::size_t lo, std::size_t hi) {
+  return {{"type", "array"}, {"minItems", lo}, {"maxItems", hi}, {"items", std::move(items)}};
+}
+Json object(std::initializer_list<std::pair<const char*, Json>> fields) {
+  Json properties = Json::object(), required = Json::array();
+  for (const auto& [name, schema] : fields) {
+    properties[name] = schema;
+    required.push_back(name);
+  }
+  return {{"type", "object"}, {"required", required}, {"properties", properties}, {"additionalProperties", false}};
+}
+// An object whose keys are free (irrep names) and whose values all follow `values`.
+Json map_of(Json values) { return {{"type", "object"}, {"additionalProperties", std::move(values)}}; }
+Json name() { return {{"type", "string"}, {"minLength", 1}, {"maxLength", 16}}; }
+
+// The work budget of one certificate: what the kinds need today with room to grow, and small
+// enough that checking stays within seconds.
+constexpr long long kMaxBranchingM = 100000;  // rows cost O(1) each (check_branching.cpp)
+constexpr long long kMaxLatticeNd = 16, kMaxLattices = 16, kMaxFields = 16, kMaxLatticeM = 1000, kMaxPhaseD = 1000000000;
+constexpr long long kMaxLllM = 200, kMaxLllNd = 40;
+
+Json kind_schema(const std::string& kind, Json data, Json defs) {
+  Json s = object({{"kind", constant(kind)}, {"claim", prose()}, {"recheck", prose()}, {"generated_by", prose()}, {"data", std::move(data)}});
+  s["$schema"] = "https://json-schema.org/draft/2020-12/schema";
+  s["title"] = "cubemono certificate: " + kind;
+  s["$defs"] = std::move(defs);
+  s["properties"]["claim"]["minLength"] = 1;
+  return s;
+}
+
+Json table_defs() {
+  return {{"table", object({{"group", one_of({"O", "2O"})},
+                            {"order", integer(1, 48)},
+                            {"classes", array(object({{"name", name()},
+                                                      {"size", integer(1, 48)},
+                                                      {"w", exact("qsqrt2")},
+                                                      {"representative", exact("quaternion")}}),
+                                              1, 8)},
+                            {"irreps", array(object({{"name", name()}, {"spinorial", boolean()},
+                                                     {"characters", array(exact("qsqrt2"), 1, 8)}}),
+                                             1, 8)}})}};
+}
+
+std::map<std::string, Json> make_schemas() {
+  std::map<std::string, Json> s;
+  s["cube_groups"] = kind_schema(
+      "cube_groups",
+      object({{"quaternion_format", constant(certificate_format::quaternion)},
+              {"generators", array(exact("quaternion"), 2, 2)},
+              {"elements_2O", array(exact("quaternion"), 1, 48)},
+              {"element_orders_2O", array(integer(1, 48), 1, 48)},
+              {"classes_2O", array(object({{"name", name()}, {"elements", array(integer(0, 47), 1, 48)}}), 1, 48)},
+              {"class_sizes_O", array(object({{"name", name()}, {"size", integer(1, 24)}}), 1, 24)}}),
+      Json::object());
+  s["character_table"] = kind_schema("character_table", ref("table"), table_defs());
+  s["representations"] = kind_schema(
+      "representations",
+      object({{"group", one_of({"O", "2O"})},
+              {"element_format", one_of({certificate_format::element_2O, certificate_format::element_O})},
+              {"entry_format", constant(certificate_format::entry)},
+              {"elements", array(exact("element"), 1, 48)},
+              {"element_class", array(integer(0, 7), 1, 48)},
+              {"irreps", array(object({{"name", name()},
+                                       {"characters", array(exact("qsqrt2"), 1, 8)},
+                                       {"matrices", array(array(array(exact("cyc8"), 1, 4), 1, 4), 1, 48)}}),
+                               1, 8)}}),
+      Json::object());
+  s["branching"] = kind_schema(
+      "branching",
+      object({{"Mmax", integer(0, kMaxBranchingM)},
+              {"character_formula", prose()},
+              {"tables", array(ref("table"), 2, 2)},
+              {"rows", array(object({{"M", integer(0, kMaxBranchingM)},
+                                     {"group", one_of({"O", "2O"})},
+                                     {"decomposition", map_of(integer(0, kMaxBranchingM + 1))}}),
+                             1, kMaxBranchingM + 1)}}),
+      table_defs());
+  s["periodicity"] = kind_schema("periodicity",
+                                 object({{"lemma", prose()},
+                                         {"tables", array(ref("table"), 2, 2)},
+                                         {"direct_check_Mmax", integer(0, kMaxBranchingM)},
+                                         {"direct_check_holds", boolean()}}),
+                                 table_defs());
+  const long long max_sites = 6 * kMaxLatticeNd * kMaxLatticeNd, max_index = max_sites - 1;
+  const Json op = object({{"image", array(integer(0, max_index), 1, max_sites)},
+                          {"phase", array(integer(0, 2 * kMaxPhaseD - 1), 1, max_sites)}});
+  s["lattice"] = kind_schema(
+      "lattice",
+      object({{"phase_format", constant(certificate_format::phase)},
+              {"operator_format", constant(certificate_format::lattice_operator)},
+              {"hamiltonian", prose()},
+              {"lattices", array(object({{"N_d", integer(2, kMaxLatticeNd)},
+                                         {"sites", array(array(integer(0, kMaxLatticeNd - 1), 3, 3), 1, max_sites)},
+                                         {"links", array(array(integer(0, max_index), 2, 2), 1, 2 * max_sites)},
+                                         {"plaquettes", array(array(integer(0, max_index), 4, 4), 1, max_sites)},
+                                         {"fields", array(object({{"M", integer(0, kMaxLatticeM)},
+                                                                  {"D", integer(1, kMaxPhaseD)},
+                                                                  {"theta", array(integer(0, 2 * kMaxPhaseD - 1), 1, 2 * max_sites)},
+                                                                  {"C4", op},
+                                                                  {"C3", op}}),
+                                                          1, kMaxFields)}}),
+                                 1, kMaxLattices)}}),
+      Json::object());
+  const Json counts = map_of(integer(1, kMaxLllM + 1));
+  const Json values = array(number(), 1, kMaxLllM + 1);
+  const Json nullable = {{"type", {"number", "null"}}};
+  s["lowest_landau_level"] = kind_schema(
+      "lowest_landau_level",
+      object({{"M", integer(0, kMaxLllM)},
+              {"Nd", integer(2, kMaxLllNd)},
+              {"hamiltonian", constant("continuum")},
+              {"group", one_of({"O", "2O"})},
+              {"rule", prose()},
+              {"width", number()},
+              {"certified_gap", number()},
+              {"residual_tolerance", number()},
+              {"sylvester", object({{"shift", reported(nullable)},
+                                    {"count", reported(integer(0, 1000000000))},
+                                    {"backward_error", reported(number())},
+                                    {"clearance", reported(nullable)}})},
+              {"manifolds", array(object({{"energy", number()},
+                                          {"degeneracy", integer(1, kMaxLllM + 1)},
+                                          {"label", name()},
+                                          {"multiplicities", counts},
+                                          {"eigenvalues", values},
+                                          {"residuals", values},
+                                          {"gap_below", nullable},
+                                          {"gap_above", nullable},
+                                          {"traces", map_of(array(number(), 2, 2))},
+                                          {"bound", number()},
+                                          {"hp_label", name()},
+                                          {"hp_bound", number()},
+                                          {"hp_energy", exact("decimal", 200)}}),
+                                  1, kMaxLllM + 1)},
+              {"content", counts},
+              {"expected", counts}}),
+      Json::object());
+  return s;
+}
+
+const std::map<std::string, Json>& schemas() {
+  static const std::map<std::string, Json> s = make_schemas();
+  return s;
+}
+
+// The exact formats, read by the parsers the checker itself uses.
+std::string format_problem(const std::string& format, const std::string& value) {
+  static const std::map<std::string, std::string> expected = {
+      {"qsqrt2", "a value of Q(sqrt2) such as -3/4+1/2*sqrt2"},
+      {"cyc8", "a value of Q(zeta8) as re|im"},
+      {"quaternion", "a quaternion 'w x y z' over Q(sqrt2)"},
+      {"rotation", "a 3x3 rational matrix, 9 rationals"},
+      {"element", "a quaternion (4 values) or a rotation (9 rationals)"},
+      {"decimal", "a decimal number"}};
+  auto it = expected.find(format);
+  if (it == expected.end()) throw std::logic_error("unknown format '" + format + "' in a schema");
+  try {
+    if (format == "qsqrt2") parse_qsqrt2(value);
+    else if (format == "cyc8") parse_cyc8(value);
+    else if (format == "quaternion") checker::parse_quaternion(value);
+    else if (format == "rotation") checker::parse_rotation(value);
+    else if (format == "element") {
+      if (checker::split_words(value).size() == 4) checker::parse_quaternion(value);
+      else checker::parse_rotation(value);
+    } else {
+      std::size_t used = 0;
+      (void)std::stod(value, &used);
+      if (used != value.size()) return it->second;
+    }
+  } catch (const std::exception&) {
+    // The parsers' refusals (std::invalid_argument, std::out_of_range from stod) are all "not in
+    // this format".
+    return it->second;
+  }
+  return "";
+}
+
+// --- the rules beyond the schema --------------------------------------------------------------
+
+[[noreturn]] void malformed(const std::string& at, const std::string& expected) { throw MalformedCertificate(at, expected); }
+
+void table_rules(const Json& t, const std::string& at) {
+  const std::size_t classes = t.at("classes").size();
+  for (std::size_t i = 0; i < t.at("irreps").size(); ++i)
+    if (t.at("irreps")[i].at("characters").size() != classes)
+      malformed(pointer_child(pointer_child(pointer_child(at, "irreps"), i), "characters"),
+                "one value per class (" + std::to_string(classes) + ")");
+}
+
+void two_table_rules(const Json& data, const std::string& at) {
+  const Json& tables = data.at("tables");
+  for (std::size_t p = 0; p < 2; ++p) {
+    const std::string here = pointer_child(pointer_child(at, "tables"), p);
+    if (tables[p].at("group") != (p == 0 ? "O" : "2O")) malformed(pointer_child(here, "group"), p == 0 ? "\"O\"" : "\"2O\"");
+    table_rules(tables[p], here);
+  }
+}
+
+void branching_rules(const Json& data) {
+  two_table_rules(data, "/data");
+  const long long mmax = data.at("Mmax").get<long long>();
+  const Json& rows = data.at("rows");
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    const std::string at = pointer_child("/data/rows", r);
+    const long long M = rows[r].at("M").get<long long>();
+    if (M > mmax) malformed(pointer_child(at, "M"), "M in 0..Mmax = " + std::to_string(mmax));
+    const Json& irreps = data.at("tables")[static_cast<std::size_t>(M % 2)].at("irreps");
+    for (const auto& kv : rows[r].at("decomposition").items()) {
+      bool known = false;
+      for (const Json& i : irreps) known = known || i.at("name") == kv.key();
+      if (!known) malformed(pointer_child(pointer_child(at, "decomposition"), kv.key()), "an irrep of the table for M's parity");
+    }
+  }
+}
+
+void representation_rules(const Json& data) {
+  const std::string group = data.at("group").get<std::string>();
+  if (data.at("element_format") != (group == "2O" ? certificate_format::element_2O : certificate_format::element_O))
+    malformed("/data/element_format", "the element format of " + group);
+  const std::size_t n = data.at("elements").size(), words = group == "2O" ? 4 : 9;
+  for (std::size_t e = 0; e < n; ++e)
+    if (checker::split_words(data.at("elements")[e].get<std::string>()).size() != words)
+      malformed(pointer_child("/data/elements", e), group == "2O" ? "a quaternion" : "a rotation matrix");
+  if (data.at("element_class").size() != n) malformed("/data/element_class", "one class index per element (" + std::to_string(n) + ")");
+  const Json& irreps = data.at("irreps");
+  const std::size_t classes = irreps[0].at("characters").size();
+  for (std::size_t e = 0; e < n; ++e)
+    if (data.at("element_class")[e].get<std::size_t>() >= classes)
+      malformed(pointer_child("/data/element_class", e), "a class index below " + std::to_string(classes));
+  for (std::size_t i = 0; i < irreps.size(); ++i) {
+    const std::string at = pointer_child("/data/irreps", i);
+    if (irreps[i].at("characters").size() != classes)
+      malformed(pointer_child(at, "characters"), "one value per class (" + std::to_string(classes) + ")");
+    const Json& matrices = irreps[i].at("matrices");
+    if (matrices.size() != n) malformed(pointer_child(at, "matrices"), "one matrix per element (" + std::to_string(n) + ")");
+    const std::size_t d = matrices[0].size();
+    for (std::size_t e = 0; e < n; ++e) {
+      if (matrices[e].size() != d) malformed(pointer_child(pointer_child(at, "matrices"), e), "a " + std::to_string(d) + "x" + std::to_string(d) + " matrix");
+      for (std::size_t r = 0; r < d; ++r)
+        if (matrices[e][r].size() != d)
+          malformed(pointer_child(pointer_child(pointer_child(at, "matrices"), e), r), "a row of " + std::to_string(d) + " entries");
+    }
+  }
+}
+
+void cube_group_rules(const Json& data) {
+  const std::size_t n = data.at("elements_2O").size();
+  if (data.at("element_orders_2O").size() != n)
+    malformed("/data/element_orders_2O", "one order per element (" + std::to_string(n) + ")");
+  const Json& classes = data.at("classes_2O");
+  for (std::size_t c = 0; c < classes.size(); ++c)
+    for (std::size_t k = 0; k < classes[c].at("elements").size(); ++k)
+      if (classes[c].at("elements")[k].get<std::size_t>() >= n)
+        malformed(pointer_child(pointer_child(pointer_child("/data/classes_2O", c), "elements"), k),
+                  "an element index below " + std::to_string(n));
+}
+
+void lattice_rules(const Json& data) {
+  const Json& lattices = data.at("lattices");
+  for (std::size_t l = 0; l < lattices.size(); ++l) {
+    const Json& lat = lattices[l];
+    const std::string at = pointer_child("/data/lattices", l);
+    const long long nd = lat.at("N_d").get<long long>();
+    const std::size_t sites = lat.at("sites").size(), links = lat.at("links").size();
+    auto indices_below = [&](const std::string& key, long long bound, const std::string& what) {
+      const Json& rows = lat.at(key);
+      for (std::size_t r = 0; r < rows.size(); ++r)
+        for (std::size_t k = 0; k < rows[r].size(); ++k)
+          if (rows[r][k].get<long long>() >= bound)
+            malformed(pointer_child(pointer_child(pointer_child(at, key), r), k), what);
+    };
+    indices_below("sites", nd, "a coordinate in 0..N_d-1 = " + std::to_string(nd - 1));
+    indices_below("links", static_cast<long long>(sites), "a site index below " + std::to_string(sites));
+    indices_below("plaquettes", static_cast<long long>(sites), "a site index below " + std::to_string(sites));
+    const Json& fields = lat.at("fields");
+    for (std::size_t f = 0; f < fields.size(); ++f) {
+      const std::string fat = pointer_child(pointer_child(at, "fields"), f);
+      const long long D = fields[f].at("D").get<long long>();
+      auto values_below = [&](const Json& v, long long bound, const std::string& where, const std::string& what) {
+        for (std::size_t k = 0; k < v.size(); ++k)
+          if (v[k].get<long long>() >= bound) malformed(pointer_child(where, k), what);
+      };
+      const Json& theta = fields[f].at("theta");
+      if (theta.size() != links) malformed(pointer_child(fat, "theta"), "one phase per link (" + std::to_string(links) + ")");
+      values_below(theta, 2 * D, pointer_child(fat, "theta"), "a phase in 0..2D-1");
+      for (const char* g : {"C4", "C3"}) {
+        const std::string gat = pointer_child(fat, g);
+        const Json& op = fields[f].at(g);
+        for (const char* part : {"image", "phase"})
+          if (op.at(part).size() != sites)
+            malformed(pointer_child(gat, part), "one entry per site (" + std::to_string(sites) + ")");
+        values_below(op.at("image"), static_cast<long long>(sites), pointer_child(gat, "image"), "a site index below " + std::to_string(sites));
+        values_below(op.at("phase"), 2 * D, pointer_child(gat, "phase"), "a phase in 0..2D-1");
+      }
+    }
+  }
+}
+
+void lll_rules(const Json& data) {
+  const std::string group = data.at("M").get<long long>() % 2 == 0 ? "O" : "2O";
+  if (data.at("group") != group) malformed("/data/group", "\"" + group + "\" (the group of M's parity)");
+  const Json& manifolds = data.at("manifolds");
+  for (std::size_t k = 0; k < manifolds.size(); ++k) {
+    const std::string at = pointer_child("/data/manifolds", k);
+    const std::size_t d = manifolds[k].at("degeneracy").get<std::size_t>();
+    for (const char* part : {"eigenvalues", "residuals"})
+      if (manifolds[k].at(part).size() != d) malformed(pointer_child(at, part), "one value per state (" + std::to_string(d) + ")");
+  }
+}
+
+}  // namespace
+
+std::vector<std::string> certificate_kinds() {
+  std::vector<std::string> kinds;
+  for (const auto& kv : schemas()) kinds.push_back(kv.first);
+  return kinds;
+}
+
+const CertificateJson& certificate_schema(const std::string& kind) {
+  auto it = schemas().find(kind);
+  if (it == schemas().end()) throw std::invalid_argument("unknown certificate kind '" + kind + "'");
+  return it->second;
+}
+
+void validate_certificate(const CertificateJson& c) {
+  if (!c.is_object()) throw MalformedCertificate("", "expected an object");
+  if (!c.contains("kind") || !c.at("kind").is_string()) throw MalformedCertificate("/kind", "expected the certificate's kind as a string");
+  const std::string kind = c.at("kind").get<std::string>();
+  if (!schemas().count(kind)) {
+    std::string known;
+    for (const std::string& k : certificate_kinds()) known += (known.empty() ? "" : ", ") + k;
+    throw MalformedCertificate("/kind", "one of " + known + ", found \"" + kind + "\"");
+  }
+  validate_json(c, certificate_schema(kind), format_problem);
+  const Json& data = c.at("data");
+  if (kind == "character_table") table_rules(data, "/data");
+  else if (kind == "branching") branching_rules(data);
+  else if (kind == "periodicity") two_table_rules(data, "/data");
+  else if (kind == "representations") representation_rules(data);
+  else if (kind == "cube_groups") cube_group_rules(data);
+  else if (kind == "lattice") lattice_rules(data);
+  else if (kind == "lowest_landau_level") lll_rules(data);
+}
+
+}  // namespace cubemono
