@@ -24,7 +24,7 @@ cubemono_test(representation SOURCES group/test_representation.cpp DEPS cubemono
 cubemono_test(branching SOURCES group/test_branching.cpp DEPS cubemono::branching)
 cubemono_test(latex SOURCES output/test_latex.cpp DEPS cubemono::output)
 cubemono_test(vectors_export SOURCES output/test_vectors_export.cpp DEPS cubemono::output)
-cubemono_test(certificate SOURCES certify/test_certificates.cpp DEPS cubemono::certificates)
+cubemono_test(certificate SOURCES certify/test_certificates.cpp certify/test_json_schema.cpp DEPS cubemono::certificates)
 cubemono_test(lll_certificates SOURCES certify/test_lll_certificates.cpp DEPS cubemono::lll_certificates cubemono::lll_recheck)
 cubemono_test(tools SOURCES tools/test_cli.cpp tools/test_readme.cpp DEPS cubemono::exact nlohmann_json::nlohmann_json)
 add_dependencies(test_tools cubemono verify-branching)
@@ -66,3 +66,17 @@ endif()
 # The installed CMake package, used by examples/oracle_consumer through find_package(cubemono).
 add_test(NAME package:oracle_consumer COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/consumer.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(package:oracle_consumer PROPERTIES LABELS package)
+
+# Every committed exact certificate, edited one value or structure at a time (all edits of the small
+# ones, a seeded sample of the large ones), and five of the numerical ones (both groups, a null
+# Sylvester shift, the largest M): each edit answered by exit 1 or 2, never a PASS, a crash or a
+# hang (tests/certify/mutate_certificates.py --all makes every edit).
+add_test(NAME certificates:mutation
+         COMMAND ${CUBEMONO_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/certify/mutate_certificates.py
+                 ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/cubemono ${PROJECT_SOURCE_DIR}/proofs --jobs 2)
+set(levels ${PROJECT_SOURCE_DIR}/proofs/lowest_landau_level)
+add_test(NAME certificates:mutation:lowest_landau_level
+         COMMAND ${CUBEMONO_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/certify/mutate_certificates.py
+                 ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/cubemono ${levels}/M_00.json ${levels}/M_01.json ${levels}/M_05.json
+                 ${levels}/M_24.json ${levels}/M_30.json --sample 120 --jobs 2)
+set_tests_properties(certificates:mutation certificates:mutation:lowest_landau_level PROPERTIES TIMEOUT 1200)
