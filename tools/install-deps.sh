@@ -9,6 +9,7 @@ packages=(
   texlive-latex-base texlive-latex-recommended
   pybind11-dev python3-pybind11 python3-dev python3-numpy python3-scipy python3-pytest
   python3-matplotlib
+  clang libclang-rt-14-dev
 )
 
 # --bench adds the peers' BLAS: SciPy on OpenBLAS (not needed by the tests).

@@ -166,6 +166,8 @@ TEST_CASE("claims files: read back with their vectors, and every malformed case 
       {R"({"M": 3, "Nd": 6, "hamiltonian": "continuum", "manifolds": [{"energy": 1.0, "degeneracy": 2, "label": "G1", "vectors": "v0.npy"}]})", "the degeneracy is 2"},
       {R"({"M": 3, "Nd": 6, "hamiltonian": "continuum", "manifolds": [{"energy": 1.0, "degeneracy": 4, "label": "H", "vectors": "none.npy"}]})", "manifolds[0].vectors"},
       {R"({"M": 3, "Nd": 4294967302, "hamiltonian": "continuum", "manifolds": []})", "Nd"},
+      // a number beyond a double once escaped as nlohmann's out_of_range (found by fuzz_readers)
+      {R"({"M": 3, "Nd": 6, "hamiltonian": "continuum", "manifolds": [{"energy": 4E1111111111, "degeneracy": 4, "label": "H"}]})", "not valid JSON"},
   };
   for (const auto& [text, named] : bad) {
     write(dir + "/bad.json", text);

@@ -46,7 +46,8 @@ ClaimSet read_claims(const std::string& path) {
   Json j;
   try {
     j = Json::parse(in);
-  } catch (const Json::parse_error& e) {
+  } catch (const Json::exception& e) {
+    // parse_error, and out_of_range for a number beyond a double (found by tests/fuzz/fuzz_readers).
     bad(path, std::string("not valid JSON: ") + e.what());
   }
   if (!j.is_object()) bad(path, "expected a JSON object");

@@ -1,0 +1,22 @@
+# libFuzzer harnesses (clang only; tools/test-builds.sh fuzz builds and runs them under
+# AddressSanitizer and UndefinedBehaviorSanitizer, with the corpus in tests/fuzz/corpus/).
+# The libraries are compiled with -fsanitize=fuzzer-no-link by that build's flags; the harnesses
+# link libFuzzer's main.
+function(cubemono_fuzzer name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS})
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tools)
+endfunction()
+
+cubemono_fuzzer(fuzz_certificate SOURCES fuzz_certificate.cpp DEPS cubemono::checker)
+cubemono_fuzzer(fuzz_readers SOURCES fuzz_readers.cpp DEPS cubemono::output CLI11::CLI11)
+cubemono_fuzzer(fuzz_options SOURCES fuzz_options.cpp ${PROJECT_SOURCE_DIR}/tools/cubemono.cpp
+                DEPS CLI11::CLI11 cubemono::certificates cubemono::lattice_checks cubemono::output cubemono::spectrum
+                     cubemono::cross_check cubemono::oracle cubemono::corner_states cubemono::butterfly
+                     cubemono::lowest_landau_level cubemono::lll_certificates cubemono::lll_recheck)
+target_compile_definitions(fuzz_options PRIVATE CUBEMONO_NO_MAIN
+  CUBEMONO_PLOT_PYTHON="/usr/bin/python3"
+  CUBEMONO_PLOT_SCRIPT_SOURCE="${PROJECT_SOURCE_DIR}/tools/plot_figures.py"
+  CUBEMONO_PLOT_SCRIPT_INSTALLED="${PROJECT_SOURCE_DIR}/tools/plot_figures.py")
