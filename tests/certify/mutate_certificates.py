@@ -7,8 +7,8 @@ Edits of a leaf value: integers +1, -1, 0, -1, 2^31, 2^32 + v, 2^63, 2^64 + 1, -
 digit changed, a character appended, emptied; booleans flipped; numbers scaled. Structural edits:
 each object field deleted, each array shortened by its last entry or emptied, a value replaced by
 each wrong type. Edits that leave the value equal (0 -> 0) are not made; fields whose schema marks
-them as prose for the reader (read by no check), and the few edits that make a weaker claim that
-still holds (WEAKER), and floating values moved by less than 1e-12 relative (below any tolerance a
+them as prose for the reader (read by no check), the few edits that make another claim that holds
+and that the checker verifies (OTHER_TRUE), and floating values moved by less than 1e-12 relative (below any tolerance a
 numerical check states) are reported apart and not required to fail.
 
 The edits of small certificates are all made; of a large one, a seeded sample of --sample leaf edits
@@ -34,9 +34,10 @@ import tempfile
 ASIDE = ("prose for the reader; not read by the checker",
          "reported by the generating solver; not compared by the recheck, which makes its own run")
 
-# Edits that change a value into a weaker claim that still holds, so PASS is the right answer:
-# the periodicity certificate's supplementary direct check, run over a shorter range, still holds.
-WEAKER = {("periodicity", "/data/direct_check_Mmax")}
+# Edits that change a value into another claim that holds, so PASS is the right answer: the range
+# of the periodicity certificate's direct check, which the checker re-runs over the range stated
+# (the law holds for every M, so any range within the schema's bound is a true claim).
+OTHER_TRUE = {("periodicity", "/data/direct_check_Mmax")}
 
 
 def leaves(x, path=()):
@@ -207,9 +208,9 @@ def main():
                 s = schema_at(schemas[kind], schemas[kind], path) if op == "set" else None
                 described = s.get("description") if s is not None else None
                 prose = {ASIDE[0]: "prose ", ASIDE[1]: "reported "}.get(described, "")
-                weaker = (kind, where) in WEAKER and op == "set" and isinstance(value, int) and 0 <= value < get_at(doc, path)
+                weaker = (kind, where) in OTHER_TRUE and op == "set" and isinstance(value, int) and 0 <= value <= 100000
                 close = op == "set" and path and within_tolerance(get_at(doc, path), value)
-                aside = "weaker " if weaker else prose if prose else "within tolerance " if close else ""
+                aside = "other true claim " if weaker else prose if prose else "within tolerance " if close else ""
                 jobs.append((where, op, value, aside, pool.submit(run_one, args.binary, json.dumps(d), args.timeout)))
             counts = collections.Counter()
             for where, op, value, aside, fut in jobs:
