@@ -314,6 +314,29 @@ TEST_CASE("check-certificate: the edits that once crashed, hung or passed are re
   fs::remove_all(dir);
 }
 
+TEST_CASE("strict command lines: the cases of issue 13 are refused with exit 2", "[tools]") {
+  // A side beyond int once wrapped to 3 and ran a 3 x 5 torus.
+  expect_usage_error("cubemono butterfly --torus 4294967299x5 --Mmax 1", "'4294967299x5'");
+  // Integers with a leading newline, vertical tab or a trailing carriage return once ran as 5.
+  expect_usage_error("cubemono branching --M \"$(printf '\\n5')\"", "must be an integer");
+  expect_usage_error("cubemono branching --M \"$(printf '\\v5')\"", "must be an integer");
+  expect_usage_error("cubemono branching --M \"$(printf '5\\r')\"", "must be an integer");
+  expect_usage_error("cubemono branching --M ' 5'", "must be an integer");
+  // Stray positional arguments, and options that do not apply to the chosen mode.
+  expect_usage_error("cubemono branching --M 5 extra", "extra");
+  expect_usage_error("cubemono lattice --sites csv --M abc", "'abc'");
+  expect_usage_error("cubemono lattice --sites csv --Nd 3 --export /tmp/cubemono_never", "--export");
+  // A branching certificate's Mmax far beyond the budget is malformed before anything is allocated.
+  namespace fs = std::filesystem;
+  fs::path dir = fresh_dir("strict");
+  fs::create_directories(dir);
+  auto c = nlohmann::ordered_json::parse(cubemono::test::read_file(std::string(CUBEMONO_SOURCE_DIR) + "/proofs/branching.json"));
+  c["data"]["Mmax"] = 1000000000;
+  std::ofstream(dir / "huge.json") << c.dump();
+  expect_usage_error("cubemono check-certificate " + (dir / "huge.json").string(), "/data/Mmax: expected an integer in 0..100000");
+  fs::remove_all(dir);
+}
+
 TEST_CASE("lattice-check passes for integer M and fails for M = 1/2 naming the plaquette", "[tools]") {
   Result ok = run("cubemono lattice-check --Nd 7 --M 5");
   CHECK(ok.status == 0);
