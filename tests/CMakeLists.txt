@@ -68,15 +68,16 @@ add_test(NAME package:oracle_consumer COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/p
 set_tests_properties(package:oracle_consumer PROPERTIES LABELS package)
 
 # Every committed exact certificate, edited one value or structure at a time (all edits of the small
-# ones, a seeded sample of the large ones), and five of the numerical ones (both groups, a null
-# Sylvester shift, the largest M): each edit answered by exit 1 or 2, never a PASS, a crash or a
-# hang (tests/certify/mutate_certificates.py --all makes every edit).
+# ones, a seeded sample of the large ones), and six of the numerical ones (both groups, a null
+# Sylvester shift, the largest M, and M = 7, whose N_d once could be edited into a pass): each edit
+# answered by exit 1 or 2, never a PASS, a crash or a hang (mutate_certificates.py --all makes every
+# edit).
 add_test(NAME certificates:mutation
          COMMAND ${CUBEMONO_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/certify/mutate_certificates.py
                  ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/cubemono ${PROJECT_SOURCE_DIR}/proofs --jobs 2)
 set(levels ${PROJECT_SOURCE_DIR}/proofs/lowest_landau_level)
 add_test(NAME certificates:mutation:lowest_landau_level
          COMMAND ${CUBEMONO_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/certify/mutate_certificates.py
-                 ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/cubemono ${levels}/M_00.json ${levels}/M_01.json ${levels}/M_05.json
+                 ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/cubemono ${levels}/M_00.json ${levels}/M_01.json ${levels}/M_05.json ${levels}/M_07.json
                  ${levels}/M_24.json ${levels}/M_30.json --sample 120 --jobs 2)
 set_tests_properties(certificates:mutation certificates:mutation:lowest_landau_level PROPERTIES TIMEOUT 1200)

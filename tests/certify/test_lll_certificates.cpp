@@ -70,6 +70,13 @@ TEST_CASE("a tampered lowest-Landau-level certificate is refuted", "[lll_certifi
     c["data"]["Nd"] = c["data"]["Nd"].get<int>() + 1;
     CHECK(recheck(c) == Verdict::Fails);
   }
+  SECTION("an N_d too small to hold the level (found by the mutation test: once a pass)") {
+    for (int M : {7, 8, 9, 10}) {
+      CertificateJson c = load(M);
+      c["data"]["Nd"] = 2;
+      CHECK(recheck(c) == Verdict::Fails);
+    }
+  }
   SECTION("the expected content changed along with the stored one") {
     CertificateJson c = load(9);
     c["data"]["expected"] = {{"G1", 1}, {"G2", 1}, {"H", 1}};

@@ -48,7 +48,13 @@ void recheck(const CertificateJson& c, CheckList& rep) {
   const SpectrumResult s = lowest_manifolds(nd, M, stored.size() + 1, options);
   rep.add(s.solver.status == SolverStatus::Converged,
           "the full-matrix solver converges, its Sylvester count certified (" + s.solver.message + ")");
-  if (s.solver.status != SolverStatus::Converged || s.manifolds.size() < stored.size() + 1) return;
+  if (s.solver.status != SolverStatus::Converged) return;
+  // A lattice with fewer states than the level and one manifold above cannot hold the claim (an
+  // edited N_d = 2 once stopped the recheck here with no failing check: a false pass).
+  rep.add(s.manifolds.size() >= stored.size() + 1,
+          "the N_d = " + std::to_string(nd) + " lattice has the " + std::to_string(stored.size()) + " stored manifolds and one above them",
+          "the full-matrix solve gives " + std::to_string(s.manifolds.size()) + " manifolds");
+  if (s.manifolds.size() < stored.size() + 1) return;
 
   bool degeneracies = true, energies = true, labels = true, bounds = true, values_bound = true, traces_bound = true;
   std::vector<long> content(t.irrep_names.size(), 0);
