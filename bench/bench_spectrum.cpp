@@ -27,7 +27,8 @@ double peak_rss_mb() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  cli::keep_freed_memory();  // as the cubemono tool does
+  cli::use_huge_pages(argv);  // as the cubemono tool does
+  cli::keep_freed_memory();
   std::string work = argc > 1 ? argv[1] : "table3";
   // --threads T: cores to use (default: all), to show how much of the ratio is parallelism.
   SpectrumOptions options;

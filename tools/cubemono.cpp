@@ -648,5 +648,8 @@ int cubemono_main(int argc, char** argv, bool execute) {
 }
 
 #ifndef CUBEMONO_NO_MAIN
-int main(int argc, char** argv) { return cubemono_main(argc, argv, true); }
+int main(int argc, char** argv) {
+  cli::use_huge_pages(argv);
+  return cubemono_main(argc, argv, true);
+}
 #endif

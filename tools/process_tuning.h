@@ -2,6 +2,11 @@
 // Process-wide settings of the command-line tools and benchmarks (never of the library, which
 // leaves such policy to the program that links it).
 #include <malloc.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <cstring>
+#include <string>
 
 namespace cubemono::cli {
 
@@ -13,6 +18,29 @@ namespace cubemono::cli {
 inline void keep_freed_memory() {
   mallopt(M_MMAP_THRESHOLD, 64 << 20);   // blocks below 64 MiB come from the heap
   mallopt(M_TRIM_THRESHOLD, 256 << 20);  // and the heap is not trimmed below 256 MiB free
+}
+
+// The first touch of freshly allocated memory (4 KiB page faults) is a quarter to a third of a
+// large spectrum solve on a virtual machine; glibc's malloc backs its memory with transparent huge
+// pages (2 MiB, 512 times fewer faults) when the tunable glibc.malloc.hugetlb=1 is set, which glibc
+// reads only at start-up. So the tool restarts itself once with the tunable added (about a
+// millisecond). CUBEMONO_NO_HUGEPAGES=1 turns this off; a glibc or kernel without the feature
+// ignores the tunable, and a failed restart just goes on without it.
+inline void use_huge_pages(char** argv) {
+#if defined(__SANITIZE_ADDRESS__)
+  return;  // AddressSanitizer has its own allocator
+#endif
+  constexpr const char* kTunable = "glibc.malloc.hugetlb=1";
+  if (std::getenv("CUBEMONO_NO_HUGEPAGES") != nullptr || std::getenv("CUBEMONO_HUGEPAGES_SET") != nullptr) return;
+  const char* old = std::getenv("GLIBC_TUNABLES");
+  if (old != nullptr && std::strstr(old, "glibc.malloc.hugetlb") != nullptr) return;
+  const std::string tunables = old != nullptr && *old ? std::string(old) + ":" + kTunable : std::string(kTunable);
+  setenv("GLIBC_TUNABLES", tunables.c_str(), 1);
+  setenv("CUBEMONO_HUGEPAGES_SET", "1", 1);  // never more than one restart
+  execv("/proc/self/exe", argv);
+  // Not restarted (no /proc, say): go on as we are, with the environment as it was.
+  if (old != nullptr) setenv("GLIBC_TUNABLES", old, 1);
+  else unsetenv("GLIBC_TUNABLES");
 }
 
 }  // namespace cubemono::cli

@@ -3,6 +3,7 @@
 #include "verify_branching_command.h"
 
 int main(int argc, char** argv) {
+  cubemono::cli::use_huge_pages(argv);
   CLI::App app("verify-branching: the branching rule of the lowest Landau level, exactly", "verify-branching");
   cubemono::cli::configure(app);
   auto command = cubemono::cli::verify_branching_command(&app);
