@@ -16,6 +16,32 @@ namespace cubemono {
 
 using namespace detail;
 
+namespace {
+
+// B^* H B, accumulated entry by entry of H: a symmetry-adapted basis has one or two nonzeros per
+// row (a site lies in one orbit), so each H_ij contributes conj(B_ia) H_ij B_jb for the few a, b
+// of rows i and j. One pass over H and one assembly replace two general sparse products, whose
+// symbolic passes and dense per-column masks cost more than the arithmetic.
+SparseHermitian project(const SparseHermitian& h, const SparseHermitian& basis) {
+  const Eigen::SparseMatrix<std::complex<double>, Eigen::RowMajor> rows = basis;
+  std::vector<Eigen::Triplet<std::complex<double>>> entries;
+  entries.reserve(static_cast<std::size_t>(h.nonZeros()));
+  for (Eigen::Index j = 0; j < h.outerSize(); ++j)
+    for (SparseHermitian::InnerIterator hij(h, j); hij; ++hij) {
+      const Eigen::Index i = hij.row();
+      for (decltype(rows)::InnerIterator bia(rows, i); bia; ++bia) {
+        const std::complex<double> left = std::conj(bia.value()) * hij.value();
+        for (decltype(rows)::InnerIterator bjb(rows, j); bjb; ++bjb)
+          entries.emplace_back(static_cast<int>(bia.col()), static_cast<int>(bjb.col()), left * bjb.value());
+      }
+    }
+  SparseHermitian out(basis.cols(), basis.cols());
+  out.setFromTriplets(entries.begin(), entries.end());
+  return out;
+}
+
+}  // namespace
+
 SectorResult lowest_eigenpairs_in_sectors(const SparseHermitian& h, const std::vector<Sector>& sectors, std::size_t k,
                                           const EigenOptions& options, std::size_t sector_block) {
   const std::size_t n = static_cast<std::size_t>(h.rows());
@@ -39,8 +65,7 @@ SectorResult lowest_eigenpairs_in_sectors(const SparseHermitian& h, const std::v
   // Projection and factorization, sector by sector in parallel (they are independent).
   parallel_for(S, options.threads, [&](std::size_t s) {
     if (sectors[s].mirror_of >= 0) return;  // solved through its mirror
-    SparseHermitian hb = h * sectors[s].basis;
-    hs[s] = SparseHermitian(sectors[s].basis.adjoint() * hb);
+    hs[s] = project(h, sectors[s].basis);
     if (hs[s].rows() > 0) prepare(prepared[s], hs[s], options, merged.residual_tolerance, merged.cluster_tolerance);
   });
   for (std::size_t s = 0; s < S; ++s) {
