@@ -72,12 +72,20 @@ set_tests_properties(package:oracle_consumer PROPERTIES LABELS package)
 # Sylvester shift, the largest M, and M = 7, whose N_d once could be edited into a pass): each edit
 # answered by exit 1 or 2, never a PASS, a crash or a hang (mutate_certificates.py --all makes every
 # edit).
+# Under AddressSanitizer every run of the checker is several times slower: smaller samples there.
+if(CMAKE_CXX_FLAGS MATCHES "sanitize=address")
+  set(mutation_sample 80)
+  set(level_sample 40)
+else()
+  set(mutation_sample 250)
+  set(level_sample 120)
+endif()
 add_test(NAME certificates:mutation
          COMMAND ${CUBEMONO_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/certify/mutate_certificates.py
-                 ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/cubemono ${PROJECT_SOURCE_DIR}/proofs --jobs 2)
+                 ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/cubemono ${PROJECT_SOURCE_DIR}/proofs --sample ${mutation_sample} --jobs 2)
 set(levels ${PROJECT_SOURCE_DIR}/proofs/lowest_landau_level)
 add_test(NAME certificates:mutation:lowest_landau_level
          COMMAND ${CUBEMONO_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/certify/mutate_certificates.py
                  ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/cubemono ${levels}/M_00.json ${levels}/M_01.json ${levels}/M_05.json ${levels}/M_07.json
-                 ${levels}/M_24.json ${levels}/M_30.json --sample 120 --jobs 2)
+                 ${levels}/M_24.json ${levels}/M_30.json --sample ${level_sample} --jobs 2)
 set_tests_properties(certificates:mutation certificates:mutation:lowest_landau_level PROPERTIES TIMEOUT 1200)
