@@ -30,8 +30,11 @@ void check_representations_on(const std::vector<T>& elements, Key key, const Jso
   }
   rep.add(std::find(represented.begin(), represented.end(), false) == represented.end(), t.group + ": every class has an element");
   check_irrep_names(t.group, representatives, names, characters, nullptr, rep);
-  for (const Json& irrep : data.at("irreps")) {
-    std::string name = irrep.at("name").get<std::string>();
+  const Json& irreps = data.at("irreps");
+  for (std::size_t i = 0; i < irreps.size(); ++i) {
+    const Json& irrep = irreps[i];
+    const std::string& name = names[i];
+    const std::vector<QSqrt2>& chi = characters[i];
     std::vector<Matrix<Cyc8>> rho;
     for (const Json& m : irrep.at("matrices")) {
       std::size_t d = m.size();
@@ -45,8 +48,6 @@ void check_representations_on(const std::vector<T>& elements, Key key, const Jso
       for (std::size_t b = 0; b < elements.size() && hom; ++b)
         hom = table[a][b] >= 0 && rho[a] * rho[b] == rho[table[a][b]];
     rep.add(hom, name + ": rho(g) rho(h) = rho(gh) for all pairs");
-    std::vector<QSqrt2> chi;
-    for (const Json& v : irrep.at("characters")) chi.push_back(parse_qsqrt2(v.get<std::string>()));
     bool traces = hom;
     Cyc8 norm;
     for (std::size_t e = 0; e < rho.size() && traces; ++e) {
