@@ -88,4 +88,11 @@ TEST_CASE("values are printed to the digit their error bar supports", "[continuu
   CHECK(format_with_error(4.18, 0.012) == "4.180 +- 0.012");
   CHECK(format_with_error(2.5, 0) == "2.5");
   CHECK(format_with_error(-1.1e-6, 2.4e-6, true) == "(-1.1 \\pm 2.4)\\times 10^{-6}");
+  // To the decade above the bound: the last digit printed is within one unit of the exact value.
+  CHECK(format_to_bound(4.982299e-05, 4e-11) == "4.98230e-05");
+  CHECK(format_to_bound(4.982297e-05, 4e-11) == "4.98230e-05");  // the two runs of the same value
+  CHECK(format_to_bound(-1.1607369e-03, 4e-11) == "-1.1607369e-03");
+  CHECK(format_to_bound(-1.18e-11, 3e-11) == "0");
+  CHECK(format_to_bound(9.96, 0.05) == "1.00e+01");  // rounding carries into the exponent
+  CHECK(format_to_bound(2.5, 0) == "2.500000e+00");
 }

@@ -583,10 +583,24 @@ TEST_CASE("continuum table: --Mmax 12 --tables regenerates tables/continuum_lll.
     std::vector<std::string> f;
     std::stringstream ss(line);
     for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
-    if (f.size() < 8 || f[1] != "mean_minus_B") continue;
-    ++means;
+    REQUIRE(f.size() >= 9);
     INFO(line);
-    CHECK(std::abs(std::stod(f[5])) <= 2 * std::stod(f[6]));
+    // at_finest_Nd is printed to the decade above its bound: its last digit's unit exceeds the
+    // bound, and no finer digit is shown. The bound is two residuals at most, each below the
+    // solver's target 1e-12 ||H|| (||H|| <= 16 (N_d - 1)^2 = 102400 at N_d = 81).
+    const double bound = std::stod(f[5]);
+    CHECK(bound > 0);
+    CHECK(bound <= 2 * 1e-12 * 102400 * 1.1);  // 1.1: the bound is printed rounded up to one digit
+    if (f[4] != "0") {
+      const std::size_t e = f[4].find('e'), point = f[4].find('.');
+      const int decimals = point == std::string::npos ? 0 : static_cast<int>(e - point - 1);
+      const double unit = std::pow(10.0, std::stoi(f[4].substr(e + 1)) - decimals);
+      CHECK(unit > bound);
+      CHECK(unit <= 10 * bound);
+    }
+    if (f[1] != "mean_minus_B") continue;
+    ++means;
+    CHECK(std::abs(std::stod(f[6])) <= 2 * std::stod(f[7]));
   }
   CHECK(means == 13);
   fs::remove_all(out);

@@ -191,6 +191,7 @@ ContinuumStudy continuum_limit(long M, const ContinuumOptions& options,
       level.energies.back() = finest[l].energy;
     }
     level.fit = fit_series(study.h, level.energies, errors);
+    level.energy_bounds = errors;
     if (M > 0 && level.fit.ok) {
       level.landau_n = std::max(0L, std::lround((level.fit.value / B - 1) / 2));
       level.landau_offset = level.fit.value - B * (2 * level.landau_n + 1);
@@ -215,6 +216,7 @@ ContinuumStudy continuum_limit(long M, const ContinuumOptions& options,
       mean_errors[i] = err;
     }
   lll.mean_fit = fit_series(study.h, lll.mean_minus_B, mean_errors);
+  lll.mean_bounds = mean_errors;
   bool unlabelled = false;
   if (top && *top > 1) {
     for (std::size_t j = 0; j + 1 < *top; ++j) {
@@ -236,6 +238,7 @@ ContinuumStudy continuum_limit(long M, const ContinuumOptions& options,
           errors[i] = elo[i] + ehi[i];
         }
       s.fit = fit_series(study.h, s.values, errors);
+      s.bounds = errors;
       lll.splittings.push_back(std::move(s));
     }
   }

@@ -50,6 +50,8 @@ struct ContinuumLevel {
   std::size_t occurrence = 1;          // 1 for the lowest manifold with this label, 2 for the next...
   std::size_t degeneracy = 0;
   std::vector<std::optional<double>> energies;  // per N_d of the ladder (empty where not found)
+  std::vector<double> energy_bounds;   // per N_d: the manifold's largest residual, which bounds the
+                                       // energy's distance to an exact eigenvalue (Weyl; 0 where not found)
   Extrapolation fit;
   long landau_n = -1;                  // nearest continuum Landau level n (M > 0), -1 for M = 0
   double landau_offset = 0;            // continuum - (pi/3)(2n+1)M
@@ -58,6 +60,7 @@ struct ContinuumLevel {
 struct LllSplitting {
   std::string lower, upper;            // the two manifolds' names ("T2", "E", "2nd T1")
   std::vector<std::optional<double>> values;   // upper - lower per N_d
+  std::vector<double> bounds;                  // per N_d: the two residual bounds added
   Extrapolation fit;
 };
 
@@ -65,6 +68,7 @@ struct ContinuumLll {
   std::size_t manifolds = 0;           // at the finest N_d
   std::vector<LllSplitting> splittings;
   std::vector<std::optional<double>> mean_minus_B;   // per N_d
+  std::vector<double> mean_bounds;                   // per N_d: the largest residual of its manifolds
   Extrapolation mean_fit;
   std::string verdict = "undecided";   // "split", "degenerate" or "undecided"
   std::string note;                    // the reason for the verdict

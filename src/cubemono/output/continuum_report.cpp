@@ -47,6 +47,24 @@ void put_fit(Json& j, const Extrapolation& e) {
   if (!e.ok) j["note"] = e.note;
 }
 
+// The value of the finest N_d and its bound, paired by position.
+double finest_bound(const std::vector<std::optional<double>>& values, const std::vector<double>& bounds) {
+  for (std::size_t i = values.size(); i-- > 0;)
+    if (values[i]) return i < bounds.size() ? bounds[i] : 0.0;
+  return 0.0;
+}
+
+// A bound to one significant digit, rounded up so that it stays a bound: 3.4e-11 -> "4e-11".
+std::string bound_text(double bound) {
+  if (!(bound > 0) || !std::isfinite(bound)) return fmt("%g", bound);
+  int exponent = static_cast<int>(std::floor(std::log10(bound)));
+  double digit = std::ceil(bound / std::pow(10.0, exponent));
+  if (digit >= 10) digit = 1, ++exponent;
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.0fe%+03d", digit, exponent);
+  return buf;
+}
+
 std::string fit_text(const Extrapolation& e) {
   if (!e.ok) return "no fit (" + e.note + ")";
   return format_with_error(e.value, e.error);
@@ -79,6 +97,19 @@ std::string format_with_error(double value, double error, bool latex) {
     if (latex) std::snprintf(buf, sizeof buf, "(%.1f %s %.1f)\\times 10^{%d}", value / unit, pm, error / unit, k);
     else std::snprintf(buf, sizeof buf, "(%.1f %s %.1f)e%+03d", value / unit, pm, error / unit, k);
   }
+  return buf;
+}
+
+std::string format_to_bound(double value, double bound) {
+  if (!std::isfinite(value)) return "nan";
+  if (!(bound > 0) || !std::isfinite(bound)) return fmt("%.6e", value);
+  const int unit_exponent = static_cast<int>(std::floor(std::log10(bound))) + 1;  // bound < 10^unit_exponent
+  const double unit = std::pow(10.0, unit_exponent);
+  const double rounded = std::round(value / unit) * unit;
+  if (rounded == 0) return "0";
+  const int exponent = static_cast<int>(std::floor(std::log10(std::abs(rounded))));
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*e", std::max(0, exponent - unit_exponent), rounded);
   return buf;
 }
 
@@ -129,6 +160,7 @@ Json json_continuum(const ContinuumStudy& s) {
     x["occurrence"] = l.occurrence;
     x["degeneracy"] = l.degeneracy;
     x["energies"] = json_series(l.energies);
+    x["bounds"] = l.energy_bounds;
     put_fit(x, l.fit);
     if (s.M > 0 && l.landau_n >= 0) {
       x["landau_n"] = l.landau_n;
@@ -144,12 +176,14 @@ Json json_continuum(const ContinuumStudy& s) {
     Json x;
     x["between"] = {sp.lower, sp.upper};
     x["values"] = json_series(sp.values);
+    x["bounds"] = sp.bounds;
     put_fit(x, sp.fit);
     splittings.push_back(x);
   }
   lll["splittings"] = splittings;
   Json mean;
   mean["values"] = json_series(s.lll.mean_minus_B);
+  mean["bounds"] = s.lll.mean_bounds;
   put_fit(mean, s.lll.mean_fit);
   lll["mean_minus_B"] = mean;
   lll["verdict"] = s.lll.verdict;
@@ -195,17 +229,19 @@ std::string latex_continuum_table(const std::vector<ContinuumStudy>& studies) {
 
 std::string csv_continuum_table(const std::vector<ContinuumStudy>& studies) {
   std::ostringstream out;
-  out << "M,quantity,between,finest_Nd,at_finest_Nd,continuum,error,order,verdict\n";
+  out << "M,quantity,between,finest_Nd,at_finest_Nd,bound,continuum,error,order,verdict\n";
   auto row = [&](const ContinuumStudy& s, const std::string& quantity, const std::string& between,
-                 const std::vector<std::optional<double>>& values, const Extrapolation& e) {
+                 const std::vector<std::optional<double>>& values, const std::vector<double>& bounds, const Extrapolation& e) {
     const auto finest = finest_value(values);
-    out << s.M << "," << quantity << "," << between << "," << s.ladder.back() << "," << (finest ? fmt("%.6e", *finest) : "")
-        << "," << (e.ok ? fmt("%.2e", e.value) : "") << "," << (e.ok ? fmt("%.2e", e.error) : "") << ","
+    const double bound = finest_bound(values, bounds);
+    out << s.M << "," << quantity << "," << between << "," << s.ladder.back() << ","
+        << (finest ? format_to_bound(*finest, bound) : "") << "," << (finest ? bound_text(bound) : "") << ","
+        << (e.ok ? fmt("%.2e", e.value) : "") << "," << (e.ok ? fmt("%.2e", e.error) : "") << ","
         << (std::isfinite(e.order) ? fmt("%.2f", e.order) : "") << "," << s.lll.verdict << "\n";
   };
   for (const ContinuumStudy& s : studies) {
-    for (const LllSplitting& sp : s.lll.splittings) row(s, "splitting", sp.upper + " - " + sp.lower, sp.values, sp.fit);
-    row(s, "mean_minus_B", "", s.lll.mean_minus_B, s.lll.mean_fit);
+    for (const LllSplitting& sp : s.lll.splittings) row(s, "splitting", sp.upper + " - " + sp.lower, sp.values, sp.bounds, sp.fit);
+    row(s, "mean_minus_B", "", s.lll.mean_minus_B, s.lll.mean_bounds, s.lll.mean_fit);
   }
   return out.str();
 }
