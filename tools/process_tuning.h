@@ -15,9 +15,14 @@ namespace cubemono::cli {
 // heap), so the next allocation faults every page in again: about a seventh of the Table III run.
 // Keeping freed memory in the process for reuse removes that; the cost is that the resident size
 // does not shrink before exit, which does not matter for a tool that runs one job and exits.
+// The worker threads (two sectors at a time) get arenas of their own otherwise: heaps that are
+// shrunk as soon as their blocks are freed, so the next sector faults its pages in again (about
+// 15000 faults and a fifth of spectrum --M 4 --Nd 160); one shared arena keeps them, and two
+// threads allocating a few blocks per Lanczos step hardly contend for its lock.
 inline void keep_freed_memory() {
   mallopt(M_MMAP_THRESHOLD, 64 << 20);   // blocks below 64 MiB come from the heap
   mallopt(M_TRIM_THRESHOLD, 256 << 20);  // and the heap is not trimmed below 256 MiB free
+  mallopt(M_ARENA_MAX, 1);               // one heap for every thread
 }
 
 // The first touch of freshly allocated memory (4 KiB page faults) is a quarter to a third of a

@@ -111,3 +111,30 @@ TEST_CASE("the derived sign reproduces Table IV: LLL labels at N_d = 8 for M = 0
     }
   }
 }
+
+TEST_CASE("gauge_rotations of chosen elements: each equal to the full set's, the others left empty", "[gauge_rotation]") {
+  // The full set is built breadth first over all 48 words; the selection builds only the words of
+  // the chosen elements and their prefixes. Both must give the same operators, and a dropped prefix
+  // must not be left half-built.
+  for (long M : {0L, 3L, 4L}) {
+    GaugeField f = gauge_field(cube_lattice(5), Rational(M));
+    const std::vector<GaugeRotation> all = gauge_rotations(f);
+    const std::vector<int> chosen = {47, 5, 0, 31, 17};
+    const std::vector<GaugeRotation> some = gauge_rotations(f, chosen);
+    REQUIRE(some.size() == 48);
+    for (int e = 0; e < 48; ++e) {
+      INFO("M = " << M << ", element " << e);
+      if (std::find(chosen.begin(), chosen.end(), e) != chosen.end()) {
+        CHECK(same_operator(some[e], all[e]));
+        CHECK(some[e].element == all[e].element);
+        CHECK(some[e].class_name == all[e].class_name);
+      } else {
+        CHECK(some[e].image.empty());
+        CHECK(some[e].phase.empty());
+      }
+    }
+  }
+  GaugeField f = gauge_field(cube_lattice(3), Rational(1));
+  CHECK_THROWS_AS(gauge_rotations(f, std::vector<int>{48}), std::invalid_argument);
+  CHECK_THROWS_AS(gauge_rotations(f, std::vector<int>{-1}), std::invalid_argument);
+}

@@ -258,3 +258,38 @@ TEST_CASE("manifolds are resolved by the residuals: M = 4 at N_d = 160 is T2 and
   CHECK(s.manifolds[0].label_error_bound < 1e-3);
   CHECK(s.manifolds[1].label_error_bound < 1e-3);
 }
+
+TEST_CASE("sector_hamiltonian is B^* H B, as Eigen's sparse products give it, for every sector", "[spectrum]") {
+  // Two independent paths to the same matrix: the accumulator over B's columns and two general
+  // sparse products. They differ only in the order of the sums: entries agree to a few ulps of
+  // ||H|| (1e-12 relative leaves room for sums of a few dozen terms).
+  for (auto [nd, M] : {std::pair<int, long>{6, 4}, {7, 3}, {5, 0}}) {
+    auto lattice = std::make_shared<const CubeLattice>(cube_lattice(nd));
+    GaugeField f = gauge_field(lattice, Rational(M));
+    const SparseHermitian h = build_hamiltonian(f, HamiltonianKind::Continuum);
+    const std::vector<GaugeRotation> ops = gauge_rotations(f, sector_operator_indices());
+    const double norm = gershgorin_norm(h);
+    for (const Sector& s : symmetry_sectors(f, ops)) {
+      INFO("N_d = " << nd << ", M = " << M << ", sector of dimension " << s.basis.cols());
+      const Eigen::MatrixXcd direct = Eigen::MatrixXcd(sector_hamiltonian(h, s.basis));
+      const SparseHermitian adjoint = s.basis.adjoint();
+      const Eigen::MatrixXcd products = Eigen::MatrixXcd(SparseHermitian(adjoint * (h * s.basis)));
+      CHECK((direct - products).cwiseAbs().maxCoeff() <= 1e-12 * norm);
+      CHECK((direct - direct.adjoint()).cwiseAbs().maxCoeff() <= 1e-12 * norm);
+    }
+  }
+}
+
+TEST_CASE("class_actions refuses operators that were not built, and is the same on any number of threads", "[spectrum]") {
+  auto lattice = std::make_shared<const CubeLattice>(cube_lattice(5));
+  GaugeField f = gauge_field(lattice, Rational(3));
+  const CubeGroup& g = group_for_monopole(3);
+  CHECK_THROWS_AS(class_actions(f, gauge_rotations(f, sector_operator_indices()), g), std::invalid_argument);
+  const std::vector<GaugeRotation> ops = gauge_rotations(f, class_operator_indices(g));
+  const std::vector<ClassAction> one = class_actions(f, ops, g, 1), two = class_actions(f, ops, g, 2);
+  REQUIRE(one.size() == g.classes.size());
+  for (std::size_t c = 0; c < one.size(); ++c) {
+    CHECK(one[c].image == two[c].image);
+    CHECK(one[c].phase == two[c].phase);
+  }
+}

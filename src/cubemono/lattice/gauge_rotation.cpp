@@ -137,34 +137,78 @@ std::pair<GaugeRotation, GaugeRotation> gauge_generators(const GaugeField& f, bo
   throw std::logic_error("gauge_generators: no constant satisfies C3^3 = (-1)^M");
 }
 
-std::vector<GaugeRotation> gauge_rotations(const GaugeField& f, bool flip_sign) {
-  const CubeGroup& g = cached_binary_octahedral();
-  auto [c4, c3] = gauge_generators(f, flip_sign);
-  const std::size_t order = g.table.order();
-  std::vector<GaugeRotation> ops(order);
-  std::vector<bool> done(order, false);
-  ops[g.table.identity] = scalar_operator(f.lattice->sites.size(), 0);
-  ops[g.table.identity].element = g.lifts[g.table.identity];
+namespace {
+
+// For every element y of 2O its parent x and generator s with y = x s, breadth first from the
+// identity over the Cayley table (whose products are exact, tested against the quaternions), so
+// that op(y) = op(x) op(s) along a shortest word.
+struct WordTree {
+  std::vector<int> parent, generator, order;  // order: the elements in breadth-first order
+};
+
+WordTree word_tree(const CubeGroup& g, int idx4, int idx3) {
+  const std::size_t n = g.table.order();
+  WordTree t{std::vector<int>(n, -1), std::vector<int>(n, -1), {}};
+  std::vector<bool> done(n, false);
   done[g.table.identity] = true;
-  // Breadth-first over words: op(x s) = op(x) op(s) for the generators s = q4, q3.
-  const int idx4 = element_index(g, generator_q4()), idx3 = element_index(g, generator_q3());
   std::deque<int> queue{g.table.identity};
   while (!queue.empty()) {
-    int x = queue.front();
+    const int x = queue.front();
     queue.pop_front();
-    for (auto [s, op] : {std::pair<int, const GaugeRotation*>{idx4, &c4}, {idx3, &c3}}) {
-      int y = g.table.multiply(x, s);
+    t.order.push_back(x);
+    for (int s : {idx4, idx3}) {
+      const int y = g.table.multiply(x, s);
       if (done[y]) continue;
-      // y = x s in the Cayley table, whose products are exact (tested against the quaternions).
-      ops[y] = compose_action(ops[x], *op, f.D);
-      ops[y].element = g.lifts[y];
       done[y] = true;
+      t.parent[y] = x;
+      t.generator[y] = s;
       queue.push_back(y);
     }
   }
-  for (std::size_t e = 0; e < order; ++e) {
-    if (!done[e]) throw std::logic_error("gauge_rotations: the generators do not reach every element");
-    ops[e].class_name = g.class_names[g.class_of[e]];
+  if (t.order.size() != n) throw std::logic_error("gauge_rotations: the generators do not reach every element");
+  return t;
+}
+
+}  // namespace
+
+std::vector<GaugeRotation> gauge_rotations(const GaugeField& f, bool flip_sign) {
+  std::vector<int> all(cached_binary_octahedral().table.order());
+  for (std::size_t e = 0; e < all.size(); ++e) all[e] = static_cast<int>(e);
+  return gauge_rotations(f, all, flip_sign);
+}
+
+std::vector<GaugeRotation> gauge_rotations(const GaugeField& f, const std::vector<int>& elements, bool flip_sign) {
+  const CubeGroup& g = cached_binary_octahedral();
+  const std::size_t order = g.table.order();
+  for (int e : elements)
+    if (e < 0 || static_cast<std::size_t>(e) >= order)
+      throw std::invalid_argument("gauge_rotations: element " + std::to_string(e) + " is not an index into 2O");
+  auto [c4, c3] = gauge_generators(f, flip_sign);
+  const int idx4 = element_index(g, generator_q4()), idx3 = element_index(g, generator_q3());
+  const WordTree tree = word_tree(g, idx4, idx3);
+  // The wanted elements and their ancestors are built, in breadth-first order; an ancestor that is
+  // not wanted is dropped once its last child is built, so that few N-site operators are held at once.
+  std::vector<bool> wanted(order, false), needed(order, false);
+  std::vector<int> children_left(order, 0);
+  for (int e : elements) {
+    wanted[e] = true;
+    for (int y = e; y >= 0 && !needed[y]; y = tree.parent[y]) {
+      needed[y] = true;
+      if (tree.parent[y] >= 0) ++children_left[tree.parent[y]];
+    }
+  }
+  std::vector<GaugeRotation> ops(order);
+  for (int y : tree.order) {
+    if (!needed[y]) continue;
+    if (y == g.table.identity) {
+      ops[y] = scalar_operator(f.lattice->sites.size(), 0);
+    } else {
+      const int x = tree.parent[y];
+      ops[y] = compose_action(ops[x], tree.generator[y] == idx4 ? c4 : c3, f.D);
+      if (--children_left[x] == 0 && !wanted[x]) ops[x] = GaugeRotation();
+    }
+    ops[y].element = g.lifts[y];
+    ops[y].class_name = g.class_names[g.class_of[y]];
   }
   return ops;
 }

@@ -65,6 +65,12 @@ std::pair<GaugeRotation, GaugeRotation> gauge_generators(const GaugeField& f, bo
 /// Example: examples/gauge_rotations.cpp.
 std::vector<GaugeRotation> gauge_rotations(const GaugeField& f, bool flip_sign = false);
 
+/// Only the operators of `elements` (indices into cached_binary_octahedral()), built along the same
+/// words as gauge_rotations(f), so each is identical to its entry there; the other entries are left
+/// empty (no sites), so that indices still follow 2O. For a caller that needs a few operators of
+/// a large lattice: each holds 12 bytes per site. std::invalid_argument for an index outside 0..47.
+std::vector<GaugeRotation> gauge_rotations(const GaugeField& f, const std::vector<int>& elements, bool flip_sign = false);
+
 /// For each conjugacy class of g (O or 2O), the index in gauge_rotations(f) of an operator acting
 /// as its representative: what the traces of a class function are taken with.
 std::vector<int> class_operator_indices(const CubeGroup& g);

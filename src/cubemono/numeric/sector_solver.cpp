@@ -16,31 +16,51 @@ namespace cubemono {
 
 using namespace detail;
 
-namespace {
-
-// B^* H B, accumulated entry by entry of H: a symmetry-adapted basis has one or two nonzeros per
-// row (a site lies in one orbit), so each H_ij contributes conj(B_ia) H_ij B_jb for the few a, b
-// of rows i and j. One pass over H and one assembly replace two general sparse products, whose
-// symbolic passes and dense per-column masks cost more than the arithmetic.
-SparseHermitian project(const SparseHermitian& h, const SparseHermitian& basis) {
-  const Eigen::SparseMatrix<std::complex<double>, Eigen::RowMajor> rows = basis;
-  std::vector<Eigen::Triplet<std::complex<double>>> entries;
-  entries.reserve(static_cast<std::size_t>(h.nonZeros()));
-  for (Eigen::Index j = 0; j < h.outerSize(); ++j)
-    for (SparseHermitian::InnerIterator hij(h, j); hij; ++hij) {
-      const Eigen::Index i = hij.row();
-      for (decltype(rows)::InnerIterator bia(rows, i); bia; ++bia) {
-        const std::complex<double> left = std::conj(bia.value()) * hij.value();
-        for (decltype(rows)::InnerIterator bjb(rows, j); bjb; ++bjb)
-          entries.emplace_back(static_cast<int>(bia.col()), static_cast<int>(bjb.col()), left * bjb.value());
+// B^* H B, column by column: column b is B^* (H b_b). A symmetry-adapted basis vector b_b has
+// one to eight sites, H a few neighbours per site and each site one or two basis columns, so each
+// column takes a few dozen products, summed in a dense accumulator over the touched rows and
+// written straight into the compressed columns. Two general sparse products, or a list of
+// triplets, cost more in symbolic passes, sorting and memory (a triplet per entry of H) than the
+// arithmetic.
+SparseHermitian sector_hamiltonian(const SparseHermitian& h, const SparseHermitian& basis) {
+  using Complex = std::complex<double>;
+  const Eigen::SparseMatrix<Complex, Eigen::RowMajor> rows = basis;
+  const Eigen::Index m = basis.cols();
+  std::vector<Complex> sum(static_cast<std::size_t>(m), Complex(0));
+  std::vector<bool> touched(static_cast<std::size_t>(m), false);
+  std::vector<int> list;
+  std::vector<int> outer(static_cast<std::size_t>(m) + 1, 0), inner;
+  std::vector<Complex> values;
+  // About H's entries per row for each column (and room for the orbit couplings).
+  inner.reserve(static_cast<std::size_t>(2 * m * (h.nonZeros() / std::max<Eigen::Index>(h.rows(), 1) + 1)));
+  values.reserve(inner.capacity());
+  for (Eigen::Index col = 0; col < m; ++col) {
+    for (SparseHermitian::InnerIterator bj(basis, col); bj; ++bj)
+      for (SparseHermitian::InnerIterator hij(h, bj.row()); hij; ++hij) {
+        const Complex t = hij.value() * bj.value();
+        for (decltype(rows)::InnerIterator bi(rows, hij.row()); bi; ++bi) {
+          const int a = static_cast<int>(bi.col());
+          if (!touched[a]) touched[a] = true, list.push_back(a);
+          sum[a] += std::conj(bi.value()) * t;
+        }
       }
+    std::sort(list.begin(), list.end());
+    for (int a : list) {
+      inner.push_back(a);
+      values.push_back(sum[a]);
+      sum[a] = 0;
+      touched[a] = false;
     }
-  SparseHermitian out(basis.cols(), basis.cols());
-  out.setFromTriplets(entries.begin(), entries.end());
+    list.clear();
+    outer[static_cast<std::size_t>(col) + 1] = static_cast<int>(inner.size());
+  }
+  SparseHermitian out(m, m);
+  out.resizeNonZeros(static_cast<Eigen::Index>(inner.size()));
+  std::copy(outer.begin(), outer.end(), out.outerIndexPtr());
+  std::copy(inner.begin(), inner.end(), out.innerIndexPtr());
+  std::copy(values.begin(), values.end(), out.valuePtr());
   return out;
 }
-
-}  // namespace
 
 SectorResult lowest_eigenpairs_in_sectors(const SparseHermitian& h, const std::vector<Sector>& sectors, std::size_t k,
                                           const EigenOptions& options, std::size_t sector_block) {
@@ -65,7 +85,7 @@ SectorResult lowest_eigenpairs_in_sectors(const SparseHermitian& h, const std::v
   // Projection and factorization, sector by sector in parallel (they are independent).
   parallel_for(S, options.threads, [&](std::size_t s) {
     if (sectors[s].mirror_of >= 0) return;  // solved through its mirror
-    hs[s] = project(h, sectors[s].basis);
+    hs[s] = sector_hamiltonian(h, sectors[s].basis);
     if (hs[s].rows() > 0) prepare(prepared[s], hs[s], options, merged.residual_tolerance, merged.cluster_tolerance);
   });
   for (std::size_t s = 0; s < S; ++s) {
@@ -177,7 +197,8 @@ SectorResult lowest_eigenpairs_in_sectors(const SparseHermitian& h, const std::v
     merged.residuals.resize(kk);
     merged.vectors.resize(n, kk);
     out.sector_of.resize(kk);
-    for (std::size_t i = 0; i < kk; ++i) {
+    // Each pair lifted to the full space and its residual taken there with H itself (a column each).
+    parallel_for(kk, options.threads, [&](std::size_t i) {
       auto [s, j] = all[i].second;
       merged.values[i] = all[i].first;
       std::size_t src = source(s);
@@ -185,7 +206,7 @@ SectorResult lowest_eigenpairs_in_sectors(const SparseHermitian& h, const std::v
       merged.vectors.col(i) = sectors[s].mirror_of >= 0 ? Eigen::VectorXcd(sectors[s].mirror * v) : v;
       merged.residuals[i] = (h * merged.vectors.col(i) - merged.values[i] * merged.vectors.col(i)).norm();
       out.sector_of[i] = s;
-    }
+    });
     merged.next_value = next;
     merged.inertia_count = inertia;
     merged.inertia_shift = tau;

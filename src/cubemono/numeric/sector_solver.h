@@ -22,6 +22,11 @@ struct Sector {
   Eigen::SparseMatrix<std::complex<double>> mirror;  // W, N x N, used when mirror_of >= 0
 };
 
+/// B^* H B for a basis B (N x N_s) with few entries per column: column b is B^* (H b_b), summed in
+/// a dense accumulator over the rows it touches and written straight into compressed columns.
+/// Equal to the sparse product B.adjoint() * H * B up to the order of the floating-point sums.
+SparseHermitian sector_hamiltonian(const SparseHermitian& h, const SparseHermitian& basis);
+
 /// At least the k lowest eigenpairs of h, found sector by sector: H_s = B_s^* H B_s is solved by
 /// lowest_eigenpairs with `sector_block` as block size, each sector is asked for more pairs until
 /// its next (unreturned, converged) eigenvalue lies above the k-th overall (cluster completed),

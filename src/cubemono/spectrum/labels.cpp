@@ -3,10 +3,12 @@
 
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "cubemono/group/branching.h"
 #include "cubemono/group/character_table.h"
 #include "cubemono/lattice/hamiltonian.h"
+#include "cubemono/numeric/parallel_for.h"
 
 namespace cubemono {
 
@@ -20,14 +22,18 @@ std::optional<std::size_t> manifolds_covering(const std::vector<Manifold>& ms, s
   return std::nullopt;
 }
 
-std::vector<ClassAction> class_actions(const GaugeField& f, const std::vector<GaugeRotation>& ops, const CubeGroup& g) {
-  std::vector<ClassAction> actions;
-  for (int e : class_operator_indices(g)) {
-    ClassAction a;
-    a.image = ops[e].image;
-    for (long long p : ops[e].phase) a.phase.push_back(unit_phase(p, f.D));
-    actions.push_back(std::move(a));
-  }
+std::vector<ClassAction> class_actions(const GaugeField& f, const std::vector<GaugeRotation>& ops, const CubeGroup& g,
+                                       unsigned threads) {
+  const std::vector<int> index = class_operator_indices(g);
+  std::vector<ClassAction> actions(index.size());
+  parallel_for(index.size(), threads, [&](std::size_t c) {
+    const GaugeRotation& u = ops.at(index[c]);
+    if (u.image.size() != f.lattice->sites.size())
+      throw std::invalid_argument("class_actions: the operator of class " + g.class_names[c] + " was not built");
+    actions[c].image = u.image;
+    actions[c].phase.resize(u.phase.size());
+    for (std::size_t i = 0; i < u.phase.size(); ++i) actions[c].phase[i] = unit_phase(u.phase[i], f.D);
+  });
   return actions;
 }
 

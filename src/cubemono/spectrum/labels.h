@@ -53,8 +53,11 @@ struct ClassAction {
   std::vector<int> image;                    // R(i) per site i
   std::vector<std::complex<double>> phase;   // exp(i pi chi) at the target site
 };
-/// One ClassAction per class of g, in the character table's class order.
-std::vector<ClassAction> class_actions(const GaugeField& f, const std::vector<GaugeRotation>& ops, const CubeGroup& g);
+/// One ClassAction per class of g, in the character table's class order, on up to `threads`
+/// threads (0: one per core). \pre ops indexed like 2O with at least class_operator_indices(g)
+/// built (std::invalid_argument otherwise).
+std::vector<ClassAction> class_actions(const GaugeField& f, const std::vector<GaugeRotation>& ops, const CubeGroup& g,
+                                       unsigned threads = 1);
 
 /// The labelling rule, shared by the double-precision labels and the MPFR cross-check: given per
 /// irrep of the group of M the integer nearest the computed n_Gamma and the distance to it, the

@@ -62,10 +62,12 @@ std::vector<Sector> c4_sectors(const GaugeField& f, const GaugeRotation& c4) {
 
 namespace {
 
-// The gauge-modified rotation by pi about x (the quaternion i) as a sparse N x N unitary.
+// The rotation by pi about x: the quaternion i.
+int c2x_index() { return element_index(cached_binary_octahedral(), Quat{QSqrt2(), QSqrt2(1), QSqrt2(), QSqrt2()}); }
+
+// The gauge-modified rotation by pi about x as a sparse N x N unitary.
 Eigen::SparseMatrix<std::complex<double>> c2x_matrix(const GaugeField& f, const std::vector<GaugeRotation>& ops) {
-  const Quat cx{QSqrt2(), QSqrt2(1), QSqrt2(), QSqrt2()};
-  return operator_matrix(f, ops.at(element_index(cached_binary_octahedral(), cx)));
+  return operator_matrix(f, ops.at(c2x_index()));
 }
 
 void mark_mirrors(const Eigen::SparseMatrix<std::complex<double>>& w, std::vector<Sector>& sectors) {
@@ -155,6 +157,8 @@ void mirror_conjugate_sectors(const GaugeField& f, const std::vector<GaugeRotati
 void split_self_conjugate_sectors(const GaugeField& f, const std::vector<GaugeRotation>& ops, std::vector<Sector>& sectors) {
   split_by(c2x_matrix(f, ops), sectors);
 }
+
+std::vector<int> sector_operator_indices() { return {element_index(cached_binary_octahedral(), generator_q4()), c2x_index()}; }
 
 std::vector<Sector> symmetry_sectors(const GaugeField& f, const std::vector<GaugeRotation>& ops) {
   std::vector<Sector> sectors = c4_sectors(f, ops.at(element_index(cached_binary_octahedral(), generator_q4())));

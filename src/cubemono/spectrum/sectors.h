@@ -32,7 +32,11 @@ void split_self_conjugate_sectors(const GaugeField& f, const std::vector<GaugeRo
 /// What the sector solver takes: the C4 sectors of the field, the conjugate pairs marked as
 /// mirrors and the self-conjugate ones split by U_x (for even M: six sectors, five solved, of
 /// about N/4, N/8, N/8, N/8, N/8 states; for odd M: four sectors, two solved).
-/// \pre ops as from gauge_rotations (indexed like 2O).
+/// \pre ops as from gauge_rotations (indexed like 2O), with at least sector_operator_indices() built.
 std::vector<Sector> symmetry_sectors(const GaugeField& f, const std::vector<GaugeRotation>& ops);
+
+/// The elements of 2O whose operators the sectors are built from (C4 about z and C2 about x), as
+/// indices for gauge_rotations(f, elements).
+std::vector<int> sector_operator_indices();
 
 }  // namespace cubemono

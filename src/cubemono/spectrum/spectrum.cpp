@@ -41,15 +41,28 @@ SpectrumResult lowest_manifolds(int nd, long M, std::size_t count, const Spectru
   auto lattice = std::make_shared<const CubeLattice>(cube_lattice(nd));
   const std::size_t n = lattice->sites.size();
   GaugeField f = gauge_field(lattice, Rational(M));
-  std::vector<GaugeRotation> ops = gauge_rotations(f);
-  SparseHermitian h = build_hamiltonian(f, options.kind);
+  const CubeGroup& g = group_for_monopole(M);
+  // Only the operators used: the sectors' two and one per class for the labels (of the 48, each
+  // 12 bytes per site: 87 MB at N_d = 160).
+  std::vector<int> used = sector_operator_indices();
+  for (int e : class_operator_indices(g)) used.push_back(e);
+  SparseHermitian h;
+  std::vector<GaugeRotation> ops;
   std::vector<Sector> sectors;
-  if (options.method == SolverMethod::Sectors) sectors = symmetry_sectors(f, ops);
+  // H, and the operators then the sectors, need only the field: built side by side (a sixth of
+  // the whole at N_d = 160 is this set-up).
+  parallel_for(2, options.eigen.threads, [&](std::size_t part) {
+    if (part == 0) {
+      h = build_hamiltonian(f, options.kind);
+      return;
+    }
+    ops = gauge_rotations(f, used);
+    if (options.method == SolverMethod::Sectors) sectors = symmetry_sectors(f, ops);
+  });
   SpectrumResult out;
   out.nd = nd;
   out.M = M;
   out.kind = options.kind;
-  const CubeGroup& g = group_for_monopole(M);
   out.group = g.name;
   out.irrep_names = cached_character_table(g).irrep_names;
   out.class_names = cached_character_table(g).class_names;
@@ -77,8 +90,9 @@ SpectrumResult lowest_manifolds(int nd, long M, std::size_t count, const Spectru
       continue;
     }
     const double inf = std::numeric_limits<double>::infinity();
-    const std::vector<ClassAction> actions = class_actions(f, ops, g);
-    for (std::size_t m = 0; m < std::min(count, groups.size()); ++m) {
+    const std::vector<ClassAction> actions = class_actions(f, ops, g, options.eigen.threads);
+    out.manifolds.resize(std::min(count, groups.size()));
+    parallel_for(out.manifolds.size(), options.eigen.threads, [&](std::size_t m) {
       auto [b, e] = groups[m];
       double below = b == 0 ? inf : r.values[b] - r.values[b - 1];
       double above = e < static_cast<std::size_t>(r.values.size()) ? r.values[e] - r.values[e - 1] : r.next_value - r.values[e - 1];
@@ -86,8 +100,8 @@ SpectrumResult lowest_manifolds(int nd, long M, std::size_t count, const Spectru
                                 r.residuals.segment(b, e - b), below, above, r.residual_tolerance);
       double nearest = std::min(below, above);
       man.near_degenerate = nearest < options.near_degenerate * std::max(1.0, std::abs(man.energy));
-      out.manifolds.push_back(man);
-    }
+      out.manifolds[m] = std::move(man);
+    });
     if (!options.keep_vectors) out.solver.vectors = Eigen::MatrixXcd();
     return out;
   }
