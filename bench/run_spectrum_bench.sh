@@ -40,13 +40,21 @@ echo "ratio scipy/cubemono: $(ratio "$(echo "$p" | time_of | tail -1)" "$(echo "
 # As a user runs it: the whole `cubemono spectrum` process (building H and the operators, the
 # solve, the labels; five manifolds of M = 4 are 12 states) against SciPy's eigsh for the lowest 10
 # on the matrix cubemono exports (loaded before the clock starts; the factorization is timed).
+# The machine is shared and single runs vary by a third, so the two commands alternate
+# $CUBEMONO_BENCH_PAIRS times (default 5) and the median of the per-pair ratios is reported.
+pairs=${CUBEMONO_BENCH_PAIRS:-5}
 for nd in 80 160; do
-  echo "== as a user runs it: cubemono spectrum --M 4 --Nd $nd --manifolds 5 (whole process) vs SciPy eigsh k = 10"
+  echo "== as a user runs it: cubemono spectrum --M 4 --Nd $nd --manifolds 5 (whole process) vs SciPy eigsh k = 10, $pairs alternating pairs"
   $bin/cubemono lattice --Nd $nd --M 4 --export "$work/u$nd" > /dev/null
-  start=$(date +%s.%N)
-  $bin/cubemono spectrum --M 4 --Nd $nd --manifolds 5 > /dev/null 2>&1
-  c=$(awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN { printf "%.3f", b - a }')
-  echo "cubemono spectrum N_d = $nd: time_s $c (whole process)"
-  p=$(peer lowest10 "$work/u$nd"); echo "$p"
-  echo "ratio scipy/cubemono: $(ratio "$(echo "$p" | time_of | tail -1)" "$c")"
+  ratios=""
+  for i in $(seq "$pairs"); do
+    start=$(date +%s.%N)
+    $bin/cubemono spectrum --M 4 --Nd $nd --manifolds 5 > /dev/null 2>&1
+    c=$(awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN { printf "%.3f", b - a }')
+    p=$(peer lowest10 "$work/u$nd" | time_of | tail -1)
+    r=$(awk -v a="$p" -v b="$c" 'BEGIN { printf "%.1f", a / b }')
+    ratios="$ratios $r"
+    echo "pair $i: cubemono spectrum N_d = $nd: time_s $c (whole process); scipy lowest10: time_s $p; ratio ${r}x"
+  done
+  echo "ratio scipy/cubemono at N_d = $nd: median $(echo $ratios | tr ' ' '\n' | sort -g | awk '{ a[NR] = $1 } END { print a[int((NR + 1) / 2)] }')x, range $(echo $ratios | tr ' ' '\n' | sort -g | sed -n '1p;$p' | paste -sd- )x"
 done
