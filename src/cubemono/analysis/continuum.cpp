@@ -106,10 +106,15 @@ void judge_lll(ContinuumLll& lll, bool unlabelled) {
 
 }  // namespace
 
-std::optional<double> finest_value(const std::vector<std::optional<double>>& values) {
-  for (auto it = values.rbegin(); it != values.rend(); ++it)
-    if (*it) return *it;
+std::optional<std::size_t> finest_index(const std::vector<std::optional<double>>& values) {
+  for (std::size_t i = values.size(); i-- > 0;)
+    if (values[i]) return i;
   return std::nullopt;
+}
+
+std::optional<double> finest_value(const std::vector<std::optional<double>>& values) {
+  const auto i = finest_index(values);
+  return i ? values[*i] : std::nullopt;
 }
 
 std::vector<int> default_continuum_ladder() { return {17, 21, 25, 33, 41, 49, 65, 81}; }

@@ -95,6 +95,8 @@ struct ContinuumStudy {
 ContinuumStudy continuum_limit(long M, const ContinuumOptions& options = {},
                                const std::function<void(std::size_t, std::size_t)>& progress = {});
 
+/// The index of the finest N_d where a per-N_d series has a value (empty: nowhere).
+std::optional<std::size_t> finest_index(const std::vector<std::optional<double>>& values);
 /// The last value of a per-N_d series that exists (the finest N_d where the quantity was found).
 std::optional<double> finest_value(const std::vector<std::optional<double>>& values);
 

@@ -47,13 +47,6 @@ void put_fit(Json& j, const Extrapolation& e) {
   if (!e.ok) j["note"] = e.note;
 }
 
-// The value of the finest N_d and its bound, paired by position.
-double finest_bound(const std::vector<std::optional<double>>& values, const std::vector<double>& bounds) {
-  for (std::size_t i = values.size(); i-- > 0;)
-    if (values[i]) return i < bounds.size() ? bounds[i] : 0.0;
-  return 0.0;
-}
-
 // A bound to one significant digit, rounded up so that it stays a bound: 3.4e-11 -> "4e-11".
 std::string bound_text(double bound) {
   if (!(bound > 0) || !std::isfinite(bound)) return fmt("%g", bound);
@@ -232,10 +225,10 @@ std::string csv_continuum_table(const std::vector<ContinuumStudy>& studies) {
   out << "M,quantity,between,finest_Nd,at_finest_Nd,bound,continuum,error,order,verdict\n";
   auto row = [&](const ContinuumStudy& s, const std::string& quantity, const std::string& between,
                  const std::vector<std::optional<double>>& values, const std::vector<double>& bounds, const Extrapolation& e) {
-    const auto finest = finest_value(values);
-    const double bound = finest_bound(values, bounds);
+    const auto i = finest_index(values);
+    const double bound = i && *i < bounds.size() ? bounds[*i] : 0.0;
     out << s.M << "," << quantity << "," << between << "," << s.ladder.back() << ","
-        << (finest ? format_to_bound(*finest, bound) : "") << "," << (finest ? bound_text(bound) : "") << ","
+        << (i ? format_to_bound(*values[*i], bound) : "") << "," << (i ? bound_text(bound) : "") << ","
         << (e.ok ? fmt("%.2e", e.value) : "") << "," << (e.ok ? fmt("%.2e", e.error) : "") << ","
         << (std::isfinite(e.order) ? fmt("%.2f", e.order) : "") << "," << s.lll.verdict << "\n";
   };

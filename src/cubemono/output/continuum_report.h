@@ -32,8 +32,8 @@ std::string text_continuum(const ContinuumStudy& s);
 /// "model", "landau_n", "landau_offset"}], "lll": {"manifolds", "splittings": [{"between": [a, b],
 /// "values", "continuum", "error", "order"}], "mean_minus_B": {"values", "continuum", "error",
 /// "order"}, "verdict", "note"}, "seconds"}; next to each "energies" and "values" a "bounds" list,
-/// per N_d the residual bound on that value (Weyl), 0 where there is no value. A quantity whose fit failed has null continuum and
-/// error and a "note".
+/// per N_d the residual bound on that value (Weyl), 0 where there is no value. A quantity whose
+/// fit failed has null continuum and error and a "note".
 nlohmann::ordered_json json_continuum(const ContinuumStudy& s);
 
 /// The continuum table of the lowest Landau level, one row per M: its manifolds, the largest

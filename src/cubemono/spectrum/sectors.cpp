@@ -62,7 +62,8 @@ std::vector<Sector> c4_sectors(const GaugeField& f, const GaugeRotation& c4) {
 
 namespace {
 
-// The rotation by pi about x: the quaternion i.
+// The rotation by pi/2 about z (q4) and by pi about x (the quaternion i), as indices into 2O.
+int c4_index() { return element_index(cached_binary_octahedral(), generator_q4()); }
 int c2x_index() { return element_index(cached_binary_octahedral(), Quat{QSqrt2(), QSqrt2(1), QSqrt2(), QSqrt2()}); }
 
 // The gauge-modified rotation by pi about x as a sparse N x N unitary.
@@ -158,10 +159,10 @@ void split_self_conjugate_sectors(const GaugeField& f, const std::vector<GaugeRo
   split_by(c2x_matrix(f, ops), sectors);
 }
 
-std::vector<int> sector_operator_indices() { return {element_index(cached_binary_octahedral(), generator_q4()), c2x_index()}; }
+std::vector<int> sector_operator_indices() { return {c4_index(), c2x_index()}; }
 
 std::vector<Sector> symmetry_sectors(const GaugeField& f, const std::vector<GaugeRotation>& ops) {
-  std::vector<Sector> sectors = c4_sectors(f, ops.at(element_index(cached_binary_octahedral(), generator_q4())));
+  std::vector<Sector> sectors = c4_sectors(f, ops.at(c4_index()));
   const Eigen::SparseMatrix<std::complex<double>> w = c2x_matrix(f, ops);
   mark_mirrors(w, sectors);
   split_by(w, sectors);

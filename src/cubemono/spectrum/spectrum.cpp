@@ -42,9 +42,9 @@ SpectrumResult lowest_manifolds(int nd, long M, std::size_t count, const Spectru
   const std::size_t n = lattice->sites.size();
   GaugeField f = gauge_field(lattice, Rational(M));
   const CubeGroup& g = group_for_monopole(M);
-  // Only the operators used: the sectors' two and one per class for the labels (of the 48, each
-  // 12 bytes per site: 87 MB at N_d = 160).
-  std::vector<int> used = sector_operator_indices();
+  // Only the operators used: the sectors' two (when solving by sectors) and one per class for the
+  // labels (of the 48, each 12 bytes per site: 87 MB at N_d = 160).
+  std::vector<int> used = options.method == SolverMethod::Sectors ? sector_operator_indices() : std::vector<int>();
   for (int e : class_operator_indices(g)) used.push_back(e);
   SparseHermitian h;
   std::vector<GaugeRotation> ops;
