@@ -94,5 +94,9 @@ TEST_CASE("values are printed to the digit their error bar supports", "[continuu
   CHECK(format_to_bound(-1.1607369e-03, 4e-11) == "-1.1607369e-03");
   CHECK(format_to_bound(-1.18e-11, 3e-11) == "0");
   CHECK(format_to_bound(9.96, 0.05) == "1.00e+01");  // rounding carries into the exponent
+  // A bound that prints as a power of ten (9.7e-11 rounds up to 1e-10): the unit is the decade
+  // above the printed bound, 1e-9, not 1e-10.
+  CHECK(format_to_bound(3.412254e-04, 9.7e-11) == "3.41225e-04");
+  CHECK(format_to_bound(3.412254e-04, 1e-10) == "3.41225e-04");
   CHECK(format_to_bound(2.5, 0) == "2.500000e+00");
 }

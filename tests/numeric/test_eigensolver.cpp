@@ -153,9 +153,10 @@ TEST_CASE("memory estimate grows with N and refuses the largest lattices", "[eig
 }
 
 TEST_CASE("the LDL^T backward error bound covers the actual backward error of the inertia count", "[eigensolver]") {
-  // A planted indefinite matrix, shifted into the middle of its spectrum, factorized densely here
-  // by the same Eigen LDL^T: the bound must cover || L D L^* - P (H - tau) P^T ||_2, computed
-  // directly, and the count must equal the eigenvalues below tau.
+  // A planted indefinite matrix, shifted into the middle of its spectrum and factored by the
+  // solver's own LDL^T (refactored in place at each shift), rebuilt densely here: the bound must
+  // cover || L D L^* - P (H - tau) P^T ||_2, computed directly, and the count must equal the
+  // eigenvalues below tau.
   Eigen::VectorXd values;
   const SparseHermitian h = planted(30, 5, values);
   // Shifts in gaps of the spectrum (its eigenvalues are six-fold), and above all of it.
@@ -165,14 +166,20 @@ TEST_CASE("the LDL^T backward error bound covers the actual backward error of th
     if (i + 1 < values.size()) shifts.push_back(0.5 * (values[i] + values[i + 1]));
   }
   REQUIRE(shifts.size() == 3);
+  // The solver's own factor, prepared (factored at sigma) and then refactored in place at each tau.
+  EigenOptions sparse;
+  sparse.dense_limit = 0;
+  detail::ShiftInvert p;
+  detail::prepare(p, h, sparse, 1e-12, 1e-10);
+  REQUIRE(!p.failed);
   for (double tau : shifts) {
-    const detail::InertiaCount c = detail::inertia_below(h, tau);
+    const detail::InertiaCount c = detail::inertia_below(p, tau);
     long below = 0;
     for (Eigen::Index i = 0; i < values.size(); ++i) below += values[i] < tau ? 1 : 0;
     CHECK(c.negative == below);
     SparseHermitian shifted = h;
     for (int i = 0; i < shifted.rows(); ++i) shifted.coeffRef(i, i) -= tau;
-    Eigen::SimplicialLDLT<SparseHermitian, Eigen::Lower, Eigen::AMDOrdering<int>> ldlt(shifted);
+    const detail::Factor& ldlt = *p.factor;
     // L: the unit diagonal and the strictly lower part of the stored factor.
     const auto& stored = ldlt.matrixL().nestedExpression();
     Eigen::MatrixXcd l = Eigen::MatrixXcd::Identity(stored.rows(), stored.cols());
@@ -180,12 +187,20 @@ TEST_CASE("the LDL^T backward error bound covers the actual backward error of th
       for (SparseHermitian::InnerIterator it(stored, j); it; ++it)
         if (it.row() > j) l(it.row(), j) = it.value();
     const Eigen::MatrixXcd rebuilt = l * ldlt.vectorD().asDiagonal() * l.adjoint();
-    const Eigen::MatrixXcd permuted = ldlt.permutationP() * Eigen::MatrixXcd(shifted) * ldlt.permutationP().transpose();
+    const Eigen::MatrixXcd permuted = p.order * Eigen::MatrixXcd(shifted) * p.order.transpose();
     const double actual = Eigen::JacobiSVD<Eigen::MatrixXcd>(rebuilt - permuted).singularValues()(0);
     INFO("tau = " << tau << ": actual " << actual << ", bound " << c.backward_error);
     CHECK(actual <= c.backward_error);
     CHECK(c.backward_error < 1e-9 * (1 + std::abs(tau)));  // and it is not vacuous
   }
+  // Back at sigma the factor solves H - sigma again (the Lanczos solves after a count).
+  REQUIRE(detail::factor_at(p, p.base.shift));
+  const Eigen::VectorXcd x = Eigen::VectorXcd::LinSpaced(h.rows(), 1.0, 2.0);
+  SparseHermitian shifted = h;
+  for (int i = 0; i < shifted.rows(); ++i) shifted.coeffRef(i, i) -= p.base.shift;
+  // (the factor is of P (H - sigma) P^T)
+  const Eigen::VectorXcd y = p.order.transpose() * p.factor->solve(p.order * x);
+  CHECK((shifted * y - x).norm() <= 1e-10 * x.norm());  // H - sigma has condition ~ ||H||
 }
 
 TEST_CASE("the sector solver counts every sector at one shift above the top it returns", "[eigensolver]") {

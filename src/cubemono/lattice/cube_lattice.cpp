@@ -47,6 +47,14 @@ CubeLattice cube_lattice(int nd) {
   l.nd = nd;
   l.n = nd - 1;
   const int n = l.n;
+  // Sized up front (V = 6 N_d^2 - 12 N_d + 8, E = 12 n^2, F = 6 n^2): growing them by doubling
+  // copies each and touches fresh memory several times over.
+  l.sites.reserve(cube_site_count(nd));
+  l.home_face.reserve(l.sites.capacity());
+  l.links.reserve(12 * static_cast<std::size_t>(n) * n);
+  l.link_axis.reserve(l.links.capacity());
+  l.plaquettes.reserve(6 * static_cast<std::size_t>(n) * n);
+  l.plaquette_face.reserve(l.plaquettes.capacity());
   for (int Z = 0; Z <= n; ++Z)
     for (int Y = 0; Y <= n; ++Y)
       for (int X = 0; X <= n; ++X)

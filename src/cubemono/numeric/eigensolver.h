@@ -4,14 +4,14 @@
 /// a degenerate multiplet.
 ///
 /// Method: shift-invert block Lanczos. H - sigma I, with sigma below Gershgorin's lower bound, is
-/// positive definite and factored once by a sparse Cholesky (Eigen SimplicialLLT, AMD ordering);
+/// positive definite and factored once by a sparse LDL^T (Eigen SimplicialLDLT, AMD ordering);
 /// block Lanczos with full reorthogonalization runs on (H - sigma)^-1, whose largest eigenvalues are
 /// the lowest of H. A block of b >= 8 vectors captures every multiplet of O or 2O (at most 4-fold)
 /// and accidental pairs of them. Each returned pair has its explicit residual ||H v - lambda v||.
 /// A cluster cut by the requested k is extended to the whole cluster, and the first eigenvalue
 /// past it is converged too, so the cluster is known to end. Finally Sylvester's law of inertia
-/// (the number of negative pivots of an LDL^T factorization of H - tau I, tau in the gap above the
-/// last returned eigenvalue) must equal the number of eigenvalues returned: a dropped partner
+/// (the number of negative pivots of the LDL^T factorization of H - tau I, tau in the gap above the
+/// last returned eigenvalue, refactored in place with the same ordering) must equal the number of eigenvalues returned: a dropped partner
 /// would show there; the solver then locks the pairs found and runs again in their orthogonal
 /// complement (deflation), where the missed partners are the lowest, and counts again.
 /// Small matrices (N <= dense_limit) are solved densely.

@@ -9,12 +9,17 @@
 
 namespace cubemono::detail {
 
-InertiaCount inertia_below(const SparseHermitian& h, double tau) {
-  SparseHermitian shifted = h;
-  for (int i = 0; i < shifted.rows(); ++i) shifted.coeffRef(i, i) -= tau;
-  Eigen::SimplicialLDLT<SparseHermitian, Eigen::Lower, Eigen::AMDOrdering<int>> ldlt(shifted);
+namespace {
+// |z| as sqrt(re^2 + im^2): std::abs calls hypot, which guards against overflow that these
+// entries (bounded by the matrix norm over the pivots) cannot reach and was a tenth of the count.
+// Its rounding (a few ulps) is within the slack the bound below allows for its own sums.
+double magnitude(std::complex<double> z) { return std::sqrt(z.real() * z.real() + z.imag() * z.imag()); }
+}  // namespace
+
+InertiaCount inertia_below(ShiftInvert& p, double tau) {
   InertiaCount out;
-  if (ldlt.info() != Eigen::Success) return out;
+  if (!factor_at(p, tau)) return out;
+  const Factor& ldlt = *p.factor;
   const Eigen::VectorXcd d = ldlt.vectorD();
   out.negative = 0;
   for (Eigen::Index i = 0; i < d.size(); ++i) out.negative += d[i].real() < 0 ? 1 : 0;
@@ -24,12 +29,12 @@ InertiaCount inertia_below(const SparseHermitian& h, double tau) {
   Eigen::VectorXd column_sums = Eigen::VectorXd::Ones(n);  // (|L^*| 1)_j = 1 + sum_{i > j} |L_ij|
   for (Eigen::Index j = 0; j < l.outerSize(); ++j)
     for (SparseHermitian::InnerIterator it(l, j); it; ++it)
-      if (it.row() > j) column_sums[j] += std::abs(it.value());
+      if (it.row() > j) column_sums[j] += magnitude(it.value());
   const Eigen::VectorXd scaled = column_sums.cwiseProduct(d.cwiseAbs());
   Eigen::VectorXd rows = scaled;  // (|L| y)_i = y_i + sum_{j < i} |L_ij| y_j
   for (Eigen::Index j = 0; j < l.outerSize(); ++j)
     for (SparseHermitian::InnerIterator it(l, j); it; ++it)
-      if (it.row() > j) rows[it.row()] += std::abs(it.value()) * scaled[j];
+      if (it.row() > j) rows[it.row()] += magnitude(it.value()) * scaled[j];
   const double c = 4.0 * static_cast<double>(n + 1), u = std::ldexp(1.0, -53);
   // The products above round too; (1 + 4 c u) covers them with room (they are sums of N terms).
   out.backward_error = c * u / (1 - c * u) * rows.maxCoeff() * (1 + 4 * c * u);
@@ -40,7 +45,8 @@ namespace {
 
 // Sylvester's law of inertia at tau; marks a mismatch or a count that the backward error leaves
 // undecided.
-void certify_inertia(const SparseHermitian& h, EigenResult& r, double tau) {
+void certify_inertia(ShiftInvert& p, EigenResult& r, double tau) {
+  const SparseHermitian& h = *p.h;
   const std::size_t kk = static_cast<std::size_t>(r.values.size());
   if (kk == static_cast<std::size_t>(h.rows()) || !std::isfinite(r.next_value)) {
     r.inertia_count = static_cast<long>(kk);  // the whole spectrum is known
@@ -55,7 +61,7 @@ void certify_inertia(const SparseHermitian& h, EigenResult& r, double tau) {
     if (r.values[i] < tau) ++below;
     clearance = std::min(clearance, std::abs(r.values[i] - tau) - r.residuals[i]);
   }
-  const InertiaCount count = inertia_below(h, tau);
+  const InertiaCount count = inertia_below(p, tau);
   r.inertia_count = count.negative;
   r.inertia_shift = tau;
   r.inertia_backward_error = count.backward_error;
@@ -106,10 +112,10 @@ EigenResult merge_deflated(const EigenResult& known, const EigenResult& fresh, s
 // are converged eigenpairs, so they are locked and Lanczos runs again in their orthogonal
 // complement, where the missed partners are now the lowest (a fresh start with a wider block would
 // have to find every partner at once again). `restarts` (optional) receives how many were needed.
-EigenResult certify_with_restarts(const ShiftInvert& p, EigenResult r, std::size_t k, const EigenOptions& opt,
+EigenResult certify_with_restarts(ShiftInvert& p, EigenResult r, std::size_t k, const EigenOptions& opt,
                                   std::size_t b, unsigned seed, int* restarts, double tau) {
   const SparseHermitian& h = *p.h;
-  certify_inertia(h, r, tau);
+  certify_inertia(p, r, tau);
   int done = 0;
   for (int attempt = 1; attempt < std::max(1, opt.attempts) && r.status == SolverStatus::InertiaMismatch; ++attempt) {
     const EigenResult known = r;
@@ -121,7 +127,7 @@ EigenResult certify_with_restarts(const ShiftInvert& p, EigenResult r, std::size
     if (r.status == SolverStatus::InertiaMismatch) continue;
     r.message = "shift-invert block Lanczos, block " + std::to_string(b) + ", " + std::to_string(done) +
                 " deflated restart(s) after a Sylvester count above the pairs found";
-    certify_inertia(h, r, tau);
+    certify_inertia(p, r, tau);
   }
   if (restarts) *restarts = done;
   if (r.status == SolverStatus::InertiaMismatch)

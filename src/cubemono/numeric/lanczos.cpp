@@ -125,8 +125,6 @@ void orthonormalize(const Eigen::MatrixXcd& v, std::size_t m, Eigen::MatrixXcd& 
   }
 }
 
-using Cholesky = Eigen::SimplicialLLT<SparseHermitian, Eigen::Lower, Eigen::AMDOrdering<int>>;
-
 // The eigenvector of the symmetric tridiagonal T (diagonal d, off-diagonal e) for its eigenvalue
 // theta, by two steps of inverse iteration with a pivoted tridiagonal LU (LAPACK's dgttrf/dgttrs
 // scheme): O(m) instead of the O(m^3) of accumulating every eigenvector in the QL iteration.
@@ -175,8 +173,8 @@ Eigen::VectorXd tridiagonal_eigenvector(const Eigen::VectorXd& d, const Eigen::V
 // works in their orthogonal complement (deflation), so it finds the pairs they do not contain.
 EigenResult lanczos_lowest(const ShiftInvert& p, std::size_t k, const EigenOptions& opt, std::size_t b, unsigned seed,
                            const Eigen::MatrixXcd& locked) {
-  const SparseHermitian& h = *p.h;
-  const Cholesky& llt = *p.llt;
+  const SparseHermitian& h = p.ordered;  // the run works in the factor's (AMD) order
+  const Factor& factor = *p.factor;
   const std::size_t n = static_cast<std::size_t>(h.rows()) - static_cast<std::size_t>(locked.cols());
   const std::size_t rows = static_cast<std::size_t>(h.rows());
   const std::size_t mcap = opt.max_basis ? std::min(n, opt.max_basis) : automatic_basis(n, k, b);
@@ -217,7 +215,7 @@ EigenResult lanczos_lowest(const ShiftInvert& p, std::size_t k, const EigenOptio
   for (std::size_t it = 1;; ++it) {
     r.iterations = it;
     Eigen::MatrixXcd q = v.middleCols(m - b, b);
-    w = llt.solve(q);
+    w = factor.solve(q);
     deflate(locked, w);
     orthonormalize(v, m, w, coeff, rblock, rng, locked);
     t.block(0, m - b, m, b) = coeff;
@@ -334,6 +332,15 @@ EigenResult lanczos_lowest(const ShiftInvert& p, std::size_t k, const EigenOptio
 
 }  // namespace
 
+bool factor_at(ShiftInvert& p, double shift) {
+  if (p.factor_shift == shift) return true;
+  p.factor->setShift(-shift);
+  if (std::isnan(p.factor_shift)) p.factor->compute(p.ordered);  // first time: with the symbolic analysis
+  else p.factor->factorize(p.ordered);
+  p.factor_shift = p.factor->info() == Eigen::Success ? shift : std::nan("");
+  return p.factor->info() == Eigen::Success;
+}
+
 void prepare(ShiftInvert& p, const SparseHermitian& h, const EigenOptions& opt, double residual_tolerance,
              double cluster_tolerance) {
   p.h = &h;
@@ -344,21 +351,38 @@ void prepare(ShiftInvert& p, const SparseHermitian& h, const EigenOptions& opt, 
   if (static_cast<std::size_t>(h.rows()) <= opt.dense_limit) return;
   // Close to the spectrum for fast convergence, one unit away so that H - sigma stays well conditioned.
   p.base.shift = lower - 1.0;
-  SparseHermitian shifted = h;
-  for (int i = 0; i < shifted.rows(); ++i) shifted.coeffRef(i, i) -= p.base.shift;
-  p.llt = std::make_unique<Cholesky>(shifted);
-  if (p.llt->info() != Eigen::Success) {
+  {
+    Ordering inverse;
+    Eigen::AMDOrdering<int>()(h, inverse);  // the fill-reducing order of H's (symmetric) pattern
+    p.order = inverse.inverse();
+  }
+  p.ordered = h.selfadjointView<Eigen::Lower>().twistedBy(p.order);
+  p.factor = std::make_unique<Factor>();
+  // Positive pivots: H - sigma is positive definite, as it must be below Gershgorin's bound.
+  if (!factor_at(p, p.base.shift) || !(p.factor->vectorD().real().minCoeff() > 0)) {
     p.failed = true;
     p.base.status = SolverStatus::NotConverged;
-    p.base.message = "Cholesky factorization of H - sigma failed (sigma below Gershgorin's bound: H is not Hermitian?)";
+    p.base.message = "LDL^T factorization of H - sigma failed or is not positive definite (sigma below Gershgorin's "
+                     "bound: H is not Hermitian?)";
   }
 }
 
-EigenResult solve_prepared(const ShiftInvert& p, std::size_t k, const EigenOptions& opt, std::size_t b, unsigned seed,
+EigenResult solve_prepared(ShiftInvert& p, std::size_t k, const EigenOptions& opt, std::size_t b, unsigned seed,
                            const Eigen::MatrixXcd& locked) {
-  if (!p.llt) return dense_solve(*p.h, k, p.base);
+  if (!p.factor) return dense_solve(*p.h, k, p.base);
+  if (!factor_at(p, p.base.shift)) {  // it held a count's shift; sigma factored once already
+    EigenResult r = p.base;
+    r.status = SolverStatus::NotConverged;
+    r.message = "LDL^T refactorization of H - sigma failed";
+    return r;
+  }
   const std::size_t room = static_cast<std::size_t>(p.h->rows() - locked.cols());
-  return lanczos_lowest(p, std::min(k, room), opt, std::min<std::size_t>(b, room), seed, locked);
+  // The run works in the factor's order: locked vectors go in permuted, the vectors found come out
+  // in H's own order.
+  EigenResult r = lanczos_lowest(p, std::min(k, room), opt, std::min<std::size_t>(b, room), seed,
+                                 locked.cols() > 0 ? Eigen::MatrixXcd(p.order * locked) : locked);
+  if (r.vectors.cols() > 0) r.vectors = p.order.transpose() * r.vectors;
+  return r;
 }
 
 }  // namespace detail
@@ -391,7 +415,7 @@ EigenResult lowest_eigenpairs(const SparseHermitian& h, std::size_t k, const Eig
   if (p.failed) return p.base;
   const std::size_t b = std::max<std::size_t>(opt.block_size, 1);
   EigenResult r = solve_prepared(p, k, opt, b, opt.seed);
-  if (r.status != SolverStatus::Converged || !p.llt) return r;
+  if (r.status != SolverStatus::Converged || !p.factor) return r;
   return certify_with_restarts(p, std::move(r), k, opt, b, opt.seed, nullptr);
 }
 

@@ -27,7 +27,7 @@ SparseHermitian sector_hamiltonian(const SparseHermitian& h, const SparseHermiti
   const Eigen::SparseMatrix<Complex, Eigen::RowMajor> rows = basis;
   const Eigen::Index m = basis.cols();
   std::vector<Complex> sum(static_cast<std::size_t>(m), Complex(0));
-  std::vector<bool> touched(static_cast<std::size_t>(m), false);
+  std::vector<unsigned char> touched(static_cast<std::size_t>(m), 0);  // bytes: no bit masking in the inner loop
   std::vector<int> list;
   std::vector<int> outer(static_cast<std::size_t>(m) + 1, 0), inner;
   std::vector<Complex> values;
@@ -40,7 +40,7 @@ SparseHermitian sector_hamiltonian(const SparseHermitian& h, const SparseHermiti
         const Complex t = hij.value() * bj.value();
         for (decltype(rows)::InnerIterator bi(rows, hij.row()); bi; ++bi) {
           const int a = static_cast<int>(bi.col());
-          if (!touched[a]) touched[a] = true, list.push_back(a);
+          if (!touched[a]) touched[a] = 1, list.push_back(a);
           sum[a] += std::conj(bi.value()) * t;
         }
       }
@@ -49,7 +49,7 @@ SparseHermitian sector_hamiltonian(const SparseHermitian& h, const SparseHermiti
       inner.push_back(a);
       values.push_back(sum[a]);
       sum[a] = 0;
-      touched[a] = false;
+      touched[a] = 0;
     }
     list.clear();
     outer[static_cast<std::size_t>(col) + 1] = static_cast<int>(inner.size());
@@ -115,7 +115,7 @@ SectorResult lowest_eigenpairs_in_sectors(const SparseHermitian& h, const std::v
       out.per_sector[s] = solve_prepared(prepared[s], std::max<std::size_t>(want[s], 1), options, block[s], seed[s]);
       // A sector that hits the basis limit (two eigenvalues very close inside it) is solved again
       // with a wider block, which separates such pairs much faster.
-      while (out.per_sector[s].status == SolverStatus::NotConverged && block[s] < 4 && prepared[s].llt) {
+      while (out.per_sector[s].status == SolverStatus::NotConverged && block[s] < 4 && prepared[s].factor) {
         block[s] *= 2;
         seed[s] += 7919u;
         out.per_sector[s] = solve_prepared(prepared[s], std::max<std::size_t>(want[s], 1), options, block[s], seed[s]);
@@ -160,7 +160,7 @@ SectorResult lowest_eigenpairs_in_sectors(const SparseHermitian& h, const std::v
     long inertia = 0;
     std::vector<int> restarts(S, 0);
     parallel_for(S, options.threads, [&](std::size_t s) {
-      if (sectors[s].mirror_of < 0 && hs[s].rows() > 0 && prepared[s].llt)
+      if (sectors[s].mirror_of < 0 && hs[s].rows() > 0 && prepared[s].factor)
         out.per_sector[s] = certify_with_restarts(prepared[s], std::move(out.per_sector[s]), std::max<std::size_t>(want[s], 1),
                                                   options, block[s], seed[s], &restarts[s], tau);
     });
@@ -175,7 +175,7 @@ SectorResult lowest_eigenpairs_in_sectors(const SparseHermitian& h, const std::v
     std::vector<long> counted(S, 0);
     for (std::size_t s = 0; s < S; ++s) {
       if (sectors[s].mirror_of >= 0 || hs[s].rows() == 0) continue;
-      if (!prepared[s].llt) {
+      if (!prepared[s].factor) {
         counted[s] = below_tau(out.per_sector[s]);
         continue;
       }
@@ -193,6 +193,16 @@ SectorResult lowest_eigenpairs_in_sectors(const SparseHermitian& h, const std::v
                        ", not to the " + std::to_string(kk) + " pairs below it";
       return out;
     }
+    std::size_t solved_sectors = 0, dense_sectors = 0;
+    for (std::size_t s = 0; s < S; ++s)
+      if (sectors[s].mirror_of < 0 && sectors[s].basis.cols() > 0) {
+        ++solved_sectors;
+        dense_sectors += prepared[s].factor ? 0 : 1;
+      }
+    // The factors and sector matrices are done with: their memory goes to the lifted vectors
+    // (first-touched memory is a large part of a solve's cost on a virtual machine).
+    prepared.clear();
+    hs.clear();
     merged.values.resize(kk);
     merged.residuals.resize(kk);
     merged.vectors.resize(n, kk);
@@ -216,12 +226,6 @@ SectorResult lowest_eigenpairs_in_sectors(const SparseHermitian& h, const std::v
     merged.block_size = *std::max_element(block.begin(), block.end());
     merged.iterations = 0;
     for (const EigenResult& r : out.per_sector) merged.iterations += r.iterations;
-    std::size_t solved_sectors = 0, dense_sectors = 0;
-    for (std::size_t s = 0; s < S; ++s)
-      if (sectors[s].mirror_of < 0 && sectors[s].basis.cols() > 0) {
-        ++solved_sectors;
-        dense_sectors += prepared[s].llt ? 0 : 1;
-      }
     merged.message = "per symmetry sector (" + std::to_string(S) + " sectors, " + std::to_string(solved_sectors) +
                      " solved, the others their mirror images), shift-invert block Lanczos, block " +
                      std::to_string(merged.block_size) + ", " + std::to_string(merged.iterations) +

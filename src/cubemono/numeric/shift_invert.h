@@ -13,16 +13,30 @@
 
 namespace cubemono::detail {
 
-using Cholesky = Eigen::SimplicialLLT<SparseHermitian, Eigen::Lower, Eigen::AMDOrdering<int>>;
+// One LDL^T (unpivoted) serves both the Lanczos solves, at the shift sigma below the spectrum
+// where H - sigma I is positive definite (D > 0: as stable as Cholesky), and Sylvester's count at a
+// shift tau inside the spectrum: the symbolic analysis is done once and the values are overwritten
+// in place (the shift is applied to the diagonal as it is factored, exactly as on a shifted copy),
+// so the count costs no second analysis and no memory. The matrix is permuted once by AMD, P H P^T,
+// and factored in that order, so neither the factorizations nor the solves permute anything.
+using Factor = Eigen::SimplicialLDLT<SparseHermitian, Eigen::Upper, Eigen::NaturalOrdering<int>>;
+using Ordering = Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int>;
 
-// A Hermitian matrix prepared for shift-invert: tolerances, shift and the Cholesky factor of
-// H - sigma I (or nothing, when it is small enough to be solved densely).
+// A Hermitian matrix prepared for shift-invert: tolerances, shift and the LDL^T factor of
+// P (H - factor_shift I) P^T (or nothing, when it is small enough to be solved densely).
 struct ShiftInvert {
   const SparseHermitian* h = nullptr;
-  EigenResult base;                  // bounds, tolerances, shift
-  std::unique_ptr<Cholesky> llt;     // null for the dense path
+  EigenResult base;                   // bounds, tolerances, shift sigma
+  Ordering order;                     // P (AMD), for the sparse path
+  SparseHermitian ordered;            // P H P^T, which the factor and the Lanczos run work on
+  std::unique_ptr<Factor> factor;     // null for the dense path
+  double factor_shift = std::nan(""); // the shift the factor currently holds: sigma, or a count's tau
   bool failed = false;
 };
+
+/// Makes p's factor that of P (H - shift I) P^T (refactored in place when it holds another shift);
+/// false if the factorization breaks down (a zero pivot).
+bool factor_at(ShiftInvert& p, double shift);
 
 /// The Lanczos basis limit when EigenOptions::max_basis is 0.
 std::size_t automatic_basis(std::size_t n, std::size_t k, std::size_t b);
@@ -31,17 +45,17 @@ std::size_t extend_cluster(const Eigen::VectorXd& values, std::size_t k, double 
 /// "%.3e" of x, for solver messages.
 std::string scientific(double x);
 
-/// Bounds, tolerances, shift sigma = lower - 1 and the Cholesky factor of H - sigma (none when
-/// N <= dense_limit); p.failed if the factorization fails.
+/// Bounds, tolerances, shift sigma = lower - 1 and the LDL^T factor of H - sigma (none when
+/// N <= dense_limit); p.failed if the factorization fails or a pivot is not positive.
 void prepare(ShiftInvert& p, const SparseHermitian& h, const EigenOptions& opt, double residual_tolerance,
              double cluster_tolerance);
 /// At least k lowest pairs of the prepared matrix in the orthogonal complement of `locked`:
 /// dense when p has no factor, else block Lanczos with block b from a start block seeded by seed.
-EigenResult solve_prepared(const ShiftInvert& p, std::size_t k, const EigenOptions& opt, std::size_t b, unsigned seed,
+EigenResult solve_prepared(ShiftInvert& p, std::size_t k, const EigenOptions& opt, std::size_t b, unsigned seed,
                            const Eigen::MatrixXcd& locked = Eigen::MatrixXcd());
 
 /// Sylvester's law of inertia: the negative pivots of the (unpivoted, AMD-ordered) LDL^T
-/// factorization of h - tau I are the eigenvalues of h - tau I + E below 0, exactly (L is unit
+/// factorization of P (h - tau I) P^T (p's factor, refactored at tau) are the eigenvalues of h - tau I + E below 0, exactly (L is unit
 /// triangular). The backward error obeys |E| <= gamma_c |L||D||L^*| entrywise (Higham, Accuracy
 /// and Stability, Thm 10.3 for LDL^T without pivoting; c = 4(N + 1) covers complex arithmetic), so
 /// ||E||_2 <= ||E||_inf <= gamma_c max_i (|L||D||L^*| 1)_i, evaluated with three triangular
@@ -52,12 +66,12 @@ struct InertiaCount {
   long negative = -1;          // -1: the factorization failed
   double backward_error = 0;   // the bound on ||E||_2
 };
-InertiaCount inertia_below(const SparseHermitian& h, double tau);
+InertiaCount inertia_below(ShiftInvert& p, double tau);
 /// Sylvester's count for r and, while it exceeds the pairs found, deflated restarts (inertia.cpp).
 /// The count is taken at tau (NaN: midway between the last pair and r.next_value) and must equal
 /// the pairs found below tau, with the backward error below tau's distance to the spectrum.
 /// `restarts` (optional) receives how many were needed.
-EigenResult certify_with_restarts(const ShiftInvert& p, EigenResult r, std::size_t k, const EigenOptions& opt,
+EigenResult certify_with_restarts(ShiftInvert& p, EigenResult r, std::size_t k, const EigenOptions& opt,
                                   std::size_t b, unsigned seed, int* restarts, double tau = std::nan(""));
 
 }  // namespace cubemono::detail

@@ -47,12 +47,23 @@ void put_fit(Json& j, const Extrapolation& e) {
   if (!e.ok) j["note"] = e.note;
 }
 
-// A bound to one significant digit, rounded up so that it stays a bound: 3.4e-11 -> "4e-11".
-std::string bound_text(double bound) {
-  if (!(bound > 0) || !std::isfinite(bound)) return fmt("%g", bound);
+// A positive finite bound rounded up to one significant digit, digit * 10^exponent (digit 1..9),
+// so that it stays a bound: 3.4e-11 -> 4e-11, 9.7e-11 -> 1e-10.
+struct OneDigit {
+  double digit;
+  int exponent;
+};
+OneDigit rounded_up(double bound) {
   int exponent = static_cast<int>(std::floor(std::log10(bound)));
   double digit = std::ceil(bound / std::pow(10.0, exponent));
   if (digit >= 10) digit = 1, ++exponent;
+  return {digit, exponent};
+}
+
+// A bound to one significant digit, rounded up so that it stays a bound: 3.4e-11 -> "4e-11".
+std::string bound_text(double bound) {
+  if (!(bound > 0) || !std::isfinite(bound)) return fmt("%g", bound);
+  const auto [digit, exponent] = rounded_up(bound);
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.0fe%+03d", digit, exponent);
   return buf;
@@ -96,7 +107,9 @@ std::string format_with_error(double value, double error, bool latex) {
 std::string format_to_bound(double value, double bound) {
   if (!std::isfinite(value)) return "nan";
   if (!(bound > 0) || !std::isfinite(bound)) return fmt("%.6e", value);
-  const int unit_exponent = static_cast<int>(std::floor(std::log10(bound))) + 1;  // bound < 10^unit_exponent
+  // The decade above the bound as printed (rounded up to one digit, d 10^e < 10^(e+1)), so that the
+  // last digit's unit exceeds the printed bound too: 9.7e-11, printed 1e-10, gives the unit 1e-9.
+  const int unit_exponent = rounded_up(bound).exponent + 1;
   const double unit = std::pow(10.0, unit_exponent);
   const double rounded = std::round(value / unit) * unit;
   if (rounded == 0) return "0";
