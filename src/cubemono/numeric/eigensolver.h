@@ -10,10 +10,10 @@
 /// and accidental pairs of them. Each returned pair has its explicit residual ||H v - lambda v||.
 /// A cluster cut by the requested k is extended to the whole cluster, and the first eigenvalue
 /// past it is converged too, so the cluster is known to end. Finally Sylvester's law of inertia
-/// (the number of negative pivots of the LDL^T factorization of H - tau I, tau in the gap above the
-/// last returned eigenvalue, refactored in place with the same ordering) must equal the number of eigenvalues returned: a dropped partner
-/// would show there; the solver then locks the pairs found and runs again in their orthogonal
-/// complement (deflation), where the missed partners are the lowest, and counts again.
+/// (the number of negative pivots of the same LDL^T, refactored in place at H - tau I, tau in the
+/// gap above the last returned eigenvalue) must equal the number of eigenvalues returned: a dropped
+/// partner would show there; the solver then locks the pairs found and runs again in their
+/// orthogonal complement (deflation), where the missed partners are the lowest, and counts again.
 /// Small matrices (N <= dense_limit) are solved densely.
 #include <complex>
 #include <string>

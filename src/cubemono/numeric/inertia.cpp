@@ -10,9 +10,9 @@
 namespace cubemono::detail {
 
 namespace {
-// |z| as sqrt(re^2 + im^2): std::abs calls hypot, which guards against overflow that these
-// entries (bounded by the matrix norm over the pivots) cannot reach and was a tenth of the count.
-// Its rounding (a few ulps) is within the slack the bound below allows for its own sums.
+// |z| as sqrt(re^2 + im^2), not std::abs: that calls hypot, 2.7% of a whole N_d = 80 spectrum run,
+// to guard against an overflow that here would only make the bound infinite (the count undecided,
+// never wrongly accepted). Its rounding (a few ulps) is within the slack the bound below allows.
 double magnitude(std::complex<double> z) { return std::sqrt(z.real() * z.real() + z.imag() * z.imag()); }
 }  // namespace
 

@@ -55,8 +55,9 @@ EigenResult solve_prepared(ShiftInvert& p, std::size_t k, const EigenOptions& op
                            const Eigen::MatrixXcd& locked = Eigen::MatrixXcd());
 
 /// Sylvester's law of inertia: the negative pivots of the (unpivoted, AMD-ordered) LDL^T
-/// factorization of P (h - tau I) P^T (p's factor, refactored at tau) are the eigenvalues of h - tau I + E below 0, exactly (L is unit
-/// triangular). The backward error obeys |E| <= gamma_c |L||D||L^*| entrywise (Higham, Accuracy
+/// factorization of P (h - tau I) P^T (p's factor, refactored at tau) count the eigenvalues of
+/// h - tau I + E below 0, exactly (L is unit triangular; E is the backward error taken back to h's
+/// order, of the same norm). The backward error obeys |E| <= gamma_c |L||D||L^*| entrywise (Higham, Accuracy
 /// and Stability, Thm 10.3 for LDL^T without pivoting; c = 4(N + 1) covers complex arithmetic), so
 /// ||E||_2 <= ||E||_inf <= gamma_c max_i (|L||D||L^*| 1)_i, evaluated with three triangular
 /// products. When that bound is below the distance from tau to the spectrum of h, Weyl's
