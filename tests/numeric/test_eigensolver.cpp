@@ -205,9 +205,11 @@ TEST_CASE("the LDL^T backward error bound covers the actual backward error of th
 
 TEST_CASE("the sector solver counts every sector at one shift above the top it returns", "[eigensolver]") {
   // Sectors of a planted matrix: the coordinate blocks of the permutation, as separate sectors.
+  // Every block distinct, so that no eigenvalue repeats inside a sector: the sector solver's premise
+  // (a multiplet of O or 2O shows up once per sector), under which one Lanczos vector suffices.
   Eigen::VectorXd values;
   std::mt19937_64 g(7);
-  const SparseHermitian h = planted(60, 4, values, g);
+  const SparseHermitian h = planted(60, 60, values, g);
   const Eigen::Index n = h.rows();
   std::vector<Sector> sectors(2);
   // Two sectors that H leaves invariant: the planted 3x3 blocks (the connected components of H's
@@ -242,6 +244,7 @@ TEST_CASE("the sector solver counts every sector at one shift above the top it r
   EigenOptions options;
   options.dense_limit = 10;  // both sectors by Lanczos and Sylvester
   const SectorResult r = lowest_eigenpairs_in_sectors(h, sectors, 20, options);
+  INFO(r.result.message);
   REQUIRE(r.result.status == SolverStatus::Converged);
   const double top = r.result.values.maxCoeff();
   CHECK(r.result.inertia_shift > top);
