@@ -44,23 +44,21 @@ SpectrumResult lowest_manifolds(int nd, long M, std::size_t count, const Spectru
   const CubeGroup& g = group_for_monopole(M);
   // Only the operators used: the sectors' two (when solving by sectors) and one per class for the
   // labels (of the 48, each 12 bytes per site: 87 MB at N_d = 160).
-  const bool by_sectors = options.method == SolverMethod::Sectors;
+  std::vector<int> used = options.method == SolverMethod::Sectors ? sector_operator_indices() : std::vector<int>();
+  for (int e : class_operator_indices(g)) used.push_back(e);
   SparseHermitian h;
-  std::vector<GaugeRotation> ops, sector_ops;
+  std::vector<GaugeRotation> ops;
   std::vector<Sector> sectors;
-  // H with the labels' operators, and the sectors' operators with the sectors, need only the field:
-  // built side by side (a sixth of the whole at N_d = 160 is this set-up; the sectors are the longer
-  // half, so H takes the class operators).
+  // H, and the operators then the sectors, need only the field: built side by side (a sixth of
+  // the whole at N_d = 160 is this set-up).
   parallel_for(2, options.eigen.threads, [&](std::size_t part) {
     if (part == 0) {
       h = build_hamiltonian(f, options.kind);
-      ops = gauge_rotations(f, class_operator_indices(g));
-    } else if (by_sectors) {
-      sector_ops = gauge_rotations(f, sector_operator_indices());
-      sectors = symmetry_sectors(f, sector_ops);
+      return;
     }
+    ops = gauge_rotations(f, used);
+    if (options.method == SolverMethod::Sectors) sectors = symmetry_sectors(f, ops);
   });
-  sector_ops.clear();
   SpectrumResult out;
   out.nd = nd;
   out.M = M;
