@@ -38,7 +38,7 @@ inline std::function<int()> verify_branching_command(CLI::App* sub) {
   sub->footer(
       "Decomposes the SU(2) multiplet D^(j), j = M/2, into irreps of O (M even) or 2O (M odd) for M = 0..N,\n"
       "exactly, and checks each row: integer multiplicities, dimensions summing to M+1, sum n chi_Gamma = chi_j on\n"
-      "every class, chi_j by two independent formulas (M <= 500), and the periodicity law n(M+24) = n(M) + dim\n"
+      "every class, chi_j by two independent formulas, and the periodicity law n(M+24) = n(M) + dim\n"
       "on the range the rows allow.\n"
       "Then, unless --exact-only, for each M up to --numerical-Mmax: the lowest M+1 states of the continuum lattice\n"
       "Hamiltonian at the smallest N_d (3..40) where they close a manifold, their certified gap exceeds their width\n"

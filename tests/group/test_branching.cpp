@@ -39,6 +39,23 @@ TEST_CASE("chi_j by U_2j equals chi_j by the weight sum for M <= 80", "[branchin
   }
 }
 
+TEST_CASE("the incremental weight sum equals the direct one and tells multiplets apart", "[branching]") {
+  // WeightSum adds the weights +-(j+1) row by row; su2_character_by_weights sums all 2j+1 weights
+  // afresh. Both are exact, so they must agree on every class of both groups.
+  for (int parity = 0; parity < 2; ++parity) {
+    const CubeGroup& g = parity == 0 ? cached_octahedral() : cached_binary_octahedral();
+    WeightSum sum(g, parity);
+    for (long twice_j = parity; twice_j <= 120; twice_j += 2, sum.advance()) {
+      INFO("2j = " << twice_j);
+      REQUIRE(sum.twice_j() == twice_j);
+      CHECK(sum.value() == su2_character_by_weights(g, twice_j));
+      CHECK(sum.value() == su2_character(g, twice_j));
+      // One row off is a different class function (the identity class counts the dimension).
+      CHECK(sum.value() != su2_character(g, twice_j + 2));
+    }
+  }
+}
+
 TEST_CASE("the periodicity law n(M+24) = n(M) + dim holds for M <= 1000", "[branching]") {
   std::vector<Branching> table = branching_table(1024);
   CHECK(check_periodicity(table, 1000).holds());
@@ -62,8 +79,7 @@ TEST_CASE("verify_branching passes for Mmax = 30 with the periodicity law on 0..
   for (const BranchingCheck& r : v.rows) {
     CHECK(r.dimension.holds());
     CHECK(r.characters.holds());
-    REQUIRE(r.weights.has_value());
-    CHECK(r.weights->holds());
+    CHECK(r.weights.holds());
   }
 }
 

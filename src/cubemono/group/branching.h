@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "cubemono/exact/zsqrt2.h"
 #include "cubemono/group/character_table.h"
 
 #include "cubemono/core/verdict.h"
@@ -39,6 +40,27 @@ ClassFunction su2_character(const CubeGroup& g, long twice_j);
 /// m = -j..j, written as cosines T_2|m|(w) of the half angle (Chebyshev of the first kind).
 ClassFunction su2_character_by_weights(const CubeGroup& g, long twice_j);
 
+/// The weight sum of su2_character_by_weights for 2j = p, p + 2, p + 4, ... (p = 0 or 1), one
+/// multiplet after the other in O(1) per class: D^(j+1) has the weights of D^(j) and the pair
+/// m = +-(j+1), so S_{2j+2} = S_{2j} + 2 T_{2j+2}(w), with T_n(w) = cos(n theta/2) by its own
+/// recurrence T_{n+1} = 2w T_n - T_{n-1} (first kind, independent of the U_n recurrence).
+class WeightSum {
+ public:
+  /// Starts at 2j = parity (S_0 = 1, S_1 = 2 T_1 = 2w) on the classes of g.
+  WeightSum(const CubeGroup& g, int parity);
+  long twice_j() const { return twice_j_; }
+  /// S_{2j} on each class.
+  ClassFunction value() const;
+  const std::vector<ZSqrt2>& integral_value() const { return sum_; }
+  /// Moves to 2j + 2.
+  void advance();
+
+ private:
+  long twice_j_;
+  mpz_class scratch_;
+  std::vector<ZSqrt2> two_w_, v_prev_, v_cur_, sum_;  // per class: 2w, 2 T_{2j-1}, 2 T_{2j}, S_{2j}
+};
+
 /// The decomposition of the j = M/2 multiplet D^(M/2) of SU(2) into irreps of O (M even) or 2O
 /// (M odd): n_Gamma = (1/|G|) sum_C |C| chi_Gamma(C) chi_j(C), all exact in Q(sqrt2).
 /// \param M the monopole number, 0 <= M <= kMaxMonopole.
@@ -57,15 +79,12 @@ void for_each_su2_character(long Mmax, const std::function<void(long, const Char
 /// sum_Gamma n_Gamma chi_Gamma: the character the decomposition claims.
 ClassFunction reconstructed_character(const CharacterTable& t, const Branching& b);
 
-/// Up to this M, verify_branching also recomputes chi_j by the weight sum (O(M) per row).
-constexpr long kWeightCheckLimit = 500;
-
 /// One verified row of verify-branching.
 struct BranchingCheck {
   Branching row;                 // the decomposition
   Check dimension;               // sum n_Gamma dim Gamma = M + 1
   Check characters;              // sum n chi_Gamma == chi_j on every class, exactly
-  std::optional<Check> weights;  // chi_j by U_2j == chi_j by the weight sum (run for M <= kWeightCheckLimit)
+  Check weights;                 // chi_j by U_2j == chi_j by the weight sum (WeightSum), every M
   /// Fails if any of the row's checks fails.
   Verdict verdict() const;
 };
