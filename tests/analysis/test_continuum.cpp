@@ -2,6 +2,7 @@
 
 #include "cubemono/analysis/continuum.h"
 #include "cubemono/output/continuum_report.h"
+#include "cubemono/output/format.h"
 #include "test_support.h"
 
 using namespace cubemono;
@@ -88,15 +89,76 @@ TEST_CASE("values are printed to the digit their error bar supports", "[continuu
   CHECK(format_with_error(4.18, 0.012) == "4.180 +- 0.012");
   CHECK(format_with_error(2.5, 0) == "2.5");
   CHECK(format_with_error(-1.1e-6, 2.4e-6, true) == "(-1.1 \\pm 2.4)\\times 10^{-6}");
-  // To the decade above the bound: the last digit printed is within one unit of the exact value.
-  CHECK(format_to_bound(4.982299e-05, 4e-11) == "4.98230e-05");
-  CHECK(format_to_bound(4.982297e-05, 4e-11) == "4.98230e-05");  // the two runs of the same value
-  CHECK(format_to_bound(-1.1607369e-03, 4e-11) == "-1.1607369e-03");
+  CHECK(format_with_error(-1e-12, 2.4e-6) == "(0.0 +- 2.4)e-06");  // no sign on a value that rounds to 0
+  // To the decade above ten times the bound: the last digit printed is within a fraction of a unit
+  // of the exact value, on this machine and on one whose bound is a few times larger.
+  CHECK(supported_unit(4e-11) == Approx(1e-9).epsilon(1e-12));
+  CHECK(format_to_bound(4.982299e-05, 4e-11) == "4.9823e-05");
+  CHECK(format_to_bound(4.982297e-05, 4e-11) == "4.9823e-05");  // the two runs of the same value
+  CHECK(format_to_bound(-1.1607369e-03, 4e-11) == "-1.160737e-03");
   CHECK(format_to_bound(-1.18e-11, 3e-11) == "0");
-  CHECK(format_to_bound(9.96, 0.05) == "1.00e+01");  // rounding carries into the exponent
-  // A bound that prints as a power of ten (9.7e-11 rounds up to 1e-10): the unit is the decade
-  // above the printed bound, 1e-9, not 1e-10.
-  CHECK(format_to_bound(3.412254e-04, 9.7e-11) == "3.41225e-04");
-  CHECK(format_to_bound(3.412254e-04, 1e-10) == "3.41225e-04");
+  CHECK(format_to_bound(9.96, 0.005) == "1.00e+01");  // rounding carries into the exponent
+  // On either side of a decade of ten times the bound.
+  CHECK(format_to_bound(3.412254e-04, 9.7e-12) == "3.412254e-04");
+  CHECK(format_to_bound(3.412254e-04, 1.2e-11) == "3.41225e-04");
   CHECK(format_to_bound(2.5, 0) == "2.500000e+00");
+  // Significant digits, but never below the bound's supported unit.
+  CHECK(significant(4.98230e-05, 4, 5e-11) == "4.982e-05");
+  CHECK(significant(3.2e-11, 4, 5e-11) == "0");
+  CHECK(significant(1.23456e-8, 4, 5e-11) == "1.2e-08");
+}
+
+TEST_CASE("the decade grid and fixed decimals do not print what rounding moves", "[continuum]") {
+  CHECK(decade_ceiling(3.4e-11) == Approx(1e-10).epsilon(1e-12));
+  CHECK(decade_ceiling(9.99e-11) == Approx(1e-10).epsilon(1e-12));
+  CHECK(decade_ceiling(1e-10) == Approx(1e-9).epsilon(1e-12));  // strictly above
+  CHECK(decade_ceiling(1.01e-10) == Approx(1e-9).epsilon(1e-12));
+  for (double b : {1e-300, 3e-17, 7.7e-13, 0.5, 1.0, 42.0, 1e200}) {
+    INFO(b);
+    CHECK(decade_ceiling(b) > b);
+    CHECK(decade_ceiling(b) / 10 <= b);
+  }
+  // Residuals of 4e-11 and 4.9e-11, measured on two machines, print alike.
+  CHECK(bound_text(4.3e-11) == "5e-11");
+  CHECK(bound_text(4.9e-11) == "5e-11");
+  CHECK(bound_text(6e-11) == "1e-10");
+  CHECK(bound_text(1.2e-10) == "2e-10");
+  CHECK(bound_text(2e-10) == "2e-10");
+  CHECK(bound_text(0.5) == "5e-01");
+  for (double b : {1e-300, 3e-17, 4.3e-11, 6e-11, 1e-10, 7.7e-13, 0.5, 1.0, 42.0, 1e200}) {
+    INFO(b);
+    CHECK(bound_ceiling(b) >= b);
+    CHECK(bound_ceiling(b) <= 2.5 * b);  // the grid's widest step, 2 -> 5
+    CHECK(std::stod(bound_text(b)) >= b * (1 - 1e-15));
+  }
+  CHECK(fixed(-1e-13, 6) == "0.000000");
+  CHECK(fixed(-4e-7, 6) == "0.000000");
+  CHECK(fixed(-6e-7, 6) == "-0.000001");
+  CHECK(fixed(1.5, 2) == "1.50");
+}
+
+TEST_CASE("a quantity zero to rounding at every N_d is reported as such, not extrapolated", "[continuum]") {
+  // M = 0: the lowest Landau level is the constant ground state, exactly 0 at every N_d; its
+  // computed energies are rounding errors of either sign.
+  ContinuumOptions o;
+  o.ladder = {9, 11, 13, 15, 17, 19};
+  const ContinuumStudy s = continuum_limit(0, o);
+  const Extrapolation& mean = s.lll.mean_fit;
+  REQUIRE(mean.ok);
+  CHECK(mean.zero_to_rounding);
+  CHECK(mean.value == 0);
+  CHECK(mean.error > 0);
+  CHECK(mean.error < 1e-9);
+  for (std::size_t i = 0; i < s.ladder.size(); ++i) {
+    REQUIRE(s.lll.mean_minus_B[i]);
+    CHECK(std::abs(*s.lll.mean_minus_B[i]) <= mean.error);
+  }
+  CHECK(!std::isfinite(mean.order));
+  CHECK(s.levels.front().fit.zero_to_rounding);
+  CHECK(!s.levels[1].fit.zero_to_rounding);  // the next level is far from 0
+  const std::string csv = csv_continuum_table({s});
+  CHECK(csv.find("0,mean_minus_B,,19,0,1e-") != std::string::npos);
+  CHECK(latex_continuum_table({s}).find("$|x| < ") != std::string::npos);
+  CHECK(latex_continuum_table({s}).find("\\times 10^{-") != std::string::npos);
+  CHECK(text_continuum(s).find("mean - pi M/3: |x| < ") != std::string::npos);
 }

@@ -92,3 +92,27 @@ TEST_CASE("too few points or bad mesh sizes are reported, not fitted", "[extrapo
   const Extrapolation nan = extrapolate_to_zero(ladder_h(), {1, 1, 1, NAN, 1, 1, 1, 1});
   CHECK_FALSE(nan.ok);
 }
+
+TEST_CASE("data zero within their bounds are not fitted; data above them are", "[extrapolation]") {
+  const auto h = ladder_h();
+  // Rounding errors of either sign, each below its bound: zero to rounding.
+  const std::vector<double> noise = {1e-12, -3e-12, 2e-12, -1e-12, 4e-12, -2e-12, 1e-12, -5e-12};
+  const std::vector<double> bounds(h.size(), 5e-12);
+  const Extrapolation z = extrapolate_to_zero(h, noise, bounds);
+  REQUIRE(z.ok);
+  CHECK(z.zero_to_rounding);
+  CHECK(z.value == 0);
+  CHECK(z.error == Approx(1e-11));  // max |v| + bound
+  CHECK(!std::isfinite(z.order));
+  // One value beyond its bound: a real quantity, fitted as before (the same as the scalar bound).
+  std::vector<double> one_out = noise;
+  one_out[3] = -6e-12;
+  const Extrapolation f = extrapolate_to_zero(h, one_out, bounds);
+  CHECK(!f.zero_to_rounding);
+  CHECK(f.value == extrapolate_to_zero(h, one_out, 5e-12).value);
+  // A smooth quantity far above its bounds is never zero to rounding.
+  const auto v = sample(h, [](double x) { return 2 + x * x; });
+  CHECK(!extrapolate_to_zero(h, v, bounds).zero_to_rounding);
+  CHECK_THROWS_AS(extrapolate_to_zero(h, v, std::vector<double>(3, 0.0)), std::invalid_argument);
+  CHECK_THROWS_AS(extrapolate_to_zero(h, v, std::vector<double>(h.size(), -1.0)), std::invalid_argument);
+}

@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "numdiff.h"
 #include "test_support.h"
 
 namespace {
@@ -183,21 +184,38 @@ TEST_CASE("cubemono chartable --format json gives classes and exact and float ch
   CHECK(nlohmann::json::parse(b.out)["decomposition"] == nlohmann::json({{"G1", 1}, {"H", 2}}));
 }
 
-TEST_CASE("make-tables and make-proofs regenerate the committed files byte for byte", "[tools]") {
+TEST_CASE("make-tables and make-proofs regenerate the committed files: exact ones byte for byte", "[tools]") {
+  // Tables I, II, IV and the exact certificates are exact: byte for byte. Table III holds energies
+  // of the double-precision solver to three decimals, written on another machine: compared by
+  // meaning (numdiff.h), its text and integers (labels, degeneracies) exactly and each energy
+  // within one unit of its last digit (the energies are good to 1e-10, so only a value within 1e-10
+  // of a rounding boundary can print differently). The numerical certificates of
+  // proofs/lowest_landau_level/ have tests of their own (tests/certify/).
   namespace fs = std::filesystem;
   const std::string src = CUBEMONO_SOURCE_DIR;
+  cubemono::test::NumdiffRules table3;
+  table3.separator = '&';
+  table3.other = {cubemono::test::FieldKind::Mixed, 1e-9};
   for (const auto& [cmd, dir] : {std::pair<std::string, std::string>{"make-tables", "tables"}, {"make-proofs", "proofs"}}) {
     fs::path out = fresh_dir(dir);
     Result r = run("cubemono " + cmd + " --out " + out.string());
     REQUIRE(r.status == 0);
     std::size_t n = 0;
     for (const auto& e : fs::directory_iterator(out)) {
+      if (e.is_directory()) continue;
       ++n;
       INFO(e.path());
-      CHECK(cubemono::test::read_file(e.path().string()) ==
-            cubemono::test::read_file(src + "/" + dir + "/" + e.path().filename().string()));
+      const std::string fresh = cubemono::test::read_file(e.path().string());
+      const std::string committed = cubemono::test::read_file(src + "/" + dir + "/" + e.path().filename().string());
+      if (e.path().filename() == "table3_spectrum.tex") {
+        const auto diffs = cubemono::test::numdiff(committed, fresh, table3);
+        for (const std::string& d : diffs) INFO(d);
+        CHECK(diffs.empty());
+      } else {
+        CHECK(fresh == committed);
+      }
     }
-    CHECK(n >= 3);
+    CHECK(n >= (dir == "tables" ? 4u : 8u));
     fs::remove_all(out);
   }
 }
@@ -552,28 +570,47 @@ TEST_CASE("continuum prints the documented JSON and refuses bad ladders with exi
   CHECK(j["lll"]["verdict"] == "degenerate");
   CHECK(r.err.find("N_d 5/5") != std::string::npos);  // progress on stderr
 
-  for (const std::string& bad : {"--M 2 --Nd 9,8,10,11,12", "--M 2 --Nd 9,11", "--M 2 --Nd 9,x,10,11,12",
+  for (const char* bad : {"--M 2 --Nd 9,8,10,11,12", "--M 2 --Nd 9,11", "--M 2 --Nd 9,x,10,11,12",
                                  "--M 2 --Nd 2,9,10,11,12", "--M 2 --tables /tmp/x", "--M 2 --Mmax 3", ""}) {
     INFO(bad);
-    Result b = run("cubemono continuum " + bad);
+    Result b = run(std::string("cubemono continuum ") + bad);
     CHECK(b.status == 2);
     CHECK(b.out.empty());
   }
   CHECK(run("cubemono continuum --M 2 --Nd 9,x,10,11,12").err.find("'x'") != std::string::npos);
 }
 
-TEST_CASE("continuum table: --Mmax 12 --tables regenerates tables/continuum_lll.* byte for byte", "[tools]") {
+TEST_CASE("continuum table: --Mmax 12 --tables regenerates tables/continuum_lll.* (by meaning)", "[tools]") {
   // A regression guard (same generator); the real checks are tests/analysis/test_continuum.cpp
   // (2 pi^2, the M = 4 level at B) and the one below, against the continuum theory: the mean of
   // the lowest Landau level tends to B = pi M / 3 (paper Sec. V), for every M in the table.
+  // The committed files were generated on another machine: text and integers must be equal,
+  // numbers agree within the tolerances below and one unit of their last printed digit (numdiff.h).
+  // The tolerances: a value at the finest N_d within twice its row's bound (both values are within
+  // their bounds of the same eigenvalues); a bound within 80% of the larger, a factor of 5 (two
+  // steps of its 1-2-5 grid: residuals vary by up to 2.9x between the native g++, portable g++ and
+  // portable clang builds); continuum values and error bars within 1e-9 absolute, ten times the largest
+  // change measured between those builds (1e-10, the residuals amplified by the fit); orders
+  // within 1e-4 (measured: 3e-6).
   namespace fs = std::filesystem;
+  using cubemono::test::FieldKind;
   fs::path out = fresh_dir("continuum_tables");
   Result r = run("cubemono continuum --Mmax 12 --tables " + out.string());
   REQUIRE(r.status == 0);
-  for (const char* name : {"continuum_lll.tex", "continuum_lll.csv"}) {
+  cubemono::test::NumdiffRules csv_rules;
+  csv_rules.separator = ',';
+  csv_rules.fields = {{FieldKind::Text},  {FieldKind::Text},         {FieldKind::Text},         {FieldKind::Text},
+                      {FieldKind::Number, 0, 0, 5, 2.0},             {FieldKind::Number, 0, 0.8, -1, 0, false},
+                      {FieldKind::Number, 1e-9}, {FieldKind::Number, 1e-9}, {FieldKind::Number, 1e-4}, {FieldKind::Text}};
+  cubemono::test::NumdiffRules tex_rules;
+  tex_rules.separator = '&';
+  tex_rules.fields = {{FieldKind::Text}, {FieldKind::Text}, {FieldKind::Mixed, 1e-9}, {FieldKind::Mixed, 1e-9}, {FieldKind::Text}};
+  for (const auto& [name, rules] : {std::pair{"continuum_lll.tex", tex_rules}, std::pair{"continuum_lll.csv", csv_rules}}) {
     INFO(name);
-    CHECK(cubemono::test::read_file((out / name).string()) ==
-          cubemono::test::read_file(std::string(CUBEMONO_SOURCE_DIR) + "/tables/" + name));
+    const auto diffs = cubemono::test::numdiff(cubemono::test::read_file(std::string(CUBEMONO_SOURCE_DIR) + "/tables/" + name),
+                                               cubemono::test::read_file((out / name).string()), rules);
+    for (const std::string& d : diffs) INFO(d);
+    CHECK(diffs.empty());
   }
   std::istringstream csv(cubemono::test::read_file((out / "continuum_lll.csv").string()));
   std::string line;
@@ -585,18 +622,26 @@ TEST_CASE("continuum table: --Mmax 12 --tables regenerates tables/continuum_lll.
     for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
     REQUIRE(f.size() >= 9);
     INFO(line);
-    // at_finest_Nd is printed to the decade above its bound: its last digit's unit exceeds the
-    // bound, and no finer digit is shown. The bound is two residuals at most, each below the
-    // solver's target 1e-12 ||H|| (||H|| <= 16 (N_d - 1)^2 = 102400 at N_d = 81).
+    // at_finest_Nd is printed to the decade above ten times its bound (format.h, supported_unit):
+    // its last digit's unit is at least ten times the bound as printed (rounded up onto the 1-2-5
+    // grid, at most to that decade), and no finer digit is shown. The bound is two residuals at most, each below the solver's target 1e-12 ||H||
+    // (||H|| <= 16 (N_d - 1)^2 = 102400 at N_d = 81).
     const double bound = std::stod(f[5]);
     CHECK(bound > 0);
-    CHECK(bound <= 2 * 1e-12 * 102400 * 1.1);  // 1.1: the bound is printed rounded up to one digit
+    CHECK(bound <= 2 * 1e-12 * 102400 * 2.5);  // 2.5: the grid's widest step, 2 -> 5
+    CHECK((f[5][0] == '1' || f[5][0] == '2' || f[5][0] == '5'));
     if (f[4] != "0") {
       const std::size_t e = f[4].find('e'), point = f[4].find('.');
       const int decimals = point == std::string::npos ? 0 : static_cast<int>(e - point - 1);
       const double unit = std::pow(10.0, std::stoi(f[4].substr(e + 1)) - decimals);
-      CHECK(unit > bound);
-      CHECK(unit <= 10 * bound);
+      CHECK(unit >= 10 * bound * (1 - 1e-12));
+      CHECK(unit <= 100 * bound);
+    }
+    // The continuum value has the last place of its error bar's second digit.
+    if (f[6] != "0" && f[1] == "splitting") {
+      const std::size_t e6 = f[6].find('e'), p6 = f[6].find('.');
+      const int d6 = p6 == std::string::npos ? 0 : static_cast<int>(e6 - p6 - 1);
+      CHECK(std::pow(10.0, std::stoi(f[6].substr(e6 + 1)) - d6) == Approx(std::pow(10.0, std::stoi(f[7].substr(f[7].find('e') + 1)) - 1)));
     }
     if (f[1] != "mean_minus_B") continue;
     ++means;

@@ -43,10 +43,11 @@ std::vector<Sample> readme_samples() {
 
 // Markdown does not keep trailing blanks, so lines are compared without them.
 // A sample line against the output: the same words, except that numbers at rounding level (bounds
-// and residuals below 1e-6, printed to two digits) may differ by a factor of up to 3: they are sums
-// of rounding errors, which vary between compilers, optimization levels and vector units (the
-// sanitizer build prints 5.9e-13 where the default build prints 4.8e-13). Everything else must
-// match exactly.
+// and residuals below 1e-6) may differ by a factor of up to 3. cubemono prints them rounded up
+// onto the grid 1, 2, 5 times a power of ten (output/format.h), and they are sums of rounding
+// errors, which vary between compilers, optimization levels and vector units: another machine may
+// print the next step of the grid (5e-13 for 2e-13, a factor of at most 2.5). Everything else,
+// exact values and values printed to the digits their bounds support, must match exactly.
 bool same_line(const std::string& got, const std::string& want) {
   if (got == want) return true;
   std::istringstream a(got), b(want);

@@ -44,18 +44,17 @@ std::optional<std::size_t> find_level(const std::vector<std::optional<LevelKey>>
   return std::nullopt;
 }
 
-// The points of a per-N_d series that exist, as (h, value) columns for the fit.
+// The points of a per-N_d series that exist, as (h, value, bound) columns for the fit.
 Extrapolation fit_series(const std::vector<double>& h, const std::vector<std::optional<double>>& v,
                          const std::vector<double>& value_error) {
-  std::vector<double> hs, vs;
-  double err = 0;
+  std::vector<double> hs, vs, errors;
   for (std::size_t i = 0; i < h.size(); ++i)
     if (v[i]) {
       hs.push_back(h[i]);
       vs.push_back(*v[i]);
-      err = std::max(err, value_error[i]);
+      errors.push_back(value_error[i]);
     }
-  return extrapolate_to_zero(hs, vs, err);
+  return extrapolate_to_zero(hs, vs, errors);
 }
 
 std::string format_number(double x) {
@@ -89,6 +88,7 @@ void judge_lll(ContinuumLll& lll, bool unlabelled) {
       lll.note = s.lower + "-" + s.upper + ": " + s.fit.note;
       return;
     }
+    if (s.fit.zero_to_rounding) continue;  // degenerate at every N_d, to rounding
     if (std::abs(s.fit.value) > kSplitSigma * s.fit.error) {
       lll.verdict = "split";
       lll.note = s.lower + "-" + s.upper + " = " + format_number(s.fit.value) + " +- " + format_number(s.fit.error) +

@@ -89,12 +89,42 @@ std::vector<double> local_orders(const std::vector<double>& h, const std::vector
   return out;
 }
 
-Extrapolation extrapolate_to_zero(const std::vector<double>& h, const std::vector<double>& v, double value_error) {
+namespace {
+
+void check_mesh(const std::vector<double>& h, const std::vector<double>& v) {
   if (h.size() != v.size()) throw std::invalid_argument("extrapolate_to_zero: h and v differ in length");
   for (std::size_t i = 0; i < h.size(); ++i) {
     if (!(h[i] > 0 && h[i] < 1)) throw std::invalid_argument("extrapolate_to_zero: h = " + std::to_string(h[i]) + " outside (0, 1)");
     if (i > 0 && !(h[i] < h[i - 1])) throw std::invalid_argument("extrapolate_to_zero: h not strictly decreasing");
   }
+}
+
+}  // namespace
+
+Extrapolation extrapolate_to_zero(const std::vector<double>& h, const std::vector<double>& v,
+                                  const std::vector<double>& value_errors) {
+  check_mesh(h, v);
+  if (value_errors.size() != v.size()) throw std::invalid_argument("extrapolate_to_zero: v and its errors differ in length");
+  double largest = 0, zero_bound = 0;
+  bool zero = h.size() >= kMinExtrapolationPoints;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    if (!(value_errors[i] >= 0)) throw std::invalid_argument("extrapolate_to_zero: an error bound is negative or NaN");
+    largest = std::max(largest, value_errors[i]);
+    zero = zero && std::isfinite(v[i]) && std::abs(v[i]) <= value_errors[i];
+    zero_bound = std::max(zero_bound, std::abs(v[i]) + value_errors[i]);
+  }
+  if (!zero) return extrapolate_to_zero(h, v, largest);
+  Extrapolation e;
+  e.ok = e.zero_to_rounding = true;
+  e.value = 0;
+  e.error = zero_bound;
+  e.order = e.rms = kNaN;
+  e.model = "zero within its bounds at every h";
+  return e;
+}
+
+Extrapolation extrapolate_to_zero(const std::vector<double>& h, const std::vector<double>& v, double value_error) {
+  check_mesh(h, v);
   Extrapolation e;
   e.value = e.error = e.order = e.rms = kNaN;
   const std::size_t n = h.size();

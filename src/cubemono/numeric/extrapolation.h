@@ -46,6 +46,7 @@ struct Extrapolation {
   double order_shift = 0;           // |v_0 with one term more (or fewer) - v_0|
   double model_shift = 0;           // largest |other family's v_0 - v_0| over families not excluded
   bool ok = false;                  // enough points (at least kMinExtrapolationPoints) and finite data
+  bool zero_to_rounding = false;    // every value within its bound of 0: nothing fitted, value 0
   std::string note;                 // why not ok
 };
 
@@ -63,5 +64,15 @@ std::vector<double> local_orders(const std::vector<double>& h, const std::vector
 ///          there are fewer than kMinExtrapolationPoints points or a value is not finite.
 /// \pre h and v the same length, h strictly decreasing in (0, 1) (std::invalid_argument otherwise).
 Extrapolation extrapolate_to_zero(const std::vector<double>& h, const std::vector<double>& v, double value_error = 0);
+
+/// The same with a bound on the error of each value. A quantity with |v_i| <= value_errors[i] at
+/// every h is zero to rounding (the constant ground state of M = 0, say): its digits are sums of
+/// rounding errors, whose fit would be noise that changes from one processor to the next, so
+/// nothing is fitted. The result is then zero_to_rounding, ok, with value 0, error
+/// max_i (|v_i| + value_errors[i]) (each exact value is within it of 0), no order and model
+/// "zero within its bounds at every h". Otherwise it is extrapolate_to_zero(h, v, max_i value_errors[i]).
+/// \pre value_errors as long as v, each >= 0 (std::invalid_argument otherwise).
+Extrapolation extrapolate_to_zero(const std::vector<double>& h, const std::vector<double>& v,
+                                  const std::vector<double>& value_errors);
 
 }  // namespace cubemono

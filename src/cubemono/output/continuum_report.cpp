@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "cubemono/output/format.h"
 #include "cubemono/output/latex.h"
 #include "cubemono/output/spectrum_report.h"
 
@@ -37,6 +38,7 @@ Json json_series(const std::vector<std::optional<double>>& v) {
 // The continuum fields of one extrapolated quantity.
 void put_fit(Json& j, const Extrapolation& e) {
   j["continuum"] = e.ok ? Json(e.value) : Json(nullptr);
+  j["zero_to_rounding"] = e.zero_to_rounding;
   j["error"] = e.ok ? Json(e.error) : Json(nullptr);
   j["order"] = std::isfinite(e.order) ? Json(e.order) : Json(nullptr);
   Json orders = Json::array();
@@ -47,31 +49,32 @@ void put_fit(Json& j, const Extrapolation& e) {
   if (!e.ok) j["note"] = e.note;
 }
 
-// A positive finite bound rounded up to one significant digit, digit * 10^exponent (digit 1..9),
-// so that it stays a bound: 3.4e-11 -> 4e-11, 9.7e-11 -> 1e-10.
-struct OneDigit {
-  double digit;
-  int exponent;
-};
-OneDigit rounded_up(double bound) {
-  int exponent = static_cast<int>(std::floor(std::log10(bound)));
-  double digit = std::ceil(bound / std::pow(10.0, exponent));
-  if (digit >= 10) digit = 1, ++exponent;
-  return {digit, exponent};
-}
-
-// A bound to one significant digit, rounded up so that it stays a bound: 3.4e-11 -> "4e-11".
-std::string bound_text(double bound) {
-  if (!(bound > 0) || !std::isfinite(bound)) return fmt("%g", bound);
-  const auto [digit, exponent] = rounded_up(bound);
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.0fe%+03d", digit, exponent);
-  return buf;
-}
-
 std::string fit_text(const Extrapolation& e) {
   if (!e.ok) return "no fit (" + e.note + ")";
+  if (e.zero_to_rounding) return "|x| < " + bound_text(e.error);
   return format_with_error(e.value, e.error);
+}
+
+std::string latex_fit(const Extrapolation& e) {
+  if (!e.ok) return "no fit";
+  if (e.zero_to_rounding) {
+    const std::string b = bound_text(e.error);  // "2e-10"
+    return "$|x| < " + b.substr(0, b.find('e')) + "\\times 10^{" + std::to_string(std::stoi(b.substr(b.find('e') + 1))) + "}$";
+  }
+  return "$" + format_with_error(e.value, e.error, true) + "$";
+}
+
+// The continuum value and its error bar for the CSV: the error to two significant digits, the
+// value to the same last place (a quantity zero to rounding: 0 and its bound on the decade grid).
+std::pair<std::string, std::string> csv_fit(const Extrapolation& e) {
+  if (!e.ok) return {"", ""};
+  if (e.zero_to_rounding) return {"0", bound_text(e.error)};
+  if (!(e.error > 0) || !std::isfinite(e.error)) return {fmt("%.10g", e.value), fmt("%g", e.error)};
+  const int k = static_cast<int>(std::floor(std::log10(e.error)));
+  const double unit = std::pow(10.0, k - 1);
+  const double v = std::round(e.value / unit) * unit;
+  const int digits = v == 0 ? 0 : std::max(0, static_cast<int>(std::floor(std::log10(std::abs(v)))) - (k - 1));
+  return {v == 0 ? "0" : fmt(("%." + std::to_string(digits) + "e").c_str(), v), fmt("%.1e", e.error)};
 }
 
 std::string order_text(const Extrapolation& e) { return std::isfinite(e.order) ? fmt("%.2f", e.order) : "-"; }
@@ -86,39 +89,6 @@ std::string latex_level_name(const std::string& name) {
 
 }  // namespace
 
-std::string format_with_error(double value, double error, bool latex) {
-  const char* pm = latex ? "\\pm" : "+-";
-  if (!std::isfinite(value)) return "nan";
-  if (!(error > 0) || !std::isfinite(error)) return fmt("%.10g", value);
-  const int k = static_cast<int>(std::floor(std::log10(error)));
-  char buf[96];
-  if (k >= -3 || std::abs(value) >= 1e-3) {
-    const int decimals = std::max(0, 1 - k);
-    std::snprintf(buf, sizeof buf, "%.*f %s %.*f", decimals, value, pm, decimals, error);
-  } else {
-    // In units of 10^k: the error has two significant digits, the value the same last digit.
-    const double unit = std::pow(10.0, k);
-    if (latex) std::snprintf(buf, sizeof buf, "(%.1f %s %.1f)\\times 10^{%d}", value / unit, pm, error / unit, k);
-    else std::snprintf(buf, sizeof buf, "(%.1f %s %.1f)e%+03d", value / unit, pm, error / unit, k);
-  }
-  return buf;
-}
-
-std::string format_to_bound(double value, double bound) {
-  if (!std::isfinite(value)) return "nan";
-  if (!(bound > 0) || !std::isfinite(bound)) return fmt("%.6e", value);
-  // The decade above the bound as printed (rounded up to one digit, d 10^e < 10^(e+1)), so that the
-  // last digit's unit exceeds the printed bound too: 9.7e-11, printed 1e-10, gives the unit 1e-9.
-  const int unit_exponent = rounded_up(bound).exponent + 1;
-  const double unit = std::pow(10.0, unit_exponent);
-  const double rounded = std::round(value / unit) * unit;
-  if (rounded == 0) return "0";
-  const int exponent = static_cast<int>(std::floor(std::log10(std::abs(rounded))));
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*e", std::max(0, exponent - unit_exponent), rounded);
-  return buf;
-}
-
 std::string text_continuum(const ContinuumStudy& s) {
   std::ostringstream out;
   out << "continuum limit, M = " << s.M << ", " << hamiltonian_kind_name(s.kind) << " Hamiltonian, labels by " << group_of(s.M)
@@ -132,7 +102,7 @@ std::string text_continuum(const ContinuumStudy& s) {
   out << "\n";
   for (const ContinuumLevel& l : s.levels) {
     out << fmt("%-12s", level_name(l.label, l.occurrence).c_str()) << fmt(" %3.0f", static_cast<double>(l.degeneracy));
-    for (const auto& e : l.energies) out << (e ? fmt("  %11.6f", *e) : fmt("  %11s", "-"));
+    for (const auto& e : l.energies) out << fmt("  %11s", e ? fixed(*e, 6).c_str() : "-");
     out << "  " << fmt("%-25s", fit_text(l.fit).c_str()) << "  " << fmt("%5s", order_text(l.fit).c_str()) << "  "
         << fmt("%-21s", l.fit.model.c_str());
     if (s.M > 0 && l.landau_n >= 0) out << "  n = " << l.landau_n << ", offset " << fmt("%+.4g", l.landau_offset);
@@ -142,11 +112,17 @@ std::string text_continuum(const ContinuumStudy& s) {
   out << "lowest Landau level (" << s.M + 1 << (s.M == 0 ? " state, " : " states, ") << lll.manifolds << " manifold" << (lll.manifolds == 1 ? "" : "s")
       << " at N_d = " << s.ladder.back() << "):\n";
   for (const LllSplitting& sp : lll.splittings) {
-    const auto finest = finest_value(sp.values);
-    out << "  " << sp.upper << " - " << sp.lower << ": " << (finest ? fmt("%.4g", *finest) : "-") << " at the finest N_d, "
-        << fit_text(sp.fit) << " in the continuum (order " << order_text(sp.fit) << ")\n";
+    const auto i = finest_index(sp.values);
+    out << "  " << sp.upper << " - " << sp.lower << ": " << (i ? significant(*sp.values[*i], 4, sp.bounds[*i]) : "-")
+        << " at the finest N_d, "
+        << (sp.fit.zero_to_rounding ? fit_text(sp.fit) + " at every N_d (zero to rounding)"
+                                    : fit_text(sp.fit) + " in the continuum (order " + order_text(sp.fit) + ")")
+        << "\n";
   }
-  out << "  mean - pi M/3: " << fit_text(lll.mean_fit) << " in the continuum (order " << order_text(lll.mean_fit) << ")\n";
+  out << "  mean - pi M/3: "
+      << (lll.mean_fit.zero_to_rounding ? fit_text(lll.mean_fit) + " at every N_d (zero to rounding)"
+                                        : fit_text(lll.mean_fit) + " in the continuum (order " + order_text(lll.mean_fit) + ")")
+      << "\n";
   out << "verdict: " << lll.verdict << " (" << lll.note << ")\n";
   out << fmt("solves: %.2f s\n", s.seconds);
   return out.str();
@@ -206,27 +182,31 @@ std::string latex_continuum_table(const std::vector<ContinuumStudy>& studies) {
       << (studies.empty() ? 0 : studies.back().M) << ", N_d =";
   for (int nd : ladder) out << " " << nd;
   out << "\n% Generated by: cubemono continuum --Mmax 12 --tables tables (do not edit by hand)\n"
-         "% Error bars: least-squares extrapolation in h = 1/(N_d-1), fit + stability (an estimate, not a bound).\n";
+         "% Error bars: least-squares extrapolation in h = 1/(N_d-1), fit + stability (an estimate, not a bound);\n"
+         "% |x| < b: zero to rounding at every N_d (each value within its residual bound of 0), nothing extrapolated.\n";
   out << "\\begin{table}[hbt!]\n\\centering\n\\small\n";
   out << "\\caption{Continuum limit of the lowest Landau level. For each $M$: its irreps, the largest splitting at $N_d="
       << (ladder.empty() ? 0 : ladder.back())
-      << "$, each splitting and the mean energy minus $B=\\pi M/3$ extrapolated to $h=1/(N_d-1)\\to 0$ with error bars, "
-         "and the verdict.}\n";
+      << "$, each splitting and the mean energy minus $B=\\pi M/3$ extrapolated to $h=1/(N_d-1)\\to 0$ with error bars "
+         "($|x|<b$: zero within its residual bound at every $N_d$, not extrapolated), and the verdict.}\n";
   out << "\\label{tab:continuum_lll}\n\\begin{tabular}{rllll}\n\\hline\\hline\n"
          "$M$ & LLL & splittings (continuum) & $\\bar E-\\pi M/3$ & verdict \\\\\n\\hline\n";
   for (const ContinuumStudy& s : studies) {
     std::string irreps, splittings;
     for (std::size_t i = 0; i < s.lll.manifolds && i < s.levels.size(); ++i)
       irreps += (i ? ", " : "") + latex_level_name(level_name(s.levels[i].label, s.levels[i].occurrence));
-    double largest = 0;
+    double largest = 0, largest_bound = 0;
     for (const LllSplitting& sp : s.lll.splittings) {
-      if (auto v = finest_value(sp.values)) largest = std::max(largest, std::abs(*v));
+      if (auto i = finest_index(sp.values); i && std::abs(*sp.values[*i]) >= largest) {
+        largest = std::abs(*sp.values[*i]);
+        largest_bound = sp.bounds[*i];
+      }
       if (!splittings.empty()) splittings += "; ";
-      splittings += sp.fit.ok ? "$" + format_with_error(sp.fit.value, sp.fit.error, true) + "$" : "no fit";
+      splittings += latex_fit(sp.fit);
     }
     if (splittings.empty()) splittings = "--";
-    else splittings = fmt("%.2e", largest) + ": " + splittings;
-    const std::string mean = s.lll.mean_fit.ok ? "$" + format_with_error(s.lll.mean_fit.value, s.lll.mean_fit.error, true) + "$" : "no fit";
+    else splittings = significant(largest, 3, largest_bound) + ": " + splittings;
+    const std::string mean = latex_fit(s.lll.mean_fit);
     out << s.M << " & " << irreps << " & " << splittings << " & " << mean << " & " << s.lll.verdict << " \\\\\n";
   }
   out << "\\hline\\hline\n\\end{tabular}\n\\end{table}\n";
@@ -240,10 +220,10 @@ std::string csv_continuum_table(const std::vector<ContinuumStudy>& studies) {
                  const std::vector<std::optional<double>>& values, const std::vector<double>& bounds, const Extrapolation& e) {
     const auto i = finest_index(values);
     const double bound = i && *i < bounds.size() ? bounds[*i] : 0.0;
+    const auto [continuum, error] = csv_fit(e);
     out << s.M << "," << quantity << "," << between << "," << s.ladder.back() << ","
-        << (i ? format_to_bound(*values[*i], bound) : "") << "," << (i ? bound_text(bound) : "") << ","
-        << (e.ok ? fmt("%.2e", e.value) : "") << "," << (e.ok ? fmt("%.2e", e.error) : "") << ","
-        << (std::isfinite(e.order) ? fmt("%.2f", e.order) : "") << "," << s.lll.verdict << "\n";
+        << (i ? format_to_bound(*values[*i], bound) : "") << "," << (i ? bound_text(bound) : "") << "," << continuum << ","
+        << error << "," << (std::isfinite(e.order) ? fmt("%.2f", e.order) : "") << "," << s.lll.verdict << "\n";
   };
   for (const ContinuumStudy& s : studies) {
     for (const LllSplitting& sp : s.lll.splittings) row(s, "splitting", sp.upper + " - " + sp.lower, sp.values, sp.bounds, sp.fit);

@@ -1,4 +1,6 @@
 #include "cubemono/output/latex.h"
+
+#include "cubemono/output/format.h"
 #include "cubemono/output/spectrum_report.h"
 
 #include "cubemono/output/checks_report.h"
@@ -140,7 +142,6 @@ std::string latex_spectrum_table(const std::vector<SpectrumResult>& columns) {
   out << "\\begin{tabular*}{\\textwidth}{@{\\extracolsep{\\fill}}c*{" << columns.size() << "}{c}}\n\\hline\\hline\nManifold";
   for (const SpectrumResult& c : columns) out << " & $M=" << c.M << "$";
   out << " \\\\[4pt]\n\\hline\n";
-  char energy[32];
   for (std::size_t r = 0; r < rows; ++r) {
     out << r + 1;
     for (const SpectrumResult& c : columns) {
@@ -149,8 +150,8 @@ std::string latex_spectrum_table(const std::vector<SpectrumResult>& columns) {
         continue;
       }
       const Manifold& m = c.manifolds[r];
-      std::snprintf(energy, sizeof energy, "%.3f", m.energy);
-      out << " & \\shortstack{" << energy << "\\\\$" << latex_label(label_text(m.label)) << "\\,(" << m.degeneracy << ")$}";
+      // Three decimals, as the paper prints them: the energies are good to 1e-10 (their residuals).
+      out << " & \\shortstack{" << fixed(m.energy, 3) << "\\\\$" << latex_label(label_text(m.label)) << "\\,(" << m.degeneracy << ")$}";
     }
     out << " \\\\[3pt]\n";
   }

@@ -1,6 +1,7 @@
 #include "cubemono/output/report.h"
 
 #include "cubemono/output/checks_report.h"
+#include "cubemono/output/format.h"
 #include "cubemono/output/spectrum_report.h"
 
 #include <cmath>
@@ -81,14 +82,13 @@ std::string text_numerical(const std::vector<LllVerification>& levels) {
   std::ostringstream out;
   out << "# numerical: the lowest M+1 states of the lattice Hamiltonian at N_d (README: the ladder rule), each\n"
       << "#   manifold labelled in double precision and confirmed by the MPFR cross-check; bound: the largest\n"
-      << "#   of the level's label bounds (margin = 1/2 - bound)\n";
+      << "#   of the level's label bounds (margin = 1/2 - bound), rounded up to 1, 2 or 5 times a power of ten\n";
   out << pad("M", 6) << pad("N_d", 5) << pad("labels (ascending energy)", 44) << pad("bound", 10) << "result\n";
   double smallest = std::numeric_limits<double>::infinity();
   long at = -1;
   for (const LllVerification& l : levels) {
     const double margin = l.margin();
-    char bound[32] = "-";
-    if (!std::isnan(margin)) std::snprintf(bound, sizeof bound, "%.1e", 0.5 - margin);
+    const std::string bound = std::isnan(margin) ? "-" : bound_text(0.5 - margin);
     if (!std::isnan(margin) && margin < smallest) {
       smallest = margin;
       at = l.M;
@@ -98,9 +98,7 @@ std::string text_numerical(const std::vector<LllVerification>& levels) {
         << result << (l.verdict == Verdict::Holds ? "" : " (" + l.note + ")") << "\n";
   }
   if (at >= 0) {
-    char line[128];
-    std::snprintf(line, sizeof line, "smallest margin: 1/2 - %.1e at M = %ld (its largest label bound)\n", 0.5 - smallest, at);
-    out << line;
+    out << "smallest margin: 1/2 - " << bound_text(0.5 - smallest) << " at M = " << at << " (its largest label bound)\n";
   }
   return out.str();
 }
@@ -132,8 +130,7 @@ std::string text_verification(const BranchingVerification& v, const std::vector<
   std::ostringstream out;
   out << "# D^(j), j = M/2, restricted to O (M even) or 2O (M odd); exact arithmetic in Q(sqrt2)\n";
   out << "# per row: multiplicities exact non-negative integers; dimension sum = M+1;\n";
-  out << "#   sum_Gamma n_Gamma chi_Gamma = chi_j on every class; chi_j = U_2j(w) equals the weight sum"
-      << " (M <= " << kWeightCheckLimit << ")\n";
+  out << "#   sum_Gamma n_Gamma chi_Gamma = chi_j on every class; chi_j = U_2j(w) equals the weight sum\n";
   out << pad("M", 6) << pad("j", 8) << pad("grp", 4) << pad("decomposition", 34) << "check\n";
   std::size_t failed = 0;
   for (const BranchingCheck& r : v.rows) {
@@ -141,7 +138,7 @@ std::string text_verification(const BranchingVerification& v, const std::vector<
     failed += r.verdict() == Verdict::Holds ? 0 : 1;
     std::string check = "dim " + std::to_string(d) + " = M+1 " + ok_word(r.dimension);
     check += ", characters " + ok_word(r.characters);
-    if (r.weights) check += ", weights " + ok_word(*r.weights);
+    check += ", weights " + ok_word(r.weights);
     out << pad(std::to_string(r.row.M), 6) << pad(spin_text(r.row.M), 8) << pad(r.row.group, 4)
         << pad(decomposition_text(r.row), 34) << check << "\n";
   }
@@ -171,8 +168,8 @@ Json json_verification(const BranchingVerification& v, const std::vector<LllVeri
     Json row = json_branching(r.row);
     row["dimension_check"] = r.dimension.holds();
     row["characters_check"] = r.characters.holds();
-    row["weights_checked"] = r.weights.has_value();
-    row["weights_check"] = !r.weights || r.weights->holds();
+    row["weights_checked"] = true;  // every M since the weight sum is O(1) per row (WeightSum)
+    row["weights_check"] = r.weights.holds();
     const auto M = static_cast<std::size_t>(r.row.M);
     if (M < numerical.size()) row["numerical"] = json_numerical(numerical[M]);
     rows.push_back(row);

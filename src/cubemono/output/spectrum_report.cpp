@@ -1,5 +1,7 @@
 #include "cubemono/output/spectrum_report.h"
 
+#include "cubemono/output/format.h"
+
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -7,13 +9,6 @@
 namespace cubemono {
 
 namespace {
-
-std::string fixed(double x, int digits) {
-  if (!std::isfinite(x)) return x > 0 ? "inf" : "-inf";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, x);
-  return buf;
-}
 
 std::string sci(double x) {
   if (!std::isfinite(x)) return "inf";
@@ -62,8 +57,9 @@ std::string text_spectrum(const SpectrumResult& s) {
   for (std::size_t i = 0; i < s.manifolds.size(); ++i) {
     const Manifold& m = s.manifolds[i];
     char line[256];
+    // The bound and the residual are sums of rounding errors: rounded up onto the 1-2-5 grid.
     std::snprintf(line, sizeof line, "%3zu  %-12s  %3zu  %-11s  %-7s  %-8s  %s%s\n", i + 1, fixed(m.energy, 6).c_str(),
-                  m.degeneracy, label_text(m.label).c_str(), sci(m.label_error_bound).c_str(), sci(m.max_residual).c_str(),
+                  m.degeneracy, label_text(m.label).c_str(), bound_text(m.label_error_bound).c_str(), bound_text(m.max_residual).c_str(),
                   fixed(m.gap_above, 6).c_str(), m.near_degenerate ? "  near-degenerate" : "");
     out += line;
     if (!m.label) {
