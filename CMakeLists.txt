@@ -36,13 +36,15 @@ find_package(Threads REQUIRED)
 find_package(CLI11 2 REQUIRED CONFIG)
 
 add_compile_options(-Wall -Wextra)
+# Every build is warning-free; .ci/run turns warnings into errors so that it stays so.
+option(CUBEMONO_WERROR "Treat compiler warnings as errors (on in .ci/run)" OFF)
+if(CUBEMONO_WERROR)
+  add_compile_options(-Werror)
+endif()
 # GCC 12 reports false -Wmaybe-uninitialized inside its own AVX-512 intrinsics when Eigen's
 # vectorized kernels are instantiated with -march=native; the warning is about GCC's headers.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   add_compile_options(-Wno-maybe-uninitialized)
-  # Complex division by Smith's method inline instead of the C99 library routine, which spends
-  # most of its time recovering infinities and NaNs that the triangular solves never produce.
-  add_compile_options(-fcx-fortran-rules)
 endif()
 # cubemono is always built from source on the machine that runs it, so the dense kernels of the
 # eigensolver (Eigen's complex GEMM) may use the host's vector units; turn off for portable binaries.

@@ -62,6 +62,13 @@ cubemono_module(lattice_checks SOURCES ${L}/lattice/lattice_checks.cpp DEPS cube
 cubemono_header_module(parallel DEPS Threads::Threads)
 cubemono_module(eigensolver SOURCES ${L}/numeric/lanczos.cpp ${L}/numeric/inertia.cpp
                 ${L}/numeric/sector_solver.cpp ${L}/numeric/memory_estimate.cpp DEPS Eigen3::Eigen cubemono::parallel)
+# Complex division by Smith's method inline (GCC's -fcx-fortran-rules) instead of the C99 library
+# routine, which spends most of its time recovering infinities and NaNs that the LDL^T solves of
+# the eigensolver never produce. Only this module: the flag changes how complex quotients round,
+# and nothing else needs the speed.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(cubemono_eigensolver PRIVATE -fcx-fortran-rules)
+endif()
 cubemono_module(extrapolation SOURCES ${L}/numeric/extrapolation.cpp DEPS Eigen3::Eigen)
 
 # spectrum: symmetry sectors, manifolds and their labels, the high-precision cross-check.
@@ -94,13 +101,17 @@ cubemono_module(lll_certificates SOURCES ${L}/certify/lll_certificates.cpp DEPS 
 cubemono_module(lll_recheck SOURCES ${L}/certify/lll_recheck.cpp
                 DEPS cubemono::checker cubemono::cross_check cubemono::branching cubemono::core nlohmann_json::nlohmann_json)
 
-# output: every text, JSON, CSV and LaTeX rendering.
-cubemono_module(output SOURCES ${L}/output/checks_report.cpp ${L}/output/report.cpp ${L}/output/spectrum_report.cpp
-                ${L}/output/latex.cpp ${L}/output/lattice_export.cpp ${L}/output/cross_check_report.cpp
-                ${L}/output/analysis_report.cpp ${L}/output/lattice_report.cpp ${L}/output/command_reports.cpp
+# output: every text, JSON, CSV and LaTeX rendering. `report` holds those of the exact results, the
+# spectrum and verify-branching (what the quick start's main job needs, so that it builds alone);
+# `output` the rest.
+cubemono_module(report SOURCES ${L}/output/format.cpp ${L}/output/checks_report.cpp ${L}/output/spectrum_report.cpp
+                ${L}/output/cross_check_report.cpp ${L}/output/report.cpp ${L}/output/latex.cpp
+                DEPS cubemono::branching cubemono::spectrum cubemono::cross_check cubemono::lowest_landau_level
+                     nlohmann_json::nlohmann_json)
+cubemono_module(output SOURCES ${L}/output/lattice_export.cpp ${L}/output/analysis_report.cpp ${L}/output/lattice_report.cpp ${L}/output/command_reports.cpp
                 ${L}/output/npy.cpp ${L}/output/claims_file.cpp ${L}/output/vectors_export.cpp ${L}/output/continuum_report.cpp
                 ${L}/output/figure_data.cpp
-                DEPS cubemono::branching cubemono::spectrum cubemono::cross_check cubemono::lattice_checks cubemono::oracle cubemono::claims cubemono::c4_eigenbasis
+                DEPS cubemono::report cubemono::branching cubemono::spectrum cubemono::cross_check cubemono::lattice_checks cubemono::oracle cubemono::claims cubemono::c4_eigenbasis
                      cubemono::corner_states cubemono::butterfly cubemono::lowest_landau_level cubemono::continuum cubemono::certificates
                      nlohmann_json::nlohmann_json)
 

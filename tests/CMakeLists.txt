@@ -1,6 +1,6 @@
 include(Catch)
 
-add_library(cubemono_test_main STATIC main.cpp)
+add_library(cubemono_test_main STATIC main.cpp numdiff.cpp)
 target_link_libraries(cubemono_test_main PUBLIC Catch2::Catch2)
 target_include_directories(cubemono_test_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(cubemono_test_main PUBLIC
@@ -26,7 +26,7 @@ cubemono_test(latex SOURCES output/test_latex.cpp DEPS cubemono::output)
 cubemono_test(vectors_export SOURCES output/test_vectors_export.cpp DEPS cubemono::output)
 cubemono_test(certificate SOURCES certify/test_certificates.cpp certify/test_json_schema.cpp DEPS cubemono::certificates)
 cubemono_test(lll_certificates SOURCES certify/test_lll_certificates.cpp DEPS cubemono::lll_certificates cubemono::lll_recheck)
-cubemono_test(tools SOURCES tools/test_cli.cpp tools/test_readme.cpp DEPS cubemono::exact nlohmann_json::nlohmann_json)
+cubemono_test(tools SOURCES tools/test_cli.cpp tools/test_readme.cpp tools/test_numdiff.cpp DEPS cubemono::exact nlohmann_json::nlohmann_json)
 add_dependencies(test_tools cubemono verify-branching)
 
 add_test(NAME latex_tables_compile_with_pdflatex
@@ -71,21 +71,14 @@ set_tests_properties(package:oracle_consumer PROPERTIES LABELS package)
 # ones, a seeded sample of the large ones), and six of the numerical ones (both groups, a null
 # Sylvester shift, the largest M, and M = 7, whose N_d once could be edited into a pass): each edit
 # answered by exit 1 or 2, never a PASS, a crash or a hang (mutate_certificates.py --all makes every
-# edit).
-# Under AddressSanitizer every run of the checker is several times slower: smaller samples there.
-if(CMAKE_CXX_FLAGS MATCHES "sanitize=address")
-  set(mutation_sample 80)
-  set(level_sample 40)
-else()
-  set(mutation_sample 250)
-  set(level_sample 120)
-endif()
+# edit). Label "mutation": the sanitizer build leaves them out (each checker run is 10-40 times
+# slower there; its fuzz_certificate harness feeds the checker hostile files instead).
 add_test(NAME certificates:mutation
          COMMAND ${CUBEMONO_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/certify/mutate_certificates.py
-                 ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/cubemono ${PROJECT_SOURCE_DIR}/proofs --sample ${mutation_sample} --jobs 2)
+                 ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/cubemono ${PROJECT_SOURCE_DIR}/proofs --sample 250 --jobs 2)
 set(levels ${PROJECT_SOURCE_DIR}/proofs/lowest_landau_level)
 add_test(NAME certificates:mutation:lowest_landau_level
          COMMAND ${CUBEMONO_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/certify/mutate_certificates.py
                  ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/cubemono ${levels}/M_00.json ${levels}/M_01.json ${levels}/M_05.json ${levels}/M_07.json
-                 ${levels}/M_24.json ${levels}/M_30.json --sample ${level_sample} --jobs 2)
-set_tests_properties(certificates:mutation certificates:mutation:lowest_landau_level PROPERTIES TIMEOUT 1200)
+                 ${levels}/M_24.json ${levels}/M_30.json --sample 120 --jobs 2)
+set_tests_properties(certificates:mutation certificates:mutation:lowest_landau_level PROPERTIES TIMEOUT 1200 LABELS mutation)

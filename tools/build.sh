@@ -1,10 +1,23 @@
 #!/usr/bin/env bash
-# Configures (once) and builds cubemono into build/; executables land in build/bin/.
+# Configures and builds cubemono into build/; executables land in build/bin/.
+#   bash tools/build.sh                  everything: libraries, tools, Python module, tests, benchmarks
+#   bash tools/build.sh --quick          only what the quick start needs: verify-branching and the
+#                                        Python module, with the libraries they use
+# CUBEMONO_WERROR=ON turns compiler warnings into errors (.ci/run sets it).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc 2>/dev/null || echo 2)
-if [ ! -f build/CMakeCache.txt ]; then
-  cmake -S . -B build -DCMAKE_BUILD_TYPE=Release > build.configure.log 2>&1 || { cat build.configure.log >&2; exit 1; }
-  mv build.configure.log build/configure.log
+start=$(date +%s)
+if [ "${1:-}" = "--quick" ]; then
+  # Without the tests and benchmarks: Catch2 need not be installed yet (install-deps.sh --quick).
+  config=(-DCUBEMONO_BUILD_TESTS=OFF -DCUBEMONO_BUILD_BENCH=OFF)
+  targets=(--target verify-branching cubemono_python)
+else
+  config=(-DCUBEMONO_BUILD_TESTS=ON -DCUBEMONO_BUILD_BENCH=ON)
+  targets=()
 fi
-cmake --build build -j"$jobs"
+mkdir -p build
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DCUBEMONO_WERROR="${CUBEMONO_WERROR:-OFF}" "${config[@]}" \
+  > build/configure.log 2>&1 || { cat build/configure.log >&2; exit 1; }
+cmake --build build -j"$jobs" "${targets[@]}"
+echo "build: built in $(( $(date +%s) - start )) s" >&2

@@ -646,10 +646,3 @@ int cubemono_main(int argc, char** argv, bool execute) {
     throw cli::UsageError("no command given");
   });
 }
-
-#ifndef CUBEMONO_NO_MAIN
-int main(int argc, char** argv) {
-  cli::use_huge_pages(argv);
-  return cubemono_main(argc, argv, true);
-}
-#endif

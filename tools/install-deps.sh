@@ -1,21 +1,29 @@
 #!/usr/bin/env bash
-# Installs the Debian packages cubemono needs (Debian 12, run as root). Idempotent: only
-# missing packages are installed, so a second run does nothing and needs no network.
+# Installs the Debian packages cubemono needs (Debian 12, run as root). Idempotent: only missing
+# packages are installed, so a second run does nothing and needs no network.
+#   --quick   what the quick start's first command builds and runs: the libraries, verify-branching
+#             and the Python module (tools/quickstart.sh)
+#   (none)    that and what the test suite needs: Catch2, pdflatex for the LaTeX tables, SciPy,
+#             pytest and matplotlib for the Python tests and the figures (tools/test.sh)
+#   --builds  that and clang with its sanitizer and libFuzzer runtimes (tools/test-builds.sh)
+#   --bench   that and the peers' BLAS: SciPy on OpenBLAS (not needed by the tests)
 set -euo pipefail
 
-packages=(
+quick=(
   build-essential cmake pkg-config
-  libgmp-dev libmpfr-dev libeigen3-dev libboost-dev catch2 nlohmann-json3-dev libcli11-dev
-  texlive-latex-base texlive-latex-recommended
-  pybind11-dev python3-pybind11 python3-dev python3-numpy python3-scipy python3-pytest
-  python3-matplotlib
-  clang libclang-rt-14-dev
+  libgmp-dev libmpfr-dev libeigen3-dev libboost-dev nlohmann-json3-dev libcli11-dev
+  pybind11-dev python3-dev python3-numpy
 )
+suite=(catch2 texlive-latex-base texlive-latex-recommended python3-pybind11 python3-scipy python3-pytest python3-matplotlib)
+builds=(clang libclang-rt-14-dev)
 
-# --bench adds the peers' BLAS: SciPy on OpenBLAS (not needed by the tests).
-if [ "${1:-}" = "--bench" ]; then
-  packages+=(libopenblas0-pthread)
-fi
+case "${1:-}" in
+  --quick) packages=("${quick[@]}") ;;
+  "") packages=("${quick[@]}" "${suite[@]}") ;;
+  --builds) packages=("${quick[@]}" "${suite[@]}" "${builds[@]}") ;;
+  --bench) packages=("${quick[@]}" "${suite[@]}" "${builds[@]}" libopenblas0-pthread) ;;
+  *) echo "install-deps: unknown option '$1' (--quick, --builds or --bench)" >&2; exit 2 ;;
+esac
 
 missing=()
 for p in "${packages[@]}"; do
@@ -32,7 +40,9 @@ if [ "$(id -u)" -ne 0 ]; then
   exit 2
 fi
 
+start=$(date +%s)
 echo "install-deps: installing ${missing[*]}" >&2
 export DEBIAN_FRONTEND=noninteractive
 apt-get update -qq
 apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2
+echo "install-deps: installed in $(( $(date +%s) - start )) s" >&2

@@ -1,63 +1,86 @@
 #!/usr/bin/env bash
-# The other builds users make, each running the whole test suite (CI runs this after tools/test.sh):
-#   sanitize  g++ with AddressSanitizer and UndefinedBehaviorSanitizer (any report fails the run),
-#             without the Python module (a sanitized library cannot be loaded into a plain python3);
+# The other builds users make, each running the test suite (CI runs this after tools/test.sh):
 #   clang     clang++ and a portable build (CUBEMONO_NATIVE=OFF): installed libraries and the Python
-#             module as a distribution would build them.
-#   fuzz      clang++ with libFuzzer, AddressSanitizer and UndefinedBehaviorSanitizer: the harnesses of
-#             tests/fuzz (certificate reader; eigenvalue and claims readers; the command line), each
-#             run for $CUBEMONO_FUZZ_SECONDS (default 60) from the corpus in tests/fuzz/corpus/.
-#             Any crash, sanitizer report, leak or input slower than 10 s fails the run.
-# Usage: bash tools/test-builds.sh [sanitize|clang|fuzz]...   (default: sanitize clang). Build trees in
-# build/<name>/.
-# The regeneration of tables/continuum_lll.* is left to the default build: the committed table is
-# that build's output, and its last printed digits (two-digit error bars of extrapolated values)
-# may round differently under other compilers and vector units.
+#             module as a distribution would build them. Its suite regenerates the continuum table
+#             too, so that the committed floating-point files are checked against a second compiler
+#             and vector unit (the portability check: tests/numdiff.h).
+#   sanitize  clang++ with AddressSanitizer and UndefinedBehaviorSanitizer (any report fails the run),
+#             at -O1 (the sanitizers' recommended level), and libFuzzer's coverage instrumentation:
+#             the suite, then the fuzz harnesses of tests/fuzz (certificate reader; eigenvalue and
+#             claims readers; the command line), each run for $CUBEMONO_FUZZ_SECONDS (default 45)
+#             from the corpus in tests/fuzz/corpus/ (any crash, sanitizer report, leak or input slower
+#             than 10 s fails the run). One build for both: an instrumented build of the whole
+#             project is the largest part of CI's time, and clang's is twice as fast to build as
+#             g++'s. Left out there: the Python module (a sanitized library cannot be loaded into a
+#             plain python3), the benchmarks, the package test (the clang build's), the continuum
+#             table's regeneration (25 s natively, minutes under the sanitizers; the default and
+#             clang builds run it) and the certificate mutation tests (thousands of checker runs,
+#             each 10-40 times slower under the sanitizers; the default and clang builds run them,
+#             and fuzz_certificate feeds the same checker hostile files under the sanitizers).
+#   fuzz      the sanitize build's fuzz harnesses alone (builds them if needed).
+# Usage: bash tools/test-builds.sh [clang|sanitize|fuzz]...   (default: clang sanitize). Build trees
+# in build/<name>/ (fuzz uses build/sanitize/). CUBEMONO_WERROR=ON turns compiler warnings into
+# errors; a build that prints a warning fails in any case. Each build prints its times.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash tools/install-deps.sh
+bash tools/install-deps.sh --builds
 jobs=$(nproc 2>/dev/null || echo 2)
 builds=("$@")
-[ ${#builds[@]} -eq 0 ] && builds=(sanitize clang)
+[ ${#builds[@]} -eq 0 ] && builds=(clang sanitize)
+werror=(-DCUBEMONO_WERROR="${CUBEMONO_WERROR:-OFF}")
+
+fuzz() {
+  local dir=$1 seconds=${CUBEMONO_FUZZ_SECONDS:-45} t corpus scratch
+  local start
+  start=$(date +%s)
+  for t in fuzz_certificate fuzz_readers fuzz_options; do
+    corpus=tests/fuzz/corpus/${t#fuzz_}
+    scratch=$dir/corpus_${t#fuzz_}
+    rm -rf "$scratch" && mkdir -p "$scratch"
+    # New inputs go to the scratch folder; the committed corpus is only read.
+    ASAN_OPTIONS=detect_leaks=1 "$dir/bin/$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=4096 \
+      -print_final_stats=1 -artifact_prefix="$dir/$t-" "$scratch" "$corpus" > "$dir/$t.log" 2>&1 ||
+      { tail -40 "$dir/$t.log" >&2; echo "test-builds: fuzz: $t failed (input saved as $dir/$t-*)" >&2; exit 1; }
+    echo "test-builds: fuzz: $t: $(grep -E '^stat::number_of_executed_units' "$dir/$t.log" | awk '{print $2}') runs in $seconds s," \
+         "$(grep -oE 'cov: [0-9]+' "$dir/$t.log" | tail -1) edges, corpus $(ls "$scratch" | wc -l) new inputs" >&2
+  done
+  echo "test-builds: fuzz: fuzzed in $(( $(date +%s) - start )) s" >&2
+}
 
 for name in "${builds[@]}"; do
   dir=build/$name
+  exclude=()
+  targets=()
   case $name in
-    sanitize)
+    sanitize|fuzz)
+      dir=build/sanitize
       flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
-      config=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="$flags"
-              -DCUBEMONO_BUILD_PYTHON=OFF -DCUBEMONO_BUILD_BENCH=OFF)
+      config=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" -DCMAKE_CXX_COMPILER=clang++
+              -DCMAKE_CXX_FLAGS="$flags -fsanitize=fuzzer-no-link" -DCMAKE_EXE_LINKER_FLAGS="$flags"
+              -DCUBEMONO_NATIVE=OFF -DCUBEMONO_BUILD_FUZZ=ON -DCUBEMONO_BUILD_PYTHON=OFF -DCUBEMONO_BUILD_BENCH=OFF)
+      exclude=(-E "continuum table" -LE "mutation|package")
+      [ "$name" = fuzz ] && targets=(--target fuzz_certificate fuzz_readers fuzz_options)
       export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ;;
     clang)
       config=(-DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++ -DCUBEMONO_NATIVE=OFF -DCUBEMONO_BUILD_BENCH=OFF) ;;
-    fuzz)
-      flags="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
-      config=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_CXX_FLAGS="$flags"
-              -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" -DCUBEMONO_NATIVE=OFF -DCUBEMONO_BUILD_FUZZ=ON
-              -DCUBEMONO_BUILD_TESTS=OFF -DCUBEMONO_BUILD_PYTHON=OFF -DCUBEMONO_BUILD_BENCH=OFF) ;;
-    *) echo "test-builds: unknown build '$name' (sanitize, clang or fuzz)" >&2; exit 2 ;;
+    *) echo "test-builds: unknown build '$name' (clang, sanitize or fuzz)" >&2; exit 2 ;;
   esac
   start=$(date +%s)
   echo "test-builds: $name: configuring and building in $dir" >&2
-  cmake -S . -B "$dir" "${config[@]}" > "$dir.configure.log" 2>&1 || { cat "$dir.configure.log" >&2; exit 1; }
-  if [ "$name" = fuzz ]; then
-    targets=(fuzz_certificate fuzz_readers fuzz_options)
-    cmake --build "$dir" -j"$jobs" --target "${targets[@]}" > "$dir.build.log" 2>&1 || { tail -50 "$dir.build.log" >&2; exit 1; }
-    seconds=${CUBEMONO_FUZZ_SECONDS:-60}
-    for t in "${targets[@]}"; do
-      corpus=tests/fuzz/corpus/${t#fuzz_}
-      scratch=$dir/corpus_${t#fuzz_}
-      rm -rf "$scratch" && mkdir -p "$scratch"
-      # New inputs go to the scratch folder; the committed corpus is only read.
-      ASAN_OPTIONS=detect_leaks=1 "$dir/bin/$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=4096 \
-        -print_final_stats=1 -artifact_prefix="$dir/$t-" "$scratch" "$corpus" > "$dir/$t.log" 2>&1 ||
-        { tail -40 "$dir/$t.log" >&2; echo "test-builds: fuzz: $t failed (input saved as $dir/$t-*)" >&2; exit 1; }
-      echo "test-builds: fuzz: $t: $(grep -E '^stat::number_of_executed_units' "$dir/$t.log" | awk '{print $2}') runs in $seconds s," \
-           "$(grep -oE 'cov: [0-9]+' "$dir/$t.log" | tail -1) edges, corpus $(ls "$scratch" | wc -l) new inputs" >&2
-    done
-  else
-    cmake --build "$dir" -j"$jobs" > "$dir.build.log" 2>&1 || { tail -50 "$dir.build.log" >&2; exit 1; }
-    (cd "$dir" && ctest --output-on-failure -j"$jobs" -E "continuum table")
+  mkdir -p "$dir"
+  cmake -S . -B "$dir" "${config[@]}" "${werror[@]}" > "$dir.configure.log" 2>&1 || { cat "$dir.configure.log" >&2; exit 1; }
+  cmake --build "$dir" -j"$jobs" "${targets[@]}" > "$dir.build.log" 2>&1 || { tail -50 "$dir.build.log" >&2; exit 1; }
+  built=$(date +%s)
+  echo "test-builds: $name: built in $(( built - start )) s" >&2
+  if grep -q "warning:" "$dir.build.log"; then
+    grep "warning:" "$dir.build.log" | head -20 >&2
+    echo "test-builds: $name: the build printed warnings" >&2
+    exit 1
   fi
+  if [ "$name" != fuzz ]; then
+    (cd "$dir" && ctest --output-on-failure -j"$jobs" "${exclude[@]}")
+    echo "test-builds: $name: suite ran in $(( $(date +%s) - built )) s" >&2
+  fi
+  [ "$name" != clang ] && fuzz "$dir"
   echo "test-builds: $name: passed in $(( $(date +%s) - start )) s" >&2
 done

@@ -12,11 +12,5 @@ endfunction()
 
 cubemono_fuzzer(fuzz_certificate SOURCES fuzz_certificate.cpp DEPS cubemono::checker)
 cubemono_fuzzer(fuzz_readers SOURCES fuzz_readers.cpp DEPS cubemono::output CLI11::CLI11)
-cubemono_fuzzer(fuzz_options SOURCES fuzz_options.cpp ${PROJECT_SOURCE_DIR}/tools/cubemono.cpp
-                DEPS CLI11::CLI11 cubemono::certificates cubemono::lattice_checks cubemono::output cubemono::spectrum
-                     cubemono::cross_check cubemono::oracle cubemono::corner_states cubemono::butterfly
-                     cubemono::lowest_landau_level cubemono::lll_certificates cubemono::lll_recheck)
-target_compile_definitions(fuzz_options PRIVATE CUBEMONO_NO_MAIN
-  CUBEMONO_PLOT_PYTHON="/usr/bin/python3"
-  CUBEMONO_PLOT_SCRIPT_SOURCE="${PROJECT_SOURCE_DIR}/tools/plot_figures.py"
-  CUBEMONO_PLOT_SCRIPT_INSTALLED="${PROJECT_SOURCE_DIR}/tools/plot_figures.py")
+# The command line is the cubemono tool's own objects (tools/CMakeLists.txt, cubemono_cli).
+cubemono_fuzzer(fuzz_options SOURCES fuzz_options.cpp DEPS cubemono_cli)

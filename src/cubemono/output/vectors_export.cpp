@@ -27,9 +27,10 @@ std::vector<std::pair<std::string, std::string>> vectors_export_files(const Spec
     const Manifold& m = s.manifolds[k];
     const auto d = static_cast<Eigen::Index>(m.degeneracy);
     const C4Eigenbasis b = c4_eigenbasis(f, c4, s.solver.vectors.middleCols(offset, d));
-    char name[32];
-    std::snprintf(name, sizeof name, "manifold_%02zu.npy", k + 1);
-    const std::string file = prefix + name;
+    // Built as a string: a fixed buffer would have to hold 20 digits of k for the compiler to see
+    // that it cannot truncate (-Wformat-truncation).
+    const std::string number = std::to_string(k + 1);
+    const std::string file = prefix + "manifold_" + (number.size() < 2 ? "0" : "") + number + ".npy";
     files.emplace_back(file, npy_bytes(b.basis));
     nlohmann::ordered_json lambda = nlohmann::ordered_json::array(), phase = nlohmann::ordered_json::array();
     for (const std::complex<double>& z : b.lambda) {
