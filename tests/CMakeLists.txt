@@ -6,13 +6,26 @@ target_include_directories(cubemono_test_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 target_compile_definitions(cubemono_test_main PUBLIC
   CATCH_CONFIG_ENABLE_OPTIONAL_STRINGMAKER
   CUBEMONO_SOURCE_DIR="${PROJECT_SOURCE_DIR}" CUBEMONO_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+# The test code itself at -O1: it sets problems up and compares results, and the work is in the
+# libraries (at the build's own level); -O3 on Catch's and Eigen's templates in 50 test files cost
+# a third more compile time for no measurable run time. Catch's header is precompiled once and
+# reused by every test executable (same flags, so the compilers accept it); main.cpp, which
+# compiles Catch's implementation, cannot use it.
+# The precompiled header must be compiled as the test files are: neither gets the -fPIC of the
+# libraries (CMAKE_POSITION_INDEPENDENT_CODE) nor an explicit -fPIE, so both take the compiler's
+# default.
+target_compile_options(cubemono_test_main PUBLIC -O1)
+set_target_properties(cubemono_test_main PROPERTIES POSITION_INDEPENDENT_CODE OFF)
+target_precompile_headers(cubemono_test_main PRIVATE <catch2/catch.hpp>)
+set_source_files_properties(main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 
 # One test executable per module, mirroring src/.
 function(cubemono_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
   add_executable(test_${name} ${ARG_SOURCES})
-  set_target_properties(test_${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  set_target_properties(test_${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests POSITION_INDEPENDENT_CODE OFF)
   target_link_libraries(test_${name} PRIVATE cubemono_test_main ${ARG_DEPS})
+  target_precompile_headers(test_${name} REUSE_FROM cubemono_test_main)
   catch_discover_tests(test_${name} TEST_PREFIX "${name}: ")
 endfunction()
 

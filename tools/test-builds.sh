@@ -7,7 +7,7 @@
 #   sanitize  clang++ with AddressSanitizer and UndefinedBehaviorSanitizer (any report fails the run),
 #             at -O1 (the sanitizers' recommended level), and libFuzzer's coverage instrumentation:
 #             the suite, then the fuzz harnesses of tests/fuzz (certificate reader; eigenvalue and
-#             claims readers; the command line), each run for $CUBEMONO_FUZZ_SECONDS (default 45)
+#             claims readers; the command line), all three at once for $CUBEMONO_FUZZ_SECONDS (default 60)
 #             from the corpus in tests/fuzz/corpus/ (any crash, sanitizer report, leak or input slower
 #             than 10 s fails the run). One build for both: an instrumented build of the whole
 #             project is the largest part of CI's time, and clang's is twice as fast to build as
@@ -29,21 +29,30 @@ builds=("$@")
 [ ${#builds[@]} -eq 0 ] && builds=(clang sanitize)
 werror=(-DCUBEMONO_WERROR="${CUBEMONO_WERROR:-OFF}")
 
+# The three harnesses run at the same time (each is single-threaded; the machine has two cores or
+# more), each for $CUBEMONO_FUZZ_SECONDS of wall time.
 fuzz() {
-  local dir=$1 seconds=${CUBEMONO_FUZZ_SECONDS:-45} t corpus scratch
-  local start
+  local dir=$1 seconds=${CUBEMONO_FUZZ_SECONDS:-60} t start failed=0
+  local -A pid
   start=$(date +%s)
   for t in fuzz_certificate fuzz_readers fuzz_options; do
-    corpus=tests/fuzz/corpus/${t#fuzz_}
-    scratch=$dir/corpus_${t#fuzz_}
-    rm -rf "$scratch" && mkdir -p "$scratch"
+    rm -rf "$dir/corpus_${t#fuzz_}" && mkdir -p "$dir/corpus_${t#fuzz_}"
     # New inputs go to the scratch folder; the committed corpus is only read.
     ASAN_OPTIONS=detect_leaks=1 "$dir/bin/$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=4096 \
-      -print_final_stats=1 -artifact_prefix="$dir/$t-" "$scratch" "$corpus" > "$dir/$t.log" 2>&1 ||
-      { tail -40 "$dir/$t.log" >&2; echo "test-builds: fuzz: $t failed (input saved as $dir/$t-*)" >&2; exit 1; }
-    echo "test-builds: fuzz: $t: $(grep -E '^stat::number_of_executed_units' "$dir/$t.log" | awk '{print $2}') runs in $seconds s," \
-         "$(grep -oE 'cov: [0-9]+' "$dir/$t.log" | tail -1) edges, corpus $(ls "$scratch" | wc -l) new inputs" >&2
+      -print_final_stats=1 -artifact_prefix="$dir/$t-" "$dir/corpus_${t#fuzz_}" "tests/fuzz/corpus/${t#fuzz_}" > "$dir/$t.log" 2>&1 &
+    pid[$t]=$!
   done
+  for t in fuzz_certificate fuzz_readers fuzz_options; do
+    if ! wait "${pid[$t]}"; then
+      tail -40 "$dir/$t.log" >&2
+      echo "test-builds: fuzz: $t failed (input saved as $dir/$t-*)" >&2
+      failed=1
+      continue
+    fi
+    echo "test-builds: fuzz: $t: $(grep -E '^stat::number_of_executed_units' "$dir/$t.log" | awk '{print $2}') runs in $seconds s," \
+         "$(grep -oE 'cov: [0-9]+' "$dir/$t.log" | tail -1) edges, corpus $(ls "$dir/corpus_${t#fuzz_}" | wc -l) new inputs" >&2
+  done
+  [ "$failed" = 0 ] || exit 1
   echo "test-builds: fuzz: fuzzed in $(( $(date +%s) - start )) s" >&2
 }
 
