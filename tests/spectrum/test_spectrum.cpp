@@ -208,6 +208,7 @@ TEST_CASE("spectrum converges and labels every manifold across N_d in 2..80 and 
       CHECK(s.solver.inertia_shift < s.solver.next_value);
     }
     CHECK(s.solver.inertia_count == v.size());
+    CHECK(states == static_cast<std::size_t>(v.size()));  // the manifolds hold every returned pair
     CHECK(s.solver.inertia_backward_error < s.solver.inertia_clearance);
     // Where a dense solve is affordable, an independent one: the same lowest values, and exactly
     // inertia_count of them below the shift.
