@@ -193,7 +193,8 @@ TEST_CASE("spectrum converges and labels every manifold across N_d in 2..80 and 
   const std::vector<std::pair<int, long>> sample = {{2, 0}, {2, 30}, {3, 17}, {9, 21}, {31, 30}, {55, 0}, {80, 30}};
   for (auto [nd, M] : sample) {
     INFO("N_d = " << nd << ", M = " << M);
-    SpectrumResult s = lowest_manifolds(nd, M, nd == 2 ? 3 : 6);
+    const std::size_t wanted = nd == 2 ? 3 : 6;
+    SpectrumResult s = lowest_manifolds(nd, M, wanted);
     REQUIRE(s.solver.status == SolverStatus::Converged);
     std::size_t states = 0;
     for (const Manifold& m : s.manifolds) {
@@ -208,7 +209,9 @@ TEST_CASE("spectrum converges and labels every manifold across N_d in 2..80 and 
       CHECK(s.solver.inertia_shift < s.solver.next_value);
     }
     CHECK(s.solver.inertia_count == v.size());
-    CHECK(states == static_cast<std::size_t>(v.size()));  // the manifolds hold every returned pair
+    // The manifolds asked for, made of returned pairs (the solver may return more, past the last).
+    CHECK(s.manifolds.size() == wanted);
+    CHECK(states <= static_cast<std::size_t>(v.size()));
     CHECK(s.solver.inertia_backward_error < s.solver.inertia_clearance);
     // Where a dense solve is affordable, an independent one: the same lowest values, and exactly
     // inertia_count of them below the shift.
