@@ -34,6 +34,12 @@ find_package(Threads REQUIRED)
 # CLI11 (Debian libcli11-dev) parses the command lines: each option is declared once, with its range,
 # choices and exclusions, and the help is generated from the same declarations.
 find_package(CLI11 2 REQUIRED CONFIG)
+# Arb (Debian libflint-arb-dev): ball arithmetic, for the rigorous enclosures of src/cubemono/ball/.
+# Interval arithmetic on MPFR written by hand would be the alternative; Arb's balls (midpoint and
+# radius, the radius an upper bound kept in fast fixed precision) are what its authors built it
+# for, with sin and cos of rational multiples of pi enclosed directly (arb_sin_cos_pi_fmpq).
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+find_package(Arb REQUIRED)
 
 add_compile_options(-Wall -Wextra)
 # Every build is warning-free; .ci/run turns warnings into errors so that it stays so.

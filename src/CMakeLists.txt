@@ -1,10 +1,11 @@
 # cubemono's libraries, one folder per layer and one static library per module. A module may use
 # the modules of its own layer that come before it and those of the layers below; never above:
 #
-#   exact -> group -> lattice -> numeric -> spectrum -> analysis -> certify -> output -> tools/
+#   exact -> ball -> group -> lattice -> numeric -> spectrum -> analysis -> certify -> output -> tools/
 #
-# numeric (the eigensolver) uses only Eigen; the certificate checker (certify/) uses only the
-# exact layer and the JSON reader, so that it cannot call the code whose results it re-checks.
+# numeric (the eigensolver) uses only Eigen; ball (the ball-arithmetic proofs) only exact, Arb and
+# Eigen's ordering; the certificate checker (certify/) uses only the exact and ball layers and the
+# JSON reader, so that it cannot call the code whose results it re-checks.
 # Headers are included as "cubemono/<layer>/<file>.h" from src/.
 #
 # Every module is installed and exported as cubemono::<name> (see the package rules at the end).
@@ -45,6 +46,12 @@ cubemono_header_module(core)
 cubemono_module(exact SOURCES ${L}/exact/rational.cpp ${L}/exact/qsqrt2.cpp ${L}/exact/cyclotomic8.cpp
                 DEPS PkgConfig::GMPXX cubemono::core)
 
+# ball: rigorous enclosures in ball arithmetic (Arb): exact lattice operators as balls, Sylvester's
+# count by a ball LDL^H, Kahan and Davis-Kahan bounds of approximate eigenspaces, the proof of a
+# level. Used by the generator's proofs and by the independent checker alike (the trusted kernel).
+cubemono_module(ball SOURCES ${L}/ball/arb.cpp ${L}/ball/hermitian.cpp ${L}/ball/inertia.cpp ${L}/ball/subspace.cpp
+                ${L}/ball/level_proof.cpp DEPS cubemono::exact Arb::Arb Eigen3::Eigen)
+
 # group: the finite groups O and 2O, their character tables, representations, branching.
 cubemono_module(group SOURCES ${L}/group/finite_group.cpp ${L}/group/cube_groups.cpp DEPS cubemono::exact)
 cubemono_module(character_table SOURCES ${L}/group/character_table.cpp DEPS cubemono::group)
@@ -57,6 +64,7 @@ cubemono_module(gauge_field SOURCES ${L}/lattice/gauge_field.cpp DEPS cubemono::
 cubemono_module(gauge_rotation SOURCES ${L}/lattice/gauge_rotation.cpp DEPS cubemono::gauge_field cubemono::group)
 cubemono_module(hamiltonian SOURCES ${L}/lattice/hamiltonian.cpp DEPS cubemono::gauge_rotation Eigen3::Eigen)
 cubemono_module(lattice_checks SOURCES ${L}/lattice/lattice_checks.cpp DEPS cubemono::gauge_rotation)
+cubemono_module(ball_operators SOURCES ${L}/lattice/ball_operators.cpp DEPS cubemono::hamiltonian cubemono::ball)
 
 # numeric: the certified sparse eigensolver and the parallel loop (Eigen and threads only).
 cubemono_header_module(parallel DEPS Threads::Threads)
@@ -84,22 +92,22 @@ cubemono_module(claims SOURCES ${L}/analysis/claims.cpp DEPS cubemono::oracle cu
 cubemono_module(corner_states SOURCES ${L}/analysis/corner_states.cpp DEPS cubemono::spectrum)
 cubemono_module(butterfly SOURCES ${L}/analysis/butterfly.cpp DEPS cubemono::spectrum)
 cubemono_module(lowest_landau_level SOURCES ${L}/analysis/lowest_landau_level.cpp
-                DEPS cubemono::cross_check cubemono::branching)
+                DEPS cubemono::cross_check cubemono::branching cubemono::ball_operators)
 cubemono_module(continuum SOURCES ${L}/analysis/continuum.cpp DEPS cubemono::spectrum cubemono::extrapolation cubemono::branching)
 
 # certify: certificates, and their independent checker.
-# The checker links only the exact layer and the JSON reader: it cannot call the code it re-checks.
+# The checker links only the exact layer, the ball kernel and the JSON reader: it cannot call the code it
+# re-checks (it builds its own lattice, gauge field, rotations and eigenvectors: certify/independent_*).
 cubemono_module(checker SOURCES ${L}/certify/check_certificate.cpp ${L}/certify/checker_support.cpp
                 ${L}/certify/json_schema.cpp ${L}/certify/certificate_schemas.cpp
                 ${L}/certify/check_cube_groups.cpp ${L}/certify/check_representations.cpp ${L}/certify/check_branching.cpp
                 ${L}/certify/check_periodicity.cpp ${L}/certify/check_lattice.cpp ${L}/certify/check_names.cpp
-                DEPS cubemono::exact cubemono::core nlohmann_json::nlohmann_json)
+                ${L}/certify/independent_lattice.cpp ${L}/certify/independent_eigenvectors.cpp ${L}/certify/check_lowest_landau_level.cpp
+                DEPS cubemono::exact cubemono::core cubemono::ball nlohmann_json::nlohmann_json)
 cubemono_module(certificates SOURCES ${L}/certify/certificates.cpp
                 DEPS cubemono::checker cubemono::representation cubemono::branching cubemono::gauge_rotation)
-# The numerical labels' certificates, and their re-check by the full-matrix path.
-cubemono_module(lll_certificates SOURCES ${L}/certify/lll_certificates.cpp DEPS cubemono::lowest_landau_level nlohmann_json::nlohmann_json)
-cubemono_module(lll_recheck SOURCES ${L}/certify/lll_recheck.cpp
-                DEPS cubemono::checker cubemono::cross_check cubemono::branching cubemono::core nlohmann_json::nlohmann_json)
+# The lowest Landau levels' certificates (re-proved by the checker above).
+cubemono_module(lll_certificates SOURCES ${L}/certify/lll_certificates.cpp DEPS cubemono::lowest_landau_level cubemono::certificates nlohmann_json::nlohmann_json)
 
 # output: every text, JSON, CSV and LaTeX rendering. `report` holds those of the exact results, the
 # spectrum and verify-branching (what the quick start's main job needs, so that it builds alone);
@@ -142,4 +150,4 @@ configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/cubemonoConfig.cmake.i
                               ${CMAKE_CURRENT_BINARY_DIR}/cubemonoConfig.cmake INSTALL_DESTINATION ${CUBEMONO_CMAKE_DIR})
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/cubemonoConfigVersion.cmake COMPATIBILITY SameMajorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/cubemonoConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/cubemonoConfigVersion.cmake
-        DESTINATION ${CUBEMONO_CMAKE_DIR})
+        ${PROJECT_SOURCE_DIR}/cmake/FindArb.cmake DESTINATION ${CUBEMONO_CMAKE_DIR})

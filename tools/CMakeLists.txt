@@ -2,7 +2,7 @@
 # The cubemono command line (cubemono_main) as an object library: the executable adds main, and the
 # fuzz harness of the command line (tests/fuzz) links the same objects instead of compiling them again.
 add_library(cubemono_cli OBJECT cubemono.cpp)
-target_link_libraries(cubemono_cli PUBLIC CLI11::CLI11 cubemono::certificates cubemono::lattice_checks cubemono::output cubemono::spectrum cubemono::cross_check cubemono::oracle cubemono::corner_states cubemono::butterfly cubemono::lowest_landau_level cubemono::lll_certificates cubemono::lll_recheck)
+target_link_libraries(cubemono_cli PUBLIC CLI11::CLI11 cubemono::certificates cubemono::lattice_checks cubemono::output cubemono::spectrum cubemono::cross_check cubemono::oracle cubemono::corner_states cubemono::butterfly cubemono::lowest_landau_level cubemono::lll_certificates)
 add_executable(cubemono cubemono_main.cpp)
 target_link_libraries(cubemono PRIVATE cubemono_cli)
 # The figures' plotting script and the interpreter that runs it (Debian's python3 with

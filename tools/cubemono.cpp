@@ -14,7 +14,6 @@
 #include "cubemono/analysis/oracle.h"
 #include "cubemono/certify/certificates.h"
 #include "cubemono/certify/lll_certificates.h"
-#include "cubemono/certify/lll_recheck.h"
 #include "cubemono/group/branching.h"
 #include "cubemono/lattice/gauge_rotation.h"
 #include "cubemono/lattice/lattice_checks.h"
@@ -217,7 +216,7 @@ Command add_check_certificate(CLI::App& app) {
       }
       // The numerical certificates are re-derived by the full-matrix path; the exact ones by the
       // independent exact checker. Neither throws.
-      results.emplace_back(path, c.at("kind") == "lowest_landau_level" ? recheck_lll_certificate(c) : check_certificate(c));
+      results.emplace_back(path, check_certificate(c));
     }
     if (*format == "json") print_json(json_certificate_checks(results));
     else print(text_certificate_checks(results));

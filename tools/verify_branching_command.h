@@ -28,24 +28,27 @@ inline std::function<int()> verify_branching_command(CLI::App* sub) {
   sub->add_option("--Mmax", *mmax, "largest M")->required()->check(integer_in(0, kMaxMonopole));
   sub->add_option("--format", *format, "text, json, or latex (Table IV for M = 0..N)")->check(one_of({"text", "json", "latex"}));
   auto* exact = sub->add_flag("--exact-only", *exact_only, "only the exact checks, no lattice spectrum");
-  sub->add_option("--Nd", *nd, "lattice size for every M (default: the smallest on the ladder rule, per M)")
-      ->check(integer_in(2, 60))->excludes(exact);
+  sub->add_option("--Nd", *nd, "lattice size for every M (default: the rule's, per M: the smallest N_d >= 8 with l_B/h >= 3)")
+      ->check(integer_in(3, 60))->excludes(exact);
   sub->add_option("--numerical-Mmax", *numerical_mmax,
                   "the lattice check covers M = 0..min(Mmax, this) (default " + std::to_string(kNumericalMmaxDefault) + ")")
       ->check(integer_in(0, 200))->excludes(exact);
-  sub->add_option("--bits", *bits, "precision of the MPFR cross-check of the labels (default 128)")
-      ->check(integer_in(64, 4096))->excludes(exact);
+  sub->add_option("--bits", *bits, "precision of the MPFR cross-check of the labels (default 128; 0: no cross-check)")
+      ->check(CLI::IsMember({0}) | integer_in(64, 4096))->excludes(exact);
   sub->footer(
       "Decomposes the SU(2) multiplet D^(j), j = M/2, into irreps of O (M even) or 2O (M odd) for M = 0..N,\n"
       "exactly, and checks each row: integer multiplicities, dimensions summing to M+1, sum n chi_Gamma = chi_j on\n"
       "every class, chi_j by two independent formulas, and the periodicity law n(M+24) = n(M) + dim\n"
       "on the range the rows allow.\n"
-      "Then, unless --exact-only, for each M up to --numerical-Mmax: the lowest M+1 states of the continuum lattice\n"
-      "Hamiltonian at the smallest N_d (3..40) where they close a manifold, their certified gap exceeds their width\n"
-      "and every manifold is labelled; each label is confirmed by the MPFR cross-check, and their summed content\n"
-      "must equal the exact decomposition irrep by irrep. Progress on stderr.\n"
-      "Exit status: 0 every check holds and every label is certified and agrees, 1 a check failed, a level\n"
-      "disagrees or a label stays undecided, 2 bad input or internal error.");
+      "Then, unless --exact-only, for each M up to --numerical-Mmax, a proof in ball arithmetic (Arb) on the\n"
+      "lattice of the rule (the smallest N_d >= 8 with l_B/h = (N_d-1)/sqrt(B) >= 3; --Nd fixes one): exactly M+1\n"
+      "eigenvalues of the continuum lattice Hamiltonian below a shift (Sylvester's law on a ball LDL^H), each\n"
+      "manifold's eigenvalues enclosed (Kahan) and its irrep content proved (Davis-Kahan on the exact gauge-modified\n"
+      "class operators); the level must be a Landau level (mean within 5% of B, width below 5% of B, gap above at\n"
+      "least B) and its content must equal the exact decomposition irrep by irrep; the MPFR cross-check relabels\n"
+      "every manifold independently (--bits). Progress on stderr.\n"
+      "Exit status: 0 every check holds and every level is proved and agrees, 1 a check failed, a level\n"
+      "disagrees or is not proved, 2 bad input or internal error.");
   return [=] {
     if (*mmax > 20000) std::cerr << "verify-branching: M = 0.." << *mmax << " (about " << *mmax / 40000 + 1 << " s)\n";
     BranchingVerification v = verify_branching(*mmax);
@@ -57,7 +60,7 @@ inline std::function<int()> verify_branching_command(CLI::App* sub) {
       const long top = std::min(*mmax, *numerical_mmax);
       std::cerr << "verify-branching: lowest Landau levels of M = 0.." << top << " on the lattice\n";
       numerical = verify_lowest_landau_levels(top, options, [](std::size_t done, std::size_t total) {
-        std::cerr << "verify-branching: numerical " << done << "/" << total << " levels certified\n";
+        std::cerr << "verify-branching: numerical " << done << "/" << total << " levels done\n";
       });
     }
     if (*format == "json") {

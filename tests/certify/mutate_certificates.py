@@ -40,6 +40,23 @@ ASIDE = ("prose for the reader; not read by the checker",
 OTHER_TRUE = {("periodicity", "/data/direct_check_Mmax")}
 
 
+def other_true_decimal(kind, where, old, new):
+    """An edit of a lowest-Landau-level certificate's decimal claim that leaves another true and
+    tight claim, which the checker verifies against its own proof and may accept: a label radius
+    within a factor of 10 (the checker accepts any radius between its own and 10^6 times it), an
+    energy, mean, gap or width endpoint within 3 units of its digit (core/lll_rule.h)."""
+    if kind != "lowest_landau_level" or not isinstance(old, str) or not isinstance(new, str):
+        return False
+    try:
+        a, b = float(old), float(new)
+    except ValueError:
+        return False
+    if where.endswith("/label_radius"):
+        return a > 0 and a / 10 <= b <= a * 10
+    digits = 9 if ("/energy/" in where or "/mean/" in where) else 6
+    return abs(a - b) <= 3 * 10.0 ** (len(str(int(max(abs(a), 1.0)))) - digits)
+
+
 def leaves(x, path=()):
     if isinstance(x, dict):
         for k, v in x.items():
@@ -209,6 +226,7 @@ def main():
                 described = s.get("description") if s is not None else None
                 prose = {ASIDE[0]: "prose ", ASIDE[1]: "reported "}.get(described, "")
                 weaker = (kind, where) in OTHER_TRUE and op == "set" and isinstance(value, int) and 0 <= value <= 100000
+                weaker = weaker or (op == "set" and other_true_decimal(kind, where, get_at(doc, path), value))
                 close = op == "set" and path and within_tolerance(get_at(doc, path), value)
                 aside = "other true claim " if weaker else prose if prose else "within tolerance " if close else ""
                 jobs.append((where, op, value, aside, pool.submit(run_one, args.binary, json.dumps(d), args.timeout)))

@@ -87,22 +87,26 @@ TEST_CASE("verify-branching JSON has M, j, group and decomposition without zeros
 TEST_CASE("verify-branching: the lattice's certified lowest Landau level next to the exact rows", "[tools]") {
   Result r = run("verify-branching --Mmax 30");
   REQUIRE(r.status == 0);
-  CHECK(r.out.find("31 of 31 lowest Landau levels certified and equal to them") != std::string::npos);
+  CHECK(r.out.find("31 of 31 lowest Landau levels proved and equal to them") != std::string::npos);
   CHECK(r.out.find("smallest margin: ") != std::string::npos);
-  CHECK(r.err.find("numerical 31/31 levels certified") != std::string::npos);
+  CHECK(r.err.find("numerical 31/31 levels done") != std::string::npos);
   auto j = nlohmann::json::parse(run("verify-branching --Mmax 12 --format json").out);
   for (const auto& row : j["rows"]) {
     const auto& n = row["numerical"];
     INFO("M = " << row["M"]);
     CHECK(n["agrees"] == true);
-    CHECK(n["Nd"] >= 3);
+    CHECK(n.at("Nd") >= 8);
+    CHECK(n.at("rule_Nd") == true);
+    CHECK(n.at("landau_level") == true);
+    CHECK(n.at("below_shift") == row["M"].get<long>() + 1);
     long states = 0;
     nlohmann::json content = nlohmann::json::object();
-    for (const auto& m : n["manifolds"]) {
-      states += m["degeneracy"].get<long>();
-      CHECK(m["hp_label"] == m["label"]);
-      CHECK(m["bound"].get<double>() < 0.5);
-      CHECK(m["hp_bound"].get<double>() < m["bound"].get<double>());
+    for (const auto& m : n.at("manifolds")) {
+      states += m.at("degeneracy").get<long>();
+      CHECK(m.at("proved") == true);
+      CHECK(m.at("cross_check_label") == m.at("label"));
+      CHECK(m.at("label_radius").get<double>() < 0.5);
+      CHECK(m.at("enclosure").at("lower").get<double>() <= m.at("enclosure").at("upper").get<double>());
       // The label of one manifold, "E+T2" or "2H", added into the level's content.
       std::string label = m["label"], part;
       std::stringstream in(label);
@@ -119,13 +123,15 @@ TEST_CASE("verify-branching: the lattice's certified lowest Landau level next to
   auto exact = nlohmann::json::parse(run("verify-branching --Mmax 12 --exact-only --format json").out);
   CHECK_FALSE(exact["rows"][3].contains("numerical"));
   Result coarse = run("verify-branching --Mmax 10 --Nd 3");
-  CHECK(coarse.status == 0);  // N_d = 3 separates M <= 10
+  CHECK(coarse.status == 1);  // N_d = 3 does not resolve the magnetic length: no Landau level
+  CHECK(coarse.out.find("not a Landau level by the rule") != std::string::npos);
   Result cut = run("verify-branching --Mmax 30 --Nd 3");
   CHECK(cut.status == 1);
   CHECK(cut.out.find("UNDECIDED") != std::string::npos);
   CHECK(cut.out.find("verdict: UNDECIDED") != std::string::npos);
   expect_usage_error("verify-branching --Mmax 3 --exact-only --Nd 5", "--Nd");
   expect_usage_error("verify-branching --Mmax 3 --Nd 1", "1");
+  expect_usage_error("verify-branching --Mmax 3 --Nd 2", "2");  // the 8-vertex cube graph holds no Landau level
   expect_usage_error("verify-branching --Mmax 3 --bits 10", "10");
 }
 

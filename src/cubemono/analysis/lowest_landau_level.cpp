@@ -5,10 +5,12 @@
 #include <cmath>
 #include <limits>
 #include <memory>
-#include <mutex>
 #include <stdexcept>
 
+#include "cubemono/ball/level_proof.h"
+#include "cubemono/core/lll_rule.h"
 #include "cubemono/group/branching.h"
+#include "cubemono/lattice/ball_operators.h"
 #include "cubemono/numeric/parallel_for.h"
 #include "cubemono/spectrum/cross_check.h"
 
@@ -16,181 +18,187 @@ namespace cubemono {
 
 namespace {
 
-// The double-precision half at one N_d: the spectrum far enough to see the state above the level.
-struct Level {
-  SpectrumResult s;
-  double seconds = 0;         // spent finding it
-  std::size_t manifolds = 0;  // how many manifolds make up the level (0: the count cuts one)
-  double width = 0, certified_gap = 0;
-  bool separated = false, labelled = false;
-  std::string note;
-};
-
-Level examine(int nd, long M, HamiltonianKind kind) {
-  Level out;
-  const std::size_t states = static_cast<std::size_t>(M) + 1, n = cube_site_count(nd);
-  if (states + 1 > n) {
-    out.note = "N_d = " + std::to_string(nd) + " has only " + std::to_string(n) + " states";
-    return out;
-  }
-  SpectrumOptions options;
-  options.kind = kind;
-  options.keep_vectors = true;
-  options.eigen.threads = 1;  // the M values run concurrently instead
-  // Manifolds have one to a few states: ask for a third of the states wanted, more if that is short.
-  std::size_t count = std::min(n, std::max<std::size_t>(2, (states + 1) / 3 + 2));
-  while (true) {
-    out.s = lowest_manifolds(nd, M, count, options);
-    if (out.s.solver.status != SolverStatus::Converged) {
-      out.note = "the solver did not converge at N_d = " + std::to_string(nd) + ": " + out.s.solver.message;
-      return out;
-    }
-    // Enough when the manifolds reach past the level (the next manifold is needed for its gap).
-    std::size_t reached = 0;
-    for (const Manifold& m : out.s.manifolds) reached += m.degeneracy;
-    if (reached >= states + 1 || count == n) break;
-    count = std::min(n, 2 * count);
-  }
-  const EigenResult& r = out.s.solver;
-  if (static_cast<std::size_t>(r.values.size()) < states + 1) {
-    out.note = "fewer than M + 2 states at N_d = " + std::to_string(nd);
-    return out;
-  }
-  const auto covering = manifolds_covering(out.s.manifolds, states);
-  if (!covering) {
-    out.note = "the lowest M + 1 states end inside a multiplet at N_d = " + std::to_string(nd);
-    return out;
-  }
-  out.manifolds = *covering;
-  const auto top = static_cast<Eigen::Index>(states - 1);
-  out.width = r.values[top] - r.values[0];
-  out.certified_gap = r.values[top + 1] - r.values[top] - r.residuals[top] - r.residuals[top + 1];
-  out.separated = out.certified_gap > out.width;
-  out.labelled = std::all_of(out.s.manifolds.begin(), out.s.manifolds.begin() + static_cast<long>(out.manifolds),
-                             [](const Manifold& m) { return m.label.has_value(); });
-  if (!out.separated) {
-    char text[160];
-    std::snprintf(text, sizeof text, "at N_d = %d the gap above the lowest M + 1 states (%.3g, certified) is not above their width (%.3g)",
-                  nd, out.certified_gap, out.width);
-    out.note = text;
-  } else if (!out.labelled) {
-    out.note = "a manifold of the level has no double-precision label at N_d = " + std::to_string(nd);
-  }
-  return out;
-}
-
-// The double-precision half: the N_d of the rule (or the one given) and its level.
 double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-Level choose_level_untimed(long M, const LllOptions& options, std::vector<int>& tried) {
-  if (options.nd) {
-    tried.push_back(*options.nd);
-    return examine(*options.nd, M, options.kind);
+// The solve and the proof of one M (everything but the cross-check), with what the cross-check needs.
+struct Stage {
+  LllVerification v;
+  SpectrumResult s;  // the level's manifolds only, with their vectors
+  bool cross_check = false;
+};
+
+// The shift of the Sylvester count: just below the first computed eigenvalue above the level, so
+// that the proved gap (tau minus the level's top) is nearly the whole gap; 10^-3 of the gap below
+// it keeps the LDL^H's pivots far from singular.
+double shift_between(double top, double next) { return next - 1e-3 * (next - top); }
+
+ball::ClassData class_data(long M, const std::vector<GaugeRotation>& ops) {
+  const CubeGroup& g = group_for_monopole(M);
+  const CharacterTable& t = cached_character_table(g);
+  ball::ClassData c;
+  c.order = t.order;
+  c.class_sizes = t.class_sizes;
+  c.irrep_names = t.irrep_names;
+  c.characters = t.irr;
+  for (std::size_t i = 0; i < t.irr.size(); ++i) {
+    c.dimensions.push_back(t.dimension(i));
+    c.spinorial.push_back(t.is_spinorial(i));
   }
-  Level last;
-  for (int nd = kLadderNdMin; nd <= kLadderNdMax; ++nd) {
-    tried.push_back(nd);
-    last = examine(nd, M, options.kind);
-    if (last.separated && last.labelled) return last;
-  }
-  last.note = "no N_d in " + std::to_string(kLadderNdMin) + ".." + std::to_string(kLadderNdMax) +
-              " separates and labels the level (last: " + last.note + ")";
-  return last;
+  for (int k : class_operator_indices(g)) c.operators.push_back(ball_operator(ops.at(static_cast<std::size_t>(k))));
+  return c;
 }
 
-Level choose_level(long M, const LllOptions& options, std::vector<int>& tried) {
-  const auto start = std::chrono::steady_clock::now();
-  Level level = choose_level_untimed(M, options, tried);
-  level.seconds = seconds_since(start);
-  return level;
-}
+Stage solve_and_prove(long M, const LllOptions& options) {
+  Stage out;
+  LllVerification& v = out.v;
+  v.M = M;
+  v.expected = branching(M).multiplicity;
+  v.nd = options.nd ? *options.nd : rule_nd(M);
+  v.rule = !options.nd || *options.nd == rule_nd(M);
+  v.length_ratio = length_ratio(M, v.nd);
+  v.flux_per_plaquette = M_PI * static_cast<double>(M) / 3.0 / ((v.nd - 1.0) * (v.nd - 1.0));
+  const std::size_t states = static_cast<std::size_t>(M) + 1, n = cube_site_count(v.nd);
+  if (states + 1 > n) {
+    v.note = "N_d = " + std::to_string(v.nd) + " has only " + std::to_string(n) + " states";
+    return out;
+  }
 
-// The high-precision half and the comparison.
-LllVerification confirm(long M, Level level, std::vector<int> tried, const LllOptions& options) {
-  LllVerification out;
-  out.M = M;
-  out.tried = std::move(tried);
-  out.expected = branching(M).multiplicity;
-  out.note = level.note;
-  out.solve_seconds = level.seconds;
-  if (level.manifolds == 0) return out;
-  out.nd = level.s.nd;
-  out.width = level.width;
-  out.certified_gap = level.certified_gap;
-  SpectrumResult& s = level.s;
-  s.manifolds.resize(level.manifolds);
-  out.residual_tolerance = s.solver.residual_tolerance;
-  out.sylvester_shift = s.solver.inertia_shift;
-  out.sylvester_count = s.solver.inertia_count;
-  out.sylvester_backward_error = s.solver.inertia_backward_error;
-  out.sylvester_clearance = s.solver.inertia_clearance;
-  Eigen::Index offset = 0;
-  for (const Manifold& m : s.manifolds) {
-    LllManifold lm;
-    lm.energy = m.energy;
-    lm.degeneracy = m.degeneracy;
-    lm.label = m.label;
-    lm.bound = m.label_error_bound;
-    lm.traces = m.traces;
-    lm.gap_below = m.gap_below;
-    lm.gap_above = m.gap_above;
-    for (std::size_t i = 0; i < m.degeneracy; ++i, ++offset) {
-      lm.eigenvalues.push_back(s.solver.values[offset]);
-      lm.residuals.push_back(s.solver.residuals[offset]);
+  // 1. The double-precision solve, far enough to see the state above the level.
+  auto start = std::chrono::steady_clock::now();
+  SpectrumOptions so;
+  so.keep_vectors = true;
+  so.eigen.threads = 1;  // the M values run concurrently instead
+  std::size_t count = std::min(n, std::max<std::size_t>(2, (states + 1) / 3 + 2));
+  SpectrumResult& s = out.s;
+  while (true) {
+    s = lowest_manifolds(v.nd, M, count, so);
+    if (s.solver.status != SolverStatus::Converged) {
+      v.note = "the solver did not converge at N_d = " + std::to_string(v.nd) + ": " + s.solver.message;
+      return out;
     }
-    out.manifolds.push_back(lm);
+    std::size_t reached = 0;
+    for (const Manifold& m : s.manifolds) reached += m.degeneracy;
+    if (reached >= states + 1 || count == n) break;
+    count = std::min(n, 2 * count);
   }
-  if (!level.separated || !level.labelled) return out;
+  v.solve_seconds = seconds_since(start);
+  const auto covering = manifolds_covering(s.manifolds, states);
+  if (!covering || static_cast<std::size_t>(s.solver.values.size()) < states + 1) {
+    v.note = "the lowest M + 1 computed states end inside a multiplet at N_d = " + std::to_string(v.nd);
+    return out;
+  }
 
-  const GaugeField f = gauge_field(std::make_shared<const CubeLattice>(cube_lattice(out.nd)), Rational(M));
+  // 2. The proof in ball arithmetic, from the exact field.
+  start = std::chrono::steady_clock::now();
+  const GaugeField f = gauge_field(std::make_shared<const CubeLattice>(cube_lattice(v.nd)), Rational(M));
+  const std::vector<GaugeRotation> ops = gauge_rotations(f);
+  ball::PhaseTable phases(f.D, ball::kProofPrecision);
+  const ball::HermitianBallMatrix h = ball_hamiltonian(f, HamiltonianKind::Continuum, phases);
+  std::vector<Eigen::MatrixXcd> bases;
+  Eigen::Index offset = 0;
+  for (std::size_t k = 0; k < *covering; ++k) {
+    const auto d = static_cast<Eigen::Index>(s.manifolds[k].degeneracy);
+    bases.push_back(s.solver.vectors.middleCols(offset, d));
+    offset += d;
+  }
+  const auto top = static_cast<Eigen::Index>(states - 1);
+  v.shift = ball::decimal_down(shift_between(s.solver.values[top], s.solver.values[top + 1]), 12);
+  const ball::LevelProof p = ball::prove_level(h, bases, ball::parse_decimal(v.shift), class_data(M, ops), M, phases);
+  v.proof_seconds = seconds_since(start);
+  if (p.count.below) v.below_shift = *p.count.below;
+  v.separated = p.separated;
+  v.mean = {ball::lower_bound(p.mean), ball::upper_bound(p.mean)};
+  v.width_upper = p.width_upper;
+  v.gap_lower = p.gap_lower;
+  // The proved manifolds; where enclosures overlapped, merged ones (each then one cluster).
+  for (const ball::ManifoldProof& m : p.manifolds) {
+    LllManifold lm;
+    lm.degeneracy = static_cast<std::size_t>(m.degeneracy);
+    const Manifold& first = s.manifolds[static_cast<std::size_t>(m.first_basis)];
+    lm.energy = first.energy;
+    if (m.bases == 1) lm.label = first.label;
+    lm.enclosure = {ball::lower_bound(m.energy), ball::upper_bound(m.energy)};
+    lm.label_radius = m.label_radius();
+    lm.multiplicity = m.decomposition;
+    if (lm.proved()) lm.proved_label = irrep_label(M, lm.multiplicity);
+    v.manifolds.push_back(std::move(lm));
+  }
+  if (!p.separated || !p.labelled) {
+    v.note = "not proved at N_d = " + std::to_string(v.nd) + ": " + p.note;
+    return out;
+  }
+  v.landau = ball::is_landau_level(p, M, v.criteria);
+  v.content = p.content;
+  if (v.content != v.expected) {
+    v.verdict = Verdict::Fails;
+    v.note = "the proved content differs from the branching rule";
+    return out;
+  }
+  if (!v.landau) {
+    v.note = "the proved level is not a Landau level by the rule: " + v.criteria;
+    return out;
+  }
+  if (v.nd < rule_nd(M)) {
+    v.note = "N_d = " + std::to_string(v.nd) + " is below the rule's " + std::to_string(rule_nd(M)) + " (l_B/h < " +
+             std::to_string(kMinLengthRatio) + ")";
+    return out;
+  }
+  // The cross-check relabels the solver's manifolds, one per proved manifold (none merged).
+  out.cross_check = options.bits > 0 && p.manifolds.size() == *covering;
+  s.manifolds.resize(*covering);
+  if (!out.cross_check) v.verdict = options.bits > 0 ? Verdict::Inconclusive : Verdict::Holds;
+  if (options.bits > 0 && !out.cross_check) v.note = "two manifolds' enclosures overlap, so the cross-check cannot relabel them one by one";
+  return out;
+}
+
+// 4. The MPFR relabelling, and the verdict.
+LllVerification cross_check(Stage stage, const LllOptions& options) {
+  LllVerification& v = stage.v;
+  if (!stage.cross_check) return std::move(v);
+  const GaugeField f = gauge_field(std::make_shared<const CubeLattice>(cube_lattice(v.nd)), Rational(v.M));
   CrossCheckOptions cc;
   cc.bits = options.bits;
   const auto start = std::chrono::steady_clock::now();
-  const std::vector<CrossCheck> checks = cross_check_labels(s, f, gauge_rotations(f), options.kind, cc);
-  out.cross_check_seconds = seconds_since(start);
-  bool all = true;
-  std::vector<long> content(out.expected.size(), 0);
-  for (std::size_t i = 0; i < checks.size(); ++i) {
-    LllManifold& lm = out.manifolds[i];
-    lm.cross_checked = true;
-    lm.hp_label = checks[i].label;
-    lm.hp_bound = checks[i].bound;
-    lm.hp_energy = checks[i].energy;
-    if (checks[i].agreement == Verdict::Holds && checks[i].bound < 0.5) {
-      lm.multiplicity = checks[i].multiplicity;
-      for (std::size_t g = 0; g < content.size(); ++g) content[g] += lm.multiplicity[g];
-    } else {
-      all = false;
-      if (out.note.empty())
-        out.note = "manifold " + std::to_string(i + 1) + " is not certified: " +
-                   (checks[i].note.empty() ? std::string("the cross-check does not reproduce its label") : checks[i].note);
+  const std::vector<CrossCheck> checks = cross_check_labels(stage.s, f, gauge_rotations(f), HamiltonianKind::Continuum, cc);
+  v.cross_check_seconds = seconds_since(start);
+  bool agree = true;
+  for (std::size_t k = 0; k < checks.size(); ++k) {
+    LllManifold& m = v.manifolds[k];
+    m.cross_checked = true;
+    m.hp_label = checks[k].label;
+    m.hp_bound = checks[k].bound;
+    m.hp_energy = checks[k].energy;
+    if (!(checks[k].label && checks[k].multiplicity == m.multiplicity && checks[k].bound < 0.5) && agree) {
+      agree = false;
+      v.note = "the MPFR cross-check does not reproduce the proved label of manifold " + std::to_string(k + 1) +
+               (checks[k].note.empty() ? std::string() : ": " + checks[k].note);
     }
   }
-  if (!all) return out;
-  out.content = content;
-  out.verdict = content == out.expected ? Verdict::Holds : Verdict::Fails;
-  if (out.verdict == Verdict::Fails) out.note = "the certified content differs from the branching rule";
-  return out;
+  v.verdict = agree ? Verdict::Holds : Verdict::Inconclusive;
+  return std::move(v);
 }
 
 void check_options(long M, const LllOptions& options) {
   if (M < 0 || M > kMaxMonopole) throw std::invalid_argument("lowest Landau level: M = " + std::to_string(M) + " is out of range");
-  if (options.nd && (*options.nd < 2 || *options.nd > kMaxNd))
-    throw std::invalid_argument("lowest Landau level: N_d = " + std::to_string(*options.nd) + " is outside 2.." + std::to_string(kMaxNd));
+  if (options.nd && (*options.nd < 3 || *options.nd > kMaxNd))
+    throw std::invalid_argument("lowest Landau level: N_d = " + std::to_string(*options.nd) + " is outside 3.." + std::to_string(kMaxNd));
+  if (options.bits != 0 && (options.bits < 64 || options.bits > 4096))
+    throw std::invalid_argument("lowest Landau level: " + std::to_string(options.bits) + " bits is outside 64..4096 (or 0: no cross-check)");
 }
 
 }  // namespace
 
 double LllVerification::margin() const {
   double largest = -1;
-  for (const LllManifold& m : manifolds) {
-    if (m.label) largest = std::max(largest, m.bound);
-    if (m.hp_label) largest = std::max(largest, m.hp_bound);
-  }
+  for (const LllManifold& m : manifolds)
+    if (m.proved()) largest = std::max(largest, m.label_radius);
   return largest < 0 ? std::numeric_limits<double>::quiet_NaN() : 0.5 - largest;
 }
+
+double LllVerification::mean_over_b() const { return 0.5 * (mean.lower + mean.upper) / reference_field(M); }
+double LllVerification::gap_over_2b() const { return gap_lower / (2 * reference_field(M)); }
 
 Verdict combined_verdict(const std::vector<LllVerification>& levels) {
   Verdict v = Verdict::Holds;
@@ -200,25 +208,22 @@ Verdict combined_verdict(const std::vector<LllVerification>& levels) {
 
 LllVerification verify_lowest_landau_level(long M, const LllOptions& options) {
   check_options(M, options);
-  std::vector<int> tried;
-  Level level = choose_level(M, options, tried);
-  return confirm(M, std::move(level), std::move(tried), options);
+  return cross_check(solve_and_prove(M, options), options);
 }
 
 std::vector<LllVerification> verify_lowest_landau_levels(long Mmax, const LllOptions& options,
                                                          const std::function<void(std::size_t, std::size_t)>& progress) {
   check_options(Mmax, options);
   const std::size_t n = static_cast<std::size_t>(Mmax) + 1;
-  std::vector<Level> levels(n);
-  std::vector<std::vector<int>> tried(n);
+  std::vector<Stage> stages(n);
   // The largest M first: they take longest, so the cores stay busy to the end.
   parallel_for(n, 0, [&](std::size_t i) {
     const std::size_t M = n - 1 - i;
-    levels[M] = choose_level(static_cast<long>(M), options, tried[M]);
+    stages[M] = solve_and_prove(static_cast<long>(M), options);
   });
   std::vector<LllVerification> out;
   for (std::size_t M = 0; M < n; ++M) {
-    out.push_back(confirm(static_cast<long>(M), std::move(levels[M]), std::move(tried[M]), options));
+    out.push_back(cross_check(std::move(stages[M]), options));
     if (progress) progress(M + 1, n);
   }
   return out;

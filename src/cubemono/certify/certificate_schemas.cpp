@@ -1,9 +1,12 @@
 // The schema of every certificate kind, and the structural rules a schema cannot state (lengths
 // that must agree, indices below a count read from the same file). Both run before any arithmetic.
+#include <algorithm>
+#include <cmath>
 #include <map>
 
 #include "cubemono/certify/checker_support.h"
 #include "cubemono/certify/json_schema.h"
+#include "cubemono/core/lll_rule.h"
 
 namespace cubemono {
 
@@ -23,7 +26,6 @@ using Json = CertificateJson;
 // --- schema builders: every listed field required, no others allowed --------------------------
 
 Json integer(long long lo, long long hi) { return {{"type", "integer"}, {"minimum", lo}, {"maximum", hi}}; }
-Json number() { return {{"type", "number"}}; }
 Json boolean() { return {{"type", "boolean"}}; }
 Json prose() { return {{"type", "string"}, {"maxLength", 10000}, {"description", "prose for the reader; not read by the checker"}}; }
 // A number the generating solver reports about its own run; the re-derivation makes its own run
@@ -58,7 +60,7 @@ Json name() { return {{"type", "string"}, {"minLength", 1}, {"maxLength", 16}}; 
 // enough that checking stays within seconds.
 constexpr long long kMaxBranchingM = 100000;  // rows cost O(1) each (check_branching.cpp)
 constexpr long long kMaxLatticeNd = 16, kMaxLattices = 16, kMaxFields = 16, kMaxLatticeM = 1000, kMaxPhaseD = 1000000000;
-constexpr long long kMaxLllM = 200, kMaxLllNd = 40;
+constexpr long long kMaxLllM = 200, kMaxLllNd = 40;  // a re-proof at N_d = 40 takes seconds
 
 Json kind_schema(const std::string& kind, Json data, Json defs) {
   Json s = object({{"kind", constant(kind)}, {"claim", prose()}, {"recheck", prose()}, {"generated_by", prose()}, {"data", std::move(data)}});
@@ -143,39 +145,36 @@ std::map<std::string, Json> make_schemas() {
                                  1, kMaxLattices)}}),
       Json::object());
   const Json counts = map_of(integer(1, kMaxLllM + 1));
-  const Json values = array(number(), 1, kMaxLllM + 1);
-  const Json nullable = {{"type", {"number", "null"}}};
+  const Json decimal = exact("decimal", 40);
+  const Json interval = object({{"lower", decimal}, {"upper", decimal}});
   s["lowest_landau_level"] = kind_schema(
       "lowest_landau_level",
-      object({{"M", integer(0, kMaxLllM)},
-              {"Nd", integer(2, kMaxLllNd)},
+      object({{"format_version", integer(2, 2)},
+              {"M", integer(0, kMaxLllM)},
+              {"Nd", integer(3, kMaxLllNd)},
               {"hamiltonian", constant("continuum")},
               {"group", one_of({"O", "2O"})},
-              {"rule", prose()},
-              {"width", number()},
-              {"certified_gap", number()},
-              {"residual_tolerance", number()},
-              {"sylvester", object({{"shift", reported(nullable)},
-                                    {"count", reported(integer(0, 1000000000))},
-                                    {"backward_error", reported(number())},
-                                    {"clearance", reported(nullable)}})},
-              {"manifolds", array(object({{"energy", number()},
-                                          {"degeneracy", integer(1, kMaxLllM + 1)},
+              {"rule", object({{"length_ratio_min", integer(kMinLengthRatio, kMinLengthRatio)},
+                               {"Nd_min", integer(kMinRuleNd, kMinRuleNd)},
+                               {"mean_tolerance", constant("0.05")},
+                               {"width_tolerance", constant("0.05")},
+                               {"gap_min_over_B", constant("1")},
+                               {"statement", prose()}})},
+              {"tables", array(ref("table"), 2, 2)},
+              {"shift", decimal},
+              {"below_shift", integer(0, 1000000000)},
+              {"manifolds", array(object({{"degeneracy", integer(1, kMaxLllM + 1)},
                                           {"label", name()},
-                                          {"multiplicities", counts},
-                                          {"eigenvalues", values},
-                                          {"residuals", values},
-                                          {"gap_below", nullable},
-                                          {"gap_above", nullable},
-                                          {"traces", map_of(array(number(), 2, 2))},
-                                          {"bound", number()},
-                                          {"hp_label", name()},
-                                          {"hp_bound", number()},
-                                          {"hp_energy", exact("decimal", 200)}}),
+                                          {"decomposition", counts},
+                                          {"energy", interval},
+                                          {"label_radius", decimal}}),
                                   1, kMaxLllM + 1)},
+              {"level", object({{"mean", interval}, {"width_upper", decimal}, {"gap_lower", decimal}})},
               {"content", counts},
-              {"expected", counts}}),
-      Json::object());
+              {"expected", counts},
+              {"cross_check", object({{"bits", reported(integer(0, 4096))}, {"labels", array(name(), 1, kMaxLllM + 1)}})},
+              {"trusted", prose()}}),
+      table_defs());
   return s;
 }
 
@@ -204,9 +203,10 @@ std::string format_problem(const std::string& format, const std::string& value) 
       if (checker::split_words(value).size() == 4) checker::parse_quaternion(value);
       else checker::parse_rotation(value);
     } else {
+      // A plain finite decimal (no "inf", "nan" or hexadecimal, which stod would take).
       std::size_t used = 0;
-      (void)std::stod(value, &used);
-      if (used != value.size()) return it->second;
+      const double x = std::stod(value, &used);
+      if (used != value.size() || value.find_first_not_of("+-0123456789.eE") != std::string::npos || !std::isfinite(x)) return it->second;
     }
   } catch (const std::exception&) {
     // The parsers' refusals (std::invalid_argument, std::out_of_range from stod) are all "not in
@@ -340,13 +340,19 @@ void lattice_rules(const Json& data) {
 void lll_rules(const Json& data) {
   const std::string group = data.at("M").get<long long>() % 2 == 0 ? "O" : "2O";
   if (data.at("group") != group) malformed("/data/group", "\"" + group + "\" (the group of M's parity)");
+  two_table_rules(data, "/data");
   const Json& manifolds = data.at("manifolds");
-  for (std::size_t k = 0; k < manifolds.size(); ++k) {
-    const std::string at = pointer_child("/data/manifolds", k);
-    const std::size_t d = manifolds[k].at("degeneracy").get<std::size_t>();
-    for (const char* part : {"eigenvalues", "residuals"})
-      if (manifolds[k].at(part).size() != d) malformed(pointer_child(at, part), "one value per state (" + std::to_string(d) + ")");
-  }
+  const Json& labels = data.at("cross_check").at("labels");
+  if (labels.size() != manifolds.size()) malformed("/data/cross_check/labels", "one label per manifold (" + std::to_string(manifolds.size()) + ")");
+  const checker::StoredTable t = checker::parse_table(data.at("tables").at(data.at("M").get<long long>() % 2));
+  auto irreps_known = [&](const Json& counts, const std::string& at) {
+    for (const auto& kv : counts.items())
+      if (std::find(t.irrep_names.begin(), t.irrep_names.end(), kv.key()) == t.irrep_names.end())
+        malformed(pointer_child(at, kv.key()), "an irrep of " + t.group);
+  };
+  for (std::size_t k = 0; k < manifolds.size(); ++k) irreps_known(manifolds[k].at("decomposition"), pointer_child(pointer_child("/data/manifolds", k), "decomposition"));
+  irreps_known(data.at("content"), "/data/content");
+  irreps_known(data.at("expected"), "/data/expected");
 }
 
 }  // namespace

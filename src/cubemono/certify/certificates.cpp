@@ -24,7 +24,9 @@ CertificateJson json_classes(const CubeGroup& g) {
   return classes;
 }
 
-CertificateJson json_table(const CubeGroup& g) {
+}  // namespace
+
+CertificateJson character_table_json(const CubeGroup& g) {
   const CharacterTable& t = cached_character_table(g);
   CertificateJson classes = CertificateJson::array();
   for (std::size_t c = 0; c < g.classes.size(); ++c)
@@ -40,6 +42,8 @@ CertificateJson json_table(const CubeGroup& g) {
   }
   return {{"group", g.name}, {"order", t.order}, {"classes", classes}, {"irreps", irreps}};
 }
+
+namespace {
 
 CertificateJson json_elements(const CubeGroup& g) {
   CertificateJson out = CertificateJson::array();
@@ -85,7 +89,7 @@ CertificateJson character_table_certificate(const CubeGroup& g) {
       "columns, as many as the classes of " + g.name + ", with squared degrees summing to |" + g.name + "| = " +
       std::to_string(g.table.order()) + " and values in Z[sqrt2]; with representations_" + g.name +
       ".json (each is the trace of an explicit representation) they are the irreducible characters of " + g.name + ".");
-  c["data"] = json_table(g);
+  c["data"] = character_table_json(g);
   return c;
 }
 
@@ -140,7 +144,7 @@ CertificateJson branching_certificate(long Mmax) {
   }
   c["data"] = {{"Mmax", Mmax},
                {"character_formula", "chi_j(C) = U_2j(w), w = cos(theta/2), the scalar part of a lift"},
-               {"tables", {json_table(cached_octahedral()), json_table(cached_binary_octahedral())}},
+               {"tables", {character_table_json(cached_octahedral()), character_table_json(cached_binary_octahedral())}},
                {"rows", rows}};
   return c;
 }
@@ -152,7 +156,7 @@ CertificateJson periodicity_certificate() {
                 "U_n(w) obeys a second-order recurrence, so U_24(w) = U_0(w) and U_25(w) = U_1(w) imply "
                 "U_{n+24}(w) = U_n(w) for all n; this holds on every class but E (w = 1, U_n = n+1) and Ebar "
                 "(w = -1, U_n = (-1)^n (n+1))."},
-               {"tables", {json_table(cached_octahedral()), json_table(cached_binary_octahedral())}},
+               {"tables", {character_table_json(cached_octahedral()), character_table_json(cached_binary_octahedral())}},
                {"direct_check_Mmax", kCertificatePeriodicityMmax},
                {"direct_check_holds", check_periodicity(table, kCertificatePeriodicityMmax).holds()}};
   return c;

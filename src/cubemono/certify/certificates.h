@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "cubemono/certify/check_certificate.h"
+#include "cubemono/group/cube_groups.h"
 
 namespace cubemono {
 
@@ -32,6 +33,10 @@ constexpr long kCertificateLatticeMmax = 6;
 /// \pre 0 <= branching_Mmax <= kMaxMonopole (std::invalid_argument otherwise).
 /// Example: examples/certificates.cpp.
 std::vector<std::pair<std::string, CertificateJson>> make_certificates(long branching_Mmax = kCertificateBranchingMmax);
+
+/// The character table of g as the certificates store it (classes with size, w and a
+/// representative quaternion; irreps with spinorial flag and characters as exact strings).
+CertificateJson character_table_json(const CubeGroup& g);
 
 /// Serialized form written to proofs/: indented JSON and a final newline (stable bytes).
 std::string serialize_certificate(const CertificateJson& c);

@@ -37,8 +37,10 @@ CheckList check_certificate(const CertificateJson& c) {
       check_periodicity(data, rep);
     } else if (kind == "lattice") {
       check_lattice(data, rep);
+    } else if (kind == "lowest_landau_level") {
+      check_lowest_landau_level(data, rep);
     } else {
-      rep.add(false, "an exact certificate", "'" + kind + "' is re-derived numerically (recheck_lll_certificate), not here");
+      rep.add(false, "a known kind of certificate", "'" + kind + "'");
     }
   } catch (const std::exception& e) {
     // A well-formed file whose data still stops a check (a rotated site that is not listed, say).

@@ -24,8 +24,8 @@ using CertificateJson = nlohmann::ordered_json;
 using MalformedCertificate = SchemaViolation;
 
 /// The certificate kinds, each with a schema: cube_groups, character_table, representations,
-/// branching, periodicity, lattice (exact, re-checked here) and lowest_landau_level (numerical,
-/// re-derived by lll_recheck.h).
+/// branching, periodicity, lattice (exact, re-checked here) and lowest_landau_level (re-proved in
+/// ball arithmetic on the checker's own lattice: check_lowest_landau_level.cpp).
 std::vector<std::string> certificate_kinds();
 /// The JSON Schema (draft 2020-12 subset of json_schema.h) of a kind: every field required, no
 /// other field allowed, every integer and length bounded by what the kind allows, every exact value

@@ -81,11 +81,20 @@ Q lift_rotation(const Matrix<Rational>& r);
 /// data["tables"][0] (O) and [1] (2O), parsed, each checked by check_table and check_names.
 std::array<StoredTable, 2> checked_tables(const Json& data, Report& rep);
 
+/// chi_j = the weight sum on a class with half-angle cosine w, for 2j = 0..mmax (check_branching.cpp).
+std::vector<QSqrt2> weight_sums(long mmax, const QSqrt2& w);
+/// Whether the stored decomposition (irrep name -> multiplicity) has non-negative multiplicities
+/// of M's parity, dimension M + 1 and character chi_j; `all` is cleared and a failing check added
+/// if not.
+void check_decomposition(const StoredTable& t, long M, const Json& decomposition, const std::vector<QSqrt2>& chi_j,
+                         Report& rep, bool& all);
+
 // One checker per kind of certificate (one file each).
 void check_cube_groups(const Json& data, Report& rep);
 void check_representations(const Json& data, Report& rep);
 void check_branching(const Json& data, Report& rep);
 void check_periodicity(const Json& data, Report& rep);
 void check_lattice(const Json& data, Report& rep);
+void check_lowest_landau_level(const Json& data, Report& rep);
 
 }  // namespace cubemono::checker

@@ -1,5 +1,7 @@
 #include "cubemono/output/report.h"
 
+#include "cubemono/core/lll_rule.h"
+
 #include "cubemono/output/checks_report.h"
 #include "cubemono/output/format.h"
 #include "cubemono/output/spectrum_report.h"
@@ -74,53 +76,74 @@ namespace {
 
 std::string label_list(const LllVerification& l) {
   std::string out;
-  for (const LllManifold& m : l.manifolds) out += (out.empty() ? "" : " ") + label_text(m.label);
+  for (const LllManifold& m : l.manifolds) out += (out.empty() ? "" : " ") + label_text(m.proved() ? m.proved_label : m.label);
   return out.empty() ? "-" : out;
 }
 
+// The rule's numbers: exact formulas in double precision, printed far above their rounding.
+std::string ratio_text(const LllVerification& l) { return l.M == 0 ? "inf" : fixed(l.length_ratio, 2); }
+
 std::string text_numerical(const std::vector<LllVerification>& levels) {
   std::ostringstream out;
-  out << "# numerical: the lowest M+1 states of the lattice Hamiltonian at N_d (README: the ladder rule), each\n"
-      << "#   manifold labelled in double precision and confirmed by the MPFR cross-check; bound: the largest\n"
-      << "#   of the level's label bounds (margin = 1/2 - bound), rounded up to 1, 2 or 5 times a power of ten\n";
-  out << pad("M", 6) << pad("N_d", 5) << pad("labels (ascending energy)", 44) << pad("bound", 10) << "result\n";
+  out << "# numerical: a proof in ball arithmetic (Arb) that the lowest M+1 states of the lattice Hamiltonian at N_d\n"
+      << "#   (the rule: the smallest N_d >= " << kMinRuleNd << " with l_B/h >= " << kMinLengthRatio << ") form a Landau level"
+      << " (mean within 5% of B, width below 5% of B,\n"
+      << "#   gap above >= B; B_ref = pi/3 for M = 0) whose manifolds carry the irreps listed, in ascending energy;\n"
+      << "#   flux: B/(N_d-1)^2 per plaquette (rad); mean/B and gap/2B from the proved intervals (-> 1 in the\n"
+      << "#   continuum); radius: the largest radius of the level's n_Gamma balls (a label is proved below 1/2),\n"
+      << "#   rounded up to 1, 2 or 5 times a power of ten; every label also relabelled by the MPFR cross-check\n";
+  out << pad("M", 4) << pad("N_d", 5) << pad("l_B/h", 7) << pad("flux", 7) << pad("labels (ascending energy)", 38)
+      << pad("mean/B", 8) << pad("gap/2B", 8) << pad("radius", 8) << "result\n";
   double smallest = std::numeric_limits<double>::infinity();
   long at = -1;
   for (const LllVerification& l : levels) {
     const double margin = l.margin();
-    const std::string bound = std::isnan(margin) ? "-" : bound_text(0.5 - margin);
     if (!std::isnan(margin) && margin < smallest) {
       smallest = margin;
       at = l.M;
     }
-    const char* result = l.verdict == Verdict::Holds ? "agree" : l.verdict == Verdict::Fails ? "DISAGREE" : "UNDECIDED";
-    out << pad(std::to_string(l.M), 6) << pad(l.nd ? std::to_string(l.nd) : "-", 5) << pad(label_list(l), 44) << pad(bound, 10)
+    const char* result = l.verdict == Verdict::Holds ? "proved" : l.verdict == Verdict::Fails ? "DISAGREE" : "UNDECIDED";
+    out << pad(std::to_string(l.M), 4) << pad(std::to_string(l.nd), 5) << pad(ratio_text(l), 7) << pad(fixed(l.flux_per_plaquette, 3), 7)
+        << pad(label_list(l), 38) << pad(l.separated ? fixed(l.mean_over_b(), 4) : "-", 8)
+        << pad(l.separated ? fixed(l.gap_over_2b(), 3) : "-", 8) << pad(std::isnan(margin) ? "-" : bound_text(0.5 - margin), 8)
         << result << (l.verdict == Verdict::Holds ? "" : " (" + l.note + ")") << "\n";
   }
-  if (at >= 0) {
-    out << "smallest margin: 1/2 - " << bound_text(0.5 - smallest) << " at M = " << at << " (its largest label bound)\n";
-  }
+  if (at >= 0) out << "smallest margin: 1/2 - " << bound_text(0.5 - smallest) << " at M = " << at << " (its largest label radius)\n";
   return out.str();
 }
+
+Json interval_json(const ProvedInterval& p) { return {{"lower", p.lower}, {"upper", p.upper}}; }
 
 Json json_numerical(const LllVerification& l) {
   Json manifolds = Json::array();
   for (const LllManifold& m : l.manifolds)
     manifolds.push_back({{"energy", m.energy},
                          {"degeneracy", m.degeneracy},
-                         {"label", label_text(m.label)},
-                         {"bound", m.bound},
-                         {"hp_label", m.cross_checked ? Json(label_text(m.hp_label)) : Json(nullptr)},
-                         {"hp_bound", m.cross_checked ? Json(m.hp_bound) : Json(nullptr)}});
+                         {"label", label_text(m.proved() ? m.proved_label : m.label)},
+                         {"proved", m.proved()},
+                         {"enclosure", interval_json(m.enclosure)},
+                         {"label_radius", m.label_radius},
+                         {"cross_check_label", m.cross_checked ? Json(label_text(m.hp_label)) : Json(nullptr)},
+                         {"cross_check_bound", m.cross_checked ? Json(m.hp_bound) : Json(nullptr)}});
   const double margin = l.margin();
   return {{"Nd", l.nd},
+          {"rule_Nd", l.rule},
+          {"length_ratio", l.M == 0 ? Json(nullptr) : Json(l.length_ratio)},
+          {"flux_per_plaquette", l.flux_per_plaquette},
           {"manifolds", manifolds},
+          {"shift", l.shift},
+          {"below_shift", l.below_shift},
+          {"separated", l.separated},
+          {"mean", interval_json(l.mean)},
+          {"mean_over_B", l.separated ? Json(l.mean_over_b()) : Json(nullptr)},
+          {"width_upper", l.width_upper},
+          {"gap_lower", l.gap_lower},
+          {"gap_over_2B", l.separated ? Json(l.gap_over_2b()) : Json(nullptr)},
+          {"landau_level", l.landau},
           {"agrees", l.verdict == Verdict::Holds},
           {"verdict", verdict_name(l.verdict)},
           {"margin", std::isnan(margin) ? Json(nullptr) : Json(margin)},
-          {"width", l.width},
-          {"certified_gap", l.certified_gap},
-          {"tried", l.tried},
+          {"seconds", {{"solve", l.solve_seconds}, {"proof", l.proof_seconds}, {"cross_check", l.cross_check_seconds}}},
           {"note", l.note}};
 }
 
@@ -158,7 +181,7 @@ std::string text_verification(const BranchingVerification& v, const std::vector<
   for (const LllVerification& l : numerical) agreeing += l.verdict == Verdict::Holds ? 1 : 0;
   out << "verdict: " << verdict_word(all) << " - " << v.rows.size() - failed << " of " << v.rows.size()
       << " decompositions exact with every check passed; " << agreeing << " of " << numerical.size()
-      << " lowest Landau levels certified and equal to them\n";
+      << " lowest Landau levels proved and equal to them\n";
   return out.str();
 }
 
@@ -181,9 +204,14 @@ Json json_verification(const BranchingVerification& v, const std::vector<LllVeri
   Verdict all = v.verdict();
   if (!numerical.empty()) {
     out["numerical"] = {{"Mmax", numerical.size() - 1},
-                        {"rule", "the smallest N_d from " + std::to_string(kLadderNdMin) + " to " + std::to_string(kLadderNdMax) +
-                                     " at which the lowest M+1 states close a manifold, their certified gap exceeds their "
-                                     "width and every manifold is labelled"}};
+                        {"rule", {{"length_ratio_min", kMinLengthRatio},
+                                  {"Nd_min", kMinRuleNd},
+                                  {"mean_tolerance", kMeanTolerance},
+                                  {"width_tolerance", kWidthTolerance},
+                                  {"gap_min_over_B", kMinGapOverB},
+                                  {"statement", "N_d: the smallest >= 8 with (N_d - 1)^2 >= 3 pi M (l_B/h >= 3); the level "
+                                                "counts if its mean is within 5% of B, its width below 5% of B and the gap "
+                                                "above it at least B (B_ref = pi/3 for M = 0), all proved in ball arithmetic"}}}};
     all = combine(all, combined_verdict(numerical));
   }
   out["verdict"] = all == Verdict::Holds ? "pass" : all == Verdict::Fails ? "fail" : "undecided";

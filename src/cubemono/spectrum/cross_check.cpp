@@ -291,7 +291,7 @@ CrossCheck refine_and_label(const HpProblem& p, const GaugeField& f, const std::
 
   // The shift: just below the manifold, so that its part of the spectrum dominates by gap/delta.
   if (!std::isfinite(gap)) gap = hnorm;  // a manifold that is the whole spectrum
-  const double delta = std::max(1e-3 * gap, 1e-9 * hnorm);
+  const double delta = std::max(1e-5 * gap, 1e-13 * hnorm);
   const Real minus_sigma(delta - energy);
   SparseComplex shifted = p.hd;
   for (Eigen::Index i = 0; i < shifted.rows(); ++i) shifted.coeffRef(i, i) -= energy - delta;
