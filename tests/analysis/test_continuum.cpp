@@ -1,4 +1,5 @@
 #include <cmath>
+#include <sstream>
 
 #include "cubemono/analysis/continuum.h"
 #include "cubemono/output/continuum_report.h"
@@ -161,4 +162,34 @@ TEST_CASE("a quantity zero to rounding at every N_d is reported as such, not ext
   CHECK(latex_continuum_table({s}).find("$|x| < ") != std::string::npos);
   CHECK(latex_continuum_table({s}).find("\\times 10^{-") != std::string::npos);
   CHECK(text_continuum(s).find("mean - pi M/3: |x| < ") != std::string::npos);
+}
+
+TEST_CASE("continuum verdicts on twelve ladders of M = 0 4 12 30 are degenerate or undecided and never split", "[continuum]") {
+  // The three ladders that gave spurious splits (five points: one degree of freedom, and the
+  // model-spread term dropped), then three more per M; M = 0's A2 level must land on 2 pi^2
+  // within its error bar on each.
+  const std::vector<std::pair<long, std::vector<int>>> cases = {
+      {12, {41, 49, 57, 65, 81}}, {12, {17, 25, 33, 41, 49}}, {30, {12, 16, 20, 24, 28}},
+      {0, {13, 17, 21, 25, 29}},  {0, {17, 21, 25, 29, 33, 37}}, {0, {21, 25, 29, 33, 37, 41, 45}},
+      {4, {13, 17, 21, 25, 29}},  {4, {17, 21, 25, 29, 33, 37}}, {4, {21, 25, 29, 33, 37, 41, 45}},
+      {12, {21, 25, 29, 33, 37, 41, 45}}, {30, {20, 24, 28, 32, 36}}, {30, {16, 22, 28, 34, 40, 46}}};
+  for (const auto& [M, ladder] : cases) {
+    std::ostringstream name;
+    for (int nd : ladder) name << nd << " ";
+    INFO("M = " << M << ", N_d = " << name.str());
+    ContinuumOptions o;
+    o.ladder = ladder;
+    o.manifolds = M == 0 ? 5 : 0;
+    const ContinuumStudy s = continuum_limit(M, o);
+    INFO(s.lll.verdict << ": " << s.lll.note);
+    CHECK((s.lll.verdict == "degenerate" || s.lll.verdict == "undecided"));
+    if (M == 0) {
+      const ContinuumLevel* a2 = nullptr;
+      for (const ContinuumLevel& l : s.levels)
+        if (l.label == std::optional<std::string>("A2")) a2 = &l;
+      REQUIRE(a2 != nullptr);
+      INFO("A2: " << a2->fit.value << " +- " << a2->fit.error);
+      CHECK(std::abs(a2->fit.value - 2 * M_PI * M_PI) <= a2->fit.error);
+    }
+  }
 }

@@ -85,13 +85,22 @@ void judge_lll(ContinuumLll& lll, bool unlabelled) {
   for (const LllSplitting& s : lll.splittings) {
     if (!s.fit.ok) {
       lll.verdict = "undecided";
-      lll.note = s.lower + "-" + s.upper + ": " + s.fit.note;
+      lll.note = s.upper + " - " + s.lower + ": " + s.fit.note;
       return;
     }
     if (s.fit.zero_to_rounding) continue;  // degenerate at every N_d, to rounding
     if (std::abs(s.fit.value) > kSplitSigma * s.fit.error) {
+      // A fit with few degrees of freedom cannot resolve a splitting from its model's error:
+      // undecided, never split (the pair named as in the table: upper - lower).
+      if (s.fit.degrees_of_freedom < kMinSplitDegrees) {
+        lll.verdict = "undecided";
+        lll.note = s.upper + " - " + s.lower + " = " + format_number(s.fit.value) + " +- " + format_number(s.fit.error) +
+                   " in the continuum, from a fit with " + std::to_string(s.fit.degrees_of_freedom) +
+                   " degrees of freedom (a split needs " + std::to_string(kMinSplitDegrees) + "): the ladder is too short to decide";
+        return;
+      }
       lll.verdict = "split";
-      lll.note = s.lower + "-" + s.upper + " = " + format_number(s.fit.value) + " +- " + format_number(s.fit.error) +
+      lll.note = s.upper + " - " + s.lower + " = " + format_number(s.fit.value) + " +- " + format_number(s.fit.error) +
                  " in the continuum";
       return;
     }

@@ -14,7 +14,8 @@
 /// Lowest Landau level: at each N_d, the lowest manifolds whose degeneracies add up to exactly
 /// M + 1. A splitting is the energy difference of two consecutive LLL manifolds of the finest N_d,
 /// followed through the ladder. Verdict:
-///   "split"      some splitting's continuum value exceeds kSplitSigma error bars;
+///   "split"      some splitting's continuum value exceeds kSplitSigma error bars, on a fit with at
+///                least kMinSplitDegrees degrees of freedom (else "undecided");
 ///   "degenerate" the LLL is one irrep (degenerate by symmetry), or every splitting's continuum
 ///                value is within kDegenerateSigma error bars of 0 and each error bar is below
 ///                kResolvedFraction of that splitting at the finest N_d (the data shows it shrinking);
@@ -32,6 +33,9 @@
 namespace cubemono {
 
 constexpr double kSplitSigma = 3.0;
+/// A split needs a fit with at least this many degrees of freedom (points minus unknowns); a
+/// shorter ladder that shows one is "undecided".
+constexpr int kMinSplitDegrees = 4;
 constexpr double kDegenerateSigma = 2.0;
 constexpr double kResolvedFraction = 0.2;
 

@@ -17,6 +17,8 @@ constexpr double kOrderMin = 0.1, kOrderMax = 8.0;
 // A family whose RMS exceeds the best one's by more than this factor is excluded by the data
 // (exact polynomial data: the log family's RMS is 1e9 times larger).
 constexpr double kModelRmsFactor = 30.0;
+// ... and only on a fit with more degrees of freedom than this.
+constexpr int kMinDegreesToExclude = 3;
 
 // The k-th basis function (k = 0, 1, ...) of a family, beyond the constant.
 using Family = std::function<double(double h, int k)>;
@@ -166,8 +168,13 @@ Extrapolation extrapolate_to_zero(const std::vector<double>& h, const std::vecto
   // One more term if the points allow it (terms + 2 unknowns), else one fewer.
   const int other = static_cast<int>(n) >= terms + 2 ? terms + 1 : terms - 1;
   if (other >= 1) e.order_shift = std::abs(least_squares(h, v, 0, fam.basis, other).v0 - e.value);
+  // A family is excluded by the data only when the fit has the degrees of freedom to tell: with
+  // kMinDegreesToExclude or fewer, a smaller RMS says little (five points and four unknowns leave
+  // one residual, which any family can nearly zero), so every family's spread counts.
+  e.degrees_of_freedom = static_cast<int>(n) - (terms + 1);
+  const bool can_exclude = e.degrees_of_freedom > kMinDegreesToExclude;
   for (std::size_t i = 0; i < base.size(); ++i)
-    if (i != best && base[i].rms <= kModelRmsFactor * b.rms)
+    if (i != best && (!can_exclude || base[i].rms <= kModelRmsFactor * b.rms))
       e.model_shift = std::max(e.model_shift, std::abs(base[i].v0 - e.value));
   e.error = value_error + e.fit_error + std::max({e.drop_shift, e.order_shift, e.model_shift});
   e.ok = std::isfinite(e.value) && std::isfinite(e.error);

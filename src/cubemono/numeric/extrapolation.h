@@ -45,6 +45,7 @@ struct Extrapolation {
   double drop_shift = 0;            // |v_0 without the coarsest point - v_0|
   double order_shift = 0;           // |v_0 with one term more (or fewer) - v_0|
   double model_shift = 0;           // largest |other family's v_0 - v_0| over families not excluded
+  int degrees_of_freedom = 0;       // points minus unknowns of the chosen fit
   bool ok = false;                  // enough points (at least kMinExtrapolationPoints) and finite data
   bool zero_to_rounding = false;    // every value within its bound of 0: nothing fitted, value 0
   std::string note;                 // why not ok
