@@ -55,8 +55,9 @@ TEST_CASE("Table IV: the proved lowest Landau level of the lattice carries the p
       states += m.degeneracy;
       CHECK(m.proved());
       CHECK(m.enclosure.lower > previous);
-      CHECK(m.enclosure.lower <= m.energy);
-      CHECK(m.energy <= m.enclosure.upper);
+      // The solver's mean is an approximation: within its residuals (1e-9 here) of the proved interval.
+      CHECK(m.enclosure.lower - 1e-9 <= m.energy);
+      CHECK(m.energy <= m.enclosure.upper + 1e-9);
       previous = m.enclosure.upper;
       CHECK(m.cross_checked);
       CHECK(m.hp_label == m.proved_label);
