@@ -58,17 +58,9 @@ void expect_usage_error(const std::string& args, const std::string& named) {
 
 }  // namespace
 
-TEST_CASE("verify-branching --Mmax 30 prints every row and a passing verdict", "[tools]") {
-  Result r = run("verify-branching --Mmax 30");
-  CHECK(r.status == 0);
-  CHECK(r.out.find("\n5     5/2     2O  G2 + H ") != std::string::npos);
-  CHECK(r.out.find("\n30    15      O   A1 + 2A2 + 2E + 4T1 + 4T2 ") != std::string::npos);
-  CHECK(r.out.find("verdict: PASS - 31 of 31") != std::string::npos);
-  CHECK(r.out.find("FAIL") == std::string::npos);
-}
-
 TEST_CASE("verify-branching JSON has M, j, group and decomposition without zeros", "[tools]") {
-  Result r = run("verify-branching --Mmax 30 --format json");
+  // The exact rows alone: the lattice half's JSON is the next test's.
+  Result r = run("verify-branching --Mmax 30 --exact-only --format json");
   REQUIRE(r.status == 0);
   auto j = nlohmann::json::parse(r.out);
   REQUIRE(j["rows"].size() == 31);
@@ -79,14 +71,20 @@ TEST_CASE("verify-branching JSON has M, j, group and decomposition without zeros
   CHECK(row["decomposition"] == nlohmann::json({{"G2", 1}, {"H", 1}}));
   CHECK(j["rows"][9]["decomposition"]["H"] == 2);
   CHECK(j["verdict"] == "pass");
-  CHECK(run("verify-branching --Mmax 30 --exact-only").status == 0);
+  CHECK_FALSE(j["rows"][5].contains("numerical"));
   Result tex = run("verify-branching --Mmax 12 --format latex");
   CHECK(tex.out.find("\\begin{tabular}{ccl}") != std::string::npos);
 }
 
-TEST_CASE("verify-branching: the lattice's certified lowest Landau level next to the exact rows", "[tools]") {
+// One run of the main job serves both halves of its output (it takes most of a minute natively).
+TEST_CASE("verify-branching --Mmax 30 prints every exact row and the lattice's proved lowest Landau level next to it",
+          "[tools]") {
   Result r = run("verify-branching --Mmax 30");
   REQUIRE(r.status == 0);
+  CHECK(r.out.find("\n5     5/2     2O  G2 + H ") != std::string::npos);
+  CHECK(r.out.find("\n30    15      O   A1 + 2A2 + 2E + 4T1 + 4T2 ") != std::string::npos);
+  CHECK(r.out.find("verdict: PASS - 31 of 31") != std::string::npos);
+  CHECK(r.out.find("FAIL") == std::string::npos);
   CHECK(r.out.find("31 of 31 lowest Landau levels proved and equal to them") != std::string::npos);
   CHECK(r.out.find("smallest margin: ") != std::string::npos);
   CHECK(r.err.find("numerical 31/31 levels done") != std::string::npos);

@@ -7,6 +7,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "cubemono/ball/arb.h"
 #include "cubemono/ball/level_proof.h"
 #include "cubemono/core/lll_rule.h"
 #include "cubemono/group/branching.h"
@@ -219,6 +220,7 @@ std::vector<LllVerification> verify_lowest_landau_levels(long Mmax, const LllOpt
   // The largest M first: they take longest, so the cores stay busy to the end.
   parallel_for(n, 0, [&](std::size_t i) {
     const std::size_t M = n - 1 - i;
+    const ball::ThreadCacheRelease release;  // the worker thread may end after this piece
     stages[M] = solve_and_prove(static_cast<long>(M), options);
   });
   std::vector<LllVerification> out;

@@ -128,4 +128,16 @@ Arb parse_decimal(const std::string& text, slong prec = kProofPrecision);
 /// "[lo, hi]" rounded outward, for messages.
 std::string interval_text(const Arb& x, int digits = 12);
 
+/// Frees the calling thread's Arb/FLINT caches (pi, log 2 and the like, which Arb keeps per
+/// thread) when it goes out of scope. A worker thread that used balls holds one around its work,
+/// or those caches outlive the thread unreachable (LeakSanitizer reports them); the next use on
+/// the thread recomputes them.
+class ThreadCacheRelease {
+ public:
+  ThreadCacheRelease() = default;
+  ThreadCacheRelease(const ThreadCacheRelease&) = delete;
+  ThreadCacheRelease& operator=(const ThreadCacheRelease&) = delete;
+  ~ThreadCacheRelease() { flint_cleanup(); }
+};
+
 }  // namespace cubemono::ball
