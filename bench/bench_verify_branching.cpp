@@ -55,7 +55,7 @@ int main(int argc, char** argv) {
               run.levels.size(), run.manifolds);
   std::printf("    double solves: %.3f s summed over M (one core each, M values concurrent)\n", run.solves);
   std::printf("    ball-arithmetic proofs: %.3f s summed over M (one core each, M values concurrent)\n", run.proofs);
-  std::printf("    MPFR cross-check at 128 bits: %.3f s wall (manifolds concurrent), %.4f s per manifold\n",
+  std::printf("    MPFR cross-check at 128 bits: %.3f s summed over M (one core each, M values concurrent), %.4f s per manifold\n",
               run.cross_checks, run.manifolds ? run.cross_checks / static_cast<double>(run.manifolds) : 0.0);
   std::printf("  per M: M N_d manifolds solve_s proof_s cross_check_s\n");
   for (const LllVerification& l : run.levels)

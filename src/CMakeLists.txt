@@ -84,7 +84,7 @@ cubemono_module(spectrum SOURCES ${L}/spectrum/sectors.cpp ${L}/spectrum/labels.
                 DEPS cubemono::branching cubemono::eigensolver cubemono::gauge_rotation
                      cubemono::hamiltonian cubemono::character_table)
 cubemono_module(c4_eigenbasis SOURCES ${L}/spectrum/c4_eigenbasis.cpp DEPS cubemono::hamiltonian cubemono::gauge_rotation)
-cubemono_module(cross_check SOURCES ${L}/spectrum/cross_check.cpp DEPS cubemono::spectrum PkgConfig::MPFR Boost::boost)
+cubemono_module(cross_check SOURCES ${L}/spectrum/cross_check.cpp DEPS cubemono::spectrum PkgConfig::MPFR)
 
 # analysis: the oracle for other solvers, corner states, the butterfly, the lowest Landau level.
 cubemono_module(oracle SOURCES ${L}/analysis/oracle.cpp DEPS cubemono::spectrum)

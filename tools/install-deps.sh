@@ -11,7 +11,7 @@ set -euo pipefail
 
 quick=(
   build-essential cmake pkg-config
-  libgmp-dev libmpfr-dev libeigen3-dev libboost-dev nlohmann-json3-dev libcli11-dev libflint-arb-dev
+  libgmp-dev libmpfr-dev libeigen3-dev nlohmann-json3-dev libcli11-dev libflint-arb-dev
   pybind11-dev python3-dev python3-numpy
 )
 suite=(catch2 texlive-latex-base texlive-latex-recommended python3-pybind11 python3-scipy python3-pytest python3-matplotlib)

@@ -13,8 +13,8 @@
 #             project is the largest part of CI's time, and clang's is twice as fast to build as
 #             g++'s. Left out there: the Python module (a sanitized library cannot be loaded into a
 #             plain python3), the benchmarks, the package test (the clang build's), the continuum
-#             table's regeneration (25 s natively, minutes under the sanitizers; the default and
-#             clang builds run it), the two runs of the whole M = 0..30 proof (`verify-branching
+#             table's regeneration and the twelve continuum ladders (25 and 10 s natively, minutes
+#             under the sanitizers; the default and clang builds run them), the two runs of the whole M = 0..30 proof (`verify-branching
 #             --Mmax 30` and the re-proof of all 31 committed certificates: 20-40 s natively, three
 #             minutes each under the sanitizers; the same code runs there at M <= 6 in "a fresh
 #             generation agrees") and the certificate mutation tests (thousands of checker runs,
@@ -70,7 +70,7 @@ for name in "${builds[@]}"; do
       config=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" -DCMAKE_CXX_COMPILER=clang++
               -DCMAKE_CXX_FLAGS="$flags -fsanitize=fuzzer-no-link" -DCMAKE_EXE_LINKER_FLAGS="$flags"
               -DCUBEMONO_NATIVE=OFF -DCUBEMONO_BUILD_FUZZ=ON -DCUBEMONO_BUILD_PYTHON=OFF -DCUBEMONO_BUILD_BENCH=OFF)
-      exclude=(-E "continuum table|verify-branching --Mmax 30 prints|every committed lowest-Landau-level" -LE "mutation|package")
+      exclude=(-E "continuum table|twelve ladders|verify-branching --Mmax 30 prints|every committed lowest-Landau-level" -LE "mutation|package")
       [ "$name" = fuzz ] && targets=(--target fuzz_certificate fuzz_readers fuzz_options)
       export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ;;
     clang)

@@ -1,4 +1,5 @@
 #include <cmath>
+#include <thread>
 
 #include "cubemono/spectrum/cross_check.h"
 #include "test_support.h"
@@ -42,6 +43,36 @@ TEST_CASE("the MPFR cross-check confirms every label, and the degeneracies, to h
       CHECK(std::abs(std::stod(c[i].energy) - p.s.manifolds[i].energy) <= 2 * p.s.manifolds[i].max_residual + 1e-12);
       CHECK(c[i].energy.size() >= 30);
     }
+  }
+}
+
+TEST_CASE("the precision is the one asked for, in bits, and cross-checks at two precisions run at once", "[projection]") {
+  Problem p(6, 3, 3);
+  std::vector<CrossCheck> at128, at256;
+  auto run = [&](int bits, std::vector<CrossCheck>& out) {
+    CrossCheckOptions o;
+    o.bits = bits;
+    o.threads = 1;
+    out = cross_check_labels(p.s, p.f, p.ops, HamiltonianKind::Continuum, o);
+  };
+  std::thread other([&] { run(256, at256); });
+  run(128, at128);
+  other.join();
+  REQUIRE(at128.size() == p.s.manifolds.size());
+  REQUIRE(at256.size() == p.s.manifolds.size());
+  for (std::size_t i = 0; i < at128.size(); ++i) {
+    INFO("manifold " << i + 1);
+    CHECK(at128[i].bits == 128);  // two limbs
+    CHECK(at256[i].bits == 256);  // four limbs (Boost's digits10 precision made it 257)
+    CHECK(at128[i].label == p.s.manifolds[i].label);
+    CHECK(at256[i].label == p.s.manifolds[i].label);
+    // Each reaches its own rounding floor: the allowance d N 2^(40-bits) sets the bound.
+    CHECK(at128[i].bound < 1e-20);
+    CHECK(at256[i].bound < 1e-60);
+    CHECK(at256[i].bound < at128[i].bound * 1e-30);
+    // The two energies agree to the 128-bit one's residual (30 digits printed).
+    CHECK(std::abs(std::stod(at128[i].energy) - std::stod(at256[i].energy)) < 1e-12);
+    CHECK(at128[i].energy.substr(0, 20) == at256[i].energy.substr(0, 20));
   }
 }
 

@@ -154,13 +154,14 @@ Stage solve_and_prove(long M, const LllOptions& options) {
   return out;
 }
 
-// 4. The MPFR relabelling, and the verdict.
-LllVerification cross_check(Stage stage, const LllOptions& options) {
+// 4. The MPFR relabelling (its manifolds on `threads` threads, 0: one per core), and the verdict.
+LllVerification cross_check(Stage stage, const LllOptions& options, unsigned threads) {
   LllVerification& v = stage.v;
   if (!stage.cross_check) return std::move(v);
   const GaugeField f = gauge_field(std::make_shared<const CubeLattice>(cube_lattice(v.nd)), Rational(v.M));
   CrossCheckOptions cc;
   cc.bits = options.bits;
+  cc.threads = threads;
   const auto start = std::chrono::steady_clock::now();
   const std::vector<CrossCheck> checks = cross_check_labels(stage.s, f, gauge_rotations(f), HamiltonianKind::Continuum, cc);
   v.cross_check_seconds = seconds_since(start);
@@ -209,25 +210,23 @@ Verdict combined_verdict(const std::vector<LllVerification>& levels) {
 
 LllVerification verify_lowest_landau_level(long M, const LllOptions& options) {
   check_options(M, options);
-  return cross_check(solve_and_prove(M, options), options);
+  return cross_check(solve_and_prove(M, options), options, 0);
 }
 
 std::vector<LllVerification> verify_lowest_landau_levels(long Mmax, const LllOptions& options,
                                                          const std::function<void(std::size_t, std::size_t)>& progress) {
   check_options(Mmax, options);
   const std::size_t n = static_cast<std::size_t>(Mmax) + 1;
-  std::vector<Stage> stages(n);
-  // The largest M first: they take longest, so the cores stay busy to the end.
-  parallel_for(n, 0, [&](std::size_t i) {
-    const std::size_t M = n - 1 - i;
-    const ball::ThreadCacheRelease release;  // the worker thread may end after this piece
-    stages[M] = solve_and_prove(static_cast<long>(M), options);
-  });
-  std::vector<LllVerification> out;
-  for (std::size_t M = 0; M < n; ++M) {
-    out.push_back(cross_check(std::move(stages[M]), options));
-    if (progress) progress(M + 1, n);
-  }
+  std::vector<LllVerification> out(n);
+  // One M per thread, the largest first: they take longest, so the cores stay busy to the end.
+  parallel_for_with_progress(
+      n, 0,
+      [&](std::size_t i) {
+        const ball::ThreadCacheRelease release;  // the worker thread may end after this piece
+        const long M = static_cast<long>(n - 1 - i);
+        out[static_cast<std::size_t>(M)] = cross_check(solve_and_prove(M, options), options, 1);
+      },
+      progress);
   return out;
 }
 

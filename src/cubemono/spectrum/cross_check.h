@@ -4,13 +4,15 @@
 /// eigenspace is refined in multiple precision and its characters are projected there, with an
 /// error bound that says how sure the label is.
 ///
-/// Refinement: subspace inverse iteration X <- (H - sigma)^-1 X with sigma = E - delta just below
-/// the manifold (delta = 10^-3 of the gap to its neighbours, at least 10^-9 ||H||), orthonormalized
-/// by Gram-Schmidt in MPFR. Every solve is mixed precision: a double sparse LU of H - sigma, with
-/// the residual b - (H - sigma) x formed in MPFR from the exact phases and corrected until it is
-/// below the target (each step gains the digits that the condition number of H - sigma leaves).
-/// The iteration stops when ||H X - X G||_F (G = X^* H X) is below 2^(32-bits) ||H|| or stops
-/// falling.
+/// Refinement: subspace inverse iteration with sigma = E - delta just below the manifold (delta =
+/// 10^-5 of the gap to its neighbours, at least 10^-13 ||H||), in the correction form X <- X -
+/// (H - sigma)^-1 R with R = H X - X G and G = X^* H X, which is (H - sigma)^-1 X (G - sigma): the
+/// same subspace, so every step shrinks the components outside the manifold by delta/(gap +
+/// delta). R is formed in MPFR from the exact phases; the correction comes from one double sparse
+/// LU solve per column, whose relative error (about the condition number of H - sigma times the
+/// double rounding unit) lies mostly along the manifold itself, where it does no harm. The basis
+/// is orthonormalized by Gram-Schmidt in MPFR. The iteration stops when ||R||_F is below
+/// 2^(32-bits) ||H|| or stops falling.
 ///
 /// Bound: the eigenvalues of G lie within `spread` of its mean (||G - mean I||_F). With R = H X -
 /// X G and gap' = the double-precision distance to the neighbouring eigenvalues, less spread and
@@ -44,7 +46,7 @@ struct CrossCheck {
   double spread = 0;                  // bound on |eigenvalue - mean| inside the manifold
   double integer_distance = 0;        // largest |n_Gamma - nearest integer|
   int iterations = 0;                 // subspace iterations
-  int bits = 0;                       // the precision used: at least CrossCheckOptions::bits
+  int bits = 0;                       // the precision used: CrossCheckOptions::bits exactly
   Verdict agreement = Verdict::Inconclusive;  // against the double-precision label: Holds if the same,
                                              // Fails if another, Inconclusive if either is undecided
   std::string note;                   // why undecided or why the refinement stopped
@@ -65,8 +67,7 @@ struct CrossCheckOptions {
 /// \returns one CrossCheck per manifold of s: the high-precision label (or none), its bound, and
 ///          its agreement with the double-precision label.
 /// \pre s carries eigenvectors and bits is in range (std::invalid_argument otherwise).
-/// Concurrent calls run one after the other: Boost's default precision, which every number of a
-/// cross-check takes, is one process-wide value in Boost 1.74.
+/// Concurrent calls are safe: every number carries its own precision (MpfrReal).
 /// Example: examples/cross_check.cpp.
 std::vector<CrossCheck> cross_check_labels(const SpectrumResult& s, const GaugeField& f,
                                            const std::vector<GaugeRotation>& ops, HamiltonianKind kind,
