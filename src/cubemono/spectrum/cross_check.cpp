@@ -259,6 +259,15 @@ struct HpProblem {
   }
 };
 
+// Frees the calling thread's MPFR constant caches (pi, from the phase table) when it goes out of
+// scope: they would outlive the thread, or the process, unreachable (LeakSanitizer reports them).
+struct MpfrCacheRelease {
+  MpfrCacheRelease() = default;
+  MpfrCacheRelease(const MpfrCacheRelease&) = delete;
+  MpfrCacheRelease& operator=(const MpfrCacheRelease&) = delete;
+  ~MpfrCacheRelease() { mpfr_free_cache2(MPFR_FREE_LOCAL_CACHE); }
+};
+
 CrossCheck unresolved(int bits, std::string note) {
   CrossCheck out;
   out.bits = bits;
@@ -429,11 +438,10 @@ CrossCheck refine_and_label(const HpProblem& p, const GaugeField& f, const std::
 CrossCheck cross_check_manifold(const GaugeField& f, const std::vector<GaugeRotation>& ops, HamiltonianKind kind,
                                 const Eigen::MatrixXcd& w, double energy, double gap, double neighbour_error,
                                 const std::optional<std::string>& double_label, const CrossCheckOptions& options) {
+  const MpfrCacheRelease release;  // destroyed after p
   HpProblem p(f, kind, options);
   p.tabulate_class_phases(ops);
-  const CrossCheck out = refine_and_label(p, f, ops, w, energy, gap, neighbour_error, double_label, options);
-  mpfr_free_cache2(MPFR_FREE_LOCAL_CACHE);  // this thread's constants (pi), which outlive it otherwise
-  return out;
+  return refine_and_label(p, f, ops, w, energy, gap, neighbour_error, double_label, options);
 }
 
 std::vector<CrossCheck> cross_check_labels(const SpectrumResult& s, const GaugeField& f,
@@ -442,6 +450,7 @@ std::vector<CrossCheck> cross_check_labels(const SpectrumResult& s, const GaugeF
                                            const std::function<void(std::size_t, std::size_t)>& progress) {
   if (s.solver.vectors.cols() != s.solver.values.size() || s.solver.vectors.cols() == 0)
     throw std::invalid_argument("cross-check: the spectrum carries no eigenvectors (keep_vectors = false?)");
+  const MpfrCacheRelease release;  // destroyed after p
   HpProblem p(f, kind, options);
   p.tabulate_class_phases(ops);
   std::vector<Eigen::Index> start(s.manifolds.size(), 0);
@@ -453,6 +462,7 @@ std::vector<CrossCheck> cross_check_labels(const SpectrumResult& s, const GaugeF
   parallel_for_with_progress(
       s.manifolds.size(), threads,
       [&](std::size_t i) {
+        const MpfrCacheRelease release;  // the worker thread may end after this piece
         const Manifold& m = s.manifolds[i];
         out[i] = refine_and_label(p, f, ops, s.solver.vectors.middleCols(start[i], static_cast<Eigen::Index>(m.degeneracy)),
                                   m.energy, std::min(m.gap_below, m.gap_above), s.solver.residual_tolerance, m.label,
