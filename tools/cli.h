@@ -80,6 +80,12 @@ inline CLI::Validator positive_number() {
       "NUMBER > 0");
 }
 
+/// A path, list or name: anything but the empty string (an empty --vectors or --tables once
+/// exited 0 having written nothing, and an empty --only or --Nd meant the default).
+inline CLI::Validator non_empty() {
+  return CLI::Validator([](std::string& s) -> std::string { return s.empty() ? "must not be empty" : ""; }, "");
+}
+
 /// One of the listed words.
 inline CLI::Validator one_of(const std::vector<std::string>& allowed) {
   std::string list;

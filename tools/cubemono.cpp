@@ -14,6 +14,8 @@
 #include "cubemono/analysis/oracle.h"
 #include "cubemono/certify/certificates.h"
 #include "cubemono/certify/lll_certificates.h"
+#include "cubemono/core/bounded_file.h"
+#include "cubemono/core/json_input.h"
 #include "cubemono/group/branching.h"
 #include "cubemono/lattice/gauge_rotation.h"
 #include "cubemono/lattice/lattice_checks.h"
@@ -126,7 +128,7 @@ Command add_make_tables(CLI::App& app) {
   auto* sub = app.add_subcommand("make-tables", "regenerate the paper's Tables I-IV (LaTeX) into DIR");
   auto out = std::make_shared<std::string>("tables");
   auto mmax = std::make_shared<long>(12);
-  sub->add_option("--out", *out, "output directory");
+  sub->add_option("--out", *out, "output directory")->check(cli::non_empty());
   sub->add_option("--Mmax", *mmax, "Table IV covers M = 0..N (12 in the paper)")->check(cli::integer_in(0, 1000));
   sub->footer("Writes table1_O_character_table.tex, table2_2O_character_table.tex, table3_spectrum.tex (N_d = 18,\n"
               "M = 0..9, ten manifolds, as in the paper) and table4_lll_branching.tex, all or none.");
@@ -156,7 +158,7 @@ Command add_make_certificates(CLI::App& app) {
   auto out = std::make_shared<std::string>("proofs");
   auto mmax = std::make_shared<long>(kCertificateBranchingMmax);
   auto lll_mmax = std::make_shared<long>(kLllCertificateMmax);
-  sub->add_option("--out", *out, "output directory");
+  sub->add_option("--out", *out, "output directory")->check(cli::non_empty());
   sub->add_option("--Mmax", *mmax, "the branching certificate covers M = 0..N")->check(cli::integer_in(0, 10000));
   sub->add_option("--lll-Mmax", *lll_mmax, "DIR/lowest_landau_level/ covers M = 0..N (default " +
                                                std::to_string(kLllCertificateMmax) + ")")
@@ -184,7 +186,7 @@ Command add_check_certificate(CLI::App& app) {
   auto schema = std::make_shared<std::string>();
   std::string kinds;
   for (const std::string& k : certificate_kinds()) kinds += (kinds.empty() ? "" : ", ") + k;
-  sub->add_option("FILE", *files, "certificate files");
+  sub->add_option("FILE", *files, "certificate files (JSON, regular files of at most 64 MiB, no key twice in an object)")->check(cli::non_empty());
   sub->add_option("--schema", *schema, "print the JSON Schema of a certificate kind and exit (" + kinds + ")")
       ->check(CLI::IsMember(certificate_kinds()));
   format_option(sub, *format, {"text", "json"});
@@ -201,12 +203,10 @@ Command add_check_certificate(CLI::App& app) {
     if (files->empty()) throw cli::UsageError("no certificate files given (FILE is required)");
     CertificateResults results;
     for (const std::string& path : *files) {
-      if (std::filesystem::is_directory(path)) throw cli::UsageError("certificate '" + path + "' is a directory");
-      std::ifstream in(path);
-      if (!in) throw cli::UsageError("cannot read certificate '" + path + "'");
+      const std::string text = read_bounded_file(path, kMaxTextInputBytes, "certificate");
       CertificateJson c;
       try {
-        c = CertificateJson::parse(in);
+        c = parse_json_unique_keys<CertificateJson>(text);
         validate_certificate(c);
       } catch (const MalformedCertificate& e) {
         // Unreadable input is bad input (exit 2), not a refuted claim (exit 1).
@@ -301,7 +301,7 @@ Command add_lattice(CLI::App& app) {
   sub->add_option("--Nd", *nd, "grid points per face edge")->required()->check(cli::integer_in(2, kMaxNd));
   CLI::Option* m = sub->add_option("--M", *M, "monopole number (with --export)")->check(cli::integer_in(0, kMaxLatticeM));
   CLI::Option* e = sub->add_option("--export", *dir, "write hamiltonian.mtx, hamiltonian_phases.csv, sites.csv, sites.json,\n"
-                                                      "symmetry_operators.json and manifest.json into DIR");
+                                                      "symmetry_operators.json and manifest.json into DIR")->check(cli::non_empty());
   CLI::Option* s = sub->add_option("--sites", *sites, "print the site table")->check(cli::one_of({"csv", "json"}));
   e->needs(m);
   e->excludes(s);
@@ -334,7 +334,7 @@ Command add_spectrum(CLI::App& app) {
   sub->add_option("--max-basis", *max_basis, "cap on the Lanczos basis per solve (memory)")->check(cli::integer_in(4, 100000));
   sub->add_option("--cross-check", *bits, "refine and relabel every manifold in MPFR at BITS")->check(cli::integer_in(64, 4096));
   auto vectors = std::make_shared<std::string>();
-  sub->add_option("--vectors", *vectors, "write each manifold's C4 eigenbasis as .npy, with index.json and sites.csv, into DIR");
+  sub->add_option("--vectors", *vectors, "write each manifold's C4 eigenbasis as .npy, with index.json and sites.csv, into DIR")->check(cli::non_empty());
   sub->footer(
       "The k lowest manifolds of H = (N_d-1)^2 (D - A_U) (or -A_U, or D - A_U), each with its energy, degeneracy,\n"
       "irrep label of O (m even) or 2O (m odd) from the traces of the gauge-modified rotations, the bound on those\n"
@@ -394,8 +394,8 @@ Command add_oracle(CLI::App& app) {
   auto tolerance = std::make_shared<double>(0);
   auto format = std::make_shared<std::string>();
   const RequestOptions request = add_spectrum_request(sub, *r, false, false);
-  auto* values = sub->add_option("--eigenvalues", *file, "numbers separated by blanks, commas or newlines ('#' comments), or a .npy float64 vector");
-  auto* labelled = sub->add_option("--claims", *claims, "labelled manifolds as JSON (M, Nd, hamiltonian, manifolds; README)");
+  auto* values = sub->add_option("--eigenvalues", *file, "numbers separated by blanks, commas or newlines ('#' comments; at most 64 MiB), or a .npy float64 vector (at most 4 GiB)")->check(cli::non_empty());
+  auto* labelled = sub->add_option("--claims", *claims, "labelled manifolds as JSON (M, Nd, hamiltonian, manifolds; README; at most 64 MiB, no key twice in an object, vectors .npy files at most 4 GiB)")->check(cli::non_empty());
   values->excludes(labelled);
   for (CLI::Option* o : {request.M, request.nd, request.hofstadter, request.onsite}) labelled->excludes(o);
   sub->add_option("--tolerance", *tolerance, "matching tolerance (default 1e-8 ||H||)")->check(cli::positive_number());
@@ -463,7 +463,7 @@ Command add_butterfly(CLI::App& app) {
   auto onsite = std::make_shared<bool>(false);
   auto format = std::make_shared<std::string>();
   CLI::Option* n = sub->add_option("--Nd", *nd, "the cube's grid points per face edge")->check(cli::integer_in(2, kMaxButterflyNd));
-  CLI::Option* t = sub->add_option("--torus", *torus, "LXxLY: the square-lattice torus instead (sides 3..200)");
+  CLI::Option* t = sub->add_option("--torus", *torus, "LXxLY: the square-lattice torus instead (sides 3..200)")->check(cli::non_empty());
   CLI::Option* o = sub->add_flag("--onsite", *onsite, "D - A_U instead of -A_U (the cube only)");
   sub->add_option("--Mmin", *mmin, "first M")->check(cli::integer_in(0, LONG_MAX));
   sub->add_option("--Mmax", *mmax, "last M (one period: 6 (N_d-1)^2 on the cube, LX LY on the torus)")
@@ -542,8 +542,8 @@ Command add_continuum(CLI::App& app) {
   one->excludes(many);
   sub->add_option("--manifolds", *count, "levels to follow (default: the lowest Landau level's manifolds and four more)")
       ->check(cli::integer_in(1, 1000));
-  sub->add_option("--Nd", *ladder, "comma-separated ascending N_d ladder (default 17,21,25,33,41,49,65,81)");
-  sub->add_option("--tables", *tables, "with --Mmax: write continuum_lll.tex and continuum_lll.csv into DIR");
+  sub->add_option("--Nd", *ladder, "comma-separated ascending N_d ladder (default 17,21,25,33,41,49,65,81)")->check(cli::non_empty());
+  sub->add_option("--tables", *tables, "with --Mmax: write continuum_lll.tex and continuum_lll.csv into DIR")->check(cli::non_empty());
   format_option(sub, *format, {"text", "json"});
   sub->footer(
       "For each level: its energy at every N_d of the ladder (matched by label and order), the continuum value\n"

@@ -1,16 +1,16 @@
 #pragma once
 // The eigenvalue files the oracle reads: numbers separated by blanks, commas or newlines, '#'
-// starting a comment. A bad number is a usage error naming the file, line and word.
+// starting a comment, in a regular file of at most 64 MiB (a .npy vector: 4 GiB). A bad number is
+// a usage error naming the file, line and word.
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "cli.h"
+#include "cubemono/core/bounded_file.h"
 #include "cubemono/output/npy.h"
 
 namespace cubemono::cli {
@@ -23,22 +23,38 @@ inline std::vector<double> read_eigenvalues(const std::string& path) {
     if (v.size() == 0) throw UsageError("'" + path + "' holds no eigenvalues");
     return std::vector<double>(v.data(), v.data() + v.size());
   }
-  std::ifstream in(path);
-  if (!in) throw UsageError("cannot read eigenvalue file '" + path + "'");
+  // Parsed in place, line by line: no second copy of the text.
+  const std::string text = read_bounded_file(path, kMaxTextInputBytes, "eigenvalue file");
   std::vector<double> values;
-  std::string line;
-  for (int number = 1; std::getline(in, line); ++number) {
-    line = line.substr(0, line.find('#'));
-    std::replace(line.begin(), line.end(), ',', ' ');
-    std::istringstream words(line);
-    for (std::string word; words >> word;) {
-      char* end = nullptr;
+  std::string word;
+  std::size_t begin = 0;
+  for (int number = 1; begin < text.size(); ++number) {
+    std::size_t end = text.find('\n', begin);
+    if (end == std::string::npos) end = text.size();
+    const auto hash = std::find(text.begin() + static_cast<std::ptrdiff_t>(begin), text.begin() + static_cast<std::ptrdiff_t>(end), '#');
+    const std::size_t stop = static_cast<std::size_t>(hash - text.begin());
+    for (std::size_t i = begin; i <= stop; ++i) {
+      const char c = i < stop ? text[i] : ' ';
+      if (c != ' ' && c != '\t' && c != '\r' && c != '\v' && c != '\f' && c != ',') {
+        word += c;
+        continue;
+      }
+      if (word.empty()) continue;
+      char* tail = nullptr;
       errno = 0;
-      double v = std::strtod(word.c_str(), &end);
-      if (end == word.c_str() || *end != '\0' || errno == ERANGE || !std::isfinite(v))
-        throw UsageError(path + ":" + std::to_string(number) + ": '" + word + "' is not a number");
+      const double v = std::strtod(word.c_str(), &tail);
+      // An embedded NUL would end the number early and hide what follows; a subnormal (4.9e-324)
+      // sets ERANGE but is a number; an overflow is not.
+      const bool overflow = errno == ERANGE && std::abs(v) == HUGE_VAL;
+      if (tail == word.c_str() || tail != word.c_str() + word.size() || overflow || !std::isfinite(v)) {
+        std::string shown;
+        for (char w : word) shown += w == '\0' ? std::string("\\0") : std::string(1, w);
+        throw UsageError(path + ":" + std::to_string(number) + ": '" + shown + "' is not a number");
+      }
       values.push_back(v);
+      word.clear();
     }
+    begin = end + 1;
   }
   if (values.empty()) throw UsageError("'" + path + "' holds no eigenvalues");
   return values;

@@ -43,8 +43,10 @@ inline std::string shell_quote(const std::string& s) {
 inline std::vector<std::string> figure_list(const std::string& only) {
   if (only.empty()) return figure_names();
   std::vector<std::string> out;
+  if (only.back() == ',') throw UsageError("--only: an empty figure name in '" + only + "'");
   std::stringstream in(only);
   for (std::string name; std::getline(in, name, ',');) {
+    if (name.empty()) throw UsageError("--only: an empty figure name in '" + only + "'");
     bool known = false;
     for (const std::string& n : figure_names()) known = known || n == name;
     if (!known) {
@@ -62,9 +64,9 @@ inline std::function<int()> figures_command(CLI::App* sub) {
   auto out = std::make_shared<std::string>();
   auto quick = std::make_shared<bool>(false);
   auto only = std::make_shared<std::string>();
-  sub->add_option("--out", *out, "output directory (one folder per figure)")->required();
+  sub->add_option("--out", *out, "output directory (one folder per figure)")->required()->check(non_empty());
   sub->add_flag("--quick", *quick, "small lattices and few M (seconds; what the test suite runs)");
-  sub->add_option("--only", *only, "comma-separated figure names (default: all)");
+  sub->add_option("--only", *only, "comma-separated figure names (default: all)")->check(non_empty());
   std::string names;
   for (const std::string& n : figure_names()) names += "  " + n + "\n";
   sub->footer("Each figure goes to DIR/<name>/: figure.json (parameters, key numbers, checks), caption.txt, the data\n"

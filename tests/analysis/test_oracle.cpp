@@ -100,3 +100,20 @@ TEST_CASE("oracle: refuses an ambiguous tolerance and empty or oversized lists",
   CHECK_THROWS_WITH(compare_with_spectrum(std::vector<double>(9, 1.0), 2, 0, HamiltonianKind::Continuum, 0),
                     Catch::Contains("only 8"));
 }
+
+TEST_CASE("oracle: a value beyond the Gershgorin bound is a stray at once, and the rest is solved only as far as it needs",
+          "[oracle]") {
+  // N_d = 30: the spectrum of the continuum Hamiltonian lies in [0, 8 (N_d - 1)^2] = [0, 6728].
+  OracleReport alone = compare_with_spectrum({1e6}, 30, 1, HamiltonianKind::Continuum, 0);
+  CHECK(alone.unmatched == std::vector<double>{1e6});
+  CHECK(alone.manifolds.empty());
+  CHECK(alone.verdict() == Verdict::Fails);
+  CHECK(alone.tolerance > 0);
+  // The lowest manifold (G1, two states) and the stray: one manifold compared, the stray named.
+  const SpectrumResult s = lowest_manifolds(30, 1, 1);
+  const double e = s.manifolds[0].energy;
+  OracleReport mixed = compare_with_spectrum({e, e, 1e6, -1e6}, 30, 1, HamiltonianKind::Continuum, 0);
+  CHECK(mixed.unmatched == std::vector<double>{-1e6, 1e6});
+  REQUIRE(mixed.manifolds.size() == 1);
+  CHECK(mixed.manifolds[0].match == Match::Complete);
+}

@@ -1,4 +1,5 @@
 // Smoke and bad-input tests of the executables, run as a user would run them.
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -548,6 +549,134 @@ TEST_CASE("oracle --claims: the paper's labelled Table III (an independent solve
   write_text(dir + "/short.json", head);
   expect_usage_error("cubemono oracle --claims " + dir + "/short.json", "not valid JSON");
   std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("inputs that are not bounded regular files, or repeat a JSON key, exit 2 at once", "[tools]") {
+  const std::filesystem::path base = fresh_dir("hostile");
+  std::filesystem::create_directories(base);
+  const std::string dir = base.string();
+  auto write_text = [](const std::string& path, const std::string& text) { std::ofstream(path) << text; };
+  // Devices and folders: once read for 42 s to 16.9 GB, or an internal error.
+  expect_usage_error("cubemono oracle --M 2 --Nd 9 --eigenvalues /dev/zero", "not a regular file");
+  expect_usage_error("cubemono oracle --claims " + dir, "is a directory");
+  expect_usage_error("cubemono check-certificate " + dir, "is a directory");
+  expect_usage_error("cubemono check-certificate /dev/zero", "not a regular file");
+  std::filesystem::create_symlink("/dev/zero", dir + "/zero.npy");
+  expect_usage_error("cubemono oracle --M 2 --Nd 9 --eigenvalues " + dir + "/zero.npy", "not a regular file");
+  write_text(dir + "/vectors.json", R"({"M": 2, "Nd": 9, "hamiltonian": "continuum", "manifolds": [)"
+                                    R"({"energy": 1.0, "degeneracy": 1, "label": "A1", "vectors": "zero.npy"}]})");
+  expect_usage_error("cubemono oracle --claims " + dir + "/vectors.json", "not a regular file");
+  // A key given twice: last-wins would claim G1.
+  write_text(dir + "/twice.json", R"({"M": 1, "Nd": 9, "hamiltonian": "continuum", "manifolds": [)"
+                                  R"({"energy": 1.0, "degeneracy": 2, "label": "H", "label": "G1"}]})");
+  expect_usage_error("cubemono oracle --claims " + dir + "/twice.json", "\"label\" appears twice");
+  std::string certificate = cubemono::test::read_file(std::string(CUBEMONO_SOURCE_DIR) + "/proofs/branching.json");
+  REQUIRE(certificate.find("{") == 0);
+  REQUIRE(certificate.find("\"kind\"") != std::string::npos);
+  write_text(dir + "/twice_cert.json", "{\"kind\": \"x\", " + certificate.substr(1));
+  expect_usage_error("cubemono check-certificate " + dir + "/twice_cert.json", "\"kind\" appears twice");
+  std::filesystem::remove_all(dir);
+}
+
+namespace {
+
+// The peak resident memory (bytes) of `cubemono ARGS...` run as a child, and its exit status.
+std::pair<long, int> peak_memory(const std::vector<std::string>& args) {
+  const pid_t pid = fork();
+  REQUIRE(pid >= 0);
+  if (pid == 0) {
+    std::vector<char*> argv;
+    const std::string program = std::string(CUBEMONO_BIN_DIR) + "/cubemono";
+    argv.push_back(const_cast<char*>(program.c_str()));
+    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    std::freopen("/dev/null", "w", stderr);
+    std::freopen("/dev/null", "w", stdout);
+    execv(program.c_str(), argv.data());
+    _exit(127);
+  }
+  int status = 0;
+  struct rusage usage {};
+  REQUIRE(wait4(pid, &status, 0, &usage) == pid);
+  return {usage.ru_maxrss * 1024L, WIFEXITED(status) ? WEXITSTATUS(status) : -1};
+}
+
+}  // namespace
+
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define CUBEMONO_TEST_ASAN 1
+#endif
+#endif
+#if defined(__SANITIZE_ADDRESS__)
+#define CUBEMONO_TEST_ASAN 1
+#endif
+
+TEST_CASE("reading a claim's vectors takes at most twice the file's size in memory", "[tools]") {
+#ifdef CUBEMONO_TEST_ASAN
+  return;  // AddressSanitizer's shadow memory and redzones are part of the peak: measured elsewhere
+#endif
+  // N_d = 9 has 386 sites; a 386 x 10866 complex128 array is 67 MB. It is read in full, then
+  // refused for its width (one claimed state): exit 2 either way, and the peak is measured.
+  const std::filesystem::path base = fresh_dir("memory");
+  std::filesystem::create_directories(base);
+  const std::string dir = base.string();
+  auto npy = [&](const std::string& name, long cols) {
+    std::string dict = "{'descr': '<c16', 'fortran_order': False, 'shape': (386, " + std::to_string(cols) + "), }";
+    dict.append((64 - (10 + dict.size() + 1) % 64) % 64, ' ');
+    dict += '\n';
+    std::ofstream out(dir + "/" + name, std::ios::binary);
+    out << std::string("\x93NUMPY", 6) << '\x01' << '\x00' << static_cast<char>(dict.size() & 0xff)
+        << static_cast<char>(dict.size() >> 8) << dict;
+    const std::vector<char> row(static_cast<std::size_t>(cols) * 16, '\0');
+    for (int i = 0; i < 386; ++i) out.write(row.data(), static_cast<std::streamsize>(row.size()));
+    return static_cast<long>(std::filesystem::file_size(dir + "/" + name));
+  };
+  auto claims = [&](const std::string& name, const std::string& vectors) {
+    std::ofstream(dir + "/" + name) << R"({"M": 2, "Nd": 9, "hamiltonian": "continuum", "manifolds": [)"
+                                    << R"({"energy": 1.0, "degeneracy": 1, "label": "A1", "vectors": ")" << vectors << "\"}]}";
+    return dir + "/" + name;
+  };
+  npy("small.npy", 2);
+  const long size = npy("large.npy", 10866);
+  const auto [base_peak, base_status] = peak_memory({"oracle", "--claims", claims("small.json", "small.npy")});
+  const auto [peak, status] = peak_memory({"oracle", "--claims", claims("large.json", "large.npy")});
+  CHECK(base_status == 2);
+  CHECK(status == 2);
+  INFO("peak " << peak << " bytes against " << base_peak << " for a small file; the file is " << size << " bytes");
+  CHECK(peak - base_peak <= 2 * size + (8L << 20));  // 8 MB for allocator slack
+  std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("an eigenvalue file's numbers: a subnormal is one, an embedded NUL is refused", "[tools]") {
+  const std::filesystem::path base = fresh_dir("numbers");
+  std::filesystem::create_directories(base);
+  const std::string dir = base.string();
+  std::ofstream(dir + "/tiny.txt") << "4.9e-324\n";
+  const Result tiny = run("cubemono oracle --M 2 --Nd 9 --eigenvalues " + dir + "/tiny.txt");
+  CHECK(tiny.status == 1);  // read, and answered: no eigenvalue is that small
+  {
+    std::ofstream nul(dir + "/nul.txt", std::ios::binary);
+    nul << "1.5" << '\0' << "garbage\n";
+  }
+  expect_usage_error("cubemono oracle --M 2 --Nd 9 --eigenvalues " + dir + "/nul.txt", "'1.5\\0garbage' is not a number");
+  std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("an empty path, list or name is refused, naming the option", "[tools]") {
+  expect_usage_error("cubemono spectrum --M 4 --Nd 8 --manifolds 2 --vectors ''", "--vectors");
+  expect_usage_error("cubemono continuum --M 4 --Nd ''", "--Nd");
+  expect_usage_error("cubemono continuum --Mmax 2 --tables ''", "--tables");
+  expect_usage_error("cubemono figures --out /tmp/cubemono_never --only ''", "--only");
+  expect_usage_error("cubemono figures --out /tmp/cubemono_never --only link_variables,", "empty figure name");
+  expect_usage_error("cubemono figures --out ''", "--out");
+  expect_usage_error("cubemono oracle --M 2 --Nd 9 --eigenvalues ''", "--eigenvalues");
+  expect_usage_error("cubemono oracle --claims ''", "--claims");
+  expect_usage_error("cubemono lattice --Nd 4 --M 1 --export ''", "--export");
+  expect_usage_error("cubemono make-tables --out ''", "--out");
+  expect_usage_error("cubemono check-certificate ''", "FILE");
+  expect_usage_error("cubemono butterfly --torus '' --Mmax 2", "--torus");
+  CHECK_FALSE(std::filesystem::exists("/tmp/cubemono_never"));
 }
 
 TEST_CASE("output that cannot be written exits 2 and says so", "[tools]") {

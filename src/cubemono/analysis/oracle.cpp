@@ -1,8 +1,11 @@
 #include "cubemono/analysis/oracle.h"
 
+#include "cubemono/numeric/eigensolver.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <stdexcept>
 
 namespace cubemono {
@@ -44,10 +47,28 @@ OracleReport compare_with_spectrum(std::vector<double> values, int nd, long M, H
   r.M = M;
   r.kind = kind;
   r.values = values.size();
-  const SpectrumResult s = spectrum_through(nd, M, kind, values.back(), values.size() + 1, tolerance, r.tolerance);
+  // Every eigenvalue lies within the Gershgorin bound |lambda| <= max_i sum_j |H_ij|: a value
+  // beyond it by more than the tolerance matches nothing and is answered as a stray without
+  // solving that far (a value of 1e6 once made the oracle solve the whole spectrum).
+  const double bound =
+      std::max(gershgorin_norm(build_hamiltonian(gauge_field(std::make_shared<const CubeLattice>(cube_lattice(nd)), Rational(M)), kind)), 1.0);
+  const double reach = bound + (tolerance > 0 ? tolerance : 1e-8 * bound);
+  std::size_t inside = 0;
+  double top = -INFINITY;
+  for (double v : values)
+    if (std::abs(v) <= reach) {
+      ++inside;
+      top = std::max(top, v);
+    }
   std::vector<const Manifold*> range;
-  for (const Manifold& m : s.manifolds)
-    if (m.energy - m.spread <= values.back() + r.tolerance) range.push_back(&m);
+  SpectrumResult s;
+  if (inside > 0) {
+    s = spectrum_through(nd, M, kind, top, inside + 1, tolerance, r.tolerance);
+    for (const Manifold& m : s.manifolds)
+      if (m.energy - m.spread <= top + r.tolerance) range.push_back(&m);
+  } else {
+    r.tolerance = tolerance > 0 ? tolerance : 1e-8 * bound;  // as spectrum_through would set it
+  }
   for (std::size_t k = 0; k + 1 < range.size(); ++k) {
     const double gap = range[k + 1]->energy - range[k]->energy;
     if (2 * r.tolerance >= gap) {

@@ -2,12 +2,13 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <set>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
+#include "cubemono/core/bounded_file.h"
+#include "cubemono/core/json_input.h"
 #include "cubemono/lattice/cube_lattice.h"
 #include "cubemono/output/npy.h"
 
@@ -41,11 +42,12 @@ long integer(const Json& j, const std::string& where, long lo, long hi) {
 }  // namespace
 
 ClaimSet read_claims(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::invalid_argument("cannot read claims file '" + path + "'");
+  const std::string text = read_bounded_file(path, kMaxTextInputBytes, "claims file");
   Json j;
   try {
-    j = Json::parse(in);
+    j = parse_json_unique_keys<Json>(text);
+  } catch (const DuplicateJsonKey& e) {
+    bad(path, std::string("not usable JSON: ") + e.what());
   } catch (const Json::exception& e) {
     // parse_error, and out_of_range for a number beyond a double (found by tests/fuzz/fuzz_readers).
     bad(path, std::string("not valid JSON: ") + e.what());

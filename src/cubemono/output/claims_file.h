@@ -5,8 +5,9 @@
 ///    "manifolds": [{"energy": E, "degeneracy": d, "label": "E+T2", "vectors": "file.npy"}, ...]}
 /// "vectors" is optional: a NumPy complex128 array, N x d, in the documented site order, its path
 /// relative to the claims file. Strict: a missing or unknown key, a wrong type, a non-finite
-/// number, a value out of range or an unreadable vectors file is an std::invalid_argument naming
-/// the file and the place ("claims.json: manifolds[2].degeneracy: ...").
+/// number, a key given twice in one object, a value out of range, a file that is not a regular
+/// file or is over 64 MiB (4 GiB for a vectors file), or an unreadable vectors file is an
+/// std::invalid_argument naming the file and the place ("claims.json: manifolds[2].degeneracy: ...").
 #include <string>
 
 #include "cubemono/analysis/claims.h"

@@ -1,9 +1,12 @@
 #pragma once
 /// \file npy.h
 /// NumPy .npy files (format versions 1.0-3.0), read and written: little-endian float64 ('<f8')
-/// vectors and complex128 ('<c16') matrices, C or Fortran order. Strict: any other dtype, a
-/// shape that does not match, a truncated file or trailing bytes is an std::invalid_argument
-/// naming the file and what is wrong.
+/// vectors and complex128 ('<c16') matrices, C or Fortran order. Strict and bounded: a file that
+/// is not a regular file or is over 4 GiB, a header over NumPy's own limit of 10000 bytes, any
+/// other dtype, a shape whose size overflows or does not match the data, a truncated file or
+/// trailing bytes is an std::invalid_argument naming the file and what is wrong. The data are read
+/// straight into the result (a C-order matrix through one transposed copy): at most twice the
+/// file's size in memory.
 #include <string>
 
 #include <Eigen/Dense>
