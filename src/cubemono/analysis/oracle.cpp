@@ -52,7 +52,8 @@ OracleReport compare_with_spectrum(std::vector<double> values, int nd, long M, H
   // solving that far (a value of 1e6 once made the oracle solve the whole spectrum).
   const double bound =
       std::max(gershgorin_norm(build_hamiltonian(gauge_field(std::make_shared<const CubeLattice>(cube_lattice(nd)), Rational(M)), kind)), 1.0);
-  const double reach = bound + (tolerance > 0 ? tolerance : 1e-8 * bound);
+  const double matching = tolerance > 0 ? tolerance : 1e-8 * bound;  // the solver's default, from the same bound
+  const double reach = bound + matching;
   std::size_t inside = 0;
   double top = -INFINITY;
   for (double v : values)
@@ -67,7 +68,7 @@ OracleReport compare_with_spectrum(std::vector<double> values, int nd, long M, H
     for (const Manifold& m : s.manifolds)
       if (m.energy - m.spread <= top + r.tolerance) range.push_back(&m);
   } else {
-    r.tolerance = tolerance > 0 ? tolerance : 1e-8 * bound;  // as spectrum_through would set it
+    r.tolerance = matching;
   }
   for (std::size_t k = 0; k + 1 < range.size(); ++k) {
     const double gap = range[k + 1]->energy - range[k]->energy;

@@ -23,7 +23,6 @@ class MpfrReal {
     mpfr_init2(v_, bits);
     mpfr_set_zero(v_, 1);
   }
-  MpfrReal(mpfr_prec_t bits, double x) : MpfrReal(bits) { mpfr_set_d(v_, x, MPFR_RNDN); }
   ~MpfrReal() { mpfr_clear(v_); }
   MpfrReal(const MpfrReal& o) : MpfrReal(mpfr_get_prec(o.v_)) { mpfr_set(v_, o.v_, MPFR_RNDN); }
   MpfrReal(MpfrReal&& o) noexcept : MpfrReal(mpfr_get_prec(o.v_)) { mpfr_swap(v_, o.v_); }
@@ -56,10 +55,6 @@ class MpfrReal {
     mpfr_sub(v_, v_, b.v_, MPFR_RNDN);
     return *this;
   }
-  MpfrReal& operator*=(const MpfrReal& b) {
-    mpfr_mul(v_, v_, b.v_, MPFR_RNDN);
-    return *this;
-  }
   MpfrReal& operator*=(long k) {
     mpfr_mul_si(v_, v_, k, MPFR_RNDN);
     return *this;
@@ -80,15 +75,10 @@ class MpfrReal {
   mpfr_t v_;
 };
 
-/// a b, a / b, sqrt(a), hypot(a, b): rounded into a's precision.
+/// a b, sqrt(a), hypot(a, b): rounded into a's precision.
 inline MpfrReal product(const MpfrReal& a, const MpfrReal& b) {
   MpfrReal out(a.bits());
   mpfr_mul(out.get(), a.get(), b.get(), MPFR_RNDN);
-  return out;
-}
-inline MpfrReal quotient(const MpfrReal& a, const MpfrReal& b) {
-  MpfrReal out(a.bits());
-  mpfr_div(out.get(), a.get(), b.get(), MPFR_RNDN);
   return out;
 }
 inline MpfrReal square_root(const MpfrReal& a) {
