@@ -41,6 +41,8 @@ set(L ${CMAKE_CURRENT_SOURCE_DIR}/cubemono)
 
 # core: the verdict type every check returns.
 cubemono_header_module(core)
+# core: all-or-nothing, locked multi-file writes (POSIX and Linux calls only).
+cubemono_module(folder_write SOURCES ${L}/core/folder_write.cpp DEPS cubemono::core)
 
 # exact: rationals, Q(sqrt2), Q(zeta8), quaternions, matrices (GMP).
 cubemono_module(exact SOURCES ${L}/exact/rational.cpp ${L}/exact/qsqrt2.cpp ${L}/exact/cyclotomic8.cpp

@@ -38,12 +38,14 @@ cubemono_test(branching SOURCES group/test_branching.cpp DEPS cubemono::branchin
 cubemono_test(ball SOURCES ball/test_ball.cpp DEPS cubemono::ball)
 cubemono_test(independent SOURCES certify/test_independent_lattice.cpp DEPS cubemono::checker cubemono::spectrum cubemono::branching)
 cubemono_test(input_files SOURCES core/test_input_files.cpp DEPS cubemono::exact nlohmann_json::nlohmann_json)
+cubemono_test(folder_write SOURCES core/test_folder_write.cpp DEPS cubemono::folder_write cubemono::exact)
 cubemono_test(latex SOURCES output/test_latex.cpp DEPS cubemono::output)
 cubemono_test(npy SOURCES output/test_npy.cpp DEPS cubemono::output)
 cubemono_test(vectors_export SOURCES output/test_vectors_export.cpp DEPS cubemono::output)
 cubemono_test(certificate SOURCES certify/test_certificates.cpp certify/test_json_schema.cpp DEPS cubemono::certificates)
 cubemono_test(lll_certificates SOURCES certify/test_lll_certificates.cpp DEPS cubemono::lll_certificates cubemono::checker)
-cubemono_test(tools SOURCES tools/test_cli.cpp tools/test_readme.cpp tools/test_numdiff.cpp DEPS cubemono::exact nlohmann_json::nlohmann_json)
+cubemono_test(tools SOURCES tools/test_cli.cpp tools/test_writes.cpp tools/test_readme.cpp tools/test_numdiff.cpp DEPS cubemono::exact nlohmann_json::nlohmann_json)
+target_include_directories(test_tools PRIVATE ${PROJECT_SOURCE_DIR}/tools)  # process_tuning.h's GMP allocation functions
 add_dependencies(test_tools cubemono verify-branching)
 
 add_test(NAME latex_tables_compile_with_pdflatex

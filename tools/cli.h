@@ -4,6 +4,7 @@
 // and all-or-nothing file writes. Nothing here computes or formats a result.
 #include <CLI/CLI.hpp>
 
+#include <cctype>
 #include <cerrno>
 #include <climits>
 #include <cmath>
@@ -16,6 +17,7 @@
 #include <utility>
 #include <vector>
 
+#include "cubemono/core/folder_write.h"
 #include "process_tuning.h"
 
 namespace cubemono::cli {
@@ -66,14 +68,16 @@ inline CLI::Validator rational_in(long lo, long hi, long max_den) {
       "p or p/q, " + range);
 }
 
-/// A finite number above zero (strtod syntax, the whole word).
+/// A finite number above zero (strtod syntax, the whole word; no blanks around it, the rule of
+/// the integer options too: ' 1e-3' is refused as ' 4' is).
 inline CLI::Validator positive_number() {
   return CLI::Validator(
       [](std::string& s) -> std::string {
         char* end = nullptr;
         errno = 0;
         const double v = std::strtod(s.c_str(), &end);
-        if (s.empty() || *end != '\0' || errno == ERANGE || !(v > 0) || v == HUGE_VAL)
+        const bool blank = !s.empty() && (std::isspace(static_cast<unsigned char>(s.front())) != 0);
+        if (s.empty() || blank || *end != '\0' || errno == ERANGE || !(v > 0) || v == HUGE_VAL)
           return "must be a positive number, got '" + s + "'";
         return "";
       },
@@ -106,83 +110,49 @@ inline void configure(CLI::App& app) {
   app.set_help_flag("-h,--help", "print this help and exit");
 }
 
-/// Writes every (name, content) into `dir` all or nothing. A name may hold subfolders
-/// ("lowest_landau_level/M_00.json"), so that one call covers a tree. Each file is first written
-/// in full to a temporary file beside its final place; only when all are written are they renamed
-/// into place, each old file moved aside first; if any step fails, the files already renamed are
-/// taken back, the old ones restored and every temporary removed, so the folder is as it was.
-/// $CUBEMONO_FAULT_RENAME=<name> makes the rename of that file fail (fault injection, for the test
-/// of this rollback).
-inline void write_files(const std::string& dir, const std::vector<std::pair<std::string, std::string>>& files) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (!fs::is_directory(dir)) throw UsageError("cannot create output directory '" + dir + "'");
-  struct Entry {
-    fs::path tmp, final_path, backup;
-    bool moved_old = false, placed = false;
-  };
-  std::vector<Entry> entries;
-  auto discard = [&] {
-    std::error_code e;
-    for (auto it = entries.rbegin(); it != entries.rend(); ++it) {
-      if (it->placed) fs::remove(it->final_path, e);
-      if (it->moved_old) fs::rename(it->backup, it->final_path, e);
-      fs::remove(it->tmp, e);
-    }
-  };
-  for (const auto& [name, content] : files) {
-    Entry x;
-    x.final_path = fs::path(dir) / name;
-    const fs::path parent = x.final_path.parent_path();
-    fs::create_directories(parent, ec);
-    x.tmp = parent / ("." + x.final_path.filename().string() + ".tmp");
-    x.backup = parent / ("." + x.final_path.filename().string() + ".old");
-    if (fs::is_directory(x.final_path)) {
-      discard();
-      throw UsageError("cannot write '" + x.final_path.string() + "': a folder of that name is in the way");
-    }
-    std::ofstream out(x.tmp, std::ios::binary);
-    out << content;
-    out.close();
-    entries.push_back(x);
-    if (!out) {
-      discard();
-      throw UsageError("cannot write '" + x.final_path.string() + "'");
-    }
-  }
-  const char* fault = std::getenv("CUBEMONO_FAULT_RENAME");
-  for (Entry& x : entries) {
-    std::error_code e;
-    if (fs::exists(x.final_path)) {
-      fs::rename(x.final_path, x.backup, e);
-      x.moved_old = !e;
-    }
-    if (!e && fault && x.final_path.filename() == fault) e = std::make_error_code(std::errc::io_error);
-    if (!e) fs::rename(x.tmp, x.final_path, e);
-    if (e) {
-      discard();
-      throw UsageError("cannot write '" + x.final_path.string() + "' (" + e.message() + "); nothing was changed");
-    }
-    x.placed = true;
-  }
-  for (const Entry& x : entries)
-    if (x.moved_old) fs::remove(x.backup, ec);
+/// Writes every (name, content) into `dir` all or nothing (cubemono::write_into_folder: one
+/// atomic switch of the folder, a lock against a second writer, which waits and says so here).
+inline void write_files(const std::string& dir, const FileContents& files) {
+  write_into_folder(dir, files, [](const std::string& m) { std::cerr << "cubemono: " << m << "\n"; });
 }
 
 /// Parses argv into `app` and runs `body` (the chosen command), mapping the outcomes to the exit
 /// contract: --help exits 0; a parse or validation error, a UsageError or std::invalid_argument
 /// exits 2 with one line "<prog>: <message>"; running out of memory and output that cannot be
 /// written exit 2 saying so; any other exception is an internal error, exit 2.
+/// `text` with every control character spelled out (\n, \t, \r, \xNN), so that a value holding a
+/// newline or an escape sequence cannot break the one-line message or the terminal.
+inline std::string escape_controls(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '\n') {
+      out += "\\n";
+    } else if (c == '\t') {
+      out += "\\t";
+    } else if (c == '\r') {
+      out += "\\r";
+    } else if (u < 0x20 || u == 0x7f) {
+      static const char hex[] = "0123456789abcdef";
+      out += std::string("\\x") + hex[u >> 4] + hex[u & 15];
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
 template <class Body>
 int run(CLI::App& app, int argc, char** argv, Body body) {
   keep_freed_memory();
+  throw_when_gmp_runs_out();
   const std::string prog = app.get_name();
+  auto say = [&](const std::string& message) { std::cerr << prog << ": " << escape_controls(message) << "\n"; };
   // Output that could not be written (a full disk, a closed pipe, /dev/full) is a failure, exit 2.
   auto written = [&](int status) {
     std::cout.flush();
     if (std::cout.good()) return status;
-    std::cerr << prog << ": cannot write the output to stdout\n";
+    say("cannot write the output to stdout");
     return 2;
   };
   try {
@@ -193,22 +163,31 @@ int run(CLI::App& app, int argc, char** argv, Body body) {
     std::cout << app.help();
     return written(0);
   } catch (const std::bad_alloc&) {
-    std::cerr << prog << ": out of memory (the problem is too large for this process's memory)\n";
+    say("out of memory (the problem is too large for this process's memory)");
     return 2;
   } catch (const CLI::ParseError& e) {
-    std::string what = e.what();
-    for (char& c : what)
-      if (c == '\n') c = ' ';
-    std::cerr << prog << ": " << what << " (see " << prog << " --help)\n";
+    // CLI11 checks required options before it complains about unknown ones; an unknown option
+    // is the more useful news (`cubemono --bogus` said only "A subcommand is required").
+    const std::vector<std::string> extra = app.remaining(true);
+    if (!extra.empty()) {
+      std::string list;
+      for (const std::string& x : extra) list += (list.empty() ? "'" : ", '") + x + "'";
+      say("unknown option or argument " + list + " (see " + prog + " --help)");
+      return 2;
+    }
+    say(std::string(e.what()) + " (see " + prog + " --help)");
     return 2;
   } catch (const UsageError& e) {
-    std::cerr << prog << ": " << e.what() << " (see " << prog << " --help)\n";
+    say(std::string(e.what()) + " (see " + prog + " --help)");
+    return 2;
+  } catch (const WriteError& e) {
+    say(e.what());
     return 2;
   } catch (const std::invalid_argument& e) {
-    std::cerr << prog << ": " << e.what() << "\n";
+    say(e.what());
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << prog << ": internal error: " << e.what() << "\n";
+    say(std::string("internal error: ") + e.what());
     return 2;
   }
 }

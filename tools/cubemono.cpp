@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "cli.h"
+#include "cubemono/numeric/memory_estimate.h"
 #include "cubemono/analysis/butterfly.h"
 #include "cubemono/analysis/continuum.h"
 #include "cubemono/analysis/corner_states.h"
@@ -284,6 +285,7 @@ Command add_dirac(CLI::App& app) {
   format_option(sub, *format, {"text", "json"});
   sub->footer("With B a free rational multiple of pi, every plaquette and the belt transition impose d B in 2 pi Z.");
   return [=] {
+    require_memory(estimated_dirac_bytes(*nd), "dirac at N_d = " + std::to_string(*nd));
     CubeLattice l = cube_lattice(*nd);
     DiracCondition d = derive_dirac_condition(l);
     if (*format == "json") print_json(json_dirac(l, d));

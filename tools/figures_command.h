@@ -1,8 +1,9 @@
 #pragma once
 // cubemono figures: the library computes each figure's data (output/figure_data.h), this writes it
 // into DIR/<name>/ and runs the plotting script (tools/plot_figures.py, matplotlib), which only
-// draws <name>.png and <name>.pdf from those files. Each figure's folder is staged and renamed
-// into place only when its data and both images exist: a failed figure leaves no partial folder.
+// draws <name>.png and <name>.pdf from those files. Each figure's folder switches to its new content
+// in one step (cubemono::replace_folder) only when its data and both images exist: a failed or
+// interrupted figure leaves the old folder (or none), never a partial one.
 #include <sys/wait.h>
 
 #include <chrono>
@@ -74,35 +75,32 @@ inline std::function<int()> figures_command(CLI::App* sub) {
               "$CUBEMONO_PYTHON and $CUBEMONO_PLOT_SCRIPT override the interpreter and the script). Progress on stderr.\n"
               "The figures:\n" + names +
               "Exit status: 0 every figure written, 2 bad input or a figure that could not be computed or drawn\n"
-              "(the figures before it stay written; that one leaves nothing behind).");
+              "(the figures before it stay written; that one's folder stays as it was, or absent).");
   return [=] {
     namespace fs = std::filesystem;
     const std::vector<std::string> list = figure_list(*only);
     FigureOptions options;
     options.quick = *quick;
-    std::error_code ec;
-    fs::create_directories(*out, ec);
-    if (!fs::is_directory(*out)) throw UsageError("cannot create output directory '" + *out + "'");
     for (const std::string& name : list) {
       const auto start = std::chrono::steady_clock::now();
       std::cerr << "figures: " << name << ": computing\n";
       const FigureData data = figure_data(name, options, [&](const std::string& m) { std::cerr << "figures: " << name << ": " << m << "\n"; });
-      const fs::path final_dir = fs::path(*out) / name, stage = fs::path(*out) / ("." + name + ".staging");
-      fs::remove_all(stage, ec);
-      write_files(stage.string(), data.files);
-      std::cerr << "figures: " << name << ": drawing\n";
-      const std::string command = shell_quote(plot_python()) + " " + shell_quote(plot_script()) + " " + shell_quote(stage.string()) + " 1>&2";
-      const int status = std::system(command.c_str());
-      const bool drawn = status != -1 && WIFEXITED(status) && WEXITSTATUS(status) == 0;
-      const fs::path png = stage / (name + ".png"), pdf = stage / (name + ".pdf");
-      if (!drawn || !fs::exists(png) || !fs::exists(pdf) || fs::file_size(png) == 0 || fs::file_size(pdf) == 0) {
-        fs::remove_all(stage, ec);
-        throw UsageError("figure '" + name + "' could not be drawn (" + command + " exited " +
-                         std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) +
-                         "; its messages are above; tools/install-deps.sh installs python3-matplotlib)");
-      }
-      fs::remove_all(final_dir, ec);
-      fs::rename(stage, final_dir);
+      const fs::path final_dir = fs::path(*out) / name;
+      // The data and both drawings are made in the staging folder; the figure's folder switches to
+      // them in one step only once both images exist.
+      replace_folder(final_dir.string(), [&](const std::string& stage) {
+        write_new_files(stage, data.files);
+        std::cerr << "figures: " << name << ": drawing\n";
+        const std::string command = shell_quote(plot_python()) + " " + shell_quote(plot_script()) + " " + shell_quote(stage) + " 1>&2";
+        const int status = std::system(command.c_str());
+        const bool drawn = status != -1 && WIFEXITED(status) && WEXITSTATUS(status) == 0;
+        const fs::path png = fs::path(stage) / (name + ".png"), pdf = fs::path(stage) / (name + ".pdf");
+        std::error_code ec;
+        if (!drawn || !fs::exists(png) || !fs::exists(pdf) || fs::file_size(png, ec) == 0 || fs::file_size(pdf, ec) == 0)
+          throw UsageError("figure '" + name + "' could not be drawn (" + command + " exited " +
+                           std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) +
+                           "; its messages are above; tools/install-deps.sh installs python3-matplotlib)");
+      }, [](const std::string& m) { std::cerr << "figures: " << m << "\n"; });
       const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       char took[32];
       std::snprintf(took, sizeof took, "%.1f s", seconds);

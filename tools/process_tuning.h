@@ -1,11 +1,13 @@
 #pragma once
 // Process-wide settings of the command-line tools and benchmarks (never of the library, which
 // leaves such policy to the program that links it).
+#include <gmp.h>
 #include <malloc.h>
 #include <unistd.h>
 
 #include <cstdlib>
 #include <cstring>
+#include <new>
 #include <string>
 
 namespace cubemono::cli {
@@ -47,5 +49,21 @@ inline void use_huge_pages(char** argv) {
   if (old != nullptr) setenv("GLIBC_TUNABLES", old, 1);
   else unsetenv("GLIBC_TUNABLES");
 }
+
+// GMP's default allocation functions abort the process ("GNU MP: Cannot allocate memory", exit
+// 134) when memory runs out; these throw std::bad_alloc instead, which the command line answers as
+// "out of memory", exit 2. GMP's manual leaves the state of a computation interrupted that way
+// undefined (it may leak what it held): the tools only unwind to report and exit, and x86-64 code
+// carries the unwind tables that let the exception pass GMP's frames.
+inline void* gmp_allocate(std::size_t n) {
+  if (void* p = std::malloc(n)) return p;
+  throw std::bad_alloc();
+}
+inline void* gmp_reallocate(void* p, std::size_t, std::size_t n) {
+  if (void* q = std::realloc(p, n)) return q;
+  throw std::bad_alloc();
+}
+inline void gmp_free(void* p, std::size_t) { std::free(p); }
+inline void throw_when_gmp_runs_out() { mp_set_memory_functions(gmp_allocate, gmp_reallocate, gmp_free); }
 
 }  // namespace cubemono::cli

@@ -3,7 +3,9 @@
 #   clang     clang++ and a portable build (CUBEMONO_NATIVE=OFF): installed libraries and the Python
 #             module as a distribution would build them. Its suite regenerates the continuum table
 #             too, so that the committed floating-point files are checked against a second compiler
-#             and vector unit (the portability check: tests/numdiff.h).
+#             and vector unit (the portability check: tests/numdiff.h). Left out there: the
+#             certificate mutation tests (label mutation: thousands of runs of the exact checker, no
+#             floating point in what they decide; the default build runs them, 105 s of CI's wall time).
 #   sanitize  clang++ with AddressSanitizer and UndefinedBehaviorSanitizer (any report fails the run),
 #             at -O1 (the sanitizers' recommended level), and libFuzzer's coverage instrumentation:
 #             the suite, then the fuzz harnesses of tests/fuzz (certificate reader; eigenvalue and
@@ -17,7 +19,10 @@
 #             under the sanitizers; the default and clang builds run them), the two runs of the whole M = 0..30 proof (`verify-branching
 #             --Mmax 30` and the re-proof of all 31 committed certificates: 20-40 s natively, three
 #             minutes each under the sanitizers; the same code runs there at M <= 6 in "a fresh
-#             generation agrees") and the certificate mutation tests (thousands of checker runs,
+#             generation agrees"), the numerical studies that repeat at large size code the suite runs
+#             small there too (the Sylvester restart over 12 seeds, the README's samples, Table III's
+#             regeneration, the two continuum extrapolations, M = 4 at N_d = 160: 475 s of test time
+#             under the sanitizers, 20 s natively) and the certificate mutation tests (thousands of checker runs,
 #             each 10-40 times slower under the sanitizers; the default and clang builds run them,
 #             and fuzz_certificate feeds the same checker hostile files under the sanitizers).
 #   fuzz      the sanitize build's fuzz harnesses alone (builds them if needed).
@@ -70,11 +75,12 @@ for name in "${builds[@]}"; do
       config=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" -DCMAKE_CXX_COMPILER=clang++
               -DCMAKE_CXX_FLAGS="$flags -fsanitize=fuzzer-no-link" -DCMAKE_EXE_LINKER_FLAGS="$flags"
               -DCUBEMONO_NATIVE=OFF -DCUBEMONO_BUILD_FUZZ=ON -DCUBEMONO_BUILD_PYTHON=OFF -DCUBEMONO_BUILD_BENCH=OFF)
-      exclude=(-E "continuum table|twelve ladders|verify-branching --Mmax 30 prints|every committed lowest-Landau-level" -LE "mutation|package")
+      exclude=(-E "continuum table|twelve ladders|verify-branching --Mmax 30 prints|every committed lowest-Landau-level|deflated restart|every sample output in the README|make-tables and make-proofs regenerate|extrapolates to 2 pi|extrapolate to one level|N_d = 160" -LE "mutation|package")
       [ "$name" = fuzz ] && targets=(--target fuzz_certificate fuzz_readers fuzz_options)
       export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ;;
     clang)
-      config=(-DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++ -DCUBEMONO_NATIVE=OFF -DCUBEMONO_BUILD_BENCH=OFF) ;;
+      config=(-DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++ -DCUBEMONO_NATIVE=OFF -DCUBEMONO_BUILD_BENCH=OFF)
+      exclude=(-LE mutation) ;;
     *) echo "test-builds: unknown build '$name' (clang, sanitize or fuzz)" >&2; exit 2 ;;
   esac
   start=$(date +%s)

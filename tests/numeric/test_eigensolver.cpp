@@ -1,4 +1,8 @@
+#include <unistd.h>
+
 #include <algorithm>
+#include <filesystem>
+#include <fstream>
 #include <numeric>
 
 #include "cubemono/numeric/memory_estimate.h"
@@ -150,6 +154,36 @@ TEST_CASE("memory estimate grows with N and refuses the largest lattices", "[eig
   CHECK(small < 1e9);
   CHECK(big > 24e9);
   CHECK(available_memory_bytes() > 0);
+}
+
+TEST_CASE("the cgroup limit is the process's own group's and its ancestors', v2 and v1", "[eigensolver]") {
+  namespace fs = std::filesystem;
+  const fs::path root = fs::temp_directory_path() / ("cubemono_cgroup_" + std::to_string(::getpid()));
+  fs::remove_all(root);
+  auto put = [&](const fs::path& file, const std::string& text) {
+    fs::create_directories(file.parent_path());
+    std::ofstream(file) << text << "\n";
+  };
+  // v2: the process's group allows 5 GB (1 used), its parent 3 GB (2.5 used): 0.5 GB left.
+  put(root / "user.slice/job/memory.max", "5000000000");
+  put(root / "user.slice/job/memory.current", "1000000000");
+  put(root / "user.slice/memory.max", "3000000000");
+  put(root / "user.slice/memory.current", "2500000000");
+  CHECK(cgroup_memory_headroom("0::/user.slice/job\n", root.string()) == 5e8);
+  // "max" everywhere: no limit.
+  put(root / "free/memory.max", "max");
+  CHECK(cgroup_memory_headroom("0::/free\n", root.string()) == -1);
+  // A path the mount does not hold (a cgroup namespace) is read as the mount's root.
+  put(root / "memory.max", "7000000000");
+  put(root / "memory.current", "0");
+  CHECK(cgroup_memory_headroom("0::/elsewhere\n", root.string()) == 7e9);
+  // v1: the memory controller's hierarchy; 2^63-ish means no limit.
+  put(root / "memory/docker/abc/memory.limit_in_bytes", "600000000");
+  put(root / "memory/docker/abc/memory.usage_in_bytes", "100000000");
+  put(root / "memory/docker/memory.limit_in_bytes", "9223372036854771712");
+  CHECK(cgroup_memory_headroom("12:cpu,cpuacct:/docker/abc\n11:memory:/docker/abc\n", root.string()) == 5e8);
+  CHECK(cgroup_memory_headroom("", root.string()) == -1);
+  fs::remove_all(root);
 }
 
 TEST_CASE("the LDL^T backward error bound covers the actual backward error of the inertia count", "[eigensolver]") {

@@ -15,7 +15,10 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include <gmp.h>
+
 #include "numdiff.h"
+#include "process_tuning.h"
 #include "test_support.h"
 
 namespace {
@@ -798,25 +801,8 @@ TEST_CASE("figures refuses unknown names and leaves nothing behind when drawing 
   CHECK(failed.status == 2);
   CHECK(failed.err.find("could not be drawn") != std::string::npos);
   CHECK(!fs::exists(out / "link_variables"));
-  CHECK(!fs::exists(out / ".link_variables.staging"));
-  fs::remove_all(out);
-}
-
-TEST_CASE("a multi-file write that fails at its last rename leaves the folder as it was", "[tools]") {
-  namespace fs = std::filesystem;
-  fs::path out = fresh_dir("rollback");
-  fs::create_directories(out);
-  std::ofstream(out / "table1_O_character_table.tex") << "OLD";
-  // Table IV is the last file make-tables renames into place; make that rename fail.
-  ::setenv("CUBEMONO_FAULT_RENAME", "table4_lll_branching.tex", 1);
-  Result r = run("cubemono make-tables --out " + out.string());
-  ::unsetenv("CUBEMONO_FAULT_RENAME");
-  CHECK(r.status == 2);
-  CHECK(r.err.find("nothing was changed") != std::string::npos);
-  CHECK(cubemono::test::read_file((out / "table1_O_character_table.tex").string()) == "OLD");
-  std::vector<std::string> left;
-  for (const auto& e : fs::directory_iterator(out)) left.push_back(e.path().filename().string());
-  CHECK(left == std::vector<std::string>{"table1_O_character_table.tex"});
+  // The output folder it made for the figure goes too.
+  CHECK(!fs::exists(out));
   fs::remove_all(out);
 }
 
@@ -837,17 +823,66 @@ std::pair<int, std::string> run_limited(const std::string& args, long kilobytes)
 
 }  // namespace
 
-TEST_CASE("spectrum and butterfly respect the process's own memory limit (ulimit -v)", "[tools]") {
+TEST_CASE("spectrum, butterfly and dirac respect the process's own memory limit (ulimit -v)", "[tools]") {
   // AddressSanitizer maps terabytes of shadow memory and cannot start under ulimit -v.
   if (std::getenv("ASAN_OPTIONS")) return;
   // Each is estimated above the limit and must be refused up front with exit 2, not die allocating:
   // N_d = 160 at about 3 GB; the 120 x 120 torus at about 6.6 GB per dense solve (its measured
-  // peak at 50 x 50 is the estimate's 200 MB).
+  // peak at 50 x 50 is the estimate's 200 MB); dirac at N_d = 1024 at about 2.5 GB (it aborted in
+  // GMP's allocator before it had an estimate).
   for (const std::string args : {"spectrum --M 4 --Nd 160 --manifolds 5", "butterfly --torus 120x120 --Mmax 0",
-                                 "butterfly --Nd 24 --Mmax 3000"}) {
+                                 "butterfly --Nd 24 --Mmax 3000", "dirac --Nd 1024"}) {
     const auto [status, out] = run_limited(args, 400000);
     INFO(args << "\n" << out);
     CHECK(status == 2);
     CHECK(out.find("refused before allocating") != std::string::npos);
+    CHECK(out.find("needs about") != std::string::npos);
   }
+}
+
+TEST_CASE("GMP running out of memory is an exception the command line answers, not an abort", "[tools]") {
+  if (std::getenv("ASAN_OPTIONS")) return;  // AddressSanitizer cannot run under an address-space limit
+  // In a child limited to 256 MB: 3^(2^32) needs 850 MB of limbs. With GMP's own allocation
+  // functions this aborts (SIGABRT); with the tools' it throws std::bad_alloc.
+  auto outcome = [](bool throwing) {
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+      rlimit limit{256L << 20, 256L << 20};
+      ::setrlimit(RLIMIT_AS, &limit);
+      if (throwing) cubemono::cli::throw_when_gmp_runs_out();
+      try {
+        mpz_t x;
+        mpz_init(x);
+        mpz_ui_pow_ui(x, 3, 1UL << 32);
+      } catch (const std::bad_alloc&) {
+        ::_exit(7);
+      }
+      ::_exit(0);
+    }
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    return status;
+  };
+  const int with = outcome(true), without = outcome(false);
+  CHECK(WIFEXITED(with));
+  CHECK(WEXITSTATUS(with) == 7);
+  CHECK(WIFSIGNALED(without));  // the failure the throwing functions replace
+}
+
+TEST_CASE("one rule for blanks in numbers, control characters escaped, unknown options named", "[tools]") {
+  const std::string ev = (std::filesystem::temp_directory_path() / ("cubemono_blank_" + std::to_string(::getpid()) + ".txt")).string();
+  std::ofstream(ev) << "1.0\n";
+  // Blanks around a number are refused for every kind of number, integer, fraction or real.
+  expect_usage_error("cubemono spectrum --M ' 4' --Nd 6 --manifolds 2", "' 4'");
+  expect_usage_error("cubemono lattice-check --Nd 4 --M ' 1/2'", "' 1/2'");
+  expect_usage_error("cubemono oracle --M 1 --Nd 6 --eigenvalues " + ev + " --tolerance ' 1e-3'", "' 1e-3'");
+  expect_usage_error("cubemono oracle --M 1 --Nd 6 --eigenvalues " + ev + " --tolerance '1e-3 '", "'1e-3 '");
+  expect_usage_error("cubemono continuum --M 1 --Nd ' 6,8,10,12,14'", "' 6'");
+  // A newline, a tab or an escape character in a value is spelled out, on one line.
+  expect_usage_error("cubemono spectrum --M \"$(printf '4\\n5')\" --Nd 6 --manifolds 2", "'4\\n5'");
+  expect_usage_error("cubemono oracle --M 1 --Nd 6 --eigenvalues \"$(printf 'a\\tb\\033[31m')\"", "'a\\tb\\x1b[31m'");
+  // An unknown option is named, even where a required one is missing too.
+  expect_usage_error("cubemono --bogus", "'--bogus'");
+  expect_usage_error("cubemono spectrum --bogus --M 2", "'--bogus'");
+  std::filesystem::remove(ev);
 }

@@ -229,6 +229,11 @@ CheckList flux_checks(const GaugeField& f) {
   return lines;
 }
 
+double estimated_dirac_bytes(int nd) {
+  const double sites = 6.0 * (nd - 1.0) * (nd - 1.0) + 2.0;
+  return 400.0 * sites + 16e6;
+}
+
 DiracCondition derive_dirac_condition(const CubeLattice& l) {
   DiracCondition d;
   std::vector<Rational> c = link_flux_coefficients_rational(l);

@@ -94,5 +94,10 @@ struct DiracCondition {
   Rational belt_winding;                      // Lambda(s=4) - Lambda(s=0) in units of B (= 6)
 };
 DiracCondition derive_dirac_condition(const CubeLattice& l);
+/// Bytes that cube_lattice(nd) and derive_dirac_condition take together (the lattice and one
+/// exact rational per plaquette): measured peak resident sizes of `cubemono dirac` were 17, 42,
+/// 139 and 278 MB at N_d = 64, 128, 256, 384 (314-344 bytes per site); this allows 400 per site
+/// and 16 MB for the process, so that a request can be refused before the lattice is built.
+double estimated_dirac_bytes(int nd);
 
 }  // namespace cubemono

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <stdexcept>
 #include <fstream>
+#include <sstream>
 #include <string>
 
 #include <sys/resource.h>
@@ -50,16 +51,65 @@ double available_memory_bytes() {
     statm >> pages;
     at_most(std::max(0.0, static_cast<double>(r.rlim_cur) - pages * static_cast<double>(sysconf(_SC_PAGESIZE))));
   }
-  // The cgroup's limit (v2: memory.max, "max" when unlimited), less what the group already uses.
-  std::ifstream max_file("/sys/fs/cgroup/memory.max"), current_file("/sys/fs/cgroup/memory.current");
-  std::string max_text;
-  double current = 0;
-  if (max_file >> max_text && max_text != "max" && current_file >> current) {
-    char* end = nullptr;
-    const double limit = std::strtod(max_text.c_str(), &end);
-    if (end && *end == '\0') at_most(std::max(0.0, limit - current));
-  }
+  const double cgroup = cgroup_memory_headroom(read_small_file("/proc/self/cgroup"), "/sys/fs/cgroup");
+  if (cgroup >= 0) at_most(cgroup);
   return have;
+}
+
+namespace {
+
+// A number from a cgroup file ("max" or a v1 limit of 2^62 or more: none).
+bool cgroup_number(const std::string& path, double& value) {
+  std::ifstream in(path);
+  std::string text;
+  if (!(in >> text) || text == "max") return false;
+  char* end = nullptr;
+  value = std::strtod(text.c_str(), &end);
+  return end != nullptr && *end == '\0' && value >= 0 && value < 4.6e18;
+}
+
+}  // namespace
+
+std::string read_small_file(const std::string& path) {
+  std::ifstream in(path);
+  std::string text, line;
+  for (int lines = 0; lines < 256 && std::getline(in, line); ++lines) text += line + "\n";
+  return text;
+}
+
+double cgroup_memory_headroom(const std::string& proc_self_cgroup, const std::string& root) {
+  double headroom = -1;
+  auto consider = [&](const std::string& dir, const char* limit_file, const char* usage_file) {
+    double limit = 0, usage = 0;
+    if (!cgroup_number(dir + "/" + limit_file, limit)) return;
+    if (!cgroup_number(dir + "/" + usage_file, usage)) usage = 0;
+    const double room = std::max(0.0, limit - usage);
+    headroom = headroom < 0 ? room : std::min(headroom, room);
+  };
+  // Every group from the process's own up to the root: a parent's limit binds its children too.
+  // A path that does not exist under `root` (a cgroup namespace) falls back to the root alone.
+  auto walk = [&](const std::string& base, std::string path, const char* limit_file, const char* usage_file) {
+    std::ifstream probe(base + path + "/" + limit_file);
+    if (!probe) path = "";
+    for (;;) {
+      consider(base + path, limit_file, usage_file);
+      if (path.empty() || path == "/") break;
+      path = path.substr(0, path.rfind('/'));
+    }
+  };
+  std::istringstream lines(proc_self_cgroup);
+  for (std::string line; std::getline(lines, line);) {
+    // "hierarchy-ID:controller-list:path"; v2 is "0::path", v1 names "memory" among its controllers.
+    const std::size_t a = line.find(':'), b = a == std::string::npos ? a : line.find(':', a + 1);
+    if (b == std::string::npos) continue;
+    const std::string controllers = line.substr(a + 1, b - a - 1), path = line.substr(b + 1);
+    bool memory = false;
+    std::istringstream names(controllers);
+    for (std::string c; std::getline(names, c, ',');) memory = memory || c == "memory";
+    if (line.compare(0, a, "0") == 0 && controllers.empty()) walk(root, path, "memory.max", "memory.current");
+    else if (memory) walk(root + "/memory", path, "memory.limit_in_bytes", "memory.usage_in_bytes");
+  }
+  return headroom;
 }
 
 void require_memory(double need, const std::string& what) {

@@ -14,9 +14,17 @@ namespace cubemono {
 /// refusing a problem before allocating it.
 double estimated_solver_bytes(std::size_t n, std::size_t k, const EigenOptions& options = {});
 /// The memory this process may still take, in bytes: MemAvailable from /proc/meminfo, capped by
-/// the process's address-space limit (RLIMIT_AS, less what it maps already) and by its cgroup's
-/// memory.max (less memory.current); 0 if none is known.
+/// the process's address-space limit (ulimit -v: RLIMIT_AS, less what it maps already) and by
+/// cgroup_memory_headroom() of its own cgroup; 0 if none is known.
 double available_memory_bytes();
+/// The least room (limit less usage, in bytes) over the memory cgroups that hold the process,
+/// its own and every ancestor, given the text of /proc/self/cgroup and the cgroup mount (normally
+/// /sys/fs/cgroup): v2 ("0::/path": memory.max, memory.current) and v1 (a "memory" controller
+/// line: memory/<path>/memory.limit_in_bytes, memory.usage_in_bytes). -1 when no group limits
+/// memory. A path missing under the mount (a cgroup namespace) is read as the mount's root.
+double cgroup_memory_headroom(const std::string& proc_self_cgroup, const std::string& cgroup_root);
+/// At most 256 lines of a small system file (empty if it cannot be read).
+std::string read_small_file(const std::string& path);
 /// Refuses a request before it allocates: throws std::invalid_argument "<what> needs about X GB,
 /// more than 80% of the Y GB available (...)" when need_bytes exceeds 80% of
 /// available_memory_bytes(). Does nothing when the available memory is unknown.
