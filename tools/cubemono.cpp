@@ -187,7 +187,7 @@ Command add_check_certificate(CLI::App& app) {
   auto schema = std::make_shared<std::string>();
   std::string kinds;
   for (const std::string& k : certificate_kinds()) kinds += (kinds.empty() ? "" : ", ") + k;
-  sub->add_option("FILE", *files, "certificate files (JSON, regular files of at most 64 MiB, no key twice in an object)")->check(cli::non_empty());
+  sub->add_option("FILE", *files, "certificate files (JSON, regular files of at most 8 MiB, no key twice in an object)")->check(cli::non_empty());
   sub->add_option("--schema", *schema, "print the JSON Schema of a certificate kind and exit (" + kinds + ")")
       ->check(CLI::IsMember(certificate_kinds()));
   format_option(sub, *format, {"text", "json"});
@@ -204,7 +204,7 @@ Command add_check_certificate(CLI::App& app) {
     if (files->empty()) throw cli::UsageError("no certificate files given (FILE is required)");
     CertificateResults results;
     for (const std::string& path : *files) {
-      const std::string text = read_bounded_file(path, kMaxTextInputBytes, "certificate");
+      const std::string text = read_bounded_file(path, kMaxCertificateBytes, "certificate");
       CertificateJson c;
       try {
         c = parse_json_unique_keys<CertificateJson>(text);

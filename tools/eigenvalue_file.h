@@ -6,6 +6,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -23,38 +24,70 @@ inline std::vector<double> read_eigenvalues(const std::string& path) {
     if (v.size() == 0) throw UsageError("'" + path + "' holds no eigenvalues");
     return std::vector<double>(v.data(), v.data() + v.size());
   }
-  // Parsed in place, line by line: no second copy of the text.
-  const std::string text = read_bounded_file(path, kMaxTextInputBytes, "eigenvalue file");
+  // Streamed twice in 64 KiB pieces, never held whole: the first pass counts the numbers, the
+  // second parses them into storage reserved once. Memory: 8 bytes per number (at most the file's
+  // size for numbers of 8 characters or more, as solvers print them; 4 times it for numbers of one
+  // digit each), and no copy of the text.
+  checked_input_size(path, kMaxTextInputBytes, "eigenvalue file");
   std::vector<double> values;
-  std::string word;
-  std::size_t begin = 0;
-  for (int number = 1; begin < text.size(); ++number) {
-    std::size_t end = text.find('\n', begin);
-    if (end == std::string::npos) end = text.size();
-    const auto hash = std::find(text.begin() + static_cast<std::ptrdiff_t>(begin), text.begin() + static_cast<std::ptrdiff_t>(end), '#');
-    const std::size_t stop = static_cast<std::size_t>(hash - text.begin());
-    for (std::size_t i = begin; i <= stop; ++i) {
-      const char c = i < stop ? text[i] : ' ';
-      if (c != ' ' && c != '\t' && c != '\r' && c != '\v' && c != '\f' && c != ',') {
-        word += c;
-        continue;
+  std::size_t count = 0;
+  for (const bool parse : {false, true}) {
+    if (parse) values.reserve(count);
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw UsageError("cannot read eigenvalue file '" + path + "'");
+    std::string word;
+    bool comment = false;
+    int line = 1;
+    std::uintmax_t total = 0;
+    auto finish_word = [&] {
+      if (word.empty()) return;
+      ++count;
+      if (parse) {
+        char* tail = nullptr;
+        errno = 0;
+        const double v = std::strtod(word.c_str(), &tail);
+        // An embedded NUL would end the number early and hide what follows; a subnormal (4.9e-324)
+        // sets ERANGE but is a number; an overflow is not.
+        const bool overflow = errno == ERANGE && std::abs(v) == HUGE_VAL;
+        if (tail == word.c_str() || tail != word.c_str() + word.size() || overflow || !std::isfinite(v)) {
+          std::string shown;
+          for (char w : word) shown += w == '\0' ? std::string("\\0") : std::string(1, w);
+          throw UsageError(path + ":" + std::to_string(line) + ": '" + shown + "' is not a number");
+        }
+        values.push_back(v);
       }
-      if (word.empty()) continue;
-      char* tail = nullptr;
-      errno = 0;
-      const double v = std::strtod(word.c_str(), &tail);
-      // An embedded NUL would end the number early and hide what follows; a subnormal (4.9e-324)
-      // sets ERANGE but is a number; an overflow is not.
-      const bool overflow = errno == ERANGE && std::abs(v) == HUGE_VAL;
-      if (tail == word.c_str() || tail != word.c_str() + word.size() || overflow || !std::isfinite(v)) {
-        std::string shown;
-        for (char w : word) shown += w == '\0' ? std::string("\\0") : std::string(1, w);
-        throw UsageError(path + ":" + std::to_string(number) + ": '" + shown + "' is not a number");
-      }
-      values.push_back(v);
       word.clear();
+    };
+    if (parse) count = 0;
+    char buffer[1 << 16];
+    while (in) {
+      in.read(buffer, sizeof buffer);
+      if (in.bad()) throw UsageError("cannot read eigenvalue file '" + path + "': a read failed");
+      const auto n = static_cast<std::size_t>(in.gcount());
+      total += n;
+      // A file in /proc reports size 0: the limit holds while reading too.
+      if (total > kMaxTextInputBytes)
+        throw UsageError("eigenvalue file '" + path + "' is longer than the limit of " + byte_limit_text(kMaxTextInputBytes));
+      for (std::size_t i = 0; i < n; ++i) {
+        const char c = buffer[i];
+        if (c == '\n') {
+          finish_word();
+          comment = false;
+          ++line;
+        } else if (comment) {
+        } else if (c == '#') {
+          finish_word();
+          comment = true;
+        } else if (c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f' || c == ',') {
+          finish_word();
+        } else if (word.size() < 256) {
+          word += c;
+        } else {
+          throw UsageError(path + ":" + std::to_string(line) + ": a word of more than 256 characters is not a number");
+        }
+      }
     }
-    begin = end + 1;
+    finish_word();
   }
   if (values.empty()) throw UsageError("'" + path + "' holds no eigenvalues");
   return values;

@@ -578,6 +578,14 @@ TEST_CASE("inputs that are not bounded regular files, or repeat a JSON key, exit
   REQUIRE(certificate.find("\"kind\"") != std::string::npos);
   write_text(dir + "/twice_cert.json", "{\"kind\": \"x\", " + certificate.substr(1));
   expect_usage_error("cubemono check-certificate " + dir + "/twice_cert.json", "\"kind\" appears twice");
+  // Over the certificates' limit of 8 MiB (their document tree takes up to 14 times the text), and
+  // more manifolds claimed than the lattice has states (152 at N_d = 6): refused before storing any.
+  write_text(dir + "/large_cert.json", "{\"kind\": \"branching\", \"pad\": \"" + std::string(9u << 20, 'x') + "\"}");
+  expect_usage_error("cubemono check-certificate " + dir + "/large_cert.json", "above the limit of 8 MiB");
+  std::string many = R"({"M": 0, "Nd": 6, "hamiltonian": "continuum", "manifolds": [)";
+  for (int i = 0; i < 153; ++i) many += std::string(i ? "," : "") + R"({"energy": 1.0, "degeneracy": 1, "label": "A1"})";
+  write_text(dir + "/many.json", many + "]}");
+  expect_usage_error("cubemono oracle --claims " + dir + "/many.json", "153 claimed, more than the 152 states");
   std::filesystem::remove_all(dir);
 }
 
@@ -648,6 +656,48 @@ TEST_CASE("reading a claim's vectors takes at most twice the file's size in memo
   CHECK(status == 2);
   INFO("peak " << peak << " bytes against " << base_peak << " for a small file; the file is " << size << " bytes");
   CHECK(peak - base_peak <= 2 * size + (8L << 20));  // 8 MB for allocator slack
+  std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("a long claims file or eigenvalue list takes at most twice its size in memory", "[tools]") {
+#ifdef CUBEMONO_TEST_ASAN
+  return;  // AddressSanitizer's shadow memory and redzones are part of the peak
+#endif
+  // 400000 claims (26 MB) and 3 million eigenvalues (27 MB) for N_d = 1024: read in full, then
+  // refused by the solver's memory estimate (exit 2); the peak is measured against a short file's.
+  // The claims are read as a stream of JSON events into 80-byte claims (a JSON document tree took
+  // 13 times the text).
+  const std::filesystem::path base = fresh_dir("json_memory");
+  std::filesystem::create_directories(base);
+  const std::string dir = base.string();
+  auto claims = [&](const std::string& name, int count) {
+    std::ofstream out(dir + "/" + name);
+    out << R"({"M": 0, "Nd": 1024, "hamiltonian": "continuum", "manifolds": [)";
+    for (int i = 0; i < count; ++i) out << (i ? "," : "") << R"({"energy": )" << 0.5 + i * 1e-6 << R"(, "degeneracy": 1, "label": "A1"})";
+    out << "]}";
+    return dir + "/" + name;
+  };
+  auto values = [&](const std::string& name, int count) {
+    std::ofstream out(dir + "/" + name);
+    for (int i = 0; i < count; ++i) out << 0.5 + i * 1e-6 << "\n";
+    return dir + "/" + name;
+  };
+  struct Case {
+    std::vector<std::string> small, large;
+    std::string file;
+  };
+  const std::string big_claims = claims("large.json", 400000), big_values = values("large.txt", 3000000);
+  for (const Case& c : {Case{{"oracle", "--claims", claims("small.json", 10)}, {"oracle", "--claims", big_claims}, big_claims},
+                        Case{{"oracle", "--M", "0", "--Nd", "1024", "--eigenvalues", values("small.txt", 10)},
+                             {"oracle", "--M", "0", "--Nd", "1024", "--eigenvalues", big_values}, big_values}}) {
+    const long size = static_cast<long>(std::filesystem::file_size(c.file));
+    const auto [base_peak, base_status] = peak_memory(c.small);
+    const auto [peak, status] = peak_memory(c.large);
+    INFO(c.file << ": peak " << peak << " bytes against " << base_peak << " for a short file; the file is " << size << " bytes");
+    CHECK(base_status == 2);
+    CHECK(status == 2);
+    CHECK(peak - base_peak <= 2 * size + (8L << 20));  // 8 MB for allocator slack
+  }
   std::filesystem::remove_all(dir);
 }
 

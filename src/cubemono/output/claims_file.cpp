@@ -1,7 +1,11 @@
 #include "cubemono/output/claims_file.h"
 
 #include <cmath>
+#include <algorithm>
 #include <filesystem>
+#include <fstream>
+#include <istream>
+#include <streambuf>
 #include <set>
 #include <stdexcept>
 
@@ -20,78 +24,219 @@ using Json = nlohmann::json;
 
 [[noreturn]] void bad(const std::string& where, const std::string& what) { throw std::invalid_argument(where + ": " + what); }
 
-void only_keys(const Json& j, const std::set<std::string>& allowed, const std::string& where) {
-  for (const auto& [key, value] : j.items())
-    if (!allowed.count(key)) bad(where, "unknown key '" + key + "'");
-}
+// The file's bytes for the parser, at most `limit` of them (a file in /proc reports size 0, so the
+// limit is enforced while reading as well).
+class BoundedFileBuffer : public std::streambuf {
+ public:
+  BoundedFileBuffer(const std::string& path, std::uintmax_t limit) : path_(path), left_(limit), in_(path, std::ios::binary) {
+    if (!in_) throw std::invalid_argument("cannot read claims file '" + path + "'");
+  }
 
-const Json& required(const Json& j, const std::string& key, const std::string& where) {
-  if (!j.contains(key)) bad(where, "the key '" + key + "' is missing");
-  return j.at(key);
-}
+ protected:
+  int_type underflow() override {
+    in_.read(buffer_, sizeof buffer_);
+    if (in_.bad()) throw std::invalid_argument("cannot read claims file '" + path_ + "': a read failed");
+    const auto n = static_cast<std::uintmax_t>(in_.gcount());
+    if (n == 0) return traits_type::eof();
+    if (n > left_) throw std::invalid_argument("claims file '" + path_ + "' is longer than the limit of " + byte_limit_text(kMaxTextInputBytes));
+    left_ -= n;
+    setg(buffer_, buffer_, buffer_ + n);
+    return traits_type::to_int_type(buffer_[0]);
+  }
 
-long integer(const Json& j, const std::string& where, long lo, long hi) {
-  // Integers only: 4.0 or "4" or 2^40 are refused rather than narrowed.
-  if (!j.is_number_integer()) bad(where, "expected an integer");
-  const long long v = j.is_number_unsigned() ? static_cast<long long>(std::min<std::uint64_t>(j.get<std::uint64_t>(), 1ull << 62))
-                                             : j.get<long long>();
-  if (v < lo || v > hi) bad(where, std::to_string(v) + " is outside " + std::to_string(lo) + ".." + std::to_string(hi));
-  return static_cast<long>(v);
+ private:
+  std::string path_;
+  std::uintmax_t left_;
+  std::ifstream in_;
+  char buffer_[1 << 16];
+};
+
+// The claims file read as a stream of JSON events (nlohmann-json's SAX interface) straight into a
+// ClaimSet, so that no document tree is built: a document tree takes 10-15 times the text (542 MB
+// for a 41 MB file of 700000 claims), the claims themselves 80 bytes each, about the size of their
+// shortest text. Run twice: the first pass checks the whole file and counts the claims, and
+// stores nothing; the second, with the claims' number known, reserves them once and stores them
+// (and reads their vectors). Each event is checked where it stands, so the first bad value ends
+// the read with its place named.
+class ClaimsReader : public nlohmann::json_sax<Json> {
+ public:
+  ClaimsReader(const std::string& path, ClaimSet* store, std::size_t sites) : path_(path), store_(store), sites_(sites) {}
+
+  // After the first pass: what the second needs.
+  std::size_t count() const { return index_; }
+  int nd() const { return nd_; }
+
+  bool null() override { return scalar("null"); }
+  bool boolean(bool) override { return scalar("a boolean"); }
+  bool number_integer(number_integer_t v) override { return integer(static_cast<long double>(v)); }
+  bool number_unsigned(number_unsigned_t v) override { return integer(static_cast<long double>(v)); }
+  bool number_float(number_float_t v, const string_t&) override {
+    if (depth_ == 3 && key_ == "energy") {
+      if (!std::isfinite(v)) bad(where() + ".energy", "not a finite number");
+      claim_.energy = v;
+      return true;
+    }
+    if (depth_ == 3 && key_ == "degeneracy") bad(where() + ".degeneracy", "expected an integer");
+    if (depth_ == 1 && (key_ == "M" || key_ == "Nd")) bad(path_ + ": " + key_, "expected an integer");
+    return scalar("a number");
+  }
+  bool string(string_t& v) override {
+    if (depth_ == 1 && key_ == "hamiltonian") {
+      if (v == "continuum") kind_ = HamiltonianKind::Continuum;
+      else if (v == "hofstadter") kind_ = HamiltonianKind::Hofstadter;
+      else if (v == "onsite") kind_ = HamiltonianKind::Onsite;
+      else bad(path_ + ": hamiltonian", "'" + v + "' is not continuum, hofstadter or onsite");
+      return true;
+    }
+    if (depth_ == 3 && key_ == "label") {
+      claim_.label = v;
+      return true;
+    }
+    if (depth_ == 3 && key_ == "vectors") {
+      if (store_ != nullptr) {
+        const std::filesystem::path file = std::filesystem::path(path_).parent_path() / v;
+        try {
+          claim_.vectors = read_npy_complex(file.string());
+        } catch (const std::invalid_argument& err) {
+          bad(where() + ".vectors", err.what());
+        }
+      }
+      return true;
+    }
+    return scalar("a string");
+  }
+  bool binary(binary_t&) override { return scalar("binary data"); }
+
+  bool start_object(std::size_t) override {
+    if (depth_ == 0) {
+      depth_ = 1;
+    } else if (depth_ == 2) {
+      depth_ = 3;
+      claim_ = Claim{};
+    } else {
+      wrong("an object");
+    }
+    keys_[depth_ == 1 ? 0 : 1].clear();
+    key_.clear();
+    return true;
+  }
+  bool key(string_t& k) override {
+    std::set<std::string>& seen = keys_[depth_ == 1 ? 0 : 1];
+    if (!seen.insert(k).second) bad(path_, "not usable JSON: " + std::string(DuplicateJsonKey(k).what()));
+    static const std::set<std::string> top = {"M", "Nd", "hamiltonian", "manifolds"};
+    static const std::set<std::string> entry = {"energy", "degeneracy", "label", "vectors"};
+    if (depth_ == 1 && top.count(k) == 0) bad(path_, "unknown key '" + k + "'");
+    if (depth_ == 3 && entry.count(k) == 0) bad(where(), "unknown key '" + k + "'");
+    key_ = k;
+    return true;
+  }
+  bool end_object() override {
+    if (depth_ == 3) {
+      for (const char* k : {"energy", "degeneracy", "label"})
+        if (keys_[1].count(k) == 0) bad(where(), std::string("the key '") + k + "' is missing");
+      if (store_ != nullptr) store_->claims.push_back(std::move(claim_));
+      ++index_;
+      depth_ = 2;
+      key_.clear();
+      return true;
+    }
+    for (const char* k : {"M", "Nd", "hamiltonian", "manifolds"})
+      if (keys_[0].count(k) == 0) bad(path_, std::string("the key '") + k + "' is missing");
+    if (index_ == 0) bad(path_ + ": manifolds", "expected a non-empty array");
+    if (store_ != nullptr) {
+      store_->M = M_;
+      store_->nd = nd_;
+      store_->kind = kind_;
+    }
+    depth_ = 0;
+    return true;
+  }
+  bool start_array(std::size_t) override {
+    if (depth_ == 1 && key_ == "manifolds") {
+      depth_ = 2;
+      return true;
+    }
+    return wrong("an array");
+  }
+  bool end_array() override {
+    depth_ = 1;
+    key_.clear();
+    return true;
+  }
+  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception& e) override {
+    // Syntax errors, and out_of_range for a number beyond a double (found by tests/fuzz/fuzz_readers).
+    bad(path_, std::string("not valid JSON: ") + e.what());
+  }
+
+ private:
+  std::string where() const { return path_ + ": manifolds[" + std::to_string(index_) + "]"; }
+
+  // A value where the schema has another kind of value (or none).
+  bool wrong(const std::string& found) {
+    if (depth_ == 0) bad(path_, "expected a JSON object");
+    if (depth_ == 1 && key_ == "manifolds") bad(path_ + ": manifolds", "expected a non-empty array");
+    if (depth_ == 1 && key_ == "hamiltonian") bad(path_ + ": hamiltonian", "expected a string");
+    if (depth_ == 1) bad(path_ + ": " + key_, "expected an integer, got " + found);
+    if (depth_ == 2) bad(where(), "expected an object");
+    if (key_ == "energy") bad(where() + ".energy", "expected a number");
+    if (key_ == "degeneracy") bad(where() + ".degeneracy", "expected an integer");
+    if (key_ == "label") bad(where() + ".label", "expected a string");
+    bad(where() + ".vectors", "expected the path of a .npy file");
+  }
+  bool scalar(const std::string& found) { return wrong(found); }
+
+  // An integer value: M, Nd or a degeneracy (integers only: 4.0, "4" or 2^40 are refused rather
+  // than narrowed).
+  bool integer(long double v) {
+    auto in = [&](const std::string& at, long double lo, long double hi) {
+      if (v < lo || v > hi)
+        bad(at, std::to_string(static_cast<long long>(std::min<long double>(v, 4.6e18L))) + " is outside " +
+                    std::to_string(static_cast<long long>(lo)) + ".." + std::to_string(static_cast<long long>(hi)));
+      return static_cast<long>(v);
+    };
+    if (depth_ == 1 && key_ == "M") M_ = in(path_ + ": M", 0, 10000);
+    else if (depth_ == 1 && key_ == "Nd") nd_ = static_cast<int>(in(path_ + ": Nd", 2, kMaxNd));
+    else if (depth_ == 3 && key_ == "degeneracy")
+      claim_.degeneracy = static_cast<std::size_t>(in(where() + ".degeneracy", 1, sites_ > 0 ? static_cast<long double>(sites_) : 4.6e18L));
+    else if (depth_ == 3 && key_ == "energy") claim_.energy = static_cast<double>(v);
+    else return wrong("an integer");
+    return true;
+  }
+
+  std::string path_;
+  ClaimSet* store_;
+  std::size_t sites_;  // 0 in the first pass, which may meet the degeneracies before N_d
+  int depth_ = 0;      // 0 outside, 1 the top object, 2 the manifolds array, 3 one manifold
+  std::string key_;    // the key whose value comes next
+  std::set<std::string> keys_[2];  // the keys seen in the top object and in the current manifold
+  long M_ = 0;
+  int nd_ = 0;
+  HamiltonianKind kind_ = HamiltonianKind::Continuum;
+  Claim claim_;
+  std::size_t index_ = 0;
+};
+
+void read_pass(const std::string& path, ClaimsReader& reader) {
+  BoundedFileBuffer buffer(path, kMaxTextInputBytes);
+  std::istream in(&buffer);
+  Json::sax_parse(in, &reader);
 }
 
 }  // namespace
 
 ClaimSet read_claims(const std::string& path) {
-  const std::string text = read_bounded_file(path, kMaxTextInputBytes, "claims file");
-  Json j;
-  try {
-    j = parse_json_unique_keys<Json>(text);
-  } catch (const DuplicateJsonKey& e) {
-    bad(path, std::string("not usable JSON: ") + e.what());
-  } catch (const Json::exception& e) {
-    // parse_error, and out_of_range for a number beyond a double (found by tests/fuzz/fuzz_readers).
-    bad(path, std::string("not valid JSON: ") + e.what());
-  }
-  if (!j.is_object()) bad(path, "expected a JSON object");
-  only_keys(j, {"M", "Nd", "hamiltonian", "manifolds"}, path);
+  checked_input_size(path, kMaxTextInputBytes, "claims file");
+  ClaimsReader first(path, nullptr, 0);
+  read_pass(path, first);
+  // More manifolds than the lattice has states cannot all be right; answered before any is stored.
+  const std::size_t sites = cube_site_count(first.nd());
+  if (first.count() > sites)
+    bad(path + ": manifolds", std::to_string(first.count()) + " claimed, more than the " + std::to_string(sites) +
+                                  " states of the N_d = " + std::to_string(first.nd()) + " lattice");
   ClaimSet c;
-  c.M = integer(required(j, "M", path), path + ": M", 0, 10000);
-  c.nd = static_cast<int>(integer(required(j, "Nd", path), path + ": Nd", 2, kMaxNd));
-  const Json& h = required(j, "hamiltonian", path);
-  if (!h.is_string()) bad(path + ": hamiltonian", "expected a string");
-  const std::string kind = h.get<std::string>();
-  if (kind == "continuum") c.kind = HamiltonianKind::Continuum;
-  else if (kind == "hofstadter") c.kind = HamiltonianKind::Hofstadter;
-  else if (kind == "onsite") c.kind = HamiltonianKind::Onsite;
-  else bad(path + ": hamiltonian", "'" + kind + "' is not continuum, hofstadter or onsite");
-  const Json& list = required(j, "manifolds", path);
-  if (!list.is_array() || list.empty()) bad(path + ": manifolds", "expected a non-empty array");
-  const std::size_t sites = cube_site_count(c.nd);
-  for (std::size_t i = 0; i < list.size(); ++i) {
-    const std::string where = path + ": manifolds[" + std::to_string(i) + "]";
-    const Json& m = list[i];
-    if (!m.is_object()) bad(where, "expected an object");
-    only_keys(m, {"energy", "degeneracy", "label", "vectors"}, where);
-    Claim k;
-    const Json& e = required(m, "energy", where);
-    if (!e.is_number()) bad(where + ".energy", "expected a number");
-    k.energy = e.get<double>();
-    if (!std::isfinite(k.energy)) bad(where + ".energy", "not a finite number");
-    k.degeneracy = static_cast<std::size_t>(integer(required(m, "degeneracy", where), where + ".degeneracy", 1, static_cast<long>(sites)));
-    const Json& l = required(m, "label", where);
-    if (!l.is_string()) bad(where + ".label", "expected a string");
-    k.label = l.get<std::string>();
-    if (m.contains("vectors")) {
-      if (!m.at("vectors").is_string()) bad(where + ".vectors", "expected the path of a .npy file");
-      const std::filesystem::path file = std::filesystem::path(path).parent_path() / m.at("vectors").get<std::string>();
-      try {
-        k.vectors = read_npy_complex(file.string());
-      } catch (const std::invalid_argument& err) {
-        bad(where + ".vectors", err.what());
-      }
-    }
-    c.claims.push_back(std::move(k));
-  }
+  c.claims.reserve(first.count());
+  ClaimsReader second(path, &c, sites);
+  read_pass(path, second);
   // The labels and the vectors' shapes: the same checks as for claims built in code.
   try {
     check_claims(c);
