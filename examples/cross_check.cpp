@@ -9,7 +9,7 @@ int main() {
   const int nd = 6;
   const long M = 3;
   const SpectrumResult s = lowest_manifolds(nd, M, 2);  // keeps the eigenvectors by default
-  const GaugeField f = gauge_field(std::make_shared<const CubeLattice>(cube_lattice(nd)), Rational(M));
+  const GaugeField f = gauge_field(nd, Rational(M));
   CrossCheckOptions options;
   options.bits = 128;
   const std::vector<CrossCheck> checks = cross_check_labels(s, f, gauge_rotations(f), s.kind, options);

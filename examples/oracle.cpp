@@ -12,7 +12,7 @@ int main() {
   using namespace cubemono;
   const int nd = 4;
   const long M = 2;
-  const GaugeField f = gauge_field(std::make_shared<const CubeLattice>(cube_lattice(nd)), Rational(M));
+  const GaugeField f = gauge_field(nd, Rational(M));
   const Eigen::MatrixXcd h = Eigen::MatrixXcd(build_hamiltonian(f));
   const Eigen::VectorXd all = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd>(h, Eigen::EigenvaluesOnly).eigenvalues();
   // The two lowest multiplets, as the solver sees them: eigenvalues closer than 1e-6 are partners

@@ -23,16 +23,17 @@ namespace {
 using CsrMatrix = Eigen::SparseMatrix<std::complex<double>, Eigen::RowMajor>;
 
 HamiltonianKind kind_named(const std::string& name) {
-  if (name == "continuum") return HamiltonianKind::Continuum;
-  if (name == "hofstadter") return HamiltonianKind::Hofstadter;
-  if (name == "onsite") return HamiltonianKind::Onsite;
-  throw std::invalid_argument("kind '" + name + "' is not continuum, hofstadter or onsite");
+  try {
+    return parse_hamiltonian_kind(name);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("kind ") + e.what());
+  }
 }
 
 GaugeField field(long M, int nd) {
   if (M < 0) throw std::invalid_argument("M = " + std::to_string(M) + " is negative");
   if (nd < 2 || nd > kMaxNd) throw std::invalid_argument("Nd = " + std::to_string(nd) + " is outside 2.." + std::to_string(kMaxNd));
-  return gauge_field(std::make_shared<const CubeLattice>(cube_lattice(nd)), Rational(M));
+  return gauge_field(nd, Rational(M));
 }
 
 py::dict named(long M, const std::vector<long>& multiplicity) {

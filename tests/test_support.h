@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "cubemono/core/verdict.h"
 #include "cubemono/exact/cyclotomic8.h"
 #include "cubemono/exact/qsqrt2.h"
 
@@ -46,6 +47,15 @@ inline std::vector<std::vector<std::string>> reference_rows(const std::string& f
     rows.push_back(row);
   }
   return rows;
+}
+
+/// The checks of `v` that do not hold, one "name: detail" line each (for an INFO before the
+/// CHECK of the verdict: an INFO inside a loop is gone before the CHECK after the loop).
+inline std::string failing_checks(const CheckList& v) {
+  std::string out;
+  for (const Check& c : v.checks())
+    if (!c.holds()) out += c.name + ": " + (c.detail.empty() ? std::string("(no detail)") : c.detail) + "\n";
+  return out;
 }
 
 inline std::string read_file(const std::string& path) {

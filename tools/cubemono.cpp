@@ -85,7 +85,7 @@ RequestOptions add_spectrum_request(CLI::App* sub, SpectrumRequest& r, bool mani
 }
 
 // The exact field of a request, for the analyses that read the operators after the solve.
-GaugeField field_of(int nd, long M) { return gauge_field(std::make_shared<const CubeLattice>(cube_lattice(nd)), Rational(M)); }
+GaugeField field_of(int nd, long M) { return gauge_field(nd, Rational(M)); }
 
 Command add_verify_branching(CLI::App& app) {
   return cli::verify_branching_command(

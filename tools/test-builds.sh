@@ -22,7 +22,9 @@
 #             generation agrees"), the numerical studies that repeat at large size code the suite runs
 #             small there too (the Sylvester restart over 12 seeds, the README's samples, Table III's
 #             regeneration, the two continuum extrapolations, M = 4 at N_d = 160: 475 s of test time
-#             under the sanitizers, 20 s natively) and the certificate mutation tests (thousands of checker runs,
+#             under the sanitizers, 20 s natively), the command-line kill-at-every-step test (about
+#             150 runs of cubemono, 180 s under the sanitizers; the library's own kill-at-every-step
+#             tests run there) and the certificate mutation tests (thousands of checker runs,
 #             each 10-40 times slower under the sanitizers; the default and clang builds run them,
 #             and fuzz_certificate feeds the same checker hostile files under the sanitizers).
 #   fuzz      the sanitize build's fuzz harnesses alone (builds them if needed).
@@ -36,6 +38,7 @@ jobs=$(nproc 2>/dev/null || echo 2)
 builds=("$@")
 [ ${#builds[@]} -eq 0 ] && builds=(clang sanitize)
 werror=(-DCUBEMONO_WERROR="${CUBEMONO_WERROR:-OFF}")
+harnesses=(fuzz_certificate fuzz_readers fuzz_options)  # tests/fuzz/
 
 # The three harnesses run at the same time (each is single-threaded; the machine has two cores or
 # more), each for $CUBEMONO_FUZZ_SECONDS of wall time.
@@ -43,14 +46,14 @@ fuzz() {
   local dir=$1 seconds=${CUBEMONO_FUZZ_SECONDS:-60} t start failed=0
   local -A pid
   start=$(date +%s)
-  for t in fuzz_certificate fuzz_readers fuzz_options; do
+  for t in "${harnesses[@]}"; do
     rm -rf "$dir/corpus_${t#fuzz_}" && mkdir -p "$dir/corpus_${t#fuzz_}"
     # New inputs go to the scratch folder; the committed corpus is only read.
     ASAN_OPTIONS=detect_leaks=1 "$dir/bin/$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=4096 \
       -print_final_stats=1 -artifact_prefix="$dir/$t-" "$dir/corpus_${t#fuzz_}" "tests/fuzz/corpus/${t#fuzz_}" > "$dir/$t.log" 2>&1 &
     pid[$t]=$!
   done
-  for t in fuzz_certificate fuzz_readers fuzz_options; do
+  for t in "${harnesses[@]}"; do
     if ! wait "${pid[$t]}"; then
       tail -40 "$dir/$t.log" >&2
       echo "test-builds: fuzz: $t failed (input saved as $dir/$t-*)" >&2
@@ -75,8 +78,8 @@ for name in "${builds[@]}"; do
       config=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" -DCMAKE_CXX_COMPILER=clang++
               -DCMAKE_CXX_FLAGS="$flags -fsanitize=fuzzer-no-link" -DCMAKE_EXE_LINKER_FLAGS="$flags"
               -DCUBEMONO_NATIVE=OFF -DCUBEMONO_BUILD_FUZZ=ON -DCUBEMONO_BUILD_PYTHON=OFF -DCUBEMONO_BUILD_BENCH=OFF)
-      exclude=(-E "continuum table|twelve ladders|verify-branching --Mmax 30 prints|every committed lowest-Landau-level|deflated restart|every sample output in the README|make-tables and make-proofs regenerate|extrapolates to 2 pi|extrapolate to one level|N_d = 160" -LE "mutation|package")
-      [ "$name" = fuzz ] && targets=(--target fuzz_certificate fuzz_readers fuzz_options)
+      exclude=(-E "continuum table|twelve ladders|verify-branching --Mmax 30 prints|every committed lowest-Landau-level|deflated restart|every sample output in the README|make-tables and make-proofs regenerate|extrapolates to 2 pi|extrapolate to one level|N_d = 160|killed at every step of its write" -LE "mutation|package")
+      [ "$name" = fuzz ] && targets=(--target "${harnesses[@]}")
       export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ;;
     clang)
       config=(-DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++ -DCUBEMONO_NATIVE=OFF -DCUBEMONO_BUILD_BENCH=OFF)

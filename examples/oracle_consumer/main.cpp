@@ -7,7 +7,7 @@
 
 int main() {
   using namespace cubemono;
-  const GaugeField f = gauge_field(std::make_shared<const CubeLattice>(cube_lattice(6)), Rational(4));
+  const GaugeField f = gauge_field(6, Rational(4));
   const Eigen::MatrixXcd h(build_hamiltonian(f));
   const Eigen::VectorXd w = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd>(h, Eigen::EigenvaluesOnly).eigenvalues();
   std::vector<double> mine(w.data(), w.data() + 5);  // the lowest Landau level: T2 (3) + E (2)

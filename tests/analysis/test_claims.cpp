@@ -26,7 +26,7 @@ struct IndependentManifold {
 };
 
 std::vector<IndependentManifold> independent_solver(int nd, long M, std::size_t count) {
-  const GaugeField f = gauge_field(std::make_shared<const CubeLattice>(cube_lattice(nd)), Rational(M));
+  const GaugeField f = gauge_field(nd, Rational(M));
   const Eigen::MatrixXcd h = Eigen::MatrixXcd(build_hamiltonian(f));
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd> es(h);
   const std::vector<GaugeRotation> ops = gauge_rotations(f);

@@ -1,4 +1,5 @@
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "cubemono/analysis/continuum.h"
@@ -99,6 +100,14 @@ TEST_CASE("values are printed to the digit their error bar supports", "[continuu
   CHECK(format_to_bound(-1.1607369e-03, 4e-11) == "-1.160737e-03");
   CHECK(format_to_bound(-1.18e-11, 3e-11) == "0");
   CHECK(format_to_bound(9.96, 0.005) == "1.00e+01");  // rounding carries into the exponent
+  // A value that is not finite is spelled as fixed() spells it (infinities once printed "nan").
+  const double inf = std::numeric_limits<double>::infinity();
+  for (const auto& [v, text] : {std::pair<double, std::string>{inf, "inf"}, {-inf, "-inf"}, {std::nan(""), "nan"}}) {
+    CHECK(format_to_bound(v, 1e-10) == text);
+    CHECK(significant(v, 4, 1e-10) == text);
+    CHECK(format_with_error(v, 1e-3) == text);
+    CHECK(fixed(v, 2) == text);
+  }
   // On either side of a decade of ten times the bound.
   CHECK(format_to_bound(3.412254e-04, 9.7e-12) == "3.412254e-04");
   CHECK(format_to_bound(3.412254e-04, 1.2e-11) == "3.41225e-04");

@@ -14,7 +14,7 @@ namespace {
 // independent solver: LAPACK-style dense diagonalization of H (Eigen), grouped where neighbours
 // differ by less than 1e-6 (||H|| ~ 650: far above the dense rounding, far below the gaps).
 std::vector<double> own_values(std::vector<std::size_t>& degeneracy) {
-  const GaugeField f = gauge_field(std::make_shared<const CubeLattice>(cube_lattice(10)), Rational(5));
+  const GaugeField f = gauge_field(10, Rational(5));
   const Eigen::VectorXd all =
       Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd>(Eigen::MatrixXcd(build_hamiltonian(f)), Eigen::EigenvaluesOnly).eigenvalues();
   degeneracy.clear();

@@ -21,8 +21,7 @@ TEST_CASE("every certificate in proofs/ re-checks through the independent path",
     if (entry.path().extension() != ".json") continue;
     ++n;
     CheckList v = check_certificate(CertificateJson::parse(test::read_file(entry.path().string())));
-    INFO(entry.path().filename().string());
-    for (const Check& c : v.checks()) INFO(c.name << " " << c.detail);
+    INFO(entry.path().filename().string() << ": " << test::failing_checks(v));
     CHECK(v.verdict() == Verdict::Holds);
     CHECK(v.size() >= 3);
   }

@@ -35,8 +35,7 @@ TEST_CASE("every committed lowest-Landau-level certificate is re-proved by the i
     if (entry.path().extension() != ".json") continue;
     ++n;
     const CheckList v = check_certificate(CertificateJson::parse(test::read_file(entry.path().string())));
-    INFO(entry.path().filename().string());
-    for (const Check& c : v.checks()) INFO(c.name << " " << c.detail);
+    INFO(entry.path().filename().string() << ": " << test::failing_checks(v));
     CHECK(v.verdict() == Verdict::Holds);
     CHECK(v.size() >= 9);
   }

@@ -169,7 +169,16 @@ TEST_CASE("write_into_folder failing at every step leaves the folder as it was a
   const auto before = test::folder_snapshot(dir);
   for (int step = 1; step <= 10; ++step) {
     INFO("failure at step " << step);
-    const int status = in_child(std::to_string(step) + ":fail", [&] { write_into_folder(dir.string(), kNew); });
+    const int status = in_child(std::to_string(step) + ":fail", [&] {
+      try {
+        write_into_folder(dir.string(), kNew);
+      } catch (const WriteError& e) {
+        // The message names the output folder's file, never the staging folder.
+        const std::string what = e.what();
+        if (what.find(".cubemono-") != std::string::npos || what.find(dir.string()) == std::string::npos) ::_exit(5);
+        throw;
+      }
+    });
     REQUIRE(WIFEXITED(status));
     CHECK(WEXITSTATUS(status) == 3);
     CHECK(test::folder_snapshot(dir) == before);

@@ -41,7 +41,9 @@ TEST_CASE("Table II: the derived character table of 2O equals the paper's, entry
 TEST_CASE("derived tables are internally consistent", "[character_table]") {
   for (const CubeGroup* g : {&cached_octahedral(), &cached_binary_octahedral()}) {
     const CharacterTable& t = cached_character_table(*g);
-    for (const Check& c : consistency_checks(t).checks()) {
+    const CheckList checks = consistency_checks(t);
+    CHECK(checks.size() == 6u);  // a list that came back empty would pass the loop
+    for (const Check& c : checks.checks()) {
       INFO(t.group << ": " << c.name << " " << c.detail);
       CHECK(c.holds());
     }

@@ -9,7 +9,9 @@ using namespace cubemono;
 TEST_CASE("lattice structure for N_d = 2..14: counts, Euler, coordination, outward plaquettes", "[cube_lattice]") {
   for (int nd = 2; nd <= 14; ++nd) {
     CubeLattice l = cube_lattice(nd);
-    for (const Check& c : lattice_structure_checks(l).checks()) {
+    const CheckList checks = lattice_structure_checks(l);
+    CHECK(checks.size() == 6u);  // a list that came back empty would pass the loop
+    for (const Check& c : checks.checks()) {
       INFO("N_d = " << nd << ": " << c.name << " " << c.detail);
       CHECK(c.holds());
     }

@@ -51,7 +51,9 @@ TEST_CASE("gauge-modified rotations pass every exact check on a sample of N_d an
       GaugeField f = gauge_field(l, Rational(M));
       std::vector<GaugeRotation> ops = gauge_rotations(f);
       REQUIRE(ops.size() == 48);
-      for (const Check& c : gauge_rotation_checks(f, ops).checks()) {
+      const CheckList checks = gauge_rotation_checks(f, ops);
+      CHECK(checks.size() == 5u);  // a list that came back empty would pass the loop
+      for (const Check& c : checks.checks()) {
         INFO("N_d = " << nd << ", M = " << M << ": " << c.name << " " << c.detail);
         CHECK(c.holds());
       }

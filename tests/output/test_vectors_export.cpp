@@ -15,7 +15,7 @@ TEST_CASE("spectrum --vectors: each manifold's C4 eigenbasis read back is orthon
   for (long M : {4L, 5L}) {
     const int nd = 8;
     const SpectrumResult s = lowest_manifolds(nd, M, 4);
-    const GaugeField f = gauge_field(std::make_shared<const CubeLattice>(cube_lattice(nd)), Rational(M));
+    const GaugeField f = gauge_field(nd, Rational(M));
     const auto dir = std::filesystem::temp_directory_path() / ("cubemono_vectors_" + std::to_string(test::rng()()));
     std::filesystem::create_directories(dir);
     for (const auto& [name, content] : vectors_export_files(s, f)) std::ofstream(dir / name, std::ios::binary) << content;

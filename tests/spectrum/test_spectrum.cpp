@@ -216,7 +216,7 @@ TEST_CASE("spectrum converges and labels every manifold across N_d in 2..80 and 
     // Where a dense solve is affordable, an independent one: the same lowest values, and exactly
     // inertia_count of them below the shift.
     if (nd <= 9) {
-      const GaugeField f = gauge_field(std::make_shared<const CubeLattice>(cube_lattice(nd)), Rational(M));
+      const GaugeField f = gauge_field(nd, Rational(M));
       const Eigen::VectorXd all =
           Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd>(Eigen::MatrixXcd(build_hamiltonian(f)), Eigen::EigenvaluesOnly).eigenvalues();
       for (Eigen::Index i = 0; i < v.size(); ++i) CHECK(std::abs(v[i] - all[i]) < 1e-9 * s.solver.norm_bound);

@@ -123,7 +123,7 @@ ClaimsReport judge_claims(const ClaimSet& claims, double tolerance) {
   std::vector<ClassAction> actions;
   SparseComplex h;
   if (want_vectors) {
-    f = std::make_unique<GaugeField>(gauge_field(std::make_shared<const CubeLattice>(cube_lattice(claims.nd)), Rational(claims.M)));
+    f = std::make_unique<GaugeField>(gauge_field(claims.nd, Rational(claims.M)));
     actions = class_actions(*f, gauge_rotations(*f), group_for_monopole(claims.M));
     h = build_hamiltonian(*f, claims.kind);
   }

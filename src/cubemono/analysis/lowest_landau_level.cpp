@@ -93,7 +93,7 @@ Stage solve_and_prove(long M, const LllOptions& options) {
 
   // 2. The proof in ball arithmetic, from the exact field.
   start = std::chrono::steady_clock::now();
-  const GaugeField f = gauge_field(std::make_shared<const CubeLattice>(cube_lattice(v.nd)), Rational(M));
+  const GaugeField f = gauge_field(v.nd, Rational(M));
   const std::vector<GaugeRotation> ops = gauge_rotations(f);
   ball::PhaseTable phases(f.D, ball::kProofPrecision);
   const ball::HermitianBallMatrix h = ball_hamiltonian(f, HamiltonianKind::Continuum, phases);
@@ -158,7 +158,7 @@ Stage solve_and_prove(long M, const LllOptions& options) {
 LllVerification cross_check(Stage stage, const LllOptions& options, unsigned threads) {
   LllVerification& v = stage.v;
   if (!stage.cross_check) return std::move(v);
-  const GaugeField f = gauge_field(std::make_shared<const CubeLattice>(cube_lattice(v.nd)), Rational(v.M));
+  const GaugeField f = gauge_field(v.nd, Rational(v.M));
   CrossCheckOptions cc;
   cc.bits = options.bits;
   cc.threads = threads;

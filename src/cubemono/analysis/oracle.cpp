@@ -51,7 +51,7 @@ OracleReport compare_with_spectrum(std::vector<double> values, int nd, long M, H
   // beyond it by more than the tolerance matches nothing and is answered as a stray without
   // solving that far (a value of 1e6 once made the oracle solve the whole spectrum).
   const double bound =
-      std::max(gershgorin_norm(build_hamiltonian(gauge_field(std::make_shared<const CubeLattice>(cube_lattice(nd)), Rational(M)), kind)), 1.0);
+      std::max(gershgorin_norm(build_hamiltonian(gauge_field(nd, Rational(M)), kind)), 1.0);
   const double matching = tolerance > 0 ? tolerance : 1e-8 * bound;  // the solver's default, from the same bound
   const double reach = bound + matching;
   std::size_t inside = 0;

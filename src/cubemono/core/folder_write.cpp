@@ -269,7 +269,16 @@ void publish(const std::string& dir, const std::function<void(const fs::path&)>&
     const fs::path staging = parent / (leftover_prefix(name) + std::to_string(::getpid()));
     if (::mkdir(staging.c_str(), 0777) != 0) fail("create the staging folder " + in_quotes(staging), errno);
     try {
-      build(staging);
+      try {
+        build(staging);
+      } catch (const WriteError& e) {
+        // Name the file where the user will look for it, not in the staging folder.
+        std::string what = e.what();
+        const std::string from = staging.string(), to = target.string();
+        for (std::size_t at = what.find(from); at != std::string::npos; at = what.find(from, at + to.size()))
+          what.replace(at, from.size(), to);
+        throw WriteError(what);
+      }
       if (has_old && keep_others != nullptr) carry_old(target, staging, {}, *keep_others);
       if (has_old) ::chmod(staging.c_str(), old.st_mode & 07777);
       sync_folder(staging);

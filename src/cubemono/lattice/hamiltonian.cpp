@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 #include <vector>
 
 namespace cubemono {
@@ -53,6 +54,12 @@ std::string hamiltonian_kind_name(HamiltonianKind k) {
     case HamiltonianKind::Onsite: return "onsite";
   }
   return "?";
+}
+
+HamiltonianKind parse_hamiltonian_kind(const std::string& name) {
+  for (const HamiltonianKind k : {HamiltonianKind::Continuum, HamiltonianKind::Hofstadter, HamiltonianKind::Onsite})
+    if (hamiltonian_kind_name(k) == name) return k;
+  throw std::invalid_argument("'" + name + "' is not continuum, hofstadter or onsite");
 }
 
 SparseComplex operator_matrix(const GaugeField& f, const GaugeRotation& u) {

@@ -35,6 +35,9 @@ HamiltonianRule hamiltonian_rule(const CubeLattice& l, HamiltonianKind kind);
 
 /// "continuum", "hofstadter" or "onsite" (the names the reports and the command line use).
 std::string hamiltonian_kind_name(HamiltonianKind k);
+/// The kind of that name (the inverse of hamiltonian_kind_name).
+/// \throws std::invalid_argument "'<name>' is not continuum, hofstadter or onsite".
+HamiltonianKind parse_hamiltonian_kind(const std::string& name);
 
 SparseComplex build_hamiltonian(const GaugeField& f, HamiltonianKind kind = HamiltonianKind::Continuum);
 

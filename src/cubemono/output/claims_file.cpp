@@ -14,6 +14,7 @@
 #include "cubemono/core/bounded_file.h"
 #include "cubemono/core/json_input.h"
 #include "cubemono/lattice/cube_lattice.h"
+#include "cubemono/lattice/hamiltonian.h"
 #include "cubemono/output/npy.h"
 
 namespace cubemono {
@@ -82,10 +83,11 @@ class ClaimsReader : public nlohmann::json_sax<Json> {
   }
   bool string(string_t& v) override {
     if (depth_ == 1 && key_ == "hamiltonian") {
-      if (v == "continuum") kind_ = HamiltonianKind::Continuum;
-      else if (v == "hofstadter") kind_ = HamiltonianKind::Hofstadter;
-      else if (v == "onsite") kind_ = HamiltonianKind::Onsite;
-      else bad(path_ + ": hamiltonian", "'" + v + "' is not continuum, hofstadter or onsite");
+      try {
+        kind_ = parse_hamiltonian_kind(v);
+      } catch (const std::invalid_argument& e) {
+        bad(path_ + ": hamiltonian", e.what());
+      }
       return true;
     }
     if (depth_ == 3 && key_ == "label") {

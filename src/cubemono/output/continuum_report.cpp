@@ -77,7 +77,7 @@ std::pair<std::string, std::string> csv_fit(const Extrapolation& e) {
   return {v == 0 ? "0" : fmt(("%." + std::to_string(digits) + "e").c_str(), v), fmt("%.1e", e.error)};
 }
 
-std::string order_text(const Extrapolation& e) { return std::isfinite(e.order) ? fmt("%.2f", e.order) : "-"; }
+std::string order_text(const Extrapolation& e) { return std::isfinite(e.order) ? fixed(e.order, 2) : "-"; }
 
 std::string latex_level_name(const std::string& name) {
   // "2nd T1" -> "2nd $T_1$"
@@ -223,7 +223,7 @@ std::string csv_continuum_table(const std::vector<ContinuumStudy>& studies) {
     const auto [continuum, error] = csv_fit(e);
     out << s.M << "," << quantity << "," << between << "," << s.ladder.back() << ","
         << (i ? format_to_bound(*values[*i], bound) : "") << "," << (i ? bound_text(bound) : "") << "," << continuum << ","
-        << error << "," << (std::isfinite(e.order) ? fmt("%.2f", e.order) : "") << "," << s.lll.verdict << "\n";
+        << error << "," << (std::isfinite(e.order) ? fixed(e.order, 2) : "") << "," << s.lll.verdict << "\n";
   };
   for (const ContinuumStudy& s : studies) {
     for (const LllSplitting& sp : s.lll.splittings) row(s, "splitting", sp.upper + " - " + sp.lower, sp.values, sp.bounds, sp.fit);

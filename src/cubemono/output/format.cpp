@@ -6,8 +6,15 @@
 
 namespace cubemono {
 
+namespace {
+
+// "nan", "inf" or "-inf": how every formatter spells a value that is not finite.
+std::string non_finite_text(double x) { return std::isnan(x) ? "nan" : x > 0 ? "inf" : "-inf"; }
+
+}  // namespace
+
 std::string fixed(double x, int decimals) {
-  if (!std::isfinite(x)) return std::isnan(x) ? "nan" : x > 0 ? "inf" : "-inf";
+  if (!std::isfinite(x)) return non_finite_text(x);
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.*f", decimals, x);
   std::string s = buf;
@@ -63,7 +70,7 @@ double supported_unit(double bound) { return decade_ceiling(10 * bound); }
 
 std::string format_to_bound(double value, double bound) {
   char buf[64];
-  if (!std::isfinite(value)) return "nan";
+  if (!std::isfinite(value)) return non_finite_text(value);
   if (!(bound > 0) || !std::isfinite(bound)) {
     std::snprintf(buf, sizeof buf, "%.6e", value);
     return buf;
@@ -79,7 +86,7 @@ std::string format_to_bound(double value, double bound) {
 
 std::string significant(double value, int digits, double bound) {
   char buf[64];
-  if (!std::isfinite(value)) return "nan";
+  if (!std::isfinite(value)) return non_finite_text(value);
   std::snprintf(buf, sizeof buf, "%.*e", std::max(0, digits - 1), value);
   if (!(bound > 0) || !std::isfinite(bound) || value == 0) return buf;
   // The place value of the last of `digits` significant digits, against the bound's decade.
@@ -90,7 +97,7 @@ std::string significant(double value, int digits, double bound) {
 std::string format_with_error(double value, double error, bool latex) {
   const char* pm = latex ? "\\pm" : "+-";
   char buf[96];
-  if (!std::isfinite(value)) return "nan";
+  if (!std::isfinite(value)) return non_finite_text(value);
   if (!(error > 0) || !std::isfinite(error)) {
     std::snprintf(buf, sizeof buf, "%.10g", value);
     return buf;
