@@ -11,7 +11,7 @@
 #include <cstring>
 #include <string>
 
-#include "process_tuning.h"
+#include "cli/process_tuning.h"
 #include "cubemono/spectrum/spectrum.h"
 
 using namespace cubemono;

@@ -1,8 +1,8 @@
-// Certificates of the exact claims (certify/certificates.h) and their independent re-check
+// Certificates of the exact claims (proofs/certificates.h) and their independent re-check
 // (certify/check_certificate.h): every one holds, and a one-value edit is refuted.
 #include <iostream>
 
-#include "cubemono/certify/certificates.h"
+#include "cubemono/proofs/certificates.h"
 #include "cubemono/certify/check_certificate.h"
 
 int main() {

@@ -49,8 +49,7 @@ py::object label_or_none(const std::optional<std::string>& label) { return label
 py::dict branching_py(long M) { return named(M, branching(M).multiplicity); }
 
 py::dict character_table_py(const std::string& group) {
-  if (group != "O" && group != "2O") throw std::invalid_argument("group '" + group + "' is not O or 2O");
-  const CharacterTable& t = cached_character_table(group == "O" ? cached_octahedral() : cached_binary_octahedral());
+  const CharacterTable& t = cached_character_table(group_named(group));
   std::vector<std::vector<std::string>> exact;
   std::vector<std::vector<double>> floating;
   for (const auto& row : t.irr) {

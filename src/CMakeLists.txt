@@ -1,11 +1,12 @@
 # cubemono's libraries, one folder per layer and one static library per module. A module may use
 # the modules of its own layer that come before it and those of the layers below; never above:
 #
-#   exact -> ball -> group -> lattice -> numeric -> spectrum -> analysis -> certify -> output -> tools/
+#   core -> exact -> ball -> group -> lattice -> numeric -> spectrum -> analysis -> certify -> proofs -> io -> output -> tools/
 #
 # numeric (the eigensolver) uses only Eigen; ball (the ball-arithmetic proofs) only exact, Arb and
 # Eigen's ordering; the certificate checker (certify/) uses only the exact and ball layers and the
-# JSON reader, so that it cannot call the code whose results it re-checks.
+# JSON reader, so that it cannot call the code whose results it re-checks; proofs/ (the generators of
+# the certificates) sits above it. tests/architecture/check_layers.py holds the includes to this order.
 # Headers are included as "cubemono/<layer>/<file>.h" from src/.
 #
 # Every module is installed and exported as cubemono::<name> (see the package rules at the end).
@@ -97,7 +98,7 @@ cubemono_module(lowest_landau_level SOURCES ${L}/analysis/lowest_landau_level.cp
                 DEPS cubemono::cross_check cubemono::branching cubemono::ball_operators)
 cubemono_module(continuum SOURCES ${L}/analysis/continuum.cpp DEPS cubemono::spectrum cubemono::extrapolation cubemono::branching)
 
-# certify: certificates, and their independent checker.
+# certify: the independent checker of certificates, and nothing else.
 # The checker links only the exact layer, the ball kernel and the JSON reader: it cannot call the code it
 # re-checks (it builds its own lattice, gauge field, rotations and eigenvectors: certify/independent_*).
 cubemono_module(checker SOURCES ${L}/certify/check_certificate.cpp ${L}/certify/checker_support.cpp
@@ -106,10 +107,16 @@ cubemono_module(checker SOURCES ${L}/certify/check_certificate.cpp ${L}/certify/
                 ${L}/certify/check_periodicity.cpp ${L}/certify/check_lattice.cpp ${L}/certify/check_names.cpp
                 ${L}/certify/independent_lattice.cpp ${L}/certify/independent_eigenvectors.cpp ${L}/certify/check_lowest_landau_level.cpp
                 DEPS cubemono::exact cubemono::core cubemono::ball nlohmann_json::nlohmann_json)
-cubemono_module(certificates SOURCES ${L}/certify/certificates.cpp
+# proofs: the certificates' generators, from the main code path (the checker above re-checks them).
+cubemono_module(certificates SOURCES ${L}/proofs/certificates.cpp
                 DEPS cubemono::checker cubemono::representation cubemono::branching cubemono::gauge_rotation)
 # The lowest Landau levels' certificates (re-proved by the checker above).
-cubemono_module(lll_certificates SOURCES ${L}/certify/lll_certificates.cpp DEPS cubemono::lowest_landau_level cubemono::certificates nlohmann_json::nlohmann_json)
+cubemono_module(lll_certificates SOURCES ${L}/proofs/lll_certificates.cpp DEPS cubemono::lowest_landau_level cubemono::certificates nlohmann_json::nlohmann_json)
+
+# io: the file formats users hand to cubemono, read strictly and within stated sizes (one bounded
+# reader under all of them), and the .npy writer: claims, eigenvalue lists, certificates, .npy.
+cubemono_module(io SOURCES ${L}/io/npy.cpp ${L}/io/claims_file.cpp ${L}/io/eigenvalue_file.cpp ${L}/io/certificate_file.cpp
+                DEPS cubemono::claims cubemono::checker cubemono::hamiltonian Eigen3::Eigen nlohmann_json::nlohmann_json)
 
 # output: every text, JSON, CSV and LaTeX rendering. `report` holds those of the exact results, the
 # spectrum and verify-branching (what the quick start's main job needs, so that it builds alone);
@@ -119,10 +126,10 @@ cubemono_module(report SOURCES ${L}/output/format.cpp ${L}/output/checks_report.
                 DEPS cubemono::branching cubemono::spectrum cubemono::cross_check cubemono::lowest_landau_level
                      nlohmann_json::nlohmann_json)
 cubemono_module(output SOURCES ${L}/output/lattice_export.cpp ${L}/output/analysis_report.cpp ${L}/output/lattice_report.cpp ${L}/output/command_reports.cpp
-                ${L}/output/npy.cpp ${L}/output/claims_file.cpp ${L}/output/vectors_export.cpp ${L}/output/continuum_report.cpp
+                ${L}/output/vectors_export.cpp ${L}/output/continuum_report.cpp
                 ${L}/output/figure_data.cpp
                 DEPS cubemono::report cubemono::branching cubemono::spectrum cubemono::cross_check cubemono::lattice_checks cubemono::oracle cubemono::claims cubemono::c4_eigenbasis
-                     cubemono::corner_states cubemono::butterfly cubemono::lowest_landau_level cubemono::continuum cubemono::certificates
+                     cubemono::corner_states cubemono::butterfly cubemono::lowest_landau_level cubemono::continuum cubemono::io
                      nlohmann_json::nlohmann_json)
 
 # The umbrella target cubemono::cubemono, every module.

@@ -37,13 +37,13 @@ cubemono_test(representation SOURCES group/test_representation.cpp DEPS cubemono
 cubemono_test(branching SOURCES group/test_branching.cpp DEPS cubemono::branching)
 cubemono_test(ball SOURCES ball/test_ball.cpp DEPS cubemono::ball)
 cubemono_test(independent SOURCES certify/test_independent_lattice.cpp DEPS cubemono::checker cubemono::spectrum cubemono::branching)
-cubemono_test(input_files SOURCES core/test_input_files.cpp DEPS cubemono::exact nlohmann_json::nlohmann_json)
+cubemono_test(input_files SOURCES io/test_input_files.cpp DEPS cubemono::io)
 cubemono_test(folder_write SOURCES core/test_folder_write.cpp DEPS cubemono::folder_write cubemono::exact)
 cubemono_test(latex SOURCES output/test_latex.cpp DEPS cubemono::output)
-cubemono_test(npy SOURCES output/test_npy.cpp DEPS cubemono::output)
+cubemono_test(npy SOURCES io/test_npy.cpp DEPS cubemono::io)
 cubemono_test(vectors_export SOURCES output/test_vectors_export.cpp DEPS cubemono::output)
-cubemono_test(certificate SOURCES certify/test_certificates.cpp certify/test_json_schema.cpp DEPS cubemono::certificates)
-cubemono_test(lll_certificates SOURCES certify/test_lll_certificates.cpp DEPS cubemono::lll_certificates cubemono::checker)
+cubemono_test(certificate SOURCES proofs/test_certificates.cpp certify/test_json_schema.cpp DEPS cubemono::certificates)
+cubemono_test(lll_certificates SOURCES proofs/test_lll_certificates.cpp DEPS cubemono::lll_certificates cubemono::checker)
 cubemono_test(tools SOURCES tools/test_cli.cpp tools/test_writes.cpp tools/test_readme.cpp tools/test_numdiff.cpp DEPS cubemono::exact nlohmann_json::nlohmann_json)
 target_include_directories(test_tools PRIVATE ${PROJECT_SOURCE_DIR}/tools)  # process_tuning.h's GMP allocation functions
 add_dependencies(test_tools cubemono verify-branching)
@@ -66,12 +66,20 @@ cubemono_test(butterfly SOURCES analysis/test_butterfly.cpp DEPS cubemono::butte
 cubemono_test(continuum SOURCES analysis/test_continuum.cpp DEPS cubemono::continuum cubemono::output)
 cubemono_test(lowest_landau_level SOURCES analysis/test_lowest_landau_level.cpp DEPS cubemono::lowest_landau_level)
 
-# Every figure's data and images at small sizes, checked one property per figure (tests/tools/check_figures.py).
 if(EXISTS /usr/bin/python3)
   set(CUBEMONO_TEST_PYTHON /usr/bin/python3)
 else()
   set(CUBEMONO_TEST_PYTHON python3)
 endif()
+
+# The layering, read from the #include lines (tests/architecture/check_layers.py): no include runs
+# upward, and certify/ (the independent checker) reaches only core/, exact/ and ball/. The self-test
+# plants one violation of each rule in a scratch tree and expects each caught.
+add_test(NAME architecture:layers COMMAND ${CUBEMONO_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_layers.py
+                                          ${PROJECT_SOURCE_DIR}/src)
+add_test(NAME architecture:layers:self-test COMMAND ${CUBEMONO_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_layers.py --self-test)
+
+# Every figure's data and images at small sizes, checked one property per figure (tests/tools/check_figures.py).
 add_test(NAME figures:quick COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/figures_quick.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
                                     ${PROJECT_SOURCE_DIR} ${CUBEMONO_TEST_PYTHON})
 set_tests_properties(figures:quick PROPERTIES LABELS figures)

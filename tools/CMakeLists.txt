@@ -1,8 +1,14 @@
 # Thin executables over the library; all land in build/bin/.
 # The cubemono command line (cubemono_main) as an object library: the executable adds main, and the
 # fuzz harness of the command line (tests/fuzz) links the same objects instead of compiling them again.
-add_library(cubemono_cli OBJECT cubemono.cpp)
-target_link_libraries(cubemono_cli PUBLIC CLI11::CLI11 cubemono::certificates cubemono::lattice_checks cubemono::output cubemono::spectrum cubemono::cross_check cubemono::oracle cubemono::corner_states cubemono::butterfly cubemono::lowest_landau_level cubemono::lll_certificates cubemono::folder_write)
+# Each command is one file of commands/ (declared once: options, help, the library call); cli/ holds
+# the exit contract, the validators and the shared option groups.
+add_library(cubemono_cli OBJECT cubemono.cpp commands/exact.cpp commands/verify_branching.cpp commands/tables.cpp
+            commands/certificates.cpp commands/lattice.cpp commands/spectrum.cpp commands/studies.cpp commands/figures.cpp)
+target_include_directories(cubemono_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(cubemono_cli PUBLIC CLI11::CLI11 cubemono::certificates cubemono::lattice_checks cubemono::output cubemono::io
+                      cubemono::spectrum cubemono::cross_check cubemono::oracle cubemono::corner_states cubemono::butterfly
+                      cubemono::lowest_landau_level cubemono::lll_certificates cubemono::folder_write)
 add_executable(cubemono cubemono_main.cpp)
 target_link_libraries(cubemono PRIVATE cubemono_cli)
 # The figures' plotting script and the interpreter that runs it (Debian's python3 with
@@ -17,6 +23,7 @@ target_compile_definitions(cubemono_cli PRIVATE
   CUBEMONO_PLOT_SCRIPT_SOURCE="${CMAKE_CURRENT_SOURCE_DIR}/plot_figures.py"
   CUBEMONO_PLOT_SCRIPT_INSTALLED="${CMAKE_INSTALL_FULL_DATADIR}/cubemono/plot_figures.py")
 install(FILES plot_figures.py DESTINATION ${CMAKE_INSTALL_DATADIR}/cubemono)
-add_executable(verify-branching verify_branching.cpp)
+add_executable(verify-branching verify_branching.cpp commands/verify_branching.cpp)
+target_include_directories(verify-branching PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(verify-branching PRIVATE CLI11::CLI11 cubemono::report cubemono::lowest_landau_level cubemono::folder_write)
 install(TARGETS cubemono verify-branching RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

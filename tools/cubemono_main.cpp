@@ -1,6 +1,6 @@
 // The cubemono executable: its command line is tools/cubemono.cpp (cubemono_main), shared with the
 // fuzz harness of the command line (tests/fuzz/fuzz_options.cpp), which parses without running.
-#include "process_tuning.h"
+#include "cli/process_tuning.h"
 
 int cubemono_main(int argc, char** argv, bool execute);
 

@@ -7,8 +7,8 @@
 #include "cubemono/analysis/claims.h"
 #include "cubemono/group/character_table.h"
 #include "cubemono/lattice/gauge_rotation.h"
-#include "cubemono/output/claims_file.h"
-#include "cubemono/output/npy.h"
+#include "cubemono/io/claims_file.h"
+#include "cubemono/io/npy.h"
 #include "test_support.h"
 
 using namespace cubemono;

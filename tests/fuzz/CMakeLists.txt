@@ -11,6 +11,6 @@ function(cubemono_fuzzer name)
 endfunction()
 
 cubemono_fuzzer(fuzz_certificate SOURCES fuzz_certificate.cpp DEPS cubemono::checker)
-cubemono_fuzzer(fuzz_readers SOURCES fuzz_readers.cpp DEPS cubemono::output CLI11::CLI11)
+cubemono_fuzzer(fuzz_readers SOURCES fuzz_readers.cpp DEPS cubemono::io)
 # The command line is the cubemono tool's own objects (tools/CMakeLists.txt, cubemono_cli).
 cubemono_fuzzer(fuzz_options SOURCES fuzz_options.cpp DEPS cubemono_cli)

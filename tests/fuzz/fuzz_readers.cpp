@@ -1,6 +1,6 @@
 // libFuzzer harness of the two user-file readers of `cubemono oracle`: the eigenvalue list (text)
 // and the claims file (JSON). The first byte chooses the reader, the rest is the file. A reader may
-// accept or refuse (UsageError, std::invalid_argument); anything else is a failure. An accepted
+// accept or refuse (std::invalid_argument); anything else is a failure. An accepted
 // eigenvalue list holds only finite numbers.
 #include <cmath>
 #include <cstdint>
@@ -9,8 +9,8 @@
 #include <string>
 #include <unistd.h>
 
-#include "cubemono/output/claims_file.h"
-#include "eigenvalue_file.h"
+#include "cubemono/io/claims_file.h"
+#include "cubemono/io/eigenvalue_file.h"
 
 namespace {
 
@@ -32,10 +32,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (claims) {
       (void)cubemono::read_claims(path);
     } else {
-      for (double v : cubemono::cli::read_eigenvalues(path))
+      for (double v : cubemono::read_eigenvalues(path))
         if (!std::isfinite(v)) std::abort();
     }
-  } catch (const cubemono::cli::UsageError&) {
   } catch (const std::invalid_argument&) {
   }
   std::remove(path.c_str());

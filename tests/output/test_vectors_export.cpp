@@ -4,7 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cubemono/output/npy.h"
+#include "cubemono/io/npy.h"
 #include "cubemono/output/vectors_export.h"
 #include "test_support.h"
 

@@ -18,7 +18,7 @@
 #include <gmp.h>
 
 #include "numdiff.h"
-#include "process_tuning.h"
+#include "cli/process_tuning.h"
 #include "test_support.h"
 
 namespace {
@@ -198,7 +198,7 @@ TEST_CASE("make-tables and make-proofs regenerate the committed files: exact one
   // meaning (numdiff.h), its text and integers (labels, degeneracies) exactly and each energy
   // within one unit of its last digit (the energies are good to 1e-10, so only a value within 1e-10
   // of a rounding boundary can print differently). The numerical certificates of
-  // proofs/lowest_landau_level/ have tests of their own (tests/certify/).
+  // proofs/lowest_landau_level/ have tests of their own (tests/proofs/, tests/certify/).
   namespace fs = std::filesystem;
   const std::string src = CUBEMONO_SOURCE_DIR;
   cubemono::test::NumdiffRules table3;
@@ -505,6 +505,49 @@ TEST_CASE("spectrum: non-convergence exits 1 and prints the residuals reached", 
   CHECK(r.out.find("solver: not converged") != std::string::npos);
   CHECK(r.out.find("largest residual") != std::string::npos);
   CHECK(r.err.find("not converged") != std::string::npos);
+}
+
+TEST_CASE("every command that solves exits as its --help says when the solver does not converge", "[tools]") {
+  // CUBEMONO_FAULT_UNCONVERGED makes every solve report non-convergence (spectrum/spectrum.cpp).
+  // Each command must answer with the exit code its --help gives, say why, and never call it an
+  // internal error (non-convergence is a status, not an exception).
+  namespace fs = std::filesystem;
+  const fs::path dir = fresh_dir("unconverged");
+  fs::create_directories(dir);
+  std::ofstream(dir / "values.txt") << "1.0\n";
+  std::ofstream(dir / "claims.json") << (R"({"M": 0, "Nd": 6, "hamiltonian": "continuum", "manifolds": [{"energy": 0.0, "degeneracy": 1, "label": "A1"}]})");
+  struct Case {
+    std::string args;
+    int status;
+    std::string says;
+  };
+  const std::vector<Case> cases = {
+      {"cubemono spectrum --M 1 --Nd 6 --manifolds 2", 1, "not converged"},
+      {"cubemono corners --M 1 --Nd 6 --manifolds 2", 1, "not converged"},
+      {"cubemono oracle --M 1 --Nd 6 --eigenvalues " + (dir / "values.txt").string(), 1, "UNDECIDED: cubemono's solver did not converge"},
+      {"cubemono oracle --claims " + (dir / "claims.json").string(), 1, "UNDECIDED: cubemono's solver did not converge"},
+      {"cubemono continuum --M 1 --Nd 5,6,7,8,9", 1, "undecided (the solver did not converge at N_d = 5"},
+      {"cubemono make-tables --out " + (dir / "tables").string(), 1, "did not converge"},
+      {"verify-branching --Mmax 1 --bits 0", 1, "did not converge"},
+      {"cubemono figures --quick --only low_energy_irreps --out " + (dir / "figures").string(), 2, "could not be computed"},
+  };
+  ::setenv("CUBEMONO_FAULT_UNCONVERGED", "1", 1);
+  for (const Case& c : cases) {
+    INFO(c.args);
+    const Result r = run(c.args);
+    INFO(r.out << r.err);
+    CHECK(r.status == c.status);
+    CHECK((r.out + r.err).find(c.says) != std::string::npos);
+    CHECK(r.err.find("internal error") == std::string::npos);
+  }
+  ::unsetenv("CUBEMONO_FAULT_UNCONVERGED");
+  // Nothing was written where nothing could be computed.
+  CHECK_FALSE(fs::exists(dir / "tables"));
+  CHECK_FALSE(fs::exists(dir / "figures" / "low_energy_irreps"));
+  // And without the hook the same small problems converge (the hook, not the problems, failed them).
+  CHECK(run("cubemono spectrum --M 1 --Nd 6 --manifolds 2").status == 0);
+  CHECK(run("cubemono oracle --claims " + (dir / "claims.json").string()).err.find("did not converge") == std::string::npos);
+  fs::remove_all(dir);
 }
 
 TEST_CASE("oracle --claims: the paper's labelled Table III (an independent solver) is confirmed; planted errors exit 1, malformed files 2",

@@ -155,4 +155,18 @@ std::vector<ButterflyColumn> torus_butterfly(int lx, int ly, long Mmin, long Mma
   return columns_for(Mmin, Mmax, progress, [&](long M) { return torus_spectrum(lx, ly, M); });
 }
 
+TorusSize parse_torus_size(const std::string& text) {
+  const std::size_t x = text.find('x');
+  auto side = [&](const std::string& t) {
+    bool digits = !t.empty() && t.size() <= 3;
+    for (char c : t) digits = digits && c >= '0' && c <= '9';
+    const int v = digits ? std::stoi(t) : 0;
+    if (v < 3 || v > kMaxTorusSide)
+      throw std::invalid_argument("the torus must be LXxLY with sides in 3.." + std::to_string(kMaxTorusSide) + ", got '" + text + "'");
+    return v;
+  };
+  if (x == std::string::npos) side("");
+  return {side(text.substr(0, x)), side(text.substr(x + 1))};
+}
+
 }  // namespace cubemono

@@ -55,6 +55,16 @@ struct TorusField {
   std::vector<Rational> phase_over_pi;     // per link: the hopping -exp(i pi r) from -> to
 };
 
+/// The torus sides allowed: 3..kMaxTorusSide each.
+constexpr int kMaxTorusSide = 200;
+struct TorusSize {
+  int lx = 0, ly = 0;
+  long plaquettes() const { return static_cast<long>(lx) * ly; }  // one period of M
+};
+/// "22x33": two plain decimal integers in 3..kMaxTorusSide joined by 'x'.
+/// \throws std::invalid_argument quoting the text.
+TorusSize parse_torus_size(const std::string& text);
+
 /// \pre 3 <= Lx, Ly <= 200 and 0 <= M <= Lx Ly (std::invalid_argument otherwise).
 TorusField torus_field(int lx, int ly, long M);
 /// "" or the first plaquette whose oriented phase sum is not 2 pi M / (Lx Ly) mod 2 pi.

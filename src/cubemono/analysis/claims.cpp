@@ -98,6 +98,7 @@ Verdict ClaimFinding::verdict() const {
 }
 
 Verdict ClaimsReport::verdict() const {
+  if (!undecided.empty()) return Verdict::Inconclusive;
   Verdict v = unclaimed.empty() && claimed_twice.empty() ? Verdict::Holds : Verdict::Fails;
   for (const ClaimFinding& f : findings) v = combine(v, f.verdict());
   return lowest_landau_level ? combine(v, *lowest_landau_level) : v;
@@ -112,6 +113,10 @@ ClaimsReport judge_claims(const ClaimSet& claims, double tolerance) {
   double top = -std::numeric_limits<double>::infinity();
   for (const Claim& k : claims.claims) top = std::max(top, k.energy);
   const SpectrumResult s = spectrum_through(claims.nd, claims.M, claims.kind, top, claims.claims.size() + 1, tolerance, r.tolerance);
+  if (s.solver.status != SolverStatus::Converged) {
+    r.undecided = "cubemono's solver did not converge: " + s.solver.message;
+    return r;
+  }
   std::vector<std::size_t> range;  // cubemono's manifolds at or below the top claim
   for (std::size_t k = 0; k < s.manifolds.size(); ++k)
     if (s.manifolds[k].energy - s.manifolds[k].spread <= top + r.tolerance) range.push_back(k);

@@ -56,7 +56,9 @@ struct ClaimsReport {
   std::vector<std::size_t> claimed_twice;   // cubemono manifolds matched by more than one claim
   std::vector<double> manifold_energies;    // cubemono's manifolds in range, for the report
   std::optional<Verdict> lowest_landau_level;  // claimed content there vs the branching rule
-  Verdict verdict() const;                  // Holds only if every check holds and nothing is missing
+  std::string undecided;                    // why nothing was judged (the solver did not converge); empty when judged
+  Verdict verdict() const;                  // Inconclusive when undecided; else holds only if every check
+                                            // holds and nothing is missing
 };
 
 /// The irrep multiplicities of a label such as "E+2T2" in the character-table order of the group of
@@ -69,7 +71,7 @@ std::vector<long> parse_label(long M, const std::string& label);
 void check_claims(const ClaimSet& claims);
 
 /// Judges the claims.
-/// \param claims as read by read_claims (output/claims_file.h) or built in code.
+/// \param claims as read by read_claims (io/claims_file.h) or built in code.
 /// \param tolerance absolute energy tolerance; <= 0: 1e-8 ||H||.
 /// \returns one finding per claim and the findings over all claims; verdict() is the oracle's answer.
 /// \pre at least one claim, finite energies, degeneracies >= 1, labels of irreps of the group of M,

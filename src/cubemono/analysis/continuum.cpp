@@ -67,25 +67,25 @@ std::string format_number(double x) {
 // could be followed.
 void judge_lll(ContinuumLll& lll, bool unlabelled) {
   if (unlabelled) {
-    lll.verdict = "undecided";
-    lll.note = "a manifold of the lowest Landau level has no label at the finest N_d";
+    lll.verdict = ContinuumVerdict::Undecided;
+    lll.detail = "a manifold of the lowest Landau level has no label at the finest N_d";
     return;
   }
   if (lll.manifolds == 1) {
-    lll.verdict = "degenerate";
-    lll.note = "one irrep: degenerate by symmetry";
+    lll.verdict = ContinuumVerdict::Degenerate;
+    lll.detail = "one irrep: degenerate by symmetry";
     return;
   }
   if (lll.splittings.empty()) {
-    lll.verdict = "undecided";
-    lll.note = "the lowest M + 1 states cut a multiplet at the finest N_d";
+    lll.verdict = ContinuumVerdict::Undecided;
+    lll.detail = "the lowest M + 1 states cut a multiplet at the finest N_d";
     return;
   }
   bool all_small = true;
   for (const LllSplitting& s : lll.splittings) {
     if (!s.fit.ok) {
-      lll.verdict = "undecided";
-      lll.note = s.upper + " - " + s.lower + ": " + s.fit.note;
+      lll.verdict = ContinuumVerdict::Undecided;
+      lll.detail = s.upper + " - " + s.lower + ": " + s.fit.note;
       return;
     }
     if (s.fit.zero_to_rounding) continue;  // degenerate at every N_d, to rounding
@@ -93,14 +93,14 @@ void judge_lll(ContinuumLll& lll, bool unlabelled) {
       // A fit with few degrees of freedom cannot resolve a splitting from its model's error:
       // undecided, never split (the pair named as in the table: upper - lower).
       if (s.fit.degrees_of_freedom < kMinSplitDegrees) {
-        lll.verdict = "undecided";
-        lll.note = s.upper + " - " + s.lower + " = " + format_number(s.fit.value) + " +- " + format_number(s.fit.error) +
+        lll.verdict = ContinuumVerdict::Undecided;
+        lll.detail = s.upper + " - " + s.lower + " = " + format_number(s.fit.value) + " +- " + format_number(s.fit.error) +
                    " in the continuum, from a fit with " + std::to_string(s.fit.degrees_of_freedom) +
                    " degrees of freedom (a split needs " + std::to_string(kMinSplitDegrees) + "): the ladder is too short to decide";
         return;
       }
-      lll.verdict = "split";
-      lll.note = s.upper + " - " + s.lower + " = " + format_number(s.fit.value) + " +- " + format_number(s.fit.error) +
+      lll.verdict = ContinuumVerdict::Split;
+      lll.detail = s.upper + " - " + s.lower + " = " + format_number(s.fit.value) + " +- " + format_number(s.fit.error) +
                  " in the continuum";
       return;
     }
@@ -108,8 +108,8 @@ void judge_lll(ContinuumLll& lll, bool unlabelled) {
     if (!(std::abs(s.fit.value) <= kDegenerateSigma * s.fit.error && s.fit.error <= kResolvedFraction * finest))
       all_small = false;
   }
-  lll.verdict = all_small ? "degenerate" : "undecided";
-  lll.note = all_small ? "every splitting extrapolates to 0 within its error bar, far below its value at the finest N_d"
+  lll.verdict = all_small ? ContinuumVerdict::Degenerate : ContinuumVerdict::Undecided;
+  lll.detail = all_small ? "every splitting extrapolates to 0 within its error bar, far below its value at the finest N_d"
                        : "a splitting is neither resolved from 0 nor shown to vanish";
 }
 
@@ -127,6 +127,45 @@ std::optional<double> finest_value(const std::vector<std::optional<double>>& val
 }
 
 std::vector<int> default_continuum_ladder() { return {17, 21, 25, 33, 41, 49, 65, 81}; }
+
+const char* continuum_verdict_name(ContinuumVerdict v) {
+  switch (v) {
+    case ContinuumVerdict::Split: return "split";
+    case ContinuumVerdict::Degenerate: return "degenerate";
+    case ContinuumVerdict::Undecided: break;
+  }
+  return "undecided";
+}
+
+bool is_decided(const ContinuumStudy& s) {
+  if (s.lll.verdict == ContinuumVerdict::Undecided) return false;
+  for (const ContinuumLevel& l : s.levels)
+    if (!l.fit.ok) return false;
+  return true;
+}
+
+std::vector<int> parse_nd_ladder(const std::string& list) {
+  std::vector<int> out;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = list.find(',', start);
+    const std::string item = list.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    bool digits = !item.empty() && item.size() <= 9;
+    for (char c : item) digits = digits && c >= '0' && c <= '9';
+    if (!digits) throw std::invalid_argument("each N_d must be an integer, got '" + item + "'");
+    const int nd = std::stoi(item);
+    if (nd < 3 || nd > kMaxNd)
+      throw std::invalid_argument("each N_d must be in 3.." + std::to_string(kMaxNd) + ", got " + item);
+    if (!out.empty() && nd <= out.back()) throw std::invalid_argument("the N_d must be strictly ascending, got '" + list + "'");
+    out.push_back(nd);
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  if (out.size() < kMinExtrapolationPoints)
+    throw std::invalid_argument("at least " + std::to_string(kMinExtrapolationPoints) + " N_d are needed to extrapolate, got '" +
+                                list + "'");
+  return out;
+}
 
 std::string level_name(const std::optional<std::string>& label, std::size_t occurrence) {
   static const char* const kOrdinal[] = {"", "", "2nd ", "3rd "};
@@ -168,9 +207,13 @@ ContinuumStudy continuum_limit(long M, const ContinuumOptions& options,
     // Small N_d have fewer states than asked for: take what there is.
     const std::size_t sites = cube_site_count(ladder[i]);
     spectra.push_back(lowest_manifolds(ladder[i], M, std::min(solved, sites / 2), so));
-    if (spectra.back().solver.status != SolverStatus::Converged)
-      throw std::runtime_error("continuum: the solver did not converge at N_d = " + std::to_string(ladder[i]) + ": " +
-                               spectra.back().solver.message);
+    // Not converged: the study stops there, undecided with the reason (a status, not an exception).
+    if (spectra.back().solver.status != SolverStatus::Converged) {
+      study.lll.verdict = ContinuumVerdict::Undecided;
+      study.lll.detail = "the solver did not converge at N_d = " + std::to_string(ladder[i]) + ": " + spectra.back().solver.message;
+      study.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      return study;
+    }
     if (progress) progress(i + 1, ladder.size());
   }
   study.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -68,14 +68,19 @@ struct LllSplitting {
   Extrapolation fit;
 };
 
+/// The lowest Landau level's verdict in the continuum (the rules at the top of this file).
+enum class ContinuumVerdict { Split, Degenerate, Undecided };
+/// "split", "degenerate", "undecided": as the reports and the JSON spell it.
+const char* continuum_verdict_name(ContinuumVerdict v);
+
 struct ContinuumLll {
   std::size_t manifolds = 0;           // at the finest N_d
   std::vector<LllSplitting> splittings;
   std::vector<std::optional<double>> mean_minus_B;   // per N_d
   std::vector<double> mean_bounds;                   // per N_d: the largest residual of its manifolds
   Extrapolation mean_fit;
-  std::string verdict = "undecided";   // "split", "degenerate" or "undecided"
-  std::string note;                    // the reason for the verdict
+  ContinuumVerdict verdict = ContinuumVerdict::Undecided;
+  std::string detail;                  // why that verdict (Check::detail's role)
 };
 
 struct ContinuumStudy {
@@ -88,12 +93,21 @@ struct ContinuumStudy {
   double seconds = 0;                  // wall time of the solves
 };
 
+/// Whether a study decided everything it was asked: every level extrapolated and the lowest
+/// Landau level's verdict reached (split or degenerate). `continuum` exits 1 otherwise.
+bool is_decided(const ContinuumStudy& s);
+
+/// A ladder written "17,21,25": strictly ascending N_d in 3..kMaxNd, at least
+/// kMinExtrapolationPoints of them, each a plain decimal integer.
+/// \throws std::invalid_argument naming the bad item or the rule broken.
+std::vector<int> parse_nd_ladder(const std::string& list);
+
 /// The continuum study of monopole M.
 /// \param M the monopole number (0 <= M <= 1000).
 /// \param options the ladder, how many levels, the Hamiltonian.
 /// \param progress called after each N_d with (done, total).
 /// \returns levels and LLL, each with its extrapolation; a solver that does not converge at some
-///          N_d throws std::runtime_error naming it.
+///          N_d ends the study there: no levels, the LLL undecided, its detail naming that N_d.
 /// \pre M in range; the ladder strictly ascending, each N_d in 3..kMaxNd, and the largest fitting
 ///      in memory (std::invalid_argument otherwise).
 ContinuumStudy continuum_limit(long M, const ContinuumOptions& options = {},

@@ -20,7 +20,8 @@ SpectrumResult spectrum_through(int nd, long M, HamiltonianKind kind, double top
   SpectrumResult s;
   while (true) {
     s = lowest_manifolds(nd, M, count, options);
-    if (s.solver.status != SolverStatus::Converged) throw std::runtime_error("oracle: cubemono's solver did not converge: " + s.solver.message);
+    // Not converged: a status for the caller to answer as undecided, never an exception.
+    if (s.solver.status != SolverStatus::Converged) return s;
     used_tolerance = tolerance > 0 ? tolerance : 1e-8 * s.solver.norm_bound;
     std::size_t states = 0;
     for (const Manifold& m : s.manifolds) states += m.degeneracy;
@@ -65,6 +66,10 @@ OracleReport compare_with_spectrum(std::vector<double> values, int nd, long M, H
   SpectrumResult s;
   if (inside > 0) {
     s = spectrum_through(nd, M, kind, top, inside + 1, tolerance, r.tolerance);
+    if (s.solver.status != SolverStatus::Converged) {
+      r.undecided = "cubemono's solver did not converge: " + s.solver.message;
+      return r;
+    }
     for (const Manifold& m : s.manifolds)
       if (m.energy - m.spread <= top + r.tolerance) range.push_back(&m);
   } else {

@@ -43,8 +43,11 @@ struct OracleReport {
   bool cut = false;                       // the list ends inside the top manifold
   double tolerance = 0;                   // absolute, used for matching
   double max_deviation = 0;               // over all matched values
-  /// Holds: nothing missing, extra, cut or unmatched; Fails otherwise.
+  std::string undecided;                  // why no comparison was made (cubemono's solver did not
+                                          // converge); empty when it was made
+  /// Inconclusive when undecided; else holds: nothing missing, extra, cut or unmatched; else fails.
   Verdict verdict() const {
+    if (!undecided.empty()) return Verdict::Inconclusive;
     return missing == 0 && extra == 0 && !cut && unmatched.empty() ? Verdict::Holds : Verdict::Fails;
   }
   bool consistent() const { return verdict() == Verdict::Holds; }
@@ -65,7 +68,8 @@ OracleReport compare_with_spectrum(std::vector<double> values, int nd, long M, H
 
 /// cubemono's certified spectrum far enough to pass `top` (or the whole spectrum), and the matching
 /// tolerance (tolerance <= 0: 1e-8 ||H||) through `used_tolerance`. Shared by the two oracles.
-/// Throws std::runtime_error if the solver does not converge.
+/// A solver that does not converge is returned as it stands (its status says so), for the caller
+/// to answer as undecided.
 SpectrumResult spectrum_through(int nd, long M, HamiltonianKind kind, double top, std::size_t at_least, double tolerance,
                                 double& used_tolerance);
 

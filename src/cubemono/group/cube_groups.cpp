@@ -151,6 +151,12 @@ int element_index(const CubeGroup& g, const Quat& q) {
 
 const CubeGroup& group_for_monopole(long M) { return M % 2 == 0 ? cached_octahedral() : cached_binary_octahedral(); }
 
+const CubeGroup& group_named(const std::string& name) {
+  if (name == "O") return cached_octahedral();
+  if (name == "2O") return cached_binary_octahedral();
+  throw std::invalid_argument("group '" + name + "' is not O or 2O");
+}
+
 namespace {
 std::string check_covering_map_failure(const CubeGroup& two_o, const CubeGroup& o) {
   const std::size_t n = two_o.table.order();

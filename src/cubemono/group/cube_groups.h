@@ -59,6 +59,9 @@ const CubeGroup& group_for_monopole(long M);
 /// Cached instances (built once; the constructions are exact and deterministic).
 const CubeGroup& cached_binary_octahedral();
 const CubeGroup& cached_octahedral();
+/// The cached group of that name: "O" or "2O".
+/// \throws std::invalid_argument for any other name, quoting it.
+const CubeGroup& group_named(const std::string& name);
 
 /// The paper's class name of a 2O element, from its trace and the direction of its axis.
 std::string class_name_2O(const Quat& q);

@@ -35,6 +35,7 @@ std::string text_oracle(const OracleReport& r) {
     std::snprintf(line, sizeof line, "unmatched: %.12g is within the tolerance of no eigenvalue\n", v);
     out += line;
   }
+  if (!r.undecided.empty()) return out + "verdict: UNDECIDED: " + r.undecided + "\n";
   if (r.consistent()) return out + "verdict: CONSISTENT (every multiplet complete, no ghosts, no strays)\n";
   out += "verdict: INCONSISTENT:";
   if (r.missing) out += " " + std::to_string(r.missing) + " partner(s) missing;";
@@ -56,7 +57,7 @@ nlohmann::ordered_json json_oracle(const OracleReport& r) {
                     {"found", m.found},
                     {"max_deviation", m.max_deviation},
                     {"verdict", match_text(m)}});
-  return {{"consistent", r.consistent()}, {"tolerance", r.tolerance}, {"max_deviation", r.max_deviation},
+  return {{"consistent", r.consistent()}, {"verdict", verdict_name(r.verdict())}, {"detail", r.undecided}, {"tolerance", r.tolerance}, {"max_deviation", r.max_deviation},
           {"missing", r.missing},       {"extra", r.extra},         {"cut", r.cut},
           {"unmatched", r.unmatched},   {"manifolds", list}};
 }
@@ -102,7 +103,8 @@ std::string text_claims(const ClaimsReport& r) {
     out += std::string("lowest Landau level: the claimed content ") +
            (*r.lowest_landau_level == Verdict::Holds ? "equals" : "does NOT equal") + " the branching of D^(M/2)\n";
   const Verdict v = r.verdict();
-  return out + "verdict: " + (v == Verdict::Holds ? "CONSISTENT" : v == Verdict::Fails ? "INCONSISTENT" : "UNDECIDED") + "\n";
+  return out + "verdict: " + (v == Verdict::Holds ? "CONSISTENT" : v == Verdict::Fails ? "INCONSISTENT" : "UNDECIDED") +
+         (r.undecided.empty() ? "" : ": " + r.undecided) + "\n";
 }
 
 nlohmann::ordered_json json_claims(const ClaimsReport& r) {
@@ -138,7 +140,8 @@ nlohmann::ordered_json json_claims(const ClaimsReport& r) {
           {"claimed_twice", twice},
           {"lowest_landau_level", r.lowest_landau_level ? nlohmann::ordered_json(verdict_name(*r.lowest_landau_level)) : nlohmann::ordered_json(nullptr)},
           {"consistent", r.verdict() == Verdict::Holds},
-          {"verdict", verdict_name(r.verdict())}};
+          {"verdict", verdict_name(r.verdict())},
+          {"detail", r.undecided}};
 }
 
 std::string text_corner_states(const SpectrumResult& s, const CornerReport& r) {

@@ -20,20 +20,23 @@ Json json_lattice_check(int nd, const Rational& M, const CheckList& checks) {
   return {{"N_d", nd}, {"M", to_string(M)}, {"checks", json_checks(checks)}, {"verdict", checks.holds() ? "pass" : "fail"}};
 }
 
-std::string text_sweep_line(int nd, long Mmax, const std::vector<long>& failing, double seconds) {
+std::string text_sweep_line(const SweepRow& row, long Mmax) {
   std::ostringstream out;
-  out << "N_d = " << nd << ": M = 0.." << Mmax;
-  if (failing.empty()) {
+  out << "N_d = " << row.nd << ": M = 0.." << Mmax;
+  if (row.failing.empty()) {
     out << " all PASS";
   } else {
     out << " FAIL at M =";
-    for (long M : failing) out << " " << M;
+    for (long M : row.failing) out << " " << M;
   }
-  out << " (" << seconds << " s)\n";
+  out << " (" << row.seconds << " s)\n";
   return out.str();
 }
 
-std::string text_sweep_verdict(bool all_hold, double seconds) {
+std::string text_sweep_verdict(const std::vector<SweepRow>& rows) {
+  const bool all_hold = sweep_verdict(rows) == Verdict::Holds;
+  double seconds = 0;
+  for (const SweepRow& r : rows) seconds += r.seconds;
   std::ostringstream out;
   out << "verdict: " << (all_hold ? "PASS" : "FAIL") << " (" << seconds << " s)\n";
   return out.str();

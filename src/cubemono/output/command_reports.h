@@ -14,6 +14,7 @@
 #include "cubemono/core/verdict.h"
 #include "cubemono/exact/rational.h"
 #include "cubemono/lattice/gauge_field.h"
+#include "cubemono/lattice/lattice_checks.h"
 #include "cubemono/spectrum/cross_check.h"
 
 namespace cubemono {
@@ -22,9 +23,9 @@ namespace cubemono {
 std::string text_lattice_check(int nd, const Rational& M, const CheckList& checks);
 nlohmann::ordered_json json_lattice_check(int nd, const Rational& M, const CheckList& checks);
 /// One lattice-sweep line: "N_d = 4: M = 0..3 all PASS (0.01 s)" or "... FAIL at M = 1 3 (...)".
-std::string text_sweep_line(int nd, long Mmax, const std::vector<long>& failing, double seconds);
-/// The sweep's closing line.
-std::string text_sweep_verdict(bool all_hold, double seconds);
+std::string text_sweep_line(const SweepRow& row, long Mmax);
+/// The sweep's closing line: PASS when no row has a failing M, and the time of all rows.
+std::string text_sweep_verdict(const std::vector<SweepRow>& rows);
 
 /// dirac: the constraints the lattice puts on B and the resulting set.
 std::string text_dirac(const CubeLattice& l, const DiracCondition& d);

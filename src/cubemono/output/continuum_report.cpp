@@ -123,7 +123,7 @@ std::string text_continuum(const ContinuumStudy& s) {
       << (lll.mean_fit.zero_to_rounding ? fit_text(lll.mean_fit) + " at every N_d (zero to rounding)"
                                         : fit_text(lll.mean_fit) + " in the continuum (order " + order_text(lll.mean_fit) + ")")
       << "\n";
-  out << "verdict: " << lll.verdict << " (" << lll.note << ")\n";
+  out << "verdict: " << continuum_verdict_name(lll.verdict) << " (" << lll.detail << ")\n";
   out << fmt("solves: %.2f s\n", s.seconds);
   return out.str();
 }
@@ -168,8 +168,8 @@ Json json_continuum(const ContinuumStudy& s) {
   mean["bounds"] = s.lll.mean_bounds;
   put_fit(mean, s.lll.mean_fit);
   lll["mean_minus_B"] = mean;
-  lll["verdict"] = s.lll.verdict;
-  lll["note"] = s.lll.note;
+  lll["verdict"] = continuum_verdict_name(s.lll.verdict);
+  lll["detail"] = s.lll.detail;
   j["lll"] = lll;
   j["seconds"] = s.seconds;
   return j;
@@ -207,7 +207,7 @@ std::string latex_continuum_table(const std::vector<ContinuumStudy>& studies) {
     if (splittings.empty()) splittings = "--";
     else splittings = significant(largest, 3, largest_bound) + ": " + splittings;
     const std::string mean = latex_fit(s.lll.mean_fit);
-    out << s.M << " & " << irreps << " & " << splittings << " & " << mean << " & " << s.lll.verdict << " \\\\\n";
+    out << s.M << " & " << irreps << " & " << splittings << " & " << mean << " & " << continuum_verdict_name(s.lll.verdict) << " \\\\\n";
   }
   out << "\\hline\\hline\n\\end{tabular}\n\\end{table}\n";
   return out.str();
@@ -223,7 +223,7 @@ std::string csv_continuum_table(const std::vector<ContinuumStudy>& studies) {
     const auto [continuum, error] = csv_fit(e);
     out << s.M << "," << quantity << "," << between << "," << s.ladder.back() << ","
         << (i ? format_to_bound(*values[*i], bound) : "") << "," << (i ? bound_text(bound) : "") << "," << continuum << ","
-        << error << "," << (std::isfinite(e.order) ? fixed(e.order, 2) : "") << "," << s.lll.verdict << "\n";
+        << error << "," << (std::isfinite(e.order) ? fixed(e.order, 2) : "") << "," << continuum_verdict_name(s.lll.verdict) << "\n";
   };
   for (const ContinuumStudy& s : studies) {
     for (const LllSplitting& sp : s.lll.splittings) row(s, "splitting", sp.upper + " - " + sp.lower, sp.values, sp.bounds, sp.fit);

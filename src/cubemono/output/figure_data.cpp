@@ -23,7 +23,7 @@
 #include "cubemono/lattice/hamiltonian.h"
 #include "cubemono/numeric/parallel_for.h"
 #include "cubemono/output/lattice_report.h"
-#include "cubemono/output/npy.h"
+#include "cubemono/io/npy.h"
 #include "cubemono/output/spectrum_report.h"
 #include "cubemono/output/vectors_export.h"
 #include "cubemono/spectrum/c4_eigenbasis.h"
@@ -151,7 +151,7 @@ std::vector<long> range_of_M(long first, long last) {
 void require_converged(const std::vector<SpectrumResult>& columns) {
   for (const SpectrumResult& c : columns)
     if (c.solver.status != SolverStatus::Converged)
-      throw std::runtime_error("figures: the solver did not converge at N_d = " + std::to_string(c.nd) + ", M = " + std::to_string(c.M));
+      throw FigureNotComputed("the solver did not converge at N_d = " + std::to_string(c.nd) + ", M = " + std::to_string(c.M));
 }
 
 FigureData low_energy_irreps(const FigureOptions& o, const Progress& progress) {
@@ -468,11 +468,11 @@ FigureData corner_state(const FigureOptions& o, const Progress& progress) {
     const GaugeField f = gauge_field(shared_lattice(nd), Rational(M));
     const auto ops = gauge_rotations(f);
     const CornerReport r = corner_states(s, f, ops);
-    if (r.groups.empty()) throw std::runtime_error("figures: no corner states found at N_d = " + std::to_string(nd));
+    if (r.groups.empty()) throw FigureNotComputed("no corner states found at N_d = " + std::to_string(nd));
     std::optional<std::size_t> t2;
     for (std::size_t k : r.groups.front().manifolds)
       if (s.manifolds[k].label == std::optional<std::string>("T2")) t2 = k;
-    if (!t2) throw std::runtime_error("figures: the lowest corner group has no T2 manifold at N_d = " + std::to_string(nd));
+    if (!t2) throw FigureNotComputed("the lowest corner group has no T2 manifold at N_d = " + std::to_string(nd));
     Eigen::Index offset = 0;
     for (std::size_t k = 0; k < *t2; ++k) offset += static_cast<Eigen::Index>(s.manifolds[k].degeneracy);
     const C4Eigenbasis b = c4_eigenbasis(f, gauge_generators(f).first, s.solver.vectors.middleCols(offset, 3));

@@ -21,6 +21,7 @@
 ///                       eigenbasis [appendix gallery]
 ///   butterfly_corners   the cube's Hofstadter butterfly coloured by each state's corner weight (new)
 #include <functional>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -29,6 +30,13 @@ namespace cubemono {
 
 struct FigureOptions {
   bool quick = false;  // small lattices and few M: seconds, for the test suite
+};
+
+/// A figure whose data could not be computed: the solver did not converge, or the states the figure
+/// shows were not found. The figures command answers it as its --help says (exit 2, the figures
+/// before it written, this one's folder unchanged); it is not a bug.
+struct FigureNotComputed : std::runtime_error {
+  using std::runtime_error::runtime_error;
 };
 
 struct FigureData {

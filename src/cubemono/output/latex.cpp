@@ -163,4 +163,12 @@ std::string latex_standalone_document(const std::string& body) {
   return "\\documentclass{article}\n\\begin{document}\n" + body + "\\end{document}\n";
 }
 
+std::vector<std::pair<std::string, std::string>> paper_table_files(const std::vector<SpectrumResult>& table_three,
+                                                                   long table_four_Mmax) {
+  return {{"table1_O_character_table.tex", latex_character_table(cached_character_table(cached_octahedral()))},
+          {"table2_2O_character_table.tex", latex_character_table(cached_character_table(cached_binary_octahedral()))},
+          {"table3_spectrum.tex", latex_spectrum_table(table_three)},
+          {"table4_lll_branching.tex", latex_branching_table(branching_table(table_four_Mmax))}};
+}
+
 }  // namespace cubemono

@@ -5,6 +5,7 @@
 /// comment lines naming the generator command and the checks that passed; there is no date or
 /// git revision in it, so regeneration is byte-identical.
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "cubemono/group/branching.h"
@@ -28,6 +29,12 @@ std::string latex_decomposition(const Branching& b);
 /// Table III: energies (3 decimals), labels and degeneracies of the lowest manifolds, one column
 /// per M, as in the paper (N_d = 18, M = 0..9, ten manifolds).
 std::string latex_spectrum_table(const std::vector<SpectrumResult>& columns);
+
+/// What `make-tables` writes: (file name, LaTeX) for Tables I and II (the character tables of O
+/// and 2O), III (`table_three`, as table_three_spectra computes it) and IV (the branching for
+/// M = 0..table_four_Mmax).
+std::vector<std::pair<std::string, std::string>> paper_table_files(const std::vector<SpectrumResult>& table_three,
+                                                                   long table_four_Mmax);
 /// "E \oplus T_2" for the label "E+T2"; "unresolved" stays as text.
 std::string latex_label(const std::string& label);
 

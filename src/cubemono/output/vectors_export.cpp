@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cubemono/output/lattice_report.h"
-#include "cubemono/output/npy.h"
+#include "cubemono/io/npy.h"
 #include "cubemono/output/spectrum_report.h"
 #include "cubemono/spectrum/c4_eigenbasis.h"
 

@@ -1,6 +1,7 @@
 // The spectrum driver: H from the exact field, the sector solver, manifolds and their labels.
 #include "cubemono/spectrum/spectrum.h"
 
+#include <cstdlib>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -70,6 +71,13 @@ SpectrumResult lowest_manifolds(int nd, long M, std::size_t count, const Spectru
   while (true) {
     out.solver = options.method == SolverMethod::Sectors ? std::move(lowest_eigenpairs_in_sectors(h, sectors, k, options.eigen).result)
                                                          : lowest_eigenpairs(h, k, options.eigen);
+    // The suite's way to a solver that does not converge in every command (as CUBEMONO_FAULT_STEP
+    // is the writes' way to a crash): each command's exit code on non-convergence is held to its
+    // --help (tests/tools/test_cli.cpp).
+    if (std::getenv("CUBEMONO_FAULT_UNCONVERGED") != nullptr) {
+      out.solver.status = SolverStatus::NotConverged;
+      out.solver.message = "treated as not converged (CUBEMONO_FAULT_UNCONVERGED is set)";
+    }
     const EigenResult& r = out.solver;
     if (r.status != SolverStatus::Converged) return out;
     // Group into manifolds by the residuals: each computed value lies within its residual of an
@@ -120,6 +128,23 @@ std::vector<SpectrumResult> lowest_manifolds_for_each(int nd, const std::vector<
   each.eigen.threads = Ms.size() >= cores ? 1 : std::max(1u, cores / static_cast<unsigned>(std::max<std::size_t>(Ms.size(), 1)));
   parallel_for(Ms.size(), cores, [&](std::size_t i) { out[i] = lowest_manifolds(nd, Ms[i], count, each); });
   return out;
+}
+
+std::vector<SpectrumResult> table_three_spectra() {
+  std::vector<long> Ms;
+  for (long M = 0; M <= kTableThreeMmax; ++M) Ms.push_back(M);
+  SpectrumOptions options;
+  options.keep_vectors = false;
+  return lowest_manifolds_for_each(kTableThreeNd, Ms, kTableThreeManifolds, options);
+}
+
+Check spectra_converged(const std::vector<SpectrumResult>& spectra) {
+  for (const SpectrumResult& s : spectra)
+    if (s.solver.status != SolverStatus::Converged)
+      return {"the solver converged", Verdict::Inconclusive,
+              "the solver did not converge at M = " + std::to_string(s.M) + ", N_d = " + std::to_string(s.nd) +
+                  (s.solver.message.empty() ? "" : ": " + s.solver.message)};
+  return {"the solver converged", Verdict::Holds, ""};
 }
 
 }  // namespace cubemono

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "cubemono/core/verdict.h"
 #include "cubemono/lattice/hamiltonian.h"
 #include "cubemono/spectrum/labels.h"
 #include "cubemono/spectrum/sectors.h"
@@ -63,6 +64,16 @@ SpectrumResult lowest_manifolds(int nd, long M, std::size_t count, const Spectru
 /// requests are checked before any is solved.
 std::vector<SpectrumResult> lowest_manifolds_for_each(int nd, const std::vector<long>& Ms, std::size_t count,
                                                       const SpectrumOptions& options = {});
+/// The paper's Table III: N_d = 18, M = 0..9, the ten lowest manifolds of each.
+constexpr int kTableThreeNd = 18;
+constexpr long kTableThreeMmax = 9;
+constexpr std::size_t kTableThreeManifolds = 10;
+/// The ten columns of Table III (lowest_manifolds_for_each; no eigenvectors kept).
+std::vector<SpectrumResult> table_three_spectra();
+/// Holds when every spectrum's solver converged; else inconclusive, naming the first M that did
+/// not and the solver's message (non-convergence is a status, never an exception).
+Check spectra_converged(const std::vector<SpectrumResult>& spectra);
+
 /// The argument and memory checks of lowest_manifolds alone (throws std::invalid_argument).
 void check_spectrum_request(int nd, std::size_t count, const SpectrumOptions& options = {});
 

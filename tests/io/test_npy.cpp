@@ -2,7 +2,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "cubemono/output/npy.h"
+#include "cubemono/io/npy.h"
 #include "test_support.h"
 
 using namespace cubemono;

@@ -1,11 +1,12 @@
-#pragma once
 // verify-branching, declared once for both front ends: the `verify-branching` executable and
-// `cubemono verify-branching`.
-#include <functional>
+// `cubemono verify-branching`. This file links only what the quick start's main job needs.
+#include "commands/commands.h"
+
+#include <algorithm>
 #include <iostream>
 #include <memory>
 
-#include "cli.h"
+#include "cli/run.h"
 #include "cubemono/analysis/lowest_landau_level.h"
 #include "cubemono/group/branching.h"
 #include "cubemono/output/latex.h"
@@ -16,9 +17,7 @@ namespace cubemono::cli {
 /// The default top of the lattice check, M = 0..60 (the README's quick start asks for M = 0..30).
 constexpr long kNumericalMmaxDefault = 60;
 
-/// Declares verify-branching's options on `sub` (the root of the verify-branching executable, or
-/// cubemono's subcommand) and returns the command that runs it.
-inline std::function<int()> verify_branching_command(CLI::App* sub) {
+Command declare_verify_branching(CLI::App* sub) {
   auto mmax = std::make_shared<long>();
   auto format = std::make_shared<std::string>("text");
   auto exact_only = std::make_shared<bool>(false);

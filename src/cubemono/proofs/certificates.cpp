@@ -2,7 +2,7 @@
 #include <string>
 
 #include "cubemono/group/branching.h"
-#include "cubemono/certify/certificates.h"
+#include "cubemono/proofs/certificates.h"
 #include "cubemono/lattice/gauge_rotation.h"
 #include "cubemono/group/representation.h"
 

@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <cstring>
 #include <fstream>
+#include <streambuf>
 #include <stdexcept>
 #include <string>
 
@@ -51,23 +52,49 @@ inline std::uintmax_t checked_input_size(const std::string& path, std::uintmax_t
   return size;
 }
 
+/// A regular file read through a 64 KiB window, never more than max_bytes in all: the one reader
+/// under every input format (whole files, the eigenvalue lists and the claims' JSON events), so
+/// that the size rule and its messages are written once. The size is checked when the file is
+/// opened (checked_input_size) and again while reading, for files such as those in /proc that
+/// report 0. Errors are std::invalid_argument naming `what` and the path, thrown from the reads
+/// themselves (sgetn, sbumpc): use the buffer directly, not through an std::istream, which would
+/// swallow them into its badbit.
+class BoundedFileBuffer : public std::streambuf {
+ public:
+  BoundedFileBuffer(const std::string& path, std::uintmax_t max_bytes, const std::string& what)
+      : path_(path), what_(what), limit_(max_bytes), left_(max_bytes) {
+    checked_input_size(path, max_bytes, what);
+    in_.open(path, std::ios::binary);
+    if (!in_) throw std::invalid_argument("cannot read " + what + " '" + path + "'");
+  }
+
+ protected:
+  int_type underflow() override {
+    in_.read(buffer_, sizeof buffer_);
+    if (in_.bad()) throw std::invalid_argument("cannot read " + what_ + " '" + path_ + "': a read failed");
+    const auto n = static_cast<std::uintmax_t>(in_.gcount());
+    if (n == 0) return traits_type::eof();
+    if (n > left_) throw std::invalid_argument(what_ + " '" + path_ + "' is longer than the limit of " + byte_limit_text(limit_));
+    left_ -= n;
+    setg(buffer_, buffer_, buffer_ + n);
+    return traits_type::to_int_type(buffer_[0]);
+  }
+
+ private:
+  std::string path_, what_;
+  std::uintmax_t limit_, left_;
+  std::ifstream in_;
+  char buffer_[1 << 16];
+};
+
 /// The whole content of the regular file at `path`, at most max_bytes long.
 /// \throws std::invalid_argument as checked_input_size, or if reading fails or yields more than
 ///         max_bytes.
 inline std::string read_bounded_file(const std::string& path, std::uintmax_t max_bytes, const std::string& what) {
-  checked_input_size(path, max_bytes, what);
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::invalid_argument("cannot read " + what + " '" + path + "'");
+  BoundedFileBuffer file(path, max_bytes, what);
   std::string out;
-  char buffer[1 << 16];
-  while (in) {
-    in.read(buffer, sizeof buffer);
-    if (in.bad()) throw std::invalid_argument("cannot read " + what + " '" + path + "': a read failed");
-    out.append(buffer, static_cast<std::size_t>(in.gcount()));
-    if (out.size() > max_bytes)
-      throw std::invalid_argument(what + " '" + path + "' is longer than the limit of " + byte_limit_text(max_bytes));
-  }
-  if (in.bad()) throw std::invalid_argument("cannot read " + what + " '" + path + "': a read failed");
+  char chunk[1 << 16];
+  for (std::streamsize n; (n = file.sgetn(chunk, sizeof chunk)) > 0;) out.append(chunk, static_cast<std::size_t>(n));
   return out;
 }
 

@@ -2,7 +2,7 @@
 #include <functional>
 #include <fstream>
 
-#include "cubemono/certify/certificates.h"
+#include "cubemono/proofs/certificates.h"
 #include "test_support.h"
 
 using namespace cubemono;

@@ -1,4 +1,4 @@
-#include "cubemono/output/claims_file.h"
+#include "cubemono/io/claims_file.h"
 
 #include <cmath>
 #include <algorithm>
@@ -11,11 +11,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cubemono/core/bounded_file.h"
+#include "cubemono/io/bounded_file.h"
 #include "cubemono/core/json_input.h"
 #include "cubemono/lattice/cube_lattice.h"
 #include "cubemono/lattice/hamiltonian.h"
-#include "cubemono/output/npy.h"
+#include "cubemono/io/npy.h"
 
 namespace cubemono {
 
@@ -24,33 +24,6 @@ namespace {
 using Json = nlohmann::json;
 
 [[noreturn]] void bad(const std::string& where, const std::string& what) { throw std::invalid_argument(where + ": " + what); }
-
-// The file's bytes for the parser, at most `limit` of them (a file in /proc reports size 0, so the
-// limit is enforced while reading as well).
-class BoundedFileBuffer : public std::streambuf {
- public:
-  BoundedFileBuffer(const std::string& path, std::uintmax_t limit) : path_(path), left_(limit), in_(path, std::ios::binary) {
-    if (!in_) throw std::invalid_argument("cannot read claims file '" + path + "'");
-  }
-
- protected:
-  int_type underflow() override {
-    in_.read(buffer_, sizeof buffer_);
-    if (in_.bad()) throw std::invalid_argument("cannot read claims file '" + path_ + "': a read failed");
-    const auto n = static_cast<std::uintmax_t>(in_.gcount());
-    if (n == 0) return traits_type::eof();
-    if (n > left_) throw std::invalid_argument("claims file '" + path_ + "' is longer than the limit of " + byte_limit_text(kMaxTextInputBytes));
-    left_ -= n;
-    setg(buffer_, buffer_, buffer_ + n);
-    return traits_type::to_int_type(buffer_[0]);
-  }
-
- private:
-  std::string path_;
-  std::uintmax_t left_;
-  std::ifstream in_;
-  char buffer_[1 << 16];
-};
 
 // The claims file read as a stream of JSON events (nlohmann-json's SAX interface) straight into a
 // ClaimSet, so that no document tree is built: a document tree takes 10-15 times the text (542 MB
@@ -219,7 +192,8 @@ class ClaimsReader : public nlohmann::json_sax<Json> {
 };
 
 void read_pass(const std::string& path, ClaimsReader& reader) {
-  BoundedFileBuffer buffer(path, kMaxTextInputBytes);
+  // nlohmann reads the stream's buffer directly (sbumpc), so its errors reach the caller.
+  BoundedFileBuffer buffer(path, kMaxTextInputBytes, "claims file");
   std::istream in(&buffer);
   Json::sax_parse(in, &reader);
 }

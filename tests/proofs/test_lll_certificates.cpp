@@ -3,7 +3,7 @@
 // fresh generation agrees with them, and every kind of edit is refused.
 #include <filesystem>
 
-#include "cubemono/certify/lll_certificates.h"
+#include "cubemono/proofs/lll_certificates.h"
 #include "test_support.h"
 
 using namespace cubemono;

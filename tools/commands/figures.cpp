@@ -1,47 +1,51 @@
-#pragma once
 // cubemono figures: the library computes each figure's data (output/figure_data.h), this writes it
 // into DIR/<name>/ and runs the plotting script (tools/plot_figures.py, matplotlib), which only
 // draws <name>.png and <name>.pdf from those files. Each figure's folder switches to its new content
 // in one step (cubemono::replace_folder) only when its data and both images exist: a failed or
 // interrupted figure leaves the old folder (or none), never a partial one.
+#include "commands/commands.h"
+
 #include <sys/wait.h>
 
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <functional>
 #include <iostream>
 #include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
 
-#include "cli.h"
+#include "cli/run.h"
 #include "cubemono/output/figure_data.h"
 
 namespace cubemono::cli {
 
+namespace {
+
+
 /// The interpreter and the script: $CUBEMONO_PYTHON and $CUBEMONO_PLOT_SCRIPT if set, else the
 /// interpreter found at configure time and the script in the source's tools/ (where it was built
 /// from), or the installed copy when the source tree is gone.
-inline std::string plot_python() {
+std::string plot_python() {
   const char* env = std::getenv("CUBEMONO_PYTHON");
   return env && *env ? env : CUBEMONO_PLOT_PYTHON;
 }
-inline std::string plot_script() {
+std::string plot_script() {
   const char* env = std::getenv("CUBEMONO_PLOT_SCRIPT");
   if (env && *env) return env;
   if (std::filesystem::exists(CUBEMONO_PLOT_SCRIPT_SOURCE)) return CUBEMONO_PLOT_SCRIPT_SOURCE;
   return CUBEMONO_PLOT_SCRIPT_INSTALLED;
 }
 
-inline std::string shell_quote(const std::string& s) {
+std::string shell_quote(const std::string& s) {
   std::string out = "'";
   for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
   return out + "'";
 }
 
-inline std::vector<std::string> figure_list(const std::string& only) {
+std::vector<std::string> figure_list(const std::string& only) {
   if (only.empty()) return figure_names();
   std::vector<std::string> out;
   if (only.back() == ',') throw UsageError("--only: an empty figure name in '" + only + "'");
@@ -61,7 +65,10 @@ inline std::vector<std::string> figure_list(const std::string& only) {
   return out;
 }
 
-inline std::function<int()> figures_command(CLI::App* sub) {
+}  // namespace
+
+Command declare_figures(CLI::App& app) {
+  CLI::App* sub = app.add_subcommand("figures", "every figure of the paper (and new ones), data and PNG/PDF, into DIR");
   auto out = std::make_shared<std::string>();
   auto quick = std::make_shared<bool>(false);
   auto only = std::make_shared<std::string>();
@@ -84,7 +91,13 @@ inline std::function<int()> figures_command(CLI::App* sub) {
     for (const std::string& name : list) {
       const auto start = std::chrono::steady_clock::now();
       std::cerr << "figures: " << name << ": computing\n";
-      const FigureData data = figure_data(name, options, [&](const std::string& m) { std::cerr << "figures: " << name << ": " << m << "\n"; });
+      FigureData data;
+      try {
+        data = figure_data(name, options, [&](const std::string& m) { std::cerr << "figures: " << name << ": " << m << "\n"; });
+      } catch (const FigureNotComputed& e) {
+        std::cerr << "figures: " << name << ": could not be computed: " << e.what() << "; its folder is unchanged\n";
+        return 2;
+      }
       const fs::path final_dir = fs::path(*out) / name;
       // The data and both drawings are made in the staging folder; the figure's folder switches to
       // them in one step only once both images exist.

@@ -4,7 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cubemono/core/bounded_file.h"
+#include "cubemono/io/bounded_file.h"
 #include "cubemono/core/json_input.h"
 #include "test_support.h"
 

@@ -1,4 +1,4 @@
-#include "cubemono/output/npy.h"
+#include "cubemono/io/npy.h"
 
 #include <cstdint>
 #include <cstring>
@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "cubemono/core/bounded_file.h"
+#include "cubemono/io/bounded_file.h"
 
 namespace cubemono {
 

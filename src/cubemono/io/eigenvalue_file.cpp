@@ -1,44 +1,35 @@
-#pragma once
-// The eigenvalue files the oracle reads: numbers separated by blanks, commas or newlines, '#'
-// starting a comment, in a regular file of at most 64 MiB (a .npy vector: 4 GiB). A bad number is
-// a usage error naming the file, line and word.
-#include <algorithm>
+#include "cubemono/io/eigenvalue_file.h"
+
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
-#include <string>
-#include <vector>
+#include <stdexcept>
 
-#include "cli.h"
-#include "cubemono/core/bounded_file.h"
-#include "cubemono/output/npy.h"
+#include "cubemono/io/bounded_file.h"
+#include "cubemono/io/npy.h"
 
-namespace cubemono::cli {
+namespace cubemono {
 
-inline std::vector<double> read_eigenvalues(const std::string& path) {
+std::vector<double> read_eigenvalues(const std::string& path) {
   if (path.size() > 4 && path.compare(path.size() - 4, 4, ".npy") == 0) {
     const Eigen::VectorXd v = read_npy_real(path);  // throws std::invalid_argument naming the file
     for (Eigen::Index i = 0; i < v.size(); ++i)
-      if (!std::isfinite(v[i])) throw UsageError(path + ": entry " + std::to_string(i) + " is not a finite number");
-    if (v.size() == 0) throw UsageError("'" + path + "' holds no eigenvalues");
+      if (!std::isfinite(v[i])) throw std::invalid_argument(path + ": entry " + std::to_string(i) + " is not a finite number");
+    if (v.size() == 0) throw std::invalid_argument("'" + path + "' holds no eigenvalues");
     return std::vector<double>(v.data(), v.data() + v.size());
   }
   // Streamed twice in 64 KiB pieces, never held whole: the first pass counts the numbers, the
   // second parses them into storage reserved once. Memory: 8 bytes per number (at most the file's
   // size for numbers of 8 characters or more, as solvers print them; 4 times it for numbers of one
   // digit each), and no copy of the text.
-  checked_input_size(path, kMaxTextInputBytes, "eigenvalue file");
   std::vector<double> values;
   std::size_t count = 0;
   for (const bool parse : {false, true}) {
     if (parse) values.reserve(count);
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw UsageError("cannot read eigenvalue file '" + path + "'");
+    BoundedFileBuffer file(path, kMaxTextInputBytes, "eigenvalue file");
     std::string word;
     bool comment = false;
     int line = 1;
-    std::uintmax_t total = 0;
     auto finish_word = [&] {
       if (word.empty()) return;
       ++count;
@@ -52,7 +43,7 @@ inline std::vector<double> read_eigenvalues(const std::string& path) {
         if (tail == word.c_str() || tail != word.c_str() + word.size() || overflow || !std::isfinite(v)) {
           std::string shown;
           for (char w : word) shown += w == '\0' ? std::string("\\0") : std::string(1, w);
-          throw UsageError(path + ":" + std::to_string(line) + ": '" + shown + "' is not a number");
+          throw std::invalid_argument(path + ":" + std::to_string(line) + ": '" + shown + "' is not a number");
         }
         values.push_back(v);
       }
@@ -60,14 +51,8 @@ inline std::vector<double> read_eigenvalues(const std::string& path) {
     };
     if (parse) count = 0;
     char buffer[1 << 16];
-    while (in) {
-      in.read(buffer, sizeof buffer);
-      if (in.bad()) throw UsageError("cannot read eigenvalue file '" + path + "': a read failed");
-      const auto n = static_cast<std::size_t>(in.gcount());
-      total += n;
-      // A file in /proc reports size 0: the limit holds while reading too.
-      if (total > kMaxTextInputBytes)
-        throw UsageError("eigenvalue file '" + path + "' is longer than the limit of " + byte_limit_text(kMaxTextInputBytes));
+    for (std::streamsize got; (got = file.sgetn(buffer, sizeof buffer)) > 0;) {
+      const auto n = static_cast<std::size_t>(got);
       for (std::size_t i = 0; i < n; ++i) {
         const char c = buffer[i];
         if (c == '\n') {
@@ -83,14 +68,14 @@ inline std::vector<double> read_eigenvalues(const std::string& path) {
         } else if (word.size() < 256) {
           word += c;
         } else {
-          throw UsageError(path + ":" + std::to_string(line) + ": a word of more than 256 characters is not a number");
+          throw std::invalid_argument(path + ":" + std::to_string(line) + ": a word of more than 256 characters is not a number");
         }
       }
     }
     finish_word();
   }
-  if (values.empty()) throw UsageError("'" + path + "' holds no eigenvalues");
+  if (values.empty()) throw std::invalid_argument("'" + path + "' holds no eigenvalues");
   return values;
 }
 
-}  // namespace cubemono::cli
+}  // namespace cubemono

@@ -1,4 +1,4 @@
-#include "cubemono/certify/lll_certificates.h"
+#include "cubemono/proofs/lll_certificates.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <stdexcept>
 
 #include "cubemono/ball/arb.h"
-#include "cubemono/certify/certificates.h"
+#include "cubemono/proofs/certificates.h"
 #include "cubemono/core/lll_rule.h"
 #include "cubemono/group/branching.h"
 #include "cubemono/group/character_table.h"

@@ -1,0 +1,114 @@
+// lattice-check, lattice-sweep, dirac and lattice: the exact lattice, its fluxes and symmetries.
+#include "commands/commands.h"
+
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cli/run.h"
+#include "cubemono/lattice/gauge_field.h"
+#include "cubemono/lattice/gauge_rotation.h"
+#include "cubemono/lattice/lattice_checks.h"
+#include "cubemono/numeric/memory_estimate.h"
+#include "cubemono/output/command_reports.h"
+#include "cubemono/output/lattice_export.h"
+#include "cubemono/output/lattice_report.h"
+
+namespace cubemono::cli {
+
+// lattice-check and the sweep run the full group law (48^2 operator products): quadratic in
+// the work per site, so they stop at a smaller N_d than the lattice itself.
+constexpr int kMaxNdChecks = 256;
+
+Command declare_lattice_check(CLI::App& app) {
+  auto* sub = app.add_subcommand("lattice-check", "exact checks of lattice, fluxes and symmetries for one (N_d, m)");
+  auto nd = std::make_shared<int>();
+  auto M = std::make_shared<std::string>();
+  auto format = std::make_shared<std::string>();
+  sub->add_option("--Nd", *nd, "grid points per face edge")->required()->check(integer_in(2, kMaxNdChecks));
+  sub->add_option("--M", *M, "monopole number: an integer, or p/q to see the Dirac condition fail")
+      ->required()
+      ->check(rational_in(0, kMaxLatticeM, 1000));
+  format_option(sub, *format, {"text", "json"});
+  sub->footer("Counts, Euler characteristic, coordination, every plaquette flux, Hermiticity, total flux, and for\n"
+              "integer m the 48 gauge-modified rotations (commutation with H link by link, relations, group law,\n"
+              "fixed-point rule). Exit status: 0 all checks hold, 1 one fails, 2 bad input.");
+  return [=] {
+    const Rational m = parse_rational(*M);
+    CheckList r = lattice_checks(*nd, m);
+    if (*format == "json") print_json(json_lattice_check(*nd, m, r));
+    else print(text_lattice_check(*nd, m, r));
+    return r.holds() ? 0 : 1;
+  };
+}
+
+Command declare_lattice_sweep(CLI::App& app) {
+  auto* sub = app.add_subcommand("lattice-sweep", "lattice-check for every N_d in a..b and M in 0..m");
+  auto ndmin = std::make_shared<int>(2);
+  auto ndmax = std::make_shared<int>();
+  auto mmax = std::make_shared<long>();
+  sub->add_option("--Ndmin", *ndmin, "smallest N_d")->check(integer_in(2, kMaxNdChecks));
+  sub->add_option("--Ndmax", *ndmax, "largest N_d")->required()->check(integer_in(2, kMaxNdChecks));
+  sub->add_option("--Mmax", *mmax, "largest M")->required()->check(integer_in(0, kMaxLatticeM));
+  sub->footer("One line per N_d, progress on stderr. Exit 0 only if every check passes.");
+  return [=] {
+    if (*ndmin > *ndmax)
+      throw UsageError("--Ndmin must be at most --Ndmax = " + std::to_string(*ndmax) + ", got " + std::to_string(*ndmin));
+    const std::vector<SweepRow> rows = lattice_sweep(*ndmin, *ndmax, *mmax, [&](const SweepRow& row) {
+      print(text_sweep_line(row, *mmax));
+      std::cout.flush();
+      std::cerr << "lattice-sweep: N_d = " << row.nd << " done\n";
+    });
+    print(text_sweep_verdict(rows));
+    return sweep_verdict(rows) == Verdict::Holds ? 0 : 1;
+  };
+}
+
+Command declare_dirac(CLI::App& app) {
+  auto* sub = app.add_subcommand("dirac", "the allowed field strengths B, derived on the lattice");
+  auto nd = std::make_shared<int>();
+  auto format = std::make_shared<std::string>();
+  sub->add_option("--Nd", *nd, "grid points per face edge")->required()->check(integer_in(2, kMaxNd));
+  format_option(sub, *format, {"text", "json"});
+  sub->footer("With B a free rational multiple of pi, every plaquette and the belt transition impose d B in 2 pi Z.");
+  return [=] {
+    require_memory(estimated_dirac_bytes(*nd), "dirac at N_d = " + std::to_string(*nd));
+    CubeLattice l = cube_lattice(*nd);
+    DiracCondition d = derive_dirac_condition(l);
+    if (*format == "json") print_json(json_dirac(l, d));
+    else print(text_dirac(l, d));
+    return 0;
+  };
+}
+
+Command declare_lattice(CLI::App& app) {
+  auto* sub = app.add_subcommand("lattice", "export H, exact phases, sites and operators, or print the site table");
+  auto nd = std::make_shared<int>();
+  auto M = std::make_shared<long>(-1);
+  auto dir = std::make_shared<std::string>();
+  auto sites = std::make_shared<std::string>();
+  sub->add_option("--Nd", *nd, "grid points per face edge")->required()->check(integer_in(2, kMaxNd));
+  CLI::Option* m = sub->add_option("--M", *M, "monopole number (with --export)")->check(integer_in(0, kMaxLatticeM));
+  CLI::Option* e = sub->add_option("--export", *dir, "write hamiltonian.mtx, hamiltonian_phases.csv, sites.csv, sites.json,\n"
+                                                      "symmetry_operators.json and manifest.json into DIR")->check(non_empty());
+  CLI::Option* s = sub->add_option("--sites", *sites, "print the site table")->check(one_of({"csv", "json"}));
+  e->needs(m);
+  e->excludes(s);
+  s->excludes(m);
+  return [=] {
+    if (!sites->empty()) {
+      CubeLattice l = cube_lattice(*nd);
+      print(*sites == "csv" ? site_table_csv(l) : site_table_json(l));
+      return 0;
+    }
+    if (dir->empty()) throw UsageError("give --export DIR or --sites csv|json");
+    GaugeField f = gauge_field(*nd, *M);
+    const auto files = lattice_export_files(f, gauge_rotations(f));
+    write_files(*dir, files);
+    print(text_wrote(*dir, files));
+    return 0;
+  };
+}
+
+}  // namespace cubemono::cli

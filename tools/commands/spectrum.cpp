@@ -1,0 +1,159 @@
+// spectrum, oracle and corners: the certified lowest manifolds, checked against others and against the exact irreps.
+#include "commands/commands.h"
+
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cli/run.h"
+#include "cubemono/analysis/claims.h"
+#include "cubemono/analysis/corner_states.h"
+#include "cubemono/analysis/oracle.h"
+#include "cubemono/io/claims_file.h"
+#include "cubemono/io/eigenvalue_file.h"
+#include "cubemono/lattice/gauge_field.h"
+#include "cubemono/lattice/gauge_rotation.h"
+#include "cubemono/output/analysis_report.h"
+#include "cubemono/output/command_reports.h"
+#include "cubemono/output/spectrum_report.h"
+#include "cubemono/output/vectors_export.h"
+#include "cubemono/spectrum/cross_check.h"
+#include "cubemono/spectrum/spectrum.h"
+
+namespace cubemono::cli {
+
+Command declare_spectrum(CLI::App& app) {
+  auto* sub = app.add_subcommand("spectrum", "the lowest manifolds with their irrep labels");
+  auto r = std::make_shared<SpectrumRequest>();
+  auto format = std::make_shared<std::string>();
+  auto method = std::make_shared<std::string>("sectors");
+  auto max_basis = std::make_shared<long>(0);
+  auto bits = std::make_shared<long>(0);
+  add_spectrum_request(sub, *r);
+  format_option(sub, *format, {"text", "json", "csv"});
+  sub->add_option("--method", *method, "per symmetry sector, or the full matrix")->check(one_of({"sectors", "full"}));
+  sub->add_option("--max-basis", *max_basis, "cap on the Lanczos basis per solve (memory)")->check(integer_in(4, 100000));
+  sub->add_option("--cross-check", *bits, "refine and relabel every manifold in MPFR at BITS")->check(integer_in(64, 4096));
+  auto vectors = std::make_shared<std::string>();
+  sub->add_option("--vectors", *vectors, "write each manifold's C4 eigenbasis as .npy, with index.json and sites.csv, into DIR")->check(non_empty());
+  sub->footer(
+      "The k lowest manifolds of H = (N_d-1)^2 (D - A_U) (or -A_U, or D - A_U), each with its energy, degeneracy,\n"
+      "irrep label of O (m even) or 2O (m odd) from the traces of the gauge-modified rotations, the bound on those\n"
+      "traces, and the residuals; a manifold whose traces do not decide is reported as unresolved with its traces.\n"
+      "--cross-check refines each manifold by subspace inverse iteration in MPFR and labels it again there, with\n"
+      "its bound, the energy to 30 digits and the spread of its eigenvalues (progress on stderr).\n"
+      "Exit status: 0 converged (and every cross-checked label agrees), 1 the solver did not converge or a\n"
+      "cross-check disagrees, 2 bad input (including a problem too large for the available memory).");
+  return [=] {
+    SpectrumOptions options;
+    options.kind = r->kind();
+    options.method = *method == "full" ? SolverMethod::Full : SolverMethod::Sectors;
+    options.eigen.max_basis = static_cast<std::size_t>(*max_basis);
+    // The reports print energies, labels, traces and residuals; only the cross-check reads vectors.
+    options.keep_vectors = *bits > 0 || !vectors->empty();
+    const std::size_t count = static_cast<std::size_t>(r->count);
+    check_spectrum_request(r->nd, count, options);
+    if (r->nd >= 40)
+      std::cerr << "spectrum: N_d = " << r->nd << ", " << cube_site_count(r->nd) << " sites: factorizing and iterating\n";
+    SpectrumResult s = lowest_manifolds(r->nd, r->M, count, options);
+    std::vector<CrossCheck> checks;
+    if (*bits > 0 && s.solver.status == SolverStatus::Converged) {
+      GaugeField f = gauge_field(r->nd, r->M);
+      CrossCheckOptions cc;
+      cc.bits = static_cast<int>(*bits);
+      checks = cross_check_labels(s, f, gauge_rotations(f), options.kind, cc, [](std::size_t done, std::size_t total) {
+        std::cerr << "spectrum: cross-check " << done << "/" << total << " manifolds\n";
+      });
+    }
+    if (!vectors->empty() && s.solver.status == SolverStatus::Converged) {
+      const auto files = vectors_export_files(s, gauge_field(r->nd, r->M));
+      write_files(*vectors, files);
+      std::cerr << text_wrote(*vectors, files);
+    }
+    if (*format == "json") print_json(json_spectrum_report(s, checks, static_cast<int>(*bits)));
+    else if (*format == "csv") print(csv_spectrum_report(s, checks));
+    else print(text_spectrum_report(s, checks, static_cast<int>(*bits)));
+    if (s.solver.status != SolverStatus::Converged) {
+      std::cerr << "spectrum: " << solver_status_name(s.solver.status) << ": " << s.solver.message << "\n";
+      return 1;
+    }
+    for (std::size_t i = 0; i < checks.size(); ++i)
+      if (checks[i].agreement != Verdict::Holds) {
+        std::cerr << "spectrum: manifold " << i + 1 << ": the cross-check gives " << label_text(checks[i].label)
+                  << ", double precision " << label_text(s.manifolds[i].label) << (checks[i].note.empty() ? "" : " (" + checks[i].note + ")") << "\n";
+        return 1;
+      }
+    return 0;
+  };
+}
+
+Command declare_oracle(CLI::App& app) {
+  auto* sub = app.add_subcommand("oracle", "check another solver's eigenvalues, or labelled claims, against the certified spectrum");
+  auto r = std::make_shared<SpectrumRequest>();
+  auto file = std::make_shared<std::string>();
+  auto claims = std::make_shared<std::string>();
+  auto tolerance = std::make_shared<double>(0);
+  auto format = std::make_shared<std::string>();
+  const RequestOptions request = add_spectrum_request(sub, *r, false, false);
+  auto* values = sub->add_option("--eigenvalues", *file, "numbers separated by blanks, commas or newlines ('#' comments; at most 64 MiB), or a .npy float64 vector (at most 4 GiB)")->check(non_empty());
+  auto* labelled = sub->add_option("--claims", *claims, "labelled manifolds as JSON (M, Nd, hamiltonian, manifolds; README; at most 64 MiB, no key twice in an object, vectors .npy files at most 4 GiB)")->check(non_empty());
+  values->excludes(labelled);
+  for (CLI::Option* o : {request.M, request.nd, request.hofstadter, request.onsite}) labelled->excludes(o);
+  sub->add_option("--tolerance", *tolerance, "matching tolerance (default 1e-8 ||H||)")->check(positive_number());
+  format_option(sub, *format, {"text", "json"});
+  sub->footer("--eigenvalues (with --Nd, --M): each value is matched to the nearest manifold within the tolerance, and\n"
+              "every manifold up to the largest value must be complete. Reports partners missing, ghost copies, a\n"
+              "multiplet cut by the list's end, and values that match no eigenvalue.\n"
+              "--claims: each claimed manifold's energy, degeneracy and label against the certified ones (and, with\n"
+              "its vectors, the label recomputed from them), manifolds claimed by none, and the lowest Landau level\n"
+              "against the branching rule.\n"
+              "Exit status: 0 consistent, 1 inconsistent or undecided, 2 bad input (including an ambiguous tolerance).");
+  return [=] {
+    if (!claims->empty()) {
+      const ClaimsReport rep = judge_claims(read_claims(*claims), *tolerance);
+      if (*format == "json") print_json(json_claims(rep));
+      else print(text_claims(rep));
+      return rep.verdict() == Verdict::Holds ? 0 : 1;
+    }
+    if (file->empty()) throw UsageError("oracle: give --eigenvalues FILE (with --Nd and --M) or --claims FILE");
+    if (request.M->count() == 0 || request.nd->count() == 0) throw UsageError("oracle: --eigenvalues needs --Nd and --M");
+    const std::vector<double> list = read_eigenvalues(*file);
+    OracleReport rep = compare_with_spectrum(list, r->nd, r->M, r->kind(), *tolerance);
+    if (*format == "json") print_json(json_oracle_report(rep));
+    else print(text_oracle_report(rep));
+    return rep.consistent() ? 0 : 1;
+  };
+}
+
+Command declare_corners(CLI::App& app) {
+  auto* sub = app.add_subcommand("corners", "corner-localized states against their exact irreps (Sec. VI)");
+  auto r = std::make_shared<SpectrumRequest>();
+  auto radius = std::make_shared<long>(0);
+  auto format = std::make_shared<std::string>();
+  add_spectrum_request(sub, *r);
+  sub->add_option("--radius", *radius, "corner weight within r links (default round((N_d-1)/5))")->check(integer_in(1, kMaxNd));
+  format_option(sub, *format, {"text", "json"});
+  sub->footer("Manifolds with at least twice the corner weight of an even spread are corner-localized; together\n"
+              "they must hold eight states with exactly the predicted irreps.\n"
+              "Example: cubemono corners --Nd 16 --M 24 --manifolds 12 --hofstadter.\n"
+              "Exit status: 0 they match, 1 they do not (or the solver did not converge), 2 bad input.");
+  return [=] {
+    SpectrumOptions options;
+    options.kind = r->kind();
+    SpectrumResult s = lowest_manifolds(r->nd, r->M, static_cast<std::size_t>(r->count), options);
+    if (s.solver.status != SolverStatus::Converged) {
+      std::cerr << "corners: " << solver_status_name(s.solver.status) << ": " << s.solver.message << "\n";
+      return 1;
+    }
+    GaugeField f = gauge_field(r->nd, r->M);
+    CornerOptions corner;
+    corner.radius = static_cast<int>(*radius);
+    CornerReport rep = corner_states(s, f, gauge_rotations(f), corner);
+    if (*format == "json") print_json(json_corner_states(s, rep));
+    else print(text_corners_report(s, rep));
+    return rep.verdict == Verdict::Holds ? 0 : 1;
+  };
+}
+
+}  // namespace cubemono::cli

@@ -1,0 +1,135 @@
+// butterfly and continuum: whole spectra against the flux, and the continuum limit of the lowest levels.
+#include "commands/commands.h"
+
+#include <climits>
+#include <iostream>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "cli/run.h"
+#include "cubemono/analysis/butterfly.h"
+#include "cubemono/analysis/continuum.h"
+#include "cubemono/output/analysis_report.h"
+#include "cubemono/output/command_reports.h"
+#include "cubemono/output/continuum_report.h"
+
+namespace cubemono::cli {
+
+Command declare_butterfly(CLI::App& app) {
+  auto* sub = app.add_subcommand("butterfly", "whole spectra of the hopping matrix against the flux");
+  auto nd = std::make_shared<int>(0);
+  auto torus = std::make_shared<std::string>();
+  auto mmin = std::make_shared<long>(0);
+  auto mmax = std::make_shared<long>();
+  auto onsite = std::make_shared<bool>(false);
+  auto format = std::make_shared<std::string>();
+  CLI::Option* n = sub->add_option("--Nd", *nd, "the cube's grid points per face edge")->check(integer_in(2, kMaxButterflyNd));
+  CLI::Option* t = sub->add_option("--torus", *torus, "LXxLY: the square-lattice torus instead (sides 3..200)")->check(non_empty());
+  CLI::Option* o = sub->add_flag("--onsite", *onsite, "D - A_U instead of -A_U (the cube only)");
+  sub->add_option("--Mmin", *mmin, "first M")->check(integer_in(0, LONG_MAX));
+  sub->add_option("--Mmax", *mmax, "last M (one period: 6 (N_d-1)^2 on the cube, LX LY on the torus)")
+      ->required()
+      ->check(integer_in(0, LONG_MAX));
+  format_option(sub, *format, {"csv", "json"});
+  t->excludes(n)->excludes(o);
+  sub->footer("Every eigenvalue for M = a..b, i.e. a flux per plaquette of M pi / (3 (N_d-1)^2) on the cube (the union of\n"
+              "the dense spectra of its symmetry sectors) or 2 pi M / (LX LY) on the torus (22x33 has the 726 plaquettes\n"
+              "of the N_d = 12 cube). CSV rows M,flux,energy (flux per plaquette over 2 pi). Progress on stderr.");
+  return [=] {
+    TorusSize torus_size;
+    long period = 0;
+    if (!torus->empty()) {
+      torus_size = parse_torus_size(*torus);
+      period = torus_size.plaquettes();
+    } else {
+      if (*nd == 0) throw UsageError("give --Nd n or --torus LXxLY");
+      period = 6L * (*nd - 1) * (*nd - 1);
+    }
+    if (*mmax > period) throw UsageError("--Mmax must be in 0.." + std::to_string(period) + ", got " + std::to_string(*mmax));
+    if (*mmin > *mmax) throw UsageError("--Mmin must be in 0.." + std::to_string(*mmax) + ", got " + std::to_string(*mmin));
+    const HamiltonianKind kind = *onsite ? HamiltonianKind::Onsite : HamiltonianKind::Hofstadter;
+    const std::size_t total = static_cast<std::size_t>(*mmax - *mmin + 1);
+    auto progress = [total](std::size_t done, std::size_t) {
+      if (total >= 50 && (done % 50 == 0 || done == total)) std::cerr << "butterfly: " << done << "/" << total << " values of M\n";
+    };
+    const std::vector<ButterflyColumn> columns =
+        torus_size.lx ? torus_butterfly(torus_size.lx, torus_size.ly, *mmin, *mmax, progress) : hofstadter_butterfly(*nd, *mmin, *mmax, kind, progress);
+    if (*format == "json") print_json(torus_size.lx ? json_torus_butterfly(torus_size.lx, torus_size.ly, columns) : json_butterfly(*nd, kind, columns));
+    else print(csv_butterfly(columns));
+    return 0;
+  };
+}
+
+Command declare_continuum(CLI::App& app) {
+  auto* sub = app.add_subcommand("continuum", "the lowest levels at a ladder of N_d, extrapolated to the continuum");
+  auto M = std::make_shared<long>(0);
+  auto mmax = std::make_shared<long>(0);
+  auto count = std::make_shared<long>(0);
+  auto ladder = std::make_shared<std::string>();
+  auto tables = std::make_shared<std::string>();
+  auto format = std::make_shared<std::string>();
+  CLI::Option* one = sub->add_option("--M", *M, "monopole number m")->check(integer_in(0, kMaxLatticeM));
+  CLI::Option* many = sub->add_option("--Mmax", *mmax, "every M = 0..N (with --tables: the table of the lowest Landau level)")
+                          ->check(integer_in(0, 100));
+  one->excludes(many);
+  sub->add_option("--manifolds", *count, "levels to follow (default: the lowest Landau level's manifolds and four more)")
+      ->check(integer_in(1, 1000));
+  sub->add_option("--Nd", *ladder, "comma-separated ascending N_d ladder (default 17,21,25,33,41,49,65,81)")->check(non_empty());
+  sub->add_option("--tables", *tables, "with --Mmax: write continuum_lll.tex and continuum_lll.csv into DIR")->check(non_empty());
+  format_option(sub, *format, {"text", "json"});
+  sub->footer(
+      "For each level: its energy at every N_d of the ladder (matched by label and order), the continuum value\n"
+      "from least-squares fits in powers of h = 1/(N_d - 1) (h^2 + h^3 + h^4, h^2 log h + ..., or the observed\n"
+      "order; the family with the smallest residual), the observed order (from the three finest N_d), and an error\n"
+      "bar from the fit and its stability (dropping the coarsest N_d, one term more, the other models the data\n"
+      "allows). The same for each splitting inside the lowest Landau level and for its mean minus pi M/3, with a\n"
+      "verdict: split, degenerate, or undecided. Error bars are estimates, not bounds. Progress on stderr.\n"
+      "Exit status: 0 every quantity extrapolated and a verdict reached, 1 undecided (also when the solver did not\n"
+      "converge at some N_d: the study stops there and says so), 2 bad input.");
+  return [=] {
+    if (one->count() == 0 && many->count() == 0) throw UsageError("continuum: give --M m or --Mmax N");
+    if (!tables->empty() && many->count() == 0) throw UsageError("continuum: --tables needs --Mmax");
+    ContinuumOptions options;
+    if (!ladder->empty()) {
+      try {
+        options.ladder = parse_nd_ladder(*ladder);
+      } catch (const std::invalid_argument& e) {
+        throw UsageError(std::string("--Nd: ") + e.what());
+      }
+    }
+    options.manifolds = static_cast<std::size_t>(*count);
+    std::vector<long> Ms;
+    if (one->count()) Ms.push_back(*M);
+    else
+      for (long m = 0; m <= *mmax; ++m) Ms.push_back(m);
+    std::vector<ContinuumStudy> studies;
+    for (long m : Ms) {
+      studies.push_back(continuum_limit(m, options, [m](std::size_t done, std::size_t total) {
+        std::cerr << "continuum: M = " << m << ": N_d " << done << "/" << total << "\n";
+      }));
+    }
+    if (!tables->empty()) {
+      const std::vector<std::pair<std::string, std::string>> files = {{"continuum_lll.tex", latex_continuum_table(studies)},
+                                                                      {"continuum_lll.csv", csv_continuum_table(studies)}};
+      write_files(*tables, files);
+      std::cerr << text_wrote(*tables, files);
+    }
+    if (*format == "json") {
+      if (studies.size() == 1) print_json(json_continuum(studies.front()));
+      else {
+        nlohmann::ordered_json all = nlohmann::ordered_json::array();
+        for (const ContinuumStudy& s : studies) all.push_back(json_continuum(s));
+        print_json(all);
+      }
+    } else {
+      for (const ContinuumStudy& s : studies) print(text_continuum(s));
+    }
+    for (const ContinuumStudy& s : studies)
+      if (!is_decided(s)) return 1;
+    return 0;
+  };
+}
+
+}  // namespace cubemono::cli

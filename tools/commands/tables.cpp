@@ -1,0 +1,38 @@
+// make-tables: the paper's Tables I-IV as LaTeX, written all or none.
+#include "commands/commands.h"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cli/run.h"
+#include "cubemono/output/command_reports.h"
+#include "cubemono/output/latex.h"
+#include "cubemono/spectrum/spectrum.h"
+
+namespace cubemono::cli {
+
+Command declare_make_tables(CLI::App& app) {
+  auto* sub = app.add_subcommand("make-tables", "regenerate the paper's Tables I-IV (LaTeX) into DIR");
+  auto out = std::make_shared<std::string>("tables");
+  auto mmax = std::make_shared<long>(12);
+  sub->add_option("--out", *out, "output directory")->check(non_empty());
+  sub->add_option("--Mmax", *mmax, "Table IV covers M = 0..N (12 in the paper)")->check(integer_in(0, 1000));
+  sub->footer("Writes table1_O_character_table.tex, table2_2O_character_table.tex, table3_spectrum.tex (N_d = 18,\n"
+              "M = 0..9, ten manifolds, as in the paper) and table4_lll_branching.tex, all or none.\n"
+              "Exit status: 0 written, 1 the solver did not converge for Table III (nothing written), 2 bad input.");
+  return [=] {
+    const std::vector<SpectrumResult> table_three = table_three_spectra();
+    const Check converged = spectra_converged(table_three);
+    if (!converged.holds()) {
+      std::cerr << "make-tables: Table III: " << converged.detail << "; nothing was written\n";
+      return 1;
+    }
+    const auto files = paper_table_files(table_three, *mmax);
+    write_files(*out, files);
+    print(text_wrote(*out, files));
+    return 0;
+  };
+}
+
+}  // namespace cubemono::cli
