@@ -85,7 +85,7 @@ py::list spectrum_py(long M, int nd, std::size_t manifolds, const std::string& k
   options.kind = kind_named(kind);
   options.keep_vectors = vectors;
   const SpectrumResult s = lowest_manifolds(nd, M, manifolds, options);
-  if (s.solver.status != SolverStatus::Converged) throw std::runtime_error("the solver did not converge: " + s.solver.message);
+  if (s.solver.status != SolverStatus::Converged) throw std::runtime_error("the solver did not converge: " + s.solver.detail);
   py::list out;
   Eigen::Index offset = 0;
   for (const Manifold& m : s.manifolds) {
@@ -93,8 +93,8 @@ py::list spectrum_py(long M, int nd, std::size_t manifolds, const std::string& k
     d["energy"] = m.energy;
     d["degeneracy"] = m.degeneracy;
     d["label"] = label_or_none(m.label);
-    d["bound"] = m.label_error_bound;
-    d["multiplicities"] = named(M, m.multiplicity);
+    d["bound"] = m.label_bound;
+    d["decomposition"] = named(M, m.multiplicity);
     const auto k = static_cast<Eigen::Index>(m.degeneracy);
     d["eigenvalues"] = Eigen::VectorXd(s.solver.values.segment(offset, k));
     d["residuals"] = Eigen::VectorXd(s.solver.residuals.segment(offset, k));
@@ -149,16 +149,17 @@ py::object oracle_py(long M, int nd, std::optional<std::vector<double>> eigenval
 
 PYBIND11_MODULE(cubemono, m) {
   m.doc() = "cubemono: the exact group theory and a certified spectrum of Landau levels on the surface of a cube, "
-            "as a test oracle for other solvers";
+            "as a test oracle for other solvers. Every lattice argument is keyword-only (M=, Nd=), so that no call "
+            "depends on an argument order (the C++ library's is (Nd, M)).";
   m.def("branching", &branching_py, py::arg("M"), "The decomposition of D^(M/2) into irreps of O (M even) or 2O (M odd).");
   m.def("character_table", &character_table_py, py::arg("group"), "The character table of 'O' or '2O', derived exactly.");
-  m.def("hamiltonian", &hamiltonian_py, py::arg("M"), py::arg("Nd"), py::arg("kind") = "continuum",
+  m.def("hamiltonian", &hamiltonian_py, py::kw_only(), py::arg("M"), py::arg("Nd"), py::arg("kind") = "continuum",
         "The lattice Hamiltonian as a scipy.sparse.csr_matrix in the documented site order.");
-  m.def("gauge_rotations", &gauge_rotations_py, py::arg("M"), py::arg("Nd"),
+  m.def("gauge_rotations", &gauge_rotations_py, py::kw_only(), py::arg("M"), py::arg("Nd"),
         "The 48 gauge-modified rotations (indexed like 2O) as scipy.sparse.csr_matrix.");
-  m.def("spectrum", &spectrum_py, py::arg("M"), py::arg("Nd"), py::arg("manifolds"), py::arg("kind") = "continuum",
+  m.def("spectrum", &spectrum_py, py::kw_only(), py::arg("M"), py::arg("Nd"), py::arg("manifolds"), py::arg("kind") = "continuum",
         py::arg("vectors") = false,
-        "The lowest manifolds: energy, degeneracy, label (None if undecided), bound, multiplicities, eigenvalues, "
+        "The lowest manifolds: energy, degeneracy, label (None if undecided), bound, decomposition, eigenvalues, "
         "residuals, and vectors (N x degeneracy) if asked for.");
   py::class_<EigenvalueReport>(m, "OracleReport")
       .def_property_readonly("consistent", &EigenvalueReport::consistent)
@@ -206,7 +207,7 @@ PYBIND11_MODULE(cubemono, m) {
         return out;
       })
       .def("__bool__", &ClaimsAnswer::consistent);
-  m.def("oracle", &oracle_py, py::arg("M"), py::arg("Nd"), py::kw_only(), py::arg("eigenvalues") = py::none(),
+  m.def("oracle", &oracle_py, py::kw_only(), py::arg("M"), py::arg("Nd"), py::arg("eigenvalues") = py::none(),
         py::arg("claims") = py::none(), py::arg("kind") = "continuum", py::arg("tolerance") = 0.0,
         "Judge another solver's eigenvalues (a list) or labelled claims (a list of dicts with energy, degeneracy, "
         "label and optionally vectors) against cubemono's certified spectrum; the report's `consistent` says whether "

@@ -40,8 +40,8 @@ endfunction()
 
 set(L ${CMAKE_CURRENT_SOURCE_DIR}/cubemono)
 
-# core: the verdict type every check returns.
-cubemono_header_module(core)
+# core: the verdict type every check returns, the one JSON type, the input rules.
+cubemono_header_module(core DEPS nlohmann_json::nlohmann_json)
 # core: all-or-nothing, locked multi-file writes (POSIX and Linux calls only).
 cubemono_module(folder_write SOURCES ${L}/core/folder_write.cpp DEPS cubemono::core)
 

@@ -28,6 +28,13 @@ const Declare kCommands[] = {
     cli::declare_figures,
 };
 
+// Old names kept for one release: they run the canonical command, which records its own name in
+// what it writes, after a line on stderr.
+const std::pair<const char*, const char*> kDeprecatedAliases[] = {
+    {"make-proofs", "make-certificates"},
+    {"chartable", "character-table"},
+};
+
 }  // namespace
 
 // The whole command line; with execute false, only parsed and validated (the option fuzzer,
@@ -44,11 +51,15 @@ int cubemono_main(int argc, char** argv, bool execute) {
     cli::Command c = declare(app);
     commands.emplace_back(app.get_subcommands({}).back(), std::move(c));
   }
+  for (const auto& [old_name, name] : kDeprecatedAliases) app.get_subcommand(name)->alias(old_name);
   if (argc < 2) {
     std::cout << app.help();
     return 2;
   }
   const std::string first = argv[1];
+  for (const auto& [old_name, name] : kDeprecatedAliases)
+    if (first == old_name)
+      std::cerr << "cubemono: '" << old_name << "' is deprecated and will be removed in the next release; use '" << name << "'\n";
   if (!first.empty() && first[0] != '-') {
     bool known = false;
     for (auto& c : commands) known = known || c.first->check_name(first);

@@ -28,7 +28,7 @@ TEST_CASE("M = 0: the A2 level extrapolates to 2 pi^2 within an error bar below 
   CHECK(a2->fit.order == Approx(2).margin(0.05));
   // The A1 ground state is the constant, exactly 0 at every N_d.
   CHECK(std::abs(s.levels.front().fit.value) < 1e-9);
-  CHECK(s.lll.verdict == ContinuumVerdict::Degenerate);
+  CHECK(s.lll.conclusion == ContinuumConclusion::Degenerate);
 }
 
 TEST_CASE("M = 4: T2 and E extrapolate to one level at B = 4 pi/3", "[continuum]") {
@@ -46,7 +46,7 @@ TEST_CASE("M = 4: T2 and E extrapolate to one level at B = 4 pi/3", "[continuum]
   REQUIRE(split.fit.ok);
   CHECK(std::abs(split.fit.value) <= kDegenerateSigma * split.fit.error);
   CHECK(split.fit.error < 1e-5);
-  CHECK(s.lll.verdict == ContinuumVerdict::Degenerate);
+  CHECK(s.lll.conclusion == ContinuumConclusion::Degenerate);
   // The mean of the level tends to B = pi M / 3, the continuum lowest Landau level.
   REQUIRE(s.lll.mean_fit.ok);
   CHECK(std::abs(s.lll.mean_fit.value) <= kDegenerateSigma * s.lll.mean_fit.error);
@@ -70,7 +70,7 @@ TEST_CASE("continuum JSON carries the documented fields", "[continuum]") {
   CHECK(j["levels"][0]["label"] == "H");
   CHECK(j["levels"][0]["energies"].size() == 6);
   CHECK(j["lll"]["splittings"].empty());       // one irrep, H
-  CHECK(j["lll"]["verdict"] == "degenerate");
+  CHECK(j["lll"]["conclusion"] == "degenerate");
   CHECK(j["lll"]["mean_minus_B"].contains("continuum"));
 }
 
@@ -190,8 +190,8 @@ TEST_CASE("continuum verdicts on twelve ladders of M = 0 4 12 30 are degenerate 
     o.ladder = ladder;
     o.manifolds = M == 0 ? 5 : 0;
     const ContinuumStudy s = continuum_limit(M, o);
-    INFO(continuum_verdict_name(s.lll.verdict) << ": " << s.lll.detail);
-    CHECK((s.lll.verdict == ContinuumVerdict::Degenerate || s.lll.verdict == ContinuumVerdict::Undecided));
+    INFO(continuum_conclusion_name(s.lll.conclusion) << ": " << s.lll.detail);
+    CHECK((s.lll.conclusion == ContinuumConclusion::Degenerate || s.lll.conclusion == ContinuumConclusion::Undecided));
     if (M == 0) {
       const ContinuumLevel* a2 = nullptr;
       for (const ContinuumLevel& l : s.levels)

@@ -81,7 +81,7 @@ TEST_CASE("corner states: no match is reported as such, and the eigenvectors are
   SpectrumResult s = lowest_manifolds(16, 4, 6, o);
   CornerReport r = corner_states(s, f, gauge_rotations(f));
   CHECK(r.verdict == Verdict::Fails);
-  CHECK_FALSE(r.note.empty());
+  CHECK_FALSE(r.detail.empty());
   o.keep_vectors = false;
   SpectrumResult lean = lowest_manifolds(16, 4, 2, o);
   CHECK_THROWS_AS(corner_states(lean, f, gauge_rotations(f)), std::invalid_argument);

@@ -41,7 +41,7 @@ TEST_CASE("Table IV: the proved lowest Landau level of the lattice carries the p
     const long M = std::stol(row[0]);
     INFO("M = " << M);
     const LllVerification l = verify_lowest_landau_level(M);
-    INFO(l.note);
+    INFO(l.detail);
     CHECK(l.verdict == Verdict::Holds);
     CHECK(named(M, l.content) == parse_decomposition(row[2]));
     // The lattice of the rule: l_B/h >= 3 and N_d >= 8.
@@ -60,7 +60,7 @@ TEST_CASE("Table IV: the proved lowest Landau level of the lattice carries the p
       CHECK(m.energy <= m.enclosure.upper + 1e-9);
       previous = m.enclosure.upper;
       CHECK(m.cross_checked);
-      CHECK(m.hp_label == m.proved_label);
+      CHECK(m.cross_check_label == m.proved_label);
       CHECK(m.label == m.proved_label);  // the double-precision label agrees too
     }
     CHECK(states == static_cast<std::size_t>(M + 1));
@@ -108,7 +108,7 @@ TEST_CASE("a larger N_d gives the same content (M = 4, 9 at N_d = 14)", "[lowest
   at14.nd = 14;
   for (long M : {4L, 9L}) {
     const LllVerification fine = verify_lowest_landau_level(M, at14);
-    INFO(fine.note);
+    INFO(fine.detail);
     CHECK(fine.verdict == Verdict::Holds);
     CHECK(fine.content == verify_lowest_landau_level(M).content);
   }

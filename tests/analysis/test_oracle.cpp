@@ -45,7 +45,7 @@ TEST_CASE("oracle: a complete list passes, in any order and perturbed within the
   }
   CHECK(r.max_deviation < 2e-9);
   CHECK(r.tolerance == Approx(1e-8 * 8 * 81));  // 1e-8 times Gershgorin's 8 (N_d - 1)^2
-  CHECK(text_oracle(r).find("CONSISTENT") != std::string::npos);
+  CHECK(text_oracle(r).find("verdict: PASS") != std::string::npos);
 }
 
 TEST_CASE("oracle: names a dropped partner, a cut multiplet, a ghost and a stray value", "[oracle]") {

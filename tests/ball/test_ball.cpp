@@ -194,7 +194,7 @@ TEST_CASE("prove_level proves a separated level of a cycle and refuses a level t
   for (int k = 0; k < 3; ++k) bases.push_back(solve.eigenvectors().col(k));
   const double tau = 0.5 * (solve.eigenvalues()[2] + solve.eigenvalues()[3]);
   const LevelProof p = prove_level(h, bases, Arb(tau), trivial, 0, phases);
-  INFO(p.note);
+  INFO(p.detail);
   REQUIRE(p.separated);
   REQUIRE(p.labelled);
   CHECK(p.content == std::vector<long>{3});
@@ -209,7 +209,7 @@ TEST_CASE("prove_level proves a separated level of a cycle and refuses a level t
   bases.pop_back();
   const LevelProof missing = prove_level(h, bases, Arb(tau), trivial, 0, phases);
   CHECK(!missing.separated);
-  CHECK(missing.note.find("3 eigenvalues lie below the shift") != std::string::npos);
+  CHECK(missing.detail.find("3 eigenvalues lie below the shift") != std::string::npos);
   // tau inside the level: refused before any count.
   const LevelProof inside = prove_level(h, bases, Arb(solve.eigenvalues()[0]), trivial, 0, phases);
   CHECK(!inside.separated);

@@ -110,7 +110,7 @@ TEST_CASE("the independent path proves every lowest Landau level equal to the ge
       const double top = e[M], next = e[M + 1];
       if (next - top < 1e-6) continue;
       const ball::LevelProof p = ball::prove_level(h, level, ball::Arb(0.5 * (top + next)), class_data(M, ops), M, phases);
-      INFO(p.note);
+      INFO(p.detail);
       REQUIRE(p.separated);
       // The generator's labels of the same manifolds.
       SpectrumOptions o;

@@ -54,7 +54,7 @@ TEST_CASE("the sparse solver finds every partner of planted degenerate multiplet
   SparseHermitian h = planted(200, 10, exact);
   EigenOptions o;
   EigenResult r = lowest_eigenpairs(h, 7, o);
-  INFO(r.message);
+  INFO(r.detail);
   REQUIRE(r.status == SolverStatus::Converged);
   // k = 7 cuts the lowest 20-fold cluster: the whole cluster comes back.
   REQUIRE(r.values.size() == 20);
@@ -85,7 +85,7 @@ TEST_CASE("a run that misses partners is caught by Sylvester and completed by a 
     SectorResult by_sector = lowest_eigenpairs_in_sectors(h, {all}, 7, EigenOptions(), 8);
     const EigenResult direct = lowest_eigenpairs(h, 7);
     for (const EigenResult* r : {&direct, static_cast<const EigenResult*>(&by_sector.result)}) {
-      INFO("seed " << seed << ": " << r->message);
+      INFO("seed " << seed << ": " << r->detail);
       REQUIRE(r->status == SolverStatus::Converged);
       REQUIRE(r->values.size() == 20);
       CHECK(r->inertia_count == 20);
@@ -93,8 +93,8 @@ TEST_CASE("a run that misses partners is caught by Sylvester and completed by a 
       CHECK(r->residuals.maxCoeff() <= r->residual_tolerance);
       CHECK((r->vectors.adjoint() * r->vectors - Eigen::MatrixXcd::Identity(20, 20)).cwiseAbs().maxCoeff() < 1e-10);
     }
-    if (by_sector.per_sector[0].message.find("deflated restart") != std::string::npos) ++sector_restarted;
-    if (direct.message.find("deflated restart") == std::string::npos) continue;
+    if (by_sector.per_sector[0].detail.find("deflated restart") != std::string::npos) ++sector_restarted;
+    if (direct.detail.find("deflated restart") == std::string::npos) continue;
     ++restarted;
     // Without the restart the mismatch is reported, never hidden.
     EigenOptions once;
@@ -109,7 +109,7 @@ TEST_CASE("mixed multiplicities: lowest 30 of a planted spectrum agree with the 
   Eigen::VectorXd exact;
   SparseHermitian h = planted(170, 37, exact);  // multiplicities 4 and 5 mixed
   EigenResult r = lowest_eigenpairs(h, 30);
-  INFO(r.message);
+  INFO(r.detail);
   REQUIRE(r.status == SolverStatus::Converged);
   REQUIRE(r.values.size() >= 30);
   for (Eigen::Index i = 0; i < r.values.size(); ++i) CHECK(std::abs(r.values[i] - exact[i]) <= 10 * r.residual_tolerance);
@@ -129,7 +129,7 @@ TEST_CASE("bad k is refused; a too small basis reports non-convergence with its 
   CHECK(r.status == SolverStatus::NotConverged);
   CHECK(r.residuals.size() > 0);
   CHECK(r.residuals.maxCoeff() > r.residual_tolerance);
-  CHECK(r.message.find("basis limit") != std::string::npos);
+  CHECK(r.detail.find("basis limit") != std::string::npos);
 }
 
 TEST_CASE("Gershgorin bounds contain the spectrum", "[eigensolver]") {
@@ -146,7 +146,7 @@ TEST_CASE("small matrices take the dense path with the same contract", "[eigenso
   EigenResult r = lowest_eigenpairs(h, 5);
   CHECK(r.status == SolverStatus::Converged);
   CHECK(r.values.size() == 10);  // the 10-fold cluster is completed
-  CHECK(r.message.rfind("dense", 0) == 0);
+  CHECK(r.detail.rfind("dense", 0) == 0);
 }
 
 TEST_CASE("memory estimate grows with N and refuses the largest lattices", "[eigensolver]") {
@@ -278,7 +278,7 @@ TEST_CASE("the sector solver counts every sector at one shift above the top it r
   EigenOptions options;
   options.dense_limit = 10;  // both sectors by Lanczos and Sylvester
   const SectorResult r = lowest_eigenpairs_in_sectors(h, sectors, 20, options);
-  INFO(r.result.message);
+  INFO(r.result.detail);
   REQUIRE(r.result.status == SolverStatus::Converged);
   const double top = r.result.values.maxCoeff();
   CHECK(r.result.inertia_shift > top);

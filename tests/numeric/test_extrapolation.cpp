@@ -85,7 +85,7 @@ TEST_CASE("too few points or bad mesh sizes are reported, not fitted", "[extrapo
   const Extrapolation e = extrapolate_to_zero(h, {1, 2, 3, 4});
   CHECK_FALSE(e.ok);
   CHECK(std::isnan(e.value));
-  CHECK(e.note.find("4 points") != std::string::npos);
+  CHECK(e.detail.find("4 points") != std::string::npos);
   CHECK_THROWS_AS(extrapolate_to_zero({0.1, 0.2, 0.05, 0.02, 0.01}, {1, 1, 1, 1, 1}), std::invalid_argument);
   CHECK_THROWS_AS(extrapolate_to_zero({0.1, 0.05}, {1}), std::invalid_argument);
   CHECK_THROWS_AS(extrapolate_to_zero({1.5, 0.5, 0.2, 0.1, 0.05}, {1, 1, 1, 1, 1}), std::invalid_argument);

@@ -50,7 +50,7 @@ TEST_CASE("a fresh generation agrees with the committed certificates (exact fiel
     INFO(name);
     const CertificateJson stored = CertificateJson::parse(test::read_file(kLevels + name));
     CHECK(fresh["data"]["Nd"] == stored["data"]["Nd"]);
-    CHECK(fresh["data"]["content"] == stored["data"]["content"]);
+    CHECK(fresh["data"]["decomposition"] == stored["data"]["decomposition"]);
     CHECK(fresh["data"]["below_shift"] == stored["data"]["below_shift"]);
     REQUIRE(fresh["data"]["manifolds"].size() == stored["data"]["manifolds"].size());
     for (std::size_t k = 0; k < stored["data"]["manifolds"].size(); ++k) {
@@ -126,8 +126,8 @@ TEST_CASE("a tampered lowest-Landau-level certificate is refused", "[lll_certifi
   }
   SECTION("the expected content changed along with the stored one") {
     CertificateJson c = load(9);
-    c["data"]["expected"] = {{"G1", 1}, {"G2", 1}, {"H", 1}};
-    c["data"]["content"] = c["data"]["expected"];
+    c["data"]["expected_decomposition"] = {{"G1", 1}, {"G2", 1}, {"H", 1}};
+    c["data"]["decomposition"] = c["data"]["expected_decomposition"];
     CHECK(recheck(c) == Verdict::Fails);
   }
   SECTION("malformed, or beyond the work budget") {

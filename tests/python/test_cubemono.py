@@ -24,41 +24,41 @@ def test_branching_and_character_tables_match_the_paper():
 
 
 def test_hamiltonian_is_hermitian_csr_and_the_rotations_commute_with_it():
-    h = cubemono.hamiltonian(3, 6)
+    h = cubemono.hamiltonian(M=3, Nd=6)
     assert isinstance(h, scipy.sparse.csr_matrix)
     assert h.shape == (152, 152)
     assert abs(h - h.getH()).max() < 1e-12  # entries are rounded once from exact phases
-    for u in cubemono.gauge_rotations(3, 6):
+    for u in cubemono.gauge_rotations(M=3, Nd=6):
         assert abs(u @ h - h @ u).max() < 1e-9  # ||H|| ~ 200: a few ulps
 
 
 def test_round_trip_hamiltonian_eigsh_oracle_and_a_dropped_partner():
-    h = cubemono.hamiltonian(4, 18)
+    h = cubemono.hamiltonian(M=4, Nd=18)
     w = small_scipy_solver(h, 6)
-    report = cubemono.oracle(4, 18, eigenvalues=list(w[:5]))  # T2 (3) and E (2)
+    report = cubemono.oracle(M=4, Nd=18, eigenvalues=list(w[:5]))  # T2 (3) and E (2)
     assert report.consistent
-    dropped = cubemono.oracle(4, 18, eigenvalues=[w[0], w[2], w[3], w[4]])
+    dropped = cubemono.oracle(M=4, Nd=18, eigenvalues=[w[0], w[2], w[3], w[4]])
     assert not dropped.consistent
     assert dropped.missing == 1
 
 
 def test_spectrum_labels_and_vectors():
-    levels = cubemono.spectrum(4, 12, 3, vectors=True)
+    levels = cubemono.spectrum(M=4, Nd=12, manifolds=3, vectors=True)
     assert [m["label"] for m in levels[:2]] == ["T2", "E"]
     v = levels[0]["vectors"]
     assert v.shape == (728, 3)
     assert np.allclose(v.conj().T @ v, np.eye(3), atol=1e-10)
-    h = cubemono.hamiltonian(4, 12)
+    h = cubemono.hamiltonian(M=4, Nd=12)
     assert np.linalg.norm(h @ v - v * levels[0]["eigenvalues"]) < 1e-6
 
 
 def test_claims_a_planted_wrong_label_is_refuted_by_the_vectors_too():
-    levels = cubemono.spectrum(3, 8, 2, vectors=True)
+    levels = cubemono.spectrum(M=3, Nd=8, manifolds=2, vectors=True)
     claims = [{"energy": m["energy"], "degeneracy": m["degeneracy"], "label": m["label"], "vectors": m["vectors"]}
               for m in levels]
-    assert cubemono.oracle(3, 8, claims=claims).consistent
+    assert cubemono.oracle(M=3, Nd=8, claims=claims).consistent
     claims[0]["label"] = "G1+G2"  # same dimension as H, the wrong irreps
-    report = cubemono.oracle(3, 8, claims=claims)
+    report = cubemono.oracle(M=3, Nd=8, claims=claims)
     assert not report.consistent
     assert report.refuted_labels == [0]
     assert report.findings[0]["vector_label"] == "H"
@@ -66,15 +66,25 @@ def test_claims_a_planted_wrong_label_is_refuted_by_the_vectors_too():
 
 def test_bad_input_raises_value_error():
     with pytest.raises(ValueError):
-        cubemono.hamiltonian(4, 1)
+        cubemono.hamiltonian(M=4, Nd=1)
     with pytest.raises(ValueError):
-        cubemono.hamiltonian(4, 6, kind="magnetic")
+        cubemono.hamiltonian(M=4, Nd=6, kind="magnetic")
     with pytest.raises(ValueError):
-        cubemono.oracle(4, 6, eigenvalues=[1.0], claims=[])
+        cubemono.oracle(M=4, Nd=6, eigenvalues=[1.0], claims=[])
     with pytest.raises(ValueError):
-        cubemono.oracle(3, 6, claims=[{"energy": 1.0, "degeneracy": 4, "label": "T9"}])
+        cubemono.oracle(M=3, Nd=6, claims=[{"energy": 1.0, "degeneracy": 4, "label": "T9"}])
     with pytest.raises(ValueError):
         cubemono.character_table("D4")
+
+
+def test_lattice_arguments_are_keyword_only():
+    # C++ takes (Nd, M) and a positional (M, Nd) in Python once meant the other order's values:
+    # every lattice argument must be named.
+    for call in (lambda: cubemono.hamiltonian(4, 6), lambda: cubemono.gauge_rotations(4, 6),
+                 lambda: cubemono.spectrum(4, 6, 2), lambda: cubemono.oracle(4, 6, eigenvalues=[1.0])):
+        with pytest.raises(TypeError):
+            call()
+    assert cubemono.hamiltonian(Nd=6, M=4).shape == cubemono.hamiltonian(M=4, Nd=6).shape
 
 
 def test_vectors_written_by_the_cli_load_in_numpy(tmp_path):
@@ -84,7 +94,7 @@ def test_vectors_written_by_the_cli_load_in_numpy(tmp_path):
     subprocess.run([binary, "spectrum", "--M", "4", "--Nd", "10", "--manifolds", "3", "--vectors", str(tmp_path)],
                    check=True, capture_output=True)
     index = json.loads((tmp_path / "index.json").read_text())
-    h = cubemono.hamiltonian(4, 10)
+    h = cubemono.hamiltonian(M=4, Nd=10)
     for m in index["manifolds"]:
         v = np.load(tmp_path / m["file"])
         assert v.dtype == np.complex128 and v.shape == (488, m["degeneracy"])

@@ -31,7 +31,7 @@ TEST_CASE("the MPFR cross-check confirms every label, and the degeneracies, to h
     std::vector<CrossCheck> c = cross_check_labels(p.s, p.f, p.ops, HamiltonianKind::Continuum, o);
     REQUIRE(c.size() == p.s.manifolds.size());
     for (std::size_t i = 0; i < c.size(); ++i) {
-      INFO("manifold " << i + 1 << ": " << p.s.manifolds[i].label.value_or("-") << " / " << c[i].label.value_or("-") << " " << c[i].note);
+      INFO("manifold " << i + 1 << ": " << p.s.manifolds[i].label.value_or("-") << " / " << c[i].label.value_or("-") << " " << c[i].detail);
       CHECK(c[i].agreement == Verdict::Holds);
       CHECK(c[i].label == p.s.manifolds[i].label);
       // 160 bits is 1e-48; the bound is dominated by the allowance d N 2^(40-bits) ~ 1e-32.
@@ -99,7 +99,7 @@ TEST_CASE("the refinement recovers the eigenspace from a spoiled basis", "[proje
   o.bits = 128;
   CrossCheck c = cross_check_manifold(p.f, p.ops, HamiltonianKind::Continuum, q, t2.energy,
                                       std::min(t2.gap_below, t2.gap_above), p.s.solver.residual_tolerance, "T2", o);
-  INFO(c.note);
+  INFO(c.detail);
   CHECK(c.label == "T2");
   CHECK(c.agreement == Verdict::Holds);
   CHECK(c.bound < 1e-15);

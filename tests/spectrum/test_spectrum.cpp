@@ -25,7 +25,7 @@ TEST_CASE("Table III: all 100 entries at N_d = 18 (energies to 3 decimals, label
     CHECK(std::string(energy) == row[2]);
     CHECK(m.label == row[3]);
     CHECK(std::to_string(m.degeneracy) == row[4]);
-    CHECK(m.label_error_bound < 1e-6);
+    CHECK(m.label_bound < 1e-6);
   }
 }
 
@@ -40,7 +40,7 @@ TEST_CASE("M = 4 at N_d = 18: T2 and E are near-degenerate, separate, and each c
   CHECK_FALSE(s.manifolds[2].near_degenerate);
   CHECK(t2.gap_above == Approx(0.000763).margin(2e-6));
   // The gap is ten thousand times the bound needed to tell the two apart.
-  CHECK(t2.label_error_bound < 1e-6);
+  CHECK(t2.label_bound < 1e-6);
 }
 
 TEST_CASE("the sector solver and the full-matrix solver agree", "[spectrum]") {
@@ -89,11 +89,11 @@ TEST_CASE("a basis that is not an invariant subspace is reported unresolved, nev
   CHECK_FALSE(m.label.has_value());
   CHECK(m.multiplicity.empty());
   CHECK(m.traces.size() == 8);
-  CHECK_FALSE(m.note.empty());
+  CHECK_FALSE(m.detail.empty());
   // And a large residual makes the bound itself too large to decide.
   Manifold loose = label_manifold(f, ops, basis, values, Eigen::VectorXd::Constant(4, 0.5), 1.0, 1.0, 0.0);
   CHECK_FALSE(loose.label.has_value());
-  CHECK(loose.label_error_bound >= 0.5);
+  CHECK(loose.label_bound >= 0.5);
 }
 
 TEST_CASE("C4 sectors: orthonormal bases spanning the space, eigenvectors of C4", "[spectrum]") {
@@ -233,17 +233,17 @@ TEST_CASE("decide_label: the rule shared by the double and the MPFR labels", "[s
   LabelDecision ok = decide_label(4, e_t2, close, 1e-9, 0.0, 5);
   CHECK(ok.label == "E+T2");
   CHECK(ok.multiplicity == e_t2);
-  CHECK(ok.note.empty());
+  CHECK(ok.detail.empty());
   std::vector<double> one_off = close;
   one_off[2] = 1e-3;
   CHECK_FALSE(decide_label(4, e_t2, one_off, 1e-9, 0.0, 5).label.has_value());
   CHECK_FALSE(decide_label(4, e_t2, close, 0.5, 0.0, 5).label.has_value());  // the bound cannot decide
-  CHECK(decide_label(4, e_t2, close, 1e-9, 0.0, 6).note == "multiplicities do not add up to the degeneracy");
+  CHECK(decide_label(4, e_t2, close, 1e-9, 0.0, 6).detail == "multiplicities do not add up to the degeneracy");
   CHECK_FALSE(decide_label(4, {0, 0, -1, 0, 2}, close, 1e-9, 0.0, 4).label.has_value());
   // 2O irreps: A1, A2, E, T1, T2, G1, G2, H. An odd M admits only G1, G2, H.
   const std::vector<double> close8(8, 1e-12);
   CHECK(decide_label(5, {0, 0, 0, 0, 0, 0, 1, 1}, close8, 1e-9, 0.0, 6).label == "G2+H");
-  CHECK(decide_label(5, {1, 0, 0, 0, 0, 0, 0, 1}, close8, 1e-9, 0.0, 5).note == "an irrep of the wrong parity appears");
+  CHECK(decide_label(5, {1, 0, 0, 0, 0, 0, 0, 1}, close8, 1e-9, 0.0, 5).detail == "an irrep of the wrong parity appears");
 }
 
 TEST_CASE("manifolds are resolved by the residuals: M = 4 at N_d = 160 is T2 and E, 1.3e-5 apart, each labelled", "[spectrum]") {
@@ -259,8 +259,8 @@ TEST_CASE("manifolds are resolved by the residuals: M = 4 at N_d = 160 is T2 and
   const double split = s.manifolds[1].energy - s.manifolds[0].energy;
   CHECK(split > 1e-5);
   CHECK(split < 2e-5);
-  CHECK(s.manifolds[0].label_error_bound < 1e-3);
-  CHECK(s.manifolds[1].label_error_bound < 1e-3);
+  CHECK(s.manifolds[0].label_bound < 1e-3);
+  CHECK(s.manifolds[1].label_bound < 1e-3);
 }
 
 TEST_CASE("sector_hamiltonian is B^* H B, as Eigen's sparse products give it, for every sector", "[spectrum]") {

@@ -74,7 +74,7 @@ TEST_CASE("verify-branching JSON has M, j, group and decomposition without zeros
   CHECK(row["group"] == "2O");
   CHECK(row["decomposition"] == nlohmann::json({{"G2", 1}, {"H", 1}}));
   CHECK(j["rows"][9]["decomposition"]["H"] == 2);
-  CHECK(j["verdict"] == "pass");
+  CHECK(j["verdict"] == "holds");
   CHECK_FALSE(j["rows"][5].contains("numerical"));
   Result tex = run("verify-branching --Mmax 12 --format latex");
   CHECK(tex.out.find("\\begin{tabular}{ccl}") != std::string::npos);
@@ -96,7 +96,7 @@ TEST_CASE("verify-branching --Mmax 30 prints every exact row and the lattice's p
   for (const auto& row : j["rows"]) {
     const auto& n = row["numerical"];
     INFO("M = " << row["M"]);
-    CHECK(n["agrees"] == true);
+    CHECK(n["verdict"] == "holds");
     CHECK(n.at("Nd") >= 8);
     CHECK(n.at("rule_Nd") == true);
     CHECK(n.at("landau_level") == true);
@@ -145,7 +145,7 @@ TEST_CASE("bad input exits 2 with one line naming the bad value", "[tools]") {
   expect_usage_error("verify-branching --Mmax 3 --frobnicate", "--frobnicate");
   expect_usage_error("verify-branching", "--Mmax");
   expect_usage_error("verify-branching --Mmax 3 --format xml", "'xml'");
-  expect_usage_error("cubemono chartable --group D4", "'D4'");
+  expect_usage_error("cubemono character-table --group D4", "'D4'");
   expect_usage_error("cubemono branching --M 1.5", "'1.5'");
   expect_usage_error("cubemono frobnicate", "'frobnicate'");
   expect_usage_error("cubemono lattice-check --Nd 1 --M 2", "got 1");
@@ -162,8 +162,8 @@ TEST_CASE("bad input exits 2 with one line naming the bad value", "[tools]") {
 }
 
 TEST_CASE("every command answers --help", "[tools]") {
-  for (const char* c : {"verify-branching --help", "cubemono --help", "cubemono chartable --help", "cubemono branching --help",
-                        "cubemono make-tables --help", "cubemono make-proofs --help", "cubemono check-certificate --help",
+  for (const char* c : {"verify-branching --help", "cubemono --help", "cubemono character-table --help", "cubemono branching --help",
+                        "cubemono make-tables --help", "cubemono make-certificates --help", "cubemono check-certificate --help",
                         "cubemono lattice-check --help", "cubemono lattice-sweep --help", "cubemono dirac --help",
                         "cubemono lattice --help", "cubemono spectrum --help", "cubemono continuum --help",
                         "cubemono figures --help"}) {
@@ -174,8 +174,25 @@ TEST_CASE("every command answers --help", "[tools]") {
   }
 }
 
-TEST_CASE("cubemono chartable --format json gives classes and exact and float characters", "[tools]") {
-  Result r = run("cubemono chartable --group 2O --format json");
+TEST_CASE("the old names make-proofs and chartable still run, say on stderr that they are deprecated, and record the new name", "[tools]") {
+  const Result old_name = run("cubemono chartable --group O --format json");
+  const Result new_name = run("cubemono character-table --group O --format json");
+  CHECK(old_name.status == 0);
+  CHECK(old_name.out == new_name.out);
+  CHECK(old_name.err.find("'chartable' is deprecated") != std::string::npos);
+  CHECK(old_name.err.find("use 'character-table'") != std::string::npos);
+  CHECK(new_name.err.empty());
+  const Result help = run("cubemono make-proofs --help");
+  CHECK(help.status == 0);
+  CHECK(help.err.find("'make-proofs' is deprecated") != std::string::npos);
+  // What the artefacts record is the canonical command.
+  const std::string cube = cubemono::test::read_file(std::string(CUBEMONO_SOURCE_DIR) + "/proofs/cube_groups.json");
+  CHECK(cube.find("cubemono make-certificates --out proofs") != std::string::npos);
+  CHECK(cube.find("make-proofs") == std::string::npos);
+}
+
+TEST_CASE("cubemono character-table --format json gives classes and exact and float characters", "[tools]") {
+  Result r = run("cubemono character-table --group 2O --format json");
   REQUIRE(r.status == 0);
   auto j = nlohmann::json::parse(r.out);
   CHECK(j["classes"][7]["name"] == "12C2p");
@@ -186,13 +203,13 @@ TEST_CASE("cubemono chartable --format json gives classes and exact and float ch
   CHECK(g2["characters"][4] == "-sqrt2");
   // The float is the exact value rounded once to double; 1e-15 allows that one rounding.
   CHECK(std::abs(g2["characters_float"][4].get<double>() + std::sqrt(2.0)) < 1e-15);
-  Result o = run("cubemono chartable --group O");
+  Result o = run("cubemono character-table --group O");
   CHECK(o.out.find("6C2p") != std::string::npos);
   Result b = run("cubemono branching --M 9 --format json");
   CHECK(nlohmann::json::parse(b.out)["decomposition"] == nlohmann::json({{"G1", 1}, {"H", 2}}));
 }
 
-TEST_CASE("make-tables and make-proofs regenerate the committed files: exact ones byte for byte", "[tools]") {
+TEST_CASE("make-tables and make-certificates regenerate the committed files: exact ones byte for byte", "[tools]") {
   // Tables I, II, IV and the exact certificates are exact: byte for byte. Table III holds energies
   // of the double-precision solver to three decimals, written on another machine: compared by
   // meaning (numdiff.h), its text and integers (labels, degeneracies) exactly and each energy
@@ -204,7 +221,7 @@ TEST_CASE("make-tables and make-proofs regenerate the committed files: exact one
   cubemono::test::NumdiffRules table3;
   table3.separator = '&';
   table3.other = {cubemono::test::FieldKind::Mixed, 1e-9};
-  for (const auto& [cmd, dir] : {std::pair<std::string, std::string>{"make-tables", "tables"}, {"make-proofs", "proofs"}}) {
+  for (const auto& [cmd, dir] : {std::pair<std::string, std::string>{"make-tables", "tables"}, {"make-certificates", "proofs"}}) {
     fs::path out = fresh_dir(dir);
     Result r = run("cubemono " + cmd + " --out " + out.string());
     REQUIRE(r.status == 0);
@@ -278,7 +295,7 @@ TEST_CASE("check-certificate: the edits that once crashed, hung or passed are re
       // once SIGFPE
       {"character_table_O.json", [](Json& c) { c["data"]["classes"][2]["size"] = 0; }, 2, "/data/classes/2/size"},
       {"lattice.json", [](Json& c) { c["data"]["lattices"][1]["fields"][1]["D"] = 0; }, 2, "/data/lattices/1/fields/1/D"},
-      {"lattice.json", [](Json& c) { c["data"]["lattices"][0]["N_d"] = 1; }, 2, "/data/lattices/0/N_d"},
+      {"lattice.json", [](Json& c) { c["data"]["lattices"][0]["Nd"] = 1; }, 2, "/data/lattices/0/Nd"},
       // once SIGSEGV or SIGABRT
       {"character_table_2O.json", [](Json& c) { c["data"]["classes"] = Json::array(); }, 2, "/data/classes"},
       {"character_table_2O.json", [](Json& c) { c["data"]["classes"][3].erase("w"); }, 2, "/data/classes/3"},
@@ -373,8 +390,8 @@ TEST_CASE("lattice-check passes for integer M and fails for M = 1/2 naming the p
   CHECK(bad.out.find("fails at 1: [plaquette") != std::string::npos);
   CHECK(bad.out.find("verdict: FAIL") != std::string::npos);
   auto j = nlohmann::json::parse(run("cubemono lattice-check --Nd 3 --M 2 --format json").out);
-  CHECK(j["verdict"] == "pass");
-  CHECK(j["N_d"] == 3);
+  CHECK(j["verdict"] == "holds");
+  CHECK(j["Nd"] == 3);
   CHECK(!std::filesystem::exists("/tmp/cubemono_never"));
 }
 
@@ -420,7 +437,8 @@ TEST_CASE("spectrum --cross-check: MPFR labels next to the double ones, in every
   Result r = run("cubemono spectrum --M 3 --Nd 6 --manifolds 3 --cross-check 128");
   CHECK(r.status == 0);
   CHECK(r.out.find("high-precision cross-check (MPFR, 128 bits") != std::string::npos);
-  CHECK(r.out.find("DISAGREES") == std::string::npos);
+  CHECK(r.out.find("  FAIL") == std::string::npos);
+  CHECK(r.out.find("  UNDECIDED") == std::string::npos);
   CHECK(r.err.find("cross-check 3/3 manifolds") != std::string::npos);
   auto j = nlohmann::json::parse(run("cubemono spectrum --M 3 --Nd 6 --manifolds 2 --cross-check 96 --format json").out);
   REQUIRE(j["cross_check"]["manifolds"].size() == 2);
@@ -429,9 +447,9 @@ TEST_CASE("spectrum --cross-check: MPFR labels next to the double ones, in every
   CHECK(j["cross_check"]["bits"] >= 96);
   CHECK(j["cross_check"]["bits"] < 100);
   CHECK(j["cross_check"]["manifolds"][0]["label"] == j["manifolds"][0]["label"]);
-  CHECK(j["cross_check"]["manifolds"][0]["agrees"] == true);
+  CHECK(j["cross_check"]["manifolds"][0]["verdict"] == "holds");
   Result csv = run("cubemono spectrum --M 3 --Nd 6 --manifolds 2 --cross-check 96 --format csv");
-  CHECK(csv.out.find(",hp_label,hp_bound,hp_energy,hp_spread,hp_agrees\n") != std::string::npos);
+  CHECK(csv.out.find(",cross_check_label,cross_check_bound,cross_check_energy,cross_check_spread,cross_check_agrees\n") != std::string::npos);
   expect_usage_error("cubemono spectrum --M 3 --Nd 6 --manifolds 2 --cross-check 32", "32");
 }
 
@@ -451,11 +469,11 @@ TEST_CASE("oracle: another solver's eigenvalues from a file, with exit status 0 
   };
   Result good = run("cubemono oracle --M 2 --Nd 9 --eigenvalues " + write("good.txt", values.size()));
   CHECK(good.status == 0);
-  CHECK(good.out.find("verdict: CONSISTENT") != std::string::npos);
+  CHECK(good.out.find("verdict: PASS") != std::string::npos);
   Result bad = run("cubemono oracle --M 2 --Nd 9 --format json --eigenvalues " + write("missing.txt", 1));
   CHECK(bad.status == 1);
   auto report = nlohmann::json::parse(bad.out);
-  CHECK(report["consistent"] == false);
+  CHECK(report["verdict"] == "fails");
   CHECK(report["missing"] == 1);
   CHECK(report["Nd"] == 9);
   std::ofstream(dir + "/junk.txt") << "1.0 2.0 three\n";
@@ -471,9 +489,9 @@ TEST_CASE("corners: the corner states against their exact irreps, exit 0 on a ma
   Result r = run("cubemono corners --Nd 16 --M 24 --manifolds 12 --hofstadter");
   CHECK(r.status == 0);
   CHECK(r.out.find("l = 0: A1+A2+T1+T2") != std::string::npos);
-  CHECK(r.out.find("verdict: MATCH") != std::string::npos);
+  CHECK(r.out.find("verdict: PASS") != std::string::npos);
   auto j = nlohmann::json::parse(run("cubemono corners --Nd 16 --M 23 --manifolds 12 --hofstadter --format json").out);
-  CHECK(j["matches"] == true);
+  CHECK(j["verdict"] == "holds");
   CHECK(j["prediction"][0]["label"] == "G1+G2+H");
   CHECK(j["groups"][0]["states"] == 8);
   CHECK(run("cubemono corners --Nd 16 --M 4 --manifolds 6 --hofstadter").status == 1);
@@ -568,10 +586,10 @@ TEST_CASE("oracle --claims: the paper's labelled Table III (an independent solve
   write_text(dir + "/paper.json", head + manifolds + "]}");
   Result ok = run("cubemono oracle --claims " + dir + "/paper.json --tolerance 6e-4");
   CHECK(ok.status == 0);
-  CHECK(ok.out.find("verdict: CONSISTENT") != std::string::npos);
+  CHECK(ok.out.find("verdict: PASS") != std::string::npos);
   CHECK(ok.out.find("lowest Landau level: the claimed content equals the branching") != std::string::npos);
   auto j = nlohmann::json::parse(run("cubemono oracle --claims " + dir + "/paper.json --tolerance 6e-4 --format json").out);
-  CHECK(j["consistent"] == true);
+  CHECK(j["verdict"] == "holds");
   CHECK(j["claims"].size() == 6);
 
   std::string wrong = manifolds;
@@ -579,7 +597,7 @@ TEST_CASE("oracle --claims: the paper's labelled Table III (an independent solve
   write_text(dir + "/wrong.json", head + wrong + "]}");
   Result refuted = run("cubemono oracle --claims " + dir + "/wrong.json --tolerance 6e-4");
   CHECK(refuted.status == 1);
-  CHECK(refuted.out.find("REFUTED") != std::string::npos);
+  CHECK(refuted.out.find("FAIL") != std::string::npos);
 
   std::string dropped = manifolds;
   const std::string second = ", {\"energy\": 12.619, \"degeneracy\": 4, \"label\": \"H\"}";
@@ -796,7 +814,7 @@ TEST_CASE("continuum prints the documented JSON and refuses bad ladders with exi
   CHECK(j["levels"][0]["degeneracy"] == 3);
   CHECK(j["levels"][0]["energies"].size() == 5);
   for (const char* key : {"continuum", "error", "order"}) CHECK(j["levels"][0][key].is_number());
-  CHECK(j["lll"]["verdict"] == "degenerate");
+  CHECK(j["lll"]["conclusion"] == "degenerate");
   CHECK(r.err.find("N_d 5/5") != std::string::npos);  // progress on stderr
 
   for (const char* bad : {"--M 2 --Nd 9,8,10,11,12", "--M 2 --Nd 9,11", "--M 2 --Nd 9,x,10,11,12",

@@ -19,7 +19,6 @@ namespace cubemono::cli {
 
 Command declare_make_certificates(CLI::App& app) {
   auto* sub = app.add_subcommand("make-certificates", "write one certificate per exact claim into DIR");
-  sub->alias("make-proofs");
   auto out = std::make_shared<std::string>("proofs");
   auto mmax = std::make_shared<long>(kCertificateBranchingMmax);
   auto lll_mmax = std::make_shared<long>(kLllCertificateMmax);

@@ -10,7 +10,6 @@ namespace cubemono::cli {
 
 Command declare_character_table(CLI::App& app) {
   auto* sub = app.add_subcommand("character-table", "the character table of O or 2O, derived by Burnside's algorithm");
-  sub->alias("chartable");
   auto group = std::make_shared<std::string>();
   auto format = std::make_shared<std::string>();
   sub->add_option("--group", *group, "the group")->required()->check(one_of({"O", "2O"}));

@@ -75,13 +75,13 @@ Command declare_spectrum(CLI::App& app) {
     else if (*format == "csv") print(csv_spectrum_report(s, checks));
     else print(text_spectrum_report(s, checks, static_cast<int>(*bits)));
     if (s.solver.status != SolverStatus::Converged) {
-      std::cerr << "spectrum: " << solver_status_name(s.solver.status) << ": " << s.solver.message << "\n";
+      std::cerr << "spectrum: " << solver_status_name(s.solver.status) << ": " << s.solver.detail << "\n";
       return 1;
     }
     for (std::size_t i = 0; i < checks.size(); ++i)
       if (checks[i].agreement != Verdict::Holds) {
         std::cerr << "spectrum: manifold " << i + 1 << ": the cross-check gives " << label_text(checks[i].label)
-                  << ", double precision " << label_text(s.manifolds[i].label) << (checks[i].note.empty() ? "" : " (" + checks[i].note + ")") << "\n";
+                  << ", double precision " << label_text(s.manifolds[i].label) << (checks[i].detail.empty() ? "" : " (" + checks[i].detail + ")") << "\n";
         return 1;
       }
     return 0;
@@ -143,7 +143,7 @@ Command declare_corners(CLI::App& app) {
     options.kind = r->kind();
     SpectrumResult s = lowest_manifolds(r->nd, r->M, static_cast<std::size_t>(r->count), options);
     if (s.solver.status != SolverStatus::Converged) {
-      std::cerr << "corners: " << solver_status_name(s.solver.status) << ": " << s.solver.message << "\n";
+      std::cerr << "corners: " << solver_status_name(s.solver.status) << ": " << s.solver.detail << "\n";
       return 1;
     }
     GaugeField f = gauge_field(r->nd, r->M);

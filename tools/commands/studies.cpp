@@ -85,8 +85,8 @@ Command declare_continuum(CLI::App& app) {
       "order; the family with the smallest residual), the observed order (from the three finest N_d), and an error\n"
       "bar from the fit and its stability (dropping the coarsest N_d, one term more, the other models the data\n"
       "allows). The same for each splitting inside the lowest Landau level and for its mean minus pi M/3, with a\n"
-      "verdict: split, degenerate, or undecided. Error bars are estimates, not bounds. Progress on stderr.\n"
-      "Exit status: 0 every quantity extrapolated and a verdict reached, 1 undecided (also when the solver did not\n"
+      "conclusion: split, degenerate, or undecided. Error bars are estimates, not bounds. Progress on stderr.\n"
+      "Exit status: 0 every quantity extrapolated and a conclusion reached, 1 undecided (also when the solver did not\n"
       "converge at some N_d: the study stops there and says so), 2 bad input.");
   return [=] {
     if (one->count() == 0 && many->count() == 0) throw UsageError("continuum: give --M m or --Mmax N");

@@ -39,7 +39,7 @@ void label_vectors(const Claim& k, const std::vector<long>& claimed, const Manif
   const Manifold own = label_manifold(f, actions, basis, values, residuals, m.gap_below - offset, m.gap_above - offset,
                                       neighbour_error);
   out.vector_label = own.label;
-  out.vector_bound = own.label_error_bound;
+  out.vector_bound = own.label_bound;
   if (!own.label) out.vectors = Verdict::Inconclusive;
   else out.vectors = own.multiplicity == claimed ? Verdict::Holds : Verdict::Fails;
 }
@@ -114,7 +114,7 @@ ClaimsReport judge_claims(const ClaimSet& claims, double tolerance) {
   for (const Claim& k : claims.claims) top = std::max(top, k.energy);
   const SpectrumResult s = spectrum_through(claims.nd, claims.M, claims.kind, top, claims.claims.size() + 1, tolerance, r.tolerance);
   if (s.solver.status != SolverStatus::Converged) {
-    r.undecided = "cubemono's solver did not converge: " + s.solver.message;
+    r.undecided = "cubemono's solver did not converge: " + s.solver.detail;
     return r;
   }
   std::vector<std::size_t> range;  // cubemono's manifolds at or below the top claim

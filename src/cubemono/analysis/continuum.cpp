@@ -67,25 +67,25 @@ std::string format_number(double x) {
 // could be followed.
 void judge_lll(ContinuumLll& lll, bool unlabelled) {
   if (unlabelled) {
-    lll.verdict = ContinuumVerdict::Undecided;
+    lll.conclusion = ContinuumConclusion::Undecided;
     lll.detail = "a manifold of the lowest Landau level has no label at the finest N_d";
     return;
   }
   if (lll.manifolds == 1) {
-    lll.verdict = ContinuumVerdict::Degenerate;
+    lll.conclusion = ContinuumConclusion::Degenerate;
     lll.detail = "one irrep: degenerate by symmetry";
     return;
   }
   if (lll.splittings.empty()) {
-    lll.verdict = ContinuumVerdict::Undecided;
+    lll.conclusion = ContinuumConclusion::Undecided;
     lll.detail = "the lowest M + 1 states cut a multiplet at the finest N_d";
     return;
   }
   bool all_small = true;
   for (const LllSplitting& s : lll.splittings) {
     if (!s.fit.ok) {
-      lll.verdict = ContinuumVerdict::Undecided;
-      lll.detail = s.upper + " - " + s.lower + ": " + s.fit.note;
+      lll.conclusion = ContinuumConclusion::Undecided;
+      lll.detail = s.upper + " - " + s.lower + ": " + s.fit.detail;
       return;
     }
     if (s.fit.zero_to_rounding) continue;  // degenerate at every N_d, to rounding
@@ -93,13 +93,13 @@ void judge_lll(ContinuumLll& lll, bool unlabelled) {
       // A fit with few degrees of freedom cannot resolve a splitting from its model's error:
       // undecided, never split (the pair named as in the table: upper - lower).
       if (s.fit.degrees_of_freedom < kMinSplitDegrees) {
-        lll.verdict = ContinuumVerdict::Undecided;
+        lll.conclusion = ContinuumConclusion::Undecided;
         lll.detail = s.upper + " - " + s.lower + " = " + format_number(s.fit.value) + " +- " + format_number(s.fit.error) +
                    " in the continuum, from a fit with " + std::to_string(s.fit.degrees_of_freedom) +
                    " degrees of freedom (a split needs " + std::to_string(kMinSplitDegrees) + "): the ladder is too short to decide";
         return;
       }
-      lll.verdict = ContinuumVerdict::Split;
+      lll.conclusion = ContinuumConclusion::Split;
       lll.detail = s.upper + " - " + s.lower + " = " + format_number(s.fit.value) + " +- " + format_number(s.fit.error) +
                  " in the continuum";
       return;
@@ -108,7 +108,7 @@ void judge_lll(ContinuumLll& lll, bool unlabelled) {
     if (!(std::abs(s.fit.value) <= kDegenerateSigma * s.fit.error && s.fit.error <= kResolvedFraction * finest))
       all_small = false;
   }
-  lll.verdict = all_small ? ContinuumVerdict::Degenerate : ContinuumVerdict::Undecided;
+  lll.conclusion = all_small ? ContinuumConclusion::Degenerate : ContinuumConclusion::Undecided;
   lll.detail = all_small ? "every splitting extrapolates to 0 within its error bar, far below its value at the finest N_d"
                        : "a splitting is neither resolved from 0 nor shown to vanish";
 }
@@ -128,17 +128,17 @@ std::optional<double> finest_value(const std::vector<std::optional<double>>& val
 
 std::vector<int> default_continuum_ladder() { return {17, 21, 25, 33, 41, 49, 65, 81}; }
 
-const char* continuum_verdict_name(ContinuumVerdict v) {
+const char* continuum_conclusion_name(ContinuumConclusion v) {
   switch (v) {
-    case ContinuumVerdict::Split: return "split";
-    case ContinuumVerdict::Degenerate: return "degenerate";
-    case ContinuumVerdict::Undecided: break;
+    case ContinuumConclusion::Split: return "split";
+    case ContinuumConclusion::Degenerate: return "degenerate";
+    case ContinuumConclusion::Undecided: break;
   }
   return "undecided";
 }
 
 bool is_decided(const ContinuumStudy& s) {
-  if (s.lll.verdict == ContinuumVerdict::Undecided) return false;
+  if (s.lll.conclusion == ContinuumConclusion::Undecided) return false;
   for (const ContinuumLevel& l : s.levels)
     if (!l.fit.ok) return false;
   return true;
@@ -209,8 +209,8 @@ ContinuumStudy continuum_limit(long M, const ContinuumOptions& options,
     spectra.push_back(lowest_manifolds(ladder[i], M, std::min(solved, sites / 2), so));
     // Not converged: the study stops there, undecided with the reason (a status, not an exception).
     if (spectra.back().solver.status != SolverStatus::Converged) {
-      study.lll.verdict = ContinuumVerdict::Undecided;
-      study.lll.detail = "the solver did not converge at N_d = " + std::to_string(ladder[i]) + ": " + spectra.back().solver.message;
+      study.lll.conclusion = ContinuumConclusion::Undecided;
+      study.lll.detail = "the solver did not converge at N_d = " + std::to_string(ladder[i]) + ": " + spectra.back().solver.detail;
       study.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       return study;
     }

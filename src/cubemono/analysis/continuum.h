@@ -68,10 +68,11 @@ struct LllSplitting {
   Extrapolation fit;
 };
 
-/// The lowest Landau level's verdict in the continuum (the rules at the top of this file).
-enum class ContinuumVerdict { Split, Degenerate, Undecided };
+/// What the continuum limit says of the lowest Landau level (the rules at the top of this file). Not a
+/// Verdict: a conclusion, named so in the reports ("conclusion: degenerate"), beside the verdicts.
+enum class ContinuumConclusion { Split, Degenerate, Undecided };
 /// "split", "degenerate", "undecided": as the reports and the JSON spell it.
-const char* continuum_verdict_name(ContinuumVerdict v);
+const char* continuum_conclusion_name(ContinuumConclusion v);
 
 struct ContinuumLll {
   std::size_t manifolds = 0;           // at the finest N_d
@@ -79,7 +80,7 @@ struct ContinuumLll {
   std::vector<std::optional<double>> mean_minus_B;   // per N_d
   std::vector<double> mean_bounds;                   // per N_d: the largest residual of its manifolds
   Extrapolation mean_fit;
-  ContinuumVerdict verdict = ContinuumVerdict::Undecided;
+  ContinuumConclusion conclusion = ContinuumConclusion::Undecided;
   std::string detail;                  // why that verdict (Check::detail's role)
 };
 

@@ -147,11 +147,11 @@ CornerReport corner_states(const SpectrumResult& s, const GaugeField& f, const s
       if (group.matches_l < 0 && group.multiplicity == ind.multiplicity) group.matches_l = ind.l;
   }
   // The verdict is on the lowest group; one that the end of the list cuts shows fewer than eight.
-  if (r.groups.empty()) r.note = "no manifold is corner-localized at this radius and enrichment";
-  else if (r.groups[0].multiplicity.empty()) r.note = "a corner-localized manifold is unresolved";
-  else if (r.groups[0].states != 8) r.note = "the lowest corner group has " + std::to_string(r.groups[0].states) + " states, not eight";
-  else if (r.groups[0].matches_l != 0) r.note = "the lowest corner group carries " + *r.groups[0].label + ", not " + r.prediction.induced[0].label;
-  r.verdict = r.note.empty() ? Verdict::Holds
+  if (r.groups.empty()) r.detail = "no manifold is corner-localized at this radius and enrichment";
+  else if (r.groups[0].multiplicity.empty()) r.detail = "a corner-localized manifold is unresolved";
+  else if (r.groups[0].states != 8) r.detail = "the lowest corner group has " + std::to_string(r.groups[0].states) + " states, not eight";
+  else if (r.groups[0].matches_l != 0) r.detail = "the lowest corner group carries " + *r.groups[0].label + ", not " + r.prediction.induced[0].label;
+  r.verdict = r.detail.empty() ? Verdict::Holds
               : !r.groups.empty() && r.groups[0].multiplicity.empty() ? Verdict::Inconclusive : Verdict::Fails;
   return r;
 }

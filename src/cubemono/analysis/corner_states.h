@@ -81,7 +81,7 @@ struct CornerReport {
   std::vector<CornerGroup> groups;      // lowest first
   Verdict verdict = Verdict::Inconclusive;  // Holds: the lowest group is eight states carrying
                                          // induced[0]; Fails: it is not; Inconclusive: a label is undecided
-  std::string note;                     // why not, if not
+  std::string detail;                     // why not, if not
 };
 
 /// \pre s from lowest_manifolds with keep_vectors = true, for f's N_d and M (std::invalid_argument

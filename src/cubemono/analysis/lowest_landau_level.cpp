@@ -62,7 +62,7 @@ Stage solve_and_prove(long M, const LllOptions& options) {
   v.flux_per_plaquette = M_PI * static_cast<double>(M) / 3.0 / ((v.nd - 1.0) * (v.nd - 1.0));
   const std::size_t states = static_cast<std::size_t>(M) + 1, n = cube_site_count(v.nd);
   if (states + 1 > n) {
-    v.note = "N_d = " + std::to_string(v.nd) + " has only " + std::to_string(n) + " states";
+    v.detail = "N_d = " + std::to_string(v.nd) + " has only " + std::to_string(n) + " states";
     return out;
   }
 
@@ -76,7 +76,7 @@ Stage solve_and_prove(long M, const LllOptions& options) {
   while (true) {
     s = lowest_manifolds(v.nd, M, count, so);
     if (s.solver.status != SolverStatus::Converged) {
-      v.note = "the solver did not converge at N_d = " + std::to_string(v.nd) + ": " + s.solver.message;
+      v.detail = "the solver did not converge at N_d = " + std::to_string(v.nd) + ": " + s.solver.detail;
       return out;
     }
     std::size_t reached = 0;
@@ -87,7 +87,7 @@ Stage solve_and_prove(long M, const LllOptions& options) {
   v.solve_seconds = seconds_since(start);
   const auto covering = manifolds_covering(s.manifolds, states);
   if (!covering || static_cast<std::size_t>(s.solver.values.size()) < states + 1) {
-    v.note = "the lowest M + 1 computed states end inside a multiplet at N_d = " + std::to_string(v.nd);
+    v.detail = "the lowest M + 1 computed states end inside a multiplet at N_d = " + std::to_string(v.nd);
     return out;
   }
 
@@ -127,22 +127,22 @@ Stage solve_and_prove(long M, const LllOptions& options) {
     v.manifolds.push_back(std::move(lm));
   }
   if (!p.separated || !p.labelled) {
-    v.note = "not proved at N_d = " + std::to_string(v.nd) + ": " + p.note;
+    v.detail = "not proved at N_d = " + std::to_string(v.nd) + ": " + p.detail;
     return out;
   }
   v.landau = ball::is_landau_level(p, M, v.criteria);
   v.content = p.content;
   if (v.content != v.expected) {
     v.verdict = Verdict::Fails;
-    v.note = "the proved content differs from the branching rule";
+    v.detail = "the proved content differs from the branching rule";
     return out;
   }
   if (!v.landau) {
-    v.note = "the proved level is not a Landau level by the rule: " + v.criteria;
+    v.detail = "the proved level is not a Landau level by the rule: " + v.criteria;
     return out;
   }
   if (v.nd < rule_nd(M)) {
-    v.note = "N_d = " + std::to_string(v.nd) + " is below the rule's " + std::to_string(rule_nd(M)) + " (l_B/h < " +
+    v.detail = "N_d = " + std::to_string(v.nd) + " is below the rule's " + std::to_string(rule_nd(M)) + " (l_B/h < " +
              std::to_string(kMinLengthRatio) + ")";
     return out;
   }
@@ -150,7 +150,7 @@ Stage solve_and_prove(long M, const LllOptions& options) {
   out.cross_check = options.bits > 0 && p.manifolds.size() == *covering;
   s.manifolds.resize(*covering);
   if (!out.cross_check) v.verdict = options.bits > 0 ? Verdict::Inconclusive : Verdict::Holds;
-  if (options.bits > 0 && !out.cross_check) v.note = "two manifolds' enclosures overlap, so the cross-check cannot relabel them one by one";
+  if (options.bits > 0 && !out.cross_check) v.detail = "two manifolds' enclosures overlap, so the cross-check cannot relabel them one by one";
   return out;
 }
 
@@ -169,13 +169,13 @@ LllVerification cross_check(Stage stage, const LllOptions& options, unsigned thr
   for (std::size_t k = 0; k < checks.size(); ++k) {
     LllManifold& m = v.manifolds[k];
     m.cross_checked = true;
-    m.hp_label = checks[k].label;
-    m.hp_bound = checks[k].bound;
-    m.hp_energy = checks[k].energy;
+    m.cross_check_label = checks[k].label;
+    m.cross_check_bound = checks[k].bound;
+    m.cross_check_energy = checks[k].energy;
     if (!(checks[k].label && checks[k].multiplicity == m.multiplicity && checks[k].bound < 0.5) && agree) {
       agree = false;
-      v.note = "the MPFR cross-check does not reproduce the proved label of manifold " + std::to_string(k + 1) +
-               (checks[k].note.empty() ? std::string() : ": " + checks[k].note);
+      v.detail = "the MPFR cross-check does not reproduce the proved label of manifold " + std::to_string(k + 1) +
+               (checks[k].detail.empty() ? std::string() : ": " + checks[k].detail);
     }
   }
   v.verdict = agree ? Verdict::Holds : Verdict::Inconclusive;

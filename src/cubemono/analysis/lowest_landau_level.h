@@ -50,9 +50,9 @@ struct LllManifold {
   std::optional<std::string> proved_label;
   // The MPFR cross-check:
   bool cross_checked = false;
-  std::optional<std::string> hp_label;
-  double hp_bound = 0;
-  std::string hp_energy;               // its mean eigenvalue, 30 digits
+  std::optional<std::string> cross_check_label;
+  double cross_check_bound = 0;
+  std::string cross_check_energy;               // its mean eigenvalue, 30 digits
   bool proved() const { return !multiplicity.empty(); }
 };
 
@@ -75,7 +75,7 @@ struct LllVerification {
   std::vector<long> content;           // summed proved multiplicities (empty if any is not proved)
   std::vector<long> expected;          // branching(M).multiplicity
   Verdict verdict = Verdict::Inconclusive;
-  std::string note;                    // why not Holds, if not
+  std::string detail;                    // why not Holds, if not
   double solve_seconds = 0, proof_seconds = 0, cross_check_seconds = 0;
 
   /// 1/2 minus the largest proved label radius: how far the least sure label is from the 1/2 at

@@ -67,7 +67,7 @@ OracleReport compare_with_spectrum(std::vector<double> values, int nd, long M, H
   if (inside > 0) {
     s = spectrum_through(nd, M, kind, top, inside + 1, tolerance, r.tolerance);
     if (s.solver.status != SolverStatus::Converged) {
-      r.undecided = "cubemono's solver did not converge: " + s.solver.message;
+      r.undecided = "cubemono's solver did not converge: " + s.solver.detail;
       return r;
     }
     for (const Manifold& m : s.manifolds)

@@ -36,7 +36,7 @@ Arb rational_arb(const Rational& q, slong prec) {
 void label(ManifoldProof& m, const Subspace& s, const ClassData& classes, long M, PhaseTable& phases, slong prec) {
   m.sin_theta = sin_theta(s, m.delta);
   if (mag_is_inf(m.sin_theta.get())) {
-    m.note = "its eigenvalues are not separated from the others";
+    m.detail = "its eigenvalues are not separated from the others";
     return;
   }
   // The Davis-Kahan term of every trace: 2 d sin(Theta).
@@ -66,19 +66,19 @@ void label(ManifoldProof& m, const Subspace& s, const ClassData& classes, long M
     fmpz_clear(k);
     m.multiplicity.push_back(std::move(n));
     if (!unique || value < 0) {
-      if (proved) m.note = "n_" + classes.irrep_names[g] + " is not decided (its ball does not hold exactly one non-negative integer)";
+      if (proved) m.detail = "n_" + classes.irrep_names[g] + " is not decided (its ball does not hold exactly one non-negative integer)";
       proved = false;
       continue;
     }
     if (value != 0 && classes.spinorial[g] != (M % 2 != 0)) {
-      if (proved) m.note = classes.irrep_names[g] + " cannot occur at M = " + std::to_string(M);
+      if (proved) m.detail = classes.irrep_names[g] + " cannot occur at M = " + std::to_string(M);
       proved = false;
     }
     decomposition.push_back(value);
     dimension += value * classes.dimensions[g];
   }
   if (proved && dimension != m.degeneracy) {
-    m.note = "the multiplicities give dimension " + std::to_string(dimension) + ", not " + std::to_string(m.degeneracy);
+    m.detail = "the multiplicities give dimension " + std::to_string(dimension) + ", not " + std::to_string(m.degeneracy);
     proved = false;
   }
   if (proved) m.decomposition = decomposition;
@@ -158,13 +158,13 @@ LevelProof prove_level(const HermitianBallMatrix& h, const std::vector<Eigen::Ma
     for (const Part& p : parts) spaces.emplace_back(h, p.basis);
     for (std::size_t k = 0; k < spaces.size(); ++k)
       if (!spaces[k].usable()) {
-        out.note = "the basis of manifold " + std::to_string(parts[k].first + 1) + " is not near-orthonormal";
+        out.detail = "the basis of manifold " + std::to_string(parts[k].first + 1) + " is not near-orthonormal";
         return out;
       }
     // In ascending order of the Ritz values (the level and its delta are read in that order).
     for (std::size_t k = 0; k + 1 < spaces.size(); ++k)
       if (arf_cmp(arb_midref(spaces[k].ritz().get()), arb_midref(spaces[k + 1].ritz().get())) > 0) {
-        out.note = "the bases are not in ascending order of energy";
+        out.detail = "the bases are not in ascending order of energy";
         return out;
       }
     // Any two enclosures that overlap (not only neighbours: the radii differ) are merged, with
@@ -203,17 +203,17 @@ LevelProof prove_level(const HermitianBallMatrix& h, const std::vector<Eigen::Ma
   // below it and neg(D) is that many.
   out.count = eigenvalues_below(h, tau);
   if (!out.count.below) {
-    out.note = "the LDL^H at the shift broke down (a zero or non-finite pivot)";
+    out.detail = "the LDL^H at the shift broke down (a zero or non-finite pivot)";
     return out;
   }
   const double tau_low = difference_lower(lower_bound(tau), out.count.error);
   out.tau_low = tau_low;
   if (!(tau_low > top)) {
-    out.note = "the shift less the factorization's error bound is not above the level";
+    out.detail = "the shift less the factorization's error bound is not above the level";
     return out;
   }
   if (*out.count.below != out.states) {
-    out.note = std::to_string(*out.count.below) + " eigenvalues lie below the shift, not the level's " + std::to_string(out.states);
+    out.detail = std::to_string(*out.count.below) + " eigenvalues lie below the shift, not the level's " + std::to_string(out.states);
     return out;
   }
   out.separated = true;
@@ -239,7 +239,7 @@ LevelProof prove_level(const HermitianBallMatrix& h, const std::vector<Eigen::Ma
     label(m, spaces[k], classes, M, phases, prec);
     if (m.decomposition.empty()) {
       out.labelled = false;
-      if (out.note.empty()) out.note = "manifold " + std::to_string(k + 1) + ": " + m.note;
+      if (out.detail.empty()) out.detail = "manifold " + std::to_string(k + 1) + ": " + m.detail;
       continue;
     }
     for (std::size_t g = 0; g < out.content.size(); ++g) out.content[g] += m.decomposition[g];

@@ -55,7 +55,7 @@ struct ManifoldProof {
   Mag sin_theta;                         // rho / delta
   std::vector<Acb> multiplicity;         // n_Gamma balls, per irrep
   std::vector<long> decomposition;       // proved multiplicities (empty: not proved)
-  std::string note;                      // why not proved
+  std::string detail;                      // why not proved
   double label_radius() const;           // the largest n_Gamma radius (an upper bound)
 };
 
@@ -71,7 +71,7 @@ struct LevelProof {
   Arb mean;                              // the level's mean eigenvalue
   double width_upper = 0;                // >= max eigenvalue - min eigenvalue of the level
   double gap_lower = 0;                  // <= the next eigenvalue - the level's largest
-  std::string note;                      // the first step that did not hold
+  std::string detail;                      // the first step that did not hold
 };
 
 /// The proof above. M's parity says which irreps may occur (spinorial for odd M).

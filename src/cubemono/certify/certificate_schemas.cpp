@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 
+#include "cubemono/core/json.h"
 #include "cubemono/certify/checker_support.h"
 #include "cubemono/certify/json_schema.h"
 #include "cubemono/core/lll_rule.h"
@@ -21,7 +22,6 @@ const char* const lattice_operator = "(U psi)(r) = exp(i pi phase[r] / D) psi(R^
 
 namespace {
 
-using Json = CertificateJson;
 
 // --- schema builders: every listed field required, no others allowed --------------------------
 
@@ -129,10 +129,11 @@ std::map<std::string, Json> make_schemas() {
                           {"phase", array(integer(0, 2 * kMaxPhaseD - 1), 1, max_sites)}});
   s["lattice"] = kind_schema(
       "lattice",
-      object({{"phase_format", constant(certificate_format::phase)},
+      object({{"format_version", integer(certificate_format::lattice_version, certificate_format::lattice_version)},
+              {"phase_format", constant(certificate_format::phase)},
               {"operator_format", constant(certificate_format::lattice_operator)},
               {"hamiltonian", prose()},
-              {"lattices", array(object({{"N_d", integer(2, kMaxLatticeNd)},
+              {"lattices", array(object({{"Nd", integer(2, kMaxLatticeNd)},
                                          {"sites", array(array(integer(0, kMaxLatticeNd - 1), 3, 3), 1, max_sites)},
                                          {"links", array(array(integer(0, max_index), 2, 2), 1, 2 * max_sites)},
                                          {"plaquettes", array(array(integer(0, max_index), 4, 4), 1, max_sites)},
@@ -149,7 +150,7 @@ std::map<std::string, Json> make_schemas() {
   const Json interval = object({{"lower", decimal}, {"upper", decimal}});
   s["lowest_landau_level"] = kind_schema(
       "lowest_landau_level",
-      object({{"format_version", integer(2, 2)},
+      object({{"format_version", integer(certificate_format::lowest_landau_level_version, certificate_format::lowest_landau_level_version)},
               {"M", integer(0, kMaxLllM)},
               {"Nd", integer(3, kMaxLllNd)},
               {"hamiltonian", constant("continuum")},
@@ -170,8 +171,8 @@ std::map<std::string, Json> make_schemas() {
                                           {"label_radius", decimal}}),
                                   1, kMaxLllM + 1)},
               {"level", object({{"mean", interval}, {"width_upper", decimal}, {"gap_lower", decimal}})},
-              {"content", counts},
-              {"expected", counts},
+              {"decomposition", counts},
+              {"expected_decomposition", counts},
               {"cross_check", object({{"bits", reported(integer(0, 4096))}, {"labels", array(name(), 1, kMaxLllM + 1)}})},
               {"trusted", prose()}}),
       table_defs());
@@ -301,7 +302,7 @@ void lattice_rules(const Json& data) {
   for (std::size_t l = 0; l < lattices.size(); ++l) {
     const Json& lat = lattices[l];
     const std::string at = pointer_child("/data/lattices", l);
-    const long long nd = lat.at("N_d").get<long long>();
+    const long long nd = lat.at("Nd").get<long long>();
     const std::size_t sites = lat.at("sites").size(), links = lat.at("links").size();
     auto indices_below = [&](const std::string& key, long long bound, const std::string& what) {
       const Json& rows = lat.at(key);
@@ -351,8 +352,8 @@ void lll_rules(const Json& data) {
         malformed(pointer_child(at, kv.key()), "an irrep of " + t.group);
   };
   for (std::size_t k = 0; k < manifolds.size(); ++k) irreps_known(manifolds[k].at("decomposition"), pointer_child(pointer_child("/data/manifolds", k), "decomposition"));
-  irreps_known(data.at("content"), "/data/content");
-  irreps_known(data.at("expected"), "/data/expected");
+  irreps_known(data.at("decomposition"), "/data/decomposition");
+  irreps_known(data.at("expected_decomposition"), "/data/expected_decomposition");
 }
 
 }  // namespace

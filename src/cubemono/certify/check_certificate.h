@@ -12,11 +12,12 @@
 #include <nlohmann/json.hpp>
 
 #include "cubemono/certify/json_schema.h"
+#include "cubemono/core/json.h"
 #include "cubemono/core/verdict.h"
 
 namespace cubemono {
 
-using CertificateJson = nlohmann::ordered_json;
+using CertificateJson = Json;  // core/json.h
 
 /// A certificate that is not well-formed: pointer() is the JSON pointer of the first offending value
 /// and expected() what should have been there. Unlike a claim that does not hold, this says the
@@ -49,6 +50,12 @@ extern const char* const element_O;
 extern const char* const entry;
 extern const char* const phase;
 extern const char* const lattice_operator;
+// The versions of the data layouts that carry one. A file of another version is malformed (its
+// keys are not these): lattice 2 names the lattice size "Nd" (1, unnumbered, said "N_d");
+// lowest_landau_level 3 names the level's irrep counts "decomposition" and the branching rule's
+// "expected_decomposition" (2 said "content" and "expected").
+constexpr int lattice_version = 2;
+constexpr int lowest_landau_level_version = 3;
 }  // namespace certificate_format
 
 /// Re-checks a certificate from its stored data alone, with the exact layer and no code of the

@@ -34,7 +34,7 @@ bool op_is_scalar(const StoredOperator& u, long long k) {
 }
 
 void check_one_lattice(const Json& lat, Report& rep) {
-  const long nd = lat.at("N_d").get<long>(), n = nd - 1;
+  const long nd = lat.at("Nd").get<long>(), n = nd - 1;
   const std::string tag = "N_d = " + std::to_string(nd) + ": ";
   auto sites = lat.at("sites").get<std::vector<std::array<int, 3>>>();
   auto links = lat.at("links").get<std::vector<std::array<int, 2>>>();

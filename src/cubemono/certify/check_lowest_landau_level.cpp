@@ -91,10 +91,10 @@ void check_lowest_landau_level(const Json& data, Report& rep) {
   bool expected_ok = true;
   std::vector<QSqrt2> chi_j;
   for (const QSqrt2& w : t.w) chi_j.push_back(weight_sums(M, w).at(static_cast<std::size_t>(M)));
-  check_decomposition(t, M, data.at("expected"), chi_j, rep, expected_ok);
-  rep.add(expected_ok, "the expected content " + text_of(t, counts_of(t, data.at("expected"))) + " is the branching of D^(" +
+  check_decomposition(t, M, data.at("expected_decomposition"), chi_j, rep, expected_ok);
+  rep.add(expected_ok, "the expected content " + text_of(t, counts_of(t, data.at("expected_decomposition"))) + " is the branching of D^(" +
                            std::to_string(M) + "/2) into " + t.group + " (weight sums on the stored classes)");
-  const std::vector<long> content = counts_of(t, data.at("content")), expected = counts_of(t, data.at("expected"));
+  const std::vector<long> content = counts_of(t, data.at("decomposition")), expected = counts_of(t, data.at("expected_decomposition"));
   std::vector<long> summed(t.irrep_names.size(), 0);
   long states = 0;
   for (const Json& m : data.at("manifolds")) {
@@ -136,10 +136,10 @@ void check_lowest_landau_level(const Json& data, Report& rep) {
   const ball::LevelProof p = ball::prove_level(h, level, tau, class_data(t, M, ops), M, phases);
   rep.add(p.separated, "Sylvester's count (an LDL^H whose error is bounded in ball arithmetic): exactly " + std::to_string(M + 1) + " eigenvalues below the shift " +
                            data.at("shift").get<std::string>() + ", all in the proved enclosures",
-          p.note);
+          p.detail);
   if (!p.separated) return;
   rep.add(p.labelled && p.content == content, "the content of every manifold proved in ball arithmetic (Davis-Kahan), summing to " + text_of(t, content),
-          p.labelled ? "proved " + text_of(t, p.content) : p.note);
+          p.labelled ? "proved " + text_of(t, p.content) : p.detail);
 
   // The stored claims against the proof.
   const Json& stored = data.at("manifolds");

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "cubemono/core/json.h"
 #include "cubemono/certify/check_certificate.h"
 #include "cubemono/exact/cyclotomic8.h"
 #include "cubemono/exact/matrix.h"
@@ -21,7 +22,6 @@
 namespace cubemono::checker {
 
 using Q = Quaternion<QSqrt2>;
-using Json = CertificateJson;
 using Report = CheckList;
 
 std::vector<std::string> split_words(const std::string& s);

@@ -1,4 +1,5 @@
 // The JSON Schema subset of json_schema.h.
+#include "cubemono/core/json.h"
 #include "cubemono/certify/json_schema.h"
 
 #include <set>
@@ -7,7 +8,6 @@ namespace cubemono {
 
 namespace {
 
-using Json = nlohmann::ordered_json;
 
 const std::set<std::string> kKeywords = {"type",      "enum",      "const",     "required",  "properties",
                                          "additionalProperties",   "items",     "minItems",  "maxItems",

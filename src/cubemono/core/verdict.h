@@ -5,7 +5,8 @@
 /// (the computation could not decide, with the reason in `detail`; never reported as holding).
 /// A CheckList collects the checks of one run; its verdict fails if any check fails, else is
 /// inconclusive if any check is (or if nothing was checked), else holds. The output layer renders
-/// these; the library only computes them.
+/// these; the library only computes them. A reason, wherever a result carries one, is named
+/// `detail` as here.
 #include <string>
 #include <utility>
 #include <vector>
@@ -14,12 +15,22 @@ namespace cubemono {
 
 enum class Verdict { Holds, Fails, Inconclusive };
 
-/// "holds", "fails", "inconclusive" (the JSON spelling).
+/// The two renderings of a verdict, and the only ones (README, "Glossary"):
+/// "holds", "fails", "inconclusive" for machines (every JSON "verdict" field), and
+/// "PASS", "FAIL", "UNDECIDED" for people (every text report's verdicts and check lines).
 inline const char* verdict_name(Verdict v) {
   switch (v) {
     case Verdict::Holds: return "holds";
     case Verdict::Fails: return "fails";
     case Verdict::Inconclusive: return "inconclusive";
+  }
+  return "?";
+}
+inline const char* verdict_word(Verdict v) {
+  switch (v) {
+    case Verdict::Holds: return "PASS";
+    case Verdict::Fails: return "FAIL";
+    case Verdict::Inconclusive: return "UNDECIDED";
   }
   return "?";
 }

@@ -1,3 +1,4 @@
+#include "cubemono/core/json.h"
 #include "cubemono/io/claims_file.h"
 
 #include <cmath>
@@ -21,7 +22,6 @@ namespace cubemono {
 
 namespace {
 
-using Json = nlohmann::json;
 
 [[noreturn]] void bad(const std::string& where, const std::string& what) { throw std::invalid_argument(where + ": " + what); }
 

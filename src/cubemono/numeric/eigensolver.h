@@ -56,7 +56,7 @@ struct EigenResult {
   std::size_t iterations = 0;       // block iterations of the last attempt
   std::size_t block_size = 0;       // block size of the last attempt
   SolverStatus status = SolverStatus::NotConverged;
-  std::string message;              // what happened, for reports
+  std::string detail;              // what happened, for reports
 };
 
 /// Gershgorin's interval [lower, upper] containing the spectrum of a Hermitian matrix.

@@ -131,11 +131,11 @@ Extrapolation extrapolate_to_zero(const std::vector<double>& h, const std::vecto
   e.value = e.error = e.order = e.rms = kNaN;
   const std::size_t n = h.size();
   if (n < kMinExtrapolationPoints) {
-    e.note = std::to_string(n) + " points, at least " + std::to_string(kMinExtrapolationPoints) + " needed";
+    e.detail = std::to_string(n) + " points, at least " + std::to_string(kMinExtrapolationPoints) + " needed";
     return e;
   }
   if (!std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); })) {
-    e.note = "a value is not finite";
+    e.detail = "a value is not finite";
     return e;
   }
   e.local_orders = local_orders(h, v);
@@ -178,7 +178,7 @@ Extrapolation extrapolate_to_zero(const std::vector<double>& h, const std::vecto
       e.model_shift = std::max(e.model_shift, std::abs(base[i].v0 - e.value));
   e.error = value_error + e.fit_error + std::max({e.drop_shift, e.order_shift, e.model_shift});
   e.ok = std::isfinite(e.value) && std::isfinite(e.error);
-  if (!e.ok) e.note = "the fit is singular";
+  if (!e.ok) e.detail = "the fit is singular";
   return e;
 }
 

@@ -48,7 +48,7 @@ struct Extrapolation {
   int degrees_of_freedom = 0;       // points minus unknowns of the chosen fit
   bool ok = false;                  // enough points (at least kMinExtrapolationPoints) and finite data
   bool zero_to_rounding = false;    // every value within its bound of 0: nothing fitted, value 0
-  std::string note;                 // why not ok
+  std::string detail;                 // why not ok
 };
 
 /// Points needed: four unknowns of a three-term fit plus one, so that dropping a point still fits.

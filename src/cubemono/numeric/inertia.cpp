@@ -51,7 +51,7 @@ void certify_inertia(ShiftInvert& p, EigenResult& r, double tau) {
   if (kk == static_cast<std::size_t>(h.rows()) || !std::isfinite(r.next_value)) {
     r.inertia_count = static_cast<long>(kk);  // the whole spectrum is known
     r.inertia_shift = std::nan("");
-    r.message += "; every eigenvalue found, no count needed";
+    r.detail += "; every eigenvalue found, no count needed";
     return;
   }
   if (std::isnan(tau)) tau = 0.5 * (r.values[kk - 1] + r.next_value);
@@ -66,12 +66,12 @@ void certify_inertia(ShiftInvert& p, EigenResult& r, double tau) {
   r.inertia_shift = tau;
   r.inertia_backward_error = count.backward_error;
   r.inertia_clearance = clearance;
-  r.message += "; Sylvester count " + std::to_string(count.negative) + " below tau = " + scientific(tau);
+  r.detail += "; Sylvester count " + std::to_string(count.negative) + " below tau = " + scientific(tau);
   if (count.negative != static_cast<long>(below)) {
     r.status = SolverStatus::InertiaMismatch;
   } else if (!(count.backward_error < clearance)) {
     r.status = SolverStatus::InertiaUndecided;
-    r.message += "; the LDL^T backward error bound " + scientific(count.backward_error) +
+    r.detail += "; the LDL^T backward error bound " + scientific(count.backward_error) +
                  " is not below the distance " + scientific(clearance) + " from tau to the spectrum";
   }
 }
@@ -101,7 +101,7 @@ EigenResult merge_deflated(const EigenResult& known, const EigenResult& fresh, s
   if (r.next_value - r.values[kk - 1] <= r.cluster_tolerance) {
     // The fresh run's next value continues the last cluster: its end is not known yet.
     r.status = SolverStatus::InertiaMismatch;
-    r.message += "; the cluster at the end continues past the values found";
+    r.detail += "; the cluster at the end continues past the values found";
   }
   return r;
 }
@@ -125,13 +125,13 @@ EigenResult certify_with_restarts(ShiftInvert& p, EigenResult r, std::size_t k, 
     r = merge_deflated(known, fresh, k);
     ++done;
     if (r.status == SolverStatus::InertiaMismatch) continue;
-    r.message = "shift-invert block Lanczos, block " + std::to_string(b) + ", " + std::to_string(done) +
+    r.detail = "shift-invert block Lanczos, block " + std::to_string(b) + ", " + std::to_string(done) +
                 " deflated restart(s) after a Sylvester count above the pairs found";
     certify_inertia(p, r, tau);
   }
   if (restarts) *restarts = done;
   if (r.status == SolverStatus::InertiaMismatch)
-    r.message += "; Sylvester count still disagrees after " + std::to_string(opt.attempts) + " attempts";
+    r.detail += "; Sylvester count still disagrees after " + std::to_string(opt.attempts) + " attempts";
   return r;
 }
 

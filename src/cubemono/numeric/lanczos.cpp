@@ -41,7 +41,7 @@ EigenResult dense_solve(const SparseHermitian& h, std::size_t k, EigenResult r) 
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd> es{Eigen::MatrixXcd(h)};
   if (es.info() != Eigen::Success) {
     r.status = SolverStatus::NotConverged;
-    r.message = "dense eigensolver failed";
+    r.detail = "dense eigensolver failed";
     return r;
   }
   std::size_t kk = extend_cluster(es.eigenvalues(), k, r.cluster_tolerance);
@@ -52,7 +52,7 @@ EigenResult dense_solve(const SparseHermitian& h, std::size_t k, EigenResult r) 
   for (std::size_t i = 0; i < kk; ++i) r.residuals[i] = (h * r.vectors.col(i) - r.values[i] * r.vectors.col(i)).norm();
   r.status = SolverStatus::Converged;
   r.inertia_count = static_cast<long>(kk);  // the full spectrum is known: the count below the gap is exact
-  r.message = "dense (N <= " + std::to_string(h.rows()) + ")";
+  r.detail = "dense (N <= " + std::to_string(h.rows()) + ")";
   return r;
 }
 
@@ -310,7 +310,7 @@ EigenResult lanczos_lowest(const ShiftInvert& p, std::size_t k, const EigenOptio
         r.next_value = keep < m ? lambda[keep] : std::numeric_limits<double>::infinity();
         if (!accepted) {
           r.status = SolverStatus::NotConverged;
-          r.message = "basis limit " + std::to_string(mcap) + " reached after " + std::to_string(it) +
+          r.detail = "basis limit " + std::to_string(mcap) + " reached after " + std::to_string(it) +
                       " block iterations; largest residual " + scientific(res.maxCoeff()) + " > " +
                       scientific(r.residual_tolerance);
           return r;
@@ -326,7 +326,7 @@ EigenResult lanczos_lowest(const ShiftInvert& p, std::size_t k, const EigenOptio
     v.middleCols(m, b) = w;
     m += b;
   }
-  r.message = "shift-invert block Lanczos, block " + std::to_string(b) + ", " + std::to_string(r.iterations) + " iterations";
+  r.detail = "shift-invert block Lanczos, block " + std::to_string(b) + ", " + std::to_string(r.iterations) + " iterations";
   return r;
 }
 
@@ -362,7 +362,7 @@ void prepare(ShiftInvert& p, const SparseHermitian& h, const EigenOptions& opt, 
   if (!factor_at(p, p.base.shift) || !(p.factor->vectorD().real().minCoeff() > 0)) {
     p.failed = true;
     p.base.status = SolverStatus::NotConverged;
-    p.base.message = "LDL^T factorization of H - sigma failed or is not positive definite (sigma below Gershgorin's "
+    p.base.detail = "LDL^T factorization of H - sigma failed or is not positive definite (sigma below Gershgorin's "
                      "bound: H is not Hermitian?)";
   }
 }
@@ -373,7 +373,7 @@ EigenResult solve_prepared(ShiftInvert& p, std::size_t k, const EigenOptions& op
   if (!factor_at(p, p.base.shift)) {  // it held a count's shift; sigma factored once already
     EigenResult r = p.base;
     r.status = SolverStatus::NotConverged;
-    r.message = "LDL^T refactorization of H - sigma failed";
+    r.detail = "LDL^T refactorization of H - sigma failed";
     return r;
   }
   const std::size_t room = static_cast<std::size_t>(p.h->rows() - locked.cols());

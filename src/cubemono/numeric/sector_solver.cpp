@@ -103,7 +103,7 @@ SectorResult lowest_eigenpairs_in_sectors(const SparseHermitian& h, const std::v
   // A sector that failed ends the solve; the report is what it reached: its values and residuals.
   auto report_failed_sector = [&](std::size_t s) {
     merged.status = out.per_sector[s].status;
-    merged.message = "sector " + std::to_string(s) + ": " + out.per_sector[s].message;
+    merged.detail = "sector " + std::to_string(s) + ": " + out.per_sector[s].detail;
     merged.values = out.per_sector[s].values;
     merged.residuals = out.per_sector[s].residuals;
     return out;
@@ -189,7 +189,7 @@ SectorResult lowest_eigenpairs_in_sectors(const SparseHermitian& h, const std::v
     for (std::size_t s = 0; s < S; ++s) inertia += counted[source(s)];
     if (inertia != static_cast<long>(kk) && !std::isnan(tau)) {
       merged.status = SolverStatus::InertiaMismatch;
-      merged.message = "the sectors' Sylvester counts at tau = " + scientific(tau) + " add up to " + std::to_string(inertia) +
+      merged.detail = "the sectors' Sylvester counts at tau = " + scientific(tau) + " add up to " + std::to_string(inertia) +
                        ", not to the " + std::to_string(kk) + " pairs below it";
       return out;
     }
@@ -226,7 +226,7 @@ SectorResult lowest_eigenpairs_in_sectors(const SparseHermitian& h, const std::v
     merged.block_size = *std::max_element(block.begin(), block.end());
     merged.iterations = 0;
     for (const EigenResult& r : out.per_sector) merged.iterations += r.iterations;
-    merged.message = "per symmetry sector (" + std::to_string(S) + " sectors, " + std::to_string(solved_sectors) +
+    merged.detail = "per symmetry sector (" + std::to_string(S) + " sectors, " + std::to_string(solved_sectors) +
                      " solved, the others their mirror images), shift-invert block Lanczos, block " +
                      std::to_string(merged.block_size) + ", " + std::to_string(merged.iterations) +
                      " block iterations in all" +
@@ -242,7 +242,7 @@ SectorResult lowest_eigenpairs_in_sectors(const SparseHermitian& h, const std::v
     return out;
   }
   merged.status = SolverStatus::NotConverged;
-  merged.message = "sectors did not settle after 40 rounds";
+  merged.detail = "sectors did not settle after 40 rounds";
   return out;
 }
 

@@ -24,7 +24,7 @@ std::string text_oracle(const OracleReport& r) {
   char line[256];
   std::snprintf(line, sizeof line, "matching tolerance %.3g; largest deviation %.3g\n", r.tolerance, r.max_deviation);
   std::string out = line;
-  out += "  #  energy        deg  label        found  deviation  verdict\n";
+  out += "  #  energy        deg  label        found  deviation  match\n";
   for (std::size_t k = 0; k < r.manifolds.size(); ++k) {
     const OracleManifold& m = r.manifolds[k];
     std::snprintf(line, sizeof line, "%3zu  %-12.6f %4zu  %-12s %5zu  %-9.2g  %s\n", k + 1, m.energy, m.degeneracy,
@@ -36,8 +36,8 @@ std::string text_oracle(const OracleReport& r) {
     out += line;
   }
   if (!r.undecided.empty()) return out + "verdict: UNDECIDED: " + r.undecided + "\n";
-  if (r.consistent()) return out + "verdict: CONSISTENT (every multiplet complete, no ghosts, no strays)\n";
-  out += "verdict: INCONSISTENT:";
+  if (r.consistent()) return out + "verdict: PASS (consistent: every multiplet complete, no ghosts, no strays)\n";
+  out += "verdict: FAIL (inconsistent):";
   if (r.missing) out += " " + std::to_string(r.missing) + " partner(s) missing;";
   if (r.extra) out += " " + std::to_string(r.extra) + " extra copies;";
   if (r.cut) out += " the list ends inside the top multiplet;";
@@ -56,8 +56,8 @@ nlohmann::ordered_json json_oracle(const OracleReport& r) {
                     {"label", label_text(m.label)},
                     {"found", m.found},
                     {"max_deviation", m.max_deviation},
-                    {"verdict", match_text(m)}});
-  return {{"consistent", r.consistent()}, {"verdict", verdict_name(r.verdict())}, {"detail", r.undecided}, {"tolerance", r.tolerance}, {"max_deviation", r.max_deviation},
+                    {"match", match_text(m)}});
+  return {{"verdict", verdict_name(r.verdict())}, {"detail", r.undecided}, {"tolerance", r.tolerance}, {"max_deviation", r.max_deviation},
           {"missing", r.missing},       {"extra", r.extra},         {"cut", r.cut},
           {"unmatched", r.unmatched},   {"manifolds", list}};
 }
@@ -65,8 +65,6 @@ nlohmann::ordered_json json_oracle(const OracleReport& r) {
 
 
 namespace {
-
-const char* claim_word(Verdict v) { return v == Verdict::Holds ? "ok" : v == Verdict::Fails ? "REFUTED" : "undecided"; }
 
 std::string manifold_list(const std::vector<std::size_t>& ms, const ClaimsReport& r) {
   std::string out;
@@ -91,10 +89,10 @@ std::string text_claims(const ClaimsReport& r) {
     const Claim& k = r.claims.claims[i];
     const ClaimFinding& f = r.findings[i];
     std::string theirs = f.manifold ? label_text(f.cubemono_label) + " (" + std::to_string(f.cubemono_degeneracy) + ")" : "-";
-    std::string vectors = !f.vectors ? "-" : std::string(claim_word(*f.vectors)) + (f.vector_label ? " (" + *f.vector_label + ")" : "");
+    std::string vectors = !f.vectors ? "-" : std::string(verdict_word(*f.vectors)) + (f.vector_label ? " (" + *f.vector_label + ")" : "");
     std::snprintf(line, sizeof line, "%3zu  %-12.6f %4zu  %-12s %-13s %-7s %-11s %-10s %s\n", i + 1, k.energy, k.degeneracy,
-                  k.label.c_str(), theirs.c_str(), claim_word(f.energy), f.manifold ? claim_word(f.degeneracy) : "-",
-                  f.manifold ? claim_word(f.label) : "-", vectors.c_str());
+                  k.label.c_str(), theirs.c_str(), verdict_word(f.energy), f.manifold ? verdict_word(f.degeneracy) : "-",
+                  f.manifold ? verdict_word(f.label) : "-", vectors.c_str());
     out += line;
   }
   if (!r.unclaimed.empty()) out += "missing: cubemono's manifolds " + manifold_list(r.unclaimed, r) + " are claimed by none\n";
@@ -103,7 +101,7 @@ std::string text_claims(const ClaimsReport& r) {
     out += std::string("lowest Landau level: the claimed content ") +
            (*r.lowest_landau_level == Verdict::Holds ? "equals" : "does NOT equal") + " the branching of D^(M/2)\n";
   const Verdict v = r.verdict();
-  return out + "verdict: " + (v == Verdict::Holds ? "CONSISTENT" : v == Verdict::Fails ? "INCONSISTENT" : "UNDECIDED") +
+  return out + "verdict: " + verdict_word(v) + (v == Verdict::Holds ? " (consistent)" : v == Verdict::Fails ? " (inconsistent)" : "") +
          (r.undecided.empty() ? "" : ": " + r.undecided) + "\n";
 }
 
@@ -139,7 +137,6 @@ nlohmann::ordered_json json_claims(const ClaimsReport& r) {
           {"missing", missing},
           {"claimed_twice", twice},
           {"lowest_landau_level", r.lowest_landau_level ? nlohmann::ordered_json(verdict_name(*r.lowest_landau_level)) : nlohmann::ordered_json(nullptr)},
-          {"consistent", r.verdict() == Verdict::Holds},
           {"verdict", verdict_name(r.verdict())},
           {"detail", r.undecided}};
 }
@@ -165,9 +162,8 @@ std::string text_corner_states(const SpectrumResult& s, const CornerReport& r) {
            (group.matches_l >= 0 ? " (the l = " + std::to_string(group.matches_l) + " representation)" : "") + "\n";
   }
   if (r.verdict == Verdict::Holds)
-    return out + "verdict: MATCH (the lowest corner states are eight, carrying " + r.prediction.induced[0].label + ")\n";
-  return out + (r.verdict == Verdict::Fails ? "verdict: NO MATCH: " : "verdict: UNDECIDED: ") + r.note + "\n";
-  return out;
+    return out + "verdict: PASS (the lowest corner states are eight, carrying " + r.prediction.induced[0].label + ")\n";
+  return out + "verdict: " + verdict_word(r.verdict) + ": " + r.detail + "\n";
 }
 
 
@@ -187,7 +183,7 @@ nlohmann::ordered_json json_corner_states(const SpectrumResult& s, const CornerR
     groups.push_back({{"manifolds", one_based}, {"states", g.states}, {"label", label_text(g.label)}, {"matches_l", g.matches_l}});
   }
   for (const CornerInduced& ind : r.prediction.induced)
-    induced.push_back({{"l", ind.l}, {"label", ind.label}, {"character", ind.character}, {"multiplicities", ind.multiplicity}});
+    induced.push_back({{"l", ind.l}, {"label", ind.label}, {"character", ind.character}, {"decomposition", ind.multiplicity}});
   return {{"M", s.M},
           {"Nd", s.nd},
           {"hamiltonian", hamiltonian_kind_name(s.kind)},
@@ -195,9 +191,8 @@ nlohmann::ordered_json json_corner_states(const SpectrumResult& s, const CornerR
           {"radius", r.radius},
           {"even_share", r.even_share},
           {"groups", groups},
-          {"matches", r.verdict == Verdict::Holds},
           {"verdict", verdict_name(r.verdict)},
-          {"note", r.note},
+          {"detail", r.detail},
           {"manifolds", list}};
 }
 

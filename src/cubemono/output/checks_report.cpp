@@ -2,27 +2,8 @@
 
 namespace cubemono {
 
-std::string ok_word(const Check& c) {
-  switch (c.verdict) {
-    case Verdict::Holds: return "ok";
-    case Verdict::Fails: return "FAIL";
-    case Verdict::Inconclusive: return "undecided";
-  }
-  return "?";
-}
-
-std::string verdict_word(Verdict v) {
-  switch (v) {
-    case Verdict::Holds: return "PASS";
-    case Verdict::Fails: return "FAIL";
-    case Verdict::Inconclusive: return "UNDECIDED";
-  }
-  return "?";
-}
-
 std::string check_line(const Check& c) {
-  const char* prefix = c.verdict == Verdict::Holds ? "ok   " : c.verdict == Verdict::Fails ? "FAIL " : "?    ";
-  return prefix + c.name + (c.detail.empty() ? "" : ": " + c.detail);
+  return std::string(verdict_word(c.verdict)) + " " + c.name + (c.detail.empty() ? "" : ": " + c.detail);
 }
 
 std::string text_checks(const CheckList& checks, const std::string& indent) {

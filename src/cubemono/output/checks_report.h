@@ -1,8 +1,8 @@
 #pragma once
 /// \file checks_report.h
 /// The one rendering of checks and verdicts (core/verdict.h) that every report uses: a line per
-/// check in text ("ok   <name>", "FAIL <name>: <detail>", "?    <name>: <detail>") and the JSON
-/// objects {"check", "verdict" ("holds"|"fails"|"inconclusive"), "detail"}.
+/// check in text ("PASS <name>", "FAIL <name>: <detail>", "UNDECIDED <name>: <detail>") and the
+/// JSON objects {"check", "verdict" ("holds"|"fails"|"inconclusive"), "detail"}.
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -11,10 +11,6 @@
 
 namespace cubemono {
 
-/// "ok", "FAIL" or "undecided".
-std::string ok_word(const Check& c);
-/// "PASS", "FAIL" or "UNDECIDED": the word a command's verdict line prints.
-std::string verdict_word(Verdict v);
 /// One text line (no newline) for a check.
 std::string check_line(const Check& c);
 /// One line per check, each after `indent` and ending in a newline.

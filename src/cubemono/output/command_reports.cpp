@@ -1,3 +1,4 @@
+#include "cubemono/core/json.h"
 #include "cubemono/output/command_reports.h"
 
 #include <sstream>
@@ -9,7 +10,6 @@
 
 namespace cubemono {
 
-using Json = nlohmann::ordered_json;
 
 std::string text_lattice_check(int nd, const Rational& M, const CheckList& checks) {
   return "lattice-check N_d = " + std::to_string(nd) + ", M = " + to_string(M) + " (B = " + pi_multiple_text(M / 3) + ")\n" +
@@ -17,7 +17,7 @@ std::string text_lattice_check(int nd, const Rational& M, const CheckList& check
 }
 
 Json json_lattice_check(int nd, const Rational& M, const CheckList& checks) {
-  return {{"N_d", nd}, {"M", to_string(M)}, {"checks", json_checks(checks)}, {"verdict", checks.holds() ? "pass" : "fail"}};
+  return {{"Nd", nd}, {"M", to_string(M)}, {"checks", json_checks(checks)}, {"verdict", verdict_name(checks.verdict())}};
 }
 
 std::string text_sweep_line(const SweepRow& row, long Mmax) {
@@ -34,11 +34,10 @@ std::string text_sweep_line(const SweepRow& row, long Mmax) {
 }
 
 std::string text_sweep_verdict(const std::vector<SweepRow>& rows) {
-  const bool all_hold = sweep_verdict(rows) == Verdict::Holds;
   double seconds = 0;
   for (const SweepRow& r : rows) seconds += r.seconds;
   std::ostringstream out;
-  out << "verdict: " << (all_hold ? "PASS" : "FAIL") << " (" << seconds << " s)\n";
+  out << "verdict: " << verdict_word(sweep_verdict(rows)) << " (" << seconds << " s)\n";
   return out.str();
 }
 
@@ -62,7 +61,7 @@ Json json_dirac(const CubeLattice& l, const DiracCondition& d) {
     constraints.push_back({{"plaquette", d.constraining_plaquettes[k]},
                            {"where", plaquette_description(l, d.constraining_plaquettes[k])},
                            {"d", to_string(d.constraints[k])}});
-  return {{"N_d", l.nd},
+  return {{"Nd", l.nd},
           {"plaquette_constraints", constraints},
           {"belt_winding", to_string(d.belt_winding)},
           {"unconstrained_plaquettes", l.plaquettes.size() - d.constraints.size()},
@@ -80,7 +79,6 @@ Json json_certificate_checks(const CertificateResults& results) {
   Json list = Json::array();
   for (const auto& [file, checks] : results)
     list.push_back({{"file", file},
-                    {"passed", checks.holds()},
                     {"verdict", verdict_name(checks.verdict())},
                     {"checks", json_checks(checks)}});
   return list;

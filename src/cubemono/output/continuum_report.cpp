@@ -1,3 +1,4 @@
+#include "cubemono/core/json.h"
 #include "cubemono/output/continuum_report.h"
 
 #include <cmath>
@@ -11,7 +12,6 @@
 namespace cubemono {
 namespace {
 
-using Json = nlohmann::ordered_json;
 
 std::string group_of(long M) { return M % 2 == 0 ? "O" : "2O"; }
 
@@ -46,11 +46,11 @@ void put_fit(Json& j, const Extrapolation& e) {
   j["local_orders"] = orders;
   j["model"] = e.model;
   j["error_parts"] = {{"fit", e.fit_error}, {"drop_coarsest", e.drop_shift}, {"order", e.order_shift}, {"model", e.model_shift}};
-  if (!e.ok) j["note"] = e.note;
+  if (!e.ok) j["detail"] = e.detail;
 }
 
 std::string fit_text(const Extrapolation& e) {
-  if (!e.ok) return "no fit (" + e.note + ")";
+  if (!e.ok) return "no fit (" + e.detail + ")";
   if (e.zero_to_rounding) return "|x| < " + bound_text(e.error);
   return format_with_error(e.value, e.error);
 }
@@ -123,7 +123,7 @@ std::string text_continuum(const ContinuumStudy& s) {
       << (lll.mean_fit.zero_to_rounding ? fit_text(lll.mean_fit) + " at every N_d (zero to rounding)"
                                         : fit_text(lll.mean_fit) + " in the continuum (order " + order_text(lll.mean_fit) + ")")
       << "\n";
-  out << "verdict: " << continuum_verdict_name(lll.verdict) << " (" << lll.detail << ")\n";
+  out << "conclusion: " << continuum_conclusion_name(lll.conclusion) << " (" << lll.detail << ")\n";
   out << fmt("solves: %.2f s\n", s.seconds);
   return out.str();
 }
@@ -168,7 +168,7 @@ Json json_continuum(const ContinuumStudy& s) {
   mean["bounds"] = s.lll.mean_bounds;
   put_fit(mean, s.lll.mean_fit);
   lll["mean_minus_B"] = mean;
-  lll["verdict"] = continuum_verdict_name(s.lll.verdict);
+  lll["conclusion"] = continuum_conclusion_name(s.lll.conclusion);
   lll["detail"] = s.lll.detail;
   j["lll"] = lll;
   j["seconds"] = s.seconds;
@@ -188,9 +188,9 @@ std::string latex_continuum_table(const std::vector<ContinuumStudy>& studies) {
   out << "\\caption{Continuum limit of the lowest Landau level. For each $M$: its irreps, the largest splitting at $N_d="
       << (ladder.empty() ? 0 : ladder.back())
       << "$, each splitting and the mean energy minus $B=\\pi M/3$ extrapolated to $h=1/(N_d-1)\\to 0$ with error bars "
-         "($|x|<b$: zero within its residual bound at every $N_d$, not extrapolated), and the verdict.}\n";
+         "($|x|<b$: zero within its residual bound at every $N_d$, not extrapolated), and the conclusion.}\n";
   out << "\\label{tab:continuum_lll}\n\\begin{tabular}{rllll}\n\\hline\\hline\n"
-         "$M$ & LLL & splittings (continuum) & $\\bar E-\\pi M/3$ & verdict \\\\\n\\hline\n";
+         "$M$ & LLL & splittings (continuum) & $\\bar E-\\pi M/3$ & conclusion \\\\\n\\hline\n";
   for (const ContinuumStudy& s : studies) {
     std::string irreps, splittings;
     for (std::size_t i = 0; i < s.lll.manifolds && i < s.levels.size(); ++i)
@@ -207,7 +207,7 @@ std::string latex_continuum_table(const std::vector<ContinuumStudy>& studies) {
     if (splittings.empty()) splittings = "--";
     else splittings = significant(largest, 3, largest_bound) + ": " + splittings;
     const std::string mean = latex_fit(s.lll.mean_fit);
-    out << s.M << " & " << irreps << " & " << splittings << " & " << mean << " & " << continuum_verdict_name(s.lll.verdict) << " \\\\\n";
+    out << s.M << " & " << irreps << " & " << splittings << " & " << mean << " & " << continuum_conclusion_name(s.lll.conclusion) << " \\\\\n";
   }
   out << "\\hline\\hline\n\\end{tabular}\n\\end{table}\n";
   return out.str();
@@ -215,7 +215,7 @@ std::string latex_continuum_table(const std::vector<ContinuumStudy>& studies) {
 
 std::string csv_continuum_table(const std::vector<ContinuumStudy>& studies) {
   std::ostringstream out;
-  out << "M,quantity,between,finest_Nd,at_finest_Nd,bound,continuum,error,order,verdict\n";
+  out << "M,quantity,between,finest_Nd,at_finest_Nd,bound,continuum,error,order,conclusion\n";
   auto row = [&](const ContinuumStudy& s, const std::string& quantity, const std::string& between,
                  const std::vector<std::optional<double>>& values, const std::vector<double>& bounds, const Extrapolation& e) {
     const auto i = finest_index(values);
@@ -223,7 +223,7 @@ std::string csv_continuum_table(const std::vector<ContinuumStudy>& studies) {
     const auto [continuum, error] = csv_fit(e);
     out << s.M << "," << quantity << "," << between << "," << s.ladder.back() << ","
         << (i ? format_to_bound(*values[*i], bound) : "") << "," << (i ? bound_text(bound) : "") << "," << continuum << ","
-        << error << "," << (std::isfinite(e.order) ? fixed(e.order, 2) : "") << "," << continuum_verdict_name(s.lll.verdict) << "\n";
+        << error << "," << (std::isfinite(e.order) ? fixed(e.order, 2) : "") << "," << continuum_conclusion_name(s.lll.conclusion) << "\n";
   };
   for (const ContinuumStudy& s : studies) {
     for (const LllSplitting& sp : s.lll.splittings) row(s, "splitting", sp.upper + " - " + sp.lower, sp.values, sp.bounds, sp.fit);

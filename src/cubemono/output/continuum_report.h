@@ -24,9 +24,9 @@ std::string text_continuum(const ContinuumStudy& s);
 /// "energies" (per N_d, null where not found), "continuum", "error", "order", "local_orders",
 /// "model", "landau_n", "landau_offset"}], "lll": {"manifolds", "splittings": [{"between": [a, b],
 /// "values", "continuum", "error", "order"}], "mean_minus_B": {"values", "continuum", "error",
-/// "order"}, "verdict", "note"}, "seconds"}; next to each "energies" and "values" a "bounds" list,
+/// "order"}, "verdict", "detail"}, "seconds"}; next to each "energies" and "values" a "bounds" list,
 /// per N_d the residual bound on that value (Weyl), 0 where there is no value. A quantity whose
-/// fit failed has null continuum and error and a "note"; one that is zero to rounding has
+/// fit failed has null continuum and error and a "detail"; one that is zero to rounding has
 /// "zero_to_rounding": true, continuum 0 and as error the bound on |x|. Numbers in full double
 /// precision (the JSON is for programs; the bounds say which digits hold).
 nlohmann::ordered_json json_continuum(const ContinuumStudy& s);

@@ -9,7 +9,7 @@ namespace cubemono {
 namespace {
 
 std::string agreement_text(Verdict v) {
-  return v == Verdict::Holds ? "" : v == Verdict::Fails ? "  DISAGREES" : "  UNDECIDED";
+  return v == Verdict::Holds ? "" : std::string("  ") + verdict_word(v);
 }
 
 }  // namespace
@@ -25,7 +25,7 @@ std::string text_cross_check(const SpectrumResult& s, const std::vector<CrossChe
     char line[512];
     std::snprintf(line, sizeof line, "%3zu  %-12s %-12s %-9.1e %-9.1e %-9.1e %s%s%s\n", i + 1, label_text(s.manifolds[i].label).c_str(),
                   label_text(c.label).c_str(), c.bound, c.residual, c.spread, c.energy.c_str(), agreement_text(c.agreement).c_str(),
-                  c.note.empty() ? "" : ("  (" + c.note + ")").c_str());
+                  c.detail.empty() ? "" : ("  (" + c.detail + ")").c_str());
     out += line;
   }
   return out;
@@ -36,16 +36,15 @@ nlohmann::ordered_json json_cross_check(const std::vector<CrossCheck>& checks, i
   nlohmann::ordered_json list = nlohmann::ordered_json::array();
   for (const CrossCheck& c : checks)
     list.push_back({{"label", label_text(c.label)},
-                    {"multiplicities", c.multiplicity},
+                    {"decomposition", c.multiplicity},
                     {"bound", c.bound},
                     {"residual", c.residual},
                     {"energy", c.energy},
                     {"spread", c.spread},
                     {"integer_distance", c.integer_distance},
                     {"iterations", c.iterations},
-                    {"agrees", c.agreement == Verdict::Holds},
-                    {"agreement", verdict_name(c.agreement)},
-                    {"note", c.note}});
+                    {"verdict", verdict_name(c.agreement)},
+                    {"detail", c.detail}});
   return {{"bits", bits}, {"manifolds", list}};
 }
 
@@ -56,7 +55,7 @@ std::string csv_with_cross_check(const SpectrumResult& s, const std::vector<Cros
   for (std::size_t end; (end = plain.find('\n', begin)) != std::string::npos; begin = end + 1, ++row) {
     out += plain.substr(begin, end - begin);
     if (row == 0) {
-      out += ",hp_label,hp_bound,hp_energy,hp_spread,hp_agrees\n";
+      out += ",cross_check_label,cross_check_bound,cross_check_energy,cross_check_spread,cross_check_agrees\n";
     } else {
       const CrossCheck& c = checks.at(row - 1);
       char tail[160];

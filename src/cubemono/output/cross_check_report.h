@@ -9,8 +9,8 @@
 
 namespace cubemono {
 
-/// Reports: a text section, a JSON list (one object per manifold: label, multiplicities, bound,
-/// residual, energy, spread, iterations, agrees, note) and the spectrum CSV with hp_* columns.
+/// Reports: a text section, a JSON list (one object per manifold: label, decomposition, bound,
+/// residual, energy, spread, iterations, agrees, detail) and the spectrum CSV with cross_check_* columns.
 std::string text_cross_check(const SpectrumResult& s, const std::vector<CrossCheck>& checks, int bits);
 nlohmann::ordered_json json_cross_check(const std::vector<CrossCheck>& checks, int bits);
 std::string csv_with_cross_check(const SpectrumResult& s, const std::vector<CrossCheck>& checks);

@@ -1,3 +1,4 @@
+#include "cubemono/core/json.h"
 #include "cubemono/output/figure_data.h"
 
 #include <algorithm>
@@ -32,7 +33,6 @@
 namespace cubemono {
 namespace {
 
-using Json = nlohmann::ordered_json;
 using Files = std::vector<std::pair<std::string, std::string>>;
 using Progress = std::function<void(const std::string&)>;
 

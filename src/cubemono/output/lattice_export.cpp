@@ -10,7 +10,7 @@ namespace cubemono {
 
 std::string symmetry_operators_json(const GaugeField& f, const std::vector<GaugeRotation>& ops) {
   nlohmann::ordered_json j;
-  j["N_d"] = f.lattice->nd;
+  j["Nd"] = f.lattice->nd;
   j["M"] = to_string(f.M);
   j["convention"] = "(U psi)(r) = exp(i pi phase_over_pi[r]) psi(R^-1 r); image[i] = index of R(site i); 0-based";
   j["operators"] = nlohmann::ordered_json::array();
@@ -31,7 +31,7 @@ std::vector<std::pair<std::string, std::string>> lattice_export_files(const Gaug
                              "H_ij = -(N_d-1)^2 exp(-i theta_ij) for neighbours; exact phases in hamiltonian_phases.csv\n"
                              "site order and coordinates: sites.csv";
   nlohmann::ordered_json manifest = {
-      {"N_d", l.nd},
+      {"Nd", l.nd},
       {"M", to_string(f.M)},
       {"sites", l.sites.size()},
       {"links", l.links.size()},

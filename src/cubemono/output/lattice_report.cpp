@@ -26,7 +26,7 @@ std::string site_table_csv(const CubeLattice& l) {
 
 std::string site_table_json(const CubeLattice& l) {
   nlohmann::ordered_json j;
-  j["N_d"] = l.nd;
+  j["Nd"] = l.nd;
   j["order"] = "lexicographic in (z, y, x); coordinates exact, corners at +-1/2";
   j["faces"] = {"z=+1/2", "z=-1/2", "y=-1/2", "x=+1/2", "y=+1/2", "x=-1/2"};
   j["sites"] = nlohmann::ordered_json::array();

@@ -102,11 +102,11 @@ std::string text_numerical(const std::vector<LllVerification>& levels) {
       smallest = margin;
       at = l.M;
     }
-    const char* result = l.verdict == Verdict::Holds ? "proved" : l.verdict == Verdict::Fails ? "DISAGREE" : "UNDECIDED";
+    const char* result = verdict_word(l.verdict);
     out << pad(std::to_string(l.M), 4) << pad(std::to_string(l.nd), 5) << pad(ratio_text(l), 7) << pad(fixed(l.flux_per_plaquette, 3), 7)
         << pad(label_list(l), 38) << pad(l.separated ? fixed(l.mean_over_b(), 4) : "-", 8)
         << pad(l.separated ? fixed(l.gap_over_2b(), 3) : "-", 8) << pad(std::isnan(margin) ? "-" : bound_text(0.5 - margin), 8)
-        << result << (l.verdict == Verdict::Holds ? "" : " (" + l.note + ")") << "\n";
+        << result << (l.verdict == Verdict::Holds ? "" : " (" + l.detail + ")") << "\n";
   }
   if (at >= 0) out << "smallest margin: 1/2 - " << bound_text(0.5 - smallest) << " at M = " << at << " (its largest label radius)\n";
   return out.str();
@@ -123,8 +123,8 @@ Json json_numerical(const LllVerification& l) {
                          {"proved", m.proved()},
                          {"enclosure", interval_json(m.enclosure)},
                          {"label_radius", m.label_radius},
-                         {"cross_check_label", m.cross_checked ? Json(label_text(m.hp_label)) : Json(nullptr)},
-                         {"cross_check_bound", m.cross_checked ? Json(m.hp_bound) : Json(nullptr)}});
+                         {"cross_check_label", m.cross_checked ? Json(label_text(m.cross_check_label)) : Json(nullptr)},
+                         {"cross_check_bound", m.cross_checked ? Json(m.cross_check_bound) : Json(nullptr)}});
   const double margin = l.margin();
   return {{"Nd", l.nd},
           {"rule_Nd", l.rule},
@@ -140,11 +140,10 @@ Json json_numerical(const LllVerification& l) {
           {"gap_lower", l.gap_lower},
           {"gap_over_2B", l.separated ? Json(l.gap_over_2b()) : Json(nullptr)},
           {"landau_level", l.landau},
-          {"agrees", l.verdict == Verdict::Holds},
           {"verdict", verdict_name(l.verdict)},
           {"margin", std::isnan(margin) ? Json(nullptr) : Json(margin)},
           {"seconds", {{"solve", l.solve_seconds}, {"proof", l.proof_seconds}, {"cross_check", l.cross_check_seconds}}},
-          {"note", l.note}};
+          {"detail", l.detail}};
 }
 
 }  // namespace
@@ -159,15 +158,15 @@ std::string text_verification(const BranchingVerification& v, const std::vector<
   for (const BranchingCheck& r : v.rows) {
     long d = dimension(r.row);
     failed += r.verdict() == Verdict::Holds ? 0 : 1;
-    std::string check = "dim " + std::to_string(d) + " = M+1 " + ok_word(r.dimension);
-    check += ", characters " + ok_word(r.characters);
-    check += ", weights " + ok_word(r.weights);
+    std::string check = "dim " + std::to_string(d) + " = M+1 " + verdict_word(r.dimension.verdict);
+    check += std::string(", characters ") + verdict_word(r.characters.verdict);
+    check += std::string(", weights ") + verdict_word(r.weights.verdict);
     out << pad(std::to_string(r.row.M), 6) << pad(spin_text(r.row.M), 8) << pad(r.row.group, 4)
         << pad(decomposition_text(r.row), 34) << check << "\n";
   }
   if (v.periodicity_checked_up_to >= 0)
     out << "periodicity n(M+24) = n(M) + dim: M = 0.." << v.periodicity_checked_up_to << " "
-        << (v.periodicity->holds() ? "ok" : "FAIL (" + v.periodicity->detail + ")") << "\n";
+        << (v.periodicity->holds() ? std::string("PASS") : "FAIL (" + v.periodicity->detail + ")") << "\n";
   else
     out << "periodicity n(M+24) = n(M) + dim: not checked (needs Mmax >= 24)\n";
   if (numerical.empty()) {
@@ -198,8 +197,9 @@ Json json_verification(const BranchingVerification& v, const std::vector<LllVeri
     rows.push_back(row);
   }
   const bool periodic = !v.periodicity || v.periodicity->holds();
-  Json periodicity = {{"checked_up_to", v.periodicity_checked_up_to}, {"holds", periodic}};
-  if (!periodic) periodicity["failure"] = v.periodicity->detail;
+  Json periodicity = {{"checked_up_to", v.periodicity_checked_up_to},
+                      {"verdict", verdict_name(periodic ? Verdict::Holds : Verdict::Fails)}};
+  if (!periodic) periodicity["detail"] = v.periodicity->detail;
   Json out = {{"Mmax", v.rows.empty() ? -1 : v.rows.back().row.M}, {"rows", rows}, {"periodicity", periodicity}};
   Verdict all = v.verdict();
   if (!numerical.empty()) {
@@ -214,7 +214,7 @@ Json json_verification(const BranchingVerification& v, const std::vector<LllVeri
                                                 "above it at least B (B_ref = pi/3 for M = 0), all proved in ball arithmetic"}}}};
     all = combine(all, combined_verdict(numerical));
   }
-  out["verdict"] = all == Verdict::Holds ? "pass" : all == Verdict::Fails ? "fail" : "undecided";
+  out["verdict"] = verdict_name(all);
   return out;
 }
 

@@ -7,13 +7,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cubemono/core/json.h"
 #include "cubemono/group/branching.h"
 #include "cubemono/analysis/lowest_landau_level.h"
 #include "cubemono/group/character_table.h"
 
 namespace cubemono {
 
-using Json = nlohmann::ordered_json;
 
 std::string text_character_table(const CharacterTable& t);
 /// {"group", "order", "classes": [{name, size, element_order}], "irreps": [{name, dimension,
@@ -30,8 +30,8 @@ std::string text_branching_row(const Branching& b);
 /// combined verdict.
 std::string text_verification(const BranchingVerification& v, const std::vector<LllVerification>& numerical = {});
 /// {"Mmax", "rows": [{json_branching fields, *_check, "numerical": {"Nd", "manifolds": [{energy,
-/// degeneracy, label, bound, hp_label, hp_bound}], "agrees", "verdict", "margin", "width",
-/// "certified_gap", "tried", "note"}}], "periodicity", "numerical": {"Mmax", "rule"} , "verdict"}.
+/// degeneracy, label, bound, cross_check_label, cross_check_bound}], "agrees", "verdict", "margin", "width",
+/// "certified_gap", "tried", "detail"}}], "periodicity", "numerical": {"Mmax", "rule"} , "verdict"}.
 /// Rows above the numerical range have no "numerical" field.
 Json json_verification(const BranchingVerification& v, const std::vector<LllVerification>& numerical = {});
 

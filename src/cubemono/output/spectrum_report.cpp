@@ -44,7 +44,7 @@ std::string solver_status_name(SolverStatus s) {
 std::string text_spectrum(const SpectrumResult& s) {
   std::string out = "spectrum N_d = " + std::to_string(s.nd) + ", M = " + std::to_string(s.M) + ", " +
                     hamiltonian_kind_name(s.kind) + " Hamiltonian, labels by " + s.group + "\n";
-  out += "solver: " + solver_status_name(s.solver.status) + "; " + s.solver.message + "\n";
+  out += "solver: " + solver_status_name(s.solver.status) + "; " + s.solver.detail + "\n";
   out += "residual target " + sci(s.solver.residual_tolerance) + "; manifolds: values within the sum of their residuals (+" +
          sci(100 * std::numeric_limits<double>::epsilon() * s.solver.norm_bound) + ")\n";
   if (s.solver.status != SolverStatus::Converged) {
@@ -59,11 +59,11 @@ std::string text_spectrum(const SpectrumResult& s) {
     char line[256];
     // The bound and the residual are sums of rounding errors: rounded up onto the 1-2-5 grid.
     std::snprintf(line, sizeof line, "%3zu  %-12s  %3zu  %-11s  %-7s  %-8s  %s%s\n", i + 1, fixed(m.energy, 6).c_str(),
-                  m.degeneracy, label_text(m.label).c_str(), bound_text(m.label_error_bound).c_str(), bound_text(m.max_residual).c_str(),
+                  m.degeneracy, label_text(m.label).c_str(), bound_text(m.label_bound).c_str(), bound_text(m.max_residual).c_str(),
                   fixed(m.gap_above, 6).c_str(), m.near_degenerate ? "  near-degenerate" : "");
     out += line;
     if (!m.label) {
-      out += "     " + m.note + "; traces:";
+      out += "     " + m.detail + "; traces:";
       for (std::size_t c = 0; c < m.traces.size(); ++c)
         out += " " + s.class_names[c] + "=" + fixed(m.traces[c].real(), 6) + (m.traces[c].imag() < 0 ? "" : "+") +
                fixed(m.traces[c].imag(), 6) + "i";
@@ -92,15 +92,15 @@ nlohmann::ordered_json json_spectrum(const SpectrumResult& s) {
     J entry = {{"energy", m.energy},
                {"degeneracy", m.degeneracy},
                {"label", label_text(m.label)},
-               {"multiplicities", mult},
+               {"decomposition", mult},
                {"traces", traces},
-               {"label_error_bound", m.label_error_bound},
+               {"label_bound", m.label_bound},
                {"eigenvalues", values},
                {"residuals", residuals},
                {"gap_below", finite_or_null(m.gap_below)},
                {"gap_above", finite_or_null(m.gap_above)},
                {"near_degenerate", m.near_degenerate}};
-    if (!m.note.empty()) entry["note"] = m.note;
+    if (!m.detail.empty()) entry["detail"] = m.detail;
     manifolds.push_back(entry);
   }
   return {{"M", s.M},
@@ -109,7 +109,7 @@ nlohmann::ordered_json json_spectrum(const SpectrumResult& s) {
           {"group", s.group},
           {"solver",
            {{"status", solver_status_name(s.solver.status)},
-            {"message", s.solver.message},
+            {"detail", s.solver.detail},
             {"residual_tolerance", s.solver.residual_tolerance},
             {"manifold_tolerance", s.solver.cluster_tolerance},
             {"norm_bound", s.solver.norm_bound},
@@ -120,12 +120,12 @@ nlohmann::ordered_json json_spectrum(const SpectrumResult& s) {
 }
 
 std::string csv_spectrum(const SpectrumResult& s) {
-  std::string out = "manifold,energy,degeneracy,label,label_error_bound,max_residual,gap_above,near_degenerate\n";
+  std::string out = "manifold,energy,degeneracy,label,label_bound,max_residual,gap_above,near_degenerate\n";
   for (std::size_t i = 0; i < s.manifolds.size(); ++i) {
     const Manifold& m = s.manifolds[i];
     char line[256];
     std::snprintf(line, sizeof line, "%zu,%.12g,%zu,%s,%.3g,%.3g,%.12g,%d\n", i + 1, m.energy, m.degeneracy, label_text(m.label).c_str(),
-                  m.label_error_bound, m.max_residual, m.gap_above, m.near_degenerate ? 1 : 0);
+                  m.label_bound, m.max_residual, m.gap_above, m.near_degenerate ? 1 : 0);
     out += line;
   }
   return out;

@@ -12,7 +12,7 @@ namespace cubemono {
 
 std::string text_spectrum(const SpectrumResult& s);
 /// {"M", "Nd", "hamiltonian", "group", "solver": {...}, "manifolds": [{energy, degeneracy, label,
-/// traces: {class: [re, im]}, multiplicities, label_error_bound, eigenvalues, residuals, ...}]}.
+/// traces: {class: [re, im]}, decomposition, label_bound, eigenvalues, residuals, ...}]}.
 nlohmann::ordered_json json_spectrum(const SpectrumResult& s);
 std::string csv_spectrum(const SpectrumResult& s);
 std::string solver_status_name(SolverStatus s);

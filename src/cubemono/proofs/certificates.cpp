@@ -14,7 +14,7 @@ CertificateJson envelope(const std::string& kind, const std::string& file, const
   return {{"kind", kind},
           {"claim", claim},
           {"recheck", "build/bin/cubemono check-certificate proofs/" + file},
-          {"generated_by", "build/bin/cubemono make-proofs --out proofs"}};
+          {"generated_by", "build/bin/cubemono make-certificates --out proofs"}};
 }
 
 CertificateJson json_classes(const CubeGroup& g) {
@@ -185,9 +185,10 @@ CertificateJson lattice_certificate() {
                         {"C4", {{"image", c4.image}, {"phase", c4.phase}}},
                         {"C3", {{"image", c3.image}, {"phase", c3.phase}}}});
     }
-    lattices.push_back({{"N_d", nd}, {"sites", l.sites}, {"links", l.links}, {"plaquettes", l.plaquettes}, {"fields", fields}});
+    lattices.push_back({{"Nd", nd}, {"sites", l.sites}, {"links", l.links}, {"plaquettes", l.plaquettes}, {"fields", fields}});
   }
-  c["data"] = {{"phase_format", certificate_format::phase},
+  c["data"] = {{"format_version", certificate_format::lattice_version},
+               {"phase_format", certificate_format::phase},
                {"operator_format", certificate_format::lattice_operator},
                {"hamiltonian", "H_ij = -(N_d-1)^2 exp(-i pi theta_ij / D) for links, H_ii = (N_d-1)^2 deg(i)"},
                {"lattices", lattices}};

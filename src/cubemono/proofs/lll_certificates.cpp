@@ -38,7 +38,7 @@ CertificateJson interval(const ProvedInterval& p, int digits) {
 
 CertificateJson lll_certificate(const LllVerification& l, int bits) {
   if (l.verdict != Verdict::Holds)
-    throw std::invalid_argument("lll_certificate: M = " + std::to_string(l.M) + " is not proved: " + l.note);
+    throw std::invalid_argument("lll_certificate: M = " + std::to_string(l.M) + " is not proved: " + l.detail);
   const CharacterTable& t = cached_character_table(group_for_monopole(l.M));
   CertificateJson manifolds = CertificateJson::array(), hp = CertificateJson::array();
   std::string labels;
@@ -48,7 +48,7 @@ CertificateJson lll_certificate(const LllVerification& l, int bits) {
                          {"decomposition", named(t.irrep_names, m.multiplicity)},
                          {"energy", interval(m.enclosure, kCertificateDigits)},
                          {"label_radius", ball::decimal_up(std::max(m.label_radius, std::min(kRadiusCap, kRadiusPad * m.label_radius)), 2)}});
-    hp.push_back(m.hp_label ? *m.hp_label : std::string("-"));
+    hp.push_back(m.cross_check_label ? *m.cross_check_label : std::string("-"));
     labels += (labels.empty() ? "" : ", ") + *m.proved_label;
   }
   const std::string content = decomposition_text(branching(l.M));
@@ -62,9 +62,9 @@ CertificateJson lll_certificate(const LllVerification& l, int bits) {
                     " is the branching of D^(M/2), and they form a Landau level: mean within 5% of B, width below 5% of B, "
                     "gap above at least B (" + (l.M == 0 ? std::string("B_ref = pi/3 for M = 0") : B) + ")."},
       {"recheck", "build/bin/cubemono check-certificate proofs/lowest_landau_level/" + file_name(l.M)},
-      {"generated_by", "build/bin/cubemono make-proofs --out proofs"}};
+      {"generated_by", "build/bin/cubemono make-certificates --out proofs"}};
   c["data"] = {
-      {"format_version", 2},
+      {"format_version", certificate_format::lowest_landau_level_version},
       {"M", l.M},
       {"Nd", l.nd},
       {"hamiltonian", "continuum"},
@@ -84,8 +84,8 @@ CertificateJson lll_certificate(const LllVerification& l, int bits) {
       {"level", {{"mean", interval(l.mean, kCertificateDigits)},
                  {"width_upper", ball::decimal_up(l.width_upper + certificate_unit(l.width_upper, kCertificateBoundDigits), kCertificateBoundDigits)},
                  {"gap_lower", ball::decimal_down(l.gap_lower - certificate_unit(l.gap_lower, kCertificateBoundDigits), kCertificateBoundDigits)}}},
-      {"content", named(t.irrep_names, l.content)},
-      {"expected", named(t.irrep_names, l.expected)},
+      {"decomposition", named(t.irrep_names, l.content)},
+      {"expected_decomposition", named(t.irrep_names, l.expected)},
       {"cross_check", {{"bits", bits}, {"labels", hp}}},
       {"trusted", "Arb (ball arithmetic), FLINT, GMP, MPFR, nlohmann::json, the C++ compiler and standard library, and the "
                   "checker's own code: its lattice, gauge field, rotations and subspace iteration "

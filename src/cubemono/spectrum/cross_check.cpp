@@ -271,7 +271,7 @@ struct MpfrCacheRelease {
 CrossCheck unresolved(int bits, std::string note) {
   CrossCheck out;
   out.bits = bits;
-  out.note = std::move(note);
+  out.detail = std::move(note);
   return out;
 }
 
@@ -340,13 +340,13 @@ CrossCheck refine_and_label(const HpProblem& p, const GaugeField& f, const std::
     // (its error is relative to R, and the large part of it lies along the manifold itself).
     for (std::size_t c = 0; c < ud; ++c) correct(lu, rx[c], x[c]);
     if (!orthonormalize(x)) {
-      out.note = "the iterated basis lost rank";
+      out.detail = "the iterated basis lost rank";
       break;
     }
     rayleigh_ritz();
     out.iterations = it;
     if (res.to_double() > 0.9 * previous) {
-      out.note = "the residual stopped falling";
+      out.detail = "the residual stopped falling";
       break;
     }
     previous = res.to_double();
@@ -427,7 +427,7 @@ CrossCheck refine_and_label(const HpProblem& p, const GaugeField& f, const std::
   LabelDecision decision = decide_label(M, nearest, distance, out.bound, 0.0, static_cast<std::size_t>(d));
   out.label = decision.label;
   out.multiplicity = decision.multiplicity;
-  if (!decision.note.empty()) out.note = out.note.empty() ? decision.note : out.note + "; " + decision.note;
+  if (!decision.detail.empty()) out.detail = out.detail.empty() ? decision.detail : out.detail + "; " + decision.detail;
   out.agreement = !out.label || !double_label ? Verdict::Inconclusive
                   : *out.label == *double_label ? Verdict::Holds : Verdict::Fails;
   return out;

@@ -49,7 +49,7 @@ struct CrossCheck {
   int bits = 0;                       // the precision used: CrossCheckOptions::bits exactly
   Verdict agreement = Verdict::Inconclusive;  // against the double-precision label: Holds if the same,
                                              // Fails if another, Inconclusive if either is undecided
-  std::string note;                   // why undecided or why the refinement stopped
+  std::string detail;                   // why undecided or why the refinement stopped
 };
 
 struct CrossCheckOptions {

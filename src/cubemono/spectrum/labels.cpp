@@ -77,7 +77,7 @@ Manifold label_manifold(const GaugeField& f, const std::vector<ClassAction>& act
   const double sin_theta = gap > 0 ? std::sqrt(residuals.squaredNorm()) / gap : std::numeric_limits<double>::infinity();
   // Rounding in the inner products: about d N eps per trace.
   const double rounding = d * static_cast<double>(basis.rows()) * 1e-15;
-  m.label_error_bound = 2.0 * d * sin_theta + rounding;
+  m.label_bound = 2.0 * d * sin_theta + rounding;
   std::vector<long> nearest;
   std::vector<double> distance;
   for (std::size_t i = 0; i < t.irr.size(); ++i) {
@@ -89,10 +89,10 @@ Manifold label_manifold(const GaugeField& f, const std::vector<ClassAction>& act
     distance.push_back(std::abs(s - std::complex<double>(static_cast<double>(nearest.back()), 0.0)));
   }
   // 10^-10 absorbs the rounding of the sum itself.
-  LabelDecision decision = decide_label(M, nearest, distance, m.label_error_bound, 1e-10, m.degeneracy);
+  LabelDecision decision = decide_label(M, nearest, distance, m.label_bound, 1e-10, m.degeneracy);
   m.label = decision.label;
   m.multiplicity = decision.multiplicity;
-  m.note = decision.note;
+  m.detail = decision.detail;
   return m;
 }
 
@@ -108,19 +108,19 @@ LabelDecision decide_label(long M, const std::vector<long>& nearest, const std::
     if (distance[i] > bound + slack || nearest[i] < 0) resolved = false;
     if (nearest[i] > 0 && t.is_spinorial(i) != (M % 2 != 0)) {
       resolved = false;
-      out.note = "an irrep of the wrong parity appears";
+      out.detail = "an irrep of the wrong parity appears";
     }
     dimension += nearest[i] * t.dimension(i);
   }
   if (resolved && dimension != static_cast<long>(degeneracy)) {
     resolved = false;
-    out.note = "multiplicities do not add up to the degeneracy";
+    out.detail = "multiplicities do not add up to the degeneracy";
   }
   if (!resolved) {
-    if (out.note.empty()) {
+    if (out.detail.empty()) {
       char text[96];
       std::snprintf(text, sizeof text, "traces do not decompose into non-negative integers within the bound %.3g", bound);
-      out.note = text;
+      out.detail = text;
     }
     return out;
   }

@@ -35,11 +35,11 @@ struct Manifold {
   std::optional<std::string> label;               // "T1", "E+T2", "2H"; empty if undecided
   std::vector<long> multiplicity;                 // per irrep of the table (empty if unresolved)
   std::vector<std::complex<double>> traces;       // per class of the table
-  double label_error_bound = 0;                   // bound on the trace and multiplicity errors
+  double label_bound = 0;                   // bound on the trace and multiplicity errors
   double max_residual = 0;                        // largest ||H v - E v|| in the manifold
   double gap_below = 0, gap_above = 0;            // to the neighbouring eigenvalues (inf at ends)
   bool near_degenerate = false;                   // a neighbour closer than near_degenerate
-  std::string note;                               // why a label is unresolved, if it is
+  std::string detail;                               // why a label is unresolved, if it is
 };
 
 /// How many of the lowest manifolds (ascending, as a spectrum lists them) hold exactly `states`
@@ -67,7 +67,7 @@ std::vector<ClassAction> class_actions(const GaugeField& f, const std::vector<Ga
 struct LabelDecision {
   std::optional<std::string> label;  // "T1", "E+T2", ...; empty if undecided
   std::vector<long> multiplicity;  // per irrep (empty if unresolved)
-  std::string note;                // why unresolved
+  std::string detail;                // why unresolved
 };
 LabelDecision decide_label(long M, const std::vector<long>& nearest, const std::vector<double>& distance, double bound,
                            double slack, std::size_t degeneracy);

@@ -76,7 +76,7 @@ SpectrumResult lowest_manifolds(int nd, long M, std::size_t count, const Spectru
     // --help (tests/tools/test_cli.cpp).
     if (std::getenv("CUBEMONO_FAULT_UNCONVERGED") != nullptr) {
       out.solver.status = SolverStatus::NotConverged;
-      out.solver.message = "treated as not converged (CUBEMONO_FAULT_UNCONVERGED is set)";
+      out.solver.detail = "treated as not converged (CUBEMONO_FAULT_UNCONVERGED is set)";
     }
     const EigenResult& r = out.solver;
     if (r.status != SolverStatus::Converged) return out;
@@ -143,7 +143,7 @@ Check spectra_converged(const std::vector<SpectrumResult>& spectra) {
     if (s.solver.status != SolverStatus::Converged)
       return {"the solver converged", Verdict::Inconclusive,
               "the solver did not converge at M = " + std::to_string(s.M) + ", N_d = " + std::to_string(s.nd) +
-                  (s.solver.message.empty() ? "" : ": " + s.solver.message)};
+                  (s.solver.detail.empty() ? "" : ": " + s.solver.detail)};
   return {"the solver converged", Verdict::Holds, ""};
 }
 
