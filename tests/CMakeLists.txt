@@ -44,7 +44,9 @@ cubemono_test(npy SOURCES io/test_npy.cpp DEPS cubemono::io)
 cubemono_test(vectors_export SOURCES output/test_vectors_export.cpp DEPS cubemono::output)
 cubemono_test(certificate SOURCES proofs/test_certificates.cpp certify/test_json_schema.cpp DEPS cubemono::certificates)
 cubemono_test(lll_certificates SOURCES proofs/test_lll_certificates.cpp DEPS cubemono::lll_certificates cubemono::checker)
-cubemono_test(tools SOURCES tools/test_cli.cpp tools/test_writes.cpp tools/test_readme.cpp tools/test_glossary.cpp tools/test_numdiff.cpp DEPS cubemono::exact nlohmann_json::nlohmann_json)
+cubemono_test(tools SOURCES tools/test_cli.cpp tools/commands/test_exact.cpp tools/commands/test_certificates.cpp
+              tools/commands/test_lattice.cpp tools/commands/test_spectrum.cpp tools/commands/test_studies.cpp
+              tools/commands/test_figures.cpp tools/test_writes.cpp tools/test_readme.cpp tools/test_glossary.cpp tools/test_numdiff.cpp DEPS cubemono::exact nlohmann_json::nlohmann_json)
 target_include_directories(test_tools PRIVATE ${PROJECT_SOURCE_DIR}/tools)  # process_tuning.h's GMP allocation functions
 add_dependencies(test_tools cubemono verify-branching)
 

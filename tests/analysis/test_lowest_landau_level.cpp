@@ -130,6 +130,7 @@ TEST_CASE("verify_lowest_landau_levels equals the levels one by one, and the ver
   CHECK(combined_verdict(mixed) == Verdict::Inconclusive);
   mixed[5].verdict = Verdict::Fails;
   CHECK(combined_verdict(mixed) == Verdict::Fails);
+  CHECK(combined_verdict({}) == Verdict::Inconclusive);  // nothing proved is no proof, as for an empty CheckList
   CHECK_THROWS_AS(verify_lowest_landau_level(-1), std::invalid_argument);
   LllOptions bad;
   bad.nd = 2;

@@ -1,6 +1,7 @@
 #include <cstdio>
 #include <map>
 
+#include "cubemono/group/branching.h"
 #include "cubemono/spectrum/spectrum.h"
 #include "test_support.h"
 
@@ -181,6 +182,25 @@ TEST_CASE("lowest_manifolds_for_each gives exactly what separate calls give", "[
   CHECK(full.solver.vectors.cols() == full.solver.values.size());
   REQUIRE(lean.manifolds.size() == full.manifolds.size());
   for (std::size_t k = 0; k < lean.manifolds.size(); ++k) CHECK(lean.manifolds[k].label == full.manifolds[k].label);
+}
+
+TEST_CASE("level_decomposition: the lowest M + 1 states carry the branching of D^(M/2); a cut or an unlabelled manifold gives none", "[spectrum]") {
+  // Against the exact group theory (group/branching.h), an independent path from the traces.
+  for (long M : {0L, 3L, 4L, 5L, 8L}) {
+    INFO("M = " << M);
+    const SpectrumResult s = lowest_manifolds(12, M, 6);
+    const auto level = level_decomposition(s.manifolds, static_cast<std::size_t>(M) + 1);
+    REQUIRE(level.has_value());
+    CHECK(*level == branching(M).multiplicity);
+  }
+  const SpectrumResult s = lowest_manifolds(12, 5, 4);  // G2 (2) then H (4)
+  REQUIRE(s.manifolds.size() >= 2);
+  CHECK_FALSE(level_decomposition(s.manifolds, 3).has_value());  // ends inside H
+  CHECK_FALSE(level_decomposition(s.manifolds, 0).has_value());
+  std::vector<Manifold> unlabelled = s.manifolds;
+  unlabelled[1].multiplicity.clear();
+  CHECK_FALSE(level_decomposition(unlabelled, 6).has_value());
+  CHECK(level_decomposition(unlabelled, 2).has_value());  // the G2 alone is still labelled
 }
 
 TEST_CASE("lowest_manifolds refuses bad requests before allocating", "[spectrum]") {

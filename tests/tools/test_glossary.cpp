@@ -17,21 +17,15 @@
 #include <nlohmann/json.hpp>
 
 #include "test_support.h"
+#include "tools/cli_runner.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-std::string output_of(const std::string& args) {
-  FILE* p = popen((std::string(CUBEMONO_BIN_DIR) + "/" + args + " 2>/dev/null").c_str(), "r");
-  REQUIRE(p != nullptr);
-  std::string out;
-  std::array<char, 4096> buf;
-  for (std::size_t n; (n = fread(buf.data(), 1, buf.size(), p)) > 0;) out.append(buf.data(), n);
-  pclose(p);
-  return out;
-}
+// stdout of one command (cli_runner.h).
+std::string output_of(const std::string& args) { return cubemono::test::run(args).out; }
 
 // The words of the fenced block ```<info> of the README.
 std::set<std::string> readme_block(const std::string& info) {

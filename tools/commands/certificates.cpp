@@ -26,7 +26,7 @@ Command declare_make_certificates(CLI::App& app) {
   sub->add_option("--Mmax", *mmax, "the branching certificate covers M = 0..N")->check(integer_in(0, 10000));
   sub->add_option("--lll-Mmax", *lll_mmax, "DIR/lowest_landau_level/ covers M = 0..N (default " +
                                                std::to_string(kLllCertificateMmax) + ")")
-      ->check(integer_in(0, 200));
+      ->check(integer_in(0, kMaxLllProofM));
   sub->footer("Writes the exact certificates into DIR and the numerical lowest-Landau-level ones (one per M, at the\n"
               "N_d of verify-branching's ladder rule) into DIR/lowest_landau_level/.");
   return [=] {

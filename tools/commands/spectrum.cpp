@@ -34,7 +34,7 @@ Command declare_spectrum(CLI::App& app) {
   format_option(sub, *format, {"text", "json", "csv"});
   sub->add_option("--method", *method, "per symmetry sector, or the full matrix")->check(one_of({"sectors", "full"}));
   sub->add_option("--max-basis", *max_basis, "cap on the Lanczos basis per solve (memory)")->check(integer_in(4, 100000));
-  sub->add_option("--cross-check", *bits, "refine and relabel every manifold in MPFR at BITS")->check(integer_in(64, 4096));
+  sub->add_option("--cross-check", *bits, "refine and relabel every manifold in MPFR at BITS")->check(integer_in(kMinCrossCheckBits, kMaxCrossCheckBits));
   auto vectors = std::make_shared<std::string>();
   sub->add_option("--vectors", *vectors, "write each manifold's C4 eigenbasis as .npy, with index.json and sites.csv, into DIR")->check(non_empty());
   sub->footer(

@@ -11,6 +11,7 @@
 #include "cubemono/group/branching.h"
 #include "cubemono/output/latex.h"
 #include "cubemono/output/report.h"
+#include "cubemono/spectrum/cross_check.h"
 
 namespace cubemono::cli {
 
@@ -31,9 +32,9 @@ Command declare_verify_branching(CLI::App* sub) {
       ->check(integer_in(3, 60))->excludes(exact);
   sub->add_option("--numerical-Mmax", *numerical_mmax,
                   "the lattice check covers M = 0..min(Mmax, this) (default " + std::to_string(kNumericalMmaxDefault) + ")")
-      ->check(integer_in(0, 200))->excludes(exact);
+      ->check(integer_in(0, kMaxLllProofM))->excludes(exact);
   sub->add_option("--bits", *bits, "precision of the MPFR cross-check of the labels (default 128; 0: no cross-check)")
-      ->check(CLI::IsMember({0}) | integer_in(64, 4096))->excludes(exact);
+      ->check(CLI::IsMember({0}) | integer_in(kMinCrossCheckBits, kMaxCrossCheckBits))->excludes(exact);
   sub->footer(
       "Decomposes the SU(2) multiplet D^(j), j = M/2, into irreps of O (M even) or 2O (M odd) for M = 0..N,\n"
       "exactly, and checks each row: integer multiplicities, dimensions summing to M+1, sum n chi_Gamma = chi_j on\n"

@@ -164,9 +164,9 @@ ClaimsReport judge_claims(const ClaimSet& claims, double tolerance) {
   }
 
   // The lowest Landau level: cubemono's first manifolds holding M + 1 states, if the claims reach it.
-  std::size_t states = 0, level = 0;
-  while (level < s.manifolds.size() && states < static_cast<std::size_t>(claims.M + 1)) states += s.manifolds[level++].degeneracy;
-  if (states == static_cast<std::size_t>(claims.M + 1) && level <= range.size()) {
+  const auto covering = manifolds_covering(s.manifolds, static_cast<std::size_t>(claims.M + 1));
+  if (covering && *covering <= range.size()) {
+    const std::size_t level = *covering;
     std::vector<long> content(branching(claims.M).multiplicity.size(), 0);
     bool complete = true;
     for (std::size_t m = 0; m < level; ++m) complete = complete && matches[m] == 1;

@@ -186,8 +186,9 @@ void check_options(long M, const LllOptions& options) {
   if (M < 0 || M > kMaxMonopole) throw std::invalid_argument("lowest Landau level: M = " + std::to_string(M) + " is out of range");
   if (options.nd && (*options.nd < 3 || *options.nd > kMaxNd))
     throw std::invalid_argument("lowest Landau level: N_d = " + std::to_string(*options.nd) + " is outside 3.." + std::to_string(kMaxNd));
-  if (options.bits != 0 && (options.bits < 64 || options.bits > 4096))
-    throw std::invalid_argument("lowest Landau level: " + std::to_string(options.bits) + " bits is outside 64..4096 (or 0: no cross-check)");
+  if (options.bits != 0 && (options.bits < kMinCrossCheckBits || options.bits > kMaxCrossCheckBits))
+    throw std::invalid_argument("lowest Landau level: " + std::to_string(options.bits) + " bits is outside " + std::to_string(kMinCrossCheckBits) + ".." +
+                                std::to_string(kMaxCrossCheckBits) + " (or 0: no cross-check)");
 }
 
 }  // namespace
@@ -203,6 +204,7 @@ double LllVerification::mean_over_b() const { return 0.5 * (mean.lower + mean.up
 double LllVerification::gap_over_2b() const { return gap_lower / (2 * reference_field(M)); }
 
 Verdict combined_verdict(const std::vector<LllVerification>& levels) {
+  if (levels.empty()) return Verdict::Inconclusive;  // nothing proved is not a proof (as CheckList)
   Verdict v = Verdict::Holds;
   for (const LllVerification& l : levels) v = combine(v, l.verdict);
   return v;

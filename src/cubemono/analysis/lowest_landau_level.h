@@ -92,8 +92,13 @@ struct LllVerification {
 /// Never throws for a level that merely fails the proof: that is an Inconclusive verdict with a note.
 LllVerification verify_lowest_landau_level(long M, const LllOptions& options = {});
 
-/// Holds if every level Holds; Fails if any Fails; Inconclusive otherwise (none is an empty Holds).
+/// Holds if every level Holds; Fails if any Fails; Inconclusive otherwise, and for no levels at all
+/// (as an empty CheckList: nothing checked is not a proof).
 Verdict combined_verdict(const std::vector<LllVerification>& levels);
+
+/// The largest M whose level the commands prove (verify-branching --numerical-Mmax,
+/// make-certificates --lll-Mmax): beyond it the rule's N_d makes one proof take minutes.
+constexpr long kMaxLllProofM = 200;
 
 /// verify_lowest_landau_level for M = 0..Mmax, the M values concurrently (one per core, the
 /// largest first). `progress(done, total)` is called after each M, never concurrently.

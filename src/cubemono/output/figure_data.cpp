@@ -245,20 +245,17 @@ FigureData lll_splitting(const FigureOptions& o, const Progress& progress) {
     const SpectrumResult s = lowest_manifolds(nd, M, lll_manifolds + 1, so);
     require_converged({s});
     const double B = M_PI / 3 * static_cast<double>(M);
-    // The level: the manifolds up to M + 1 states, their summed multiplicities against the branching.
+    // The level: the manifolds up to M + 1 states (their mean energy), and its decomposition
+    // against the branching.
     std::size_t states = 0, k = 0;
     double mean = 0;
-    std::vector<long> content(row.multiplicity.size(), 0);
-    bool labelled = true;
     for (; k < s.manifolds.size() && states < static_cast<std::size_t>(M) + 1; ++k) {
       states += s.manifolds[k].degeneracy;
       mean += s.manifolds[k].energy * static_cast<double>(s.manifolds[k].degeneracy);
-      if (s.manifolds[k].multiplicity.empty()) labelled = false;
-      else
-        for (std::size_t i = 0; i < content.size(); ++i) content[i] += s.manifolds[k].multiplicity[i];
     }
     mean /= static_cast<double>(M + 1);
-    const bool match = labelled && states == static_cast<std::size_t>(M) + 1 && content == row.multiplicity;
+    const auto decomposition = level_decomposition(s.manifolds, static_cast<std::size_t>(M) + 1);
+    const bool match = decomposition && *decomposition == row.multiplicity;
     matching += match ? 1 : 0;
     agree.push_back({{"M", M}, {"matches_branching", match}});
     for (std::size_t j = 0; j < k; ++j) {
@@ -271,6 +268,7 @@ FigureData lll_splitting(const FigureOptions& o, const Progress& progress) {
     if (o.quick) co.ladder = {9, 11, 13, 15, 17};
     co.manifolds = lll_manifolds;
     const ContinuumStudy study = continuum_limit(M, co);
+    if (study.levels.empty()) throw FigureNotComputed(study.lll.detail);  // the solver did not converge
     for (std::size_t j = 0; j < study.lll.manifolds && j < study.levels.size(); ++j) {
       const ContinuumLevel& l = study.levels[j];
       if (l.fit.ok) cont << M << "," << label_text(l.label) << "," << num(l.fit.value - B) << "," << num(l.fit.error) << "\n";

@@ -95,7 +95,7 @@ CertificateJson lll_certificate(const LllVerification& l, int bits) {
 }
 
 std::vector<std::pair<std::string, CertificateJson>> make_lll_certificates(long Mmax, int bits) {
-  if (Mmax < 0 || Mmax > 200) throw std::invalid_argument("make_lll_certificates: Mmax = " + std::to_string(Mmax) + " is outside 0..200");
+  if (Mmax < 0 || Mmax > kMaxLllProofM) throw std::invalid_argument("make_lll_certificates: Mmax = " + std::to_string(Mmax) + " is outside 0.." + std::to_string(kMaxLllProofM));
   LllOptions o;
   o.bits = bits;
   std::vector<std::pair<std::string, CertificateJson>> out;

@@ -253,7 +253,7 @@ struct HpProblem {
       for (long long k : ops.at(e).phase) phase(k);
   }
   static int checked_bits(const CrossCheckOptions& options) {
-    if (options.bits < 64 || options.bits > 4096)
+    if (options.bits < kMinCrossCheckBits || options.bits > kMaxCrossCheckBits)
       throw std::invalid_argument("cross-check: precision " + std::to_string(options.bits) + " bits is outside 64..4096");
     return options.bits;
   }

@@ -37,6 +37,10 @@
 
 namespace cubemono {
 
+/// The MPFR precisions the cross-check takes, in bits (every command that offers it checks these).
+constexpr int kMinCrossCheckBits = 64;
+constexpr int kMaxCrossCheckBits = 4096;
+
 struct CrossCheck {
   std::optional<std::string> label;   // the high-precision label; empty if undecided
   std::vector<long> multiplicity;     // per irrep (empty if undecided)
@@ -53,7 +57,7 @@ struct CrossCheck {
 };
 
 struct CrossCheckOptions {
-  int bits = 256;                     // MPFR precision (64..4096)
+  int bits = 256;                     // MPFR precision (kMinCrossCheckBits..kMaxCrossCheckBits)
   int max_iterations = 60;            // subspace iterations per manifold
   unsigned threads = 0;               // manifolds refined at once (0: one per core)
 };

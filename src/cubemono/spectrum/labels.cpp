@@ -22,6 +22,17 @@ std::optional<std::size_t> manifolds_covering(const std::vector<Manifold>& ms, s
   return std::nullopt;
 }
 
+std::optional<std::vector<long>> level_decomposition(const std::vector<Manifold>& ms, std::size_t states) {
+  const auto level = manifolds_covering(ms, states);
+  if (!level || *level == 0) return std::nullopt;
+  std::vector<long> sum(ms.front().multiplicity.size(), 0);
+  for (std::size_t k = 0; k < *level; ++k) {
+    if (ms[k].multiplicity.size() != sum.size() || sum.empty()) return std::nullopt;  // unlabelled
+    for (std::size_t i = 0; i < sum.size(); ++i) sum[i] += ms[k].multiplicity[i];
+  }
+  return sum;
+}
+
 std::vector<ClassAction> class_actions(const GaugeField& f, const std::vector<GaugeRotation>& ops, const CubeGroup& g,
                                        unsigned threads) {
   const std::vector<int> index = class_operator_indices(g);

@@ -46,6 +46,11 @@ struct Manifold {
 /// states; nullopt if that count ends inside a manifold or the list holds fewer. The lowest Landau
 /// level of monopole M is the first manifolds_covering(ms, M + 1) manifolds.
 std::optional<std::size_t> manifolds_covering(const std::vector<Manifold>& ms, std::size_t states);
+/// The decomposition of the lowest `states` states: the sum of the decompositions (multiplicity)
+/// of the first manifolds_covering(ms, states) manifolds; for states = M + 1, the lowest Landau
+/// level's, to compare with the branching rule. nullopt if no whole manifolds hold exactly that many
+/// states or one of them is unlabelled.
+std::optional<std::vector<long>> level_decomposition(const std::vector<Manifold>& ms, std::size_t states);
 
 /// The class representatives as (image, exp(i pi phase)) pairs, the phases evaluated once, so that
 /// the manifolds of one spectrum share them.
