@@ -47,7 +47,7 @@ cubemono_test(lll_certificates SOURCES proofs/test_lll_certificates.cpp DEPS cub
 cubemono_test(tools SOURCES tools/test_cli.cpp tools/commands/test_exact.cpp tools/commands/test_certificates.cpp
               tools/commands/test_lattice.cpp tools/commands/test_spectrum.cpp tools/commands/test_studies.cpp
               tools/commands/test_figures.cpp tools/test_writes.cpp tools/test_readme.cpp tools/test_glossary.cpp tools/test_numdiff.cpp DEPS cubemono::exact nlohmann_json::nlohmann_json)
-target_include_directories(test_tools PRIVATE ${PROJECT_SOURCE_DIR}/tools)  # process_tuning.h's GMP allocation functions
+target_include_directories(test_tools PRIVATE ${PROJECT_SOURCE_DIR}/tools)  # cli/process_tuning.h (GMP allocation functions), cli/ headers
 add_dependencies(test_tools cubemono verify-branching)
 
 add_test(NAME latex_tables_compile_with_pdflatex
