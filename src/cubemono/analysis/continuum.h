@@ -81,7 +81,7 @@ struct ContinuumLll {
   std::vector<double> mean_bounds;                   // per N_d: the largest residual of its manifolds
   Extrapolation mean_fit;
   ContinuumConclusion conclusion = ContinuumConclusion::Undecided;
-  std::string detail;                  // why that verdict (Check::detail's role)
+  std::string detail;                  // why that conclusion
 };
 
 struct ContinuumStudy {
@@ -95,7 +95,7 @@ struct ContinuumStudy {
 };
 
 /// Whether a study decided everything it was asked: every level extrapolated and the lowest
-/// Landau level's verdict reached (split or degenerate). `continuum` exits 1 otherwise.
+/// Landau level's conclusion reached (split or degenerate). `continuum` exits 1 otherwise.
 bool is_decided(const ContinuumStudy& s);
 
 /// A ladder written "17,21,25": strictly ascending N_d in 3..kMaxNd, at least

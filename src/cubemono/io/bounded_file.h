@@ -57,8 +57,8 @@ inline std::uintmax_t checked_input_size(const std::string& path, std::uintmax_t
 /// that the size rule and its messages are written once. The size is checked when the file is
 /// opened (checked_input_size) and again while reading, for files such as those in /proc that
 /// report 0. Errors are std::invalid_argument naming `what` and the path, thrown from the reads
-/// themselves (sgetn, sbumpc): use the buffer directly, not through an std::istream, which would
-/// swallow them into its badbit.
+/// themselves (sgetn, sbumpc): read the buffer with those (as nlohmann's stream adapter does), not
+/// with std::istream's own reads, which would swallow them into its badbit.
 class BoundedFileBuffer : public std::streambuf {
  public:
   BoundedFileBuffer(const std::string& path, std::uintmax_t max_bytes, const std::string& what)

@@ -201,8 +201,7 @@ void read_pass(const std::string& path, ClaimsReader& reader) {
 }  // namespace
 
 ClaimSet read_claims(const std::string& path) {
-  checked_input_size(path, kMaxTextInputBytes, "claims file");
-  ClaimsReader first(path, nullptr, 0);
+  ClaimsReader first(path, nullptr, 0);  // its BoundedFileBuffer checks the file and its size
   read_pass(path, first);
   // More manifolds than the lattice has states cannot all be right; answered before any is stored.
   const std::size_t sites = cube_site_count(first.nd());

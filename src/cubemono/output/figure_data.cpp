@@ -149,9 +149,8 @@ std::vector<long> range_of_M(long first, long last) {
 }
 
 void require_converged(const std::vector<SpectrumResult>& columns) {
-  for (const SpectrumResult& c : columns)
-    if (c.solver.status != SolverStatus::Converged)
-      throw FigureNotComputed("the solver did not converge at N_d = " + std::to_string(c.nd) + ", M = " + std::to_string(c.M));
+  const Check converged = spectra_converged(columns);
+  if (!converged.holds()) throw FigureNotComputed(converged.detail);
 }
 
 FigureData low_energy_irreps(const FigureOptions& o, const Progress& progress) {
