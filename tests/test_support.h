@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <random>
 #include <sstream>
@@ -63,6 +64,16 @@ inline std::string read_file(const std::string& path) {
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+/// A file `name` holding `content` in a fresh folder under the system's temporary directory (one per
+/// call, named after `prefix` and a seeded random number); returns its path.
+inline std::string scratch_file(const std::string& prefix, const std::string& name, const std::string& content) {
+  const auto dir = std::filesystem::temp_directory_path() / (prefix + "_" + std::to_string(rng()()));
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / name).string();
+  std::ofstream(path, std::ios::binary) << content;
+  return path;
 }
 
 }  // namespace cubemono::test

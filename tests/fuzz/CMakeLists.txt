@@ -10,7 +10,7 @@ function(cubemono_fuzzer name)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tools)
 endfunction()
 
-cubemono_fuzzer(fuzz_certificate SOURCES fuzz_certificate.cpp DEPS cubemono::checker)
+cubemono_fuzzer(fuzz_certificate SOURCES fuzz_certificate.cpp DEPS cubemono::io)
 cubemono_fuzzer(fuzz_readers SOURCES fuzz_readers.cpp DEPS cubemono::io)
 # The command line is the cubemono tool's own objects (tools/CMakeLists.txt, cubemono_cli).
 cubemono_fuzzer(fuzz_options SOURCES fuzz_options.cpp DEPS cubemono_cli)

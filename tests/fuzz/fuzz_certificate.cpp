@@ -1,17 +1,29 @@
 // libFuzzer harness of the certificate reader: any bytes are parsed as JSON, validated against the
 // kind's schema and, when well-formed and exact, re-checked. Every outcome is allowed except a
 // crash, a sanitizer report, a hang or an exception escaping check_certificate (which promises
-// never to throw).
+// never to throw). The same bytes are then read as a file in parts (io/certificate_file.h), the
+// way check-certificate reads them: that reader must accept exactly what the whole document's
+// validation accepts (no valid certificate reaches its depth, length or size limits) and give
+// the same checks.
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <string>
+#include <unistd.h>
 
 #include "cubemono/certify/check_certificate.h"
+#include "cubemono/core/json_input.h"
+#include "cubemono/io/certificate_file.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using cubemono::CertificateJson;
-  CertificateJson c = CertificateJson::parse(data, data + size, nullptr, /*allow_exceptions=*/false);
-  if (c.is_discarded()) return 0;
+  CertificateJson c;
+  try {
+    c = cubemono::parse_json_unique_keys<CertificateJson>(std::string(reinterpret_cast<const char*>(data), size));
+  } catch (const std::exception&) {
+    return 0;  // not JSON, or a key twice: the file reader refuses these too (tests/io)
+  }
   bool well_formed = true;
   try {
     cubemono::validate_certificate(c);
@@ -23,5 +35,22 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const cubemono::CheckList v = cubemono::check_certificate(c);
   // A malformed file must be refused as such, with one failing check.
   if (!well_formed && (v.size() != 1 || v.checks()[0].name != "the certificate is well-formed")) std::abort();
+
+  const std::string path = "/tmp/cubemono_fuzz_certificate_" + std::to_string(getpid()) + ".json";
+  {
+    std::ofstream out(path, std::ios::binary);
+    out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
+  }
+  try {
+    const auto file = cubemono::read_certificate(path);
+    if (!well_formed) std::abort();
+    const cubemono::CheckList w = cubemono::check_certificate(*file);
+    if (w.size() != v.size()) std::abort();
+    for (std::size_t i = 0; i < v.size(); ++i)
+      if (w.checks()[i].name != v.checks()[i].name || w.checks()[i].verdict != v.checks()[i].verdict) std::abort();
+  } catch (const std::invalid_argument&) {
+    if (well_formed) std::abort();
+  }
+  std::remove(path.c_str());
   return 0;
 }

@@ -12,13 +12,7 @@ using namespace cubemono;
 
 namespace {
 
-std::string temp_file(const std::string& name, const std::string& content) {
-  const auto dir = std::filesystem::temp_directory_path() / ("cubemono_input_" + std::to_string(test::rng()()));
-  std::filesystem::create_directories(dir);
-  const std::string path = (dir / name).string();
-  std::ofstream(path, std::ios::binary) << content;
-  return path;
-}
+std::string temp_file(const std::string& name, const std::string& content) { return test::scratch_file("cubemono_input", name, content); }
 
 }  // namespace
 

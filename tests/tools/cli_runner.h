@@ -46,6 +46,13 @@ inline std::filesystem::path fresh_dir(const std::string& name) {
   return d;
 }
 
+/// fresh_dir(name), created, as a string.
+inline std::string made_dir(const std::string& name) {
+  const auto d = fresh_dir(name);
+  std::filesystem::create_directories(d);
+  return d.string();
+}
+
 inline void expect_usage_error(const std::string& args, const std::string& named) {
   INFO(args);
   Result r = run(args);
@@ -60,5 +67,6 @@ inline void expect_usage_error(const std::string& args, const std::string& named
 // The command-line tests use these unqualified.
 using cubemono::test::expect_usage_error;
 using cubemono::test::fresh_dir;
+using cubemono::test::made_dir;
 using cubemono::test::Result;
 using cubemono::test::run;

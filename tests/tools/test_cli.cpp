@@ -94,9 +94,7 @@ TEST_CASE("strict command lines: the cases of issue 13 are refused with exit 2",
 }
 
 TEST_CASE("inputs that are not bounded regular files, or repeat a JSON key, exit 2 at once", "[tools]") {
-  const std::filesystem::path base = fresh_dir("hostile");
-  std::filesystem::create_directories(base);
-  const std::string dir = base.string();
+  const std::string dir = made_dir("hostile");
   auto write_text = [](const std::string& path, const std::string& text) { std::ofstream(path) << text; };
   // Devices and folders: once read for 42 s to 16.9 GB, or an internal error.
   expect_usage_error("cubemono oracle --M 2 --Nd 9 --eigenvalues /dev/zero", "not a regular file");
@@ -117,7 +115,7 @@ TEST_CASE("inputs that are not bounded regular files, or repeat a JSON key, exit
   REQUIRE(certificate.find("\"kind\"") != std::string::npos);
   write_text(dir + "/twice_cert.json", "{\"kind\": \"x\", " + certificate.substr(1));
   expect_usage_error("cubemono check-certificate " + dir + "/twice_cert.json", "\"kind\" appears twice");
-  // Over the certificates' limit of 8 MiB (their document tree takes up to 14 times the text), and
+  // Over the certificates' limit of 8 MiB, and
   // more manifolds claimed than the lattice has states (152 at N_d = 6): refused before storing any.
   write_text(dir + "/large_cert.json", "{\"kind\": \"branching\", \"pad\": \"" + std::string(9u << 20, 'x') + "\"}");
   expect_usage_error("cubemono check-certificate " + dir + "/large_cert.json", "above the limit of 8 MiB");
@@ -151,6 +149,17 @@ std::pair<long, int> peak_memory(const std::vector<std::string>& args) {
   return {usage.ru_maxrss * 1024L, WIFEXITED(status) ? WEXITSTATUS(status) : -1};
 }
 
+// That `cubemono ARGS...`, which reads `file`, exits with `expected` and peaks at most twice the
+// file's size above `base_peak` (the peak of the same command on a short file), with 8 MB for
+// allocator slack.
+void expect_within_twice(const std::vector<std::string>& args, const std::string& file, long base_peak, int expected) {
+  const long size = static_cast<long>(std::filesystem::file_size(file));
+  const auto [peak, status] = peak_memory(args);
+  INFO(file << ": peak " << peak << " bytes against " << base_peak << " for a short file; the file is " << size << " bytes");
+  CHECK(status == expected);
+  CHECK(peak - base_peak <= 2 * size + (8L << 20));
+}
+
 }  // namespace
 
 #if defined(__has_feature)
@@ -168,9 +177,7 @@ TEST_CASE("reading a claim's vectors takes at most twice the file's size in memo
 #endif
   // N_d = 9 has 386 sites; a 386 x 10866 complex128 array is 67 MB. It is read in full, then
   // refused for its width (one claimed state): exit 2 either way, and the peak is measured.
-  const std::filesystem::path base = fresh_dir("memory");
-  std::filesystem::create_directories(base);
-  const std::string dir = base.string();
+  const std::string dir = made_dir("memory");
   auto npy = [&](const std::string& name, long cols) {
     std::string dict = "{'descr': '<c16', 'fortran_order': False, 'shape': (386, " + std::to_string(cols) + "), }";
     dict.append((64 - (10 + dict.size() + 1) % 64) % 64, ' ');
@@ -188,13 +195,10 @@ TEST_CASE("reading a claim's vectors takes at most twice the file's size in memo
     return dir + "/" + name;
   };
   npy("small.npy", 2);
-  const long size = npy("large.npy", 10866);
+  npy("large.npy", 10866);
   const auto [base_peak, base_status] = peak_memory({"oracle", "--claims", claims("small.json", "small.npy")});
-  const auto [peak, status] = peak_memory({"oracle", "--claims", claims("large.json", "large.npy")});
   CHECK(base_status == 2);
-  CHECK(status == 2);
-  INFO("peak " << peak << " bytes against " << base_peak << " for a small file; the file is " << size << " bytes");
-  CHECK(peak - base_peak <= 2 * size + (8L << 20));  // 8 MB for allocator slack
+  expect_within_twice({"oracle", "--claims", claims("large.json", "large.npy")}, dir + "/large.npy", base_peak, 2);
   std::filesystem::remove_all(dir);
 }
 
@@ -206,9 +210,7 @@ TEST_CASE("a long claims file or eigenvalue list takes at most twice its size in
   // refused by the solver's memory estimate (exit 2); the peak is measured against a short file's.
   // The claims are read as a stream of JSON events into 80-byte claims (a JSON document tree took
   // 13 times the text).
-  const std::filesystem::path base = fresh_dir("json_memory");
-  std::filesystem::create_directories(base);
-  const std::string dir = base.string();
+  const std::string dir = made_dir("json_memory");
   auto claims = [&](const std::string& name, int count) {
     std::ofstream out(dir + "/" + name);
     out << R"({"M": 0, "Nd": 1024, "hamiltonian": "continuum", "manifolds": [)";
@@ -229,21 +231,57 @@ TEST_CASE("a long claims file or eigenvalue list takes at most twice its size in
   for (const Case& c : {Case{{"oracle", "--claims", claims("small.json", 10)}, {"oracle", "--claims", big_claims}, big_claims},
                         Case{{"oracle", "--M", "0", "--Nd", "1024", "--eigenvalues", values("small.txt", 10)},
                              {"oracle", "--M", "0", "--Nd", "1024", "--eigenvalues", big_values}, big_values}}) {
-    const long size = static_cast<long>(std::filesystem::file_size(c.file));
     const auto [base_peak, base_status] = peak_memory(c.small);
-    const auto [peak, status] = peak_memory(c.large);
-    INFO(c.file << ": peak " << peak << " bytes against " << base_peak << " for a short file; the file is " << size << " bytes");
     CHECK(base_status == 2);
-    CHECK(status == 2);
-    CHECK(peak - base_peak <= 2 * size + (8L << 20));  // 8 MB for allocator slack
+    expect_within_twice(c.large, c.file, base_peak, 2);
   }
   std::filesystem::remove_all(dir);
 }
 
+TEST_CASE("a certificate takes at most twice its size in memory, whatever it holds", "[tools]") {
+#ifdef CUBEMONO_TEST_ASAN
+  return;  // AddressSanitizer's shadow memory and redzones are part of the peak
+#endif
+  // Read in parts (io/certificate_file.h): the skeleton, then one entry at a time. A document tree
+  // took 14 times the text. Each case is well formed as JSON and is answered (1: a claim fails,
+  // 2: malformed); the peak is measured against a short certificate's.
+  const std::string dir = made_dir("certificate_memory");
+  using nlohmann::ordered_json;
+  auto write = [&](const std::string& name, const ordered_json& j) {
+    std::ofstream(dir + "/" + name) << j.dump();
+    return dir + "/" + name;
+  };
+  // 100001 rows, each well formed and wrong (5 MB); 16 lattices of the schema's largest sizes,
+  // all zeros (5.5 MB); a row of 2^18 short values in arrays of 4000 (2 MB, refused as an entry
+  // larger than any certificate's, after it was read).
+  auto branching = ordered_json::parse(cubemono::test::read_file(std::string(CUBEMONO_SOURCE_DIR) + "/proofs/branching.json"));
+  branching["data"]["Mmax"] = 100000;
+  branching["data"]["rows"] = ordered_json::array();
+  for (int m = 0; m <= 100000; ++m)
+    branching["data"]["rows"].push_back({{"M", m}, {"group", m % 2 ? "2O" : "O"}, {"decomposition", {{m % 2 ? "G1" : "A1", 1}}}});
+  const std::string rows = write("rows.json", branching);
+  ordered_json field = {{"M", 0}, {"D", 1}, {"theta", std::vector<int>(3072, 0)}};
+  for (const char* g : {"C4", "C3"}) field[g] = {{"image", std::vector<int>(1536, 0)}, {"phase", std::vector<int>(1536, 0)}};
+  const ordered_json lattice = {{"Nd", 16},
+                                {"sites", std::vector<std::array<int, 3>>(1536, {0, 0, 0})},
+                                {"links", std::vector<std::array<int, 2>>(3072, {0, 0})},
+                                {"plaquettes", std::vector<std::array<int, 4>>(1536, {0, 0, 0, 0})},
+                                {"fields", std::vector<ordered_json>(16, field)}};
+  auto lattices = ordered_json::parse(cubemono::test::read_file(std::string(CUBEMONO_SOURCE_DIR) + "/proofs/lattice.json"));
+  lattices["data"]["lattices"] = std::vector<ordered_json>(16, lattice);
+  const std::string zeros = write("lattices.json", lattices);
+  branching["data"]["rows"] = {std::vector<std::vector<std::array<int, 3>>>(16, std::vector<std::array<int, 3>>(4000, {0, 0, 0}))};
+  const std::string entry = write("entry.json", branching);
+  const std::string small = std::string(CUBEMONO_SOURCE_DIR) + "/proofs/character_table_O.json";
+  const auto [base_peak, base_status] = peak_memory({"check-certificate", small});
+  CHECK(base_status == 0);
+  for (const auto& [file, expected] : {std::pair{rows, 1}, std::pair{zeros, 1}, std::pair{entry, 2}})
+    expect_within_twice({"check-certificate", file}, file, base_peak, expected);
+  std::filesystem::remove_all(dir);
+}
+
 TEST_CASE("an eigenvalue file's numbers: a subnormal is one, an embedded NUL is refused", "[tools]") {
-  const std::filesystem::path base = fresh_dir("numbers");
-  std::filesystem::create_directories(base);
-  const std::string dir = base.string();
+  const std::string dir = made_dir("numbers");
   std::ofstream(dir + "/tiny.txt") << "4.9e-324\n";
   const Result tiny = run("cubemono oracle --M 2 --Nd 9 --eigenvalues " + dir + "/tiny.txt");
   CHECK(tiny.status == 1);  // read, and answered: no eigenvalue is that small

@@ -68,7 +68,7 @@ Command declare_check_certificate(CLI::App& app) {
     CertificateResults results;
     // read_certificate refuses what is not a well-formed certificate (bad input, exit 2); a
     // refuted claim is check_certificate's answer (exit 1). Neither of the two throws otherwise.
-    for (const std::string& path : *files) results.emplace_back(path, check_certificate(read_certificate(path)));
+    for (const std::string& path : *files) results.emplace_back(path, check_certificate(*read_certificate(path)));
     if (*format == "json") print_json(json_certificate_checks(results));
     else print(text_certificate_checks(results));
     for (const auto& r : results)

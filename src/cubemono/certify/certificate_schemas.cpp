@@ -238,20 +238,16 @@ void two_table_rules(const Json& data, const std::string& at) {
   }
 }
 
-void branching_rules(const Json& data) {
-  two_table_rules(data, "/data");
-  const long long mmax = data.at("Mmax").get<long long>();
-  const Json& rows = data.at("rows");
-  for (std::size_t r = 0; r < rows.size(); ++r) {
-    const std::string at = pointer_child("/data/rows", r);
-    const long long M = rows[r].at("M").get<long long>();
-    if (M > mmax) malformed(pointer_child(at, "M"), "M in 0..Mmax = " + std::to_string(mmax));
-    const Json& irreps = data.at("tables")[static_cast<std::size_t>(M % 2)].at("irreps");
-    for (const auto& kv : rows[r].at("decomposition").items()) {
-      bool known = false;
-      for (const Json& i : irreps) known = known || i.at("name") == kv.key();
-      if (!known) malformed(pointer_child(pointer_child(at, "decomposition"), kv.key()), "an irrep of the table for M's parity");
-    }
+// One row of a branching certificate, with the skeleton's tables and Mmax.
+void branching_row_rules(const Json& data, std::size_t r, const Json& row) {
+  const std::string at = pointer_child("/data/rows", r);
+  const long long M = row.at("M").get<long long>();
+  if (M > data.at("Mmax").get<long long>()) malformed(pointer_child(at, "M"), "M in 0..Mmax = " + std::to_string(data.at("Mmax").get<long long>()));
+  const Json& irreps = data.at("tables")[static_cast<std::size_t>(M % 2)].at("irreps");
+  for (const auto& kv : row.at("decomposition").items()) {
+    bool known = false;
+    for (const Json& i : irreps) known = known || i.at("name") == kv.key();
+    if (!known) malformed(pointer_child(pointer_child(at, "decomposition"), kv.key()), "an irrep of the table for M's parity");
   }
 }
 
@@ -297,43 +293,40 @@ void cube_group_rules(const Json& data) {
                   "an element index below " + std::to_string(n));
 }
 
-void lattice_rules(const Json& data) {
-  const Json& lattices = data.at("lattices");
-  for (std::size_t l = 0; l < lattices.size(); ++l) {
-    const Json& lat = lattices[l];
-    const std::string at = pointer_child("/data/lattices", l);
-    const long long nd = lat.at("Nd").get<long long>();
-    const std::size_t sites = lat.at("sites").size(), links = lat.at("links").size();
-    auto indices_below = [&](const std::string& key, long long bound, const std::string& what) {
-      const Json& rows = lat.at(key);
-      for (std::size_t r = 0; r < rows.size(); ++r)
-        for (std::size_t k = 0; k < rows[r].size(); ++k)
-          if (rows[r][k].get<long long>() >= bound)
-            malformed(pointer_child(pointer_child(pointer_child(at, key), r), k), what);
+// One lattice of a lattice certificate.
+void lattice_rules(std::size_t l, const Json& lat) {
+  const std::string at = pointer_child("/data/lattices", l);
+  const long long nd = lat.at("Nd").get<long long>();
+  const std::size_t sites = lat.at("sites").size(), links = lat.at("links").size();
+  auto indices_below = [&](const std::string& key, long long bound, const std::string& what) {
+    const Json& rows = lat.at(key);
+    for (std::size_t r = 0; r < rows.size(); ++r)
+      for (std::size_t k = 0; k < rows[r].size(); ++k)
+        if (rows[r][k].get<long long>() >= bound)
+          malformed(pointer_child(pointer_child(pointer_child(at, key), r), k), what);
+  };
+  indices_below("sites", nd, "a coordinate in 0..N_d-1 = " + std::to_string(nd - 1));
+  indices_below("links", static_cast<long long>(sites), "a site index below " + std::to_string(sites));
+  indices_below("plaquettes", static_cast<long long>(sites), "a site index below " + std::to_string(sites));
+  const Json& fields = lat.at("fields");
+  for (std::size_t f = 0; f < fields.size(); ++f) {
+    const std::string fat = pointer_child(pointer_child(at, "fields"), f);
+    const long long D = fields[f].at("D").get<long long>();
+    auto values_below = [&](const Json& v, long long bound, const std::string& where, const std::string& what) {
+      for (std::size_t k = 0; k < v.size(); ++k)
+        if (v[k].get<long long>() >= bound) malformed(pointer_child(where, k), what);
     };
-    indices_below("sites", nd, "a coordinate in 0..N_d-1 = " + std::to_string(nd - 1));
-    indices_below("links", static_cast<long long>(sites), "a site index below " + std::to_string(sites));
-    indices_below("plaquettes", static_cast<long long>(sites), "a site index below " + std::to_string(sites));
-    const Json& fields = lat.at("fields");
-    for (std::size_t f = 0; f < fields.size(); ++f) {
-      const std::string fat = pointer_child(pointer_child(at, "fields"), f);
-      const long long D = fields[f].at("D").get<long long>();
-      auto values_below = [&](const Json& v, long long bound, const std::string& where, const std::string& what) {
-        for (std::size_t k = 0; k < v.size(); ++k)
-          if (v[k].get<long long>() >= bound) malformed(pointer_child(where, k), what);
-      };
-      const Json& theta = fields[f].at("theta");
-      if (theta.size() != links) malformed(pointer_child(fat, "theta"), "one phase per link (" + std::to_string(links) + ")");
-      values_below(theta, 2 * D, pointer_child(fat, "theta"), "a phase in 0..2D-1");
-      for (const char* g : {"C4", "C3"}) {
-        const std::string gat = pointer_child(fat, g);
-        const Json& op = fields[f].at(g);
-        for (const char* part : {"image", "phase"})
-          if (op.at(part).size() != sites)
-            malformed(pointer_child(gat, part), "one entry per site (" + std::to_string(sites) + ")");
-        values_below(op.at("image"), static_cast<long long>(sites), pointer_child(gat, "image"), "a site index below " + std::to_string(sites));
-        values_below(op.at("phase"), 2 * D, pointer_child(gat, "phase"), "a phase in 0..2D-1");
-      }
+    const Json& theta = fields[f].at("theta");
+    if (theta.size() != links) malformed(pointer_child(fat, "theta"), "one phase per link (" + std::to_string(links) + ")");
+    values_below(theta, 2 * D, pointer_child(fat, "theta"), "a phase in 0..2D-1");
+    for (const char* g : {"C4", "C3"}) {
+      const std::string gat = pointer_child(fat, g);
+      const Json& op = fields[f].at(g);
+      for (const char* part : {"image", "phase"})
+        if (op.at(part).size() != sites)
+          malformed(pointer_child(gat, part), "one entry per site (" + std::to_string(sites) + ")");
+      values_below(op.at("image"), static_cast<long long>(sites), pointer_child(gat, "image"), "a site index below " + std::to_string(sites));
+      values_below(op.at("phase"), 2 * D, pointer_child(gat, "phase"), "a phase in 0..2D-1");
     }
   }
 }
@@ -356,7 +349,93 @@ void lll_rules(const Json& data) {
   irreps_known(data.at("expected_decomposition"), "/data/expected_decomposition");
 }
 
+
+// The fields of a kind's data (none for a kind whose data is a $ref, the character table).
+const Json& data_fields(const std::string& kind) {
+  static const Json none = Json::object();
+  const Json& data = schemas().at(kind).at("properties").at("data");
+  return data.contains("properties") ? data.at("properties") : none;
+}
+
+// The streamed field of a kind's data ("" if it has none).
+std::string streamed_key(const std::string& kind) {
+  for (const std::string& key : certificate_streamed_keys())
+    if (data_fields(kind).contains(key)) return key;
+  return "";
+}
+
+// The schema of a kind's skeleton: as the kind's, with a streamed array's entries unconstrained
+// there (they are validated one at a time, entry_schema) and its length bounds checked on the
+// count the source reports (streamed_length_rules).
+std::map<std::string, Json> make_skeleton_schemas() {
+  std::map<std::string, Json> out;
+  for (const auto& [kind, schema] : schemas()) {
+    Json skeleton = schema;
+    const std::string key = streamed_key(kind);
+    if (!key.empty()) skeleton["properties"]["data"]["properties"][key] = {{"type", "array"}};
+    out[kind] = std::move(skeleton);
+  }
+  return out;
+}
+
+const Json& skeleton_schema(const std::string& kind) {
+  static const std::map<std::string, Json> s = make_skeleton_schemas();
+  return s.at(kind);
+}
+
+const Json& entry_schema(const std::string& kind, const std::string& key) {
+  return data_fields(kind).at(key);
+}
+
+void streamed_length_rules(const std::string& kind, const std::string& key, std::size_t n) {
+  const Json& s = entry_schema(kind, key);
+  const std::string at = "/data/" + key;
+  if (n < s.at("minItems").get<std::size_t>()) malformed(at, "expected at least " + s.at("minItems").dump() + " entries, found " + std::to_string(n));
+  if (n > s.at("maxItems").get<std::size_t>()) malformed(at, "expected at most " + s.at("maxItems").dump() + " entries, found " + std::to_string(n));
+}
+
+// The kind's rules on the skeleton alone (a streamed entry's rules are entry_rules).
+void skeleton_rules(const std::string& kind, const Json& data) {
+  if (kind == "character_table") table_rules(data, "/data");
+  else if (kind == "branching") two_table_rules(data, "/data");
+  else if (kind == "periodicity") two_table_rules(data, "/data");
+  else if (kind == "representations") representation_rules(data);
+  else if (kind == "cube_groups") cube_group_rules(data);
+  else if (kind == "lowest_landau_level") lll_rules(data);
+}
+
+void entry_rules(const std::string& kind, const Json& data, std::size_t i, const Json& entry) {
+  if (kind == "branching") branching_row_rules(data, i, entry);
+  else if (kind == "lattice") lattice_rules(i, entry);
+}
+
 }  // namespace
+
+namespace checker {
+
+void for_each_valid_entry(const CertificateSource& c, const CertificateSource::EntryVisitor& f) {
+  const Json& skeleton = c.skeleton();
+  const std::string kind = skeleton.at("kind").get<std::string>(), key = streamed_key(kind);
+  if (key.empty()) return;
+  const Json& items = entry_schema(kind, key).at("items");
+  const Json& data = skeleton.at("data");
+  std::size_t seen = 0;
+  c.for_each_streamed(key, [&](std::size_t i, const Json& entry) {
+    validate_json_at(entry, items, certificate_schema(kind), pointer_child("/data/" + key, i), format_problem);
+    entry_rules(kind, data, i, entry);
+    f(i, entry);
+    ++seen;
+  });
+  // A file read again after it was validated must still hold what was validated.
+  if (seen != c.streamed_count(key)) malformed("/data/" + key, "the same entries on every reading (the file changed while it was read)");
+}
+
+}  // namespace checker
+
+const std::vector<std::string>& certificate_streamed_keys() {
+  static const std::vector<std::string> keys = {"rows", "lattices"};
+  return keys;
+}
 
 std::vector<std::string> certificate_kinds() {
   std::vector<std::string> kinds;
@@ -370,7 +449,8 @@ const CertificateJson& certificate_schema(const std::string& kind) {
   return it->second;
 }
 
-void validate_certificate(const CertificateJson& c) {
+void validate_certificate(const CertificateSource& source) {
+  const Json& c = source.skeleton();
   if (!c.is_object()) throw MalformedCertificate("", "expected an object");
   if (!c.contains("kind") || !c.at("kind").is_string()) throw MalformedCertificate("/kind", "expected the certificate's kind as a string");
   const std::string kind = c.at("kind").get<std::string>();
@@ -379,15 +459,11 @@ void validate_certificate(const CertificateJson& c) {
     for (const std::string& k : certificate_kinds()) known += (known.empty() ? "" : ", ") + k;
     throw MalformedCertificate("/kind", "one of " + known + ", found \"" + kind + "\"");
   }
-  validate_json(c, certificate_schema(kind), format_problem);
-  const Json& data = c.at("data");
-  if (kind == "character_table") table_rules(data, "/data");
-  else if (kind == "branching") branching_rules(data);
-  else if (kind == "periodicity") two_table_rules(data, "/data");
-  else if (kind == "representations") representation_rules(data);
-  else if (kind == "cube_groups") cube_group_rules(data);
-  else if (kind == "lattice") lattice_rules(data);
-  else if (kind == "lowest_landau_level") lll_rules(data);
+  validate_json(c, skeleton_schema(kind), format_problem);
+  const std::string key = streamed_key(kind);
+  if (!key.empty()) streamed_length_rules(kind, key, source.streamed_count(key));
+  skeleton_rules(kind, c.at("data"));
+  checker::for_each_valid_entry(source, [](std::size_t, const Json&) {});
 }
 
 }  // namespace cubemono

@@ -6,6 +6,8 @@
 /// of its own (cubemono::checker) that links only cubemono::exact and the JSON reader: that it
 /// never calls the group, character-table, representation, branching or lattice code whose
 /// results it re-checks is a fact of the build, not of a comment.
+#include <cstddef>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -24,6 +26,31 @@ using CertificateJson = Json;  // core/json.h
 /// file cannot be read as a certificate at all (the command line's exit status 2, not 1).
 using MalformedCertificate = SchemaViolation;
 
+/// A certificate as the checker reads it: the document with its long array left out, and that
+/// array's entries one at a time. Two kinds hold an array that a valid certificate may make long,
+/// branching's "rows" (up to 100001) and the lattice kind's "lattices" (up to 16 lattices of up to
+/// about 1.7 10^5 values each); every other part of every kind is bounded by its schema to a few
+/// thousand values. A file read through a source (io/certificate_file.h) is therefore held as its
+/// skeleton and one entry at a time, not as one document tree (which takes up to 14 times the text).
+/// The streamed arrays are those under "data" named by certificate_streamed_keys(), whatever the
+/// kind: in a kind that has no such field the (empty) array stays in the skeleton, and its schema
+/// refuses it there.
+class CertificateSource {
+ public:
+  /// f(i, entry) for each entry i of data[key], in order.
+  using EntryVisitor = std::function<void(std::size_t, const CertificateJson&)>;
+  virtual ~CertificateSource() = default;
+  /// The certificate with data[key] an empty array for each streamed key that holds an array.
+  virtual const CertificateJson& skeleton() const = 0;
+  /// The number of entries of data[key] (0 if the skeleton has no such array).
+  virtual std::size_t streamed_count(const std::string& key) const = 0;
+  /// Calls f on each entry of data[key]. May throw what reading throws (std::invalid_argument for
+  /// a file that can no longer be read) and what f throws.
+  virtual void for_each_streamed(const std::string& key, const EntryVisitor& f) const = 0;
+};
+/// The keys under "data" whose arrays a source streams: "rows" and "lattices".
+const std::vector<std::string>& certificate_streamed_keys();
+
 /// The certificate kinds, each with a schema: cube_groups, character_table, representations,
 /// branching, periodicity, lattice (exact, re-checked here) and lowest_landau_level (re-proved in
 /// ball arithmetic on the checker's own lattice: check_lowest_landau_level.cpp).
@@ -41,6 +68,9 @@ const CertificateJson& certificate_schema(const std::string& kind);
 /// M = 100000 (O(1) per row), lattices up to N_d = 16 with 16 fields each, levels up to M = 200 at
 /// N_d <= 40.
 void validate_certificate(const CertificateJson& c);
+/// The same, for a certificate read in parts: the skeleton against the schema (a streamed array's
+/// length against its bounds), then each streamed entry against its schema and rules as it is read.
+void validate_certificate(const CertificateSource& c);
 
 /// The format strings a certificate declares and the checker reads by (the generator writes these).
 namespace certificate_format {
@@ -67,5 +97,9 @@ constexpr int lowest_landau_level_version = 3;
 /// \pre none: never throws.
 /// Example: examples/certificates.cpp.
 CheckList check_certificate(const CertificateJson& c);
+/// The same, for a certificate read in parts (io/certificate_file.h): each streamed entry is
+/// validated again just before it is checked, so that a file changed between two readings is
+/// reported as malformed, never checked unvalidated.
+CheckList check_certificate(const CertificateSource& c);
 
 }  // namespace cubemono

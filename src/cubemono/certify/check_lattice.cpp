@@ -180,8 +180,8 @@ void check_one_lattice(const Json& lat, Report& rep) {
   }
 }
 
-void check_lattice(const Json& data, Report& rep) {
-  for (const Json& lat : data.at("lattices")) check_one_lattice(lat, rep);
+void check_lattice(const StreamedEntries& entries, Report& rep) {
+  entries([&](std::size_t, const Json& lat) { check_one_lattice(lat, rep); });
 }
 
 }  // namespace cubemono::checker

@@ -88,10 +88,9 @@ void check_lowest_landau_level(const Json& data, Report& rep) {
   // The exact claims first, cheaply: the tables, the branching, the sums.
   const std::array<StoredTable, 2> tables = checked_tables(data, rep);
   const StoredTable& t = tables[static_cast<std::size_t>(M % 2)];
-  bool expected_ok = true;
   std::vector<QSqrt2> chi_j;
-  for (const QSqrt2& w : t.w) chi_j.push_back(weight_sums(M, w).at(static_cast<std::size_t>(M)));
-  check_decomposition(t, M, data.at("expected_decomposition"), chi_j, rep, expected_ok);
+  for (const QSqrt2& w : t.w) chi_j.push_back(weight_sum(M, w));
+  const bool expected_ok = decomposition_reproduces(t, M, data.at("expected_decomposition"), chi_j);
   rep.add(expected_ok, "the expected content " + text_of(t, counts_of(t, data.at("expected_decomposition"))) + " is the branching of D^(" +
                            std::to_string(M) + "/2) into " + t.group + " (weight sums on the stored classes)");
   const std::vector<long> content = counts_of(t, data.at("decomposition")), expected = counts_of(t, data.at("expected_decomposition"));

@@ -81,20 +81,40 @@ Q lift_rotation(const Matrix<Rational>& r);
 /// data["tables"][0] (O) and [1] (2O), parsed, each checked by check_table and check_names.
 std::array<StoredTable, 2> checked_tables(const Json& data, Report& rep);
 
-/// chi_j = the weight sum on a class with half-angle cosine w, for 2j = 0..mmax (check_branching.cpp).
-std::vector<QSqrt2> weight_sums(long mmax, const QSqrt2& w);
-/// Whether the stored decomposition (irrep name -> multiplicity) has non-negative multiplicities
-/// of M's parity, dimension M + 1 and character chi_j; `all` is cleared and a failing check added
-/// if not.
-void check_decomposition(const StoredTable& t, long M, const Json& decomposition, const std::vector<QSqrt2>& chi_j,
-                         Report& rep, bool& all);
+/// chi_j = the weight sum on a class with half-angle cosine w, for 2j = 0, 1, 2, ... in turn
+/// (check_branching.cpp): O(1) exact operations per step, two values held.
+class WeightSums {
+ public:
+  explicit WeightSums(const QSqrt2& w);
+  long two_j() const { return n_; }
+  const QSqrt2& value() const { return chi_; }
+  void advance();
 
-// One checker per kind of certificate (one file each).
+ private:
+  QSqrt2 w_, t_prev_, t_cur_, chi_prev_, chi_;  // T_{n-1}(w), T_n(w), chi_{n-2}, chi_n (2j = n)
+  long n_ = 0;
+};
+/// chi_j for one 2j (the sequence above run to it).
+QSqrt2 weight_sum(long two_j, const QSqrt2& w);
+/// Whether the stored decomposition (irrep name -> multiplicity) has positive multiplicities of
+/// M's parity, dimension M + 1 and character chi_j.
+bool decomposition_reproduces(const StoredTable& t, long M, const Json& decomposition, const std::vector<QSqrt2>& chi_j);
+
+/// The entries of the streamed array of a source's kind (none if it has none), each validated
+/// against its schema and rules just before f sees it (certificate_schemas.cpp); throws
+/// MalformedCertificate at the first that fails, or if the source yields another count than it
+/// reported (a file changed between readings).
+void for_each_valid_entry(const CertificateSource& c, const CertificateSource::EntryVisitor& f);
+/// A streamed array as a checker reads it: visit(f) calls f(i, entry) for each valid entry.
+using StreamedEntries = std::function<void(const CertificateSource::EntryVisitor&)>;
+
+// One checker per kind of certificate (one file each). The kinds with a streamed array read it
+// through `entries`, one entry at a time; `data` is then the skeleton's (that array empty).
 void check_cube_groups(const Json& data, Report& rep);
 void check_representations(const Json& data, Report& rep);
-void check_branching(const Json& data, Report& rep);
+void check_branching(const Json& data, std::size_t rows, const StreamedEntries& entries, Report& rep);
 void check_periodicity(const Json& data, Report& rep);
-void check_lattice(const Json& data, Report& rep);
+void check_lattice(const StreamedEntries& entries, Report& rep);
 void check_lowest_landau_level(const Json& data, Report& rep);
 
 }  // namespace cubemono::checker

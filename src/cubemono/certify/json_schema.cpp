@@ -162,4 +162,8 @@ void validate_json(const Json& value, const Json& schema, const FormatCheck& for
   Validator(schema, formats).check(value, schema, "");
 }
 
+void validate_json_at(const Json& value, const Json& part, const Json& root, const std::string& at, const FormatCheck& formats) {
+  Validator(root, formats).check(value, part, at);
+}
+
 }  // namespace cubemono

@@ -40,6 +40,11 @@ using FormatCheck = std::function<std::string(const std::string& format, const s
 /// depth is that of the document (bounded by the schema: a value deeper than the schema allows
 /// fails at the first level the schema does not describe).
 void validate_json(const nlohmann::ordered_json& value, const nlohmann::ordered_json& schema, const FormatCheck& formats);
+/// Validates a part of a document on its own: `value`, found at pointer `at`, against `part`, a
+/// sub-schema of `root` (whose "$defs" resolve its $refs). This is how a long array read one entry
+/// at a time is validated entry by entry, with the messages a whole-document validation would give.
+void validate_json_at(const nlohmann::ordered_json& value, const nlohmann::ordered_json& part, const nlohmann::ordered_json& root,
+                      const std::string& at, const FormatCheck& formats);
 
 /// The JSON pointer of `key` below `pointer` (with ~ and / escaped as RFC 6901 says).
 std::string pointer_child(const std::string& pointer, const std::string& key);

@@ -20,11 +20,8 @@ namespace cubemono {
 /// Size limits of the readers, in bytes (stated in the commands' --help).
 constexpr std::uintmax_t kMaxTextInputBytes = std::uintmax_t{64} << 20;  // eigenvalue lists, claims
 constexpr std::uintmax_t kMaxNpyInputBytes = std::uintmax_t{4} << 30;    // one manifold's vectors
-// Certificates: the checker works on a JSON document tree, which takes up to 14 times the text
-// (measured: 762 MB for 56 MB of short strings), so their limit is lower: 8 MiB, six times the
-// largest certificate make-certificates writes (branching for M = 0..10000, 1.4 MB), which keeps a
-// hostile certificate's tree near 120 MB. The other readers stream into their results and stay
-// within twice their file.
+// Certificates: 8 MiB, six times the largest certificate make-certificates writes (branching for
+// M = 0..10000, 1.4 MB). They are read in parts (io/certificate_file.h), within twice their file.
 constexpr std::uintmax_t kMaxCertificateBytes = std::uintmax_t{8} << 20;
 
 /// "64 MiB", "4 GiB": a limit as the messages and --help print it.
@@ -66,6 +63,15 @@ class BoundedFileBuffer : public std::streambuf {
     checked_input_size(path, max_bytes, what);
     in_.open(path, std::ios::binary);
     if (!in_) throw std::invalid_argument("cannot read " + what + " '" + path + "'");
+  }
+
+  /// Back to the start of the same open file, for another reading (with the same limit).
+  void rewind() {
+    in_.clear();
+    in_.seekg(0);
+    if (!in_) throw std::invalid_argument("cannot read " + what_ + " '" + path_ + "' again");
+    left_ = limit_;
+    setg(buffer_, buffer_, buffer_);
   }
 
  protected:
