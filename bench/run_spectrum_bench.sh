@@ -17,7 +17,7 @@ for M in $(seq 0 9); do
   k=$($bin/cubemono spectrum --Nd 18 --M "$M" --manifolds 10 --format csv | awk -F, 'NR > 1 { s += $3 } END { print s }')
   ks="$ks${ks:+,}$k"
 done
-$bin/cubemono chartable --group 2O --format json > "$work/t3/chartable_2O.json"
+$bin/cubemono character-table --group 2O --format json > "$work/t3/chartable_2O.json"
 $bin/cubemono lattice --Nd 80 --M 4 --export "$work/nd80" > /dev/null
 
 # NumPy/OpenBLAS at its best: without the core-type override this machine sets for old OpenBLAS.

@@ -80,12 +80,18 @@ std::vector<CsrMatrix> gauge_rotations_py(long M, int nd) {
   return out;
 }
 
+// A solve that did not converge: a status, not a bug (Python's cubemono.NotConvergedError, a
+// RuntimeError, with the solver's status and reason), as the command line's exit 1 is.
+struct NotConverged : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 py::list spectrum_py(long M, int nd, std::size_t manifolds, const std::string& kind, bool vectors) {
   SpectrumOptions options;
   options.kind = kind_named(kind);
   options.keep_vectors = vectors;
   const SpectrumResult s = lowest_manifolds(nd, M, manifolds, options);
-  if (s.solver.status != SolverStatus::Converged) throw std::runtime_error("the solver did not converge: " + s.solver.detail);
+  if (s.solver.status != SolverStatus::Converged) throw NotConverged(solver_status_name(s.solver.status) + ": " + s.solver.detail);
   py::list out;
   Eigen::Index offset = 0;
   for (const Manifold& m : s.manifolds) {
@@ -157,10 +163,12 @@ PYBIND11_MODULE(cubemono, m) {
         "The lattice Hamiltonian as a scipy.sparse.csr_matrix in the documented site order.");
   m.def("gauge_rotations", &gauge_rotations_py, py::kw_only(), py::arg("M"), py::arg("Nd"),
         "The 48 gauge-modified rotations (indexed like 2O) as scipy.sparse.csr_matrix.");
+  py::register_exception<NotConverged>(m, "NotConvergedError", PyExc_RuntimeError);
   m.def("spectrum", &spectrum_py, py::kw_only(), py::arg("M"), py::arg("Nd"), py::arg("manifolds"), py::arg("kind") = "continuum",
         py::arg("vectors") = false,
         "The lowest manifolds: energy, degeneracy, label (None if undecided), bound, decomposition, eigenvalues, "
-        "residuals, and vectors (N x degeneracy) if asked for.");
+        "residuals, and vectors (N x degeneracy) if asked for. Raises cubemono.NotConvergedError (a RuntimeError) "
+        "with the solver's status and reason if the solver did not converge, ValueError for bad input.");
   py::class_<EigenvalueReport>(m, "OracleReport")
       .def_property_readonly("consistent", &EigenvalueReport::consistent)
       .def_property_readonly("missing", [](const EigenvalueReport& e) { return e.r.missing; })

@@ -77,6 +77,17 @@ def test_bad_input_raises_value_error():
         cubemono.character_table("D4")
 
 
+def test_a_solve_that_does_not_converge_raises_its_own_error(monkeypatch):
+    # The fault hook of lowest_manifolds makes every solve report non-convergence: a status with its
+    # reason (cubemono.NotConvergedError, a RuntimeError), never a generic error.
+    monkeypatch.setenv("CUBEMONO_FAULT_UNCONVERGED", "1")
+    with pytest.raises(cubemono.NotConvergedError, match="not converged"):
+        cubemono.spectrum(M=1, Nd=6, manifolds=2)
+    assert issubclass(cubemono.NotConvergedError, RuntimeError)
+    monkeypatch.delenv("CUBEMONO_FAULT_UNCONVERGED")
+    assert len(cubemono.spectrum(M=1, Nd=6, manifolds=2)) == 2
+
+
 def test_lattice_arguments_are_keyword_only():
     # C++ takes (Nd, M) and a positional (M, Nd) in Python once meant the other order's values:
     # every lattice argument must be named.

@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "cubemono/core/decimal.h"
+
 namespace cubemono::cli {
 
 /// A strict decimal integer: an optional '-' and digits only (no blanks, no '+', no exponent),
@@ -19,10 +21,8 @@ inline CLI::Validator integer_in(long lo, long hi) {
   const std::string range = std::to_string(lo) + ".." + std::to_string(hi);
   return CLI::Validator(
       [lo, hi, range](std::string& s) -> std::string {
-        std::size_t k = (!s.empty() && s[0] == '-') ? 1 : 0;
-        bool digits = k < s.size();
-        for (std::size_t i = k; i < s.size(); ++i) digits = digits && s[i] >= '0' && s[i] <= '9';
-        if (!digits) return "must be an integer, got '" + s + "'";
+        // Any number of digits: one too large for a long is out of range (ERANGE), not "not an integer".
+        if (!is_plain_decimal(s, true, std::string::npos)) return "must be an integer, got '" + s + "'";
         errno = 0;
         const long v = std::strtol(s.c_str(), nullptr, 10);
         if (errno == ERANGE || v < lo || v > hi) return "must be in " + range + ", got " + s;
@@ -36,16 +36,9 @@ inline CLI::Validator rational_in(long lo, long hi, long max_den) {
   const std::string range = std::to_string(lo) + ".." + std::to_string(hi);
   return CLI::Validator(
       [lo, hi, max_den, range](std::string& s) -> std::string {
-        auto digits = [](const std::string& t, bool sign) {
-          std::size_t k = (sign && !t.empty() && t[0] == '-') ? 1 : 0;
-          if (k == t.size() || t.size() - k > 9) return false;
-          for (; k < t.size(); ++k)
-            if (t[k] < '0' || t[k] > '9') return false;
-          return true;
-        };
         const std::size_t slash = s.find('/');
         const std::string num = s.substr(0, slash), den = slash == std::string::npos ? "1" : s.substr(slash + 1);
-        if (!digits(num, true) || !digits(den, false) || std::stol(den) == 0)
+        if (!is_plain_decimal(num, true, 9) || !is_plain_decimal(den, false, 9) || std::stol(den) == 0)
           return "must be an integer or a fraction p/q, got '" + s + "'";
         const long p = std::stol(num), q = std::stol(den);
         if (q > max_den) return "denominator must be at most " + std::to_string(max_den) + ", got '" + s + "'";

@@ -13,7 +13,6 @@
 #include "cubemono/io/claims_file.h"
 #include "cubemono/io/eigenvalue_file.h"
 #include "cubemono/lattice/gauge_field.h"
-#include "cubemono/lattice/gauge_rotation.h"
 #include "cubemono/output/analysis_report.h"
 #include "cubemono/output/command_reports.h"
 #include "cubemono/output/spectrum_report.h"
@@ -50,41 +49,28 @@ Command declare_spectrum(CLI::App& app) {
     options.kind = r->kind();
     options.method = *method == "full" ? SolverMethod::Full : SolverMethod::Sectors;
     options.eigen.max_basis = static_cast<std::size_t>(*max_basis);
-    // The reports print energies, labels, traces and residuals; only the cross-check reads vectors.
-    options.keep_vectors = *bits > 0 || !vectors->empty();
+    // The reports print energies, labels, traces and residuals; only the cross-check (which sets it
+    // itself) and the export read vectors.
+    options.keep_vectors = !vectors->empty();
     const std::size_t count = static_cast<std::size_t>(r->count);
     check_spectrum_request(r->nd, count, options);
     if (r->nd >= 40)
       std::cerr << "spectrum: N_d = " << r->nd << ", " << cube_site_count(r->nd) << " sites: factorizing and iterating\n";
-    SpectrumResult s = lowest_manifolds(r->nd, r->M, count, options);
-    std::vector<CrossCheck> checks;
-    if (*bits > 0 && s.solver.status == SolverStatus::Converged) {
-      GaugeField f = gauge_field(r->nd, r->M);
-      CrossCheckOptions cc;
-      cc.bits = static_cast<int>(*bits);
-      checks = cross_check_labels(s, f, gauge_rotations(f), options.kind, cc, [](std::size_t done, std::size_t total) {
-        std::cerr << "spectrum: cross-check " << done << "/" << total << " manifolds\n";
-      });
-    }
+    const CheckedSpectrum c = cross_checked_spectrum(r->nd, r->M, count, options, static_cast<int>(*bits), [](std::size_t done, std::size_t total) {
+      std::cerr << "spectrum: cross-check " << done << "/" << total << " manifolds\n";
+    });
+    const SpectrumResult& s = c.spectrum;
     if (!vectors->empty() && s.solver.status == SolverStatus::Converged) {
       const auto files = vectors_export_files(s, gauge_field(r->nd, r->M));
       write_files(*vectors, files);
       std::cerr << text_wrote(*vectors, files);
     }
-    if (*format == "json") print_json(json_spectrum_report(s, checks, static_cast<int>(*bits)));
-    else if (*format == "csv") print(csv_spectrum_report(s, checks));
-    else print(text_spectrum_report(s, checks, static_cast<int>(*bits)));
-    if (s.solver.status != SolverStatus::Converged) {
-      std::cerr << "spectrum: " << solver_status_name(s.solver.status) << ": " << s.solver.detail << "\n";
-      return 1;
-    }
-    for (std::size_t i = 0; i < checks.size(); ++i)
-      if (checks[i].agreement != Verdict::Holds) {
-        std::cerr << "spectrum: manifold " << i + 1 << ": the cross-check gives " << label_text(checks[i].label)
-                  << ", double precision " << label_text(s.manifolds[i].label) << (checks[i].detail.empty() ? "" : " (" + checks[i].detail + ")") << "\n";
-        return 1;
-      }
-    return 0;
+    if (*format == "json") print_json(json_spectrum_report(s, c.cross_checks, c.bits));
+    else if (*format == "csv") print(csv_spectrum_report(s, c.cross_checks));
+    else print(text_spectrum_report(s, c.cross_checks, c.bits));
+    const Check outcome = c.outcome();
+    if (!outcome.holds()) std::cerr << "spectrum: " << outcome.detail << "\n";
+    return outcome.holds() ? 0 : 1;
   };
 }
 
@@ -139,20 +125,16 @@ Command declare_corners(CLI::App& app) {
               "Example: cubemono corners --Nd 16 --M 24 --manifolds 12 --hofstadter.\n"
               "Exit status: 0 they match, 1 they do not (or the solver did not converge), 2 bad input.");
   return [=] {
-    SpectrumOptions options;
-    options.kind = r->kind();
-    SpectrumResult s = lowest_manifolds(r->nd, r->M, static_cast<std::size_t>(r->count), options);
-    if (s.solver.status != SolverStatus::Converged) {
-      std::cerr << "corners: " << solver_status_name(s.solver.status) << ": " << s.solver.detail << "\n";
-      return 1;
-    }
-    GaugeField f = gauge_field(r->nd, r->M);
     CornerOptions corner;
     corner.radius = static_cast<int>(*radius);
-    CornerReport rep = corner_states(s, f, gauge_rotations(f), corner);
-    if (*format == "json") print_json(json_corner_states(s, rep));
-    else print(text_corners_report(s, rep));
-    return rep.verdict == Verdict::Holds ? 0 : 1;
+    const CornerStudy c = corner_study(r->nd, r->M, static_cast<std::size_t>(r->count), r->kind(), corner);
+    if (!c.report) {
+      std::cerr << "corners: " << solver_status_name(c.spectrum.solver.status) << ": " << c.spectrum.solver.detail << "\n";
+      return 1;
+    }
+    if (*format == "json") print_json(json_corner_states(c.spectrum, *c.report));
+    else print(text_corners_report(c.spectrum, *c.report));
+    return c.report->verdict == Verdict::Holds ? 0 : 1;
   };
 }
 

@@ -9,6 +9,7 @@
 
 #include <Eigen/Dense>
 
+#include "cubemono/core/decimal.h"
 #include "cubemono/numeric/memory_estimate.h"
 #include "cubemono/numeric/parallel_for.h"
 #include "cubemono/spectrum/spectrum.h"
@@ -158,9 +159,7 @@ std::vector<ButterflyColumn> torus_butterfly(int lx, int ly, long Mmin, long Mma
 TorusSize parse_torus_size(const std::string& text) {
   const std::size_t x = text.find('x');
   auto side = [&](const std::string& t) {
-    bool digits = !t.empty() && t.size() <= 3;
-    for (char c : t) digits = digits && c >= '0' && c <= '9';
-    const int v = digits ? std::stoi(t) : 0;
+    const int v = is_plain_decimal(t, false, 3) ? std::stoi(t) : 0;
     if (v < 3 || v > kMaxTorusSide)
       throw std::invalid_argument("the torus must be LXxLY with sides in 3.." + std::to_string(kMaxTorusSide) + ", got '" + text + "'");
     return v;

@@ -7,6 +7,7 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "cubemono/core/decimal.h"
 #include "cubemono/group/branching.h"
 #include "cubemono/spectrum/spectrum.h"
 
@@ -150,9 +151,7 @@ std::vector<int> parse_nd_ladder(const std::string& list) {
   while (true) {
     const std::size_t comma = list.find(',', start);
     const std::string item = list.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-    bool digits = !item.empty() && item.size() <= 9;
-    for (char c : item) digits = digits && c >= '0' && c <= '9';
-    if (!digits) throw std::invalid_argument("each N_d must be an integer, got '" + item + "'");
+    if (!is_plain_decimal(item, false, 9)) throw std::invalid_argument("each N_d must be an integer, got '" + item + "'");
     const int nd = std::stoi(item);
     if (nd < 3 || nd > kMaxNd)
       throw std::invalid_argument("each N_d must be in 3.." + std::to_string(kMaxNd) + ", got " + item);

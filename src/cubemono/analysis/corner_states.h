@@ -89,5 +89,13 @@ struct CornerReport {
 CornerReport corner_states(const SpectrumResult& s, const GaugeField& f, const std::vector<GaugeRotation>& ops,
                            const CornerOptions& options = {});
 
+/// What `cubemono corners` computes: the lowest `count` manifolds of (N_d, M) for `kind`, and, if
+/// the solver converged, their corner analysis on the field and operators of (N_d, M).
+struct CornerStudy {
+  SpectrumResult spectrum;
+  std::optional<CornerReport> report;  // empty if the solver did not converge
+};
+CornerStudy corner_study(int nd, long M, std::size_t count, HamiltonianKind kind, const CornerOptions& options = {});
+
 
 }  // namespace cubemono

@@ -39,6 +39,16 @@ struct EigenOptions {
 /// InertiaUndecided: the Sylvester count matches, but the LDL^T backward error bound is not below
 /// the distance from the shift to the spectrum, so the count is not proven exact.
 enum class SolverStatus { Converged, NotConverged, InertiaMismatch, InertiaUndecided };
+/// The status as the reports and messages name it.
+inline std::string solver_status_name(SolverStatus s) {
+  switch (s) {
+    case SolverStatus::Converged: return "converged";
+    case SolverStatus::NotConverged: return "not converged";
+    case SolverStatus::InertiaMismatch: return "Sylvester count mismatch";
+    case SolverStatus::InertiaUndecided: return "Sylvester count undecided (backward error above the clearance)";
+  }
+  return "?";
+}
 
 struct EigenResult {
   Eigen::VectorXd values;           // ascending; k or more (a cut cluster is completed)

@@ -4,30 +4,18 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <limits>
-#include <memory>
 #include <numeric>
-#include <optional>
 #include <sstream>
 #include <stdexcept>
 
-#include <Eigen/Dense>
 #include <nlohmann/json.hpp>
 
 #include "cubemono/analysis/butterfly.h"
-#include "cubemono/analysis/continuum.h"
 #include "cubemono/analysis/corner_states.h"
-#include "cubemono/group/branching.h"
-#include "cubemono/group/character_table.h"
-#include "cubemono/group/cube_groups.h"
-#include "cubemono/lattice/gauge_rotation.h"
-#include "cubemono/lattice/hamiltonian.h"
-#include "cubemono/numeric/parallel_for.h"
+#include "cubemono/analysis/figure_studies.h"
 #include "cubemono/output/lattice_report.h"
-#include "cubemono/io/npy.h"
 #include "cubemono/output/spectrum_report.h"
 #include "cubemono/output/vectors_export.h"
-#include "cubemono/spectrum/c4_eigenbasis.h"
 #include "cubemono/spectrum/spectrum.h"
 
 namespace cubemono {
@@ -51,8 +39,6 @@ std::string fixed(double x, int digits) {
 void say(const Progress& p, const std::string& message) {
   if (p) p(message);
 }
-
-std::shared_ptr<const CubeLattice> shared_lattice(int nd) { return std::make_shared<const CubeLattice>(cube_lattice(nd)); }
 
 // The figure's folder: figure.json first, then caption.txt, then the data files.
 FigureData assemble(const std::string& name, const std::string& paper, Json parameters, Json numbers, Json checks,
@@ -85,37 +71,20 @@ FigureData link_variables(const FigureOptions&, const Progress& progress) {
   constexpr int nd = 4;
   constexpr long M = 1;
   say(progress, "exact gauge field, N_d = 4, M = 1");
-  const GaugeField f = gauge_field(shared_lattice(nd), Rational(M));
+  const LinkVariablesStudy study = link_variables_study(nd, M);
+  const GaugeField& f = study.field;
   const CubeLattice& l = *f.lattice;
   std::ostringstream links;
   links << "from,to,axis,theta_over_pi,theta_over_pi_float,seam\n";
-  std::size_t seam = 0;
-  for (std::size_t e = 0; e < l.links.size(); ++e) {
-    const auto [a, b] = l.links[e];
-    const bool cut = site_gauge(l, a) != site_gauge(l, b);
-    seam += cut ? 1 : 0;
-    const Rational t = f.phase_over_pi(f.theta[e]);
-    links << a << "," << b << "," << l.link_axis[e] << "," << to_string(t) << "," << num(t.get_d()) << "," << (cut ? 1 : 0) << "\n";
-  }
-  // Each plaquette's oriented phase sum, exactly, reduced to [0, 2 pi): all must be B/(N_d-1)^2.
-  const LinkIndex index(l);
+  for (const StudyLink& k : study.links)
+    links << k.from << "," << k.to << "," << k.axis << "," << to_string(k.theta_over_pi) << "," << num(k.theta_over_pi.get_d()) << ","
+          << (k.seam ? 1 : 0) << "\n";
   std::ostringstream plaquettes;
   plaquettes << "a,b,c,d,face,flux_over_pi,cut\n";
-  std::size_t wrong = 0, cut_plaquettes = 0;
-  for (std::size_t p = 0; p < l.plaquettes.size(); ++p) {
-    const auto& q = l.plaquettes[p];
-    long long sum = 0;
-    bool cut = false;
-    for (int k = 0; k < 4; ++k) {
-      sum += oriented_theta(f, index, q[k], q[(k + 1) % 4]);
-      cut = cut || site_gauge(l, q[k]) != site_gauge(l, q[(k + 1) % 4]);
-    }
-    sum = reduce_phase(sum, f.D);
-    wrong += sum == f.flux_per_plaquette() ? 0 : 1;
-    cut_plaquettes += cut ? 1 : 0;
-    plaquettes << q[0] << "," << q[1] << "," << q[2] << "," << q[3] << "," << l.plaquette_face[p] << ","
-               << to_string(f.phase_over_pi(sum)) << "," << (cut ? 1 : 0) << "\n";
-  }
+  for (const StudyPlaquette& q : study.plaquettes)
+    plaquettes << q.sites[0] << "," << q.sites[1] << "," << q.sites[2] << "," << q.sites[3] << "," << q.face << ","
+               << to_string(q.flux_over_pi) << "," << (q.cut ? 1 : 0) << "\n";
+  const std::size_t seam = study.seam_links, cut_plaquettes = study.cut_plaquettes, wrong = study.wrong_flux;
   const std::string phi = pi_multiple_text(f.phase_over_pi(f.flux_per_plaquette()));
   std::ostringstream caption;
   caption << "Link variables and Wu-Yang patch stitching, N_d = 4, M = 1 (B = pi/3 per face): " << l.plaquettes.size()
@@ -179,42 +148,28 @@ FigureData low_energy_irreps(const FigureOptions& o, const Progress& progress) {
 FigureData landau_levels(const FigureOptions& o, const Progress& progress) {
   const int nd = o.quick ? 10 : 18;
   const long mmax = o.quick ? 12 : 30;
-  const double scale = static_cast<double>((nd - 1) * (nd - 1));
   say(progress, "whole spectra, N_d = " + std::to_string(nd) + ", M = 0.." + std::to_string(mmax));
-  // The continuum H is (N_d-1)^2 (D - A_U): the onsite hopping matrix's spectrum, scaled.
-  const auto columns = hofstadter_butterfly(nd, 0, mmax, HamiltonianKind::Onsite);
+  const auto counted = landau_level_counts(nd, mmax);
   const double top = M_PI / 3 * 7 * static_cast<double>(std::max<long>(mmax, 1));  // E_3 at Mmax
   std::ostringstream spectrum, counts;
   spectrum << "M,energy\n";
   counts << "M,lll_states,expected,between_n1_n2,E0,E1,E2\n";
   Json rows = Json::array();
   std::size_t lll_ok = 0;
-  for (const ButterflyColumn& c : columns) {
-    const double B = M_PI / 3 * static_cast<double>(c.M), e0 = B, e1 = 3 * B, e2 = 5 * B;
-    std::vector<double> e;
-    for (double x : c.energies) e.push_back(x * scale);
-    for (double x : e)
+  for (const LandauLevelCount& c : counted) {
+    for (double x : c.energies)
       if (x <= top) spectrum << c.M << "," << num(x) << "\n";
-    // The broadened lowest level: the states below the midpoint of E_0 and E_1. Between the n = 1
-    // and n = 2 levels: the states a quarter of the spacing 2B or more away from both lines, where
-    // neither broadened level reaches.
-    // At M = 0 the midpoint is 0 itself, the exact ground state: the eigenvalues' rounding (1e-13 ||H||
-    // here, ||H|| <= 8 (N_d-1)^2) must not decide, so the cut sits 1e-9 ||H|| higher.
-    const double rounding = 1e-9 * 8 * scale;
-    const long lll = std::count_if(e.begin(), e.end(), [&](double x) { return x < (e0 + e1) / 2 + rounding; });
-    const double q = (e2 - e1) / 4;
-    const long between = std::count_if(e.begin(), e.end(), [&](double x) { return x > e1 + q && x < e2 - q; });
-    lll_ok += lll == c.M + 1 ? 1 : 0;
-    counts << c.M << "," << lll << "," << c.M + 1 << "," << between << "," << num(e0) << "," << num(e1) << "," << num(e2) << "\n";
-    rows.push_back({{"M", c.M}, {"lll_states", lll}, {"between_n1_n2", between}});
+    lll_ok += c.lll_states == c.M + 1 ? 1 : 0;
+    counts << c.M << "," << c.lll_states << "," << c.M + 1 << "," << c.between_n1_n2 << "," << num(c.e0) << "," << num(c.e1) << ","
+           << num(c.e2) << "\n";
+    rows.push_back({{"M", c.M}, {"lll_states", c.lll_states}, {"between_n1_n2", c.between_n1_n2}});
   }
   // From which M on the in-gap count is eight at every M (the paper's corner octet).
-  long eight_from = -1;
-  for (auto it = rows.rbegin(); it != rows.rend() && (*it)["between_n1_n2"] == 8; ++it) eight_from = (*it)["M"];
+  const long eight_from = eight_in_gap_from(counted);
   std::ostringstream caption;
   caption << "Spectrum up to M = " << mmax << " at N_d = " << nd << " with the continuum Landau levels E_n = (pi/3)(2n+1)M, "
           << "n = 0, 1, 2 (dashed). The broadened lowest level (states below (E_0 + E_1)/2) holds M + 1 states for "
-          << lll_ok << " of " << columns.size() << " values of M; the states a quarter spacing or more away from both the "
+          << lll_ok << " of " << counted.size() << " values of M; the states a quarter spacing or more away from both the "
           << "n = 1 and n = 2 lines are ";
   if (eight_from >= 0)
     caption << "eight, the corner octet of Sec. VI, for every M from " << eight_from << " to " << mmax
@@ -223,55 +178,30 @@ FigureData landau_levels(const FigureOptions& o, const Progress& progress) {
     caption << "counted per M in counts.csv (not eight at M = " << mmax << " on this lattice).";
   return assemble("landau_levels", "Landau levels", {{"Nd", nd}, {"Mmax", mmax}, {"energy_max", top}},
                   {{"counts", rows}, {"eight_in_gap_from_M", eight_from}},
-                  {{"lll_is_M_plus_1", lll_ok}, {"of", columns.size()}}, caption.str(),
+                  {{"lll_is_M_plus_1", lll_ok}, {"of", counted.size()}}, caption.str(),
                   {{"spectrum.csv", spectrum.str()}, {"counts.csv", counts.str()}});
 }
 
 FigureData lll_splitting(const FigureOptions& o, const Progress& progress) {
   const int nd = o.quick ? 12 : 28;
   const long mmax = o.quick ? 6 : 12;
+  // The continuum values from a short ladder in the quick run.
+  const auto rows = lll_splitting_study(nd, mmax, o.quick ? std::vector<int>{9, 11, 13, 15, 17} : std::vector<int>{}, progress);
   std::ostringstream csv, cont;
   csv << "M,manifold,energy,minus_B,minus_mean,degeneracy,label\n";
   cont << "M,label,continuum_minus_B,error\n";
   Json agree = Json::array();
   std::size_t matching = 0;
-  for (long M = 0; M <= mmax; ++M) {
-    say(progress, "lowest Landau level, N_d = " + std::to_string(nd) + ", M = " + std::to_string(M));
-    const Branching row = branching(M);
-    const std::size_t lll_manifolds = static_cast<std::size_t>(std::accumulate(row.multiplicity.begin(), row.multiplicity.end(), 0L));
-    SpectrumOptions so;
-    so.keep_vectors = false;
-    const SpectrumResult s = lowest_manifolds(nd, M, lll_manifolds + 1, so);
-    require_converged({s});
-    const double B = M_PI / 3 * static_cast<double>(M);
-    // The level: the manifolds up to M + 1 states (their mean energy), and its decomposition
-    // against the branching.
-    std::size_t states = 0, k = 0;
-    double mean = 0;
-    for (; k < s.manifolds.size() && states < static_cast<std::size_t>(M) + 1; ++k) {
-      states += s.manifolds[k].degeneracy;
-      mean += s.manifolds[k].energy * static_cast<double>(s.manifolds[k].degeneracy);
-    }
-    mean /= static_cast<double>(M + 1);
-    const auto decomposition = level_decomposition(s.manifolds, static_cast<std::size_t>(M) + 1);
-    const bool match = decomposition && *decomposition == row.multiplicity;
-    matching += match ? 1 : 0;
-    agree.push_back({{"M", M}, {"matches_branching", match}});
-    for (std::size_t j = 0; j < k; ++j) {
-      const Manifold& m = s.manifolds[j];
-      csv << M << "," << j + 1 << "," << num(m.energy) << "," << num(m.energy - B) << "," << num(m.energy - mean) << ","
+  for (const LllSplittingRow& r : rows) {
+    matching += r.matches_branching ? 1 : 0;
+    agree.push_back({{"M", r.M}, {"matches_branching", r.matches_branching}});
+    for (std::size_t j = 0; j < r.level.size(); ++j) {
+      const Manifold& m = r.level[j];
+      csv << r.M << "," << j + 1 << "," << num(m.energy) << "," << num(m.energy - r.B) << "," << num(m.energy - r.mean) << ","
           << m.degeneracy << "," << label_text(m.label) << "\n";
     }
-    // The continuum values (a short ladder in the quick run).
-    ContinuumOptions co;
-    if (o.quick) co.ladder = {9, 11, 13, 15, 17};
-    co.manifolds = lll_manifolds;
-    const ContinuumStudy study = continuum_limit(M, co);
-    if (study.levels.empty()) throw FigureNotComputed(study.lll.detail);  // the solver did not converge
-    for (std::size_t j = 0; j < study.lll.manifolds && j < study.levels.size(); ++j) {
-      const ContinuumLevel& l = study.levels[j];
-      if (l.fit.ok) cont << M << "," << label_text(l.label) << "," << num(l.fit.value - B) << "," << num(l.fit.error) << "\n";
-    }
+    for (const ContinuumValue& c : r.continuum)
+      cont << r.M << "," << label_text(c.label) << "," << num(c.value - r.B) << "," << num(c.error) << "\n";
   }
   std::ostringstream caption;
   caption << "The lowest Landau level for M = 0.." << mmax << " at N_d = " << nd << ": (a) E - pi M/3 per manifold and (b) "
@@ -285,50 +215,13 @@ FigureData lll_splitting(const FigureOptions& o, const Progress& progress) {
 
 // ---- Hofstadter spectra ---------------------------------------------------------------------
 
-struct WeightedColumn {
-  long M = 0;
-  double flux = 0;
-  std::vector<double> energies, corner_weight;
-};
-
-// Dense eigenpairs of -A_U at each M, with each state's probability in the corner region.
-std::vector<WeightedColumn> corner_weighted_butterfly(int nd, long mmin, long mmax, const Progress& progress) {
-  const auto lattice = shared_lattice(nd);
-  const std::vector<int> region = corner_region(*lattice, default_corner_radius(nd));
-  std::vector<WeightedColumn> out(static_cast<std::size_t>(mmax - mmin + 1));
-  const double period = 6.0 * (nd - 1) * (nd - 1);
-  parallel_for_with_progress(out.size(), 0, [&](std::size_t i) {
-    const long M = mmin + static_cast<long>(i);
-    const GaugeField f = gauge_field(lattice, Rational(M));
-    const Eigen::MatrixXcd H = Eigen::MatrixXcd(build_hamiltonian(f, HamiltonianKind::Hofstadter));
-    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd> eig(H);
-    WeightedColumn& c = out[i];
-    c.M = M;
-    c.flux = static_cast<double>(M) / period;
-    for (Eigen::Index k = 0; k < H.rows(); ++k) {
-      c.energies.push_back(eig.eigenvalues()(k));
-      double w = 0;
-      for (int s : region) w += std::norm(eig.eigenvectors()(s, k));
-      c.corner_weight.push_back(w);
-    }
-  }, std::function<void(std::size_t, std::size_t)>([&](std::size_t done, std::size_t total) {
-    if (done % 50 == 0 || done == total) say(progress, "corner weights: " + std::to_string(done) + "/" + std::to_string(total) + " values of M");
-  }));
-  return out;
-}
-
-std::string weighted_csv(const std::vector<WeightedColumn>& columns) {
+std::string weighted_csv(const std::vector<CornerWeightedColumn>& columns) {
   std::ostringstream out;
   out << "M,flux,energy,corner_weight\n";
-  for (const WeightedColumn& c : columns)
+  for (const CornerWeightedColumn& c : columns)
     for (std::size_t k = 0; k < c.energies.size(); ++k)
       out << c.M << "," << num(c.flux) << "," << num(c.energies[k]) << "," << fixed(c.corner_weight[k], 4) << "\n";
   return out.str();
-}
-
-double even_share(int nd) {
-  const CubeLattice l = cube_lattice(nd);
-  return static_cast<double>(corner_region(l, default_corner_radius(nd)).size()) / static_cast<double>(l.sites.size());
 }
 
 FigureData cube_vs_torus(const FigureOptions& o, const Progress& progress) {
@@ -347,24 +240,13 @@ FigureData cube_vs_torus(const FigureOptions& o, const Progress& progress) {
   // even spread's and it lies in a gap of the torus at the same flux: farther than kTorusGap from
   // every torus level (the torus has no corners; the paper: its empty gaps hold the extra cube states).
   constexpr double kTorusGap = 0.05;
-  const double share = even_share(nd), threshold = 2 * share;
-  std::size_t corner_states = 0;
+  const double share = even_corner_share(nd), threshold = 2 * share;
+  const auto in_gap = in_gap_corner_states(weighted, torus, threshold, kTorusGap);
+  const std::size_t corner_states = in_gap.size();
   std::ostringstream marked;
   marked << "M,flux,energy,corner_weight,torus_distance\n";
-  for (const auto& c : weighted) {
-    const std::vector<double>& t = torus[static_cast<std::size_t>(c.M)].energies;  // ascending
-    for (std::size_t k = 0; k < c.energies.size(); ++k) {
-      const double e = c.energies[k];
-      const auto it = std::lower_bound(t.begin(), t.end(), e);
-      double d = std::numeric_limits<double>::infinity();
-      if (it != t.end()) d = std::min(d, *it - e);
-      if (it != t.begin()) d = std::min(d, e - *(it - 1));
-      if (c.corner_weight[k] >= threshold && d > kTorusGap) {
-        ++corner_states;
-        marked << c.M << "," << num(c.flux) << "," << num(e) << "," << fixed(c.corner_weight[k], 4) << "," << num(d) << "\n";
-      }
-    }
-  }
+  for (const InGapCornerState& c : in_gap)
+    marked << c.M << "," << num(c.flux) << "," << num(c.energy) << "," << fixed(c.corner_weight, 4) << "," << num(c.torus_distance) << "\n";
   std::ostringstream caption;
   caption << "Hofstadter spectra of the N_d = " << nd << " cube (" << cube_site_count(nd) << " sites, " << period
           << " plaquettes; red) and the " << lx << "x" << ly << " torus (" << lx * ly << " sites; purple), against the flux per "
@@ -385,11 +267,7 @@ FigureData onsite(const FigureOptions& o, const Progress& progress) {
   const auto columns = hofstadter_butterfly(nd, 0, period, HamiltonianKind::Onsite);
   // The hopping part alone is bipartite (E -> -E); the onsite terms 4 and 3 break it: the largest
   // |E + E'| over mirrored pairs (sorted spectrum against its reverse, about 4) shows by how much.
-  double asymmetry = 0;
-  for (const auto& c : columns) {
-    const std::size_t n = c.energies.size();
-    for (std::size_t k = 0; k < n; ++k) asymmetry = std::max(asymmetry, std::abs(c.energies[k] + c.energies[n - 1 - k] - 8));
-  }
+  const double asymmetry = spectral_asymmetry(columns, 4);
   std::ostringstream caption;
   caption << "Hofstadter spectrum of the N_d = " << nd << " cube with the onsite terms of the graph Laplacian restored "
           << "(D - A_U: 4 at ordinary sites, 3 at the eight corners). Without the corners' 3 the spectrum would be symmetric "
@@ -403,7 +281,7 @@ FigureData butterfly_corners(const FigureOptions& o, const Progress& progress) {
   const long period = 6L * (nd - 1) * (nd - 1);
   say(progress, "corner-weighted butterfly, N_d = " + std::to_string(nd));
   const auto columns = corner_weighted_butterfly(nd, 0, period, progress);
-  const double share = even_share(nd);
+  const double share = even_corner_share(nd);
   std::size_t localized = 0, total = 0;
   for (const auto& c : columns)
     for (double w : c.corner_weight) {
@@ -422,29 +300,6 @@ FigureData butterfly_corners(const FigureOptions& o, const Progress& progress) {
 
 // ---- states ---------------------------------------------------------------------------------
 
-// The manifolds `keep` of s, with their vectors, as a spectrum of their own (for the vectors export).
-SpectrumResult select_manifolds(const SpectrumResult& s, const std::vector<std::size_t>& keep) {
-  SpectrumResult out = s;
-  out.manifolds.clear();
-  std::vector<Eigen::Index> offset(s.manifolds.size() + 1, 0);
-  for (std::size_t k = 0; k < s.manifolds.size(); ++k) offset[k + 1] = offset[k] + static_cast<Eigen::Index>(s.manifolds[k].degeneracy);
-  Eigen::Index cols = 0;
-  for (std::size_t k : keep) cols += static_cast<Eigen::Index>(s.manifolds[k].degeneracy);
-  out.solver.vectors.resize(s.solver.vectors.rows(), cols);
-  out.solver.values.resize(cols);
-  out.solver.residuals.resize(cols);
-  Eigen::Index at = 0;
-  for (std::size_t k : keep) {
-    const auto d = static_cast<Eigen::Index>(s.manifolds[k].degeneracy);
-    out.solver.vectors.middleCols(at, d) = s.solver.vectors.middleCols(offset[k], d);
-    out.solver.values.segment(at, d) = s.solver.values.segment(offset[k], d);
-    out.solver.residuals.segment(at, d) = s.solver.residuals.segment(offset[k], d);
-    out.manifolds.push_back(s.manifolds[k]);
-    at += d;
-  }
-  return out;
-}
-
 FigureData corner_state(const FigureOptions& o, const Progress& progress) {
   // Smaller lattices show no clean corner octet (N_d = 8, 10: groups of 1 to 3 states), so the
   // quick run keeps M = 24 at N_d = 12 alone.
@@ -458,36 +313,18 @@ FigureData corner_state(const FigureOptions& o, const Progress& progress) {
   std::size_t found = 0;
   for (int nd : nds) {
     say(progress, "corner states, N_d = " + std::to_string(nd) + ", M = " + std::to_string(M));
-    SpectrumOptions so;
-    so.kind = HamiltonianKind::Hofstadter;
-    const SpectrumResult s = lowest_manifolds(nd, M, 24, so);
-    require_converged({s});
-    const GaugeField f = gauge_field(shared_lattice(nd), Rational(M));
-    const auto ops = gauge_rotations(f);
-    const CornerReport r = corner_states(s, f, ops);
-    if (r.groups.empty()) throw FigureNotComputed("no corner states found at N_d = " + std::to_string(nd));
-    std::optional<std::size_t> t2;
-    for (std::size_t k : r.groups.front().manifolds)
-      if (s.manifolds[k].label == std::optional<std::string>("T2")) t2 = k;
-    if (!t2) throw FigureNotComputed("the lowest corner group has no T2 manifold at N_d = " + std::to_string(nd));
-    Eigen::Index offset = 0;
-    for (std::size_t k = 0; k < *t2; ++k) offset += static_cast<Eigen::Index>(s.manifolds[k].degeneracy);
-    const C4Eigenbasis b = c4_eigenbasis(f, gauge_generators(f).first, s.solver.vectors.middleCols(offset, 3));
-    std::size_t pick = 0;
-    for (std::size_t j = 1; j < b.lambda.size(); ++j)
-      if (std::abs(b.lambda[j] - std::complex<double>(0, 1)) < std::abs(b.lambda[pick] - std::complex<double>(0, 1))) pick = j;
+    const CornerStateStudy c = corner_state_study(nd, M);
     std::ostringstream density;
     density << "site,density\n";
-    for (Eigen::Index i = 0; i < b.basis.rows(); ++i) density << i << "," << num(std::norm(b.basis(i, static_cast<Eigen::Index>(pick)))) << "\n";
+    for (std::size_t i = 0; i < c.density.size(); ++i) density << i << "," << num(c.density[i]) << "\n";
     const std::string tag = "Nd" + std::to_string(nd);
-    files.emplace_back("sites_" + tag + ".csv", site_table_csv(*f.lattice));
+    files.emplace_back("sites_" + tag + ".csv", site_table_csv(*c.field.lattice));
     files.emplace_back("density_" + tag + ".csv", density.str());
-    const Manifold& m = s.manifolds[*t2];
-    states.push_back({{"Nd", nd}, {"energy", m.energy}, {"label", "T2"}, {"lambda", {b.lambda[pick].real(), b.lambda[pick].imag()}},
-                      {"corner_weight", r.weight[*t2]}, {"even_share", r.even_share}, {"group_label", label_text(r.groups.front().label)},
+    states.push_back({{"Nd", nd}, {"energy", c.energy}, {"label", "T2"}, {"lambda", {c.lambda.real(), c.lambda.imag()}},
+                      {"corner_weight", c.corner_weight}, {"even_share", c.even_share}, {"group_label", label_text(c.group_label)},
                       {"density", "density_" + tag + ".csv"}, {"sites", "sites_" + tag + ".csv"}});
-    caption << " N_d = " << nd << ": E = " << fixed(m.energy, 4) << ", corner weight " << fixed(r.weight[*t2], 3) << " (even spread "
-            << fixed(r.even_share, 3) << "), group " << label_text(r.groups.front().label) << ";";
+    caption << " N_d = " << nd << ": E = " << fixed(c.energy, 4) << ", corner weight " << fixed(c.corner_weight, 3) << " (even spread "
+            << fixed(c.even_share, 3) << "), group " << label_text(c.group_label) << ";";
     ++found;
   }
   if (!o.quick)
@@ -509,31 +346,17 @@ FigureData gallery(const FigureOptions& o, const Progress& progress) {
           << "unfolding, hue = arg psi from -pi to pi, brightness from |psi|.";
   for (long M : Ms) {
     say(progress, "gallery, N_d = " + std::to_string(nd) + ", M = " + std::to_string(M));
-    SpectrumOptions so;
-    const SpectrumResult s = lowest_manifolds(nd, M, o.quick ? 12 : 20, so);
-    require_converged({s});
-    const CharacterTable& t = cached_character_table(group_for_monopole(M));
-    std::vector<std::size_t> keep;
-    std::vector<std::string> seen;
-    for (std::size_t k = 0; k < s.manifolds.size(); ++k) {
-      const auto& label = s.manifolds[k].label;
-      // One irrep only, and the first of its kind.
-      if (!label || std::find(t.irrep_names.begin(), t.irrep_names.end(), *label) == t.irrep_names.end()) continue;
-      if (std::find(seen.begin(), seen.end(), *label) != seen.end()) continue;
-      seen.push_back(*label);
-      keep.push_back(k);
-    }
-    const GaugeField f = gauge_field(shared_lattice(nd), Rational(M));
+    const GalleryStudy g = gallery_study(nd, M, o.quick ? 12 : 20);
     char prefix[16];
     std::snprintf(prefix, sizeof prefix, "M%02ld_", M);
-    for (auto& file : vectors_export_files(select_manifolds(s, keep), f, prefix)) {
+    for (auto& file : vectors_export_files(g.spectrum, g.field, prefix)) {
       if (file.first == "sites.csv" && have_sites) continue;  // one lattice for every M
       have_sites = have_sites || file.first == "sites.csv";
       files.push_back(std::move(file));
     }
-    spectra.push_back({{"M", M}, {"index", std::string(prefix) + "index.json"}, {"irreps", seen}});
+    spectra.push_back({{"M", M}, {"index", std::string(prefix) + "index.json"}, {"irreps", g.irreps}});
     caption << " M = " << M << ":";
-    for (std::size_t k : keep) caption << " " << label_text(s.manifolds[k].label) << " " << fixed(s.manifolds[k].energy, 3);
+    for (const Manifold& m : g.spectrum.manifolds) caption << " " << label_text(m.label) << " " << fixed(m.energy, 3);
     caption << ";";
   }
   return assemble("gallery", "appendix gallery", {{"Nd", nd}, {"M", Ms}}, {{"spectra", spectra}}, Json::object(), caption.str(),
@@ -563,7 +386,13 @@ const std::vector<std::string>& figure_names() {
 
 FigureData figure_data(const std::string& name, const FigureOptions& options, const Progress& progress) {
   for (const auto& [n, build] : builders())
-    if (n == name) return build(options, progress);
+    if (n == name) {
+      try {
+        return build(options, progress);
+      } catch (const StudyNotComputed& e) {
+        throw FigureNotComputed(e.what());
+      }
+    }
   std::string known;
   for (const std::string& n : figure_names()) known += (known.empty() ? "" : ", ") + n;
   throw std::invalid_argument("unknown figure '" + name + "' (one of " + known + ")");

@@ -1,8 +1,9 @@
 #pragma once
 /// \file figure_data.h
 /// The data behind every figure of the paper that is computed from the model, and the toolkit's
-/// own: computed by the library, written as CSV, JSON and .npy files for tools/plot_figures.py,
-/// which only draws. Each figure is a folder of files: figure.json (name, the paper's figure,
+/// own: computed by the library (analysis/figure_studies.h and the butterflies and spectra it
+/// does not wrap), rendered here as CSV, JSON and .npy files for tools/plot_figures.py, which only
+/// draws. Each figure is a folder of files: figure.json (name, the paper's figure,
 /// parameters, the key numbers and the checks made on the data), caption.txt (the key numbers in
 /// words), and the data files it lists.
 ///

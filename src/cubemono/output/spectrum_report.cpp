@@ -29,18 +29,6 @@ nlohmann::ordered_json finite_or_null(double x) { return std::isfinite(x) ? nloh
 
 }  // namespace
 
-std::string label_text(const std::optional<std::string>& label) { return label ? *label : "unresolved"; }
-
-std::string solver_status_name(SolverStatus s) {
-  switch (s) {
-    case SolverStatus::Converged: return "converged";
-    case SolverStatus::NotConverged: return "not converged";
-    case SolverStatus::InertiaMismatch: return "Sylvester count mismatch";
-    case SolverStatus::InertiaUndecided: return "Sylvester count undecided (backward error above the clearance)";
-  }
-  return "?";
-}
-
 std::string text_spectrum(const SpectrumResult& s) {
   std::string out = "spectrum N_d = " + std::to_string(s.nd) + ", M = " + std::to_string(s.M) + ", " +
                     hamiltonian_kind_name(s.kind) + " Hamiltonian, labels by " + s.group + "\n";

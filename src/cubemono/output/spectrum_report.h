@@ -15,9 +15,6 @@ std::string text_spectrum(const SpectrumResult& s);
 /// traces: {class: [re, im]}, decomposition, label_bound, eigenvalues, residuals, ...}]}.
 nlohmann::ordered_json json_spectrum(const SpectrumResult& s);
 std::string csv_spectrum(const SpectrumResult& s);
-std::string solver_status_name(SolverStatus s);
-/// A label as printed: the label, or "unresolved" where the library could not decide one.
-std::string label_text(const std::optional<std::string>& label);
 
 
 }  // namespace cubemono

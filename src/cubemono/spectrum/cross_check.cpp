@@ -472,4 +472,29 @@ std::vector<CrossCheck> cross_check_labels(const SpectrumResult& s, const GaugeF
   return out;
 }
 
+Check CheckedSpectrum::outcome() const {
+  const SpectrumResult& s = spectrum;
+  if (s.solver.status != SolverStatus::Converged)
+    return {"the solver converged", Verdict::Fails, solver_status_name(s.solver.status) + ": " + s.solver.detail};
+  for (std::size_t i = 0; i < cross_checks.size(); ++i)
+    if (cross_checks[i].agreement != Verdict::Holds)
+      return {"every cross-checked label agrees", Verdict::Fails,
+              "manifold " + std::to_string(i + 1) + ": the cross-check gives " + label_text(cross_checks[i].label) + ", double precision " +
+                  label_text(s.manifolds[i].label) + (cross_checks[i].detail.empty() ? "" : " (" + cross_checks[i].detail + ")")};
+  return {"the solver converged and every cross-checked label agrees", Verdict::Holds, ""};
+}
+
+CheckedSpectrum cross_checked_spectrum(int nd, long M, std::size_t count, SpectrumOptions options, int bits,
+                                       const std::function<void(std::size_t, std::size_t)>& progress) {
+  if (bits > 0) options.keep_vectors = true;
+  CheckedSpectrum out{lowest_manifolds(nd, M, count, options), {}, bits};
+  if (bits > 0 && out.spectrum.solver.status == SolverStatus::Converged) {
+    const GaugeField f = gauge_field(nd, M);
+    CrossCheckOptions cc;
+    cc.bits = bits;
+    out.cross_checks = cross_check_labels(out.spectrum, f, gauge_rotations(f), options.kind, cc, progress);
+  }
+  return out;
+}
+
 }  // namespace cubemono

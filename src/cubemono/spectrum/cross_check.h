@@ -78,6 +78,24 @@ std::vector<CrossCheck> cross_check_labels(const SpectrumResult& s, const GaugeF
                                            const CrossCheckOptions& options = {},
                                            const std::function<void(std::size_t, std::size_t)>& progress = {});
 
+/// What `cubemono spectrum` computes: the lowest manifolds and, at `bits` > 0 and only if the
+/// solver converged, each manifold's cross-check.
+struct CheckedSpectrum {
+  SpectrumResult spectrum;
+  std::vector<CrossCheck> cross_checks;  // one per manifold, or none
+  int bits = 0;                           // 0: not cross-checked
+  /// Holds: the solver converged and every cross-checked label agrees with its double-precision
+  /// one. Fails otherwise; the detail names the solver's status or the first manifold (1-based)
+  /// whose labels disagree or could not be compared.
+  Check outcome() const;
+};
+
+/// lowest_manifolds(nd, M, count, options) and, for bits > 0, cross_check_labels at that
+/// precision on the field and operators of (nd, M). options.keep_vectors is set when bits > 0.
+/// \param progress as for cross_check_labels.
+CheckedSpectrum cross_checked_spectrum(int nd, long M, std::size_t count, SpectrumOptions options, int bits,
+                                       const std::function<void(std::size_t, std::size_t)>& progress = {});
+
 /// Refines one manifold from its double-precision basis w (N x d, orthonormal columns) and labels
 /// it. energy: its double-precision mean eigenvalue; gap: distance to the nearest other
 /// eigenvalue; neighbour_error: how far the neighbours' computed eigenvalues may be off.

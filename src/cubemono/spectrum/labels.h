@@ -28,6 +28,9 @@
 
 namespace cubemono {
 
+/// A label as printed: the label, or "unresolved" where the library could not decide one.
+inline std::string label_text(const std::optional<std::string>& label) { return label ? *label : "unresolved"; }
+
 struct Manifold {
   double energy = 0;                              // mean eigenvalue
   double spread = 0;                              // max - min eigenvalue inside the manifold
