@@ -104,31 +104,19 @@ Command declare_continuum(CLI::App& app) {
     if (one->count()) Ms.push_back(*M);
     else
       for (long m = 0; m <= *mmax; ++m) Ms.push_back(m);
-    std::vector<ContinuumStudy> studies;
-    for (long m : Ms) {
-      studies.push_back(continuum_limit(m, options, [m](std::size_t done, std::size_t total) {
-        std::cerr << "continuum: M = " << m << ": N_d " << done << "/" << total << "\n";
-      }));
-    }
+    const std::vector<ContinuumStudy> studies = continuum_limits(Ms, options, [](long m, std::size_t done, std::size_t total) {
+      std::cerr << "continuum: M = " << m << ": N_d " << done << "/" << total << "\n";
+    });
     if (!tables->empty()) {
       const std::vector<std::pair<std::string, std::string>> files = {{"continuum_lll.tex", latex_continuum_table(studies)},
                                                                       {"continuum_lll.csv", csv_continuum_table(studies)}};
       write_files(*tables, files);
       std::cerr << text_wrote(*tables, files);
     }
-    if (*format == "json") {
-      if (studies.size() == 1) print_json(json_continuum(studies.front()));
-      else {
-        nlohmann::ordered_json all = nlohmann::ordered_json::array();
-        for (const ContinuumStudy& s : studies) all.push_back(json_continuum(s));
-        print_json(all);
-      }
-    } else {
+    if (*format == "json") print_json(json_continuum(studies));
+    else
       for (const ContinuumStudy& s : studies) print(text_continuum(s));
-    }
-    for (const ContinuumStudy& s : studies)
-      if (!is_decided(s)) return 1;
-    return 0;
+    return all_decided(studies) ? 0 : 1;
   };
 }
 

@@ -302,4 +302,18 @@ ContinuumStudy continuum_limit(long M, const ContinuumOptions& options,
   return study;
 }
 
+std::vector<ContinuumStudy> continuum_limits(const std::vector<long>& Ms, const ContinuumOptions& options,
+                                             const std::function<void(long, std::size_t, std::size_t)>& progress) {
+  std::vector<ContinuumStudy> out;
+  for (long M : Ms)
+    out.push_back(continuum_limit(M, options, [&](std::size_t done, std::size_t total) {
+      if (progress) progress(M, done, total);
+    }));
+  return out;
+}
+
+bool all_decided(const std::vector<ContinuumStudy>& studies) {
+  return std::all_of(studies.begin(), studies.end(), [](const ContinuumStudy& s) { return is_decided(s); });
+}
+
 }  // namespace cubemono

@@ -113,6 +113,11 @@ std::vector<int> parse_nd_ladder(const std::string& list);
 ///      in memory (std::invalid_argument otherwise).
 ContinuumStudy continuum_limit(long M, const ContinuumOptions& options = {},
                                const std::function<void(std::size_t, std::size_t)>& progress = {});
+/// The studies of each M in turn (what `continuum --Mmax` runs); progress(M, done, total).
+std::vector<ContinuumStudy> continuum_limits(const std::vector<long>& Ms, const ContinuumOptions& options = {},
+                                             const std::function<void(long, std::size_t, std::size_t)>& progress = {});
+/// Whether every study is decided (is_decided).
+bool all_decided(const std::vector<ContinuumStudy>& studies);
 
 /// The index of the finest N_d where a per-N_d series has a value (empty: nowhere).
 std::optional<std::size_t> finest_index(const std::vector<std::optional<double>>& values);

@@ -232,4 +232,11 @@ std::string csv_continuum_table(const std::vector<ContinuumStudy>& studies) {
   return out.str();
 }
 
+Json json_continuum(const std::vector<ContinuumStudy>& studies) {
+  if (studies.size() == 1) return json_continuum(studies.front());
+  Json all = Json::array();
+  for (const ContinuumStudy& s : studies) all.push_back(json_continuum(s));
+  return all;
+}
+
 }  // namespace cubemono

@@ -30,6 +30,8 @@ std::string text_continuum(const ContinuumStudy& s);
 /// "zero_to_rounding": true, continuum 0 and as error the bound on |x|. Numbers in full double
 /// precision (the JSON is for programs; the bounds say which digits hold).
 nlohmann::ordered_json json_continuum(const ContinuumStudy& s);
+/// One study as json_continuum, several as an array of them.
+nlohmann::ordered_json json_continuum(const std::vector<ContinuumStudy>& studies);
 
 /// The continuum table of the lowest Landau level, one row per M: its manifolds, the largest
 /// splitting at the finest N_d, each splitting and the mean minus pi M/3 in the continuum with
