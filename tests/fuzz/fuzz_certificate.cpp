@@ -4,7 +4,7 @@
 // never to throw). The same bytes are then read as a file in parts (io/certificate_file.h), the
 // way check-certificate reads them: that reader must accept exactly what the whole document's
 // validation accepts (no valid certificate reaches its depth, length or size limits) and give
-// the same checks.
+// the same checks, with the same details.
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -47,7 +47,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const cubemono::CheckList w = cubemono::check_certificate(*file);
     if (w.size() != v.size()) std::abort();
     for (std::size_t i = 0; i < v.size(); ++i)
-      if (w.checks()[i].name != v.checks()[i].name || w.checks()[i].verdict != v.checks()[i].verdict) std::abort();
+      if (w.checks()[i].name != v.checks()[i].name || w.checks()[i].verdict != v.checks()[i].verdict ||
+          w.checks()[i].detail != v.checks()[i].detail)
+        std::abort();
   } catch (const std::invalid_argument&) {
     if (well_formed) std::abort();
   }

@@ -1,6 +1,7 @@
 #include "cubemono/io/certificate_file.h"
 
 #include <algorithm>
+#include <exception>
 #include <istream>
 #include <map>
 #include <set>
@@ -31,6 +32,7 @@ class CertificateReader : public nlohmann::json_sax<Json> {
 
   Json skeleton;
   std::map<std::string, std::size_t> counts;  // entries of each streamed array (skeleton mode)
+  std::exception_ptr visitor_error;           // what the visitor threw (entries mode)
 
   bool null() override { return scalar(Json(nullptr)); }
   bool boolean(bool v) override { return scalar(Json(v)); }
@@ -118,19 +120,26 @@ class CertificateReader : public nlohmann::json_sax<Json> {
     return &parent.node->back();
   }
 
-  // An entry of the streamed array is complete when the reader is back at that array.
-  void entry_done() {
+  // An entry of the streamed array is complete when the reader is back at that array. What the
+  // visitor throws (a check's own exception, a malformed entry) is kept and the reading stopped
+  // (false), so that it reaches the caller as itself, not as a reading error.
+  bool entry_done() {
     if (entries_mode() && in_entry_ && !frames_.empty() && frames_.back().streamed) {
       in_entry_ = false;
-      (*visit_)(frames_.back().index - 1, entry_);
+      try {
+        (*visit_)(frames_.back().index - 1, entry_);
+      } catch (...) {
+        visitor_error = std::current_exception();
+        return false;
+      }
       entry_ = Json();
     }
+    return true;
   }
 
   bool scalar(Json&& v) {
     place(std::move(v));
-    entry_done();
-    return true;
+    return entry_done();
   }
 
   bool open(bool object) {
@@ -152,8 +161,7 @@ class CertificateReader : public nlohmann::json_sax<Json> {
 
   bool close() {
     frames_.pop_back();
-    entry_done();
-    return true;
+    return entry_done();
   }
 
   const std::string* entries_key_ = nullptr;
@@ -189,6 +197,7 @@ struct CertificateFile::State {
     } catch (const nlohmann::json::exception& e) {
       throw std::invalid_argument("certificate '" + path + "' is not valid JSON: " + e.what());
     }
+    if (reader.visitor_error) std::rethrow_exception(reader.visitor_error);
   }
 };
 
