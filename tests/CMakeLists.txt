@@ -36,7 +36,7 @@ cubemono_test(character_table SOURCES group/test_character_table.cpp DEPS cubemo
 cubemono_test(representation SOURCES group/test_representation.cpp DEPS cubemono::representation cubemono::branching)
 cubemono_test(branching SOURCES group/test_branching.cpp DEPS cubemono::branching)
 cubemono_test(ball SOURCES ball/test_ball.cpp DEPS cubemono::ball)
-cubemono_test(independent SOURCES certify/test_independent_lattice.cpp DEPS cubemono::checker cubemono::spectrum cubemono::branching)
+cubemono_test(independent SOURCES certify/test_independent_lattice.cpp DEPS cubemono::checker cubemono::spectrum cubemono::branching cubemono::lowest_landau_level)
 cubemono_test(input_files SOURCES io/test_input_files.cpp DEPS cubemono::io)
 cubemono_test(certificate_file SOURCES io/test_certificate_file.cpp DEPS cubemono::io)
 cubemono_test(folder_write SOURCES core/test_folder_write.cpp DEPS cubemono::folder_write cubemono::exact)

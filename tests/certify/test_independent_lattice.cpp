@@ -4,6 +4,7 @@
 // sign rule), and a ball-arithmetic proof of each lowest Landau level equal to the exact branching.
 #include <Eigen/Eigenvalues>
 
+#include "cubemono/analysis/lowest_landau_level.h"
 #include "cubemono/ball/level_proof.h"
 #include "cubemono/certify/independent_eigenvectors.h"
 #include "cubemono/certify/independent_lattice.h"
@@ -37,16 +38,7 @@ Eigen::MatrixXcd dense_independent(const checker::IndependentLattice& l) {
 // generator's character table (tests may) and the checker's own operators.
 ball::ClassData class_data(long M, const std::vector<checker::IndependentOperator>& ops) {
   const CubeGroup& g = group_for_monopole(M);
-  const CharacterTable& t = cached_character_table(g);
-  ball::ClassData c;
-  c.order = t.order;
-  c.class_sizes = t.class_sizes;
-  c.irrep_names = t.irrep_names;
-  c.characters = t.irr;
-  for (std::size_t i = 0; i < t.irr.size(); ++i) {
-    c.dimensions.push_back(t.dimension(i));
-    c.spinorial.push_back(t.is_spinorial(i));
-  }
+  ball::ClassData c = class_table_data(M);
   for (const auto& cls : g.classes) {
     const Quat& q = g.lifts[cls.front()];
     bool found = false;

@@ -37,16 +37,7 @@ double shift_between(double top, double next) { return next - 1e-3 * (next - top
 
 ball::ClassData class_data(long M, const std::vector<GaugeRotation>& ops) {
   const CubeGroup& g = group_for_monopole(M);
-  const CharacterTable& t = cached_character_table(g);
-  ball::ClassData c;
-  c.order = t.order;
-  c.class_sizes = t.class_sizes;
-  c.irrep_names = t.irrep_names;
-  c.characters = t.irr;
-  for (std::size_t i = 0; i < t.irr.size(); ++i) {
-    c.dimensions.push_back(t.dimension(i));
-    c.spinorial.push_back(t.is_spinorial(i));
-  }
+  ball::ClassData c = class_table_data(M);
   for (int k : class_operator_indices(g)) c.operators.push_back(ball_operator(ops.at(static_cast<std::size_t>(k))));
   return c;
 }
@@ -230,6 +221,20 @@ std::vector<LllVerification> verify_lowest_landau_levels(long Mmax, const LllOpt
       },
       progress);
   return out;
+}
+
+ball::ClassData class_table_data(long M) {
+  const CharacterTable& t = cached_character_table(group_for_monopole(M));
+  ball::ClassData c;
+  c.order = t.order;
+  c.class_sizes = t.class_sizes;
+  c.irrep_names = t.irrep_names;
+  c.characters = t.irr;
+  for (std::size_t i = 0; i < t.irr.size(); ++i) {
+    c.dimensions.push_back(t.dimension(i));
+    c.spinorial.push_back(t.is_spinorial(i));
+  }
+  return c;
 }
 
 }  // namespace cubemono

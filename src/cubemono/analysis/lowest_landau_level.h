@@ -24,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "cubemono/ball/level_proof.h"
 #include "cubemono/core/verdict.h"
 #include "cubemono/lattice/hamiltonian.h"
 
@@ -86,6 +87,10 @@ struct LllVerification {
   /// The proved gap over 2B_ref (-> 1 in the continuum, the cyclotron gap).
   double gap_over_2b() const;
 };
+
+/// The character table of M's group (O or 2O) as the ball-arithmetic proof takes it, without the
+/// class operators (the caller adds one per class, from its own lattice).
+ball::ClassData class_table_data(long M);
 
 /// Proves the lowest Landau level of monopole M and compares it with the branching rule.
 /// \pre 0 <= M <= kMaxMonopole and a fixed N_d in 3..kMaxNd (std::invalid_argument otherwise).

@@ -13,6 +13,7 @@
 #include "cubemono/analysis/butterfly.h"
 #include "cubemono/analysis/corner_states.h"
 #include "cubemono/analysis/figure_studies.h"
+#include "cubemono/output/format.h"
 #include "cubemono/output/lattice_report.h"
 #include "cubemono/output/spectrum_report.h"
 #include "cubemono/output/vectors_export.h"
@@ -24,17 +25,8 @@ namespace {
 using Files = std::vector<std::pair<std::string, std::string>>;
 using Progress = std::function<void(const std::string&)>;
 
-std::string num(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.10g", x);
-  return buf;
-}
-
-std::string fixed(double x, int digits) {
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, x);
-  return buf;
-}
+// Data files carry ten significant digits of each double (tools/plot_figures.py reads them).
+std::string num(double x) { return general(x, 10); }
 
 void say(const Progress& p, const std::string& message) {
   if (p) p(message);

@@ -115,4 +115,10 @@ std::string format_with_error(double value, double error, bool latex) {
   return buf;
 }
 
+std::string general(double x, int digits) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.*g", digits, x);
+  return buf;
+}
+
 }  // namespace cubemono

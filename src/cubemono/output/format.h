@@ -27,6 +27,8 @@
 ///                            not support them: the last place is never finer than
 ///                            supported_unit(b) (format_to_bound then)
 ///   format_with_error(v, e)  v to the second significant digit of its error bar e
+///   general(x, n)            x to n significant digits in %g style, for data files a program
+///                            reads (figures' CSV), where the digits are the double's, not a claim
 #include <string>
 
 namespace cubemono {
@@ -45,5 +47,6 @@ std::string significant(double value, int digits, double bound);
 /// "\\pm" and "\\times 10^{-6}" instead (for math mode). An error that is not positive and finite
 /// prints ten significant digits of the value.
 std::string format_with_error(double value, double error, bool latex = false);
+std::string general(double x, int digits);
 
 }  // namespace cubemono
