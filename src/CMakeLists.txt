@@ -45,8 +45,8 @@ cubemono_header_module(core DEPS nlohmann_json::nlohmann_json)
 # core: all-or-nothing, locked multi-file writes (POSIX and Linux calls only).
 cubemono_module(folder_write SOURCES ${L}/core/folder_write.cpp DEPS cubemono::core)
 
-# exact: rationals, Q(sqrt2), Q(zeta8), quaternions, matrices (GMP).
-cubemono_module(exact SOURCES ${L}/exact/rational.cpp ${L}/exact/qsqrt2.cpp ${L}/exact/cyclotomic8.cpp
+# exact: rationals, Q(sqrt2), Q(zeta8), Q(zeta_N), quaternions, matrices (GMP).
+cubemono_module(exact SOURCES ${L}/exact/rational.cpp ${L}/exact/qsqrt2.cpp ${L}/exact/cyclotomic8.cpp ${L}/exact/cyclotomic.cpp
                 DEPS PkgConfig::GMPXX cubemono::core)
 
 # ball: rigorous enclosures in ball arithmetic (Arb): exact lattice operators as balls, Sylvester's

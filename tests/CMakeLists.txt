@@ -29,7 +29,7 @@ function(cubemono_test name)
   catch_discover_tests(test_${name} TEST_PREFIX "${name}: ")
 endfunction()
 
-cubemono_test(exact SOURCES exact/test_rational.cpp exact/test_qsqrt2.cpp exact/test_cyclotomic8.cpp
+cubemono_test(exact SOURCES exact/test_rational.cpp exact/test_qsqrt2.cpp exact/test_cyclotomic8.cpp exact/test_cyclotomic.cpp
               exact/test_quaternion.cpp exact/test_matrix.cpp DEPS cubemono::exact)
 cubemono_test(group SOURCES group/test_cube_groups.cpp DEPS cubemono::group)
 cubemono_test(character_table SOURCES group/test_character_table.cpp DEPS cubemono::branching)

@@ -1,0 +1,111 @@
+// The cyclotomic polynomials and the field operations of cyclotomic.h that do not depend on N.
+#include "cubemono/exact/cyclotomic.h"
+
+#include <map>
+#include <mutex>
+
+#include "cubemono/exact/matrix.h"
+
+namespace cubemono::cyclotomic_detail {
+
+namespace {
+
+// a / b for polynomials with b monic and the division exact (a = q b).
+std::vector<Rational> exact_quotient(std::vector<Rational> a, const std::vector<Rational>& b) {
+  const std::size_t db = b.size() - 1;
+  std::vector<Rational> q(a.size() - db);
+  for (std::size_t k = a.size(); k-- > db;) {
+    const Rational lead = a[k];
+    q[k - db] = lead;
+    for (std::size_t j = 0; j <= db; ++j) a[k - db + j] -= lead * b[j];
+  }
+  for (std::size_t k = 0; k < db; ++k)
+    if (a[k] != 0) throw std::logic_error("cyclotomic polynomial: a division left a remainder");
+  return q;
+}
+
+std::vector<Rational> compute_phi(int n) {
+  // x^n - 1 = prod_{d | n} Phi_d(x).
+  std::vector<Rational> p(static_cast<std::size_t>(n) + 1);
+  p[0] = -1;
+  p[static_cast<std::size_t>(n)] = 1;
+  for (int d = 1; d < n; ++d)
+    if (n % d == 0) p = exact_quotient(p, cyclotomic_polynomial(d));
+  return p;
+}
+
+}  // namespace
+
+const std::vector<Rational>& cyclotomic_polynomial(int n) {
+  if (n < 1) throw std::invalid_argument("cyclotomic_polynomial: n = " + std::to_string(n) + " is not positive");
+  // Cached per n; a map's elements never move, so the references handed out stay valid.
+  static std::map<int, std::vector<Rational>> cache;
+  static std::recursive_mutex lock;
+  std::lock_guard<std::recursive_mutex> guard(lock);
+  auto it = cache.find(n);
+  if (it == cache.end()) it = cache.emplace(n, compute_phi(n)).first;
+  return it->second;
+}
+
+int euler_phi(int n) {
+  int out = n;
+  for (int m = n, p = 2; m > 1; ++p) {
+    if (p * p > m) p = m;
+    if (m % p == 0) {
+      out -= out / p;
+      while (m % p == 0) m /= p;
+    }
+  }
+  return out;
+}
+
+void reduce(std::vector<Rational>& r, int n) {
+  const std::vector<Rational>& phi = cyclotomic_polynomial(n);
+  const std::size_t d = phi.size() - 1;
+  // zeta^k = -sum_j phi[j] zeta^(k - d + j) for k >= d (Phi_n is monic).
+  for (std::size_t k = r.size(); k-- > d;) {
+    if (r[k] == 0) continue;
+    const Rational lead = r[k];
+    for (std::size_t j = 0; j < d; ++j)
+      if (phi[j] != 0) r[k - d + j] -= lead * phi[j];
+    r[k] = 0;
+  }
+  r.resize(d);
+}
+
+std::vector<Rational> inverse(const std::vector<Rational>& x, int n) {
+  const std::size_t d = x.size();
+  bool zero = true;
+  for (const Rational& c : x) zero = zero && c == 0;
+  if (zero) throw std::domain_error("Cyclotomic: division by zero");
+  // Column k of the matrix of multiplication by x is x * zeta^k.
+  Matrix<Rational> m(d, d);
+  for (std::size_t k = 0; k < d; ++k) {
+    std::vector<Rational> col(d + k);
+    for (std::size_t j = 0; j < d; ++j) col[j + k] = x[j];
+    reduce(col, n);
+    for (std::size_t j = 0; j < d; ++j) m(j, k) = col[j];
+  }
+  const Matrix<Rational> inv = cubemono::inverse(m);
+  std::vector<Rational> out(d);
+  for (std::size_t j = 0; j < d; ++j) out[j] = inv(j, 0);  // m^{-1} e_0: the y with x y = 1
+  return out;
+}
+
+std::string to_text(const std::vector<Rational>& c, const std::string& name) {
+  std::string out;
+  for (std::size_t k = 0; k < c.size(); ++k) {
+    if (c[k] == 0) continue;
+    const bool negative = c[k] < 0;
+    const Rational a = negative ? Rational(-c[k]) : c[k];
+    out += out.empty() ? (negative ? "-" : "") : (negative ? " - " : " + ");
+    if (k == 0) out += to_string(a);
+    else {
+      if (a != 1) out += to_string(a) + "*";
+      out += name + (k == 1 ? "" : "^" + std::to_string(k));
+    }
+  }
+  return out.empty() ? "0" : out;
+}
+
+}  // namespace cubemono::cyclotomic_detail
