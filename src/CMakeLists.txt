@@ -55,8 +55,9 @@ cubemono_module(exact SOURCES ${L}/exact/rational.cpp ${L}/exact/qsqrt2.cpp ${L}
 cubemono_module(ball SOURCES ${L}/ball/arb.cpp ${L}/ball/hermitian.cpp ${L}/ball/inertia.cpp ${L}/ball/subspace.cpp
                 ${L}/ball/level_proof.cpp DEPS cubemono::exact Arb::Arb Eigen3::Eigen)
 
-# group: the finite groups O and 2O, their character tables, representations, branching.
-cubemono_module(group SOURCES ${L}/group/finite_group.cpp ${L}/group/cube_groups.cpp DEPS cubemono::exact)
+# group: the finite groups O and 2O (and 2T, 2I as quaternion groups so far), their character
+# tables, representations, branching.
+cubemono_module(group SOURCES ${L}/group/finite_group.cpp ${L}/group/cube_groups.cpp ${L}/group/polyhedral_groups.cpp DEPS cubemono::exact)
 cubemono_module(character_table SOURCES ${L}/group/character_table.cpp DEPS cubemono::group)
 cubemono_module(representation SOURCES ${L}/group/representation.cpp DEPS cubemono::character_table)
 cubemono_module(branching SOURCES ${L}/group/branching.cpp DEPS cubemono::character_table)

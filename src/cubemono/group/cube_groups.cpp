@@ -1,5 +1,7 @@
 #include "cubemono/group/cube_groups.h"
 
+#include "cubemono/group/class_naming.h"
+
 #include <algorithm>
 #include <cctype>
 #include <map>
@@ -11,32 +13,6 @@ namespace {
 
 const std::vector<std::string> kNames2O = {"E", "Ebar", "8C3", "8C3bar", "6C4", "6C4bar", "6C2", "12C2p"};
 const std::vector<std::string> kNamesO = {"E", "8C3", "6C4", "3C2", "6C2p"};
-
-// Orders the computed conjugacy classes as in the paper and checks that the naming rule is a
-// class function that separates classes and predicts every class size from its name.
-void name_classes(CubeGroup& g, const std::vector<std::string>& order,
-                  const std::vector<std::string>& element_names) {
-  std::vector<std::vector<int>> classes = conjugacy_classes(g.table);
-  if (classes.size() != order.size())
-    throw std::logic_error(g.name + ": found " + std::to_string(classes.size()) + " classes, expected " +
-                           std::to_string(order.size()));
-  g.classes.assign(order.size(), {});
-  for (const auto& cls : classes) {
-    const std::string& name = element_names[cls.front()];
-    for (int e : cls)
-      if (element_names[e] != name) throw std::logic_error(g.name + ": class naming rule is not a class function");
-    auto it = std::find(order.begin(), order.end(), name);
-    if (it == order.end()) throw std::logic_error(g.name + ": unexpected class name " + name);
-    std::size_t slot = static_cast<std::size_t>(it - order.begin());
-    if (!g.classes[slot].empty()) throw std::logic_error(g.name + ": two classes named " + name);
-    // The leading number of a name is the class size (E and Ebar have size 1).
-    std::size_t size = std::isdigit(static_cast<unsigned char>(name[0])) ? std::stoul(name) : 1;
-    if (cls.size() != size) throw std::logic_error(g.name + ": class " + name + " has the wrong size");
-    g.classes[slot] = cls;
-  }
-  g.class_names = order;
-  g.class_of = class_of_elements(g.classes, g.table.order());
-}
 
 }  // namespace
 
