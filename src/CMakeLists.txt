@@ -58,7 +58,7 @@ cubemono_module(ball SOURCES ${L}/ball/arb.cpp ${L}/ball/hermitian.cpp ${L}/ball
 # group: the finite groups O and 2O (and 2T, 2I as quaternion groups so far), their character
 # tables, representations, branching.
 cubemono_module(group SOURCES ${L}/group/finite_group.cpp ${L}/group/cube_groups.cpp ${L}/group/polyhedral_groups.cpp DEPS cubemono::exact)
-cubemono_module(character_table SOURCES ${L}/group/character_table.cpp DEPS cubemono::group)
+cubemono_module(character_table SOURCES ${L}/group/character_table.cpp ${L}/group/polyhedral_characters.cpp DEPS cubemono::group)
 cubemono_module(representation SOURCES ${L}/group/representation.cpp DEPS cubemono::character_table)
 cubemono_module(branching SOURCES ${L}/group/branching.cpp DEPS cubemono::character_table)
 

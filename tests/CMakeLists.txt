@@ -32,7 +32,7 @@ endfunction()
 cubemono_test(exact SOURCES exact/test_rational.cpp exact/test_qsqrt2.cpp exact/test_cyclotomic8.cpp exact/test_cyclotomic.cpp
               exact/test_quaternion.cpp exact/test_matrix.cpp DEPS cubemono::exact)
 cubemono_test(group SOURCES group/test_cube_groups.cpp group/test_polyhedral_groups.cpp DEPS cubemono::group)
-cubemono_test(character_table SOURCES group/test_character_table.cpp DEPS cubemono::branching)
+cubemono_test(character_table SOURCES group/test_character_table.cpp group/test_polyhedral_characters.cpp DEPS cubemono::branching)
 cubemono_test(representation SOURCES group/test_representation.cpp DEPS cubemono::representation cubemono::branching)
 cubemono_test(branching SOURCES group/test_branching.cpp DEPS cubemono::branching)
 cubemono_test(ball SOURCES ball/test_ball.cpp DEPS cubemono::ball)

@@ -42,25 +42,13 @@ std::vector<QSqrt2> roots_in_z_sqrt2(const std::vector<Rational>& c, long bound)
   return roots;
 }
 
-std::vector<std::vector<std::vector<long>>> class_multiplication_coefficients(const CubeGroup& g) {
-  const std::size_t k = g.classes.size();
-  std::vector<int> inv = inverses(g.table);
-  // a[r][s][t] = #{x in C_r : x^-1 z in C_s} for a fixed z in C_t.
-  std::vector<std::vector<std::vector<long>>> a(k, std::vector<std::vector<long>>(k, std::vector<long>(k, 0)));
-  for (std::size_t t = 0; t < k; ++t) {
-    int z = g.classes[t].front();
-    for (std::size_t r = 0; r < k; ++r)
-      for (int x : g.classes[r]) ++a[r][g.class_of[g.table.multiply(inv[x], z)]][t];
-  }
-  return a;
-}
 
 }  // namespace
 
 std::vector<ClassFunction> burnside_characters(const CubeGroup& g) {
   const std::size_t k = g.classes.size();
   const long order = static_cast<long>(g.table.order());
-  auto a = class_multiplication_coefficients(g);
+  auto a = class_multiplication_coefficients(g.table, g.classes, g.class_of);
   std::vector<Matrix<QSqrt2>> spaces{Matrix<QSqrt2>::identity(k)};
   // Once every common eigenspace is a line the characters are determined; the remaining class
   // matrices cannot split them further.

@@ -87,4 +87,17 @@ Check check_group_axioms(const FiniteGroup& g) {
   return check_from_failure("group axioms (associativity, identity, inverses) on the Cayley table", check_group_axioms_failure(g));
 }
 
+std::vector<std::vector<std::vector<long>>> class_multiplication_coefficients(const FiniteGroup& g, const std::vector<std::vector<int>>& classes,
+                                                                              const std::vector<int>& class_of) {
+  const std::size_t k = classes.size();
+  const std::vector<int> inv = inverses(g);
+  std::vector<std::vector<std::vector<long>>> a(k, std::vector<std::vector<long>>(k, std::vector<long>(k, 0)));
+  for (std::size_t t = 0; t < k; ++t) {
+    const int z = classes[t].front();
+    for (std::size_t r = 0; r < k; ++r)
+      for (int x : classes[r]) ++a[r][static_cast<std::size_t>(class_of[static_cast<std::size_t>(g.multiply(inv[static_cast<std::size_t>(x)], z))])][t];
+  }
+  return a;
+}
+
 }  // namespace cubemono

@@ -33,6 +33,12 @@ std::vector<std::vector<int>> conjugacy_classes(const FiniteGroup& g);
 /// For each element, the index of its class in `classes`.
 std::vector<int> class_of_elements(const std::vector<std::vector<int>>& classes, std::size_t order);
 
+/// The class multiplication coefficients a[r][s][t] = #{x in C_r : x^-1 z in C_s} for a fixed z
+/// in C_t, read as the matrices A_r = (a[r][s][t])_{s,t} whose common eigenvectors give the
+/// characters (Burnside's algorithm).
+std::vector<std::vector<std::vector<long>>> class_multiplication_coefficients(const FiniteGroup& g, const std::vector<std::vector<int>>& classes,
+                                                                              const std::vector<int>& class_of);
+
 /// Checks the group axioms on the table exactly (closure is implied by the table's type;
 /// associativity on all triples, identity, inverses). Returns an empty string when they hold,
 /// else a sentence naming the first failure.

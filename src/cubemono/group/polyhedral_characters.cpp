@@ -1,0 +1,209 @@
+// Burnside's algorithm over a quadratic character field inside Q(zeta_N), for T, 2T, I and 2I.
+#include "cubemono/group/polyhedral_characters.h"
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <stdexcept>
+
+#include "cubemono/exact/matrix.h"
+
+namespace cubemono {
+
+namespace {
+
+using Poly = std::vector<Rational>;  // c_0..c_n
+
+void trim(Poly& p) {
+  while (p.size() > 1 && p.back() == 0) p.pop_back();
+}
+
+// The remainder of a by b (b != 0).
+Poly remainder(Poly a, const Poly& b) {
+  trim(a);
+  while (a.size() >= b.size() && !(a.size() == 1 && a[0] == 0)) {
+    const Rational f = a.back() / b.back();
+    const std::size_t shift = a.size() - b.size();
+    for (std::size_t j = 0; j < b.size(); ++j) a[shift + j] -= f * b[j];
+    a.pop_back();
+    trim(a);
+  }
+  return a;
+}
+
+Poly quotient(Poly a, const Poly& b) {
+  Poly q(a.size() >= b.size() ? a.size() - b.size() + 1 : 1);
+  while (a.size() >= b.size()) {
+    const Rational f = a.back() / b.back();
+    const std::size_t shift = a.size() - b.size();
+    q[shift] = f;
+    for (std::size_t j = 0; j < b.size(); ++j) a[shift + j] -= f * b[j];
+    a.pop_back();
+  }
+  return q;
+}
+
+bool is_zero(const Poly& p) { return std::all_of(p.begin(), p.end(), [](const Rational& c) { return c == 0; }); }
+
+Poly gcd(Poly a, Poly b) {
+  trim(a);
+  trim(b);
+  while (!is_zero(b)) {
+    Poly r = remainder(a, b);
+    a = std::move(b);
+    b = std::move(r);
+  }
+  return a;
+}
+
+// p / gcd(p, p'): the same roots, each simple, made monic.
+Poly square_free(const Poly& p) {
+  Poly d(p.size() > 1 ? p.size() - 1 : 1);
+  for (std::size_t k = 1; k < p.size(); ++k) d[k - 1] = p[k] * static_cast<long>(k);
+  Poly q = quotient(p, gcd(p, d));
+  trim(q);
+  const Rational lead = q.back();
+  for (Rational& c : q) c /= lead;
+  return q;
+}
+
+// The complex roots of a monic polynomial with simple roots (Durand-Kerner; these have degree <= 9).
+std::vector<std::complex<double>> numeric_roots(const Poly& p) {
+  const std::size_t n = p.size() - 1;
+  std::vector<std::complex<double>> z(n);
+  for (std::size_t k = 0; k < n; ++k) z[k] = std::pow(std::complex<double>(0.4, 0.9), static_cast<double>(k)) * 2.0;
+  auto value = [&](std::complex<double> x) {
+    std::complex<double> v = 0;
+    for (std::size_t k = p.size(); k-- > 0;) v = v * x + p[k].get_d();
+    return v;
+  };
+  for (int iteration = 0; iteration < 2000; ++iteration) {
+    double change = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      std::complex<double> den = 1;
+      for (std::size_t j = 0; j < n; ++j)
+        if (j != k) den *= z[k] - z[j];
+      const std::complex<double> step = value(z[k]) / den;
+      z[k] -= step;
+      change = std::max(change, std::abs(step));
+    }
+    if (change < 1e-14) break;
+  }
+  return z;
+}
+
+template <int N>
+Cyclotomic<N> evaluate(const Poly& p, const Cyclotomic<N>& x) {
+  Cyclotomic<N> v(0);
+  for (std::size_t k = p.size(); k-- > 0;) v = v * x + Cyclotomic<N>(p[k]);
+  return v;
+}
+
+template <int N>
+std::vector<PolyhedralClassFunction<N>> burnside(const PolyhedralGroup& g, long D, const Cyclotomic<N>& sqrt_d) {
+  using F = Cyclotomic<N>;
+  const std::size_t k = g.classes.size();
+  const auto a = class_multiplication_coefficients(g.table, g.classes, g.class_of);
+  std::vector<Matrix<F>> spaces{Matrix<F>::identity(k)};
+  auto all_lines = [&] { return std::all_of(spaces.begin(), spaces.end(), [](const Matrix<F>& w) { return w.cols() == 1; }); };
+  for (std::size_t r = 0; r < k && !all_lines(); ++r) {
+    Matrix<Rational> ar(k, k);
+    Matrix<F> af(k, k);
+    for (std::size_t s = 0; s < k; ++s)
+      for (std::size_t t = 0; t < k; ++t) {
+        ar(s, t) = a[r][s][t];
+        af(s, t) = F(Rational(a[r][s][t]));
+      }
+    const std::vector<F> roots = quadratic_integer_roots<N>(characteristic_polynomial(ar), D, sqrt_d);
+    std::vector<Matrix<F>> refined;
+    for (const Matrix<F>& w : spaces) {
+      if (w.cols() == 1) {
+        refined.push_back(w);
+        continue;
+      }
+      std::size_t found = 0;
+      for (const F& lambda : roots) {
+        Matrix<F> shifted = af;
+        for (std::size_t i = 0; i < k; ++i) shifted(i, i) -= lambda;
+        const Matrix<F> kernel = null_space(shifted * w);
+        if (kernel.cols() == 0) continue;
+        refined.push_back(w * kernel);
+        found += kernel.cols();
+      }
+      if (found != w.cols()) throw std::logic_error(g.name + ": a class-matrix eigenvalue lies outside the character field's integers");
+    }
+    spaces = refined;
+  }
+  const std::vector<int> inv = inverses(g.table);
+  std::vector<PolyhedralClassFunction<N>> chars;
+  for (const Matrix<F>& w : spaces) {
+    if (w.cols() != 1) throw std::logic_error(g.name + ": a common eigenspace is not 1-dimensional");
+    // omega_C = |C| chi(C) / chi(1), normalized so that omega on the identity class is 1.
+    std::vector<F> omega(k);
+    for (std::size_t c = 0; c < k; ++c) omega[c] = w(c, 0) / w(0, 0);
+    // sum_g |chi(g)|^2 = |G| fixes chi(1)^2 = |G| / sum_C omega_C omega_{C^-1} / |C|.
+    F s(0);
+    for (std::size_t c = 0; c < k; ++c) {
+      const std::size_t c_inv = static_cast<std::size_t>(g.class_of[static_cast<std::size_t>(inv[static_cast<std::size_t>(g.classes[c].front())])]);
+      s += omega[c] * omega[c_inv] / F(static_cast<long>(g.classes[c].size()));
+    }
+    if (!s.is_rational() || s.is_zero()) throw std::logic_error(g.name + ": a degree normalization is not a rational number");
+    Rational d2 = Rational(static_cast<long>(g.table.order())) / s.coefficients()[0];
+    d2.canonicalize();
+    const mpz_class d = sqrt(d2.get_num());
+    if (d2.get_den() != 1 || d * d != d2.get_num()) throw std::logic_error(g.name + ": chi(1)^2 = " + to_string(d2) + " is not a square integer");
+    PolyhedralClassFunction<N> chi(k);
+    for (std::size_t c = 0; c < k; ++c) chi[c] = F(Rational(d)) * omega[c] / F(static_cast<long>(g.classes[c].size()));
+    chars.push_back(std::move(chi));
+  }
+  return chars;
+}
+
+}  // namespace
+
+template <int N>
+std::vector<Cyclotomic<N>> quadratic_integer_roots(const std::vector<Rational>& p, long D, const Cyclotomic<N>& sqrt_d) {
+  const Poly q = square_free(p);
+  const std::vector<std::complex<double>> z = numeric_roots(q);
+  const double root_d = std::sqrt(std::abs(static_cast<double>(D)));
+  std::vector<Cyclotomic<N>> out;
+  auto near_integer = [](double x) { return std::abs(x - std::round(x)) < 1e-6; };
+  // lambda = (a + b sqrt D)/2 and its conjugate (a - b sqrt D)/2 are both roots: a = z_i + z_j,
+  // b sqrt D = z_i - z_j (for D < 0 the conjugate is the complex conjugate, z_j = conj(z_i)).
+  for (const auto& zi : z)
+    for (const auto& zj : z) {
+      const std::complex<double> sum = zi + zj, diff = zi - zj;
+      double a = 0, b = 0;
+      if (D > 0) {
+        if (std::abs(sum.imag()) > 1e-6 || std::abs(diff.imag()) > 1e-6) continue;
+        a = sum.real();
+        b = diff.real() / root_d;
+      } else {
+        if (std::abs(sum.imag()) > 1e-6 || std::abs(diff.real()) > 1e-6) continue;
+        a = sum.real();
+        b = diff.imag() / root_d;
+      }
+      if (!near_integer(a) || !near_integer(b)) continue;
+      const Cyclotomic<N> lambda =
+          (Cyclotomic<N>(static_cast<long>(std::lround(a))) + Cyclotomic<N>(static_cast<long>(std::lround(b))) * sqrt_d) / Cyclotomic<N>(2);
+      if (!evaluate(q, lambda).is_zero()) continue;  // decided exactly
+      if (std::find(out.begin(), out.end(), lambda) == out.end()) out.push_back(lambda);
+    }
+  return out;
+}
+
+template std::vector<Cyclotomic<3>> quadratic_integer_roots<3>(const std::vector<Rational>&, long, const Cyclotomic<3>&);
+template std::vector<Cyclotomic<5>> quadratic_integer_roots<5>(const std::vector<Rational>&, long, const Cyclotomic<5>&);
+
+std::vector<PolyhedralClassFunction<3>> tetrahedral_characters(const PolyhedralGroup& g) {
+  if (g.name != "T" && g.name != "2T") throw std::invalid_argument("tetrahedral_characters: the group is " + g.name + ", not T or 2T");
+  // sqrt(-3) = zeta_3 - zeta_3^-1 = 2 zeta_3 + 1.
+  return burnside<3>(g, -3, Cyclotomic<3>::zeta() - Cyclotomic<3>::zeta(-1));
+}
+
+std::vector<PolyhedralClassFunction<5>> icosahedral_characters(const PolyhedralGroup& g) {
+  if (g.name != "I" && g.name != "2I") throw std::invalid_argument("icosahedral_characters: the group is " + g.name + ", not I or 2I");
+  return burnside<5>(g, 5, Cyclotomic<5>::sqrt5());
+}
+
+}  // namespace cubemono

@@ -1,0 +1,36 @@
+#pragma once
+/// \file polyhedral_characters.h
+/// The irreducible characters of T, 2T, I and 2I (polyhedral_groups.h), derived by Burnside's
+/// algorithm exactly as for the cube groups (character_table.h), over the character field, a
+/// quadratic field inside Q(zeta_N): Q(sqrt -3) = Q(zeta_3) for T and 2T, Q(sqrt5) in Q(zeta_5)
+/// for I and 2I. Never typed in.
+///
+/// The eigenvalues of the class matrices are algebraic integers of the character field, so of the
+/// form (a + b sqrt D)/2 with integers a, b. They are proposed from the floating-point roots of
+/// the square-free part of the characteristic polynomial (a root and its Galois conjugate, the
+/// other root or the complex conjugate, give a and b) and then decided exactly: a proposal is kept
+/// only if it is a root in the field, and the common eigenspaces it gives must account for every
+/// dimension (std::logic_error otherwise). Floating point only proposes; nothing it says is kept
+/// unchecked.
+#include <vector>
+
+#include "cubemono/exact/cyclotomic.h"
+#include "cubemono/group/polyhedral_groups.h"
+
+namespace cubemono {
+
+/// One value per class of the group, in its class order.
+template <int N>
+using PolyhedralClassFunction = std::vector<Cyclotomic<N>>;
+
+/// The characters of T or 2T over Q(zeta_3), in no particular order.
+std::vector<PolyhedralClassFunction<3>> tetrahedral_characters(const PolyhedralGroup& g);
+/// The characters of I or 2I over Q(zeta_5), in no particular order.
+std::vector<PolyhedralClassFunction<5>> icosahedral_characters(const PolyhedralGroup& g);
+
+/// The integer roots-of-polynomial step on its own: the roots of p (coefficients c_0..c_n over Q)
+/// in the ring of integers of Q(sqrt D), sqrt_d its square root in Q(zeta_N); each root once.
+template <int N>
+std::vector<Cyclotomic<N>> quadratic_integer_roots(const std::vector<Rational>& p, long D, const Cyclotomic<N>& sqrt_d);
+
+}  // namespace cubemono
