@@ -123,3 +123,19 @@ TEST_CASE("Q(zeta_8) agrees with Cyc8's own arithmetic under the embedding", "[c
   m(1, 1) = Cyclotomic<8>::sqrt2();
   CHECK(m * inverse(m) == Matrix<Cyclotomic<8>>::identity(2));
 }
+
+TEST_CASE("Q(zeta_N): the Galois automorphisms zeta -> zeta^t", "[cyclotomic]") {
+  using C5 = Cyclotomic<5>;
+  CHECK(C5::sqrt5().galois(2) == -C5::sqrt5());
+  CHECK(C5::sqrt5().galois(4) == C5::sqrt5());
+  CHECK(C5::golden_ratio().galois(2) == C5(1) - C5::golden_ratio());
+  for (int t = 0; t < test::trials(20); ++t) {
+    const auto x = random_element<20>(), y = random_element<20>();
+    for (long g : {3L, 7L, 9L, 11L, 13L, 17L, 19L}) {
+      CHECK((x * y).galois(g) == x.galois(g) * y.galois(g));
+      CHECK((x + y).galois(g) == x.galois(g) + y.galois(g));
+    }
+    CHECK(x.galois(-1) == x.conj());
+  }
+  CHECK_THROWS_AS(Cyclotomic<20>::zeta().galois(5), std::invalid_argument);
+}

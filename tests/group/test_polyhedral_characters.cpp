@@ -99,3 +99,51 @@ TEST_CASE("I and 2I: characters over Q(sqrt5), orthogonal, integral, with tr R a
     for (const C5& v : chi) CHECK(v == v.conj());
   CHECK(trace[1] == C5::golden_ratio());
 }
+
+TEST_CASE("the named tables: every irrep named once by its defining character", "[polyhedral_characters]") {
+  using C5 = Cyclotomic<5>;
+  const auto t = tetrahedral_character_table(tetrahedral_group());
+  CHECK(t.irrep_names == std::vector<std::string>{"A", "1E", "2E", "T"});
+  CHECK(t.irr[1][2] == Cyclotomic<3>::zeta());  // 1E on 4C3
+  CHECK(t.irr[2] == std::vector<Cyclotomic<3>>{t.irr[1][0].conj(), t.irr[1][1].conj(), t.irr[1][2].conj(), t.irr[1][3].conj()});
+  const auto t2 = tetrahedral_character_table(binary_tetrahedral_group());
+  CHECK(t2.irrep_names == std::vector<std::string>{"A", "1E", "2E", "T", "E1/2", "1F3/2", "2F3/2"});
+  const auto ico = icosahedral_character_table(icosahedral_group());
+  CHECK(ico.irrep_names == std::vector<std::string>{"A", "T1", "T2", "G", "H"});
+  CHECK(ico.irr[1][1] == C5::golden_ratio());         // T1 on 12C5: 1 + 2 cos(2 pi/5)
+  CHECK(ico.irr[2][1] == C5(1) - C5::golden_ratio());  // T2 there: its Galois partner
+  const auto ico2 = icosahedral_character_table(binary_icosahedral_group());
+  CHECK(ico2.irrep_names == std::vector<std::string>{"A", "T1", "T2", "G", "H", "E1/2", "E7/2", "G3/2", "I5/2"});
+}
+
+TEST_CASE("the restriction from I to T: T1, T2 -> T; G -> A + T; H -> 1E + 2E + T", "[polyhedral_characters]") {
+  // T < I as rotations (test_polyhedral_groups.cpp). I's characters restricted to T's classes are
+  // rational there (T has no 5-fold elements), so the multiplicities are computed in Q(zeta_3).
+  using C3 = Cyclotomic<3>;
+  const PolyhedralGroup ti = tetrahedral_group(), ii = icosahedral_group();
+  const auto t = tetrahedral_character_table(ti);
+  const auto ico = icosahedral_character_table(ii);
+  std::vector<std::size_t> image;  // the class of I holding each class of T
+  for (const auto& cls : ti.classes) {
+    const auto at = std::find(ii.rotations.begin(), ii.rotations.end(), ti.rotations[static_cast<std::size_t>(cls.front())]);
+    REQUIRE(at != ii.rotations.end());
+    image.push_back(static_cast<std::size_t>(ii.class_of[static_cast<std::size_t>(at - ii.rotations.begin())]));
+  }
+  const std::vector<std::vector<long>> expected = {{1, 0, 0, 0}, {0, 0, 0, 1}, {0, 0, 0, 1}, {1, 0, 0, 1}, {0, 1, 1, 1}};
+  for (std::size_t a = 0; a < ico.irr.size(); ++a) {
+    std::vector<long> counts;
+    for (std::size_t b = 0; b < t.irr.size(); ++b) {
+      C3 s(0);
+      for (std::size_t c = 0; c < ti.classes.size(); ++c) {
+        const auto& v = ico.irr[a][image[c]];
+        REQUIRE(v.is_rational());
+        s += C3(static_cast<long>(ti.classes[c].size())) * C3(v.coefficients()[0]) * t.irr[b][c].conj();
+      }
+      s /= C3(12);
+      REQUIRE(s.is_rational());
+      counts.push_back(s.coefficients()[0].get_num().get_si());
+    }
+    INFO(ico.irrep_names[a]);
+    CHECK(counts == expected[a]);
+  }
+}

@@ -118,9 +118,20 @@ class Cyclotomic {
   }
 
   /// The complex conjugate, zeta -> zeta^-1 (a field automorphism).
-  Cyclotomic conj() const {
+  Cyclotomic conj() const { return galois(-1); }
+  /// The Galois automorphism zeta -> zeta^t, t coprime to N (std::invalid_argument otherwise):
+  /// for N = 5, galois(2) maps sqrt5 to -sqrt5 and phi to 1 - phi.
+  Cyclotomic galois(long t) const {
+    const long u = ((t % N) + N) % N;
+    long a = u, b = N;
+    while (b != 0) {
+      const long r = a % b;
+      a = b;
+      b = r;
+    }
+    if (a != 1 && N > 1) throw std::invalid_argument("Cyclotomic::galois: t = " + std::to_string(t) + " is not coprime to N = " + std::to_string(N));
     std::vector<Rational> c(static_cast<std::size_t>(N));
-    for (std::size_t k = 0; k < m_c.size(); ++k) c[(static_cast<std::size_t>(N) - k) % static_cast<std::size_t>(N)] += m_c[k];
+    for (std::size_t k = 0; k < m_c.size(); ++k) c[(static_cast<std::size_t>(u) * k) % static_cast<std::size_t>(N)] += m_c[k];
     return from_power_coefficients(std::move(c));
   }
   bool is_zero() const {

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <functional>
 #include <stdexcept>
 
 #include "cubemono/exact/matrix.h"
@@ -204,6 +205,121 @@ std::vector<PolyhedralClassFunction<3>> tetrahedral_characters(const PolyhedralG
 std::vector<PolyhedralClassFunction<5>> icosahedral_characters(const PolyhedralGroup& g) {
   if (g.name != "I" && g.name != "2I") throw std::invalid_argument("icosahedral_characters: the group is " + g.name + ", not I or 2I");
   return burnside<5>(g, 5, Cyclotomic<5>::sqrt5());
+}
+
+namespace {
+
+// The one derived character that `rule` picks (std::logic_error if none or several).
+template <int N>
+const PolyhedralClassFunction<N>& unique(const PolyhedralGroup& g, const std::vector<PolyhedralClassFunction<N>>& derived, const std::string& name,
+                                         const std::function<bool(const PolyhedralClassFunction<N>&)>& rule) {
+  std::vector<const PolyhedralClassFunction<N>*> hits;
+  for (const auto& f : derived)
+    if (rule(f)) hits.push_back(&f);
+  if (hits.size() != 1) throw std::logic_error(g.name + ": irrep " + name + " matched " + std::to_string(hits.size()) + " derived characters");
+  return *hits.front();
+}
+
+// Names the derived characters: each rule picks exactly one, and every character is picked.
+template <int N>
+PolyhedralCharacterTable<N> named(const PolyhedralGroup& g, const std::vector<PolyhedralClassFunction<N>>& derived,
+                                  const std::vector<std::pair<std::string, std::function<bool(const PolyhedralClassFunction<N>&)>>>& rules) {
+  PolyhedralCharacterTable<N> t;
+  t.group = g.name;
+  t.class_names = g.class_names;
+  for (const auto& c : g.classes) t.class_sizes.push_back(static_cast<long>(c.size()));
+  for (const auto& [name, rule] : rules) {
+    t.irrep_names.push_back(name);
+    t.irr.push_back(unique<N>(g, derived, name, rule));
+  }
+  if (t.irr.size() != derived.size()) throw std::logic_error(g.name + ": " + std::to_string(derived.size() - t.irr.size()) + " characters left unnamed");
+  return t;
+}
+
+template <int N>
+PolyhedralClassFunction<N> times(const PolyhedralClassFunction<N>& a, const PolyhedralClassFunction<N>& b) {
+  PolyhedralClassFunction<N> p(a.size());
+  for (std::size_t c = 0; c < a.size(); ++c) p[c] = a[c] * b[c];
+  return p;
+}
+
+template <int N>
+PolyhedralClassFunction<N> galois_image(const PolyhedralClassFunction<N>& f, long t) {
+  PolyhedralClassFunction<N> out;
+  for (const auto& v : f) out.push_back(v.galois(t));
+  return out;
+}
+
+std::size_t class_named(const PolyhedralGroup& g, const std::string& name) {
+  const auto it = std::find(g.class_names.begin(), g.class_names.end(), name);
+  if (it == g.class_names.end()) throw std::logic_error(g.name + ": no class " + name);
+  return static_cast<std::size_t>(it - g.class_names.begin());
+}
+
+// The value of a field element of the lifts' field Q(zeta_5) that is rational, in Q(zeta_N).
+template <int N>
+Cyclotomic<N> rational_in(const GoldenField& x) {
+  if (!x.is_rational()) throw std::logic_error("polyhedral characters: an irrational value of T or 2T");
+  return Cyclotomic<N>(x.coefficients()[0]);
+}
+
+}  // namespace
+
+PolyhedralCharacterTable<3> tetrahedral_character_table(const PolyhedralGroup& g) {
+  using C = Cyclotomic<3>;
+  using Fn = PolyhedralClassFunction<3>;
+  const auto derived = tetrahedral_characters(g);
+  const bool spin = g.name == "2T";
+  // T's classes as seen from g: for 2T, a character of T is one with chi(Ebar) = chi(E).
+  const std::size_t c3 = class_named(g, "4C3");
+  Fn trace, one(g.classes.size(), C(1)), spin_half;
+  for (const auto& cls : g.classes) {
+    trace.push_back(rational_in<3>(g.rotations[static_cast<std::size_t>(cls.front())].trace()));
+    spin_half.push_back(rational_in<3>(GoldenField(2) * g.lifts[static_cast<std::size_t>(cls.front())].w));
+  }
+  auto non_spinorial = [&](const Fn& f) { return !spin || f[1] == f[0]; };
+  auto one_dim_with = [&](const C& value) { return [&, value](const Fn& f) { return f[0] == C(1) && f[c3] == value && non_spinorial(f); }; };
+  const C w = C::zeta(), w2 = C::zeta(2);
+  std::vector<std::pair<std::string, std::function<bool(const Fn&)>>> rules = {
+      {"A", [&](const Fn& f) { return f == one; }},
+      {"1E", one_dim_with(w)},
+      {"2E", one_dim_with(w2)},
+      {"T", [&](const Fn& f) { return f == trace; }}};
+  if (spin) {
+    const Fn e1 = unique<3>(g, derived, "1E", rules[1].second), e2 = unique<3>(g, derived, "2E", rules[2].second);
+    rules.push_back({"E1/2", [&](const Fn& f) { return f == spin_half; }});
+    rules.push_back({"1F3/2", [&, e1](const Fn& f) { return f == times(spin_half, e1); }});
+    rules.push_back({"2F3/2", [&, e2](const Fn& f) { return f == times(spin_half, e2); }});
+  }
+  return named<3>(g, derived, rules);
+}
+
+PolyhedralCharacterTable<5> icosahedral_character_table(const PolyhedralGroup& g) {
+  using C = Cyclotomic<5>;
+  using Fn = PolyhedralClassFunction<5>;
+  const auto derived = icosahedral_characters(g);
+  const bool spin = g.name == "2I";
+  Fn trace, one(g.classes.size(), C(1)), spin_half;
+  for (const auto& cls : g.classes) {
+    trace.push_back(g.rotations[static_cast<std::size_t>(cls.front())].trace());
+    spin_half.push_back(C(2) * g.lifts[static_cast<std::size_t>(cls.front())].w);
+  }
+  auto spinorial = [&](const Fn& f) { return spin && f[1] == -f[0]; };
+  auto of_degree = [&](long d, bool spinor) { return [&, d, spinor](const Fn& f) { return f[0] == C(d) && spinorial(f) == spinor; }; };
+  // zeta_5 -> zeta_5^2 takes sqrt5 to -sqrt5: the Galois partner of a character with values in Q(sqrt5).
+  std::vector<std::pair<std::string, std::function<bool(const Fn&)>>> rules = {
+      {"A", [&](const Fn& f) { return f == one; }},
+      {"T1", [&](const Fn& f) { return f == trace; }},
+      {"T2", [&](const Fn& f) { return f == galois_image(trace, 2); }},
+      {"G", of_degree(4, false)},
+      {"H", of_degree(5, false)}};
+  if (spin) {
+    rules.push_back({"E1/2", [&](const Fn& f) { return f == spin_half; }});
+    rules.push_back({"E7/2", [&](const Fn& f) { return f == galois_image(spin_half, 2); }});
+    rules.push_back({"G3/2", of_degree(4, true)});
+    rules.push_back({"I5/2", of_degree(6, true)});
+  }
+  return named<5>(g, derived, rules);
 }
 
 }  // namespace cubemono

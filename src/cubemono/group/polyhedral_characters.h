@@ -12,6 +12,7 @@
 /// only if it is a root in the field, and the common eigenspaces it gives must account for every
 /// dimension (std::logic_error otherwise). Floating point only proposes; nothing it says is kept
 /// unchecked.
+#include <string>
 #include <vector>
 
 #include "cubemono/exact/cyclotomic.h"
@@ -27,6 +28,27 @@ using PolyhedralClassFunction = std::vector<Cyclotomic<N>>;
 std::vector<PolyhedralClassFunction<3>> tetrahedral_characters(const PolyhedralGroup& g);
 /// The characters of I or 2I over Q(zeta_5), in no particular order.
 std::vector<PolyhedralClassFunction<5>> icosahedral_characters(const PolyhedralGroup& g);
+
+/// A named, ordered character table of T, 2T, I or 2I. Irreps are named by the characters that
+/// define them (README, "Conventions"):
+///   T:  A (trivial), 1E (the one-dimensional character with value zeta_3 on 4C3), 2E (its complex
+///       conjugate, zeta_3^2 there), T (tr R);
+///   2T: those four (non-spinorial), then E1/2 (2w, the j = 1/2 character), 1F3/2 = E1/2 x 1E,
+///       2F3/2 = E1/2 x 2E;
+///   I:  A, T1 (tr R), T2 (T1 under sqrt5 -> -sqrt5), G (the four-dimensional), H (the five-dimensional);
+///   2I: those five, then E1/2 (2w), E7/2 (E1/2 under sqrt5 -> -sqrt5), G3/2 (the spinorial
+///       four-dimensional), I5/2 (the spinorial six-dimensional).
+/// Each name must match exactly one derived character and all must be named (std::logic_error).
+template <int N>
+struct PolyhedralCharacterTable {
+  std::string group;
+  std::vector<std::string> class_names;
+  std::vector<long> class_sizes;
+  std::vector<std::string> irrep_names;
+  std::vector<PolyhedralClassFunction<N>> irr;  // irr[i][c]
+};
+PolyhedralCharacterTable<3> tetrahedral_character_table(const PolyhedralGroup& g);
+PolyhedralCharacterTable<5> icosahedral_character_table(const PolyhedralGroup& g);
 
 /// The integer roots-of-polynomial step on its own: the roots of p (coefficients c_0..c_n over Q)
 /// in the ring of integers of Q(sqrt D), sqrt_d its square root in Q(zeta_N); each root once.
