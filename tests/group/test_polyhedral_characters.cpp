@@ -147,3 +147,53 @@ TEST_CASE("the restriction from I to T: T1, T2 -> T; G -> A + T; H -> 1E + 2E + 
     CHECK(counts == expected[a]);
   }
 }
+
+namespace {
+
+// The irreps with their multiplicities, as "T2 + G" (names in table order).
+template <int N>
+std::string content(const PolyhedralCharacterTable<N>& t, const std::vector<long>& n) {
+  std::string out;
+  for (std::size_t i = 0; i < n.size(); ++i)
+    for (long k = 0; k < n[i]; ++k) out += (out.empty() ? "" : " + ") + t.irrep_names[i];
+  return out;
+}
+
+// D^(M/2 + P) = D^(M/2) + the regular representation of G (of 2G for odd M): each irrep of M's
+// parity gains its degree, for M = 0..mmax, P = period / 2 in j.
+template <int N>
+void check_period(const PolyhedralGroup& g, const PolyhedralCharacterTable<N>& t, long mmax, long period_in_M) {
+  for (long M = 0; M <= mmax; ++M) {
+    const auto a = polyhedral_branching(g, t, M), b = polyhedral_branching(g, t, M + period_in_M);
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      const long d = t.irr[i][0].coefficients()[0].get_num().get_si();
+      const bool spinorial = t.irr[i][1] == -t.irr[i][0];
+      CHECK(b[i] - a[i] == (spinorial == (M % 2 == 1) ? d : 0));
+    }
+  }
+}
+
+}  // namespace
+
+TEST_CASE("branching into I and 2I: the icosahedral content of the l multiplets, and period 30 in j", "[polyhedral_characters]") {
+  // Integer l as tabulated for C60 and icosahedral quasicrystals (e.g. Dresselhaus, Dresselhaus and
+  // Eklund, "Science of Fullerenes and Carbon Nanotubes", 1996, Table 4.6: l = 0..6), and the
+  // half-integer j = 1/2..9/2 of the double group (Altmann and Herzig, 1994).
+  const PolyhedralGroup g = binary_icosahedral_group();
+  const auto t = icosahedral_character_table(g);
+  const std::vector<std::string> l = {"A", "T1", "H", "T2 + G", "G + H", "T1 + T2 + H", "A + T1 + G + H"};
+  for (long k = 0; k < 7; ++k) CHECK(content(t, polyhedral_branching(g, t, 2 * k)) == l[static_cast<std::size_t>(k)]);
+  const std::vector<std::string> half = {"E1/2", "G3/2", "I5/2", "E7/2 + I5/2", "G3/2 + I5/2"};
+  for (long k = 0; k < 5; ++k) CHECK(content(t, polyhedral_branching(g, t, 2 * k + 1)) == half[static_cast<std::size_t>(k)]);
+  check_period(g, t, 61, 60);  // period 30 in j
+}
+
+TEST_CASE("branching into T and 2T: the tetrahedral content of the low multiplets, and period 6 in j", "[polyhedral_characters]") {
+  const PolyhedralGroup g = binary_tetrahedral_group();
+  const auto t = tetrahedral_character_table(g);
+  const std::vector<std::string> l = {"A", "T", "1E + 2E + T", "A + T + T"};
+  for (long k = 0; k < 4; ++k) CHECK(content(t, polyhedral_branching(g, t, 2 * k)) == l[static_cast<std::size_t>(k)]);
+  CHECK(content(t, polyhedral_branching(g, t, 1)) == "E1/2");
+  CHECK(content(t, polyhedral_branching(g, t, 3)) == "1F3/2 + 2F3/2");
+  check_period(g, t, 13, 12);  // period 6 in j
+}

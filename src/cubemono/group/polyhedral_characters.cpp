@@ -322,4 +322,53 @@ PolyhedralCharacterTable<5> icosahedral_character_table(const PolyhedralGroup& g
   return named<5>(g, derived, rules);
 }
 
+namespace {
+
+// A value of the lifts' field Q(zeta_5) in Q(zeta_N): itself for N = 5; for N = 3 it must be rational.
+template <int N>
+Cyclotomic<N> in_field(const GoldenField& x) {
+  if constexpr (N == 5) return x;
+  else return rational_in<N>(x);
+}
+
+template <int N>
+std::vector<long> branching_of(const PolyhedralGroup& binary, const PolyhedralCharacterTable<N>& table, long M) {
+  using F = Cyclotomic<N>;
+  if (M < 0) throw std::invalid_argument("polyhedral_branching: M = " + std::to_string(M) + " is negative");
+  if (table.class_names != binary.class_names) throw std::invalid_argument("polyhedral_branching: the table is not of " + binary.name);
+  std::vector<F> chi_j;
+  for (const auto& cls : binary.classes) {
+    // chi_{n/2}(w) = sum over m = -n/2..n/2 of e^{i m theta}: U_n(w), by U_{n+1} = 2 w U_n - U_{n-1}.
+    const F w = in_field<N>(binary.lifts[static_cast<std::size_t>(cls.front())].w);
+    F previous(1), current = F(2) * w;  // U_0, U_1
+    if (M == 0) current = previous;
+    for (long n = 2; n <= M; ++n) {
+      F next = F(2) * w * current - previous;
+      previous = std::move(current);
+      current = std::move(next);
+    }
+    chi_j.push_back(current);
+  }
+  const F order(static_cast<long>(binary.table.order()));
+  std::vector<long> out;
+  for (std::size_t i = 0; i < table.irr.size(); ++i) {
+    F s(0);
+    for (std::size_t c = 0; c < chi_j.size(); ++c) s += F(table.class_sizes[c]) * chi_j[c] * table.irr[i][c].conj();
+    s /= order;
+    if (!s.is_rational() || s.coefficients()[0].get_den() != 1 || s.coefficients()[0] < 0)
+      throw std::logic_error(binary.name + ": the multiplicity of " + table.irrep_names[i] + " in D^(" + std::to_string(M) + "/2) is " + to_string(s));
+    out.push_back(s.coefficients()[0].get_num().get_si());
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<long> polyhedral_branching(const PolyhedralGroup& binary, const PolyhedralCharacterTable<3>& table, long M) {
+  return branching_of<3>(binary, table, M);
+}
+std::vector<long> polyhedral_branching(const PolyhedralGroup& binary, const PolyhedralCharacterTable<5>& table, long M) {
+  return branching_of<5>(binary, table, M);
+}
+
 }  // namespace cubemono

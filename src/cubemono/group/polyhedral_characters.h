@@ -50,6 +50,16 @@ struct PolyhedralCharacterTable {
 PolyhedralCharacterTable<3> tetrahedral_character_table(const PolyhedralGroup& g);
 PolyhedralCharacterTable<5> icosahedral_character_table(const PolyhedralGroup& g);
 
+/// The multiplicities of the irreps of `binary`'s table (2T or 2I) in D^(M/2) restricted to the
+/// group: n = (1/|G|) sum_C |C| chi_j(C) conj(chi(C)), with chi_j on a class of half-angle cosine
+/// w the Chebyshev polynomial of the second kind U_M(w) = sum_{m=-j..j} e^{i m theta} (U_0 = 1,
+/// U_1 = 2w, U_{n+1} = 2w U_n - U_{n-1}), computed exactly in the field. For even M only
+/// non-spinorial irreps occur: those of T or I.
+/// \returns one multiplicity per irrep of the table, in its order.
+/// \throws std::logic_error if a multiplicity is not a non-negative integer (never, for a valid table).
+std::vector<long> polyhedral_branching(const PolyhedralGroup& binary, const PolyhedralCharacterTable<3>& table, long M);
+std::vector<long> polyhedral_branching(const PolyhedralGroup& binary, const PolyhedralCharacterTable<5>& table, long M);
+
 /// The integer roots-of-polynomial step on its own: the roots of p (coefficients c_0..c_n over Q)
 /// in the ring of integers of Q(sqrt D), sqrt_d its square root in Q(zeta_N); each root once.
 template <int N>
