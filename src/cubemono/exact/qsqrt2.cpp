@@ -69,14 +69,7 @@ bool operator!=(const QSqrt2& x, const QSqrt2& y) { return !(x == y); }
 bool operator<(const QSqrt2& x, const QSqrt2& y) { return (x - y).sign() < 0; }
 
 std::string to_string(const QSqrt2& x) {
-  const Rational& a = x.rational_part();
-  const Rational& b = x.sqrt2_part();
-  if (b == 0) return to_string(a);
-  std::string sb;
-  Rational abs_b = abs(b);
-  sb = abs_b == 1 ? "sqrt2" : to_string(abs_b) + "*sqrt2";
-  if (a == 0) return (b < 0 ? "-" : "") + sb;
-  return to_string(a) + (b < 0 ? "-" : "+") + sb;
+  return quadratic_text(x.rational_part(), x.sqrt2_part(), "sqrt2");
 }
 
 QSqrt2 parse_qsqrt2(const std::string& text) {

@@ -29,4 +29,12 @@ Rational parse_rational(const std::string& text) {
 
 bool is_integer(const Rational& r) { return r.get_den() == 1; }
 
+std::string quadratic_text(const Rational& a, const Rational& b, const std::string& root) {
+  if (b == 0) return to_string(a);
+  const Rational abs_b = abs(b);
+  const std::string sb = abs_b == 1 ? root : to_string(abs_b) + "*" + root;
+  if (a == 0) return (b < 0 ? "-" : "") + sb;
+  return to_string(a) + (b < 0 ? "-" : "+") + sb;
+}
+
 }  // namespace cubemono

@@ -20,5 +20,8 @@ Rational parse_rational(const std::string& text);
 
 /// Whether r is an integer.
 bool is_integer(const Rational& r);
+/// a + b*root in the exact text format of the quadratic fields ("-3/4+1/2*sqrt2", "sqrt5", "-sqrt2"):
+/// a alone when b = 0, a term "root" for |b| = 1.
+std::string quadratic_text(const Rational& a, const Rational& b, const std::string& root);
 
 }  // namespace cubemono

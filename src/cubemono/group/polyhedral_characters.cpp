@@ -227,7 +227,11 @@ PolyhedralCharacterTable<N> named(const PolyhedralGroup& g, const std::vector<Po
   PolyhedralCharacterTable<N> t;
   t.group = g.name;
   t.class_names = g.class_names;
-  for (const auto& c : g.classes) t.class_sizes.push_back(static_cast<long>(c.size()));
+  const std::vector<int> orders = element_orders(g.table);
+  for (const auto& c : g.classes) {
+    t.class_sizes.push_back(static_cast<long>(c.size()));
+    t.class_orders.push_back(orders[static_cast<std::size_t>(c.front())]);
+  }
   for (const auto& [name, rule] : rules) {
     t.irrep_names.push_back(name);
     t.irr.push_back(unique<N>(g, derived, name, rule));
@@ -370,5 +374,48 @@ std::vector<long> polyhedral_branching(const PolyhedralGroup& binary, const Poly
 std::vector<long> polyhedral_branching(const PolyhedralGroup& binary, const PolyhedralCharacterTable<5>& table, long M) {
   return branching_of<5>(binary, table, M);
 }
+
+namespace {
+
+template <int N>
+CheckList consistency_of(const PolyhedralCharacterTable<N>& t) {
+  using F = Cyclotomic<N>;
+  CheckList out;
+  const std::size_t k = t.class_sizes.size();
+  long order = 0;
+  for (long s : t.class_sizes) order += s;
+  out.add(t.irr.size() == k, t.group + ": as many irreps as classes (" + std::to_string(k) + ")");
+  long squares = 0;
+  bool integral = true;
+  for (const auto& chi : t.irr) {
+    const F& d = chi[0];
+    if (d.is_rational()) squares += Rational(d.coefficients()[0] * d.coefficients()[0]).get_num().get_si();
+    for (const F& v : chi)
+      for (const Rational& c : v.coefficients()) integral = integral && c.get_den() == 1;
+  }
+  out.add(squares == order, t.group + ": the squared degrees sum to |G| = " + std::to_string(order));
+  out.add(integral, t.group + ": every value is an algebraic integer (integral in Z[zeta" + std::to_string(N) + "])");
+  bool rows = true, columns = true;
+  for (std::size_t i = 0; i < t.irr.size(); ++i)
+    for (std::size_t j = 0; j < t.irr.size(); ++j) {
+      F r(0);
+      for (std::size_t c = 0; c < k; ++c) r += F(t.class_sizes[c]) * t.irr[i][c] * t.irr[j][c].conj();
+      rows = rows && r == (i == j ? F(order) : F(0));
+    }
+  for (std::size_t a = 0; a < k; ++a)
+    for (std::size_t b = 0; b < k; ++b) {
+      F s(0);
+      for (const auto& chi : t.irr) s += chi[a] * chi[b].conj();
+      columns = columns && s == (a == b ? F(order) / F(t.class_sizes[a]) : F(0));
+    }
+  out.add(rows, t.group + ": the rows are orthonormal (first orthogonality relation)");
+  out.add(columns, t.group + ": the columns are orthogonal with |C_G(g)| = |G|/|C| (second relation)");
+  return out;
+}
+
+}  // namespace
+
+CheckList polyhedral_consistency_checks(const PolyhedralCharacterTable<3>& t) { return consistency_of<3>(t); }
+CheckList polyhedral_consistency_checks(const PolyhedralCharacterTable<5>& t) { return consistency_of<5>(t); }
 
 }  // namespace cubemono

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "cubemono/core/verdict.h"
 #include "cubemono/exact/cyclotomic.h"
 #include "cubemono/group/polyhedral_groups.h"
 
@@ -44,11 +45,17 @@ struct PolyhedralCharacterTable {
   std::string group;
   std::vector<std::string> class_names;
   std::vector<long> class_sizes;
+  std::vector<int> class_orders;                // order of the elements of each class
   std::vector<std::string> irrep_names;
   std::vector<PolyhedralClassFunction<N>> irr;  // irr[i][c]
 };
 PolyhedralCharacterTable<3> tetrahedral_character_table(const PolyhedralGroup& g);
 PolyhedralCharacterTable<5> icosahedral_character_table(const PolyhedralGroup& g);
+
+/// Both orthogonality relations, #irreps = #classes, sum d^2 = |G|, every value an algebraic
+/// integer (integral coordinates in Z[zeta_N]): one check each, exactly.
+CheckList polyhedral_consistency_checks(const PolyhedralCharacterTable<3>& t);
+CheckList polyhedral_consistency_checks(const PolyhedralCharacterTable<5>& t);
 
 /// The multiplicities of the irreps of `binary`'s table (2T or 2I) in D^(M/2) restricted to the
 /// group: n = (1/|G|) sum_C |C| chi_j(C) conj(chi(C)), with chi_j on a class of half-angle cosine

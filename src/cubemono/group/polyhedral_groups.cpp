@@ -196,4 +196,14 @@ std::vector<GoldenQuat> icosians() {
   return out;
 }
 
+const PolyhedralGroup& polyhedral_group_named(const std::string& name) {
+  static const PolyhedralGroup t = tetrahedral_group(), two_t = binary_tetrahedral_group(), i = icosahedral_group(),
+                               two_i = binary_icosahedral_group();
+  if (name == "T") return t;
+  if (name == "2T") return two_t;
+  if (name == "I") return i;
+  if (name == "2I") return two_i;
+  throw std::invalid_argument("unknown polyhedral group '" + name + "' (T, 2T, I or 2I)");
+}
+
 }  // namespace cubemono

@@ -67,6 +67,10 @@ PolyhedralGroup tetrahedral_group();
 PolyhedralGroup binary_icosahedral_group();
 PolyhedralGroup icosahedral_group();
 
+/// The cached group of that name: "T", "2T", "I" or "2I" (built once).
+/// 	hrows std::invalid_argument for any other name, quoting it.
+const PolyhedralGroup& polyhedral_group_named(const std::string& name);
+
 /// The class names above, from one element.
 std::string class_name_2T(const GoldenQuat& q);
 std::string class_name_T(const GoldenRotation& r);

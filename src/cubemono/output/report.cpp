@@ -218,4 +218,84 @@ Json json_verification(const BranchingVerification& v, const std::vector<LllVeri
   return out;
 }
 
+std::string polyhedral_value_text(const Cyclotomic<3>& x) {
+  // x = a + b sqrt(-3): a = (x + conj x)/2, b sqrt(-3) = (x - conj x)/2, sqrt(-3) = 2 zeta_3 + 1.
+  const Cyclotomic<3> s = Cyclotomic<3>::zeta() - Cyclotomic<3>::zeta(-1);
+  const Cyclotomic<3> a = (x + x.conj()) / Cyclotomic<3>(2), b = (x - x.conj()) / (Cyclotomic<3>(2) * s);
+  return quadratic_text(a.coefficients()[0], b.coefficients()[0], "i*sqrt3");
+}
+
+std::string polyhedral_value_text(const Cyclotomic<5>& x) {
+  // A real value of Q(zeta_5) lies in Q(sqrt5); zeta -> zeta^2 takes sqrt5 to -sqrt5.
+  if (x != x.conj()) return to_string(x);
+  const Cyclotomic<5> s = Cyclotomic<5>::sqrt5();
+  const Cyclotomic<5> a = (x + x.galois(2)) / Cyclotomic<5>(2), b = (x - x.galois(2)) / (Cyclotomic<5>(2) * s);
+  return quadratic_text(a.coefficients()[0], b.coefficients()[0], "sqrt5");
+}
+
+namespace {
+
+template <int N>
+std::string text_polyhedral(const PolyhedralCharacterTable<N>& t) {
+  long order = 0;
+  for (long s : t.class_sizes) order += s;
+  std::ostringstream out;
+  out << "Character table of " << t.group << " (order " << order << "), derived by Burnside's algorithm\n";
+  std::vector<std::vector<std::string>> cells;
+  std::size_t width = 8;
+  for (const auto& chi : t.irr) {
+    cells.emplace_back();
+    for (const auto& v : chi) {
+      cells.back().push_back(polyhedral_value_text(v));
+      width = std::max(width, cells.back().back().size() + 2);
+    }
+  }
+  for (const std::string& c : t.class_names) width = std::max(width, c.size() + 2);
+  out << pad(t.group, 8);
+  for (const std::string& c : t.class_names) out << pad(c, width);
+  out << "\n";
+  for (std::size_t i = 0; i < t.irr.size(); ++i) {
+    out << pad(t.irrep_names[i], 8);
+    for (const std::string& v : cells[i]) out << pad(v, width);
+    out << "\n";
+  }
+  out << text_checks(polyhedral_consistency_checks(t));
+  return out.str();
+}
+
+template <int N>
+Json json_polyhedral(const PolyhedralCharacterTable<N>& t) {
+  long order = 0;
+  for (long s : t.class_sizes) order += s;
+  Json j;
+  j["group"] = t.group;
+  j["order"] = order;
+  j["classes"] = Json::array();
+  for (std::size_t c = 0; c < t.class_names.size(); ++c)
+    j["classes"].push_back({{"name", t.class_names[c]}, {"size", t.class_sizes[c]}, {"element_order", t.class_orders[c]}});
+  j["irreps"] = Json::array();
+  for (std::size_t i = 0; i < t.irr.size(); ++i) {
+    Json exact = Json::array(), approx = Json::array();
+    for (const auto& v : t.irr[i]) {
+      exact.push_back(polyhedral_value_text(v));
+      const std::complex<double> z = v.to_complex();
+      if (N == 3) approx.push_back({z.real(), z.imag()});
+      else approx.push_back(z.real());
+    }
+    j["irreps"].push_back({{"name", t.irrep_names[i]},
+                           {"dimension", t.irr[i][0].coefficients()[0].get_num().get_si()},
+                           {"characters", exact},
+                           {"characters_float", approx}});
+  }
+  j["checks"] = json_checks(polyhedral_consistency_checks(t));
+  return j;
+}
+
+}  // namespace
+
+std::string text_character_table(const PolyhedralCharacterTable<3>& t) { return text_polyhedral(t); }
+std::string text_character_table(const PolyhedralCharacterTable<5>& t) { return text_polyhedral(t); }
+Json json_character_table(const PolyhedralCharacterTable<3>& t) { return json_polyhedral(t); }
+Json json_character_table(const PolyhedralCharacterTable<5>& t) { return json_polyhedral(t); }
+
 }  // namespace cubemono

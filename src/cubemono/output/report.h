@@ -11,6 +11,7 @@
 #include "cubemono/group/branching.h"
 #include "cubemono/analysis/lowest_landau_level.h"
 #include "cubemono/group/character_table.h"
+#include "cubemono/group/polyhedral_characters.h"
 
 namespace cubemono {
 
@@ -34,5 +35,16 @@ std::string text_verification(const BranchingVerification& v, const std::vector<
 /// "certified_gap", "tried", "detail"}}], "periodicity", "numerical": {"Mmax", "rule"} , "verdict"}.
 /// Rows above the numerical range have no "numerical" field.
 Json json_verification(const BranchingVerification& v, const std::vector<LllVerification>& numerical = {});
+
+/// The character tables of T, 2T (values a+b*i*sqrt3 in Q(sqrt-3)) and I, 2I (a+b*sqrt5), as text
+/// and as JSON with the keys of json_character_table; characters_float holds [re, im] pairs for
+/// T and 2T, whose characters are complex, and numbers for I and 2I.
+std::string text_character_table(const PolyhedralCharacterTable<3>& t);
+std::string text_character_table(const PolyhedralCharacterTable<5>& t);
+Json json_character_table(const PolyhedralCharacterTable<3>& t);
+Json json_character_table(const PolyhedralCharacterTable<5>& t);
+/// One value in that notation.
+std::string polyhedral_value_text(const Cyclotomic<3>& x);
+std::string polyhedral_value_text(const Cyclotomic<5>& x);
 
 }  // namespace cubemono

@@ -131,3 +131,36 @@ TEST_CASE("cubemono character-table --format json gives classes and exact and fl
   Result b = run("cubemono branching --M 9 --format json");
   CHECK(nlohmann::json::parse(b.out)["decomposition"] == nlohmann::json({{"G1", 1}, {"H", 2}}));
 }
+
+TEST_CASE("character-table --group T, 2T, I, 2I: derived tables with the literature's values", "[tools]") {
+  // Values as tabulated (e.g. Altmann and Herzig, "Point-Group Theory Tables", 1994): T1 of I is
+  // (1 + sqrt5)/2 on 12C5 and (1 - sqrt5)/2 on 12C5^2; G3/2 of 2I is 1, -1, -1, 1 on the four
+  // five-fold classes; 1E of T is omega = -1/2 + i sqrt3/2 on 4C3.
+  Result r = run("cubemono character-table --group 2I --format json");
+  REQUIRE(r.status == 0);
+  auto j = nlohmann::json::parse(r.out);
+  CHECK(j["order"] == 120);
+  REQUIRE(j["irreps"].size() == 9);
+  auto row = [&](const std::string& name) {
+    for (const auto& i : j["irreps"])
+      if (i["name"] == name) return i;
+    return nlohmann::json();
+  };
+  CHECK(row("T1")["characters"][2] == "1/2+1/2*sqrt5");
+  CHECK(row("T1")["characters"][4] == "1/2-1/2*sqrt5");
+  CHECK(row("G3/2")["characters"] == nlohmann::json({"4", "-4", "1", "-1", "-1", "1", "-1", "1", "0"}));
+  CHECK(std::abs(row("T1")["characters_float"][2].get<double>() - 1.6180339887) < 1e-9);
+  for (const auto& c : j["checks"]) CHECK(c["verdict"] == "holds");
+  Result t = run("cubemono character-table --group T --format json");
+  REQUIRE(t.status == 0);
+  auto tj = nlohmann::json::parse(t.out);
+  CHECK(tj["irreps"][1]["name"] == "1E");
+  CHECK(tj["irreps"][1]["characters"][2] == "-1/2+1/2*i*sqrt3");
+  CHECK(std::abs(tj["irreps"][1]["characters_float"][2][1].get<double>() - std::sqrt(3.0) / 2) < 1e-12);
+  Result text = run("cubemono character-table --group 2T");
+  CHECK(text.status == 0);
+  CHECK(text.out.find("2F3/2") != std::string::npos);
+  CHECK(text.out.find("FAIL") == std::string::npos);
+  expect_usage_error("cubemono character-table --group I --format latex", "only for O and 2O");
+  expect_usage_error("cubemono character-table --group 3T", "3T");
+}
