@@ -37,14 +37,25 @@ std::string text_character_table(const CharacterTable& t) {
   return out.str();
 }
 
-Json json_character_table(const CharacterTable& t) {
+namespace {
+
+// The head of every character table's JSON: group, order and the classes with sizes and orders.
+template <class Table>
+Json character_table_head(const Table& t, long order) {
   Json j;
   j["group"] = t.group;
-  j["order"] = t.order;
+  j["order"] = order;
   j["classes"] = Json::array();
   for (std::size_t c = 0; c < t.class_names.size(); ++c)
     j["classes"].push_back({{"name", t.class_names[c]}, {"size", t.class_sizes[c]}, {"element_order", t.class_orders[c]}});
   j["irreps"] = Json::array();
+  return j;
+}
+
+}  // namespace
+
+Json json_character_table(const CharacterTable& t) {
+  Json j = character_table_head(t, t.order);
   for (std::size_t i = 0; i < t.irr.size(); ++i) {
     Json exact = Json::array(), approx = Json::array();
     for (const QSqrt2& v : t.irr[i]) {
@@ -267,13 +278,7 @@ template <int N>
 Json json_polyhedral(const PolyhedralCharacterTable<N>& t) {
   long order = 0;
   for (long s : t.class_sizes) order += s;
-  Json j;
-  j["group"] = t.group;
-  j["order"] = order;
-  j["classes"] = Json::array();
-  for (std::size_t c = 0; c < t.class_names.size(); ++c)
-    j["classes"].push_back({{"name", t.class_names[c]}, {"size", t.class_sizes[c]}, {"element_order", t.class_orders[c]}});
-  j["irreps"] = Json::array();
+  Json j = character_table_head(t, order);
   for (std::size_t i = 0; i < t.irr.size(); ++i) {
     Json exact = Json::array(), approx = Json::array();
     for (const auto& v : t.irr[i]) {
