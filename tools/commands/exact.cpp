@@ -45,12 +45,21 @@ Command declare_character_table(CLI::App& app) {
 }
 
 Command declare_branching(CLI::App& app) {
-  auto* sub = app.add_subcommand("branching", "D^(m/2) into irreps of O (m even) or 2O (m odd)");
+  auto* sub = app.add_subcommand("branching", "D^(m/2) into irreps of O (m even) or 2O (m odd), or of T/2T or I/2I");
   auto M = std::make_shared<long>();
   auto format = std::make_shared<std::string>();
+  auto group = std::make_shared<std::string>("O");
   sub->add_option("--M", *M, "monopole number m")->required()->check(integer_in(0, kMaxMonopole));
+  sub->add_option("--group", *group, "O (the cube, default), T (the tetrahedron) or I (the icosahedron); the binary cover for odd m")
+      ->check(one_of({"O", "T", "I"}));
   format_option(sub, *format, {"text", "json"});
   return [=] {
+    if (*group != "O") {
+      const PolyhedralBranching b = polyhedral_branching_row(*group, *M);
+      if (*format == "json") print_json(json_branching(b));
+      else print(text_branching_row(b) + "\n");
+      return 0;
+    }
     Branching b = branching(*M);
     if (*format == "json") print_json(json_branching(b));
     else print(text_branching_row(b) + "\n");

@@ -418,4 +418,22 @@ CheckList consistency_of(const PolyhedralCharacterTable<N>& t) {
 CheckList polyhedral_consistency_checks(const PolyhedralCharacterTable<3>& t) { return consistency_of<3>(t); }
 CheckList polyhedral_consistency_checks(const PolyhedralCharacterTable<5>& t) { return consistency_of<5>(t); }
 
+PolyhedralBranching polyhedral_branching_row(const std::string& family, long M) {
+  if (family != "T" && family != "I") throw std::invalid_argument("polyhedral_branching_row: the family is '" + family + "', not T or I");
+  const PolyhedralGroup& binary = polyhedral_group_named("2" + family);
+  PolyhedralBranching out;
+  out.M = M;
+  out.group = M % 2 == 0 ? family : "2" + family;
+  if (family == "T") {
+    static const PolyhedralCharacterTable<3> table = tetrahedral_character_table(binary);
+    out.irrep_names = table.irrep_names;
+    out.multiplicity = polyhedral_branching(binary, table, M);
+  } else {
+    static const PolyhedralCharacterTable<5> table = icosahedral_character_table(binary);
+    out.irrep_names = table.irrep_names;
+    out.multiplicity = polyhedral_branching(binary, table, M);
+  }
+  return out;
+}
+
 }  // namespace cubemono

@@ -67,6 +67,16 @@ CheckList polyhedral_consistency_checks(const PolyhedralCharacterTable<5>& t);
 std::vector<long> polyhedral_branching(const PolyhedralGroup& binary, const PolyhedralCharacterTable<3>& table, long M);
 std::vector<long> polyhedral_branching(const PolyhedralGroup& binary, const PolyhedralCharacterTable<5>& table, long M);
 
+/// What `cubemono branching --group T|I` prints: D^(M/2) into T (M even) or 2T (M odd), or I / 2I.
+struct PolyhedralBranching {
+  long M = 0;
+  std::string group;                      // "T", "2T", "I" or "2I"
+  std::vector<std::string> irrep_names;   // of the binary group's table
+  std::vector<long> multiplicity;         // per irrep
+};
+/// \param family "T" or "I" (std::invalid_argument otherwise); M >= 0.
+PolyhedralBranching polyhedral_branching_row(const std::string& family, long M);
+
 /// The integer roots-of-polynomial step on its own: the roots of p (coefficients c_0..c_n over Q)
 /// in the ring of integers of Q(sqrt D), sqrt_d its square root in Q(zeta_N); each root once.
 template <int N>

@@ -303,4 +303,30 @@ std::string text_character_table(const PolyhedralCharacterTable<5>& t) { return 
 Json json_character_table(const PolyhedralCharacterTable<3>& t) { return json_polyhedral(t); }
 Json json_character_table(const PolyhedralCharacterTable<5>& t) { return json_polyhedral(t); }
 
+namespace {
+
+// "T2 + 2 G": names in table order, a multiplicity above one before the name with a space (O's
+// rows write "3T1", but T's names 1E, 2E, 1F3/2 begin with a digit).
+std::string polyhedral_content(const PolyhedralBranching& b) {
+  std::string out;
+  for (std::size_t i = 0; i < b.multiplicity.size(); ++i) {
+    if (b.multiplicity[i] == 0) continue;
+    out += (out.empty() ? "" : " + ") + (b.multiplicity[i] == 1 ? "" : std::to_string(b.multiplicity[i]) + " ") + b.irrep_names[i];
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string text_branching_row(const PolyhedralBranching& b) {
+  return pad(std::to_string(b.M), 6) + pad(spin_text(b.M), 8) + pad(b.group, 4) + polyhedral_content(b);
+}
+
+Json json_branching(const PolyhedralBranching& b) {
+  Json decomposition = Json::object();
+  for (std::size_t i = 0; i < b.multiplicity.size(); ++i)
+    if (b.multiplicity[i] != 0) decomposition[b.irrep_names[i]] = b.multiplicity[i];
+  return {{"M", b.M}, {"j", spin_text(b.M)}, {"group", b.group}, {"decomposition", decomposition}, {"dimension", b.M + 1}};
+}
+
 }  // namespace cubemono

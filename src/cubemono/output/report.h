@@ -47,4 +47,9 @@ Json json_character_table(const PolyhedralCharacterTable<5>& t);
 std::string polyhedral_value_text(const Cyclotomic<3>& x);
 std::string polyhedral_value_text(const Cyclotomic<5>& x);
 
+/// A branching row of T, 2T, I or 2I: "30    15      I   A + T1 + ..." and its JSON with the keys of
+/// json_branching (M, j, group, decomposition without zeros, dimension).
+std::string text_branching_row(const PolyhedralBranching& b);
+Json json_branching(const PolyhedralBranching& b);
+
 }  // namespace cubemono

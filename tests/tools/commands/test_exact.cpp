@@ -164,3 +164,20 @@ TEST_CASE("character-table --group T, 2T, I, 2I: derived tables with the literat
   expect_usage_error("cubemono character-table --group I --format latex", "only for O and 2O");
   expect_usage_error("cubemono character-table --group 3T", "3T");
 }
+
+TEST_CASE("branching --group T and I: the binary cover for odd M, the literature's contents", "[tools]") {
+  // l = 6 into I as tabulated for C60 (A + T1 + G + H); j = 3/2 into 2T (1F3/2 + 2F3/2); O the default.
+  Result r = run("cubemono branching --group I --M 12 --format json");
+  REQUIRE(r.status == 0);
+  auto j = nlohmann::json::parse(r.out);
+  CHECK(j["group"] == "I");
+  CHECK(j["decomposition"] == nlohmann::json({{"A", 1}, {"T1", 1}, {"G", 1}, {"H", 1}}));
+  CHECK(j["dimension"] == 13);
+  Result t = run("cubemono branching --group T --M 3");
+  CHECK(t.status == 0);
+  CHECK(t.out.find("2T") != std::string::npos);
+  CHECK(t.out.find("1F3/2 + 2F3/2") != std::string::npos);
+  Result o = run("cubemono branching --M 4");
+  CHECK(o.out.find("E + T2") != std::string::npos);
+  expect_usage_error("cubemono branching --group 2I --M 3", "2I");
+}
