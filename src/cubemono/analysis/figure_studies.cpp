@@ -31,8 +31,6 @@ void require_converged(const std::vector<SpectrumResult>& columns) {
   if (!converged.holds()) throw StudyNotComputed(converged.detail);
 }
 
-std::shared_ptr<const CubeLattice> shared_lattice(int nd) { return std::make_shared<const CubeLattice>(cube_lattice(nd)); }
-
 // The manifolds `keep` of s, with their vectors, as a spectrum of their own.
 SpectrumResult select_manifolds(const SpectrumResult& s, const std::vector<std::size_t>& keep) {
   SpectrumResult out = s;
@@ -59,7 +57,7 @@ SpectrumResult select_manifolds(const SpectrumResult& s, const std::vector<std::
 }  // namespace
 
 LinkVariablesStudy link_variables_study(int nd, long M) {
-  LinkVariablesStudy out{gauge_field(shared_lattice(nd), Rational(M)), {}, {}};
+  LinkVariablesStudy out{gauge_field(nd, M), {}, {}};
   const GaugeField& f = out.field;
   const CubeLattice& l = *f.lattice;
   for (std::size_t e = 0; e < l.links.size(); ++e) {
@@ -159,7 +157,8 @@ std::vector<LllSplittingRow> lll_splitting_study(int nd, long mmax, const std::v
 }
 
 std::vector<CornerWeightedColumn> corner_weighted_butterfly(int nd, long mmin, long mmax, const StudyProgress& progress) {
-  const auto lattice = shared_lattice(nd);
+  // One lattice shared by the fields of every M.
+  const auto lattice = std::make_shared<const CubeLattice>(cube_lattice(nd));
   const std::vector<int> region = corner_region(*lattice, default_corner_radius(nd));
   std::vector<CornerWeightedColumn> out(static_cast<std::size_t>(mmax - mmin + 1));
   const double period = 6.0 * (nd - 1) * (nd - 1);
@@ -219,7 +218,7 @@ CornerStateStudy corner_state_study(int nd, long M) {
   so.kind = HamiltonianKind::Hofstadter;
   const SpectrumResult s = lowest_manifolds(nd, M, 24, so);
   require_converged({s});
-  CornerStateStudy out{nd, M, 0, {}, 0, 0, {}, {}, gauge_field(shared_lattice(nd), Rational(M))};
+  CornerStateStudy out{nd, M, 0, {}, 0, 0, {}, {}, gauge_field(nd, M)};
   const GaugeField& f = out.field;
   const auto ops = gauge_rotations(f);
   const CornerReport r = corner_states(s, f, ops);
@@ -258,7 +257,7 @@ GalleryStudy gallery_study(int nd, long M, std::size_t manifolds) {
     seen.push_back(*label);
     keep.push_back(k);
   }
-  return {select_manifolds(s, keep), seen, gauge_field(shared_lattice(nd), Rational(M))};
+  return {select_manifolds(s, keep), seen, gauge_field(nd, M)};
 }
 
 }  // namespace cubemono
