@@ -59,8 +59,8 @@ cubemono_module(ball SOURCES ${L}/ball/arb.cpp ${L}/ball/hermitian.cpp ${L}/ball
 # tables, representations, branching.
 cubemono_module(group SOURCES ${L}/group/finite_group.cpp ${L}/group/cube_groups.cpp ${L}/group/polyhedral_groups.cpp DEPS cubemono::exact)
 cubemono_module(character_table SOURCES ${L}/group/character_table.cpp ${L}/group/polyhedral_characters.cpp DEPS cubemono::group)
-cubemono_module(representation SOURCES ${L}/group/representation.cpp DEPS cubemono::character_table)
-cubemono_module(branching SOURCES ${L}/group/branching.cpp DEPS cubemono::character_table)
+cubemono_module(representation SOURCES ${L}/group/representation.cpp ${L}/group/polyhedral_representation.cpp DEPS cubemono::character_table)
+cubemono_module(branching SOURCES ${L}/group/branching.cpp ${L}/group/polyhedral_verification.cpp ${L}/group/restriction.cpp DEPS cubemono::character_table)
 
 # lattice: the cube-surface lattice, its exact gauge field, the gauge-modified rotations, H.
 cubemono_module(cube_lattice SOURCES ${L}/lattice/cube_lattice.cpp DEPS cubemono::exact)
@@ -107,12 +107,12 @@ cubemono_module(figure_studies SOURCES ${L}/analysis/figure_studies.cpp
 # re-checks (it builds its own lattice, gauge field, rotations and eigenvectors: certify/independent_*).
 cubemono_module(checker SOURCES ${L}/certify/check_certificate.cpp ${L}/certify/checker_support.cpp
                 ${L}/certify/json_schema.cpp ${L}/certify/certificate_schemas.cpp
-                ${L}/certify/check_cube_groups.cpp ${L}/certify/check_representations.cpp ${L}/certify/check_branching.cpp
+                ${L}/certify/check_cube_groups.cpp ${L}/certify/check_representations.cpp ${L}/certify/check_branching.cpp ${L}/certify/check_polyhedral.cpp
                 ${L}/certify/check_periodicity.cpp ${L}/certify/check_lattice.cpp ${L}/certify/check_names.cpp
                 ${L}/certify/independent_lattice.cpp ${L}/certify/independent_eigenvectors.cpp ${L}/certify/check_lowest_landau_level.cpp
                 DEPS cubemono::exact cubemono::core cubemono::ball nlohmann_json::nlohmann_json)
 # proofs: the certificates' generators, from the main code path (the checker above re-checks them).
-cubemono_module(certificates SOURCES ${L}/proofs/certificates.cpp
+cubemono_module(certificates SOURCES ${L}/proofs/certificates.cpp ${L}/proofs/polyhedral_certificates.cpp
                 DEPS cubemono::checker cubemono::representation cubemono::branching cubemono::gauge_rotation)
 # The lowest Landau levels' certificates (re-proved by the checker above).
 cubemono_module(lll_certificates SOURCES ${L}/proofs/lll_certificates.cpp DEPS cubemono::lowest_landau_level cubemono::certificates nlohmann_json::nlohmann_json)
@@ -126,7 +126,7 @@ cubemono_module(io SOURCES ${L}/io/npy.cpp ${L}/io/claims_file.cpp ${L}/io/eigen
 # spectrum and verify-branching (what the quick start's main job needs, so that it builds alone);
 # `output` the rest.
 cubemono_module(report SOURCES ${L}/output/format.cpp ${L}/output/checks_report.cpp ${L}/output/spectrum_report.cpp
-                ${L}/output/cross_check_report.cpp ${L}/output/report.cpp ${L}/output/latex.cpp
+                ${L}/output/cross_check_report.cpp ${L}/output/report.cpp ${L}/output/latex.cpp ${L}/output/latex_polyhedral.cpp
                 DEPS cubemono::branching cubemono::spectrum cubemono::cross_check cubemono::lowest_landau_level
                      nlohmann_json::nlohmann_json)
 cubemono_module(output SOURCES ${L}/output/lattice_export.cpp ${L}/output/analysis_report.cpp ${L}/output/lattice_report.cpp ${L}/output/command_reports.cpp

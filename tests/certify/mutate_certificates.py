@@ -176,7 +176,8 @@ def edits_of(doc, sample, rng, everything):
             get_at(d, path).pop()
         else:
             get_at(d, path).clear()
-        yield "/" + "/".join(map(str, path)), op, value, d
+        # A JSON pointer (RFC 6901): irrep names such as G3/2 hold a "/", written ~1.
+        yield "/" + "/".join(str(k).replace("~", "~0").replace("/", "~1") for k in path), op, value, d
 
 
 def run_one(binary, text, timeout):
@@ -221,7 +222,7 @@ def main():
         jobs = []
         with concurrent.futures.ThreadPoolExecutor(args.jobs) as pool:
             for where, op, value, d in edits_of(doc, args.sample, rng, args.all):
-                path = tuple(int(p) if p.isdigit() else p for p in where.strip("/").split("/") if p)
+                path = tuple(int(p) if p.isdigit() else p.replace("~1", "/").replace("~0", "~") for p in where[1:].split("/") if p)
                 s = schema_at(schemas[kind], schemas[kind], path) if op == "set" else None
                 described = s.get("description") if s is not None else None
                 prose = {ASIDE[0]: "prose ", ASIDE[1]: "reported "}.get(described, "")

@@ -73,9 +73,9 @@ TEST_CASE("every committed certificate is well-formed, and every kind has a sche
       CHECK_NOTHROW(validate_certificate(Json::parse(test::read_file(e.path().string()))));
       ++n;
     }
-  CHECK(n == 8 + 31);
+  CHECK(n == 10 + 31);
   CHECK(certificate_kinds() == std::vector<std::string>{"branching", "character_table", "cube_groups", "lattice",
-                                                        "lowest_landau_level", "periodicity", "representations"});
+                                                        "lowest_landau_level", "periodicity", "polyhedral", "representations"});
   for (const std::string& kind : certificate_kinds()) CHECK(certificate_schema(kind).at("title") == "cubemono certificate: " + kind);
   CHECK_THROWS_AS(certificate_schema("nonsense"), std::invalid_argument);
   // The checked value and what was expected, at the right place.

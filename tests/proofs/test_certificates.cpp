@@ -25,7 +25,7 @@ TEST_CASE("every certificate in proofs/ re-checks through the independent path",
     CHECK(v.verdict() == Verdict::Holds);
     CHECK(v.size() >= 3);
   }
-  CHECK(n == 8);
+  CHECK(n == 10);
 }
 
 TEST_CASE("the committed proofs/ are byte-identical to a fresh generation", "[certificate]") {
@@ -206,5 +206,68 @@ TEST_CASE("a character table's sizes and counts are validated before any arithme
     INFO(e.names);
     CHECK(named);
     CHECK_THROWS_AS(validate_certificate(c), MalformedCertificate);
+  }
+}
+
+TEST_CASE("the polyhedral certificates refute renamed irreps, swapped columns and altered rows", "[certificate]") {
+  // Each edit leaves a well-formed file; the checker's own field arithmetic must find it.
+  auto fails = [](const CertificateJson& c) {
+    const CheckList v = check_certificate(c);
+    INFO(test::failing_checks(v));
+    return v.verdict() == Verdict::Fails;
+  };
+  for (const std::string family : {"T", "I"}) {
+    INFO(family);
+    const std::string file = "polyhedral_" + family + ".json";
+    const CheckList good = check_certificate(load(file));
+    INFO(test::failing_checks(good));
+    REQUIRE(good.verdict() == Verdict::Holds);
+    const std::string a = family == "T" ? "1E" : "T1", b = family == "T" ? "2E" : "T2";
+    SECTION("two irreps renamed into each other in the binary table, and in the rows") {
+      CertificateJson c = load(file);
+      swap_irrep_names(c["data"]["tables"][1], a, b);
+      swap_in_rows(c["data"]["rows"], a, b);
+      CHECK(fails(c));
+    }
+    SECTION("the same two renamed in the rotation group's table only") {
+      CertificateJson c = load(file);
+      swap_irrep_names(c["data"]["tables"][0], a, b);
+      CHECK(fails(c));
+    }
+    SECTION("two spinorial irreps renamed (E1/2 and the next)") {
+      CertificateJson c = load(file);
+      swap_irrep_names(c["data"]["tables"][1], "E1/2", family == "T" ? "1F3/2" : "E7/2");
+      CHECK(fails(c));
+    }
+    SECTION("two character columns swapped") {
+      CertificateJson c = load(file);
+      auto& t = c["data"]["tables"][1];
+      const std::size_t x = class_index(t, family == "T" ? "4C3" : "12C5"), y = class_index(t, family == "T" ? "4C3^2" : "12C5^2");
+      for (auto& irrep : t["irreps"]) std::swap(irrep["characters"][x], irrep["characters"][y]);
+      CHECK(fails(c));
+    }
+    SECTION("two classes relabelled (names and sizes, not their elements)") {
+      CertificateJson c = load(file);
+      auto& t = c["data"]["tables"][1];
+      const std::size_t x = class_index(t, family == "T" ? "4C3" : "12C5"), y = class_index(t, family == "T" ? "4C3^2" : "12C5^2");
+      std::swap(t["classes"][x]["name"], t["classes"][y]["name"]);
+      CHECK(fails(c));
+    }
+    SECTION("one decomposition changed, and one row's multiplicity moved to another irrep of the same dimension") {
+      CertificateJson c = load(file);
+      c["data"]["rows"][6]["decomposition"]["A"] = 7;
+      CHECK(fails(c));
+      CertificateJson d = load(file);  // 1E and 2E always occur together: move A's count to 1E for T
+      swap_in_rows(d["data"]["rows"], family == "T" ? "A" : a, family == "T" ? "1E" : b);
+      CHECK(fails(d));
+    }
+    SECTION("an element replaced by another (no longer distinct), and the period halved") {
+      CertificateJson c = load(file);
+      c["data"]["elements"][0] = c["data"]["elements"][1];
+      CHECK(fails(c));
+      CertificateJson d = load(file);
+      d["data"]["period"] = d["data"]["period"].get<long>() / 2;
+      CHECK(fails(d));
+    }
   }
 }

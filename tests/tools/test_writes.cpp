@@ -212,7 +212,10 @@ TEST_CASE("two commands writing into one folder at once never mix or lose a file
   std::vector<std::string> names;
   for (const auto& x : fs::directory_iterator(t)) names.push_back(x.path().filename().string());
   std::sort(names.begin(), names.end());
-  CHECK(names == std::vector<std::string>{"continuum_lll.csv", "continuum_lll.tex", "table1_O_character_table.tex",
+  CHECK(names == std::vector<std::string>{"continuum_lll.csv", "continuum_lll.tex", "polyhedral_2I_character_table.tex",
+                                          "polyhedral_2T_character_table.tex", "polyhedral_I_branching.tex",
+                                          "polyhedral_I_character_table.tex", "polyhedral_T_branching.tex",
+                                          "polyhedral_T_character_table.tex", "table1_O_character_table.tex",
                                           "table2_2O_character_table.tex", "table3_spectrum.tex", "table4_lll_branching.tex"});
   ::unsetenv("CUBEMONO_FAULT_DELAY_MS");
   fs::remove_all(root);

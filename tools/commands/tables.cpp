@@ -8,6 +8,7 @@
 #include "cli/run.h"
 #include "cubemono/output/command_reports.h"
 #include "cubemono/output/latex.h"
+#include "cubemono/output/latex_polyhedral.h"
 #include "cubemono/spectrum/spectrum.h"
 
 namespace cubemono::cli {
@@ -19,7 +20,9 @@ Command declare_make_tables(CLI::App& app) {
   sub->add_option("--out", *out, "output directory")->check(non_empty());
   sub->add_option("--Mmax", *mmax, "Table IV covers M = 0..N (12 in the paper)")->check(integer_in(0, 1000));
   sub->footer("Writes table1_O_character_table.tex, table2_2O_character_table.tex, table3_spectrum.tex (N_d = 18,\n"
-              "M = 0..9, ten manifolds, as in the paper) and table4_lll_branching.tex, all or none.\n"
+              "M = 0..9, ten manifolds, as in the paper) and table4_lll_branching.tex, and the tables of the other\n"
+              "polyhedral groups: polyhedral_{T,2T,I,2I}_character_table.tex and polyhedral_{T,I}_branching.tex\n"
+              "(M = 0..30), all or none.\n"
               "Exit status: 0 written, 1 the solver did not converge for Table III (nothing written), 2 bad input.");
   return [=] {
     const std::vector<SpectrumResult> table_three = table_three_spectra();
@@ -28,7 +31,8 @@ Command declare_make_tables(CLI::App& app) {
       std::cerr << "make-tables: Table III: " << converged.detail << "; nothing was written\n";
       return 1;
     }
-    const auto files = paper_table_files(table_three, *mmax);
+    auto files = paper_table_files(table_three, *mmax);
+    for (auto& f : polyhedral_table_files()) files.push_back(std::move(f));
     write_files(*out, files);
     print(text_wrote(*out, files));
     return 0;

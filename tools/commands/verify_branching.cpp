@@ -10,6 +10,7 @@
 #include "cubemono/analysis/lowest_landau_level.h"
 #include "cubemono/group/branching.h"
 #include "cubemono/output/latex.h"
+#include "cubemono/output/latex_polyhedral.h"
 #include "cubemono/output/report.h"
 #include "cubemono/spectrum/cross_check.h"
 
@@ -25,7 +26,10 @@ Command declare_verify_branching(CLI::App* sub) {
   auto nd = std::make_shared<int>(0);
   auto numerical_mmax = std::make_shared<long>(kNumericalMmaxDefault);
   auto bits = std::make_shared<int>(128);
+  auto group = std::make_shared<std::string>("O");
   sub->add_option("--Mmax", *mmax, "largest M")->required()->check(integer_in(0, kMaxMonopole));
+  sub->add_option("--group", *group, "O (the cube, default), T (the tetrahedron) or I (the icosahedron and dodecahedron); "
+                  "the binary cover 2O, 2T, 2I for odd M")->check(one_of({"O", "T", "I"}));
   sub->add_option("--format", *format, "text, json, or latex (Table IV for M = 0..N)")->check(one_of({"text", "json", "latex"}));
   auto* exact = sub->add_flag("--exact-only", *exact_only, "only the exact checks, no lattice spectrum");
   sub->add_option("--Nd", *nd, "lattice size for every M (default: the rule's, per M: the smallest N_d >= 8 with l_B/h >= 3)")
@@ -36,20 +40,35 @@ Command declare_verify_branching(CLI::App* sub) {
   sub->add_option("--bits", *bits, "precision of the MPFR cross-check of the labels (default 128; 0: no cross-check)")
       ->check(CLI::IsMember({0}) | integer_in(kMinCrossCheckBits, kMaxCrossCheckBits))->excludes(exact);
   sub->footer(
-      "Decomposes the SU(2) multiplet D^(j), j = M/2, into irreps of O (M even) or 2O (M odd) for M = 0..N,\n"
-      "exactly, and checks each row: integer multiplicities, dimensions summing to M+1, sum n chi_Gamma = chi_j on\n"
-      "every class, chi_j by two independent formulas, and the periodicity law n(M+24) = n(M) + dim\n"
-      "on the range the rows allow.\n"
+      "Decomposes the SU(2) multiplet D^(j), j = M/2, into irreps of O (M even) or 2O (M odd) for M = 0..N (with\n"
+      "--group T or I: of T/2T or I/2I), exactly, and checks each row: integer multiplicities, dimensions summing to\n"
+      "M+1, sum n chi_Gamma = chi_j on every class, chi_j by two independent formulas. The periodicity law\n"
+      "n(M+P) = n(M) + dim, P = |G| = 24 (O), 12 (T), 60 (I), is proved for every M (U_{n+P} = U_n off E and Ebar,\n"
+      "and the increment is the allowed part of the regular character, both exact identities) and checked\n"
+      "directly on the range the rows allow.\n"
       "Then, unless --exact-only, for each M up to --numerical-Mmax, a proof in ball arithmetic (Arb) on the\n"
       "lattice of the rule (the smallest N_d >= 8 with l_B/h = (N_d-1)/sqrt(B) >= 3; --Nd fixes one): exactly M+1\n"
       "eigenvalues of the continuum lattice Hamiltonian below a shift (Sylvester's law on a ball LDL^H), each\n"
       "manifold's eigenvalues enclosed (Kahan) and its irrep content proved (Davis-Kahan on the exact gauge-modified\n"
       "class operators); the level must be a Landau level (mean within 5% of B, width below 5% of B, gap above at\n"
       "least B) and its content must equal the exact decomposition irrep by irrep; the MPFR cross-check relabels\n"
-      "every manifold independently (--bits). Progress on stderr.\n"
+      "every manifold independently (--bits). Progress on stderr. The lattice check is the cube's: --group T and\n"
+      "--group I run the exact checks only.\n"
       "Exit status: 0 every check holds and every level is proved and agrees, 1 a check failed, a level\n"
       "disagrees or is not proved, 2 bad input or internal error.");
   return [=] {
+    if (*group != "O") {
+      for (const char* o : {"--Nd", "--numerical-Mmax", "--bits"})
+        if (sub->count(o) > 0) throw UsageError(std::string(o) + ": the lattice check is the cube's, not --group " + *group + "'s");
+      if (!*exact_only && *format != "latex")
+        std::cerr << "verify-branching: --group " << *group << ": the exact checks only (the lattice check is the cube's)\n";
+      if (*mmax > 20000) std::cerr << "verify-branching: M = 0.." << *mmax << " for " << *group << "\n";
+      const PolyhedralVerification v = verify_polyhedral_branching(*group, *mmax);
+      if (*format == "latex") std::cout << latex_polyhedral_branching_table(*group, *mmax);
+      else if (*format == "json") std::cout << json_verification(v).dump(1) << "\n";
+      else std::cout << text_verification(v);
+      return v.verdict() == Verdict::Holds ? 0 : 1;
+    }
     if (*mmax > 20000) std::cerr << "verify-branching: M = 0.." << *mmax << " (about " << *mmax / 40000 + 1 << " s)\n";
     BranchingVerification v = verify_branching(*mmax);
     std::vector<LllVerification> numerical;

@@ -7,6 +7,7 @@
 #include "cubemono/core/json.h"
 #include "cubemono/certify/checker_support.h"
 #include "cubemono/certify/json_schema.h"
+#include "cubemono/certify/quadratic_field.h"
 #include "cubemono/core/lll_rule.h"
 
 namespace cubemono {
@@ -17,6 +18,9 @@ const char* const element_2O = "quaternion w x y z";
 const char* const element_O = "rotation matrix, 9 rationals row by row";
 const char* const entry = "re|im with re, im in Q(sqrt2); a lone value is real";
 const char* const phase = "integers k for the exact phase k pi / D; theta per link i -> j as listed";
+const char* const golden_quaternion = "w x y z for q = w + x i + y j + z k, components a+b*sqrt5 in Q(sqrt5)";
+const char* const value_T = "a+b*i*sqrt3 in Q(sqrt -3) = Q(zeta3)";
+const char* const value_I = "a+b*sqrt5 in Q(sqrt5)";
 const char* const lattice_operator = "(U psi)(r) = exp(i pi phase[r] / D) psi(R^-1 r); image[i] = index of R(site i)";
 }  // namespace certificate_format
 
@@ -127,6 +131,33 @@ std::map<std::string, Json> make_schemas() {
   const long long max_sites = 6 * kMaxLatticeNd * kMaxLatticeNd, max_index = max_sites - 1;
   const Json op = object({{"image", array(integer(0, max_index), 1, max_sites)},
                           {"phase", array(integer(0, 2 * kMaxPhaseD - 1), 1, max_sites)}});
+  const Json polyhedral_table = object({{"group", one_of({"T", "2T", "I", "2I"})},
+                                        {"order", integer(1, 120)},
+                                        {"classes", array(object({{"name", name()},
+                                                                  {"size", integer(1, 120)},
+                                                                  {"w", exact("golden")},
+                                                                  {"representative", exact("golden_quaternion")}}),
+                                                          1, 9)},
+                                        {"irreps", array(object({{"name", name()}, {"spinorial", boolean()},
+                                                                 {"characters", array(exact("quadratic"), 1, 9)}}),
+                                                         1, 9)}});
+  s["polyhedral"] = kind_schema(
+      "polyhedral",
+      object({{"format_version", integer(1, 1)},
+              {"family", one_of({"T", "I"})},
+              {"quaternion_format", constant(certificate_format::golden_quaternion)},
+              {"value_format", one_of({certificate_format::value_T, certificate_format::value_I})},
+              {"generators", prose()},
+              {"character_rules", prose()},
+              {"elements", array(exact("golden_quaternion"), 1, 120)},
+              {"tables", array(polyhedral_table, 2, 2)},
+              {"Mmax", integer(0, 1000)},
+              {"period", integer(1, 1000)},
+              {"rows", array(object({{"M", integer(0, 1000)},
+                                     {"group", one_of({"T", "2T", "I", "2I"})},
+                                     {"decomposition", map_of(integer(0, 1001))}}),
+                             1, 1001)}}),
+      Json::object());
   s["lattice"] = kind_schema(
       "lattice",
       object({{"format_version", integer(certificate_format::lattice_version, certificate_format::lattice_version)},
@@ -192,7 +223,10 @@ std::string format_problem(const std::string& format, const std::string& value) 
       {"quaternion", "a quaternion 'w x y z' over Q(sqrt2)"},
       {"rotation", "a 3x3 rational matrix, 9 rationals"},
       {"element", "a quaternion (4 values) or a rotation (9 rationals)"},
-      {"decimal", "a decimal number"}};
+      {"decimal", "a decimal number"},
+      {"golden", "a value of Q(sqrt5) such as 1/4+1/4*sqrt5"},
+      {"golden_quaternion", "a quaternion 'w x y z' over Q(sqrt5)"},
+      {"quadratic", "a value a+b*sqrt5 or a+b*i*sqrt3"}};
   auto it = expected.find(format);
   if (it == expected.end()) throw std::logic_error("unknown format '" + format + "' in a schema");
   try {
@@ -200,6 +234,15 @@ std::string format_problem(const std::string& format, const std::string& value) 
     else if (format == "cyc8") parse_cyc8(value);
     else if (format == "quaternion") checker::parse_quaternion(value);
     else if (format == "rotation") checker::parse_rotation(value);
+    else if (format == "golden") checker::parse_quadratic<5>(value);
+    else if (format == "golden_quaternion") {
+      const std::vector<std::string> w = checker::split_words(value);
+      if (w.size() != 4) return it->second;
+      for (const std::string& c : w) checker::parse_quadratic<5>(c);
+    } else if (format == "quadratic") {
+      if (value.find("i*sqrt3") != std::string::npos) checker::parse_quadratic<-3>(value);
+      else checker::parse_quadratic<5>(value);
+    }
     else if (format == "element") {
       if (checker::split_words(value).size() == 4) checker::parse_quaternion(value);
       else checker::parse_rotation(value);
@@ -395,8 +438,28 @@ void streamed_length_rules(const std::string& kind, const std::string& key, std:
 }
 
 // The kind's rules on the skeleton alone (a streamed entry's rules are entry_rules).
+void polyhedral_rules(const Json& data) {
+  const bool t = data.at("family") == "T";
+  if (data.at("value_format") != (t ? certificate_format::value_T : certificate_format::value_I))
+    malformed("/data/value_format", std::string("the values of family ") + (t ? "T: " : "I: ") + (t ? certificate_format::value_T : certificate_format::value_I));
+  for (std::size_t k = 0; k < 2; ++k) {
+    const std::string at = pointer_child(pointer_child("/data", "tables"), k);
+    table_rules(data.at("tables")[k], at);
+    const Json& irreps = data.at("tables")[k].at("irreps");
+    for (std::size_t i = 0; i < irreps.size(); ++i)
+      for (std::size_t c = 0; c < irreps[i].at("characters").size(); ++c) {
+        const std::string v = irreps[i].at("characters")[c].get<std::string>();
+        const bool sqrt5 = v.find("sqrt5") != std::string::npos, sqrt3 = v.find("sqrt3") != std::string::npos;
+        if ((t && sqrt5) || (!t && sqrt3))
+          malformed(pointer_child(pointer_child(pointer_child(pointer_child(at, "irreps"), i), "characters"), c),
+                    t ? certificate_format::value_T : certificate_format::value_I);
+      }
+  }
+}
+
 void skeleton_rules(const std::string& kind, const Json& data) {
-  if (kind == "character_table") table_rules(data, "/data");
+  if (kind == "polyhedral") polyhedral_rules(data);
+  else if (kind == "character_table") table_rules(data, "/data");
   else if (kind == "branching") two_table_rules(data, "/data");
   else if (kind == "periodicity") two_table_rules(data, "/data");
   else if (kind == "representations") representation_rules(data);

@@ -88,6 +88,8 @@ CheckList check_certificate(const CertificateSource& source) {
       check_branching(data, source.streamed_count("rows"), [&](const auto& f) { for_each_valid_entry(source, f); }, rep);
     } else if (kind == "periodicity") {
       check_periodicity(data, rep);
+    } else if (kind == "polyhedral") {
+      check_polyhedral(data, source.streamed_count("rows"), [&](const auto& f) { for_each_valid_entry(source, f); }, rep);
     } else if (kind == "lattice") {
       check_lattice([&](const auto& f) { for_each_valid_entry(source, f); }, rep);
     } else if (kind == "lowest_landau_level") {

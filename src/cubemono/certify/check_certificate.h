@@ -80,6 +80,11 @@ extern const char* const element_O;
 extern const char* const entry;
 extern const char* const phase;
 extern const char* const lattice_operator;
+// The polyhedral certificates (kind "polyhedral", format_version 1): quaternions over Q(sqrt5),
+// character values of family T in Q(sqrt -3) and of family I in Q(sqrt5).
+extern const char* const golden_quaternion;
+extern const char* const value_T;
+extern const char* const value_I;
 // The versions of the data layouts that carry one. A file of another version is malformed (its
 // keys are not these): lattice 2 names the lattice size "Nd" (1, unnumbered, said "N_d");
 // lowest_landau_level 3 names the level's irrep counts "decomposition" and the branching rule's

@@ -114,6 +114,8 @@ void check_cube_groups(const Json& data, Report& rep);
 void check_representations(const Json& data, Report& rep);
 void check_branching(const Json& data, std::size_t rows, const StreamedEntries& entries, Report& rep);
 void check_periodicity(const Json& data, Report& rep);
+/// T/2T or I/2I: the group, both tables, the names, the branching rows and the periodicity law (check_polyhedral.cpp).
+void check_polyhedral(const Json& data, std::size_t rows, const StreamedEntries& entries, Report& rep);
 void check_lattice(const StreamedEntries& entries, Report& rep);
 void check_lowest_landau_level(const Json& data, Report& rep);
 

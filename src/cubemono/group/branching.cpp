@@ -207,6 +207,7 @@ ClassFunction reconstructed_character(const CharacterTable& t, const Branching& 
 
 BranchingVerification verify_branching(long Mmax) {
   BranchingVerification v;
+  v.proof = periodicity_proof("O");
   v.rows.reserve(static_cast<std::size_t>(std::max(0L, Mmax) + 1));
   std::vector<Branching> table;
   WeightSum weights[2] = {WeightSum(cached_octahedral(), 0), WeightSum(cached_binary_octahedral(), 1)};
@@ -234,7 +235,7 @@ Verdict BranchingCheck::verdict() const {
 }
 
 Verdict BranchingVerification::verdict() const {
-  Verdict v = periodicity ? periodicity->verdict : Verdict::Holds;
+  Verdict v = combine(proof.verdict(), periodicity ? periodicity->verdict : Verdict::Holds);
   for (const BranchingCheck& r : rows) v = combine(v, r.verdict());
   return v;
 }

@@ -9,7 +9,8 @@
 /// non-spinorial one at odd M), or a dimension sum other than M + 1 is an internal error
 /// (std::logic_error), never rounded.
 ///
-/// Periodicity law (proved in periodicity_law_statement(), checked by check_periodicity()):
+/// Periodicity law (stated in periodicity_law_statement(), proved by periodicity_proof("O") and
+/// checked directly by check_periodicity()):
 /// n_Gamma(M + 24) = n_Gamma(M) + dim Gamma for every irrep that can occur at M.
 #include <functional>
 #include <optional>
@@ -18,6 +19,7 @@
 
 #include "cubemono/exact/zsqrt2.h"
 #include "cubemono/group/character_table.h"
+#include "cubemono/group/polyhedral_verification.h"
 
 #include "cubemono/core/verdict.h"
 
@@ -93,6 +95,7 @@ struct BranchingVerification {
   std::vector<BranchingCheck> rows;     // M = 0..Mmax
   long periodicity_checked_up_to = -1;  // law checked for M = 0..this (-1: Mmax < 24)
   std::optional<Check> periodicity;     // the law on the checked range (absent when Mmax < 24)
+  PeriodicityProof proof;               // the law for every M (polyhedral_verification.h)
   /// Holds when every row and the periodicity law (where checked) hold.
   Verdict verdict() const;
 };

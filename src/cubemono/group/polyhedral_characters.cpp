@@ -425,15 +425,57 @@ PolyhedralBranching polyhedral_branching_row(const std::string& family, long M) 
   out.M = M;
   out.group = M % 2 == 0 ? family : "2" + family;
   if (family == "T") {
-    static const PolyhedralCharacterTable<3> table = tetrahedral_character_table(binary);
+    const PolyhedralCharacterTable<3>& table = cached_binary_tetrahedral_table();
     out.irrep_names = table.irrep_names;
     out.multiplicity = polyhedral_branching(binary, table, M);
   } else {
-    static const PolyhedralCharacterTable<5> table = icosahedral_character_table(binary);
+    const PolyhedralCharacterTable<5>& table = cached_binary_icosahedral_table();
     out.irrep_names = table.irrep_names;
     out.multiplicity = polyhedral_branching(binary, table, M);
   }
   return out;
+}
+
+const PolyhedralCharacterTable<3>& cached_binary_tetrahedral_table() {
+  static const PolyhedralCharacterTable<3> table = tetrahedral_character_table(polyhedral_group_named("2T"));
+  return table;
+}
+
+const PolyhedralCharacterTable<5>& cached_binary_icosahedral_table() {
+  static const PolyhedralCharacterTable<5> table = icosahedral_character_table(polyhedral_group_named("2I"));
+  return table;
+}
+
+
+std::string decomposition_text(const PolyhedralBranching& b, const std::string& separator, const std::string& times,
+                               const std::function<std::string(const std::string&)>& name) {
+  std::string out;
+  for (std::size_t i = 0; i < b.multiplicity.size(); ++i) {
+    if (b.multiplicity[i] == 0) continue;
+    if (!out.empty()) out += separator;
+    if (b.multiplicity[i] != 1) out += std::to_string(b.multiplicity[i]) + times;
+    out += name(b.irrep_names[i]);
+  }
+  return out;
+}
+
+std::string decomposition_text(const PolyhedralBranching& b) {
+  return decomposition_text(b, " + ", " ", [](const std::string& n) { return n; });
+}
+
+std::string polyhedral_value_text(const Cyclotomic<3>& x) {
+  // x = a + b sqrt(-3): a = (x + conj x)/2, b sqrt(-3) = (x - conj x)/2, sqrt(-3) = 2 zeta_3 + 1.
+  const Cyclotomic<3> s = Cyclotomic<3>::zeta() - Cyclotomic<3>::zeta(-1);
+  const Cyclotomic<3> a = (x + x.conj()) / Cyclotomic<3>(2), b = (x - x.conj()) / (Cyclotomic<3>(2) * s);
+  return quadratic_text(a.coefficients()[0], b.coefficients()[0], "i*sqrt3");
+}
+
+std::string polyhedral_value_text(const Cyclotomic<5>& x) {
+  // A real value of Q(zeta_5) lies in Q(sqrt5); zeta -> zeta^2 takes sqrt5 to -sqrt5.
+  if (x != x.conj()) return to_string(x);
+  const Cyclotomic<5> s = Cyclotomic<5>::sqrt5();
+  const Cyclotomic<5> a = (x + x.galois(2)) / Cyclotomic<5>(2), b = (x - x.galois(2)) / (Cyclotomic<5>(2) * s);
+  return quadratic_text(a.coefficients()[0], b.coefficients()[0], "sqrt5");
 }
 
 }  // namespace cubemono

@@ -12,6 +12,7 @@
 /// only if it is a root in the field, and the common eigenspaces it gives must account for every
 /// dimension (std::logic_error otherwise). Floating point only proposes; nothing it says is kept
 /// unchecked.
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -51,6 +52,9 @@ struct PolyhedralCharacterTable {
 };
 PolyhedralCharacterTable<3> tetrahedral_character_table(const PolyhedralGroup& g);
 PolyhedralCharacterTable<5> icosahedral_character_table(const PolyhedralGroup& g);
+/// The tables of 2T and 2I (their first irreps are those of T and I), derived once.
+const PolyhedralCharacterTable<3>& cached_binary_tetrahedral_table();
+const PolyhedralCharacterTable<5>& cached_binary_icosahedral_table();
 
 /// Both orthogonality relations, #irreps = #classes, sum d^2 = |G|, every value an algebraic
 /// integer (integral coordinates in Z[zeta_N]): one check each, exactly.
@@ -76,6 +80,17 @@ struct PolyhedralBranching {
 };
 /// \param family "T" or "I" (std::invalid_argument otherwise); M >= 0.
 PolyhedralBranching polyhedral_branching_row(const std::string& family, long M);
+/// "T2 + 2 G": names in table order, a multiplicity above one before the name with a space (O's
+/// rows write "3T1", but T's names 1E, 2E, 1F3/2 begin with a digit).
+std::string decomposition_text(const PolyhedralBranching& b);
+/// The same with a chosen separator and rendering of the names (LaTeX, say): "2" + sep + name.
+std::string decomposition_text(const PolyhedralBranching& b, const std::string& separator, const std::string& times,
+                               const std::function<std::string(const std::string&)>& name);
+
+/// A character value as text: a+b*i*sqrt3 in Q(sqrt -3) = Q(zeta_3), a+b*sqrt5 for a real value
+/// of Q(zeta_5) (the power basis otherwise), as the tables and certificates write them.
+std::string polyhedral_value_text(const Cyclotomic<3>& x);
+std::string polyhedral_value_text(const Cyclotomic<5>& x);
 
 /// The integer roots-of-polynomial step on its own: the roots of p (coefficients c_0..c_n over Q)
 /// in the ring of integers of Q(sqrt D), sqrt_d its square root in Q(zeta_N); each root once.

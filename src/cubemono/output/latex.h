@@ -14,6 +14,8 @@
 
 namespace cubemono {
 
+/// The comment lines a table file opens with: what it is, the generator, the checks that passed.
+std::string latex_header(const std::string& what, const std::vector<std::string>& checks);
 /// "\sqrt{2}", "-1", "\frac{1}{2}" ... inside math mode.
 std::string latex_value(const QSqrt2& x);
 /// A1 -> "A_1", 8C3bar -> "8\bar{C}_3", 12C2p -> "12C_2'" ...

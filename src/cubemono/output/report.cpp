@@ -180,6 +180,7 @@ std::string text_verification(const BranchingVerification& v, const std::vector<
         << (v.periodicity->holds() ? std::string("PASS") : "FAIL (" + v.periodicity->detail + ")") << "\n";
   else
     out << "periodicity n(M+24) = n(M) + dim: not checked (needs Mmax >= 24)\n";
+  out << text_periodicity_proof(v.proof);
   if (numerical.empty()) {
     out << "verdict: " << verdict_word(v.verdict()) << " - " << v.rows.size() - failed << " of " << v.rows.size()
         << " decompositions exact with every check passed\n";
@@ -195,22 +196,38 @@ std::string text_verification(const BranchingVerification& v, const std::vector<
   return out.str();
 }
 
+namespace {
+
+// A verified row's JSON: the decomposition's fields and the flags of its three checks (the weight
+// sum runs on every M: it costs O(1) per row).
+Json json_checked_row(Json row, const Check& dimension, const Check& characters, const Check& weights) {
+  row["dimension_check"] = dimension.holds();
+  row["characters_check"] = characters.holds();
+  row["weights_checked"] = true;
+  row["weights_check"] = weights.holds();
+  return row;
+}
+
+// The law checked directly on the rows (where they allow) and its proof for every M.
+Json json_periodicity(const std::optional<Check>& direct, long checked_up_to, const PeriodicityProof& proof) {
+  const bool periodic = !direct || direct->holds();
+  Json out = {{"checked_up_to", checked_up_to}, {"verdict", verdict_name(periodic ? Verdict::Holds : Verdict::Fails)}};
+  if (!periodic) out["detail"] = direct->detail;
+  out["proof"] = json_periodicity_proof(proof);
+  return out;
+}
+
+}  // namespace
+
 Json json_verification(const BranchingVerification& v, const std::vector<LllVerification>& numerical) {
   Json rows = Json::array();
   for (const BranchingCheck& r : v.rows) {
-    Json row = json_branching(r.row);
-    row["dimension_check"] = r.dimension.holds();
-    row["characters_check"] = r.characters.holds();
-    row["weights_checked"] = true;  // every M since the weight sum is O(1) per row (WeightSum)
-    row["weights_check"] = r.weights.holds();
+    Json row = json_checked_row(json_branching(r.row), r.dimension, r.characters, r.weights);
     const auto M = static_cast<std::size_t>(r.row.M);
     if (M < numerical.size()) row["numerical"] = json_numerical(numerical[M]);
     rows.push_back(row);
   }
-  const bool periodic = !v.periodicity || v.periodicity->holds();
-  Json periodicity = {{"checked_up_to", v.periodicity_checked_up_to},
-                      {"verdict", verdict_name(periodic ? Verdict::Holds : Verdict::Fails)}};
-  if (!periodic) periodicity["detail"] = v.periodicity->detail;
+  const Json periodicity = json_periodicity(v.periodicity, v.periodicity_checked_up_to, v.proof);
   Json out = {{"Mmax", v.rows.empty() ? -1 : v.rows.back().row.M}, {"rows", rows}, {"periodicity", periodicity}};
   Verdict all = v.verdict();
   if (!numerical.empty()) {
@@ -227,21 +244,6 @@ Json json_verification(const BranchingVerification& v, const std::vector<LllVeri
   }
   out["verdict"] = verdict_name(all);
   return out;
-}
-
-std::string polyhedral_value_text(const Cyclotomic<3>& x) {
-  // x = a + b sqrt(-3): a = (x + conj x)/2, b sqrt(-3) = (x - conj x)/2, sqrt(-3) = 2 zeta_3 + 1.
-  const Cyclotomic<3> s = Cyclotomic<3>::zeta() - Cyclotomic<3>::zeta(-1);
-  const Cyclotomic<3> a = (x + x.conj()) / Cyclotomic<3>(2), b = (x - x.conj()) / (Cyclotomic<3>(2) * s);
-  return quadratic_text(a.coefficients()[0], b.coefficients()[0], "i*sqrt3");
-}
-
-std::string polyhedral_value_text(const Cyclotomic<5>& x) {
-  // A real value of Q(zeta_5) lies in Q(sqrt5); zeta -> zeta^2 takes sqrt5 to -sqrt5.
-  if (x != x.conj()) return to_string(x);
-  const Cyclotomic<5> s = Cyclotomic<5>::sqrt5();
-  const Cyclotomic<5> a = (x + x.galois(2)) / Cyclotomic<5>(2), b = (x - x.galois(2)) / (Cyclotomic<5>(2) * s);
-  return quadratic_text(a.coefficients()[0], b.coefficients()[0], "sqrt5");
 }
 
 namespace {
@@ -303,23 +305,8 @@ std::string text_character_table(const PolyhedralCharacterTable<5>& t) { return 
 Json json_character_table(const PolyhedralCharacterTable<3>& t) { return json_polyhedral(t); }
 Json json_character_table(const PolyhedralCharacterTable<5>& t) { return json_polyhedral(t); }
 
-namespace {
-
-// "T2 + 2 G": names in table order, a multiplicity above one before the name with a space (O's
-// rows write "3T1", but T's names 1E, 2E, 1F3/2 begin with a digit).
-std::string polyhedral_content(const PolyhedralBranching& b) {
-  std::string out;
-  for (std::size_t i = 0; i < b.multiplicity.size(); ++i) {
-    if (b.multiplicity[i] == 0) continue;
-    out += (out.empty() ? "" : " + ") + (b.multiplicity[i] == 1 ? "" : std::to_string(b.multiplicity[i]) + " ") + b.irrep_names[i];
-  }
-  return out;
-}
-
-}  // namespace
-
 std::string text_branching_row(const PolyhedralBranching& b) {
-  return pad(std::to_string(b.M), 6) + pad(spin_text(b.M), 8) + pad(b.group, 4) + polyhedral_content(b);
+  return pad(std::to_string(b.M), 6) + pad(spin_text(b.M), 8) + pad(b.group, 4) + decomposition_text(b);
 }
 
 Json json_branching(const PolyhedralBranching& b) {
@@ -327,6 +314,66 @@ Json json_branching(const PolyhedralBranching& b) {
   for (std::size_t i = 0; i < b.multiplicity.size(); ++i)
     if (b.multiplicity[i] != 0) decomposition[b.irrep_names[i]] = b.multiplicity[i];
   return {{"M", b.M}, {"j", spin_text(b.M)}, {"group", b.group}, {"decomposition", decomposition}, {"dimension", b.M + 1}};
+}
+
+Json json_periodicity_proof(const PeriodicityProof& p) {
+  return {{"period", p.period},
+          {"lemma", verdict_name(p.lemma.verdict)},
+          {"increment", verdict_name(p.increment.verdict)},
+          {"orthonormality", verdict_name(p.orthonormal.verdict)},
+          {"statement", periodicity_statement(p.family)},
+          {"verdict", verdict_name(p.verdict())}};
+}
+
+std::string text_periodicity_proof(const PeriodicityProof& p) {
+  const std::string P = std::to_string(p.period);
+  std::string detail;
+  for (const Check* c : {&p.lemma, &p.increment, &p.orthonormal})
+    if (!c->holds()) detail += "; " + c->name + ": " + verdict_word(c->verdict) + (c->detail.empty() ? "" : " (" + c->detail + ")");
+  return "periodicity law n(M+" + P + ") = n(M) + dim for every M, by its proof (U_{n+" + P + "} = U_n off E and Ebar " +
+         verdict_word(p.lemma.verdict) + ", increment = allowed regular character " + verdict_word(p.increment.verdict) +
+         ", orthonormality " + verdict_word(p.orthonormal.verdict) + "): " + verdict_word(p.verdict()) + detail + "\n";
+}
+
+namespace {
+std::string field_of(const std::string& family) { return family == "T" ? "Q(zeta3)" : "Q(zeta5) (Q(sqrt5) for the lifts)"; }
+}  // namespace
+
+std::string text_verification(const PolyhedralVerification& v) {
+  std::ostringstream out;
+  const std::string P = std::to_string(v.proof.period);
+  out << "# D^(j), j = M/2, restricted to " << v.family << " (M even) or 2" << v.family << " (M odd); exact arithmetic in "
+      << field_of(v.family) << "\n";
+  out << "# per row: multiplicities exact non-negative integers; dimension sum = M+1;\n";
+  out << "#   sum_Gamma n_Gamma chi_Gamma = chi_j on every class; chi_j = U_2j(w) equals the weight sum\n";
+  out << pad("M", 6) << pad("j", 8) << pad("grp", 4) << pad("decomposition", 40) << "check\n";
+  std::size_t failed = 0;
+  for (const PolyhedralBranchingCheck& r : v.rows) {
+    failed += r.verdict() == Verdict::Holds ? 0 : 1;
+    out << pad(std::to_string(r.row.M), 6) << pad(spin_text(r.row.M), 8) << pad(r.row.group, 4) << pad(decomposition_text(r.row), 40)
+        << "dim " << r.dimension_sum << " = M+1 " << verdict_word(r.dimension.verdict) << ", characters " << verdict_word(r.characters.verdict)
+        << ", weights " << verdict_word(r.weights.verdict) << "\n";
+  }
+  out << text_periodicity_proof(v.proof);
+  if (v.periodicity)
+    out << "periodicity n(M+" << P << ") = n(M) + dim, directly: M = 0.." << v.periodicity_checked_up_to << " "
+        << (v.periodicity->holds() ? std::string("PASS") : "FAIL (" + v.periodicity->detail + ")") << "\n";
+  else
+    out << "periodicity n(M+" << P << ") = n(M) + dim, directly: not checked (needs Mmax >= " << P << ")\n";
+  out << "verdict: " << verdict_word(v.verdict()) << " - " << v.rows.size() - failed << " of " << v.rows.size()
+      << " decompositions exact with every check passed; the periodicity law " << (v.proof.verdict() == Verdict::Holds ? "holds for every M" : "is not proved")
+      << "\n";
+  return out.str();
+}
+
+Json json_verification(const PolyhedralVerification& v) {
+  Json rows = Json::array();
+  for (const PolyhedralBranchingCheck& r : v.rows) {
+    rows.push_back(json_checked_row(json_branching(r.row), r.dimension, r.characters, r.weights));
+  }
+  const Json periodicity = json_periodicity(v.periodicity, v.periodicity_checked_up_to, v.proof);
+  return {{"Mmax", v.rows.empty() ? -1 : v.rows.back().row.M}, {"group", v.family}, {"rows", rows}, {"periodicity", periodicity},
+          {"verdict", verdict_name(v.verdict())}};
 }
 
 }  // namespace cubemono

@@ -12,6 +12,7 @@
 #include "cubemono/analysis/lowest_landau_level.h"
 #include "cubemono/group/character_table.h"
 #include "cubemono/group/polyhedral_characters.h"
+#include "cubemono/group/polyhedral_verification.h"
 
 namespace cubemono {
 
@@ -43,13 +44,19 @@ std::string text_character_table(const PolyhedralCharacterTable<3>& t);
 std::string text_character_table(const PolyhedralCharacterTable<5>& t);
 Json json_character_table(const PolyhedralCharacterTable<3>& t);
 Json json_character_table(const PolyhedralCharacterTable<5>& t);
-/// One value in that notation.
-std::string polyhedral_value_text(const Cyclotomic<3>& x);
-std::string polyhedral_value_text(const Cyclotomic<5>& x);
 
 /// A branching row of T, 2T, I or 2I: "30    15      I   A + T1 + ..." and its JSON with the keys of
 /// json_branching (M, j, group, decomposition without zeros, dimension).
 std::string text_branching_row(const PolyhedralBranching& b);
 Json json_branching(const PolyhedralBranching& b);
+
+/// verify-branching --group T|I: the rows with their checks, the periodicity law's proof and its
+/// direct check, and the verdict; JSON with the keys of json_verification, and in "periodicity"
+/// the "proof": {"period", "lemma", "increment", "orthonormality", "statement", "verdict"}.
+std::string text_verification(const PolyhedralVerification& v);
+Json json_verification(const PolyhedralVerification& v);
+/// The proof of the periodicity law as JSON (as in json_verification's "periodicity") and as a line.
+Json json_periodicity_proof(const PeriodicityProof& p);
+std::string text_periodicity_proof(const PeriodicityProof& p);
 
 }  // namespace cubemono

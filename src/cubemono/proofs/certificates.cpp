@@ -3,6 +3,7 @@
 
 #include "cubemono/group/branching.h"
 #include "cubemono/proofs/certificates.h"
+#include "cubemono/proofs/polyhedral_certificates.h"
 #include "cubemono/lattice/gauge_rotation.h"
 #include "cubemono/group/representation.h"
 
@@ -208,7 +209,9 @@ std::vector<std::pair<std::string, CertificateJson>> make_certificates(long bran
           {"representations_2O.json", representations_certificate(cached_binary_octahedral())},
           {"branching.json", branching_certificate(branching_Mmax)},
           {"periodicity.json", periodicity_certificate()},
-          {"lattice.json", lattice_certificate()}};
+          {"lattice.json", lattice_certificate()},
+          {"polyhedral_T.json", polyhedral_certificate("T")},
+          {"polyhedral_I.json", polyhedral_certificate("I")}};
 }
 
 std::string serialize_certificate(const CertificateJson& c) {

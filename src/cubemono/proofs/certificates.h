@@ -29,7 +29,8 @@ constexpr long kCertificateLatticeMmax = 6;
 /// Every exact claim as a certificate that check_certificate re-checks by its own code path.
 /// \param branching_Mmax the branching certificate covers M = 0..branching_Mmax.
 /// \returns (file name, certificate) for cube_groups, character_table_O, character_table_2O,
-///          representations_O, representations_2O, branching, periodicity, lattice.
+///          representations_O, representations_2O, branching, periodicity, lattice, and
+///          polyhedral_T, polyhedral_I (polyhedral_certificates.h).
 /// \pre 0 <= branching_Mmax <= kMaxMonopole (std::invalid_argument otherwise).
 /// Example: examples/certificates.cpp.
 std::vector<std::pair<std::string, CertificateJson>> make_certificates(long branching_Mmax = kCertificateBranchingMmax);
