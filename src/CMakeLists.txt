@@ -47,7 +47,7 @@ cubemono_module(folder_write SOURCES ${L}/core/folder_write.cpp DEPS cubemono::c
 
 # exact: rationals, Q(sqrt2), Q(zeta8), Q(zeta_N), quaternions, matrices (GMP).
 cubemono_module(exact SOURCES ${L}/exact/rational.cpp ${L}/exact/qsqrt2.cpp ${L}/exact/cyclotomic8.cpp ${L}/exact/cyclotomic.cpp
-                DEPS PkgConfig::GMPXX cubemono::core)
+                DEPS PkgConfig::GMPXX FLINT::FLINT cubemono::core)
 
 # ball: rigorous enclosures in ball arithmetic (Arb): exact lattice operators as balls, Sylvester's
 # count by a ball LDL^H, Kahan and Davis-Kahan bounds of approximate eigenspaces, the proof of a

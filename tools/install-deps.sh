@@ -6,12 +6,12 @@
 #   (none)    that and what the test suite needs: Catch2, pdflatex for the LaTeX tables, SciPy,
 #             pytest and matplotlib for the Python tests and the figures (tools/test.sh)
 #   --builds  that and clang with its sanitizer and libFuzzer runtimes (tools/test-builds.sh)
-#   --bench   that and the peers' BLAS: SciPy on OpenBLAS (not needed by the tests)
+#   --bench   that and the peers: SciPy on OpenBLAS, Antic and Calcium (bench_number_field; not needed by the tests)
 set -euo pipefail
 
 quick=(
   build-essential cmake pkg-config
-  libgmp-dev libmpfr-dev libeigen3-dev nlohmann-json3-dev libcli11-dev libflint-arb-dev
+  libgmp-dev libmpfr-dev libeigen3-dev nlohmann-json3-dev libcli11-dev libflint-dev libflint-arb-dev
   pybind11-dev python3-dev python3-numpy
 )
 suite=(catch2 texlive-latex-base texlive-latex-recommended python3-pybind11 python3-scipy python3-pytest python3-matplotlib)
@@ -21,7 +21,7 @@ case "${1:-}" in
   --quick) packages=("${quick[@]}") ;;
   "") packages=("${quick[@]}" "${suite[@]}") ;;
   --builds) packages=("${quick[@]}" "${suite[@]}" "${builds[@]}") ;;
-  --bench) packages=("${quick[@]}" "${suite[@]}" "${builds[@]}" libopenblas0-pthread) ;;
+  --bench) packages=("${quick[@]}" "${suite[@]}" "${builds[@]}" libopenblas0-pthread libantic-dev libcalcium-dev) ;;
   *) echo "install-deps: unknown option '$1' (--quick, --builds or --bench)" >&2; exit 2 ;;
 esac
 

@@ -30,3 +30,20 @@ TEST_CASE("Q(zeta8) field identities on random inputs, computed two ways", "[exa
   CHECK_THROWS_AS(Cyc8(1) / Cyc8(), std::domain_error);
   CHECK_THROWS_AS(parse_cyc8("1|2|3"), std::invalid_argument);
 }
+
+TEST_CASE("Cyc8 is a view of Cyclotomic<8>: its coordinates x + iy follow the Q(sqrt2) formulas", "[exact][cyclotomic8]") {
+  // The products computed in the cube's coordinates with QSqrt2 alone, (a + ib)(c + id) =
+  // (ac - bd) + i(ad + bc), against the view's product in the power basis of Q(zeta8).
+  for (int n = 0; n < test::trials(200); ++n) {
+    const Cyc8 x = test::random_cyc8(), y = test::random_cyc8();
+    INFO("x = " << to_string(x) << ", y = " << to_string(y));
+    const Cyc8 p = x * y;
+    CHECK(p.real() == x.real() * y.real() - x.imag() * y.imag());
+    CHECK(p.imag() == x.real() * y.imag() + x.imag() * y.real());
+    CHECK(Cyc8(x.real(), x.imag()) == x);
+    CHECK(x.abs2() == x.real() * x.real() + x.imag() * x.imag());
+  }
+  CHECK(Cyc8(QSqrt2::sqrt2()).cyclotomic() == Cyclotomic<8>::sqrt2());
+  CHECK(Cyc8::i().cyclotomic() == Cyclotomic<8>::i());
+  CHECK(Cyc8(Cyclotomic<8>::zeta(1)) == Cyc8(QSqrt2(Rational(0), make_rational(1, 2)), QSqrt2(Rational(0), make_rational(1, 2))));
+}

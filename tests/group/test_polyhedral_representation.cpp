@@ -38,7 +38,7 @@ TEST_CASE("2I: every irrep as explicit matrices over Q(zeta20), a homomorphism w
     CHECK(reps[i].n == sym_n[i]);
     CHECK(static_cast<long>(reps[i].dimension()) == t.irr[i][0].coefficients()[0].get_num().get_si());
     CHECK(check_polyhedral_character(g, t, i, reps[i]).holds());
-    // All pairs take 46 s here (the [long] case below); by the generators is the same proof.
+    // All pairs: the next case (4 s); by the generators is the same conclusion, 60 times cheaper.
     CHECK(check_polyhedral_homomorphism_by_generators(g, reps[i]).holds());
   }
   auto broken = reps[8];
@@ -46,8 +46,8 @@ TEST_CASE("2I: every irrep as explicit matrices over Q(zeta20), a homomorphism w
   CHECK_FALSE(check_polyhedral_homomorphism_by_generators(g, broken).holds());
 }
 
-// Not in the default suite (46 s on one core): build/tests/test_representation "[long]".
-TEST_CASE("2I: every irrep is a homomorphism on all 14400 pairs", "[.][long][representation]") {
+// 4.4 s on one core with the FLINT-backed field (46 s with the first, GMP-vector one).
+TEST_CASE("2I: every irrep is a homomorphism on all 14400 pairs", "[representation]") {
   const PolyhedralGroup& g = polyhedral_group_named("2I");
   for (const auto& rho : binary_icosahedral_irreps()) {
     INFO(rho.name);

@@ -4,7 +4,6 @@
 #include <map>
 #include <mutex>
 
-#include "cubemono/exact/matrix.h"
 
 namespace cubemono::cyclotomic_detail {
 
@@ -59,37 +58,19 @@ int euler_phi(int n) {
   return out;
 }
 
-void reduce(std::vector<Rational>& r, int n) {
-  const std::vector<Rational>& phi = cyclotomic_polynomial(n);
-  const std::size_t d = phi.size() - 1;
-  // zeta^k = -sum_j phi[j] zeta^(k - d + j) for k >= d (Phi_n is monic).
-  for (std::size_t k = r.size(); k-- > d;) {
-    if (r[k] == 0) continue;
-    const Rational lead = r[k];
-    for (std::size_t j = 0; j < d; ++j)
-      if (phi[j] != 0) r[k - d + j] -= lead * phi[j];
-    r[k] = 0;
+const fmpq_poly_struct* cyclotomic_modulus(int n) {
+  // One fmpq_poly per n, built from the Rational coefficients; std::map nodes never move.
+  static std::map<int, fmpq_poly_struct> cache;
+  static std::mutex lock;
+  std::lock_guard<std::mutex> guard(lock);
+  auto it = cache.find(n);
+  if (it == cache.end()) {
+    const std::vector<Rational>& phi = cyclotomic_polynomial(n);
+    it = cache.emplace(n, fmpq_poly_struct{}).first;
+    fmpq_poly_init(&it->second);
+    for (std::size_t k = 0; k < phi.size(); ++k) fmpq_poly_set_coeff_mpq(&it->second, static_cast<slong>(k), phi[k].get_mpq_t());
   }
-  r.resize(d);
-}
-
-std::vector<Rational> inverse(const std::vector<Rational>& x, int n) {
-  const std::size_t d = x.size();
-  bool zero = true;
-  for (const Rational& c : x) zero = zero && c == 0;
-  if (zero) throw std::domain_error("Cyclotomic: division by zero");
-  // Column k of the matrix of multiplication by x is x * zeta^k.
-  Matrix<Rational> m(d, d);
-  for (std::size_t k = 0; k < d; ++k) {
-    std::vector<Rational> col(d + k);
-    for (std::size_t j = 0; j < d; ++j) col[j + k] = x[j];
-    reduce(col, n);
-    for (std::size_t j = 0; j < d; ++j) m(j, k) = col[j];
-  }
-  const Matrix<Rational> inv = cubemono::inverse(m);
-  std::vector<Rational> out(d);
-  for (std::size_t j = 0; j < d; ++j) out[j] = inv(j, 0);  // m^{-1} e_0: the y with x y = 1
-  return out;
+  return &it->second;
 }
 
 std::string to_text(const std::vector<Rational>& c, const std::string& name) {

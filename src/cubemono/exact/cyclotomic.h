@@ -12,13 +12,21 @@
 /// Q(zeta_20) holds Q(zeta_5), Q(i) and sqrt5 (2I). Named elements: zeta(k), i() (4 | N),
 /// sqrt2() (8 | N), sqrt3() (12 | N), sqrt5() (5 | N), golden_ratio() (5 | N).
 ///
-/// Division solves x * y = 1 by exact elimination on the phi(N) x phi(N) rational matrix of
-/// multiplication by y (the field has no zero divisors, so the system is regular for y != 0).
+/// Storage and arithmetic are FLINT's fmpq_poly (integer coefficients over one common
+/// denominator, canonical, so == is exact equality): products are fmpq_poly_mul followed by the
+/// remainder mod Phi_N, inverses come from the extended Euclid algorithm (s x + t Phi_N = 1). Chosen
+/// by measurement (bench/bench_number_field.cpp, the 6x6 products of 2I's I5/2 over Q(zeta_20)):
+/// this is 12 times faster than a vector of GMP rationals (this type's first storage, itself 32
+/// times slower than fmpq_poly used directly), and level with Antic's nf_elem and Calcium's ca_t,
+/// which Debian also ships; FLINT is already a dependency (Arb is built on it), Antic and Calcium
+/// would be new ones for no gain, and Calcium's headers are not valid C++.
 #include <complex>
 #include <cstddef>
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include <flint/fmpq_poly.h>
 
 #include "cubemono/exact/rational.h"
 
@@ -27,12 +35,10 @@ namespace cubemono {
 namespace cyclotomic_detail {
 /// The coefficients of Phi_n, constant term first (integers as Rationals); cached per n.
 const std::vector<Rational>& cyclotomic_polynomial(int n);
+/// Phi_n as an fmpq_poly, cached per n (never cleared; shared read-only between threads).
+const fmpq_poly_struct* cyclotomic_modulus(int n);
 /// Euler's phi(n).
 int euler_phi(int n);
-/// r := r mod Phi_n, for a coefficient vector of any length (resized to phi(n)).
-void reduce(std::vector<Rational>& r, int n);
-/// The coordinates of x^{-1} (x != 0, length phi(n)). Throws std::domain_error for x = 0.
-std::vector<Rational> inverse(const std::vector<Rational>& x, int n);
 /// "a + b*z^k ..." with the generator written `name` ("zeta20").
 std::string to_text(const std::vector<Rational>& c, const std::string& name);
 }  // namespace cyclotomic_detail
@@ -42,9 +48,32 @@ class Cyclotomic {
   static_assert(N >= 1, "Q(zeta_N) needs N >= 1");
 
  public:
-  Cyclotomic() : m_c(degree()) {}
-  Cyclotomic(long a) : Cyclotomic(Rational(a)) {}  // NOLINT: integers embed implicitly
-  Cyclotomic(const Rational& a) : m_c(degree()) { m_c[0] = a; }  // NOLINT: rationals embed implicitly
+  Cyclotomic() { fmpq_poly_init(m_p); }
+  Cyclotomic(long a) {  // NOLINT: integers embed implicitly
+    fmpq_poly_init(m_p);
+    fmpq_poly_set_si(m_p, a);
+  }
+  Cyclotomic(const Rational& a) {  // NOLINT: rationals embed implicitly
+    fmpq_poly_init(m_p);
+    fmpq_poly_set_mpq(m_p, a.get_mpq_t());
+  }
+  Cyclotomic(const Cyclotomic& o) {
+    fmpq_poly_init(m_p);
+    fmpq_poly_set(m_p, o.m_p);
+  }
+  Cyclotomic(Cyclotomic&& o) noexcept {
+    fmpq_poly_init(m_p);
+    fmpq_poly_swap(m_p, o.m_p);
+  }
+  Cyclotomic& operator=(const Cyclotomic& o) {
+    if (this != &o) fmpq_poly_set(m_p, o.m_p);
+    return *this;
+  }
+  Cyclotomic& operator=(Cyclotomic&& o) noexcept {
+    fmpq_poly_swap(m_p, o.m_p);
+    return *this;
+  }
+  ~Cyclotomic() { fmpq_poly_clear(m_p); }
 
   /// phi(N), the field's degree over Q.
   static std::size_t degree() {
@@ -54,15 +83,17 @@ class Cyclotomic {
   /// zeta_N^k for any integer k.
   static Cyclotomic zeta(long k = 1) {
     const long e = ((k % N) + N) % N;
-    std::vector<Rational> c(static_cast<std::size_t>(e) + 1);
-    c[static_cast<std::size_t>(e)] = 1;
-    return from_power_coefficients(std::move(c));
+    Cyclotomic out;
+    fmpq_poly_set_coeff_si(out.m_p, e, 1);
+    out.reduce();
+    return out;
   }
   /// sum_k c[k] zeta^k for a coefficient vector of any length (reduced mod Phi_N).
-  static Cyclotomic from_power_coefficients(std::vector<Rational> c) {
-    cyclotomic_detail::reduce(c, N);
+  static Cyclotomic from_power_coefficients(const std::vector<Rational>& c) {
     Cyclotomic out;
-    out.m_c = std::move(c);
+    for (std::size_t k = 0; k < c.size(); ++k)
+      if (c[k] != 0) fmpq_poly_set_coeff_mpq(out.m_p, static_cast<slong>(k), c[k].get_mpq_t());
+    out.reduce();
     return out;
   }
   static Cyclotomic i() {
@@ -88,32 +119,47 @@ class Cyclotomic {
   }
 
   /// The coordinates in the power basis (length phi(N)).
-  const std::vector<Rational>& coefficients() const { return m_c; }
+  std::vector<Rational> coefficients() const {
+    std::vector<Rational> c(degree());
+    const slong length = fmpq_poly_length(m_p);
+    for (slong k = 0; k < length; ++k) fmpq_poly_get_coeff_mpq(c[static_cast<std::size_t>(k)].get_mpq_t(), m_p, k);
+    return c;
+  }
+  /// The coordinate of zeta^0 (the value itself when is_rational()).
+  Rational rational_part() const {
+    Rational r;
+    fmpq_poly_get_coeff_mpq(r.get_mpq_t(), m_p, 0);
+    return r;
+  }
 
   Cyclotomic& operator+=(const Cyclotomic& o) {
-    for (std::size_t k = 0; k < m_c.size(); ++k) m_c[k] += o.m_c[k];
+    fmpq_poly_add(m_p, m_p, o.m_p);
     return *this;
   }
   Cyclotomic& operator-=(const Cyclotomic& o) {
-    for (std::size_t k = 0; k < m_c.size(); ++k) m_c[k] -= o.m_c[k];
+    fmpq_poly_sub(m_p, m_p, o.m_p);
     return *this;
   }
   Cyclotomic& operator*=(const Cyclotomic& o) {
-    std::vector<Rational> p(2 * m_c.size() - 1);
-    for (std::size_t a = 0; a < m_c.size(); ++a) {
-      if (m_c[a] == 0) continue;
-      for (std::size_t b = 0; b < o.m_c.size(); ++b)
-        if (o.m_c[b] != 0) p[a + b] += m_c[a] * o.m_c[b];
-    }
-    cyclotomic_detail::reduce(p, N);
-    m_c = std::move(p);
+    fmpq_poly_mul(m_p, m_p, o.m_p);
+    reduce();
     return *this;
   }
   /// Throws std::domain_error on division by zero.
   Cyclotomic& operator/=(const Cyclotomic& o) { return *this *= o.inverse(); }
   Cyclotomic inverse() const {
+    if (is_zero()) throw std::domain_error("Cyclotomic: division by zero");
     Cyclotomic out;
-    out.m_c = cyclotomic_detail::inverse(m_c, N);
+    fmpq_poly_t g, t;
+    fmpq_poly_init(g);
+    fmpq_poly_init(t);
+    // s x + t Phi_N = g = 1 (Phi_N is irreducible and x != 0 has lower degree), so s = 1/x.
+    fmpq_poly_xgcd(g, out.m_p, t, m_p, cyclotomic_detail::cyclotomic_modulus(N));
+    const bool unit = fmpq_poly_is_one(g);
+    fmpq_poly_clear(g);
+    fmpq_poly_clear(t);
+    if (!unit) throw std::logic_error("Cyclotomic: gcd with Phi_N is not 1");
+    out.reduce();
     return out;
   }
 
@@ -130,41 +176,40 @@ class Cyclotomic {
       b = r;
     }
     if (a != 1 && N > 1) throw std::invalid_argument("Cyclotomic::galois: t = " + std::to_string(t) + " is not coprime to N = " + std::to_string(N));
+    const std::vector<Rational> m = coefficients();
     std::vector<Rational> c(static_cast<std::size_t>(N));
-    for (std::size_t k = 0; k < m_c.size(); ++k) c[(static_cast<std::size_t>(u) * k) % static_cast<std::size_t>(N)] += m_c[k];
-    return from_power_coefficients(std::move(c));
+    for (std::size_t k = 0; k < m.size(); ++k) c[(static_cast<std::size_t>(u) * k) % static_cast<std::size_t>(N)] += m[k];
+    return from_power_coefficients(c);
   }
-  bool is_zero() const {
-    for (const Rational& c : m_c)
-      if (c != 0) return false;
-    return true;
-  }
-  bool is_rational() const {
-    for (std::size_t k = 1; k < m_c.size(); ++k)
-      if (m_c[k] != 0) return false;
-    return true;
-  }
+  bool is_zero() const { return fmpq_poly_is_zero(m_p) != 0; }
+  bool is_rational() const { return fmpq_poly_length(m_p) <= 1; }
   /// The value in C at zeta = exp(2 pi i / N), in double precision (for cross-checks and display).
   std::complex<double> to_complex() const {
     std::complex<double> z = 0;
-    for (std::size_t k = 0; k < m_c.size(); ++k)
-      z += m_c[k].get_d() * std::polar(1.0, 2 * 3.14159265358979323846 * static_cast<double>(k) / N);
+    const std::vector<Rational> m = coefficients();
+    for (std::size_t k = 0; k < m.size(); ++k)
+      z += m[k].get_d() * std::polar(1.0, 2 * 3.14159265358979323846 * static_cast<double>(k) / N);
     return z;
   }
 
-  friend bool operator==(const Cyclotomic& x, const Cyclotomic& y) { return x.m_c == y.m_c; }
+  friend bool operator==(const Cyclotomic& x, const Cyclotomic& y) { return fmpq_poly_equal(x.m_p, y.m_p) != 0; }
   friend bool operator!=(const Cyclotomic& x, const Cyclotomic& y) { return !(x == y); }
   friend Cyclotomic operator+(Cyclotomic x, const Cyclotomic& y) { return x += y; }
   friend Cyclotomic operator-(Cyclotomic x, const Cyclotomic& y) { return x -= y; }
   friend Cyclotomic operator*(Cyclotomic x, const Cyclotomic& y) { return x *= y; }
   friend Cyclotomic operator/(Cyclotomic x, const Cyclotomic& y) { return x /= y; }
   friend Cyclotomic operator-(Cyclotomic x) {
-    for (Rational& c : x.m_c) c = -c;
+    fmpq_poly_neg(x.m_p, x.m_p);
     return x;
   }
 
  private:
-  std::vector<Rational> m_c;  // power-basis coordinates, length phi(N)
+  // Keeps the degree below phi(N): the remainder mod Phi_N, only when there is one to take.
+  void reduce() {
+    if (fmpq_poly_length(m_p) > static_cast<slong>(degree())) fmpq_poly_rem(m_p, m_p, cyclotomic_detail::cyclotomic_modulus(N));
+  }
+
+  fmpq_poly_t m_p;  // the representative of degree < phi(N) in Q[x] / Phi_N
 };
 
 /// Exact text in the power basis, e.g. "1/2 + 3*zeta20^2 - zeta20^5"; "0" for zero.

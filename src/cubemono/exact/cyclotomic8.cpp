@@ -4,32 +4,25 @@
 
 namespace cubemono {
 
-Cyc8& Cyc8::operator+=(const Cyc8& o) {
-  m_re += o.m_re;
-  m_im += o.m_im;
-  return *this;
+Cyc8::Cyc8(const QSqrt2& re, const QSqrt2& im) {
+  // a + b sqrt2 + i (c + d sqrt2) = a + (b + d) zeta + c zeta^2 + (d - b) zeta^3.
+  const Rational &a = re.rational_part(), &b = re.sqrt2_part(), &c = im.rational_part(), &d = im.sqrt2_part();
+  m_z = Cyclotomic<8>::from_power_coefficients({a, b + d, c, d - b});
 }
 
-Cyc8& Cyc8::operator-=(const Cyc8& o) {
-  m_re -= o.m_re;
-  m_im -= o.m_im;
-  return *this;
+QSqrt2 Cyc8::real() const {
+  const std::vector<Rational> c = m_z.coefficients();
+  return QSqrt2(c[0], (c[1] - c[3]) / 2);
 }
 
-Cyc8& Cyc8::operator*=(const Cyc8& o) {
-  QSqrt2 re = m_re * o.m_re - m_im * o.m_im;
-  QSqrt2 im = m_re * o.m_im + m_im * o.m_re;
-  m_re = std::move(re);
-  m_im = std::move(im);
-  return *this;
+QSqrt2 Cyc8::imag() const {
+  const std::vector<Rational> c = m_z.coefficients();
+  return QSqrt2(c[2], (c[1] + c[3]) / 2);
 }
 
 Cyc8& Cyc8::operator/=(const Cyc8& o) {
-  QSqrt2 n = o.abs2();
-  if (n.is_zero()) throw std::domain_error("Cyc8: division by zero");
-  *this *= o.conj();
-  m_re /= n;
-  m_im /= n;
+  if (o.is_zero()) throw std::domain_error("Cyc8: division by zero");
+  m_z /= o.m_z;
   return *this;
 }
 
@@ -37,9 +30,7 @@ Cyc8 operator+(Cyc8 x, const Cyc8& y) { return x += y; }
 Cyc8 operator-(Cyc8 x, const Cyc8& y) { return x -= y; }
 Cyc8 operator*(Cyc8 x, const Cyc8& y) { return x *= y; }
 Cyc8 operator/(Cyc8 x, const Cyc8& y) { return x /= y; }
-Cyc8 operator-(const Cyc8& x) { return Cyc8(-x.real(), -x.imag()); }
-bool operator==(const Cyc8& x, const Cyc8& y) { return x.real() == y.real() && x.imag() == y.imag(); }
-bool operator!=(const Cyc8& x, const Cyc8& y) { return !(x == y); }
+Cyc8 operator-(const Cyc8& x) { return Cyc8(-x.cyclotomic()); }
 
 std::string to_string(const Cyc8& z) {
   if (z.is_real()) return to_string(z.real());

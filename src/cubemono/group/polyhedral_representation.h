@@ -40,8 +40,8 @@ Check check_polyhedral_homomorphism(const PolyhedralGroup& g, const PolyhedralRe
 /// rho(g s) = rho(g) rho(s) for every element g and both generators s (golden_generator_q3 and
 /// qi = i for 2T, q3 and generator_q5 for 2I): the same conclusion, since every h is a word
 /// s_1...s_k in the generators and rho(g s_1...s_k) = rho(g s_1...s_{k-1}) rho(s_k) gives
-/// rho(gh) = rho(g) rho(h) by induction on k; 2|G| products instead of |G|^2 (for 2I's I5/2, 240
-/// instead of 14400: the all-pairs check of all nine irreps of 2I takes 46 s on one core).
+/// rho(gh) = rho(g) rho(h) by induction on k; 2|G| products instead of |G|^2 (for 2I, 240 instead
+/// of 14400; the all-pairs check of all nine irreps of 2I takes 4.4 s on one core).
 Check check_polyhedral_homomorphism_by_generators(const PolyhedralGroup& g, const PolyhedralRepresentation<12>& rho);
 Check check_polyhedral_homomorphism_by_generators(const PolyhedralGroup& g, const PolyhedralRepresentation<20>& rho);
 /// tr rho(g) = chi_Gamma(class of g) for every element, the character embedded in Q(zeta_N).
@@ -54,8 +54,9 @@ Check check_polyhedral_character(const PolyhedralGroup& g, const PolyhedralChara
 template <int N, int M>
 Cyclotomic<N> embed(const Cyclotomic<M>& x) {
   static_assert(N % M == 0, "Q(zeta_M) lies in Q(zeta_N) only for M | N");
+  const std::vector<Rational> from = x.coefficients();
   std::vector<Rational> c(static_cast<std::size_t>(N));
-  for (std::size_t k = 0; k < x.coefficients().size(); ++k) c[k * (N / M)] = x.coefficients()[k];
+  for (std::size_t k = 0; k < from.size(); ++k) c[k * (N / M)] = from[k];
   return Cyclotomic<N>::from_power_coefficients(std::move(c));
 }
 
