@@ -126,9 +126,11 @@ class Cyclotomic {
     return c;
   }
   /// The coordinate of zeta^0 (the value itself when is_rational()).
-  Rational rational_part() const {
+  Rational rational_part() const { return coefficient(0); }
+  /// The coordinate of zeta^k, 0 <= k < phi(N).
+  Rational coefficient(std::size_t k) const {
     Rational r;
-    fmpq_poly_get_coeff_mpq(r.get_mpq_t(), m_p, 0);
+    fmpq_poly_get_coeff_mpq(r.get_mpq_t(), m_p, static_cast<slong>(k));
     return r;
   }
 

@@ -4,11 +4,8 @@
 
 namespace cubemono {
 
-Cyc8::Cyc8(const QSqrt2& re, const QSqrt2& im) {
-  // a + b sqrt2 + i (c + d sqrt2) = a + (b + d) zeta + c zeta^2 + (d - b) zeta^3.
-  const Rational &a = re.rational_part(), &b = re.sqrt2_part(), &c = im.rational_part(), &d = im.sqrt2_part();
-  m_z = Cyclotomic<8>::from_power_coefficients({a, b + d, c, d - b});
-}
+Cyc8::Cyc8(const QSqrt2& re, const QSqrt2& im)
+    : m_z(im.is_zero() ? re.cyclotomic() : re.cyclotomic() + Cyclotomic<8>::i() * im.cyclotomic()) {}
 
 QSqrt2 Cyc8::real() const {
   const std::vector<Rational> c = m_z.coefficients();

@@ -5,66 +5,56 @@
 
 namespace cubemono {
 
+QSqrt2 QSqrt2::from_cyclotomic(const Cyclotomic<8>& z) {
+  const std::vector<Rational> c = z.coefficients();
+  if (c[2] != 0 || c[3] != -c[1]) throw std::invalid_argument("QSqrt2: " + to_string(z) + " is not real");
+  QSqrt2 out;
+  out.m_z = z;
+  return out;
+}
+
 QSqrt2& QSqrt2::operator+=(const QSqrt2& o) {
-  m_a += o.m_a;
-  m_b += o.m_b;
+  m_z += o.m_z;
   return *this;
 }
 
 QSqrt2& QSqrt2::operator-=(const QSqrt2& o) {
-  m_a -= o.m_a;
-  m_b -= o.m_b;
+  m_z -= o.m_z;
   return *this;
 }
 
 QSqrt2& QSqrt2::operator*=(const QSqrt2& o) {
-  // Most values met in practice (characters, rotation entries) are rational: two products suffice.
-  if (o.m_b == 0) {
-    m_a *= o.m_a;
-    m_b *= o.m_a;
-    return *this;
-  }
-  if (m_b == 0) {
-    m_b = m_a * o.m_b;
-    m_a *= o.m_a;
-    return *this;
-  }
-  Rational a = m_a * o.m_a + 2 * m_b * o.m_b;
-  Rational b = m_a * o.m_b + m_b * o.m_a;
-  m_a = std::move(a);
-  m_b = std::move(b);
+  m_z *= o.m_z;  // the real subfield is closed under the product
   return *this;
 }
 
 QSqrt2& QSqrt2::operator/=(const QSqrt2& o) {
-  Rational n = o.norm();
+  const Rational n = o.norm();
   // The norm of a non-zero element is non-zero because sqrt2 is irrational.
   if (n == 0) throw std::domain_error("QSqrt2: division by zero");
-  *this *= o.galois_conjugate();
-  m_a /= n;
-  m_b /= n;
+  m_z *= o.galois_conjugate().m_z;
+  m_z *= Cyclotomic<8>(Rational(1 / n));
   return *this;
 }
 
 int QSqrt2::sign() const {
-  int sa = sgn(m_a), sb = sgn(m_b);
+  const Rational a = rational_part(), b = sqrt2_part();
+  int sa = sgn(a), sb = sgn(b);
   if (sa == 0) return sb;
   if (sb == 0 || sa == sb) return sa;
   // Opposite signs: |a| versus |b|*sqrt2, compared through the squares a^2 and 2b^2.
-  int c = cmp(m_a * m_a, 2 * m_b * m_b);
+  int c = cmp(a * a, 2 * b * b);
   return c > 0 ? sa : (c < 0 ? sb : 0);
 }
 
-double QSqrt2::to_double() const { return m_a.get_d() + m_b.get_d() * std::sqrt(2.0); }
+double QSqrt2::to_double() const { return rational_part().get_d() + sqrt2_part().get_d() * std::sqrt(2.0); }
 
 QSqrt2 operator+(QSqrt2 x, const QSqrt2& y) { return x += y; }
 QSqrt2 operator-(QSqrt2 x, const QSqrt2& y) { return x -= y; }
 QSqrt2 operator*(QSqrt2 x, const QSqrt2& y) { return x *= y; }
 QSqrt2 operator/(QSqrt2 x, const QSqrt2& y) { return x /= y; }
-QSqrt2 operator-(const QSqrt2& x) { return QSqrt2(-x.rational_part(), -x.sqrt2_part()); }
-bool operator==(const QSqrt2& x, const QSqrt2& y) {
-  return x.rational_part() == y.rational_part() && x.sqrt2_part() == y.sqrt2_part();
-}
+QSqrt2 operator-(const QSqrt2& x) { return QSqrt2::from_cyclotomic(-x.cyclotomic()); }
+bool operator==(const QSqrt2& x, const QSqrt2& y) { return x.cyclotomic() == y.cyclotomic(); }
 bool operator!=(const QSqrt2& x, const QSqrt2& y) { return !(x == y); }
 bool operator<(const QSqrt2& x, const QSqrt2& y) { return (x - y).sign() < 0; }
 

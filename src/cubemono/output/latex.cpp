@@ -31,8 +31,8 @@ std::string latex_header(const std::string& what, const std::vector<std::string>
 }
 
 std::string latex_value(const QSqrt2& x) {
-  const Rational& a = x.rational_part();
-  const Rational& b = x.sqrt2_part();
+  const Rational a = x.rational_part();
+  const Rational b = x.sqrt2_part();
   if (b == 0) return latex_rational(a);
   std::string sb = (abs(b) == 1 ? "" : latex_rational(abs(b))) + "\\sqrt{2}";
   if (a == 0) return (b < 0 ? "-" : "") + sb;
