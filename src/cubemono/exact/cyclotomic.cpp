@@ -59,8 +59,11 @@ int euler_phi(int n) {
 }
 
 const fmpq_poly_struct* cyclotomic_modulus(int n) {
-  // One fmpq_poly per n, built from the Rational coefficients; std::map nodes never move.
-  static std::map<int, fmpq_poly_struct> cache;
+  // One fmpq_poly per n, built from the Rational coefficients; std::map nodes never move. The
+  // cache is never destroyed: a static map's destructor would free its nodes but not the FLINT
+  // coefficients they point to (LeakSanitizer reports that), and a Cyclotomic with static storage
+  // elsewhere may still reduce modulo Phi_n while statics are torn down.
+  static std::map<int, fmpq_poly_struct>& cache = *new std::map<int, fmpq_poly_struct>();
   static std::mutex lock;
   std::lock_guard<std::mutex> guard(lock);
   auto it = cache.find(n);
