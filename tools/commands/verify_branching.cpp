@@ -64,7 +64,7 @@ Command declare_verify_branching(CLI::App* sub) {
         std::cerr << "verify-branching: --group " << *group << ": the exact checks only (the lattice check is the cube's)\n";
       if (*mmax > 20000) std::cerr << "verify-branching: M = 0.." << *mmax << " for " << *group << "\n";
       const PolyhedralVerification v = verify_polyhedral_branching(*group, *mmax);
-      if (*format == "latex") std::cout << latex_polyhedral_branching_table(*group, *mmax);
+      if (*format == "latex") std::cout << latex_polyhedral_branching_table(v);
       else if (*format == "json") std::cout << json_verification(v).dump(1) << "\n";
       else std::cout << text_verification(v);
       return v.verdict() == Verdict::Holds ? 0 : 1;

@@ -214,6 +214,16 @@ class Cyclotomic {
   fmpq_poly_t m_p;  // the representative of degree < phi(N) in Q[x] / Phi_N
 };
 
+/// x of Q(zeta_M) in Q(zeta_N), M | N: zeta_M -> zeta_N^(N/M).
+template <int N, int M>
+Cyclotomic<N> embed(const Cyclotomic<M>& x) {
+  static_assert(N % M == 0, "Q(zeta_M) lies in Q(zeta_N) only for M | N");
+  const std::vector<Rational> from = x.coefficients();
+  std::vector<Rational> c(static_cast<std::size_t>(N));
+  for (std::size_t k = 0; k < from.size(); ++k) c[k * (N / M)] = from[k];
+  return Cyclotomic<N>::from_power_coefficients(std::move(c));
+}
+
 /// Exact text in the power basis, e.g. "1/2 + 3*zeta20^2 - zeta20^5"; "0" for zero.
 template <int N>
 std::string to_string(const Cyclotomic<N>& x) {

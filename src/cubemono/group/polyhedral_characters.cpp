@@ -261,12 +261,6 @@ std::size_t class_named(const PolyhedralGroup& g, const std::string& name) {
 }
 
 // The value of a field element of the lifts' field Q(zeta_5) that is rational, in Q(zeta_N).
-template <int N>
-Cyclotomic<N> rational_in(const GoldenField& x) {
-  if (!x.is_rational()) throw std::logic_error("polyhedral characters: an irrational value of T or 2T");
-  return Cyclotomic<N>(x.coefficients()[0]);
-}
-
 }  // namespace
 
 PolyhedralCharacterTable<3> tetrahedral_character_table(const PolyhedralGroup& g) {
@@ -278,8 +272,8 @@ PolyhedralCharacterTable<3> tetrahedral_character_table(const PolyhedralGroup& g
   const std::size_t c3 = class_named(g, "4C3");
   Fn trace, one(g.classes.size(), C(1)), spin_half;
   for (const auto& cls : g.classes) {
-    trace.push_back(rational_in<3>(g.rotations[static_cast<std::size_t>(cls.front())].trace()));
-    spin_half.push_back(rational_in<3>(GoldenField(2) * g.lifts[static_cast<std::size_t>(cls.front())].w));
+    trace.push_back(in_field<3>(g.rotations[static_cast<std::size_t>(cls.front())].trace()));
+    spin_half.push_back(in_field<3>(GoldenField(2) * g.lifts[static_cast<std::size_t>(cls.front())].w));
   }
   auto non_spinorial = [&](const Fn& f) { return !spin || f[1] == f[0]; };
   auto one_dim_with = [&](const C& value) { return [&, value](const Fn& f) { return f[0] == C(1) && f[c3] == value && non_spinorial(f); }; };
@@ -327,13 +321,6 @@ PolyhedralCharacterTable<5> icosahedral_character_table(const PolyhedralGroup& g
 }
 
 namespace {
-
-// A value of the lifts' field Q(zeta_5) in Q(zeta_N): itself for N = 5; for N = 3 it must be rational.
-template <int N>
-Cyclotomic<N> in_field(const GoldenField& x) {
-  if constexpr (N == 5) return x;
-  else return rational_in<N>(x);
-}
 
 template <int N>
 std::vector<long> branching_of(const PolyhedralGroup& binary, const PolyhedralCharacterTable<N>& table, long M) {

@@ -206,4 +206,9 @@ const PolyhedralGroup& polyhedral_group_named(const std::string& name) {
   throw std::invalid_argument("unknown polyhedral group '" + name + "' (T, 2T, I or 2I)");
 }
 
+Rational rational_value(const GoldenField& x) {
+  if (!x.is_rational()) throw std::logic_error("a value of T or 2T is irrational: " + to_string(x));
+  return x.rational_part();
+}
+
 }  // namespace cubemono

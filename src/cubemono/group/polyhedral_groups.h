@@ -77,6 +77,16 @@ std::string class_name_T(const GoldenRotation& r);
 std::string class_name_2I(const GoldenQuat& q);
 std::string class_name_I(const GoldenRotation& r);
 
+/// A value of the lifts' field known to be rational (2T's components and traces, the characters of
+/// 2O and 2I on the Hurwitz units); std::logic_error naming it otherwise.
+Rational rational_value(const GoldenField& x);
+/// x in Q(zeta_N): embedded (zeta_5 -> zeta_N^(N/5)) when 5 | N, else rational_value(x).
+template <int N>
+Cyclotomic<N> in_field(const GoldenField& x) {
+  if constexpr (N % 5 == 0) return embed<N, 5>(x);
+  else return Cyclotomic<N>(rational_value(x));
+}
+
 /// The 24 Hurwitz units, listed.
 std::vector<GoldenQuat> hurwitz_units();
 /// The 120 icosians, listed.

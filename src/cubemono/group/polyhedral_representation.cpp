@@ -12,22 +12,11 @@ namespace {
 template <int N>
 using Mat = Matrix<Cyclotomic<N>>;
 
-// A component of a lift in Q(zeta_N): embedded for 5 | N; rational otherwise (2T's Hurwitz units).
-template <int N>
-Cyclotomic<N> component(const GoldenField& x) {
-  if constexpr (N % 5 == 0) {
-    return embed<N, 5>(x);
-  } else {
-    if (!x.is_rational()) throw std::logic_error("an irrational component of a Hurwitz unit: " + to_string(x));
-    return Cyclotomic<N>(x.coefficients()[0]);
-  }
-}
-
 template <int N>
 Mat<N> su2(const GoldenQuat& q) {
   using F = Cyclotomic<N>;
   const F i = F::i();
-  const F w = component<N>(q.w), x = component<N>(q.x), y = component<N>(q.y), z = component<N>(q.z);
+  const F w = in_field<N>(q.w), x = in_field<N>(q.x), y = in_field<N>(q.y), z = in_field<N>(q.z);
   Mat<N> u(2, 2);
   u(0, 0) = w + x * i;
   u(0, 1) = y + z * i;

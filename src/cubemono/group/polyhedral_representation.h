@@ -50,14 +50,4 @@ Check check_polyhedral_character(const PolyhedralGroup& g, const PolyhedralChara
 Check check_polyhedral_character(const PolyhedralGroup& g, const PolyhedralCharacterTable<5>& t, std::size_t irrep,
                                  const PolyhedralRepresentation<20>& rho);
 
-/// x of Q(zeta_M) in Q(zeta_N), M | N: zeta_M -> zeta_N^(N/M).
-template <int N, int M>
-Cyclotomic<N> embed(const Cyclotomic<M>& x) {
-  static_assert(N % M == 0, "Q(zeta_M) lies in Q(zeta_N) only for M | N");
-  const std::vector<Rational> from = x.coefficients();
-  std::vector<Rational> c(static_cast<std::size_t>(N));
-  for (std::size_t k = 0; k < from.size(); ++k) c[k * (N / M)] = from[k];
-  return Cyclotomic<N>::from_power_coefficients(std::move(c));
-}
-
 }  // namespace cubemono

@@ -18,22 +18,10 @@ struct Family {
   const PolyhedralCharacterTable<N>& table;
 };
 
-// The scalar part of a class's lift in the character field: itself in Q(zeta_5); in Q(zeta_3) it
-// is rational (2T's lifts are Hurwitz units).
-template <int N>
-Cyclotomic<N> w_in_field(const GoldenField& w) {
-  if constexpr (N == 5) {
-    return w;
-  } else {
-    if (!w.is_rational()) throw std::logic_error("a scalar part of 2T is not rational: " + to_string(w));
-    return Cyclotomic<N>(w.coefficients()[0]);
-  }
-}
-
 template <int N>
 std::vector<Cyclotomic<N>> class_w(const PolyhedralGroup& g) {
   std::vector<Cyclotomic<N>> w;
-  for (const auto& cls : g.classes) w.push_back(w_in_field<N>(g.lifts[static_cast<std::size_t>(cls.front())].w));
+  for (const auto& cls : g.classes) w.push_back(in_field<N>(g.lifts[static_cast<std::size_t>(cls.front())].w));
   return w;
 }
 

@@ -14,12 +14,7 @@ namespace {
 
 using Cyc3 = Cyclotomic<3>;
 
-Rational rational_of(const GoldenField& x) {
-  if (!x.is_rational()) throw std::logic_error("a Hurwitz unit has an irrational component: " + to_string(x));
-  return x.coefficients()[0];
-}
-
-Rational rational_of(const QSqrt2& x) {
+Rational rational_value_of(const QSqrt2& x) {
   if (!x.is_rational()) throw std::logic_error("a character of 2O is irrational on 2T: " + to_string(x));
   return x.rational_part();
 }
@@ -38,13 +33,13 @@ std::vector<std::vector<Cyc3>> restricted_values(const std::string& family, std:
       int found = -1;
       for (std::size_t e = 0; e < o.lifts.size() && found < 0; ++e) {
         const Quat& p = o.lifts[e];
-        if (p.w == QSqrt2(rational_of(q.w)) && p.x == QSqrt2(rational_of(q.x)) && p.y == QSqrt2(rational_of(q.y)) &&
-            p.z == QSqrt2(rational_of(q.z)))
+        if (p.w == QSqrt2(rational_value(q.w)) && p.x == QSqrt2(rational_value(q.x)) && p.y == QSqrt2(rational_value(q.y)) &&
+            p.z == QSqrt2(rational_value(q.z)))
           found = static_cast<int>(e);
       }
       if (found < 0) throw std::logic_error("a Hurwitz unit is not in 2O");
       const auto c = static_cast<std::size_t>(o.class_of[static_cast<std::size_t>(found)]);
-      for (std::size_t i = 0; i < table.irr.size(); ++i) value[i].push_back(Cyc3(rational_of(table.irr[i][c])));
+      for (std::size_t i = 0; i < table.irr.size(); ++i) value[i].push_back(Cyc3(rational_value_of(table.irr[i][c])));
     }
   } else {
     const PolyhedralGroup& g = polyhedral_group_named("2I");
@@ -58,7 +53,7 @@ std::vector<std::vector<Cyc3>> restricted_values(const std::string& family, std:
         if (g.lifts[e] == q) found = static_cast<int>(e);
       if (found < 0) throw std::logic_error("a Hurwitz unit is not in 2I");
       const auto c = static_cast<std::size_t>(g.class_of[static_cast<std::size_t>(found)]);
-      for (std::size_t i = 0; i < table.irr.size(); ++i) value[i].push_back(Cyc3(rational_of(table.irr[i][c])));
+      for (std::size_t i = 0; i < table.irr.size(); ++i) value[i].push_back(Cyc3(rational_value(table.irr[i][c])));
     }
   }
   return value;

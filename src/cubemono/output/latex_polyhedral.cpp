@@ -130,7 +130,12 @@ std::string latex_polyhedral_character_table(const std::string& group) {
 }
 
 std::string latex_polyhedral_branching_table(const std::string& family, long Mmax) {
-  const PolyhedralVerification v = verify_polyhedral_branching(family, Mmax);
+  return latex_polyhedral_branching_table(verify_polyhedral_branching(family, Mmax));
+}
+
+std::string latex_polyhedral_branching_table(const PolyhedralVerification& v) {
+  const std::string& family = v.family;
+  const long Mmax = v.rows.empty() ? -1 : v.rows.back().row.M;
   const std::string solid = family == "T" ? "tetrahedron" : "icosahedron and the dodecahedron";
   std::vector<std::string> checks = {"every multiplicity is an exact non-negative integer"};
   for (const PolyhedralBranchingCheck& r : v.rows)

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "cubemono/group/polyhedral_characters.h"
+#include "cubemono/group/polyhedral_verification.h"
 
 namespace cubemono {
 
@@ -29,6 +30,8 @@ std::string latex_polyhedral_name(const std::string& name);
 std::string latex_polyhedral_character_table(const std::string& group);
 /// The branching of D^(M/2) into T (M even) or 2T (M odd), or I / 2I, M = 0..Mmax.
 std::string latex_polyhedral_branching_table(const std::string& family, long Mmax);
+/// The same table for rows already verified (verify-branching --format latex).
+std::string latex_polyhedral_branching_table(const PolyhedralVerification& v);
 
 /// What make-tables writes besides the paper's tables: (file name, LaTeX) for the four character
 /// tables and the two branching tables (M = 0..30).
