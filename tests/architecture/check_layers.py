@@ -16,7 +16,7 @@ import re
 import sys
 import tempfile
 
-LAYERS = ["core", "exact", "ball", "group", "lattice", "numeric", "spectrum", "analysis",
+LAYERS = ["core", "exact", "ball", "group", "lattice", "numeric", "surface", "spectrum", "analysis",
           "certify", "proofs", "io", "output"]
 # Layers whose allowed includes are a closed list rather than "everything below".
 ONLY = {

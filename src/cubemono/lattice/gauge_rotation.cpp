@@ -71,22 +71,9 @@ GaugeRotation solve_gauge_rotation(const GaugeField& f, const RotationMatrix& r,
 
 namespace {
 
-// The site action of U_a U_b (image and phases) without the product of the 2O elements, which in
-// GMP arithmetic costs more than the action itself; callers that know the element set it.
-GaugeRotation compose_action(const GaugeRotation& a, const GaugeRotation& b, long long D) {
-  GaugeRotation c;
-  const std::size_t n = a.image.size();
-  c.image.resize(n);
-  c.phase.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    c.image[i] = a.image[b.image[i]];
-    // chi(r) = chi_a(r) + chi_b(R_a^-1 r), written at r = R_a(i) so that no inverse is needed.
-    const int r = a.image[i];
-    long long v = a.phase[r] + b.phase[i];  // both in [0, 2D)
-    c.phase[r] = v >= 2 * D ? v - 2 * D : v;
-  }
-  return c;
-}
+// The site action of U_a U_b without the product of the 2O elements, which in GMP arithmetic
+// costs more than the action itself; callers that know the element set it.
+GaugeRotation compose_action(const GaugeRotation& a, const GaugeRotation& b, long long D) { return compose_site_action(a, b, D); }
 
 }  // namespace
 

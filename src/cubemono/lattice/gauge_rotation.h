@@ -43,6 +43,24 @@ std::vector<int> rotate_sites(const CubeLattice& l, const RotationMatrix& r);
 /// chi is fixed so that chi(anchor) = anchor_phase.
 GaugeRotation solve_gauge_rotation(const GaugeField& f, const RotationMatrix& r, int anchor, long long anchor_phase);
 
+/// The site action of U_a U_b for any operator type with `image` and `phase` (the cube's and
+/// every surface's): image = image_a o image_b, chi(r) = chi_a(r) + chi_b(R_a^-1 r) in [0, 2D),
+/// written at r = R_a(i) so that no inverse is needed. Other members are left default.
+template <class Op>
+Op compose_site_action(const Op& a, const Op& b, long long D) {
+  Op c;
+  const std::size_t n = a.image.size();
+  c.image.resize(n);
+  c.phase.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    c.image[i] = a.image[static_cast<std::size_t>(b.image[i])];
+    const int r = a.image[i];
+    const long long v = a.phase[static_cast<std::size_t>(r)] + b.phase[i];  // both in [0, 2D)
+    c.phase[static_cast<std::size_t>(r)] = v >= 2 * D ? v - 2 * D : v;
+  }
+  return c;
+}
+
 /// U_a U_b: image = image_a o image_b, chi(r) = chi_a(r) + chi_b(R_a^-1 r).
 GaugeRotation compose(const GaugeRotation& a, const GaugeRotation& b, long long D);
 /// Whether two operators are equal as matrices.

@@ -1,0 +1,38 @@
+#include "cubemono/surface/surface_hamiltonian.h"
+
+#include <cmath>
+
+namespace cubemono {
+
+double surface_area(const Polyhedron& solid) { return static_cast<double>(solid.faces.size()) * std::sqrt(3.0) / 4; }
+
+double field_strength(const SurfaceGaugeField& f) {
+  return 2 * M_PI * f.M.get_d() / surface_area(*f.mesh->solid);
+}
+
+std::vector<double> dual_areas(const TriangleMesh& m) {
+  std::vector<double> a(m.site_count());
+  const double h2 = 1.0 / (static_cast<double>(m.n) * m.n);
+  for (std::size_t i = 0; i < a.size(); ++i) a[i] = m.triangles_at[i] * std::sqrt(3.0) * h2 / 12;
+  return a;
+}
+
+SparseComplex build_surface_hamiltonian(const SurfaceGaugeField& f) {
+  const TriangleMesh& m = *f.mesh;
+  const double scale = 4.0 * m.n * m.n;
+  std::vector<Eigen::Triplet<std::complex<double>>> entries;
+  entries.reserve(m.site_count() + 2 * m.links.size());
+  for (std::size_t i = 0; i < m.site_count(); ++i) entries.emplace_back(static_cast<int>(i), static_cast<int>(i), scale);
+  for (std::size_t e = 0; e < m.links.size(); ++e) {
+    const int i = m.links[e][0], j = m.links[e][1];
+    const double w = scale / std::sqrt(static_cast<double>(m.triangles_at[i]) * m.triangles_at[j]);
+    const std::complex<double> u = unit_phase(-f.theta[e], f.D);  // exp(-i theta_ij)
+    entries.emplace_back(i, j, -w * u);
+    entries.emplace_back(j, i, -w * std::conj(u));
+  }
+  SparseComplex h(static_cast<Eigen::Index>(m.site_count()), static_cast<Eigen::Index>(m.site_count()));
+  h.setFromTriplets(entries.begin(), entries.end());
+  return h;
+}
+
+}  // namespace cubemono

@@ -1,0 +1,176 @@
+#include "cubemono/surface/surface_rotation.h"
+
+#include <deque>
+#include <stdexcept>
+
+#include "cubemono/lattice/gauge_field.h"
+#include "cubemono/lattice/gauge_rotation.h"
+
+namespace cubemono {
+
+namespace {
+
+long long integer_charge(const SurfaceGaugeField& f) {
+  if (!is_integer(f.M)) throw std::invalid_argument("M = " + to_string(f.M) + " is not an integer: the Dirac condition fails, so no rotation commutes with H");
+  return f.M.get_num().get_si();
+}
+
+// chi at target sites of an operator, read along the mesh links from one anchor.
+std::vector<std::vector<std::pair<int, int>>> neighbours(const TriangleMesh& m) {
+  std::vector<std::vector<std::pair<int, int>>> out(m.site_count());
+  for (std::size_t e = 0; e < m.links.size(); ++e) {
+    out[m.links[e][0]].push_back({m.links[e][1], static_cast<int>(e)});
+    out[m.links[e][1]].push_back({m.links[e][0], static_cast<int>(e)});
+  }
+  return out;
+}
+
+}  // namespace
+
+int vertex_site(const TriangleMesh& m, int v) { return m.site_of({{v, m.n}}); }
+
+SurfaceRotation solve_surface_rotation(const SurfaceGaugeField& f, const std::vector<int>& image, int anchor, long long anchor_phase) {
+  const TriangleMesh& m = *f.mesh;
+  const std::size_t n = m.site_count();
+  if (image.size() != n) throw std::invalid_argument("solve_surface_rotation: the permutation has the wrong size");
+  std::vector<int> preimage(n, -1);
+  for (std::size_t i = 0; i < n; ++i) preimage[static_cast<std::size_t>(image[i])] = static_cast<int>(i);
+  SurfaceRotation u;
+  u.image = image;
+  u.phase.assign(n, 0);
+  std::vector<char> done(n, 0);
+  const auto adjacent = neighbours(m);
+  // chi(R j) = chi(R i) + theta_{R i, R j} - theta_ij along a breadth-first tree of source sites.
+  const int start = preimage[static_cast<std::size_t>(anchor)];
+  u.phase[static_cast<std::size_t>(anchor)] = reduce_phase(anchor_phase, f.D);
+  done[static_cast<std::size_t>(start)] = 1;
+  std::deque<int> queue{start};
+  while (!queue.empty()) {
+    const int i = queue.front();
+    queue.pop_front();
+    for (const auto& [j, e] : adjacent[static_cast<std::size_t>(i)]) {
+      if (done[static_cast<std::size_t>(j)]) continue;
+      done[static_cast<std::size_t>(j)] = 1;
+      const int ri = image[static_cast<std::size_t>(i)], rj = image[static_cast<std::size_t>(j)];
+      u.phase[static_cast<std::size_t>(rj)] =
+          reduce_phase(u.phase[static_cast<std::size_t>(ri)] + oriented_surface_theta(f, ri, rj) - oriented_surface_theta(f, i, j), f.D);
+      queue.push_back(j);
+    }
+  }
+  return u;
+}
+
+std::vector<SurfaceRotation> surface_rotations(const SurfaceGaugeField& f, const SurfaceGroup& g) {
+  const long long M = integer_charge(f);
+  const TriangleMesh& m = *f.mesh;
+  const Polyhedron& solid = *m.solid;
+  const long long k = solid.vertex_valence();
+  // Generators at vertex 0 and at its first neighbour, each with chi(v) = M / k.
+  const int v0 = 0, v1 = solid.edges.front()[1];
+  std::vector<int> generators;
+  std::vector<SurfaceRotation> ops(g.table.order());
+  for (int v : {v0, v1}) {
+    const int e = vertex_generator(solid, g, v);
+    SurfaceRotation u = solve_surface_rotation(f, m.permute_sites(g.vertex_permutations[e]), vertex_site(m, v), M * f.D / k);
+    u.element = e;
+    ops[static_cast<std::size_t>(e)] = std::move(u);
+    generators.push_back(e);
+  }
+  // Every element as a word: U(p s) = U(p) U(s), breadth first from the identity.
+  const int id = g.table.identity;
+  ops[static_cast<std::size_t>(id)].element = id;
+  ops[static_cast<std::size_t>(id)].image.resize(m.site_count());
+  for (std::size_t i = 0; i < m.site_count(); ++i) ops[static_cast<std::size_t>(id)].image[i] = static_cast<int>(i);
+  ops[static_cast<std::size_t>(id)].phase.assign(m.site_count(), 0);
+  std::vector<char> reached(g.table.order(), 0);
+  reached[static_cast<std::size_t>(id)] = 1;
+  std::deque<int> queue{id};
+  std::size_t count = 1;
+  while (!queue.empty()) {
+    const int p = queue.front();
+    queue.pop_front();
+    for (int s : generators) {
+      const int b = g.table.multiply(p, s);
+      if (reached[static_cast<std::size_t>(b)]) continue;
+      reached[static_cast<std::size_t>(b)] = 1;
+      ++count;
+      if (b != s || p != id) {
+        ops[static_cast<std::size_t>(b)] = compose_site_action(ops[static_cast<std::size_t>(p)], ops[static_cast<std::size_t>(s)], f.D);
+        ops[static_cast<std::size_t>(b)].element = b;
+      }
+      queue.push_back(b);
+    }
+  }
+  if (count != g.table.order())
+    throw std::logic_error("surface_rotations: the vertex generators reach " + std::to_string(count) + " of the " +
+                           std::to_string(g.table.order()) + " elements of " + g.name);
+  return ops;
+}
+
+std::string surface_commutation_failure(const SurfaceGaugeField& f, const SurfaceRotation& u) {
+  const TriangleMesh& m = *f.mesh;
+  for (std::size_t i = 0; i < m.site_count(); ++i)
+    if (m.triangles_at[i] != m.triangles_at[static_cast<std::size_t>(u.image[i])])
+      return "site " + std::to_string(i) + " goes to a site with another triangle count";
+  for (std::size_t e = 0; e < m.links.size(); ++e) {
+    const int i = m.links[e][0], j = m.links[e][1];
+    const int ri = u.image[static_cast<std::size_t>(i)], rj = u.image[static_cast<std::size_t>(j)];
+    if (m.link_of(ri, rj).first < 0) return "link " + std::to_string(e) + " goes to a non-link";
+    const long long lhs = oriented_surface_theta(f, ri, rj);
+    const long long rhs = f.theta[e] + u.phase[static_cast<std::size_t>(rj)] - u.phase[static_cast<std::size_t>(ri)];
+    if (reduce_phase(lhs - rhs, f.D) != 0) return "link " + std::to_string(i) + " -> " + std::to_string(j);
+  }
+  return "";
+}
+
+CheckList surface_rotation_checks(const SurfaceGaugeField& f, const SurfaceGroup& g, const std::vector<SurfaceRotation>& ops) {
+  const long long M = integer_charge(f);
+  const TriangleMesh& m = *f.mesh;
+  const Polyhedron& solid = *m.solid;
+  CheckList list;
+  std::string failure;
+  for (std::size_t e = 0; e < ops.size() && failure.empty(); ++e) {
+    const std::string why = surface_commutation_failure(f, ops[e]);
+    if (!why.empty()) failure = "U(" + std::to_string(e) + "): " + why;
+  }
+  list.add(check_from_failure("all " + std::to_string(ops.size()) + " operators of " + g.name + " commute with H link by link", failure));
+
+  const int v1 = solid.edges.front()[1];
+  const std::vector<int> generators{vertex_generator(solid, g, 0), vertex_generator(solid, g, v1)};
+  failure.clear();
+  for (std::size_t a = 0; a < ops.size() && failure.empty(); ++a)
+    for (int s : generators) {
+      const auto product = compose_site_action(ops[a], ops[static_cast<std::size_t>(s)], f.D);
+      const auto& expected = ops[static_cast<std::size_t>(g.table.multiply(static_cast<int>(a), s))];
+      if (product.image != expected.image || product.phase != expected.phase) {
+        failure = "U(" + std::to_string(a) + ") U(" + std::to_string(s) + ") != U(their product)";
+        break;
+      }
+    }
+  list.add(check_from_failure("the group law of " + g.name + ": U(g) U(s) = U(g s) for every g and both generators", failure));
+
+  const auto& minus = ops[static_cast<std::size_t>(g.minus_one)];
+  bool sign_ok = true;
+  for (std::size_t i = 0; i < m.site_count(); ++i)
+    if (minus.image[i] != static_cast<int>(i) || minus.phase[i] != reduce_phase(M * f.D, f.D)) sign_ok = false;
+  list.add(sign_ok, std::string("U(-1) = (-1)^M = ") + (M % 2 ? "-1" : "+1"), "U(-1) is not (-1)^M");
+
+  failure.clear();
+  const long long k = solid.vertex_valence();
+  for (int v = 0; v < static_cast<int>(solid.vertices.size()) && failure.empty(); ++v) {
+    const int s = vertex_generator(solid, g, v), c = vertex_site(m, v);
+    int power = g.table.identity;
+    for (long long p = 0; p < 2 * k; ++p) {
+      if (ops[static_cast<std::size_t>(power)].phase[static_cast<std::size_t>(c)] != reduce_phase(p * M * f.D / k, f.D)) {
+        failure = "vertex " + std::to_string(v) + ", power " + std::to_string(p);
+        break;
+      }
+      power = g.table.multiply(power, s);
+    }
+  }
+  list.add(check_from_failure("the continuum rule chi(v) = m M / " + std::to_string(k) + " at every solid vertex for every power m of its generator",
+                              failure));
+  return list;
+}
+
+}  // namespace cubemono

@@ -1,0 +1,182 @@
+#include "cubemono/surface/triangle_mesh.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <stdexcept>
+
+namespace cubemono {
+
+namespace {
+
+using Key = std::vector<std::pair<int, int>>;
+
+Key point_key(const std::vector<int>& face, int a, int b, int c) {
+  Key key;
+  const int w[3] = {a, b, c};
+  for (int k = 0; k < 3; ++k)
+    if (w[k] > 0) key.push_back({face[static_cast<std::size_t>(k)], w[k]});
+  std::sort(key.begin(), key.end());
+  return key;
+}
+
+
+}  // namespace
+
+std::size_t triangle_mesh_site_count(const Polyhedron& solid, int nd) {
+  const std::size_t n = static_cast<std::size_t>(nd - 1);
+  return solid.faces.size() * n * n / 2 + 2;
+}
+
+int TriangleMesh::site_of(const std::vector<std::pair<int, int>>& key) const {
+  auto it = std::lower_bound(sites_by_key.begin(), sites_by_key.end(), key,
+                             [this](int site, const Key& k) { return keys[static_cast<std::size_t>(site)] < k; });
+  return it != sites_by_key.end() && keys[static_cast<std::size_t>(*it)] == key ? *it : -1;
+}
+
+std::pair<int, int> TriangleMesh::link_of(int a, int b) const {
+  const std::array<int, 2> key{std::min(a, b), std::max(a, b)};
+  auto it = std::lower_bound(links.begin(), links.end(), key);
+  if (a == b || it == links.end() || *it != key) return {-1, 0};
+  return {static_cast<int>(it - links.begin()), a < b ? 1 : -1};
+}
+
+std::vector<int> TriangleMesh::permute_sites(const std::vector<int>& vertex_permutation) const {
+  std::vector<int> image(keys.size());
+  Key moved;
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    moved.clear();
+    for (const auto& [v, w] : keys[i]) moved.push_back({vertex_permutation[static_cast<std::size_t>(v)], w});
+    std::sort(moved.begin(), moved.end());
+    image[i] = site_of(moved);
+    if (image[i] < 0) throw std::logic_error("triangle_mesh: a rotation maps a site off the mesh");
+  }
+  return image;
+}
+
+std::array<double, 3> TriangleMesh::position(int site) const {
+  std::array<double, 3> p{0, 0, 0};
+  const double scale = 1.0 / (n * std::sqrt(solid->edge_length_squared.get_d()));
+  for (const auto& [v, w] : keys[static_cast<std::size_t>(site)])
+    for (std::size_t k = 0; k < 3; ++k) p[k] += w * solid->vertices[static_cast<std::size_t>(v)][k].to_complex().real() * scale;
+  return p;
+}
+
+TriangleMesh triangle_mesh(std::shared_ptr<const Polyhedron> solid, int nd) {
+  if (!solid) throw std::invalid_argument("triangle_mesh: no solid");
+  if (nd < 2 || nd > kMaxSurfaceNd)
+    throw std::invalid_argument("N_d = " + std::to_string(nd) + " is outside 2.." + std::to_string(kMaxSurfaceNd));
+  if (solid->face_size() != 3)
+    throw std::invalid_argument("the " + solid->name + " has faces of " + std::to_string(solid->face_size()) +
+                                " edges: triangle_mesh meshes triangle-faced solids (the cube's lattice is cube_lattice)");
+  TriangleMesh m;
+  m.solid = solid;
+  m.nd = nd;
+  m.n = nd - 1;
+  const int n = m.n;
+
+  // Sites in canonical order; a sorted table of keys for the lookups below.
+  std::map<Key, int> index;
+  for (std::size_t f = 0; f < solid->faces.size(); ++f)
+    for (int b = 0; b <= n; ++b)
+      for (int c = 0; c <= n - b; ++c) {
+        Key key = point_key(solid->faces[f], n - b - c, b, c);
+        if (index.emplace(key, static_cast<int>(m.keys.size())).second) {
+          m.keys.push_back(std::move(key));
+          m.home_face.push_back(static_cast<int>(f));
+        }
+      }
+  m.sites_by_key.reserve(index.size());
+  for (const auto& entry : index) m.sites_by_key.push_back(entry.second);
+  index.clear();
+
+  // Plaquettes: up triangles, then down triangles, per face.
+  for (std::size_t f = 0; f < solid->faces.size(); ++f) {
+    const auto& face = solid->faces[f];
+    auto site = [&](int a, int b, int c) { return m.site_of(point_key(face, a, b, c)); };
+    for (int b = 0; b <= n - 1; ++b)
+      for (int c = 0; c <= n - 1 - b; ++c) {
+        const int a = n - 1 - b - c;
+        m.plaquettes.push_back({site(a + 1, b, c), site(a, b + 1, c), site(a, b, c + 1)});
+        m.plaquette_face.push_back(static_cast<int>(f));
+      }
+    for (int b = 0; b <= n - 2; ++b)
+      for (int c = 0; c <= n - 2 - b; ++c) {
+        const int a = n - 2 - b - c;
+        m.plaquettes.push_back({site(a + 1, b + 1, c), site(a, b + 1, c + 1), site(a + 1, b, c + 1)});
+        m.plaquette_face.push_back(static_cast<int>(f));
+      }
+  }
+
+  // Links and triangle counts from the plaquettes.
+  m.triangles_at.assign(m.keys.size(), 0);
+  std::vector<std::array<int, 2>> links;
+  links.reserve(3 * m.plaquettes.size());
+  for (const auto& p : m.plaquettes)
+    for (int k = 0; k < 3; ++k) {
+      ++m.triangles_at[static_cast<std::size_t>(p[k])];
+      links.push_back({std::min(p[k], p[(k + 1) % 3]), std::max(p[k], p[(k + 1) % 3])});
+    }
+  std::sort(links.begin(), links.end());
+  links.erase(std::unique(links.begin(), links.end()), links.end());
+  m.links = std::move(links);
+
+  // The group on sites, through the vertex permutations.
+  for (const auto& perm : solid->vertex_permutations) m.site_permutations.push_back(m.permute_sites(perm));
+  return m;
+}
+
+CheckList mesh_checks(const TriangleMesh& m) {
+  CheckList list;
+  const long V = static_cast<long>(m.site_count()), E = static_cast<long>(m.links.size()), F = static_cast<long>(m.plaquettes.size());
+  const long faces = static_cast<long>(m.solid->faces.size()), n = m.n;
+  list.add(V - E + F == 2, "Euler characteristic V - E + F = 2 of the mesh",
+           std::to_string(V) + " - " + std::to_string(E) + " + " + std::to_string(F));
+  list.add(F == faces * n * n && E == 3 * faces * n * n / 2 && V == faces * n * n / 2 + 2,
+           "F n^2 plaquettes, 3 F n^2 / 2 links, F n^2 / 2 + 2 sites",
+           "counts " + std::to_string(F) + ", " + std::to_string(E) + ", " + std::to_string(V));
+
+  std::vector<int> degree(m.site_count(), 0);
+  for (const auto& l : m.links) ++degree[l[0]], ++degree[l[1]];
+  const int valence = m.solid->vertex_valence();
+  std::string bad;
+  long corners = 0;
+  for (long i = 0; i < V && bad.empty(); ++i) {
+    const bool corner = m.keys[i].size() == 1;
+    corners += corner;
+    const int expected = corner ? valence : 6;
+    if (degree[i] != expected || m.triangles_at[i] != expected)
+      bad = "site " + std::to_string(i) + " has " + std::to_string(degree[i]) + " neighbours and " + std::to_string(m.triangles_at[i]) +
+            " triangles, not " + std::to_string(expected);
+  }
+  list.add(check_from_failure("6 neighbours and 6 triangles at every site but the " + std::to_string(m.solid->vertices.size()) +
+                                  " solid vertices, which have " + std::to_string(valence),
+                              bad.empty() && corners != static_cast<long>(m.solid->vertices.size()) ? "wrong corner count" : bad));
+
+  std::map<std::pair<int, int>, int> directed;
+  for (const auto& p : m.plaquettes)
+    for (int k = 0; k < 3; ++k) ++directed[{p[k], p[(k + 1) % 3]}];
+  bool paired = static_cast<long>(directed.size()) == 2 * E;
+  for (const auto& [edge, count] : directed)
+    if (count != 1 || !directed.count({edge.second, edge.first})) paired = false;
+  list.add(paired, "every link in exactly two plaquettes, traversed oppositely (one outward orientation)",
+           "a link is not shared by two oppositely oriented plaquettes");
+
+  const FiniteGroup& g = m.solid->group_table;
+  std::string broken;
+  for (int a = 0; a < static_cast<int>(g.order()) && broken.empty(); ++a)
+    for (int b = 0; b < static_cast<int>(g.order()) && broken.empty(); ++b) {
+      const auto& ab = m.site_permutations[g.multiply(a, b)];
+      for (long i = 0; i < V; ++i)
+        if (ab[i] != m.site_permutations[a][m.site_permutations[b][i]]) {
+          broken = "perm(g h) != perm(g) perm(h) at site " + std::to_string(i);
+          break;
+        }
+    }
+  list.add(check_from_failure("the site permutations a homomorphism of " + m.solid->group + " (all " +
+                                  std::to_string(g.order() * g.order()) + " pairs)",
+                              broken));
+  return list;
+}
+
+}  // namespace cubemono
