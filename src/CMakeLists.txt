@@ -91,7 +91,8 @@ cubemono_module(surface SOURCES ${L}/surface/polyhedron.cpp ${L}/surface/triangl
 
 # spectrum: symmetry sectors, manifolds and their labels, the high-precision cross-check.
 cubemono_module(spectrum SOURCES ${L}/spectrum/sectors.cpp ${L}/spectrum/labels.cpp ${L}/spectrum/spectrum.cpp
-                DEPS cubemono::branching cubemono::eigensolver cubemono::gauge_rotation
+                ${L}/spectrum/surface_spectrum.cpp
+                DEPS cubemono::branching cubemono::eigensolver cubemono::gauge_rotation cubemono::surface
                      cubemono::hamiltonian cubemono::character_table)
 cubemono_module(c4_eigenbasis SOURCES ${L}/spectrum/c4_eigenbasis.cpp DEPS cubemono::hamiltonian cubemono::gauge_rotation)
 cubemono_module(cross_check SOURCES ${L}/spectrum/cross_check.cpp DEPS cubemono::spectrum PkgConfig::MPFR)
@@ -103,6 +104,7 @@ cubemono_module(corner_states SOURCES ${L}/analysis/corner_states.cpp DEPS cubem
 cubemono_module(butterfly SOURCES ${L}/analysis/butterfly.cpp DEPS cubemono::spectrum)
 cubemono_module(lowest_landau_level SOURCES ${L}/analysis/lowest_landau_level.cpp
                 DEPS cubemono::cross_check cubemono::branching cubemono::ball_operators)
+cubemono_module(surface_landau_level SOURCES ${L}/analysis/surface_landau_level.cpp DEPS cubemono::spectrum)
 cubemono_module(continuum SOURCES ${L}/analysis/continuum.cpp DEPS cubemono::spectrum cubemono::extrapolation cubemono::branching)
 # The computations behind the figures (output/figure_data renders them).
 cubemono_module(figure_studies SOURCES ${L}/analysis/figure_studies.cpp
@@ -133,7 +135,8 @@ cubemono_module(io SOURCES ${L}/io/npy.cpp ${L}/io/claims_file.cpp ${L}/io/eigen
 # `output` the rest.
 cubemono_module(report SOURCES ${L}/output/format.cpp ${L}/output/checks_report.cpp ${L}/output/spectrum_report.cpp
                 ${L}/output/cross_check_report.cpp ${L}/output/report.cpp ${L}/output/latex.cpp ${L}/output/latex_polyhedral.cpp
-                DEPS cubemono::branching cubemono::spectrum cubemono::cross_check cubemono::lowest_landau_level
+                ${L}/output/surface_report.cpp
+                DEPS cubemono::branching cubemono::spectrum cubemono::cross_check cubemono::lowest_landau_level cubemono::surface_landau_level
                      nlohmann_json::nlohmann_json)
 cubemono_module(output SOURCES ${L}/output/lattice_export.cpp ${L}/output/analysis_report.cpp ${L}/output/lattice_report.cpp ${L}/output/command_reports.cpp
                 ${L}/output/vectors_export.cpp ${L}/output/continuum_report.cpp

@@ -48,7 +48,7 @@ cubemono_test(certificate SOURCES proofs/test_certificates.cpp certify/test_json
 cubemono_test(lll_certificates SOURCES proofs/test_lll_certificates.cpp DEPS cubemono::lll_certificates cubemono::checker)
 cubemono_test(tools SOURCES tools/test_cli.cpp tools/commands/test_exact.cpp tools/commands/test_certificates.cpp
               tools/commands/test_lattice.cpp tools/commands/test_spectrum.cpp tools/commands/test_studies.cpp
-              tools/commands/test_figures.cpp tools/test_writes.cpp tools/test_readme.cpp tools/test_glossary.cpp tools/test_numdiff.cpp DEPS cubemono::exact nlohmann_json::nlohmann_json)
+              tools/commands/test_figures.cpp tools/commands/test_surfaces.cpp tools/test_writes.cpp tools/test_readme.cpp tools/test_glossary.cpp tools/test_numdiff.cpp DEPS cubemono::exact nlohmann_json::nlohmann_json)
 target_include_directories(test_tools PRIVATE ${PROJECT_SOURCE_DIR}/tools)  # cli/process_tuning.h (GMP allocation functions), cli/ headers
 add_dependencies(test_tools cubemono verify-branching)
 
@@ -59,7 +59,7 @@ cubemono_test(cube_lattice SOURCES lattice/test_cube_lattice.cpp DEPS cubemono::
 cubemono_test(gauge_field SOURCES lattice/test_gauge_field.cpp DEPS cubemono::gauge_field)
 cubemono_test(gauge_rotation SOURCES lattice/test_gauge_rotation.cpp DEPS cubemono::lattice_checks cubemono::hamiltonian cubemono::branching)
 cubemono_test(surface SOURCES surface/test_polyhedron.cpp surface/test_triangle_mesh.cpp surface/test_surface_field.cpp
-              surface/test_surface_spectrum.cpp DEPS cubemono::surface cubemono::eigensolver)
+              surface/test_surface_spectrum.cpp surface/test_surface_labels.cpp DEPS cubemono::surface cubemono::eigensolver cubemono::spectrum)
 cubemono_test(hamiltonian SOURCES lattice/test_hamiltonian.cpp DEPS cubemono::hamiltonian cubemono::output)
 cubemono_test(eigensolver SOURCES numeric/test_eigensolver.cpp DEPS cubemono::eigensolver)
 cubemono_test(extrapolation SOURCES numeric/test_extrapolation.cpp DEPS cubemono::extrapolation)

@@ -25,5 +25,5 @@ target_compile_definitions(cubemono_cli PRIVATE
 install(FILES plot_figures.py DESTINATION ${CMAKE_INSTALL_DATADIR}/cubemono)
 add_executable(verify-branching verify_branching.cpp commands/verify_branching.cpp)
 target_include_directories(verify-branching PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(verify-branching PRIVATE CLI11::CLI11 cubemono::report cubemono::lowest_landau_level cubemono::folder_write)
+target_link_libraries(verify-branching PRIVATE CLI11::CLI11 cubemono::report cubemono::lowest_landau_level cubemono::surface_landau_level cubemono::folder_write)
 install(TARGETS cubemono verify-branching RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

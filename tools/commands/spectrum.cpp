@@ -16,6 +16,9 @@
 #include "cubemono/output/analysis_report.h"
 #include "cubemono/output/command_reports.h"
 #include "cubemono/output/spectrum_report.h"
+#include "cubemono/output/surface_report.h"
+#include "cubemono/spectrum/surface_spectrum.h"
+#include "cubemono/surface/triangle_mesh.h"
 #include "cubemono/output/vectors_export.h"
 #include "cubemono/spectrum/cross_check.h"
 #include "cubemono/spectrum/spectrum.h"
@@ -29,7 +32,10 @@ Command declare_spectrum(CLI::App& app) {
   auto method = std::make_shared<std::string>("sectors");
   auto max_basis = std::make_shared<long>(0);
   auto bits = std::make_shared<long>(0);
+  auto surface = std::make_shared<std::string>("cube");
   add_spectrum_request(sub, *r);
+  sub->add_option("--surface", *surface, "cube (default: the paper's lattice), tetrahedron, octahedron or icosahedron (triangle meshes)")
+      ->check(one_of({"cube", "tetrahedron", "octahedron", "icosahedron"}));
   format_option(sub, *format, {"text", "json", "csv"});
   sub->add_option("--method", *method, "per symmetry sector, or the full matrix")->check(one_of({"sectors", "full"}));
   sub->add_option("--max-basis", *max_basis, "cap on the Lanczos basis per solve (memory)")->check(integer_in(4, 100000));
@@ -42,9 +48,28 @@ Command declare_spectrum(CLI::App& app) {
       "traces, and the residuals; a manifold whose traces do not decide is reported as unresolved with its traces.\n"
       "--cross-check refines each manifold by subspace inverse iteration in MPFR and labels it again there, with\n"
       "its bound, the energy to 30 digits and the spread of its eigenvalues (progress on stderr).\n"
+      "--surface tetrahedron|octahedron|icosahedron: the unit-edge solid meshed with N_d points per edge into\n"
+      "equilateral triangles, the cotangent Laplacian of an exact tree/co-tree field (b = 2 pi m / area), labels by\n"
+      "T, O, I (m even) or 2T, 2O, 2I (m odd) from the exact gauge-modified rotations; N_d up to 256; the full matrix\n"
+      "(no sectors), no --cross-check, --vectors or hopping Hamiltonians yet.\n"
       "Exit status: 0 converged (and every cross-checked label agrees), 1 the solver did not converge or a\n"
       "cross-check disagrees, 2 bad input (including a problem too large for the available memory).");
   return [=] {
+    if (*surface != "cube") {
+      for (const char* o : {"--hofstadter", "--onsite", "--cross-check", "--vectors", "--method", "--max-basis"})
+        if (sub->count(o) > 0) throw UsageError(std::string(o) + ": not available with --surface " + *surface + " (the cube's lattice only)");
+      if (r->nd > kMaxSurfaceNd)
+        throw UsageError("--Nd " + std::to_string(r->nd) + ": the surface meshes take N_d up to " + std::to_string(kMaxSurfaceNd));
+      if (r->M > 1000) throw UsageError("--M " + std::to_string(r->M) + ": the surfaces take M up to 1000");
+      if (r->nd >= 60) std::cerr << "spectrum: the " << *surface << " at N_d = " << r->nd << ": factorizing and iterating\n";
+      const SurfaceSpectrum s = surface_spectrum(*surface, r->M, r->nd, static_cast<std::size_t>(r->count));
+      if (*format == "json") print_json(json_surface_spectrum(s));
+      else if (*format == "csv") print(csv_surface_spectrum(s));
+      else print(text_surface_spectrum(s));
+      const bool ok = s.solver.status == SolverStatus::Converged && s.checks.holds();
+      if (!ok) std::cerr << "spectrum: " << (s.checks.holds() ? solver_status_name(s.solver.status) : std::string("a symmetry check failed")) << "\n";
+      return ok ? 0 : 1;
+    }
     SpectrumOptions options;
     options.kind = r->kind();
     options.method = *method == "full" ? SolverMethod::Full : SolverMethod::Sectors;

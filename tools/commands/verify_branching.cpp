@@ -12,6 +12,7 @@
 #include "cubemono/output/latex.h"
 #include "cubemono/output/latex_polyhedral.h"
 #include "cubemono/output/report.h"
+#include "cubemono/output/surface_report.h"
 #include "cubemono/spectrum/cross_check.h"
 
 namespace cubemono::cli {
@@ -27,9 +28,12 @@ Command declare_verify_branching(CLI::App* sub) {
   auto numerical_mmax = std::make_shared<long>(kNumericalMmaxDefault);
   auto bits = std::make_shared<int>(128);
   auto group = std::make_shared<std::string>("O");
+  auto surface = std::make_shared<std::string>("cube");
   sub->add_option("--Mmax", *mmax, "largest M")->required()->check(integer_in(0, kMaxMonopole));
   sub->add_option("--group", *group, "O (the cube, default), T (the tetrahedron) or I (the icosahedron and dodecahedron); "
                   "the binary cover 2O, 2T, 2I for odd M")->check(one_of({"O", "T", "I"}));
+  sub->add_option("--surface", *surface, "cube (default), tetrahedron, octahedron or icosahedron: the lattice of the check and its group "
+                  "(T, O, O, I)")->check(one_of({"cube", "tetrahedron", "octahedron", "icosahedron"}));
   sub->add_option("--format", *format, "text, json, or latex (Table IV for M = 0..N)")->check(one_of({"text", "json", "latex"}));
   auto* exact = sub->add_flag("--exact-only", *exact_only, "only the exact checks, no lattice spectrum");
   sub->add_option("--Nd", *nd, "lattice size for every M (default: the rule's, per M: the smallest N_d >= 8 with l_B/h >= 3)")
@@ -52,11 +56,57 @@ Command declare_verify_branching(CLI::App* sub) {
       "manifold's eigenvalues enclosed (Kahan) and its irrep content proved (Davis-Kahan on the exact gauge-modified\n"
       "class operators); the level must be a Landau level (mean within 5% of B, width below 5% of B, gap above at\n"
       "least B) and its content must equal the exact decomposition irrep by irrep; the MPFR cross-check relabels\n"
-      "every manifold independently (--bits). Progress on stderr. The lattice check is the cube's: --group T and\n"
-      "--group I run the exact checks only.\n"
+      "every manifold independently (--bits). Progress on stderr. --group T and --group I run the exact checks only.\n"
+      "--surface tetrahedron|octahedron|icosahedron: the exact checks of its group (T, O, I), then for M up to\n"
+      "--numerical-Mmax (at most 60) the lowest Landau level on its triangle mesh at the same rule (b = 2 pi M / area,\n"
+      "unit edge), labelled by the exact gauge-modified rotations of 2T, 2O, 2I: certified in double precision (the\n"
+      "solver's Sylvester count and Davis-Kahan label bounds), not proved in ball arithmetic as the cube's is.\n"
       "Exit status: 0 every check holds and every level is proved and agrees, 1 a check failed, a level\n"
       "disagrees or is not proved, 2 bad input or internal error.");
   return [=] {
+    if (*surface != "cube") {
+      const std::string family = *surface == "tetrahedron" ? "T" : *surface == "octahedron" ? "O" : "I";
+      if (sub->count("--group") > 0 && *group != family)
+        throw UsageError("--group " + *group + ": the " + *surface + "'s group is " + family);
+      for (const char* o : {"--Nd", "--bits"})
+        if (sub->count(o) > 0) throw UsageError(std::string(o) + ": the surface check uses the rule's mesh and no MPFR cross-check");
+      if (*format == "latex") throw UsageError("--format latex: the branching table is --group's, not --surface's");
+      const long top = std::min(*mmax, *numerical_mmax);
+      if (!*exact_only && top > 60) throw UsageError("--numerical-Mmax " + std::to_string(top) + ": the surface check covers M <= 60");
+      std::vector<SurfaceLevelCheck> levels;
+      if (!*exact_only) {
+        std::cerr << "verify-branching: lowest Landau levels of M = 0.." << top << " on the " << *surface << "\n";
+        levels = verify_surface_landau_levels(*surface, top, [](std::size_t done, std::size_t total) {
+          if (done % 5 == 0 || done == total) std::cerr << "verify-branching: " << done << "/" << total << " levels done\n";
+        });
+      }
+      Verdict exact_verdict;
+      nlohmann::ordered_json exact_json;
+      std::string exact_text;
+      if (family == "O") {
+        const BranchingVerification v = verify_branching(*mmax);
+        exact_verdict = v.verdict();
+        exact_json = json_verification(v, {});
+        exact_text = text_verification(v, {});
+      } else {
+        const PolyhedralVerification v = verify_polyhedral_branching(family, *mmax);
+        exact_verdict = v.verdict();
+        exact_json = json_verification(v);
+        exact_text = text_verification(v);
+      }
+      Verdict all = exact_verdict;
+      for (const SurfaceLevelCheck& c : levels) all = combine(all, c.verdict);
+      if (*format == "json") {
+        nlohmann::ordered_json j = {{"surface", *surface}, {"exact", exact_json}};
+        if (!levels.empty()) j["lattice"] = json_surface_levels(*surface, levels);
+        j["verdict"] = verdict_name(all);
+        std::cout << j.dump(1) << "\n";
+      } else {
+        std::cout << exact_text;
+        if (!levels.empty()) std::cout << text_surface_levels(*surface, levels);
+      }
+      return all == Verdict::Holds ? 0 : 1;
+    }
     if (*group != "O") {
       for (const char* o : {"--Nd", "--numerical-Mmax", "--bits"})
         if (sub->count(o) > 0) throw UsageError(std::string(o) + ": the lattice check is the cube's, not --group " + *group + "'s");

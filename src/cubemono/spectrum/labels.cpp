@@ -1,7 +1,9 @@
 // Manifold labels from the traces of the exact operators, and the one rule that accepts a label.
 #include "cubemono/spectrum/labels.h"
 
+#include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <stdexcept>
 
@@ -48,17 +50,34 @@ std::vector<ClassAction> class_actions(const GaugeField& f, const std::vector<Ga
   return actions;
 }
 
-namespace {
-
-// tr(W^* U W) without forming U W.
-std::complex<double> restricted_trace(const ClassAction& u, const Eigen::MatrixXcd& w) {
+std::complex<double> restricted_trace(const std::vector<int>& image, const std::vector<std::complex<double>>& phase,
+                                      const Eigen::MatrixXcd& w) {
   std::complex<double> tr = 0;
   for (Eigen::Index c = 0; c < w.cols(); ++c)
-    for (Eigen::Index i = 0; i < w.rows(); ++i) tr += std::conj(w(u.image[i], c)) * u.phase[u.image[i]] * w(i, c);
+    for (Eigen::Index i = 0; i < w.rows(); ++i) tr += std::conj(w(image[i], c)) * phase[image[i]] * w(i, c);
   return tr;
 }
 
-}  // namespace
+const LabelTable& cube_label_table(long M) {
+  auto build = [](const CubeGroup& g) {
+    const CharacterTable& t = cached_character_table(g);
+    LabelTable out;
+    out.group = t.group;
+    out.irrep_names = t.irrep_names;
+    out.class_sizes = t.class_sizes;
+    out.order = t.order;
+    for (std::size_t i = 0; i < t.irr.size(); ++i) {
+      out.dimensions.push_back(t.dimension(i));
+      out.spinorial.push_back(t.is_spinorial(i));
+      std::vector<std::complex<double>> row;
+      for (const auto& v : t.irr[i]) row.push_back(v.to_double());
+      out.values.push_back(row);
+    }
+    return out;
+  };
+  static const LabelTable even = build(cached_octahedral()), odd = build(cached_binary_octahedral());
+  return M % 2 == 0 ? even : odd;
+}
 
 Manifold label_manifold(const GaugeField& f, const std::vector<GaugeRotation>& ops, const Eigen::MatrixXcd& basis,
                         const Eigen::VectorXd& values, const Eigen::VectorXd& residuals, double gap_below,
@@ -71,36 +90,42 @@ Manifold label_manifold(const GaugeField& f, const std::vector<ClassAction>& act
                     const Eigen::VectorXd& values, const Eigen::VectorXd& residuals, double gap_below, double gap_above,
                     double neighbour_error) {
   const long M = f.M.get_num().get_si();
-  const CubeGroup& g = group_for_monopole(M);
-  const CharacterTable& t = cached_character_table(g);
+  std::vector<std::complex<double>> traces;
+  for (const ClassAction& a : actions) traces.push_back(restricted_trace(a.image, a.phase, basis));
+  return label_from_traces(cube_label_table(M), M, std::move(traces), values, residuals, static_cast<std::size_t>(basis.rows()), gap_below,
+                           gap_above, neighbour_error);
+}
+
+Manifold label_from_traces(const LabelTable& t, long M, std::vector<std::complex<double>> traces, const Eigen::VectorXd& values,
+                           const Eigen::VectorXd& residuals, std::size_t sites, double gap_below, double gap_above,
+                           double neighbour_error) {
   Manifold m;
-  m.degeneracy = static_cast<std::size_t>(basis.cols());
+  m.degeneracy = static_cast<std::size_t>(values.size());
   m.energy = values.mean();
   m.spread = values.maxCoeff() - values.minCoeff();
   m.max_residual = residuals.maxCoeff();
   m.gap_below = gap_below;
   m.gap_above = gap_above;
-  for (const ClassAction& a : actions) m.traces.push_back(restricted_trace(a, basis));
+  m.traces = std::move(traces);
   const double d = static_cast<double>(m.degeneracy);
   // The distance from the Ritz values to the exact rest of the spectrum: the computed neighbours
   // less their own error. A manifold with no such room gets an infinite bound (no label).
   const double gap = std::min(gap_below, gap_above) - neighbour_error;
   const double sin_theta = gap > 0 ? std::sqrt(residuals.squaredNorm()) / gap : std::numeric_limits<double>::infinity();
   // Rounding in the inner products: about d N eps per trace.
-  const double rounding = d * static_cast<double>(basis.rows()) * 1e-15;
+  const double rounding = d * static_cast<double>(sites) * 1e-15;
   m.label_bound = 2.0 * d * sin_theta + rounding;
   std::vector<long> nearest;
   std::vector<double> distance;
-  for (std::size_t i = 0; i < t.irr.size(); ++i) {
+  for (std::size_t i = 0; i < t.values.size(); ++i) {
     std::complex<double> s = 0;
-    for (std::size_t c = 0; c < m.traces.size(); ++c)
-      s += static_cast<double>(t.class_sizes[c]) * t.irr[i][c].to_double() * m.traces[c];
+    for (std::size_t c = 0; c < m.traces.size(); ++c) s += static_cast<double>(t.class_sizes[c]) * std::conj(t.values[i][c]) * m.traces[c];
     s /= static_cast<double>(t.order);
     nearest.push_back(std::lround(s.real()));
     distance.push_back(std::abs(s - std::complex<double>(static_cast<double>(nearest.back()), 0.0)));
   }
   // 10^-10 absorbs the rounding of the sum itself.
-  LabelDecision decision = decide_label(M, nearest, distance, m.label_bound, 1e-10, m.degeneracy);
+  LabelDecision decision = decide_label(t, M, nearest, distance, m.label_bound, 1e-10, m.degeneracy);
   m.label = decision.label;
   m.multiplicity = decision.multiplicity;
   m.detail = decision.detail;
@@ -109,19 +134,23 @@ Manifold label_manifold(const GaugeField& f, const std::vector<ClassAction>& act
 
 LabelDecision decide_label(long M, const std::vector<long>& nearest, const std::vector<double>& distance, double bound,
                            double slack, std::size_t degeneracy) {
-  const CharacterTable& t = cached_character_table(group_for_monopole(M));
+  return decide_label(cube_label_table(M), M, nearest, distance, bound, slack, degeneracy);
+}
+
+LabelDecision decide_label(const LabelTable& t, long M, const std::vector<long>& nearest, const std::vector<double>& distance,
+                           double bound, double slack, std::size_t degeneracy) {
   LabelDecision out;
   bool resolved = bound < 0.5;
   long dimension = 0;
-  for (std::size_t i = 0; i < t.irr.size(); ++i) {
+  for (std::size_t i = 0; i < t.values.size(); ++i) {
     // The exact n_Gamma is an integer within the bound of the computed one: accept only if the
     // computed value is that close to an integer.
     if (distance[i] > bound + slack || nearest[i] < 0) resolved = false;
-    if (nearest[i] > 0 && t.is_spinorial(i) != (M % 2 != 0)) {
+    if (nearest[i] > 0 && (t.spinorial[i] != 0) != (M % 2 != 0)) {
       resolved = false;
       out.detail = "an irrep of the wrong parity appears";
     }
-    dimension += nearest[i] * t.dimension(i);
+    dimension += nearest[i] * t.dimensions[i];
   }
   if (resolved && dimension != static_cast<long>(degeneracy)) {
     resolved = false;
@@ -136,8 +165,20 @@ LabelDecision decide_label(long M, const std::vector<long>& nearest, const std::
     return out;
   }
   out.multiplicity = nearest;
-  out.label = irrep_label(M, nearest);
+  out.label = irrep_label(t, nearest);
   return out;
+}
+
+std::string irrep_label(const LabelTable& t, const std::vector<long>& multiplicity) {
+  std::string s;
+  for (std::size_t i = 0; i < multiplicity.size(); ++i) {
+    if (multiplicity[i] == 0) continue;
+    if (!s.empty()) s += "+";
+    const std::string& name = t.irrep_names[i];
+    if (multiplicity[i] > 1) s += std::to_string(multiplicity[i]) + (std::isdigit(static_cast<unsigned char>(name[0])) ? " " : "");
+    s += name;
+  }
+  return s;
 }
 
 std::string irrep_label(long M, const std::vector<long>& multiplicity) {

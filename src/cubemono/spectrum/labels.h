@@ -79,6 +79,37 @@ struct LabelDecision {
 };
 LabelDecision decide_label(long M, const std::vector<long>& nearest, const std::vector<double>& distance, double bound,
                            double slack, std::size_t degeneracy);
+
+/// A character table as the labelling rule reads it, whichever exact table it comes from (O, 2O,
+/// 2T, 2I): per irrep its name, dimension, whether it is spinorial (chi(-1) = -chi(1); never for
+/// a table of a rotation group) and its values per class in double precision, with the class
+/// sizes and the group order of the scalar product.
+struct LabelTable {
+  std::string group;
+  std::vector<std::string> irrep_names;
+  std::vector<long> dimensions;
+  std::vector<char> spinorial;
+  std::vector<long> class_sizes;
+  long order = 0;
+  std::vector<std::vector<std::complex<double>>> values;  // [irrep][class]
+};
+/// The cube's table for monopole M: O for even M, 2O for odd M (built once each).
+const LabelTable& cube_label_table(long M);
+/// The rule above against any table (decide_label(M, ...) is this with cube_label_table(M)).
+LabelDecision decide_label(const LabelTable& t, long M, const std::vector<long>& nearest, const std::vector<double>& distance,
+                           double bound, double slack, std::size_t degeneracy);
+/// The label of these multiplicities: "E+T2", "2H"; a multiplicity before a name that begins with
+/// a digit is set off by a space ("2 1E").
+std::string irrep_label(const LabelTable& t, const std::vector<long>& multiplicity);
+/// A manifold's label from its traces per class of t (tr(W^* U_C W), computed by the caller), its
+/// Ritz values, residuals, the number of sites (for the rounding term) and the neighbour gaps, by
+/// the bound and rule above.
+Manifold label_from_traces(const LabelTable& t, long M, std::vector<std::complex<double>> traces, const Eigen::VectorXd& values,
+                           const Eigen::VectorXd& residuals, std::size_t sites, double gap_below, double gap_above,
+                           double neighbour_error);
+/// tr(W^* U W) for a site action (image, phase at the target), without forming U W.
+std::complex<double> restricted_trace(const std::vector<int>& image, const std::vector<std::complex<double>>& phase,
+                                      const Eigen::MatrixXcd& w);
 /// The irreps of the group of M with these multiplicities (table order) as a label: "T1", "E+T2", "2H".
 std::string irrep_label(long M, const std::vector<long>& multiplicity);
 

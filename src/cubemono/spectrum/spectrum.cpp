@@ -80,19 +80,7 @@ SpectrumResult lowest_manifolds(int nd, long M, std::size_t count, const Spectru
     }
     const EigenResult& r = out.solver;
     if (r.status != SolverStatus::Converged) return out;
-    // Group into manifolds by the residuals: each computed value lies within its residual of an
-    // exact eigenvalue (Weyl), so two values of one exact eigenvalue differ by at most the sum of
-    // their residuals; neighbours farther apart than that are separated, whatever ||H||. The
-    // solver completes clusters of its (wider) cluster tolerance, so every manifold is complete.
-    // The residuals are computed in double: 100 eps ||H|| covers the rounding of the computed
-    // residual and value themselves (sums of a few terms per row).
-    const double rounding = 100 * std::numeric_limits<double>::epsilon() * r.norm_bound;
-    std::vector<std::pair<std::size_t, std::size_t>> groups;  // [begin, end)
-    for (Eigen::Index i = 0; i < r.values.size(); ++i) {
-      if (i > 0 && r.values[i] - r.values[i - 1] <= r.residuals[i] + r.residuals[i - 1] + rounding)
-        groups.back().second = i + 1;
-      else groups.push_back({static_cast<std::size_t>(i), static_cast<std::size_t>(i) + 1});
-    }
+    const auto groups = manifold_ranges(r);
     if (groups.size() < count && static_cast<std::size_t>(r.values.size()) < n) {
       k = std::min(n, k + k / 2 + 4);
       continue;
@@ -113,6 +101,22 @@ SpectrumResult lowest_manifolds(int nd, long M, std::size_t count, const Spectru
     if (!options.keep_vectors) out.solver.vectors = Eigen::MatrixXcd();
     return out;
   }
+}
+
+std::vector<std::pair<std::size_t, std::size_t>> manifold_ranges(const EigenResult& r) {
+  // Each computed value lies within its residual of an exact eigenvalue (Weyl), so two values of
+  // one exact eigenvalue differ by at most the sum of their residuals; neighbours farther apart
+  // than that are separated, whatever ||H||. The solver completes clusters of its (wider) cluster
+  // tolerance, so every manifold is complete. The residuals are computed in double: 100 eps ||H||
+  // covers the rounding of the computed residual and value themselves (sums of a few terms per row).
+  const double rounding = 100 * std::numeric_limits<double>::epsilon() * r.norm_bound;
+  std::vector<std::pair<std::size_t, std::size_t>> groups;  // [begin, end)
+  for (Eigen::Index i = 0; i < r.values.size(); ++i) {
+    if (i > 0 && r.values[i] - r.values[i - 1] <= r.residuals[i] + r.residuals[i - 1] + rounding)
+      groups.back().second = static_cast<std::size_t>(i) + 1;
+    else groups.push_back({static_cast<std::size_t>(i), static_cast<std::size_t>(i) + 1});
+  }
+  return groups;
 }
 
 std::vector<SpectrumResult> lowest_manifolds_for_each(int nd, const std::vector<long>& Ms, std::size_t count,

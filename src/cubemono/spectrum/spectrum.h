@@ -64,6 +64,9 @@ SpectrumResult lowest_manifolds(int nd, long M, std::size_t count, const Spectru
 /// requests are checked before any is solved.
 std::vector<SpectrumResult> lowest_manifolds_for_each(int nd, const std::vector<long>& Ms, std::size_t count,
                                                       const SpectrumOptions& options = {});
+/// The manifolds of a converged solve as [begin, end) ranges of its eigenpairs, by the residual
+/// rule above (shared by the cube's and the surfaces' spectra).
+std::vector<std::pair<std::size_t, std::size_t>> manifold_ranges(const EigenResult& r);
 /// The paper's Table III: N_d = 18, M = 0..9, the ten lowest manifolds of each.
 constexpr int kTableThreeNd = 18;
 constexpr long kTableThreeMmax = 9;

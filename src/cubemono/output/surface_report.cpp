@@ -1,0 +1,103 @@
+#include "cubemono/output/surface_report.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include "cubemono/output/checks_report.h"
+#include "cubemono/output/format.h"
+#include "cubemono/output/spectrum_report.h"
+
+namespace cubemono {
+
+namespace {
+
+std::string multiplicities_text(const std::vector<std::string>& names, const std::vector<long>& m) {
+  std::string out;
+  for (std::size_t i = 0; i < m.size(); ++i) {
+    if (m[i] == 0) continue;
+    if (!out.empty()) out += "+";
+    if (m[i] > 1) out += std::to_string(m[i]) + (std::isdigit(static_cast<unsigned char>(names[i][0])) ? " " : "");
+    out += names[i];
+  }
+  return out.empty() ? "0" : out;
+}
+
+}  // namespace
+
+std::string text_surface_spectrum(const SurfaceSpectrum& s) {
+  std::string out = "surface " + s.surface + ": " + std::to_string(s.sites) + " sites at N_d = " + std::to_string(s.nd) +
+                    " (unit edge, h = 1/" + std::to_string(s.nd - 1) + "), field strength b = 2 pi M / area = " + fixed(s.field_strength, 6) +
+                    " (the continuum's lowest Landau level)\n";
+  out += "checks (mesh, exact flux, gauge-modified rotations of " + std::string(s.M % 2 ? s.group : "2" + s.group) + "): " +
+         verdict_word(s.checks.verdict()) + ", " + std::to_string(s.checks.size()) + " checks\n";
+  if (!s.checks.holds()) out += text_checks(s.checks, "  ");
+  return out + text_spectrum(as_spectrum_result(s));
+}
+
+nlohmann::ordered_json json_surface_spectrum(const SurfaceSpectrum& s) {
+  nlohmann::ordered_json j = {{"surface", s.surface}, {"sites", s.sites}, {"field_strength", s.field_strength}};
+  const nlohmann::ordered_json spectrum = json_spectrum(as_spectrum_result(s));  // kept alive through the loop
+  for (const auto& [key, value] : spectrum.items()) j[key] = value;
+  j["checks"] = {{"verdict", verdict_name(s.checks.verdict())}, {"list", json_checks(s.checks)}};
+  return j;
+}
+
+std::string csv_surface_spectrum(const SurfaceSpectrum& s) { return csv_spectrum(as_spectrum_result(s)); }
+
+std::string text_surface_levels(const std::string& surface, const std::vector<SurfaceLevelCheck>& levels) {
+  std::string out = "lowest Landau levels on the " + surface +
+                    " (the rule: N_d >= 8 with l_B/h >= 3; mean within 5% of b, width < 5% of b, gap >= b;\n"
+                    "double precision with the Sylvester count and Davis-Kahan label bounds: certified, not a ball-arithmetic proof)\n";
+  out += "   M  N_d  l_B/h   b           mean/b    width/b   gap/b     content                      verdict\n";
+  for (const SurfaceLevelCheck& c : levels) {
+    const double ref = c.M == 0 ? 1.0 : c.field_strength;
+    char line[512];
+    std::snprintf(line, sizeof line, "%4ld  %3d  %-6s  %-10s  %-8s  %-8s  %-8s  %-27s  %s%s\n", c.M, c.nd,
+                  std::isfinite(c.length_ratio) ? fixed(c.length_ratio, 2).c_str() : "inf", fixed(c.field_strength, 5).c_str(),
+                  fixed(c.mean / ref, 4).c_str(), fixed(c.width / ref, 4).c_str(), fixed(c.gap_above / ref, 3).c_str(),
+                  (c.content.empty() ? std::string("-") : multiplicities_text(c.irrep_names, c.content)).c_str(), verdict_word(c.verdict),
+                  c.detail.empty() ? "" : ("  " + c.detail).c_str());
+    out += line;
+  }
+  Verdict all = levels.empty() ? Verdict::Inconclusive : Verdict::Holds;
+  for (const SurfaceLevelCheck& c : levels) all = combine(all, c.verdict);
+  return out + "lattice check: " + verdict_word(all) + "\n";
+}
+
+nlohmann::ordered_json json_surface_levels(const std::string& surface, const std::vector<SurfaceLevelCheck>& levels) {
+  using J = nlohmann::ordered_json;
+  J rows = J::array();
+  Verdict all = levels.empty() ? Verdict::Inconclusive : Verdict::Holds;
+  for (const SurfaceLevelCheck& c : levels) {
+    all = combine(all, c.verdict);
+    J content = J::object(), expected = J::object();
+    for (std::size_t i = 0; i < c.expected.size(); ++i) {
+      if (i < c.content.size() && c.content[i] != 0) content[c.irrep_names[i]] = c.content[i];
+      if (c.expected[i] != 0) expected[c.irrep_names[i]] = c.expected[i];
+    }
+    J row = {{"M", c.M},
+             {"Nd", c.nd},
+             {"group", c.group},
+             {"field_strength", c.field_strength},
+             {"length_ratio", std::isfinite(c.length_ratio) ? J(c.length_ratio) : J(nullptr)},
+             {"labels", c.labels},
+             {"mean", c.mean},
+             {"width", c.width},
+             {"gap_above", c.gap_above},
+             {"label_bound", c.label_bound},
+             {"level_bound", c.level_bound},
+             {"sylvester_count", c.sylvester_count},
+             {"content", c.content.empty() ? J(nullptr) : content},
+             {"expected", expected},
+             {"verdict", verdict_name(c.verdict)}};
+    if (!c.detail.empty()) row["detail"] = c.detail;
+    rows.push_back(row);
+  }
+  return {{"surface", surface},
+          {"kind", "certified"},
+          {"basis", "double precision: the Sylvester count and Davis-Kahan label bounds (not a ball-arithmetic proof)"},
+          {"levels", rows},
+          {"verdict", verdict_name(all)}};
+}
+
+}  // namespace cubemono

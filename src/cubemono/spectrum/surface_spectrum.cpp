@@ -1,0 +1,141 @@
+#include "cubemono/spectrum/surface_spectrum.h"
+
+#include <limits>
+#include <map>
+#include <mutex>
+#include <stdexcept>
+
+#include "cubemono/group/branching.h"
+#include "cubemono/group/polyhedral_characters.h"
+#include "cubemono/lattice/gauge_rotation.h"
+#include "cubemono/spectrum/spectrum.h"
+#include "cubemono/surface/surface_hamiltonian.h"
+#include "cubemono/surface/surface_rotation.h"
+
+namespace cubemono {
+
+namespace {
+
+template <int N>
+LabelTable polyhedral_label_table(const PolyhedralCharacterTable<N>& t) {
+  LabelTable out;
+  out.group = t.group;
+  out.irrep_names = t.irrep_names;
+  out.class_sizes = t.class_sizes;
+  for (long s : t.class_sizes) out.order += s;
+  for (const auto& row : t.irr) {
+    out.dimensions.push_back(row[0].rational_part().get_num().get_si());
+    out.spinorial.push_back(row.size() > 1 && row[1] == -row[0]);  // classes E, Ebar first
+    std::vector<std::complex<double>> values;
+    for (const auto& v : row) values.push_back(v.to_complex());
+    out.values.push_back(values);
+  }
+  return out;
+}
+
+const std::string& family_of(const std::string& surface) {
+  static const std::map<std::string, std::string> family{{"tetrahedron", "T"}, {"octahedron", "O"}, {"icosahedron", "I"}, {"cube", "O"}};
+  auto it = family.find(surface);
+  if (it == family.end()) throw std::invalid_argument("surface '" + surface + "' is not tetrahedron, cube, octahedron or icosahedron");
+  return it->second;
+}
+
+}  // namespace
+
+const LabelTable& surface_label_table(const std::string& surface, long M) {
+  const std::string& family = family_of(surface);
+  if (family == "O") return cube_label_table(M);
+  static const LabelTable two_t = polyhedral_label_table(cached_binary_tetrahedral_table());
+  static const LabelTable two_i = polyhedral_label_table(cached_binary_icosahedral_table());
+  return family == "T" ? two_t : two_i;
+}
+
+std::vector<long> surface_branching(const std::string& surface, long M) {
+  const std::string& family = family_of(surface);
+  if (family == "O") return branching(M).multiplicity;
+  return polyhedral_branching_row(family, M).multiplicity;
+}
+
+SpectrumResult as_spectrum_result(const SurfaceSpectrum& s) {
+  SpectrumResult r;
+  r.nd = s.nd;
+  r.M = s.M;
+  r.group = s.group;
+  r.kind = HamiltonianKind::Continuum;
+  r.manifolds = s.manifolds;
+  r.solver = s.solver;
+  r.irrep_names = s.irrep_names;
+  r.class_names = s.class_names;
+  return r;
+}
+
+SurfaceSpectrum surface_spectrum(const std::string& surface, long M, int nd, std::size_t count, const EigenOptions& options) {
+  const std::string& family = family_of(surface);
+  if (M < 0 || M > 1000) throw std::invalid_argument("M = " + std::to_string(M) + " is outside 0..1000");
+  if (count == 0) throw std::invalid_argument("the number of manifolds must be at least 1");
+  const auto solid = cached_platonic_solid(surface);
+  const auto mesh = std::make_shared<const TriangleMesh>(triangle_mesh(solid, nd));
+  const SurfaceGaugeField f = surface_gauge_field(mesh, make_rational(M));
+  const SurfaceGroup g = surface_group(*solid);
+  const std::vector<SurfaceRotation> ops = surface_rotations(f, g);
+
+  SurfaceSpectrum out;
+  out.surface = surface;
+  out.M = M;
+  out.nd = nd;
+  out.sites = mesh->site_count();
+  out.group = (M % 2 ? "2" : "") + family;
+  out.field_strength = field_strength(f);
+  out.checks.append(mesh_checks(*mesh));
+  out.checks.append(surface_flux_checks(f));
+  out.checks.append(surface_rotation_checks(f, g, ops));
+  const LabelTable& table = surface_label_table(surface, M);
+  out.irrep_names = table.irrep_names;
+  out.class_names = family == "O" ? group_for_monopole(M).class_names
+                                  : (family == "T" ? cached_binary_tetrahedral_table().class_names : cached_binary_icosahedral_table().class_names);
+
+  // The class representatives, as operators of 2G: O's classes through their lifts in 2O.
+  std::vector<int> representatives;
+  if (family == "O") representatives = class_operator_indices(group_for_monopole(M));
+  else
+    for (const auto& cls : g.classes) representatives.push_back(cls.front());
+  std::vector<std::vector<std::complex<double>>> phases;
+  for (int e : representatives) {
+    std::vector<std::complex<double>> p(out.sites);
+    for (std::size_t i = 0; i < out.sites; ++i) p[i] = unit_phase(ops[static_cast<std::size_t>(e)].phase[i], f.D);
+    phases.push_back(std::move(p));
+  }
+
+  const SparseComplex h = build_surface_hamiltonian(f);
+  const std::size_t n = out.sites;
+  std::size_t k = std::min(n, 3 * count + 6);
+  while (true) {
+    out.solver = lowest_eigenpairs(h, k, options);
+    const EigenResult& r = out.solver;
+    if (r.status != SolverStatus::Converged) {
+      out.solver.vectors = Eigen::MatrixXcd();
+      return out;
+    }
+    const auto groups = manifold_ranges(r);
+    if (groups.size() < count && static_cast<std::size_t>(r.values.size()) < n) {
+      k = std::min(n, k + k / 2 + 6);
+      continue;
+    }
+    const double inf = std::numeric_limits<double>::infinity();
+    for (std::size_t m = 0; m < std::min(count, groups.size()); ++m) {
+      const auto [b, e] = groups[m];
+      const double below = b == 0 ? inf : r.values[b] - r.values[b - 1];
+      const double above = e < static_cast<std::size_t>(r.values.size()) ? r.values[e] - r.values[e - 1] : r.next_value - r.values[e - 1];
+      const Eigen::MatrixXcd basis = r.vectors.middleCols(b, e - b);
+      std::vector<std::complex<double>> traces;
+      for (std::size_t c = 0; c < representatives.size(); ++c)
+        traces.push_back(restricted_trace(ops[static_cast<std::size_t>(representatives[c])].image, phases[c], basis));
+      out.manifolds.push_back(label_from_traces(table, M, std::move(traces), r.values.segment(b, e - b), r.residuals.segment(b, e - b), n,
+                                                below, above, r.residual_tolerance));
+    }
+    out.solver.vectors = Eigen::MatrixXcd();
+    return out;
+  }
+}
+
+}  // namespace cubemono

@@ -1,0 +1,64 @@
+// spectrum --surface and verify-branching --surface, run as a user would: the commands,
+// JSON next to text, and every refusal with exit 2 and the bad value named.
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "test_support.h"
+#include "tools/cli_runner.h"
+
+TEST_CASE("spectrum --surface icosahedron: labelled manifolds with bounds", "[tools]") {
+  Result r = run("cubemono spectrum --surface icosahedron --M 5 --Nd 12 --manifolds 10");
+  REQUIRE(r.status == 0);
+  CHECK(r.out.find("surface icosahedron: 1212 sites") != std::string::npos);
+  CHECK(r.out.find("I5/2") != std::string::npos);
+  CHECK(r.out.find("PASS, 12 checks") != std::string::npos);
+  auto j = nlohmann::json::parse(run("cubemono spectrum --surface octahedron --M 3 --Nd 10 --manifolds 3 --format json").out);
+  CHECK(j["surface"] == "octahedron");
+  CHECK(j["group"] == "2O");
+  CHECK(j["sites"] == 4 * 81 + 2);
+  REQUIRE(j["manifolds"].size() == 3);
+  CHECK(j["manifolds"][0]["label"] == "H");  // j = 3/2 is the 4-dimensional irrep of 2O
+  CHECK(j["checks"]["verdict"] == "holds");
+}
+
+TEST_CASE("spectrum --surface refuses what only the cube has, naming it", "[tools]") {
+  for (const char* bad : {"--hofstadter", "--onsite", "--cross-check 128", "--vectors d", "--method full"}) {
+    INFO(bad);
+    Result r = run(std::string("cubemono spectrum --surface tetrahedron --M 2 --Nd 8 --manifolds 2 ") + bad);
+    CHECK(r.status == 2);
+    CHECK(r.err.find(std::string(bad).substr(0, std::string(bad).find(' '))) != std::string::npos);
+  }
+  Result r = run("cubemono spectrum --surface tetrahedron --M 2 --Nd 300 --manifolds 2");
+  CHECK(r.status == 2);
+  CHECK(r.err.find("300") != std::string::npos);
+  r = run("cubemono spectrum --surface dodecahedron --M 2 --Nd 8 --manifolds 2");
+  CHECK(r.status == 2);
+  CHECK(r.err.find("dodecahedron") != std::string::npos);
+}
+
+TEST_CASE("verify-branching --surface: the exact rows and each lowest Landau level", "[tools]") {
+  for (const char* surface : {"tetrahedron", "octahedron", "icosahedron"}) {
+    INFO(surface);
+    Result r = run(std::string("verify-branching --surface ") + surface + " --Mmax 8");
+    CHECK(r.status == 0);
+    CHECK(r.out.find("lattice check: PASS") != std::string::npos);
+    CHECK(r.out.find("certified, not a ball-arithmetic proof") != std::string::npos);
+  }
+  auto j = nlohmann::json::parse(run("verify-branching --surface icosahedron --Mmax 6 --format json").out);
+  CHECK(j["verdict"] == "holds");
+  CHECK(j["lattice"]["kind"] == "certified");
+  REQUIRE(j["lattice"]["levels"].size() == 7);
+  CHECK(j["lattice"]["levels"][5]["content"]["I5/2"] == 1);
+  CHECK(j["lattice"]["levels"][6]["content"]["T2"] == 1);
+  CHECK(j["lattice"]["levels"][6]["content"]["G"] == 1);
+  Result r = run("verify-branching --surface octahedron --group T --Mmax 4");
+  CHECK(r.status == 2);
+  CHECK(r.err.find("--group T") != std::string::npos);
+  r = run("verify-branching --surface tetrahedron --Mmax 4 --Nd 10");
+  CHECK(r.status == 2);
+  CHECK(r.err.find("--Nd") != std::string::npos);
+  r = run("verify-branching --surface tetrahedron --Mmax 80 --numerical-Mmax 70");
+  CHECK(r.status == 2);
+  CHECK(r.err.find("70") != std::string::npos);
+}
