@@ -1,4 +1,6 @@
 #include "cubemono/output/latex.h"
+#include "cubemono/output/latex_polyhedral.h"
+#include "cubemono/surface/tetrahedron_spectrum.h"
 #include "test_support.h"
 
 using namespace cubemono;
@@ -39,4 +41,37 @@ TEST_CASE("Table I rows in the LaTeX match the paper's transcription", "[latex]"
   CHECK(tex2.find("$G_2$ & $2$ & $-2$ & $1$ & $-1$ & $-\\sqrt{2}$ & $\\sqrt{2}$ & $0$ & $0$ \\\\") != std::string::npos);
   std::string tex4 = latex_branching_table(branching_table(12));
   CHECK(tex4.find("9 & $9/2$ & $G_1 \\oplus 2H$ \\\\") != std::string::npos);
+}
+
+TEST_CASE("the surfaces' Table III analogues: committed as generated, and the tetrahedron's M = 0 column exact", "[latex]") {
+  const std::string dir = std::string(CUBEMONO_SOURCE_DIR) + "/tables/";
+  std::vector<std::vector<SurfaceSpectrum>> spectra;
+  for (const char* surface : {"tetrahedron", "octahedron", "icosahedron"}) spectra.push_back(surface_table_spectra(surface));
+  // A regression guard (the generator against its own output), paired with the checks below.
+  for (const auto& [name, text] : surface_table_files(spectra)) {
+    INFO(name);
+    CHECK(test::read_file(dir + name) == text);
+  }
+  // Computed another way: the folded-torus closed form of the tetrahedron's mesh at M = 0
+  // (tetrahedron_spectrum.h), grouped into its levels (gaps > 1, as its lowest gap is 13).
+  const std::vector<double> closed = tetrahedron_mesh_eigenvalues(kSurfaceTableNd - 1);
+  std::vector<std::pair<double, std::size_t>> levels;
+  for (double e : closed) {
+    if (!levels.empty() && e - levels.back().first < 1.0) ++levels.back().second;
+    else levels.push_back({e, 1});
+  }
+  const SurfaceSpectrum& zero = spectra[0][0];
+  REQUIRE(zero.manifolds.size() == 10);
+  for (std::size_t k = 0; k < 10; ++k) {
+    CHECK(zero.manifolds[k].energy == Approx(levels[k].first).margin(1e-8));
+    CHECK(zero.manifolds[k].degeneracy == levels[k].second);
+  }
+  // Every column: the lowest Landau level's M + 1 states carry the exact branching.
+  for (std::size_t s = 0; s < spectra.size(); ++s)
+    for (const SurfaceSpectrum& column : spectra[s]) {
+      INFO(column.surface << " M = " << column.M);
+      const auto lll = level_decomposition(column.manifolds, static_cast<std::size_t>(column.M + 1));
+      REQUIRE(lll.has_value());
+      CHECK(*lll == surface_branching(column.surface, column.M));
+    }
 }

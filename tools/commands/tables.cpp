@@ -1,6 +1,7 @@
 // make-tables: the paper's Tables I-IV as LaTeX, written all or none.
 #include "commands/commands.h"
 
+#include <iostream>
 #include <memory>
 #include <string>
 #include <vector>
@@ -10,6 +11,7 @@
 #include "cubemono/output/latex.h"
 #include "cubemono/output/latex_polyhedral.h"
 #include "cubemono/spectrum/spectrum.h"
+#include "cubemono/spectrum/surface_spectrum.h"
 
 namespace cubemono::cli {
 
@@ -33,6 +35,17 @@ Command declare_make_tables(CLI::App& app) {
     }
     auto files = paper_table_files(table_three, *mmax);
     for (auto& f : polyhedral_table_files()) files.push_back(std::move(f));
+    std::vector<std::vector<SurfaceSpectrum>> surfaces;
+    for (const char* surface : {"tetrahedron", "octahedron", "icosahedron"}) {
+      std::cerr << "make-tables: the " << surface << "'s spectrum table (N_d = " << kSurfaceTableNd << ", M = 0..9)\n";
+      surfaces.push_back(surface_table_spectra(surface));
+      for (const SurfaceSpectrum& s : surfaces.back())
+        if (s.solver.status != SolverStatus::Converged || !s.checks.holds()) {
+          std::cerr << "make-tables: the " << surface << " at M = " << s.M << " did not converge or failed a check; nothing was written\n";
+          return 1;
+        }
+    }
+    for (auto& f : surface_table_files(surfaces)) files.push_back(std::move(f));
     write_files(*out, files);
     print(text_wrote(*out, files));
     return 0;

@@ -118,6 +118,19 @@ std::string latex_label(const std::string& label) {
 }
 
 std::string latex_spectrum_table(const std::vector<SpectrumResult>& columns) {
+  std::size_t rows = 0;
+  for (const SpectrumResult& c : columns) rows = std::max(rows, c.manifolds.size());
+  const int nd = columns.empty() ? 0 : columns.front().nd;
+  SpectrumTableText text;
+  text.title = "Table III: energies, degeneracies and irrep labels of the lowest " + std::to_string(rows) + " manifolds, N_d = " +
+               std::to_string(nd) + ", continuum Hamiltonian (N_d-1)^2 (D - A_U)";
+  text.groups = "$O$ for even $M$, $2O$ for odd $M$";
+  text.tex_label = "tab:spectrum_classification";
+  text.label = latex_label;
+  return latex_spectrum_table(columns, text);
+}
+
+std::string latex_spectrum_table(const std::vector<SpectrumResult>& columns, const SpectrumTableText& text) {
   std::ostringstream out;
   std::size_t rows = 0;
   for (const SpectrumResult& c : columns) rows = std::max(rows, c.manifolds.size());
@@ -129,16 +142,14 @@ std::string latex_spectrum_table(const std::vector<SpectrumResult>& columns) {
     checks.push_back("M = " + std::to_string(c.M) + ": solver converged, " + std::to_string(labelled) + " of " +
                      std::to_string(c.manifolds.size()) + " manifolds labelled within their trace bounds");
   }
-  out << latex_header("Table III: energies, degeneracies and irrep labels of the lowest " + std::to_string(rows) +
-                    " manifolds, N_d = " + std::to_string(nd) + ", continuum Hamiltonian (N_d-1)^2 (D - A_U)",
-                checks);
+  out << latex_header(text.title, checks);
   out << "\\begin{table*}[hbt!]\n\\centering\n\\small\n";
   out << "\\caption{Energies, degeneracies, and symmetry classifications of the lowest " << rows
       << " energy manifolds for monopole numbers $M=" << (columns.empty() ? 0 : columns.front().M) << ",\\ldots,"
       << (columns.empty() ? 0 : columns.back().M)
       << "$. Each entry gives the energy on the first line and the irreducible representation with its degeneracy in "
-         "parentheses on the second; $O$ for even $M$, $2O$ for odd $M$. $N_d=" << nd << "$.}\n";
-  out << "\\label{tab:spectrum_classification}\n\\renewcommand{\\arraystretch}{1.15}\n";
+         "parentheses on the second; " << text.groups << ". $N_d=" << nd << "$.}\n";
+  out << "\\label{" << text.tex_label << "}\n\\renewcommand{\\arraystretch}{1.15}\n";
   out << "\\begin{tabular*}{\\textwidth}{@{\\extracolsep{\\fill}}c*{" << columns.size() << "}{c}}\n\\hline\\hline\nManifold";
   for (const SpectrumResult& c : columns) out << " & $M=" << c.M << "$";
   out << " \\\\[4pt]\n\\hline\n";
@@ -151,7 +162,7 @@ std::string latex_spectrum_table(const std::vector<SpectrumResult>& columns) {
       }
       const Manifold& m = c.manifolds[r];
       // Three decimals, as the paper prints them: the energies are good to 1e-10 (their residuals).
-      out << " & \\shortstack{" << fixed(m.energy, 3) << "\\\\$" << latex_label(label_text(m.label)) << "\\,(" << m.degeneracy << ")$}";
+      out << " & \\shortstack{" << fixed(m.energy, 3) << "\\\\$" << text.label(label_text(m.label)) << "\\,(" << m.degeneracy << ")$}";
     }
     out << " \\\\[3pt]\n";
   }

@@ -4,6 +4,7 @@
 /// O), Table II (of 2O) and Table IV (branching of the LLL multiplet). Each file opens with
 /// comment lines naming the generator command and the checks that passed; there is no date or
 /// git revision in it, so regeneration is byte-identical.
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -31,6 +32,15 @@ std::string latex_decomposition(const Branching& b);
 /// Table III: energies (3 decimals), labels and degeneracies of the lowest manifolds, one column
 /// per M, as in the paper (N_d = 18, M = 0..9, ten manifolds).
 std::string latex_spectrum_table(const std::vector<SpectrumResult>& columns);
+/// What differs between the cube's Table III and a surface's analogue: the header's title, the
+/// caption's group sentence, the \\label and the rendering of a label.
+struct SpectrumTableText {
+  std::string title;
+  std::string groups;      // "$O$ for even $M$, $2O$ for odd $M$"
+  std::string tex_label;   // "tab:spectrum_classification"
+  std::function<std::string(const std::string&)> label;
+};
+std::string latex_spectrum_table(const std::vector<SpectrumResult>& columns, const SpectrumTableText& text);
 
 /// What `make-tables` writes: (file name, LaTeX) for Tables I and II (the character tables of O
 /// and 2O), III (`table_three`, as table_three_spectra computes it) and IV (the branching for

@@ -1,5 +1,6 @@
 #include "cubemono/output/latex_polyhedral.h"
 
+#include <algorithm>
 #include <cctype>
 #include <sstream>
 #include <stdexcept>
@@ -164,6 +165,53 @@ std::vector<std::pair<std::string, std::string>> polyhedral_table_files() {
           {"polyhedral_2I_character_table.tex", latex_polyhedral_character_table("2I")},
           {"polyhedral_T_branching.tex", latex_polyhedral_branching_table("T", 30)},
           {"polyhedral_I_branching.tex", latex_polyhedral_branching_table("I", 30)}};
+}
+
+std::string latex_surface_spectrum_table(const std::string& surface, const std::vector<SurfaceSpectrum>& columns) {
+  std::vector<SpectrumResult> results;
+  for (const SurfaceSpectrum& c : columns) results.push_back(as_spectrum_result(c));
+  const std::string family = surface == "tetrahedron" ? "T" : surface == "octahedron" ? "O" : "I";
+  SpectrumTableText text;
+  text.title = "The analogue of Table III on the " + surface + " (unit edge, N_d = " + std::to_string(columns.empty() ? 0 : columns.front().nd) +
+               " points per edge): energies, degeneracies and irrep labels of the lowest manifolds of the cotangent Laplacian";
+  text.groups = "$" + family + "$ for even $M$, $2" + family + "$ for odd $M$; the " + surface +
+                " has unit edge and $b = 2\\pi M/A$";
+  text.tex_label = "tab:spectrum_" + surface;
+  const std::vector<std::string> names = surface_label_table(surface, 1).irrep_names;  // 2T's or 2I's hold every name
+  text.label = [family, names](const std::string& label) {
+    if (family == "O" || label == "unresolved") return latex_label(label);
+    // irrep_label's grammar: "2 1E" (a count set off before a name that begins with a digit),
+    // "2T" (glued), or a bare name.
+    std::string out;
+    std::size_t start = 0;
+    while (start <= label.size()) {
+      const std::size_t plus = label.find('+', start);
+      std::string part = label.substr(start, plus == std::string::npos ? std::string::npos : plus - start), count;
+      const std::size_t space = part.find(' ');
+      if (space != std::string::npos) {
+        count = part.substr(0, space);
+        part = part.substr(space + 1);
+      } else if (std::find(names.begin(), names.end(), part) == names.end()) {
+        std::size_t digits = 0;
+        while (digits < part.size() && std::isdigit(static_cast<unsigned char>(part[digits]))) ++digits;
+        count = part.substr(0, digits);
+        part = part.substr(digits);
+      }
+      if (!out.empty()) out += " \\oplus ";
+      out += count + latex_polyhedral_name(part);
+      if (plus == std::string::npos) break;
+      start = plus + 1;
+    }
+    return out;
+  };
+  return latex_spectrum_table(results, text);
+}
+
+std::vector<std::pair<std::string, std::string>> surface_table_files(const std::vector<std::vector<SurfaceSpectrum>>& spectra) {
+  std::vector<std::pair<std::string, std::string>> files;
+  for (const auto& columns : spectra)
+    if (!columns.empty()) files.push_back({"surface_" + columns.front().surface + "_spectrum.tex", latex_surface_spectrum_table(columns.front().surface, columns)});
+  return files;
 }
 
 }  // namespace cubemono

@@ -9,6 +9,8 @@
 /// character value of 2T is an integer or +-omega^k, k = 1, 2), phi = (1 + sqrt5)/2 for I and 2I
 /// (every value is an integer or +-phi, +-1/phi); the caption defines the symbol.
 #include <string>
+
+#include "cubemono/spectrum/surface_spectrum.h"
 #include <utility>
 #include <vector>
 
@@ -32,6 +34,12 @@ std::string latex_polyhedral_character_table(const std::string& group);
 std::string latex_polyhedral_branching_table(const std::string& family, long Mmax);
 /// The same table for rows already verified (verify-branching --format latex).
 std::string latex_polyhedral_branching_table(const PolyhedralVerification& v);
+
+/// The analogue of Table III on a Platonic surface (surface_table_spectra), labels in the notation
+/// of its group's tables: O's for the octahedron, omega/phi names for T and I.
+std::string latex_surface_spectrum_table(const std::string& surface, const std::vector<SurfaceSpectrum>& columns);
+/// (file name, LaTeX) of the three surfaces' tables: surface_<name>_spectrum.tex.
+std::vector<std::pair<std::string, std::string>> surface_table_files(const std::vector<std::vector<SurfaceSpectrum>>& spectra);
 
 /// What make-tables writes besides the paper's tables: (file name, LaTeX) for the four character
 /// tables and the two branching tables (M = 0..30).

@@ -56,6 +56,13 @@ std::vector<long> surface_branching(const std::string& surface, long M) {
   return polyhedral_branching_row(family, M).multiplicity;
 }
 
+std::vector<SurfaceSpectrum> surface_table_spectra(const std::string& surface) {
+  std::vector<SurfaceSpectrum> out;
+  for (long M = 0; M <= kTableThreeMmax; ++M)
+    out.push_back(surface_spectrum(surface, M, kSurfaceTableNd, static_cast<std::size_t>(kTableThreeManifolds)));
+  return out;
+}
+
 SpectrumResult as_spectrum_result(const SurfaceSpectrum& s) {
   SpectrumResult r;
   r.nd = s.nd;

@@ -37,6 +37,13 @@ struct SurfaceSpectrum {
   std::vector<std::string> class_names;  // of the traces, in the label table's class order
 };
 
+/// The analogue of Table III on a surface: N_d, M = 0..9, the ten lowest manifolds. One N_d for
+/// the three solids, the smallest at which the tetrahedron's M = 9 (the largest field strength,
+/// b = 32.6) is resolved at l_B/h >= 3.
+constexpr int kSurfaceTableNd = 19;
+/// The ten columns of that table (vectors dropped).
+std::vector<SurfaceSpectrum> surface_table_spectra(const std::string& surface);
+
 /// The same as the cube's result type, so that the spectrum renderings serve both.
 SpectrumResult as_spectrum_result(const SurfaceSpectrum& s);
 
