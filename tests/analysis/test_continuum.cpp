@@ -202,3 +202,26 @@ TEST_CASE("continuum verdicts on twelve ladders of M = 0 4 12 30 are degenerate 
     }
   }
 }
+
+TEST_CASE("continuum on the surfaces: the lowest Landau level at E = b, verdicts from the same rules", "[continuum]") {
+  ContinuumOptions options;
+  options.ladder = {13, 17, 21, 25, 33, 41};
+  for (const char* surface : {"tetrahedron", "octahedron", "icosahedron"}) {
+    INFO(surface);
+    options.surface = surface;
+    const ContinuumStudy s = continuum_limit(3, options);
+    CHECK(s.group == "2" + std::string(surface == std::string("tetrahedron") ? "T" : surface == std::string("octahedron") ? "O" : "I"));
+    // The field strength computed another way: 2 pi M over the area F sqrt3 / 4 of the unit-edge solid.
+    const double faces = surface == std::string("tetrahedron") ? 4 : surface == std::string("octahedron") ? 8 : 20;
+    CHECK(s.field_strength == Approx(2 * M_PI * 3 / (faces * std::sqrt(3.0) / 4)).epsilon(1e-12));
+    // j = 3/2: 1F3/2 + 2F3/2 of 2T (degenerate on the tetrahedron: its levels do not split), H of 2O, G3/2 of 2I.
+    REQUIRE(s.lll.mean_fit.ok);
+    CHECK(std::abs(s.lll.mean_fit.value) < 1e-4 * s.field_strength);  // the mean tends to b
+    CHECK(s.lll.conclusion == ContinuumConclusion::Degenerate);
+  }
+  options.surface = "dodecahedron";
+  CHECK_THROWS_WITH(continuum_limit(3, options), Catch::Contains("dodecahedron"));
+  options.surface = "tetrahedron";
+  options.kind = HamiltonianKind::Onsite;
+  CHECK_THROWS_WITH(continuum_limit(3, options), Catch::Contains("continuum Hamiltonian only"));
+}

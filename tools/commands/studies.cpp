@@ -78,6 +78,9 @@ Command declare_continuum(CLI::App& app) {
       ->check(integer_in(1, 1000));
   sub->add_option("--Nd", *ladder, "comma-separated ascending N_d ladder (default 17,21,25,33,41,49,65,81)")->check(non_empty());
   sub->add_option("--tables", *tables, "with --Mmax: write continuum_lll.tex and continuum_lll.csv into DIR")->check(non_empty());
+  auto surface = std::make_shared<std::string>("cube");
+  sub->add_option("--surface", *surface, "cube (default), tetrahedron, octahedron or icosahedron (its triangle mesh, N_d <= 256)")
+      ->check(one_of({"cube", "tetrahedron", "octahedron", "icosahedron"}));
   format_option(sub, *format, {"text", "json"});
   sub->footer(
       "For each level: its energy at every N_d of the ladder (matched by label and order), the continuum value\n"
@@ -86,6 +89,7 @@ Command declare_continuum(CLI::App& app) {
       "bar from the fit and its stability (dropping the coarsest N_d, one term more, the other models the data\n"
       "allows). The same for each splitting inside the lowest Landau level and for its mean minus pi M/3, with a\n"
       "conclusion: split, degenerate, or undecided. Error bars are estimates, not bounds. Progress on stderr.\n"
+      "--surface: the same on a Platonic surface's triangle mesh (mean minus b = 2 pi M / area, unit edge).\n"
       "Exit status: 0 every quantity extrapolated and a conclusion reached, 1 undecided (also when the solver did not\n"
       "converge at some N_d: the study stops there and says so), 2 bad input.");
   return [=] {
@@ -100,6 +104,8 @@ Command declare_continuum(CLI::App& app) {
       }
     }
     options.manifolds = static_cast<std::size_t>(*count);
+    options.surface = *surface;
+    if (*surface != "cube" && !tables->empty()) throw UsageError("--tables: the continuum table is the cube's");
     std::vector<long> Ms;
     if (one->count()) Ms.push_back(*M);
     else

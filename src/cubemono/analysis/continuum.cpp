@@ -10,6 +10,8 @@
 #include "cubemono/core/decimal.h"
 #include "cubemono/group/branching.h"
 #include "cubemono/spectrum/spectrum.h"
+#include "cubemono/spectrum/surface_spectrum.h"
+#include "cubemono/surface/triangle_mesh.h"
 
 namespace cubemono {
 namespace {
@@ -186,6 +188,15 @@ ContinuumStudy continuum_limit(long M, const ContinuumOptions& options,
       throw std::invalid_argument("continuum: the N_d ladder must be strictly ascending (" + std::to_string(ladder[i - 1]) +
                                   " then " + std::to_string(ladder[i]) + ")");
   }
+  const bool cube = options.surface == "cube";
+  if (!cube) {
+    cached_platonic_solid(options.surface);  // names a surface that is not one
+    if (options.kind != HamiltonianKind::Continuum)
+      throw std::invalid_argument("continuum: the " + options.surface + " has the continuum Hamiltonian only");
+    if (ladder.back() > kMaxSurfaceNd)
+      throw std::invalid_argument("continuum: N_d = " + std::to_string(ladder.back()) + " outside 3.." + std::to_string(kMaxSurfaceNd) + " on the " +
+                                  options.surface);
+  }
   const Branching row = branching(M);
   const std::size_t lll_count = static_cast<std::size_t>(std::accumulate(row.multiplicity.begin(), row.multiplicity.end(), 0L));
   const std::size_t wanted = options.manifolds > 0 ? options.manifolds : lll_count + kLevelsAboveLll;
@@ -193,19 +204,27 @@ ContinuumStudy continuum_limit(long M, const ContinuumOptions& options,
   SpectrumOptions so;
   so.kind = options.kind;
   so.keep_vectors = false;
-  check_spectrum_request(ladder.back(), solved, so);
+  if (cube) check_spectrum_request(ladder.back(), solved, so);
 
   ContinuumStudy study;
   study.M = M;
   study.kind = options.kind;
+  study.surface = options.surface;
   study.ladder = ladder;
   const auto start = std::chrono::steady_clock::now();
   std::vector<SpectrumResult> spectra;
   for (std::size_t i = 0; i < ladder.size(); ++i) {
     study.h.push_back(1.0 / (ladder[i] - 1));
     // Small N_d have fewer states than asked for: take what there is.
-    const std::size_t sites = cube_site_count(ladder[i]);
-    spectra.push_back(lowest_manifolds(ladder[i], M, std::min(solved, sites / 2), so));
+    const std::size_t sites = cube ? cube_site_count(ladder[i]) : triangle_mesh_site_count(*cached_platonic_solid(options.surface), ladder[i]);
+    if (cube) {
+      spectra.push_back(lowest_manifolds(ladder[i], M, std::min(solved, sites / 2), so));
+    } else {
+      const SurfaceSpectrum ss = surface_spectrum(options.surface, M, ladder[i], std::min(solved, sites / 2));
+      study.field_strength = ss.field_strength;
+      spectra.push_back(as_spectrum_result(ss));
+    }
+    study.group = spectra.back().group;
     // Not converged: the study stops there, undecided with the reason (a status, not an exception).
     if (spectra.back().solver.status != SolverStatus::Converged) {
       study.lll.conclusion = ContinuumConclusion::Undecided;
@@ -233,7 +252,8 @@ ContinuumStudy continuum_limit(long M, const ContinuumOptions& options,
         errors[i] = spectra[i].manifolds[*j].max_residual;
       }
   };
-  const double B = M * M_PI / 3;
+  const double B = cube ? M * M_PI / 3 : study.field_strength;
+  study.field_strength = B;
   for (std::size_t l = 0; l < std::min(wanted, finest.size()); ++l) {
     ContinuumLevel level;
     level.label = finest[l].label;
@@ -299,6 +319,12 @@ ContinuumStudy continuum_limit(long M, const ContinuumOptions& options,
     }
   }
   judge_lll(lll, unlabelled);
+  if (lll.manifolds == 1 && lll.conclusion == ContinuumConclusion::Degenerate) {
+    long irreps = 0;
+    for (long m : finest.front().multiplicity) irreps += m;
+    // Several irreps in one manifold (the tetrahedron's levels): degenerate on the lattice, not by symmetry.
+    if (irreps > 1) lll.detail = "one manifold of " + std::to_string(irreps) + " irreps, degenerate to its residuals at every N_d";
+  }
   return study;
 }
 

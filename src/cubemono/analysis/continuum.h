@@ -3,7 +3,8 @@
 /// The continuum limit of the lattice spectrum: the lowest manifolds of monopole M at a ladder of
 /// lattice sizes N_d, matched across N_d, each energy extrapolated to h = 1/(N_d - 1) -> 0 with an
 /// error bar (numeric/extrapolation.h), and the same for the splittings inside the lowest Landau
-/// level and for its mean energy minus B = pi M / 3.
+/// level and for its mean energy minus B = pi M / 3 (on a Platonic surface, options.surface: its
+/// triangle mesh, surface_spectrum.h, and b = 2 pi M / area).
 ///
 /// Matching. A level is a manifold of the finest N_d, named by its label and which occurrence of
 /// that label it is in ascending energy ("the second T1"); at every other N_d the manifold with the
@@ -47,6 +48,7 @@ struct ContinuumOptions {
   std::vector<int> ladder = default_continuum_ladder();  // N_d values, ascending
   std::size_t manifolds = 0;   // levels wanted; 0: the LLL's manifolds plus four
   HamiltonianKind kind = HamiltonianKind::Continuum;
+  std::string surface = "cube";  // or "tetrahedron", "octahedron", "icosahedron" (the continuum H only, N_d <= 256)
 };
 
 struct ContinuumLevel {
@@ -58,7 +60,7 @@ struct ContinuumLevel {
                                        // energy's distance to an exact eigenvalue (Weyl; 0 where not found)
   Extrapolation fit;
   long landau_n = -1;                  // nearest continuum Landau level n (M > 0), -1 for M = 0
-  double landau_offset = 0;            // continuum - (pi/3)(2n+1)M
+  double landau_offset = 0;            // continuum - (2n+1) B
 };
 
 struct LllSplitting {
@@ -86,6 +88,9 @@ struct ContinuumLll {
 
 struct ContinuumStudy {
   long M = 0;
+  std::string surface = "cube";
+  std::string group;                   // the labels' group ("O", "2O", "T", ...)
+  double field_strength = 0;           // B = pi M / 3 on the cube, b = 2 pi M / area on a unit-edge solid
   HamiltonianKind kind = HamiltonianKind::Continuum;
   std::vector<int> ladder;
   std::vector<double> h;               // 1/(N_d - 1)

@@ -91,14 +91,19 @@ std::string latex_level_name(const std::string& name) {
 
 std::string text_continuum(const ContinuumStudy& s) {
   std::ostringstream out;
-  out << "continuum limit, M = " << s.M << ", " << hamiltonian_kind_name(s.kind) << " Hamiltonian, labels by " << group_of(s.M)
-      << "; h = 1/(N_d - 1)\n";
+  const bool cube = s.surface == "cube";
+  if (cube)
+    out << "continuum limit, M = " << s.M << ", " << hamiltonian_kind_name(s.kind) << " Hamiltonian, labels by " << group_of(s.M)
+        << "; h = 1/(N_d - 1)\n";
+  else
+    out << "continuum limit on the " << s.surface << " (unit edge), M = " << s.M << ", cotangent Laplacian, labels by " << s.group
+        << ", b = 2 pi M / area = " << fixed(s.field_strength, 6) << "; h = 1/(N_d - 1)\n";
   out << "# each energy extrapolated to h -> 0 by least squares in powers of h; error bar = fit + stability\n"
          "# (drop the coarsest N_d, one term more, other models the data allows): an estimate, not a bound\n";
   out << "level        deg";
   for (int nd : s.ladder) out << fmt("  %11s", ("N_d=" + std::to_string(nd)).c_str());
   out << "  continuum                  order  model";
-  if (s.M > 0) out << "                 vs E_n = (pi/3)(2n+1)M";
+  if (s.M > 0) out << (cube ? "                 vs E_n = (pi/3)(2n+1)M" : "                 vs E_n = (2n+1)b");
   out << "\n";
   for (const ContinuumLevel& l : s.levels) {
     out << fmt("%-12s", level_name(l.label, l.occurrence).c_str()) << fmt(" %3.0f", static_cast<double>(l.degeneracy));
@@ -119,7 +124,7 @@ std::string text_continuum(const ContinuumStudy& s) {
                                     : fit_text(sp.fit) + " in the continuum (order " + order_text(sp.fit) + ")")
         << "\n";
   }
-  out << "  mean - pi M/3: "
+  out << (cube ? "  mean - pi M/3: " : "  mean - b: ")
       << (lll.mean_fit.zero_to_rounding ? fit_text(lll.mean_fit) + " at every N_d (zero to rounding)"
                                         : fit_text(lll.mean_fit) + " in the continuum (order " + order_text(lll.mean_fit) + ")")
       << "\n";
@@ -130,9 +135,13 @@ std::string text_continuum(const ContinuumStudy& s) {
 
 Json json_continuum(const ContinuumStudy& s) {
   Json j;
+  if (s.surface != "cube") {
+    j["surface"] = s.surface;
+    j["field_strength"] = s.field_strength;
+  }
   j["M"] = s.M;
   j["hamiltonian"] = hamiltonian_kind_name(s.kind);
-  j["group"] = group_of(s.M);
+  j["group"] = s.surface == "cube" ? group_of(s.M) : s.group;
   j["Nd"] = s.ladder;
   j["h"] = s.h;
   Json levels = Json::array();

@@ -117,7 +117,12 @@ SurfaceSpectrum surface_spectrum(const std::string& surface, long M, int nd, std
   const std::size_t n = out.sites;
   std::size_t k = std::min(n, 3 * count + 6);
   while (true) {
-    out.solver = lowest_eigenpairs(h, k, options);
+    // Asking for a large part of a small matrix: solve it densely (the Lanczos basis would be the
+    // whole space; the tetrahedron's manifolds are whole Landau levels, so a few manifolds can be
+    // most of a coarse mesh's states).
+    EigenOptions o = options;
+    if (6 * k >= n || n <= 400) o.dense_limit = std::max(o.dense_limit, n);
+    out.solver = lowest_eigenpairs(h, k, o);
     const EigenResult& r = out.solver;
     if (r.status != SolverStatus::Converged) {
       out.solver.vectors = Eigen::MatrixXcd();

@@ -62,3 +62,20 @@ TEST_CASE("verify-branching --surface: the exact rows and each lowest Landau lev
   CHECK(r.status == 2);
   CHECK(r.err.find("70") != std::string::npos);
 }
+
+TEST_CASE("continuum --surface: each lowest Landau level's conclusion, mean minus b", "[tools]") {
+  Result r = run("cubemono continuum --surface tetrahedron --M 3 --Nd 9,13,17,21,25");
+  CHECK(r.status == 0);
+  CHECK(r.out.find("continuum limit on the tetrahedron") != std::string::npos);
+  CHECK(r.out.find("mean - b:") != std::string::npos);
+  CHECK(r.out.find("conclusion: degenerate (one manifold of 2 irreps") != std::string::npos);
+  auto j = nlohmann::json::parse(run("cubemono continuum --surface icosahedron --M 2 --Nd 9,13,17,21,25 --format json").out);
+  CHECK(j["surface"] == "icosahedron");
+  CHECK(j["group"] == "I");
+  r = run("cubemono continuum --surface octahedron --Mmax 2 --tables d");
+  CHECK(r.status == 2);
+  CHECK(r.err.find("--tables") != std::string::npos);
+  r = run("cubemono continuum --surface octahedron --M 2 --Nd 9,13,17,21,300");
+  CHECK(r.status == 2);
+  CHECK(r.err.find("300") != std::string::npos);
+}
