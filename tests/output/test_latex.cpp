@@ -1,6 +1,7 @@
 #include "cubemono/output/latex.h"
 #include "cubemono/output/latex_polyhedral.h"
 #include "cubemono/surface/tetrahedron_spectrum.h"
+#include "numdiff.h"
 #include "test_support.h"
 
 using namespace cubemono;
@@ -47,10 +48,17 @@ TEST_CASE("the surfaces' Table III analogues: committed as generated, and the te
   const std::string dir = std::string(CUBEMONO_SOURCE_DIR) + "/tables/";
   std::vector<std::vector<SurfaceSpectrum>> spectra;
   for (const char* surface : {"tetrahedron", "octahedron", "icosahedron"}) spectra.push_back(surface_table_spectra(surface));
-  // A regression guard (the generator against its own output), paired with the checks below.
+  // A regression guard (the generator against its own output, committed from another machine),
+  // paired with the checks below: by meaning, as Table III is (labels and degeneracies exactly,
+  // each energy within a unit of its last digit; they are good to 1e-9).
+  test::NumdiffRules rules;
+  rules.separator = '&';
+  rules.other = {test::FieldKind::Mixed, 1e-9};
   for (const auto& [name, text] : surface_table_files(spectra)) {
     INFO(name);
-    CHECK(test::read_file(dir + name) == text);
+    const auto diffs = test::numdiff(test::read_file(dir + name), text, rules);
+    for (const std::string& d : diffs) INFO(d);
+    CHECK(diffs.empty());
   }
   // Computed another way: the folded-torus closed form of the tetrahedron's mesh at M = 0
   // (tetrahedron_spectrum.h), grouped into its levels (gaps > 1, as its lowest gap is 13).

@@ -21,10 +21,13 @@ Command declare_make_tables(CLI::App& app) {
   auto mmax = std::make_shared<long>(12);
   sub->add_option("--out", *out, "output directory")->check(non_empty());
   sub->add_option("--Mmax", *mmax, "Table IV covers M = 0..N (12 in the paper)")->check(integer_in(0, 1000));
+  auto surfaces_flag = std::make_shared<bool>(false);
+  sub->add_flag("--surfaces", *surfaces_flag, "also the analogue of Table III on the tetrahedron, octahedron and icosahedron (about 10 s)");
   sub->footer("Writes table1_O_character_table.tex, table2_2O_character_table.tex, table3_spectrum.tex (N_d = 18,\n"
               "M = 0..9, ten manifolds, as in the paper) and table4_lll_branching.tex, and the tables of the other\n"
               "polyhedral groups: polyhedral_{T,2T,I,2I}_character_table.tex and polyhedral_{T,I}_branching.tex\n"
-              "(M = 0..30), all or none.\n"
+              "(M = 0..30), all or none. --surfaces adds surface_{tetrahedron,octahedron,icosahedron}_spectrum.tex\n"
+              "(N_d = 19 points per edge, M = 0..9, ten manifolds each), in the same all-or-none write.\n"
               "Exit status: 0 written, 1 the solver did not converge for Table III (nothing written), 2 bad input.");
   return [=] {
     const std::vector<SpectrumResult> table_three = table_three_spectra();
@@ -37,6 +40,7 @@ Command declare_make_tables(CLI::App& app) {
     for (auto& f : polyhedral_table_files()) files.push_back(std::move(f));
     std::vector<std::vector<SurfaceSpectrum>> surfaces;
     for (const char* surface : {"tetrahedron", "octahedron", "icosahedron"}) {
+      if (!*surfaces_flag) break;
       std::cerr << "make-tables: the " << surface << "'s spectrum table (N_d = " << kSurfaceTableNd << ", M = 0..9)\n";
       surfaces.push_back(surface_table_spectra(surface));
       for (const SurfaceSpectrum& s : surfaces.back())
