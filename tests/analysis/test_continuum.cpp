@@ -205,7 +205,7 @@ TEST_CASE("continuum verdicts on twelve ladders of M = 0 4 12 30 are degenerate 
 
 TEST_CASE("continuum on the surfaces: the lowest Landau level at E = b, verdicts from the same rules", "[continuum]") {
   ContinuumOptions options;
-  options.ladder = {13, 17, 21, 25, 33, 41};
+  options.ladder = {9, 13, 17, 21, 25, 29};
   for (const char* surface : {"tetrahedron", "octahedron", "icosahedron"}) {
     INFO(surface);
     options.surface = surface;

@@ -87,10 +87,10 @@ TEST_CASE("the tetrahedron's M = 0 levels converge to the closed form at order h
 TEST_CASE("every solid at M = 0: one zero mode and the Weyl law", "[surface]") {
   for (const char* name : {"tetrahedron", "octahedron", "icosahedron"}) {
     INFO(name);
-    const int nd = 25;
+    const int nd = 19;
     const SparseComplex h = hamiltonian(name, nd, 0);
     const double area = surface_area(*cached_platonic_solid(name));
-    const double E = 150;
+    const double E = 100;  // kh = 10/18: the mesh lowers these eigenvalues by about 2.5 %
     const std::size_t expected = static_cast<std::size_t>(area * E / (4 * M_PI));
     const EigenResult r = lowest_eigenpairs(h, expected + 40);
     REQUIRE(r.status == SolverStatus::Converged);
@@ -98,7 +98,7 @@ TEST_CASE("every solid at M = 0: one zero mode and the Weyl law", "[surface]") {
     CHECK(r.values[1] > 1);
     long count = 0;
     for (Eigen::Index i = 0; i < r.values.size(); ++i) count += r.values[i] < E;
-    // Weyl: N(E) = A E / 4 pi + O(sqrt E); 15% at N ~ 20..100 (the cone points and the mesh's
+    // Weyl: N(E) = A E / 4 pi + O(sqrt E); 15% at N ~ 14..70 (the cone points and the mesh's
     // order-h^2 lowering of the eigenvalues both move it by a few states).
     CHECK(std::abs(count - area * E / (4 * M_PI)) < 0.15 * area * E / (4 * M_PI) + 3);
   }

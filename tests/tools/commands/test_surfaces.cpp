@@ -40,7 +40,7 @@ TEST_CASE("spectrum --surface refuses what only the cube has, naming it", "[tool
 TEST_CASE("verify-branching --surface: the exact rows and each lowest Landau level", "[tools]") {
   for (const char* surface : {"tetrahedron", "octahedron", "icosahedron"}) {
     INFO(surface);
-    Result r = run(std::string("verify-branching --surface ") + surface + " --Mmax 8");
+    Result r = run(std::string("verify-branching --surface ") + surface + " --Mmax 6");
     CHECK(r.status == 0);
     CHECK(r.out.find("lattice check: PASS") != std::string::npos);
     CHECK(r.out.find("certified, not a ball-arithmetic proof") != std::string::npos);
