@@ -13,6 +13,7 @@
 #include "cubemono/output/latex_polyhedral.h"
 #include "cubemono/output/report.h"
 #include "cubemono/output/surface_report.h"
+#include "cubemono/surface/polyhedron.h"
 #include "cubemono/spectrum/cross_check.h"
 
 namespace cubemono::cli {
@@ -65,7 +66,7 @@ Command declare_verify_branching(CLI::App* sub) {
       "disagrees or is not proved, 2 bad input or internal error.");
   return [=] {
     if (*surface != "cube") {
-      const std::string family = *surface == "tetrahedron" ? "T" : *surface == "octahedron" ? "O" : "I";
+      const std::string family = cached_platonic_solid(*surface)->group;
       if (sub->count("--group") > 0 && *group != family)
         throw UsageError("--group " + *group + ": the " + *surface + "'s group is " + family);
       for (const char* o : {"--Nd", "--bits"})

@@ -126,7 +126,7 @@ std::string latex_spectrum_table(const std::vector<SpectrumResult>& columns) {
                std::to_string(nd) + ", continuum Hamiltonian (N_d-1)^2 (D - A_U)";
   text.groups = "$O$ for even $M$, $2O$ for odd $M$";
   text.tex_label = "tab:spectrum_classification";
-  text.label = latex_label;
+  text.label = [](const Manifold& m) { return latex_label(label_text(m.label)); };
   return latex_spectrum_table(columns, text);
 }
 
@@ -162,7 +162,7 @@ std::string latex_spectrum_table(const std::vector<SpectrumResult>& columns, con
       }
       const Manifold& m = c.manifolds[r];
       // Three decimals, as the paper prints them: the energies are good to 1e-10 (their residuals).
-      out << " & \\shortstack{" << fixed(m.energy, 3) << "\\\\$" << text.label(label_text(m.label)) << "\\,(" << m.degeneracy << ")$}";
+      out << " & \\shortstack{" << fixed(m.energy, 3) << "\\\\$" << text.label(m) << "\\,(" << m.degeneracy << ")$}";
     }
     out << " \\\\[3pt]\n";
   }

@@ -33,12 +33,12 @@ std::string latex_decomposition(const Branching& b);
 /// per M, as in the paper (N_d = 18, M = 0..9, ten manifolds).
 std::string latex_spectrum_table(const std::vector<SpectrumResult>& columns);
 /// What differs between the cube's Table III and a surface's analogue: the header's title, the
-/// caption's group sentence, the \\label and the rendering of a label.
+/// caption's group sentence, the \\label and the rendering of a manifold's label.
 struct SpectrumTableText {
   std::string title;
   std::string groups;      // "$O$ for even $M$, $2O$ for odd $M$"
   std::string tex_label;   // "tab:spectrum_classification"
-  std::function<std::string(const std::string&)> label;
+  std::function<std::string(const Manifold&)> label;
 };
 std::string latex_spectrum_table(const std::vector<SpectrumResult>& columns, const SpectrumTableText& text);
 

@@ -1,6 +1,5 @@
 #include "cubemono/output/latex_polyhedral.h"
 
-#include <algorithm>
 #include <cctype>
 #include <sstream>
 #include <stdexcept>
@@ -9,6 +8,7 @@
 #include "cubemono/output/checks_report.h"
 #include "cubemono/output/latex.h"
 #include "cubemono/output/report.h"
+#include "cubemono/surface/polyhedron.h"
 
 namespace cubemono {
 
@@ -170,7 +170,7 @@ std::vector<std::pair<std::string, std::string>> polyhedral_table_files() {
 std::string latex_surface_spectrum_table(const std::string& surface, const std::vector<SurfaceSpectrum>& columns) {
   std::vector<SpectrumResult> results;
   for (const SurfaceSpectrum& c : columns) results.push_back(as_spectrum_result(c));
-  const std::string family = surface == "tetrahedron" ? "T" : surface == "octahedron" ? "O" : "I";
+  const std::string family = cached_platonic_solid(surface)->group;
   SpectrumTableText text;
   text.title = "The analogue of Table III on the " + surface + " (unit edge, N_d = " + std::to_string(columns.empty() ? 0 : columns.front().nd) +
                " points per edge): energies, degeneracies and irrep labels of the lowest manifolds of the cotangent Laplacian";
@@ -178,29 +178,15 @@ std::string latex_surface_spectrum_table(const std::string& surface, const std::
                 " has unit edge and $b = 2\\pi M/A$";
   text.tex_label = "tab:spectrum_" + surface;
   const std::vector<std::string> names = surface_label_table(surface, 1).irrep_names;  // 2T's or 2I's hold every name
-  text.label = [family, names](const std::string& label) {
-    if (family == "O" || label == "unresolved") return latex_label(label);
-    // irrep_label's grammar: "2 1E" (a count set off before a name that begins with a digit),
-    // "2T" (glued), or a bare name.
+  text.label = [family, names](const Manifold& m) {
+    if (family == "O" || !m.label) return latex_label(label_text(m.label));
+    // From the multiplicities, as irrep_label wrote the label: "2" before the name, names joined by oplus.
     std::string out;
-    std::size_t start = 0;
-    while (start <= label.size()) {
-      const std::size_t plus = label.find('+', start);
-      std::string part = label.substr(start, plus == std::string::npos ? std::string::npos : plus - start), count;
-      const std::size_t space = part.find(' ');
-      if (space != std::string::npos) {
-        count = part.substr(0, space);
-        part = part.substr(space + 1);
-      } else if (std::find(names.begin(), names.end(), part) == names.end()) {
-        std::size_t digits = 0;
-        while (digits < part.size() && std::isdigit(static_cast<unsigned char>(part[digits]))) ++digits;
-        count = part.substr(0, digits);
-        part = part.substr(digits);
-      }
+    for (std::size_t i = 0; i < m.multiplicity.size(); ++i) {
+      if (m.multiplicity[i] == 0) continue;
       if (!out.empty()) out += " \\oplus ";
-      out += count + latex_polyhedral_name(part);
-      if (plus == std::string::npos) break;
-      start = plus + 1;
+      if (m.multiplicity[i] > 1) out += std::to_string(m.multiplicity[i]);
+      out += latex_polyhedral_name(names[i]);
     }
     return out;
   };

@@ -9,20 +9,6 @@
 
 namespace cubemono {
 
-namespace {
-
-std::string multiplicities_text(const std::vector<std::string>& names, const std::vector<long>& m) {
-  std::string out;
-  for (std::size_t i = 0; i < m.size(); ++i) {
-    if (m[i] == 0) continue;
-    if (!out.empty()) out += "+";
-    if (m[i] > 1) out += std::to_string(m[i]) + (std::isdigit(static_cast<unsigned char>(names[i][0])) ? " " : "");
-    out += names[i];
-  }
-  return out.empty() ? "0" : out;
-}
-
-}  // namespace
 
 std::string text_surface_spectrum(const SurfaceSpectrum& s) {
   std::string out = "surface " + s.surface + ": " + std::to_string(s.sites) + " sites at N_d = " + std::to_string(s.nd) +
@@ -55,7 +41,7 @@ std::string text_surface_levels(const std::string& surface, const std::vector<Su
     std::snprintf(line, sizeof line, "%4ld  %3d  %-6s  %-10s  %-8s  %-8s  %-8s  %-27s  %s%s\n", c.M, c.nd,
                   std::isfinite(c.length_ratio) ? fixed(c.length_ratio, 2).c_str() : "inf", fixed(c.field_strength, 5).c_str(),
                   fixed(c.mean / ref, 4).c_str(), fixed(c.width / ref, 4).c_str(), fixed(c.gap_above / ref, 3).c_str(),
-                  (c.content.empty() ? std::string("-") : multiplicities_text(c.irrep_names, c.content)).c_str(), verdict_word(c.verdict),
+                  (c.content.empty() ? std::string("-") : irrep_label(c.irrep_names, c.content)).c_str(), verdict_word(c.verdict),
                   c.detail.empty() ? "" : ("  " + c.detail).c_str());
     out += line;
   }

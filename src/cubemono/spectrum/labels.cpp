@@ -169,12 +169,14 @@ LabelDecision decide_label(const LabelTable& t, long M, const std::vector<long>&
   return out;
 }
 
-std::string irrep_label(const LabelTable& t, const std::vector<long>& multiplicity) {
+std::string irrep_label(const LabelTable& t, const std::vector<long>& multiplicity) { return irrep_label(t.irrep_names, multiplicity); }
+
+std::string irrep_label(const std::vector<std::string>& names, const std::vector<long>& multiplicity) {
   std::string s;
   for (std::size_t i = 0; i < multiplicity.size(); ++i) {
     if (multiplicity[i] == 0) continue;
     if (!s.empty()) s += "+";
-    const std::string& name = t.irrep_names[i];
+    const std::string& name = names[i];
     if (multiplicity[i] > 1) s += std::to_string(multiplicity[i]) + (std::isdigit(static_cast<unsigned char>(name[0])) ? " " : "");
     s += name;
   }

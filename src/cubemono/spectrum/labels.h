@@ -101,6 +101,8 @@ LabelDecision decide_label(const LabelTable& t, long M, const std::vector<long>&
 /// The label of these multiplicities: "E+T2", "2H"; a multiplicity before a name that begins with
 /// a digit is set off by a space ("2 1E").
 std::string irrep_label(const LabelTable& t, const std::vector<long>& multiplicity);
+/// The same from the irrep names alone ("" when every multiplicity is 0).
+std::string irrep_label(const std::vector<std::string>& names, const std::vector<long>& multiplicity);
 /// A manifold's label from its traces per class of t (tr(W^* U_C W), computed by the caller), its
 /// Ritz values, residuals, the number of sites (for the rounding term) and the neighbour gaps, by
 /// the bound and rule above.

@@ -1,8 +1,6 @@
 #include "cubemono/spectrum/surface_spectrum.h"
 
 #include <limits>
-#include <map>
-#include <mutex>
 #include <stdexcept>
 
 #include "cubemono/group/branching.h"
@@ -33,12 +31,8 @@ LabelTable polyhedral_label_table(const PolyhedralCharacterTable<N>& t) {
   return out;
 }
 
-const std::string& family_of(const std::string& surface) {
-  static const std::map<std::string, std::string> family{{"tetrahedron", "T"}, {"octahedron", "O"}, {"icosahedron", "I"}, {"cube", "O"}};
-  auto it = family.find(surface);
-  if (it == family.end()) throw std::invalid_argument("surface '" + surface + "' is not tetrahedron, cube, octahedron or icosahedron");
-  return it->second;
-}
+// The solid's rotation group, "T", "O" or "I" (platonic_solid refuses a name that is not a solid).
+const std::string& family_of(const std::string& surface) { return cached_platonic_solid(surface)->group; }
 
 }  // namespace
 

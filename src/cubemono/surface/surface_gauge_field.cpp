@@ -48,11 +48,7 @@ SurfaceGaugeField surface_gauge_field(std::shared_ptr<const TriangleMesh> mesh, 
   f.tree_link.assign(nl, 0);
 
   // Breadth-first spanning tree from site 0.
-  std::vector<std::vector<std::pair<int, int>>> adjacent(m.site_count());
-  for (std::size_t e = 0; e < nl; ++e) {
-    adjacent[m.links[e][0]].push_back({m.links[e][1], static_cast<int>(e)});
-    adjacent[m.links[e][1]].push_back({m.links[e][0], static_cast<int>(e)});
-  }
+  const auto adjacent = m.neighbours();
   std::vector<char> reached(m.site_count(), 0);
   std::deque<int> queue{0};
   reached[0] = 1;

@@ -15,14 +15,10 @@ long long integer_charge(const SurfaceGaugeField& f) {
   return f.M.get_num().get_si();
 }
 
-// chi at target sites of an operator, read along the mesh links from one anchor.
-std::vector<std::vector<std::pair<int, int>>> neighbours(const TriangleMesh& m) {
-  std::vector<std::vector<std::pair<int, int>>> out(m.site_count());
-  for (std::size_t e = 0; e < m.links.size(); ++e) {
-    out[m.links[e][0]].push_back({m.links[e][1], static_cast<int>(e)});
-    out[m.links[e][1]].push_back({m.links[e][0], static_cast<int>(e)});
-  }
-  return out;
+// The two generators' elements: at vertex 0 and at its first neighbour (adjacent vertices, whose
+// rotations generate 2G).
+std::vector<int> generator_elements(const Polyhedron& solid, const SurfaceGroup& g) {
+  return {vertex_generator(solid, g, 0), vertex_generator(solid, g, solid.edges.front()[1])};
 }
 
 }  // namespace
@@ -39,7 +35,7 @@ SurfaceRotation solve_surface_rotation(const SurfaceGaugeField& f, const std::ve
   u.image = image;
   u.phase.assign(n, 0);
   std::vector<char> done(n, 0);
-  const auto adjacent = neighbours(m);
+  const auto adjacent = m.neighbours();
   // chi(R j) = chi(R i) + theta_{R i, R j} - theta_ij along a breadth-first tree of source sites.
   const int start = preimage[static_cast<std::size_t>(anchor)];
   u.phase[static_cast<std::size_t>(anchor)] = reduce_phase(anchor_phase, f.D);
@@ -65,16 +61,16 @@ std::vector<SurfaceRotation> surface_rotations(const SurfaceGaugeField& f, const
   const TriangleMesh& m = *f.mesh;
   const Polyhedron& solid = *m.solid;
   const long long k = solid.vertex_valence();
-  // Generators at vertex 0 and at its first neighbour, each with chi(v) = M / k.
-  const int v0 = 0, v1 = solid.edges.front()[1];
-  std::vector<int> generators;
+  // The generators, each with chi(v) = M / k at its vertex v (the one site it fixes among the
+  // solid's vertices: vertex 0 and its first neighbour).
+  const std::vector<int> generators = generator_elements(solid, g);
+  const int vertices[2] = {0, solid.edges.front()[1]};
   std::vector<SurfaceRotation> ops(g.table.order());
-  for (int v : {v0, v1}) {
-    const int e = vertex_generator(solid, g, v);
-    SurfaceRotation u = solve_surface_rotation(f, m.permute_sites(g.vertex_permutations[e]), vertex_site(m, v), M * f.D / k);
+  for (std::size_t i = 0; i < 2; ++i) {
+    const int e = generators[i];
+    SurfaceRotation u = solve_surface_rotation(f, m.permute_sites(g.vertex_permutations[e]), vertex_site(m, vertices[i]), M * f.D / k);
     u.element = e;
     ops[static_cast<std::size_t>(e)] = std::move(u);
-    generators.push_back(e);
   }
   // Every element as a word: U(p s) = U(p) U(s), breadth first from the identity.
   const int id = g.table.identity;
@@ -135,8 +131,7 @@ CheckList surface_rotation_checks(const SurfaceGaugeField& f, const SurfaceGroup
   }
   list.add(check_from_failure("all " + std::to_string(ops.size()) + " operators of " + g.name + " commute with H link by link", failure));
 
-  const int v1 = solid.edges.front()[1];
-  const std::vector<int> generators{vertex_generator(solid, g, 0), vertex_generator(solid, g, v1)};
+  const std::vector<int> generators = generator_elements(solid, g);
   failure.clear();
   for (std::size_t a = 0; a < ops.size() && failure.empty(); ++a)
     for (int s : generators) {

@@ -34,6 +34,15 @@ int TriangleMesh::site_of(const std::vector<std::pair<int, int>>& key) const {
   return it != sites_by_key.end() && keys[static_cast<std::size_t>(*it)] == key ? *it : -1;
 }
 
+std::vector<std::vector<std::pair<int, int>>> TriangleMesh::neighbours() const {
+  std::vector<std::vector<std::pair<int, int>>> out(keys.size());
+  for (std::size_t e = 0; e < links.size(); ++e) {
+    out[static_cast<std::size_t>(links[e][0])].push_back({links[e][1], static_cast<int>(e)});
+    out[static_cast<std::size_t>(links[e][1])].push_back({links[e][0], static_cast<int>(e)});
+  }
+  return out;
+}
+
 std::pair<int, int> TriangleMesh::link_of(int a, int b) const {
   const std::array<int, 2> key{std::min(a, b), std::max(a, b)};
   auto it = std::lower_bound(links.begin(), links.end(), key);

@@ -49,6 +49,9 @@ struct TriangleMesh {
   /// The link joining a and b and the sign of reading it a -> b: (e, +1) if stored (a, b),
   /// (e, -1) if stored (b, a), (-1, 0) if a and b are not neighbours (binary search).
   std::pair<int, int> link_of(int a, int b) const;
+  /// Per site its (neighbour, link index) pairs, from `links` (the walks of the field and the
+  /// rotations read it).
+  std::vector<std::vector<std::pair<int, int>>> neighbours() const;
   /// The site's position on the solid scaled to edge 1, in double precision (for export and plots).
   std::array<double, 3> position(int site) const;
 };
