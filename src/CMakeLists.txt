@@ -109,6 +109,8 @@ cubemono_module(continuum SOURCES ${L}/analysis/continuum.cpp DEPS cubemono::spe
 # The computations behind the figures (output/figure_data renders them).
 cubemono_module(figure_studies SOURCES ${L}/analysis/figure_studies.cpp
                 DEPS cubemono::butterfly cubemono::corner_states cubemono::continuum cubemono::branching cubemono::c4_eigenbasis)
+cubemono_module(surface_figure_studies SOURCES ${L}/analysis/surface_figure_studies.cpp
+                DEPS cubemono::figure_studies cubemono::corner_states cubemono::spectrum cubemono::c4_eigenbasis)
 
 # certify: the independent checker of certificates, and nothing else.
 # The checker links only the exact layer, the ball kernel and the JSON reader: it cannot call the code it
@@ -142,7 +144,7 @@ cubemono_module(output SOURCES ${L}/output/lattice_export.cpp ${L}/output/analys
                 ${L}/output/vectors_export.cpp ${L}/output/continuum_report.cpp
                 ${L}/output/figure_data.cpp
                 DEPS cubemono::report cubemono::branching cubemono::spectrum cubemono::cross_check cubemono::lattice_checks cubemono::oracle cubemono::claims cubemono::c4_eigenbasis
-                     cubemono::corner_states cubemono::butterfly cubemono::lowest_landau_level cubemono::continuum cubemono::figure_studies cubemono::io
+                     cubemono::corner_states cubemono::butterfly cubemono::lowest_landau_level cubemono::continuum cubemono::figure_studies cubemono::surface_figure_studies cubemono::io
                      nlohmann_json::nlohmann_json)
 
 # The umbrella target cubemono::cubemono, every module.

@@ -69,6 +69,7 @@ cubemono_test(oracle SOURCES analysis/test_oracle.cpp DEPS cubemono::oracle cube
 cubemono_test(claims SOURCES analysis/test_claims.cpp DEPS cubemono::claims cubemono::output)
 cubemono_test(corner_states SOURCES analysis/test_corner_states.cpp DEPS cubemono::corner_states cubemono::output)
 cubemono_test(butterfly SOURCES analysis/test_butterfly.cpp DEPS cubemono::butterfly cubemono::output)
+cubemono_test(surface_figure_studies SOURCES analysis/test_surface_figure_studies.cpp DEPS cubemono::surface_figure_studies)
 cubemono_test(continuum SOURCES analysis/test_continuum.cpp DEPS cubemono::continuum cubemono::output)
 cubemono_test(lowest_landau_level SOURCES analysis/test_lowest_landau_level.cpp DEPS cubemono::lowest_landau_level)
 

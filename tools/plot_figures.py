@@ -385,8 +385,258 @@ def gallery(folder, fig_json):
             plt.close(fig)
 
 
+# ---- the Platonic surfaces ---------------------------------------------------------------------
+
+# Okabe-Ito colours (distinguishable with the common colour-vision deficiencies) and distinct shapes:
+# the k-th irrep of a surface's table in order of appearance gets the k-th pair.
+SURFACE_COLOURS = ["#0072B2", "#E69F00", "#009E73", "#D55E00", "#CC79A7", "#56B4E9", "#000000", "#F0E442", "#7F7F7F"]
+SURFACE_MARKERS = ["o", "s", "D", "^", "v", "P", "h", "*", "<"]
+
+
+def content_of(text):
+    """"A:1 T:2" -> [("A", 1), ("T", 2)]; [] for "unresolved"."""
+    if text == "unresolved":
+        return []
+    return [(part.split(":")[0], int(part.split(":")[1])) for part in text.split()]
+
+
+def irrep_tex(name):
+    """1F3/2 -> ${}^{1}F_{3/2}$, E1/2 -> $E_{1/2}$, T1 -> $T_1$ (the tables' notation)."""
+    pre = ""
+    if name[0].isdigit() and len(name) > 1 and name[1].isalpha():
+        pre, name = "{}^{%s}" % name[0], name[1:]
+    head = name.rstrip("0123456789/")
+    sub = name[len(head):]
+    return "$" + pre + head + ("_{%s}" % sub if sub else "") + "$"
+
+
+def surface_irreps(folder, fig_json):
+    rows = read_csv(os.path.join(folder, "manifolds.csv"))
+    surfaces = fig_json["parameters"]["surfaces"]
+    fig, axes = plt.subplots(1, len(surfaces), figsize=(3.6 * len(surfaces), 4.6))
+    for ax, info in zip(axes, surfaces):
+        name = info["surface"]
+        mine = [r for r in rows if r["surface"] == name]
+        styles = {}
+        for r in mine:
+            for irrep, _ in content_of(r["content"]):
+                if irrep not in styles:
+                    k = len(styles)
+                    styles[irrep] = (SURFACE_MARKERS[k % len(SURFACE_MARKERS)], SURFACE_COLOURS[k % len(SURFACE_COLOURS)])
+        Ms = sorted({int(r["M"]) for r in mine})
+        for n in range(3):
+            ax.plot(Ms, [(2 * n + 1) * m for m in Ms], ls=(0, (4, 3)), color="0.75", lw=0.8, zorder=1)
+        for r in mine:
+            parts = content_of(r["content"])
+            x0, y = int(r["M"]), float(r["scaled"])
+            if not parts:
+                ax.scatter([x0], [y], marker="$?$", color="0.3", s=30, zorder=3)
+                continue
+            # A manifold holding several irreps: their symbols side by side about x = M, one per
+            # copy, so that an exactly degenerate Landau level shows its whole content.
+            symbols = [irrep for irrep, mult in parts for _ in range(mult)]
+            width = 0.16
+            for j, irrep in enumerate(symbols):
+                marker, colour = styles[irrep]
+                ax.scatter([x0 + (j - (len(symbols) - 1) / 2) * width], [y], marker=marker, color=colour, s=22,
+                           edgecolors="white", linewidths=0.3, zorder=3)
+        for irrep, (marker, colour) in styles.items():
+            ax.scatter([], [], marker=marker, color=colour, s=22, label=irrep_tex(irrep))
+        ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.14), ncol=4, frameon=False, fontsize=7, handletextpad=0.2,
+                  columnspacing=0.8)
+        ax.set_xticks(Ms)
+        ax.set_xlabel("monopole number M")
+        ax.set_title(f"{name} ({info['group']}, N_d = {info['Nd']})")
+        # One energy scale for the four panels (the lines n = 0, 1, 2 and a margin); how many
+        # manifolds lie above it is said in the panel.
+        top = 5 * max(Ms) + 15
+        ax.set_ylim(-2, top)
+        above = sum(1 for r in mine if float(r["scaled"]) > top)
+        if above:
+            ax.text(0.02, 0.98, f"{above} of {len(mine)} manifolds above {top}", transform=ax.transAxes, va="top", fontsize=6.5)
+    axes[0].set_ylabel(r"$E\,A/2\pi$   (lines: $(2n+1)M$)")
+    fig.suptitle("The lowest manifolds on four Platonic surfaces, labelled by the irreps of T, O, I (even M) and 2T, 2O, 2I (odd M)",
+                 y=1.01)
+    fig.tight_layout()
+    save(fig, folder, "surface_irreps")
+
+
+def surface_landau_levels(folder, fig_json):
+    spectrum = read_csv(os.path.join(folder, "spectrum.csv"))
+    counts = read_csv(os.path.join(folder, "counts.csv"))
+    surfaces = fig_json["parameters"]["surfaces"]
+    mmax = fig_json["parameters"]["Mmax"]
+    profiles = read_csv(os.path.join(folder, "profiles.csv"))
+    fig, axes = plt.subplots(3, len(surfaces), figsize=(3.6 * len(surfaces), 9), gridspec_kw={"height_ratios": [3, 1.3, 1.3]})
+    for k, info in enumerate(surfaces):
+        name = info["surface"]
+        ax, bx, px = axes[0][k], axes[1][k], axes[2][k]
+        threshold = info["enrichment"] * info["even_share"]
+        rows = [r for r in spectrum if r["surface"] == name]
+        M = np.array([int(r["M"]) for r in rows])
+        E = np.array([float(r["energy"]) for r in rows])
+        w = np.array([float(r["vertex_weight"]) for r in rows])
+        at_vertex = w >= threshold
+        ax.scatter(M[~at_vertex], E[~at_vertex], s=6, marker="_", color="0.35", lw=0.5, zorder=2)
+        ax.scatter(M[at_vertex], E[at_vertex], s=9, marker="o", facecolors="none", edgecolors="#D55E00", lw=0.6, zorder=3,
+                   label=f"vertex-localized (weight $\\geq$ {threshold:.2f})")
+        Ms = np.linspace(0, mmax, 100)
+        for n, style in ((0, "-"), (1, "--"), (2, ":")):
+            # Drawn beside the data, not over it: thin, behind, so the broadening stays visible.
+            ax.plot(Ms, (2 * n + 1) * Ms, style, color="#0072B2", lw=0.6, alpha=0.7, zorder=1,
+                    label=f"$E_{n} = {2 * n + 1 if n else ''}M$")
+        nu_line = info["first_cone_level_value"]
+        ax.plot(Ms, nu_line * Ms, ls=(0, (6, 2)), color="#D55E00", lw=0.7, zorder=1,
+                label=f"cone m = -1: $(1+2\\nu)M$, $\\nu$ = {info['cone_nu']}")
+        ax.set_ylim(0, 7 * max(mmax, 1))
+        ax.set_title(f"{name}: N_d = {info['Nd']}, {info['sites']} sites\n{info['vertices']} vertices, {info['valence']} faces each")
+        if k == 0:
+            ax.set_ylabel(r"$E\,A/2\pi$")
+        ax.legend(loc="upper left", fontsize=6, frameon=True, framealpha=0.9, edgecolor="none")
+        c = [r for r in counts if r["surface"] == name]
+        cm = [int(r["M"]) for r in c]
+        bx.plot(cm, [int(r["lll_states"]) for r in c], "o", ms=2.5, color="#0072B2", label="broadened LLL (below 2M)")
+        bx.plot(cm, [int(r["expected"]) for r in c], "-", color="#0072B2", lw=0.6, label="M + 1")
+        bx.plot(cm, [int(r["in_gap"]) for r in c], "s", ms=2.5, color="0.4", label="between n = 1 and 2")
+        bx.plot(cm, [int(r["in_gap_at_vertices"]) for r in c], "x", ms=3.5, color="#D55E00", label="... vertex-localized")
+        bx.axhline(info["predicted_in_gap"], color="#D55E00", lw=0.6, ls=":",
+                   label=f"cone prediction: {info['predicted_in_gap']}" + (" (one per vertex)" if info["predicted_in_gap"] else ""))
+        bx.set_xlabel("monopole number M")
+        if k == 0:
+            bx.set_ylabel("states")
+        bx.legend(loc="upper left", fontsize=5.5, frameon=False)
+        # Where the in-gap states sit: their density at graph distance d from the nearest vertex,
+        # relative to an even spread, at up to three values of M (the largest with such states).
+        mine = [r for r in profiles if r["surface"] == name]
+        with_states = sorted({int(r["M"]) for r in mine})
+        shown = with_states[-1:] + [m for m in (with_states[len(with_states) // 2], with_states[0]) if with_states] if with_states else []
+        h = 1 / (info["Nd"] - 1)
+        for j, m in enumerate(dict.fromkeys(shown)):
+            pr = [r for r in mine if int(r["M"]) == m]
+            px.plot([int(r["distance"]) * h for r in pr], [float(r["in_gap_profile"]) for r in pr], "o-", ms=2, lw=0.8,
+                    color=SURFACE_COLOURS[j], label=f"M = {m}")
+            lb = math.sqrt(info["area"] / (2 * math.pi * m))
+            px.axvline(lb, color=SURFACE_COLOURS[j], lw=0.5, ls=":")
+        px.axhline(1, color="0.5", lw=0.6)
+        px.set_xlabel("distance from the nearest vertex (graph distance x h)")
+        if k == 0:
+            px.set_ylabel("in-gap density / even")
+        if shown:
+            px.legend(loc="upper right", fontsize=6, frameon=False, title="dotted: $\\ell_B$", title_fontsize=6)
+        else:
+            px.text(0.5, 0.5, "no states between n = 1 and n = 2", transform=px.transAxes, ha="center", fontsize=7)
+    fig.suptitle("Landau-level fans of the Platonic surfaces, in units of $2\\pi/A$ (unit edge), with the vertex states counted", y=1.0)
+    fig.tight_layout()
+    save(fig, folder, "surface_landau_levels")
+
+
+def draw_mesh_3d(ax, points, triangles, vertices, colours, view):
+    """The closed surface seen from direction `view` (a unit vector): only the triangles facing the
+    viewer (outward normal towards it) are drawn, each in the colour given per triangle."""
+    from mpl_toolkits.mplot3d.art3d import Poly3DCollection
+    P = points[triangles]
+    normals = np.cross(P[:, 1] - P[:, 0], P[:, 2] - P[:, 0])
+    normals /= np.linalg.norm(normals, axis=1)[:, None]
+    facing = normals @ view
+    front = facing > 0
+    # A little shading by the angle to the viewer, so that the faces read as a solid.
+    shaded = np.array(colours, dtype=float)
+    shaded[:, :3] *= (0.72 + 0.28 * np.clip(facing, 0, 1))[:, None]
+    ax.add_collection3d(Poly3DCollection(P[front], facecolors=shaded[front], edgecolors=shaded[front], linewidths=0.25))
+    # The solid's edges on the visible side: pairs of solid vertices at unit distance (unit edge).
+    corners = points[vertices]
+    for a in range(len(corners)):
+        for b in range(a + 1, len(corners)):
+            mid = (corners[a] + corners[b]) / 2
+            if abs(np.linalg.norm(corners[a] - corners[b]) - 1) < 1e-6 and mid @ view > 0:
+                ax.plot(*np.stack([corners[a], corners[b]]).T * 1.004, color="0.35", lw=0.6)
+    r = np.max(np.abs(points))
+    ax.set_xlim(-r, r)
+    ax.set_ylim(-r, r)
+    ax.set_zlim(-r, r)
+    ax.set_box_aspect((1, 1, 1))
+    ax.view_init(elev=math.degrees(math.asin(view[2])), azim=math.degrees(math.atan2(view[1], view[0])))
+    ax.set_axis_off()
+
+
+def surface_gallery_page(folder, page, M):
+    sites = read_csv(os.path.join(folder, page["sites"]))
+    points = np.array([[float(r[k]) for k in ("x", "y", "z")] for r in sites])
+    vertex_of = [int(r["vertex"]) for r in sites]
+    vertex0 = points[vertex_of.index(0)]
+    vertices = [i for i, v in enumerate(vertex_of) if v >= 0]
+    triangles = np.array([[int(r[k]) for k in ("a", "b", "c")] for r in read_csv(os.path.join(folder, page["triangles"]))])
+    psi_all = np.load(os.path.join(folder, page["psi"]))
+    # Seen from a direction near vertex 0 (the rotation axis), tilted so that the axis is visible.
+    axis = vertex0 / np.linalg.norm(vertex0)
+    side = np.cross(axis, [0.3, 0.5, 0.8])
+    side /= np.linalg.norm(side)
+    view = axis * math.cos(0.2) + side * math.sin(0.2)
+    states = [(m, s) for m in page["manifolds"] for s in m["states"]]
+    cols, per_row = 4, 2
+    rows = (len(states) + per_row - 1) // per_row
+    fig = plt.figure(figsize=(10, 2.25 * rows + 0.6))
+    density_map = plt.get_cmap("magma_r")
+    for k, (m, s) in enumerate(states):
+        psi = psi_all[:, k]
+        tri_psi = psi[triangles].mean(axis=1)
+        dens = (np.abs(psi) ** 2)[triangles].mean(axis=1)
+        lam = s["lambda_phase_over_pi"]
+        title = f"{irrep_label_tex(m['label'])}  E = {s['energy']:.3f}\n$\\lambda = e^{{i\\pi({lam:+.3f})}}$, vertex weight {s['vertex_weight']:.2f}"
+        ax = fig.add_subplot(rows, cols, 2 * k + 1, projection="3d")
+        draw_mesh_3d(ax, points, triangles, vertices, density_map(dens / (dens.max() or 1.0)), view)
+        ax.scatter(*(vertex0 * 1.02), color="#0072B2", s=12, depthshade=False)
+        ax.set_title(title, fontsize=7)
+        bx = fig.add_subplot(rows, cols, 2 * k + 2, projection="3d")
+        draw_mesh_3d(bx, points, triangles, vertices, domain_colour(tri_psi), view)
+        bx.scatter(*(vertex0 * 1.02), color="white", edgecolors="k", s=12, depthshade=False)
+        bx.set_title("hue = arg psi, brightness |psi|", fontsize=6)
+    # The two scales, once per page: |psi|^2 relative to its maximum, and the phase wheel.
+    cax = fig.add_axes([0.15, 0.005, 0.3, 0.012])
+    fig.colorbar(plt.cm.ScalarMappable(cmap=density_map), cax=cax, orientation="horizontal").set_label(
+        r"$|\psi|^2 / \max|\psi|^2$ (left panels)", fontsize=7)
+    wax = fig.add_axes([0.62, -0.035, 0.07, 0.07])
+    t, r = np.meshgrid(np.linspace(-np.pi, np.pi, 181), np.linspace(0, 1, 40))
+    wax.imshow(domain_colour(r * np.exp(1j * t)).transpose(1, 0, 2)[::-1], extent=(0, 1, -np.pi, np.pi), aspect="auto")
+    wax.set_xticks([0, 1])
+    wax.set_xticklabels(["0", "max"], fontsize=6)
+    wax.set_yticks([-np.pi, 0, np.pi])
+    wax.set_yticklabels([r"$-\pi$", "0", r"$\pi$"], fontsize=6)
+    wax.set_xlabel(r"$|\psi|$", fontsize=6)
+    wax.set_ylabel(r"arg $\psi$", fontsize=6)
+    fig.suptitle(f"{page['surface']}, M = {M}, N_d = {page['Nd']} ({page['group']}): the lowest manifolds in the eigenbasis of the "
+                 f"rotation by $2\\pi/{page['valence']}$ about the marked vertex", y=1.0, fontsize=9)
+    fig.subplots_adjust(left=0.01, right=0.99, top=0.93, bottom=0.06, wspace=0.05, hspace=0.35)
+    return fig
+
+
+def irrep_label_tex(label):
+    """A label "E1/2+1F3/2" -> the irreps in the tables' notation joined by (+)."""
+    if label == "unresolved":
+        return label
+    out = []
+    for part in label.split("+"):
+        # A leading multiplicity is a digit followed by an irrep whose own name may start with a
+        # digit (2E of T): the table's names decide, so the label is drawn as written.
+        out.append(irrep_tex(part) if not (part[0].isdigit() and len(part) > 2 and part[1].isdigit()) else part)
+    return r" $\oplus$ ".join(out)
+
+
+def surface_gallery(folder, fig_json):
+    M = fig_json["parameters"]["M"]
+    with PdfPages(os.path.join(folder, "surface_gallery.pdf")) as pdf:
+        for page in fig_json["numbers"]["pages"]:
+            fig = surface_gallery_page(folder, page, M)
+            fig.savefig(os.path.join(folder, "surface_gallery_%s.png" % page["surface"]), bbox_inches="tight")
+            pdf.savefig(fig, bbox_inches="tight")
+            if page["surface"] == "icosahedron":
+                fig.savefig(os.path.join(folder, "surface_gallery.png"), bbox_inches="tight")
+            plt.close(fig)
+
+
 FIGURES = {f.__name__: f for f in (link_variables, low_energy_irreps, landau_levels, lll_splitting, cube_vs_torus,
-                                   corner_state, onsite, gallery, butterfly_corners)}
+                                   corner_state, onsite, gallery, butterfly_corners, surface_irreps, surface_landau_levels,
+                                   surface_gallery)}
 
 
 def main():

@@ -13,6 +13,12 @@ that could fail, each against a value computed another way or taken from the pap
   onsite             the corners' onsite 3 breaks the symmetry about E = 4
   gallery            every state is normalized and a C4 eigenvector with lambda^4 = (-1)^M
   butterfly_corners  N states per M, corner weights in [0, 1]
+  surface_irreps     each manifold's degeneracy is its content's dimension, spinorial irreps exactly
+                     for odd M (the dimensions of the irreps of T, 2T, I, 2I from Bethe's notation,
+                     checked here against the groups' orders: sum of squares)
+  surface_landau_levels  M + 1 states in each lowest level, the constant state at 0 for M = 0, the
+                     site counts F n^2/2 + 2 (F n^2 + 2 for the cube), weights in [0, 1]
+  surface_gallery    every state normalized, states of a manifold orthonormal, lambda^k = (-1)^M
 and that every figure has a non-empty PNG and PDF, figure.json and caption.txt.
 """
 import csv
@@ -87,7 +93,7 @@ def decomposition(label):
 
 
 names = ["link_variables", "low_energy_irreps", "landau_levels", "lll_splitting", "cube_vs_torus", "corner_state",
-         "onsite", "gallery", "butterfly_corners"]
+         "onsite", "gallery", "butterfly_corners", "surface_irreps", "surface_landau_levels", "surface_gallery"]
 for name in names:
     for f in (name + ".png", name + ".pdf", "figure.json", "caption.txt"):
         path = os.path.join(FOLDER, name, f)
@@ -184,6 +190,60 @@ for r in rows("butterfly_corners", "butterfly.csv"):
     if not 0 <= w <= 1.0001:
         check(False, f"butterfly_corners: weight {w}")
 check(all(c == sites_count(fj["parameters"]["Nd"]) for c in counts.values()), "butterfly_corners: states per M")
+
+# surface_irreps: dimensions and parity. The irreps of T and I (and their binary covers' spinorial
+# ones) in the tables' names, with their dimensions; the squares add up to |T| = 12 and |I| = 60.
+SURFACE_DIM = {"T": {"A": 1, "1E": 1, "2E": 1, "T": 3}, "2T": {"E1/2": 2, "1F3/2": 2, "2F3/2": 2},
+               "I": {"A": 1, "T1": 3, "T2": 3, "G": 4, "H": 5}, "2I": {"E1/2": 2, "E7/2": 2, "G3/2": 4, "I5/2": 6},
+               "O": {k: DIM[k] for k in ("A1", "A2", "E", "T1", "T2")}, "2O": {k: DIM[k] for k in ("G1", "G2", "H")}}
+for group, order in (("T", 12), ("2T", 12), ("I", 60), ("2I", 60), ("O", 24), ("2O", 24)):
+    check(sum(d * d for d in SURFACE_DIM[group].values()) == order, f"surface_irreps: the dimensions of {group}")
+fj = figure_json("surface_irreps")
+family = {s["surface"]: s["group"] for s in fj["parameters"]["surfaces"]}
+check(sorted(family) == ["cube", "icosahedron", "octahedron", "tetrahedron"], "surface_irreps: the four surfaces")
+for r in rows("surface_irreps", "manifolds.csv"):
+    check(r["content"] != "unresolved", f"surface_irreps: {r['surface']} M = {r['M']} manifold {r['index']} unresolved")
+    if r["content"] == "unresolved":
+        continue
+    group = ("2" if int(r["M"]) % 2 else "") + family[r["surface"]]
+    parts = [(p.split(":")[0], int(p.split(":")[1])) for p in r["content"].split()]
+    check(all(irrep in SURFACE_DIM[group] for irrep, _ in parts), f"surface_irreps: {r} has irreps outside {group}")
+    dim = sum(SURFACE_DIM[group].get(irrep, 0) * n for irrep, n in parts)
+    check(dim == int(r["degeneracy"]), f"surface_irreps: {r}: dimension {dim}")
+
+# surface_landau_levels
+fj = figure_json("surface_landau_levels")
+faces = {"tetrahedron": 4, "cube": 6, "octahedron": 8, "icosahedron": 20}
+for s in fj["parameters"]["surfaces"]:
+    n = s["Nd"] - 1
+    sites = (faces[s["surface"]] * n * n + 4) // 2 if s["surface"] != "cube" else 6 * n * n + 2
+    check(s["sites"] == sites, f"surface_landau_levels: {s['surface']}: {s['sites']} sites, not {sites}")
+for c in rows("surface_landau_levels", "counts.csv"):
+    check(int(c["lll_states"]) == int(c["M"]) + 1, f"surface_landau_levels: {c['surface']} M = {c['M']}: {c['lll_states']} in the LLL")
+    check(0 <= int(c["in_gap_at_vertices"]) <= int(c["in_gap"]), f"surface_landau_levels: {c}")
+lowest = {}
+for r in rows("surface_landau_levels", "spectrum.csv"):
+    w = float(r["vertex_weight"])
+    check(-1e-12 <= w <= 1 + 1e-12, f"surface_landau_levels: weight {w}")
+    if r["M"] == "0":
+        lowest[r["surface"]] = min(lowest.get(r["surface"], 1e9), float(r["energy"]))
+check(len(lowest) == 4 and all(abs(e) < 1e-9 for e in lowest.values()), f"surface_landau_levels: M = 0 ground states {lowest}")
+
+# surface_gallery
+fj = figure_json("surface_gallery")
+M = fj["parameters"]["M"]
+for page in fj["numbers"]["pages"]:
+    V = np.load(os.path.join(FOLDER, "surface_gallery", page["psi"]))
+    at = 0
+    for m in page["manifolds"]:
+        d = len(m["states"])
+        W = V[:, at:at + d]
+        check(np.allclose(W.conj().T @ W, np.eye(d), atol=1e-9), f"surface_gallery: {page['surface']} {m['label']} not orthonormal")
+        for st in m["states"]:
+            lam = complex(*st["lambda"])
+            check(abs(lam ** page["valence"] - (-1) ** M) < 1e-8, f"surface_gallery: {page['surface']}: lambda^k = {lam ** page['valence']}")
+        at += d
+    check(at == V.shape[1], f"surface_gallery: {page['surface']}: {V.shape[1]} vectors for {at} states")
 
 for f in failures:
     print("FAIL", f)

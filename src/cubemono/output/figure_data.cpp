@@ -13,11 +13,16 @@
 #include "cubemono/analysis/butterfly.h"
 #include "cubemono/analysis/corner_states.h"
 #include "cubemono/analysis/figure_studies.h"
+#include "cubemono/analysis/surface_figure_studies.h"
+#include "cubemono/io/npy.h"
 #include "cubemono/output/format.h"
 #include "cubemono/output/lattice_report.h"
 #include "cubemono/output/spectrum_report.h"
 #include "cubemono/output/vectors_export.h"
 #include "cubemono/spectrum/spectrum.h"
+#include "cubemono/spectrum/surface_spectrum.h"
+#include "cubemono/surface/surface_hamiltonian.h"
+#include "cubemono/surface/surface_rotation.h"
 
 namespace cubemono {
 namespace {
@@ -355,13 +360,194 @@ FigureData gallery(const FigureOptions& o, const Progress& progress) {
                   std::move(files));
 }
 
+
+// ---- the Platonic surfaces ------------------------------------------------------------------
+
+// The cube first among the solids as the paper draws it, then by group: T, O, I.
+const std::vector<std::string>& figure_surfaces() {
+  static const std::vector<std::string> s = {"tetrahedron", "cube", "octahedron", "icosahedron"};
+  return s;
+}
+
+// A manifold's content "A:1 T:2" (irrep names of the table and their multiplicities; the label
+// text "2E" cannot say whether it is two E or the irrep 2E of T), "unresolved" without a label.
+std::string content_text(const Manifold& m, const std::vector<std::string>& irreps) {
+  if (!m.label || m.multiplicity.size() != irreps.size()) return "unresolved";
+  std::string out;
+  for (std::size_t i = 0; i < irreps.size(); ++i)
+    if (m.multiplicity[i] > 0) out += (out.empty() ? "" : " ") + irreps[i] + ":" + std::to_string(m.multiplicity[i]);
+  return out;
+}
+
+// The mesh for the drawings: sites.csv (site, x, y, z, the solid vertex it is or -1) and
+// triangles.csv (the small triangles, counterclockwise from outside, and their face).
+std::pair<std::string, std::string> mesh_csv(const TriangleMesh& m) {
+  std::ostringstream sites, triangles;
+  sites << "site,x,y,z,vertex\n";
+  std::vector<int> vertex_of(m.site_count(), -1);
+  for (std::size_t v = 0; v < m.solid->vertices.size(); ++v) vertex_of[static_cast<std::size_t>(vertex_site(m, static_cast<int>(v)))] = static_cast<int>(v);
+  for (std::size_t i = 0; i < m.site_count(); ++i) {
+    const auto p = m.position(static_cast<int>(i));
+    sites << i << "," << num(p[0]) << "," << num(p[1]) << "," << num(p[2]) << "," << vertex_of[i] << "\n";
+  }
+  triangles << "a,b,c,face\n";
+  for (std::size_t t = 0; t < m.plaquettes.size(); ++t)
+    triangles << m.plaquettes[t][0] << "," << m.plaquettes[t][1] << "," << m.plaquettes[t][2] << "," << m.plaquette_face[t] << "\n";
+  return {sites.str(), triangles.str()};
+}
+
+FigureData surface_irreps(const FigureOptions& o, const Progress& progress) {
+  const long mmax = o.quick ? 3 : kTableThreeMmax;
+  const std::size_t count = o.quick ? 4 : static_cast<std::size_t>(kTableThreeManifolds);
+  std::ostringstream csv;
+  csv << "surface,M,index,energy,scaled,degeneracy,label,content\n";
+  Json surfaces = Json::array();
+  std::ostringstream caption;
+  caption << "The " << count << " lowest manifolds for M = 0.." << mmax << " on the four surfaces with triangle or square faces, side "
+          << "by side, in units of 2 pi / A (unit edge, area A), where the continuum Landau levels sit near (2n + 1) M; one symbol "
+          << "per irrep of T, O, I (M even) or 2T, 2O, 2I (M odd), a manifold holding several irreps drawn as their symbols side by side.";
+  std::size_t labelled = 0, total = 0;
+  for (const std::string& surface : figure_surfaces()) {
+    const bool cube = surface == "cube";
+    const int nd = o.quick ? 8 : (cube ? kTableThreeNd : kSurfaceTableNd);
+    say(progress, surface + ": lowest " + std::to_string(count) + " manifolds, N_d = " + std::to_string(nd));
+    std::vector<SpectrumResult> columns;
+    if (cube) {
+      SpectrumOptions so;
+      so.keep_vectors = false;
+      columns = lowest_manifolds_for_each(nd, range_of_M(0, mmax), count, so);
+    } else {
+      for (long M = 0; M <= mmax; ++M) columns.push_back(as_spectrum_result(surface_spectrum(surface, M, nd, count)));
+    }
+    require_converged(columns);
+    const double unit = 2 * M_PI / surface_area(*cached_platonic_solid(surface));
+    std::size_t here = 0;
+    for (const SpectrumResult& s : columns)
+      for (std::size_t k = 0; k < s.manifolds.size(); ++k) {
+        const Manifold& m = s.manifolds[k];
+        ++total;
+        here += m.label ? 1 : 0;
+        csv << surface << "," << s.M << "," << k + 1 << "," << num(m.energy) << "," << num(m.energy / unit) << "," << m.degeneracy << ","
+            << label_text(m.label) << "," << content_text(m, s.irrep_names) << "\n";
+      }
+    labelled += here;
+    surfaces.push_back({{"surface", surface}, {"Nd", nd}, {"group", cached_platonic_solid(surface)->group}, {"labelled", here}});
+    caption << " " << surface << ": N_d = " << nd << ", " << here << " manifolds labelled;";
+  }
+  return assemble("surface_irreps", "outlook: other polyhedral surfaces (new)", {{"Mmax", mmax}, {"manifolds", count}, {"surfaces", surfaces}},
+                  {{"manifolds", total}}, {{"labelled", labelled}, {"of", total}}, caption.str(), {{"manifolds.csv", csv.str()}});
+}
+
+FigureData surface_landau_levels(const FigureOptions& o, const Progress& progress) {
+  const long mmax = o.quick ? 6 : 30;
+  // About 1700 sites on each solid (dense whole spectra; the cube at the paper's N_d = 18), so that
+  // l_B/h >= 2.8 at M = 30 on each.
+  auto nd_of = [&](const std::string& s) {
+    if (o.quick) return s == "tetrahedron" ? 9 : s == "cube" ? 6 : s == "octahedron" ? 7 : 5;
+    return s == "tetrahedron" ? 30 : s == "cube" ? 18 : s == "octahedron" ? 21 : 14;
+  };
+  std::ostringstream spectrum, counts, profiles;
+  spectrum << "surface,M,energy,vertex_weight\n";
+  profiles << "surface,M,distance,sites_share,in_gap_profile\n";
+  counts << "surface,M,lll_states,expected,in_gap,in_gap_at_vertices\n";
+  Json surfaces = Json::array();
+  std::ostringstream caption;
+  caption << "Whole spectra for M = 0.." << mmax << " on each surface (about 1700 sites each), in units of 2 pi / A, with the "
+          << "Landau levels (2n + 1) M, n = 0, 1, 2, and the first cone level (1 + 2 nu) M (nu = 2 pi / the vertices' cone angle: "
+          << "the state with angular momentum m = -1 about each vertex, E = b (2 n_r + 1 + 2 nu |m|)); a state is circled when its "
+          << "weight within graph distance r of a vertex is at least twice an even spread's. Middle: the states of the broadened "
+          << "lowest level (below 2M) against M + 1, and the states between the n = 1 and n = 2 lines (a quarter spacing from both) "
+          << "against the cone prediction (one per vertex when 7/2 < 1 + 2 nu < 9/2). Bottom: where those in-gap states are, their "
+          << "mean probability at each graph distance from the nearest vertex over the share of sites there (1 for an even spread), "
+          << "with the magnetic length; the m = -1 cone state is a ring of radius sqrt(2 nu) l_B.";
+  for (const std::string& surface : figure_surfaces()) {
+    const int nd = nd_of(surface);
+    say(progress, surface + ": whole spectra, N_d = " + std::to_string(nd) + ", M = 0.." + std::to_string(mmax));
+    const LandauFan fan = landau_fan(surface, nd, mmax, [&](const std::string& m) { say(progress, m); });
+    std::size_t lll_ok = 0;
+    Json rows = Json::array();
+    for (const FanColumn& c : fan.columns) {
+      for (std::size_t i = 0; i < c.energies.size(); ++i)
+        if (c.energies[i] <= 7.0 * static_cast<double>(std::max<long>(mmax, 1)))
+          spectrum << surface << "," << c.M << "," << num(c.energies[i]) << "," << num(c.vertex_weight[i]) << "\n";
+      counts << surface << "," << c.M << "," << c.lll_states << "," << c.M + 1 << "," << c.in_gap << "," << c.in_gap_at_vertices << "\n";
+      lll_ok += c.lll_states == c.M + 1 ? 1 : 0;
+      rows.push_back({{"M", c.M}, {"lll_states", c.lll_states}, {"in_gap", c.in_gap}, {"in_gap_at_vertices", c.in_gap_at_vertices}});
+      for (std::size_t d = 0; d < c.in_gap_profile.size(); ++d)
+        profiles << surface << "," << c.M << "," << d << "," << num(fan.distance_share[d]) << "," << num(c.in_gap_profile[d]) << "\n";
+    }
+    const long from = in_gap_count_from(fan, fan.predicted_in_gap);
+    const FanColumn& last = fan.columns.back();
+    surfaces.push_back({{"surface", surface}, {"Nd", nd}, {"sites", fan.sites}, {"vertices", fan.vertices}, {"valence", fan.valence},
+                        {"area", fan.area}, {"radius", fan.radius}, {"even_share", fan.even_share}, {"enrichment", fan.enrichment},
+                        {"lll_is_M_plus_1", lll_ok}, {"one_per_vertex_from_M", from}, {"counts", rows},
+                        {"cone_nu", fan.nu.get_str()}, {"first_cone_level", fan.first_cone_level.get_str()},
+                        {"first_cone_level_value", fan.first_cone_level.get_d()}, {"predicted_in_gap", fan.predicted_in_gap},
+                        {"in_gap_mean_at_Mmax", last.in_gap_mean}});
+    caption << " " << surface << " (N_d = " << nd << ", " << fan.vertices << " vertices of valence " << fan.valence << ", nu = "
+            << fan.nu.get_str() << ", first cone level (1 + 2 nu) M = " << fan.first_cone_level.get_str() << " M, predicting "
+            << fan.predicted_in_gap << " states in the gap): LLL = M + 1 for " << lll_ok << " of " << fan.columns.size() << " M; "
+            << last.in_gap << " states in the n = 1..2 gap at M = " << last.M;
+    if (last.in_gap > 0) caption << " (mean " << fixed(last.in_gap_mean, 3) << " M)";
+    if (from >= 0) caption << ", " << fan.predicted_in_gap << " for every M from " << from << " to " << last.M;
+    caption << ";";
+  }
+  return assemble("surface_landau_levels", "outlook: other polyhedral surfaces (new)", {{"Mmax", mmax}, {"surfaces", surfaces}},
+                  Json::object(), Json::object(), caption.str(), {{"spectrum.csv", spectrum.str()}, {"counts.csv", counts.str()}, {"profiles.csv", profiles.str()}});
+}
+
+FigureData surface_gallery(const FigureOptions& o, const Progress& progress) {
+  const long M = o.quick ? 1 : 5;
+  const std::size_t states = o.quick ? 4 : 12;
+  Files files;
+  Json pages = Json::array();
+  std::ostringstream caption;
+  caption << "Wavefunction gallery of each triangle-faced surface, M = " << M << ": the lowest manifolds (at least " << states
+          << " states), each in the eigenbasis of the gauge-modified rotation by 2 pi/k about one vertex (the marked one; k its "
+          << "valence), lambda per state. Left: |psi|^2 relative to its maximum; right: hue = arg psi (in this gauge), brightness "
+          << "|psi|; the solid is seen from near the marked vertex.";
+  for (const std::string surface : {"tetrahedron", "octahedron", "icosahedron"}) {
+    const int nd = o.quick ? 5 : (surface == "tetrahedron" ? 19 : surface == "octahedron" ? 13 : 9);
+    say(progress, surface + ": gallery, N_d = " + std::to_string(nd) + ", M = " + std::to_string(M));
+    const SurfaceGalleryStudy g = surface_gallery_study(surface, nd, M, states);
+    auto [sites, triangles] = mesh_csv(*g.mesh);
+    const std::string tag = surface;
+    files.emplace_back("sites_" + tag + ".csv", sites);
+    files.emplace_back("triangles_" + tag + ".csv", triangles);
+    Json ms = Json::array();
+    std::size_t columns = 0;
+    for (const auto& m : g.manifolds) columns += m.states.size();
+    Eigen::MatrixXcd psi(static_cast<Eigen::Index>(g.mesh->site_count()), static_cast<Eigen::Index>(columns));
+    Eigen::Index at = 0;
+    caption << " " << surface << " (N_d = " << nd << "):";
+    for (const auto& m : g.manifolds) {
+      Json st = Json::array();
+      for (const auto& s : m.states) {
+        psi.col(at++) = s.psi;
+        st.push_back({{"energy", s.energy}, {"lambda", {s.lambda.real(), s.lambda.imag()}},
+                      {"lambda_phase_over_pi", std::arg(s.lambda) / M_PI}, {"vertex_weight", s.vertex_weight}});
+      }
+      ms.push_back({{"label", label_text(m.manifold.label)}, {"energy", m.manifold.energy}, {"degeneracy", m.manifold.degeneracy}, {"states", st}});
+      caption << " " << label_text(m.manifold.label) << " " << fixed(m.manifold.energy, 3);
+    }
+    caption << ";";
+    files.emplace_back("psi_" + tag + ".npy", npy_bytes(psi));
+    pages.push_back({{"surface", surface}, {"Nd", nd}, {"group", g.spectrum.group}, {"valence", g.generator_valence},
+                     {"sites", "sites_" + tag + ".csv"}, {"triangles", "triangles_" + tag + ".csv"}, {"psi", "psi_" + tag + ".npy"},
+                     {"manifolds", ms}});
+  }
+  return assemble("surface_gallery", "outlook: other polyhedral surfaces (new)", {{"M", M}, {"states", states}}, {{"pages", pages}},
+                  Json::object(), caption.str(), std::move(files));
+}
+
 using Builder = FigureData (*)(const FigureOptions&, const Progress&);
 
 const std::vector<std::pair<std::string, Builder>>& builders() {
   static const std::vector<std::pair<std::string, Builder>> b = {
       {"link_variables", link_variables}, {"low_energy_irreps", low_energy_irreps}, {"landau_levels", landau_levels},
       {"lll_splitting", lll_splitting},   {"cube_vs_torus", cube_vs_torus},         {"corner_state", corner_state},
-      {"onsite", onsite},                 {"gallery", gallery},                     {"butterfly_corners", butterfly_corners}};
+      {"onsite", onsite},                 {"gallery", gallery},                     {"butterfly_corners", butterfly_corners},
+      {"surface_irreps", surface_irreps}, {"surface_landau_levels", surface_landau_levels}, {"surface_gallery", surface_gallery}};
   return b;
 }
 

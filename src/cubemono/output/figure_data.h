@@ -21,6 +21,12 @@
 ///   gallery             M = 0, 1, 4, 5 at N_d = 16: the lowest manifold of each irrep in its C4
 ///                       eigenbasis [appendix gallery]
 ///   butterfly_corners   the cube's Hofstadter butterfly coloured by each state's corner weight (new)
+///   surface_irreps      the ten lowest manifolds for M = 0..9 on the tetrahedron, cube, octahedron
+///                       and icosahedron side by side, in units of 2 pi / A (the paper's outlook, new)
+///   surface_landau_levels  each surface's whole spectrum for M = 0..30 with the lines (2n+1) M and
+///                       its vertex-localized states counted (the cube's corner octet and the others')
+///   surface_gallery     one page per triangle-faced surface: the lowest manifolds at M = 5, in the
+///                       eigenbasis of a vertex rotation
 #include <functional>
 #include <stdexcept>
 #include <string>

@@ -7,7 +7,11 @@
 namespace cubemono {
 
 C4Eigenbasis c4_eigenbasis(const GaugeField& f, const GaugeRotation& c4, const Eigen::MatrixXcd& w) {
-  const Eigen::MatrixXcd c = w.adjoint() * (operator_matrix(f, c4) * w);
+  return rotation_eigenbasis(w, operator_matrix(f, c4) * w);
+}
+
+C4Eigenbasis rotation_eigenbasis(const Eigen::MatrixXcd& w, const Eigen::MatrixXcd& uw) {
+  const Eigen::MatrixXcd c = w.adjoint() * uw;
   Eigen::ComplexSchur<Eigen::MatrixXcd> schur(c);
   C4Eigenbasis out;
   out.basis = w * schur.matrixU();

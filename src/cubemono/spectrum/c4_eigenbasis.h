@@ -23,4 +23,8 @@ struct C4Eigenbasis {
 /// gauge_generators(f).first.
 C4Eigenbasis c4_eigenbasis(const GaugeField& f, const GaugeRotation& c4, const Eigen::MatrixXcd& w);
 
+/// The same for any unitary U given by its action uw = U w on the basis (a surface's rotations):
+/// the eigenbasis of C = W^* U W, by the same Schur form.
+C4Eigenbasis rotation_eigenbasis(const Eigen::MatrixXcd& w, const Eigen::MatrixXcd& uw);
+
 }  // namespace cubemono

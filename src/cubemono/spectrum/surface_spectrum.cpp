@@ -70,7 +70,8 @@ SpectrumResult as_spectrum_result(const SurfaceSpectrum& s) {
   return r;
 }
 
-SurfaceSpectrum surface_spectrum(const std::string& surface, long M, int nd, std::size_t count, const EigenOptions& options) {
+SurfaceSpectrum surface_spectrum(const std::string& surface, long M, int nd, std::size_t count, const EigenOptions& options,
+                                 bool keep_vectors) {
   const std::string& family = family_of(surface);
   if (M < 0 || M > 1000) throw std::invalid_argument("M = " + std::to_string(M) + " is outside 0..1000");
   if (count == 0) throw std::invalid_argument("the number of manifolds must be at least 1");
@@ -139,7 +140,12 @@ SurfaceSpectrum surface_spectrum(const std::string& surface, long M, int nd, std
       out.manifolds.push_back(label_from_traces(table, M, std::move(traces), r.values.segment(b, e - b), r.residuals.segment(b, e - b), n,
                                                 below, above, r.residual_tolerance));
     }
-    out.solver.vectors = Eigen::MatrixXcd();
+    if (keep_vectors) {
+      const Eigen::Index kept = out.manifolds.empty() ? 0 : static_cast<Eigen::Index>(groups[out.manifolds.size() - 1].second);
+      out.solver.vectors = Eigen::MatrixXcd(r.vectors.leftCols(kept));
+    } else {
+      out.solver.vectors = Eigen::MatrixXcd();
+    }
     return out;
   }
 }

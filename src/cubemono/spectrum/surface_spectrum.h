@@ -31,7 +31,7 @@ struct SurfaceSpectrum {
   std::string group;                 // "T", "2T", "O", "2O", "I" or "2I"
   double field_strength = 0;         // b = 2 pi M / area, where the continuum's LLL sits
   std::vector<Manifold> manifolds;   // ascending
-  EigenResult solver;                // without vectors
+  EigenResult solver;                // its vectors only with keep_vectors (the manifolds' columns, in order)
   CheckList checks;                  // mesh, flux and operator checks of this run
   std::vector<std::string> irrep_names;
   std::vector<std::string> class_names;  // of the traces, in the label table's class order
@@ -48,9 +48,11 @@ std::vector<SurfaceSpectrum> surface_table_spectra(const std::string& surface);
 SpectrumResult as_spectrum_result(const SurfaceSpectrum& s);
 
 /// The lowest `count` manifolds on `surface` (triangle-faced: tetrahedron, octahedron,
-/// icosahedron) at N_d for monopole M, labelled.
+/// icosahedron) at N_d for monopole M, labelled; keep_vectors keeps the manifolds' eigenvectors
+/// in solver.vectors (N x the manifolds' states), else they are dropped.
 /// \throws std::invalid_argument naming a surface that is not triangle-faced, N_d outside
 ///         2..kMaxSurfaceNd, M outside 0..1000, or count 0.
-SurfaceSpectrum surface_spectrum(const std::string& surface, long M, int nd, std::size_t count, const EigenOptions& options = {});
+SurfaceSpectrum surface_spectrum(const std::string& surface, long M, int nd, std::size_t count, const EigenOptions& options = {},
+                                 bool keep_vectors = false);
 
 }  // namespace cubemono

@@ -4,7 +4,11 @@
 
 namespace cubemono {
 
-double surface_area(const Polyhedron& solid) { return static_cast<double>(solid.faces.size()) * std::sqrt(3.0) / 4; }
+// Regular faces with k sides of unit length: k / (4 tan(pi/k)) each (sqrt(3)/4 for triangles, 1 for squares).
+double surface_area(const Polyhedron& solid) {
+  const double k = static_cast<double>(solid.faces.front().size());
+  return static_cast<double>(solid.faces.size()) * k / (4 * std::tan(M_PI / k));
+}
 
 double field_strength(const SurfaceGaugeField& f) {
   return 2 * M_PI * f.M.get_d() / surface_area(*f.mesh->solid);

@@ -27,7 +27,8 @@ std::vector<double> dual_areas(const TriangleMesh& m);
 /// The field strength b = 2 pi M / (F sqrt3 / 4) of the unit-edge solid, where the continuum's
 /// lowest Landau level sits (E = b) with M + 1 states on a sphere.
 double field_strength(const SurfaceGaugeField& f);
-/// The surface area F sqrt3 / 4 of the unit-edge solid.
+/// The surface area of the unit-edge solid: F sqrt3 / 4 for triangles, F k / (4 tan(pi/k)) for
+/// regular k-gons (6 for the cube).
 double surface_area(const Polyhedron& solid);
 
 }  // namespace cubemono
