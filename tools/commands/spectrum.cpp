@@ -51,24 +51,27 @@ Command declare_spectrum(CLI::App& app) {
       "--surface tetrahedron|octahedron|icosahedron: the unit-edge solid meshed with N_d points per edge into\n"
       "equilateral triangles, the cotangent Laplacian of an exact tree/co-tree field (b = 2 pi m / area), labels by\n"
       "T, O, I (m even) or 2T, 2O, 2I (m odd) from the exact gauge-modified rotations; N_d up to 256; the full matrix\n"
-      "(no sectors), no --cross-check, --vectors or hopping Hamiltonians yet.\n"
+      "(no sectors), with --cross-check; no --vectors or hopping Hamiltonians yet.\n"
       "Exit status: 0 converged (and every cross-checked label agrees), 1 the solver did not converge or a\n"
       "cross-check disagrees, 2 bad input (including a problem too large for the available memory).");
   return [=] {
     if (*surface != "cube") {
-      for (const char* o : {"--hofstadter", "--onsite", "--cross-check", "--vectors", "--method", "--max-basis"})
+      for (const char* o : {"--hofstadter", "--onsite", "--vectors", "--method", "--max-basis"})
         if (sub->count(o) > 0) throw UsageError(std::string(o) + ": not available with --surface " + *surface + " (the cube's lattice only)");
       if (r->nd > kMaxSurfaceNd)
         throw UsageError("--Nd " + std::to_string(r->nd) + ": the surface meshes take N_d up to " + std::to_string(kMaxSurfaceNd));
       if (r->M > 1000) throw UsageError("--M " + std::to_string(r->M) + ": the surfaces take M up to 1000");
       if (r->nd >= 60) std::cerr << "spectrum: the " << *surface << " at N_d = " << r->nd << ": factorizing and iterating\n";
-      const SurfaceSpectrum s = surface_spectrum(*surface, r->M, r->nd, static_cast<std::size_t>(r->count));
-      if (*format == "json") print_json(json_surface_spectrum(s));
-      else if (*format == "csv") print(csv_surface_spectrum(s));
-      else print(text_surface_spectrum(s));
-      const bool ok = s.solver.status == SolverStatus::Converged && s.checks.holds();
-      if (!ok) std::cerr << "spectrum: " << (s.checks.holds() ? solver_status_name(s.solver.status) : std::string("a symmetry check failed")) << "\n";
-      return ok ? 0 : 1;
+      const CheckedSurfaceSpectrum c = cross_checked_surface_spectrum(
+          *surface, r->M, r->nd, static_cast<std::size_t>(r->count), static_cast<int>(*bits),
+          [](std::size_t done, std::size_t total) { std::cerr << "spectrum: cross-check " << done << "/" << total << " manifolds\n"; });
+      const SurfaceSpectrum& s = c.spectrum;
+      if (*format == "json") print_json(json_surface_spectrum(s, c.cross_checks, c.bits));
+      else if (*format == "csv") print(csv_surface_spectrum(s, c.cross_checks));
+      else print(text_surface_spectrum(s, c.cross_checks, c.bits));
+      const Check outcome = c.outcome();
+      if (!outcome.holds()) std::cerr << "spectrum: " << outcome.detail << "\n";
+      return outcome.holds() ? 0 : 1;
     }
     SpectrumOptions options;
     options.kind = r->kind();

@@ -4,31 +4,37 @@
 #include <cstdio>
 
 #include "cubemono/output/checks_report.h"
+#include "cubemono/output/cross_check_report.h"
 #include "cubemono/output/format.h"
 #include "cubemono/output/spectrum_report.h"
 
 namespace cubemono {
 
 
-std::string text_surface_spectrum(const SurfaceSpectrum& s) {
+std::string text_surface_spectrum(const SurfaceSpectrum& s, const std::vector<CrossCheck>& cross_checks, int bits) {
   std::string out = "surface " + s.surface + ": " + std::to_string(s.sites) + " sites at N_d = " + std::to_string(s.nd) +
                     " (unit edge, h = 1/" + std::to_string(s.nd - 1) + "), field strength b = 2 pi M / area = " + fixed(s.field_strength, 6) +
                     " (the continuum's lowest Landau level)\n";
   out += "checks (mesh, exact flux, gauge-modified rotations of " + std::string(s.M % 2 ? s.group : "2" + s.group) + "): " +
          verdict_word(s.checks.verdict()) + ", " + std::to_string(s.checks.size()) + " checks\n";
   if (!s.checks.holds()) out += text_checks(s.checks, "  ");
-  return out + text_spectrum(as_spectrum_result(s));
+  const SpectrumResult r = as_spectrum_result(s);
+  return out + text_spectrum(r) + (cross_checks.empty() ? "" : text_cross_check(r, cross_checks, bits));
 }
 
-nlohmann::ordered_json json_surface_spectrum(const SurfaceSpectrum& s) {
+nlohmann::ordered_json json_surface_spectrum(const SurfaceSpectrum& s, const std::vector<CrossCheck>& cross_checks, int bits) {
   nlohmann::ordered_json j = {{"surface", s.surface}, {"sites", s.sites}, {"field_strength", s.field_strength}};
   const nlohmann::ordered_json spectrum = json_spectrum(as_spectrum_result(s));  // kept alive through the loop
   for (const auto& [key, value] : spectrum.items()) j[key] = value;
   j["checks"] = {{"verdict", verdict_name(s.checks.verdict())}, {"list", json_checks(s.checks)}};
+  if (!cross_checks.empty()) j["cross_check"] = json_cross_check(cross_checks, bits);
   return j;
 }
 
-std::string csv_surface_spectrum(const SurfaceSpectrum& s) { return csv_spectrum(as_spectrum_result(s)); }
+std::string csv_surface_spectrum(const SurfaceSpectrum& s, const std::vector<CrossCheck>& cross_checks) {
+  const SpectrumResult r = as_spectrum_result(s);
+  return cross_checks.empty() ? csv_spectrum(r) : csv_with_cross_check(r, cross_checks);
+}
 
 std::string text_surface_levels(const std::string& surface, const std::vector<SurfaceLevelCheck>& levels) {
   std::string out = "lowest Landau levels on the " + surface +

@@ -8,14 +8,17 @@
 #include <nlohmann/json.hpp>
 
 #include "cubemono/analysis/surface_landau_level.h"
+#include "cubemono/spectrum/cross_check.h"
 #include "cubemono/spectrum/surface_spectrum.h"
 
 namespace cubemono {
 
-std::string text_surface_spectrum(const SurfaceSpectrum& s);
+/// With cross_checks (one per manifold, from cross_check_surface_labels at `bits`) the cube's
+/// cross-check table, object "cross_check" or columns follow, as for `spectrum --cross-check`.
+std::string text_surface_spectrum(const SurfaceSpectrum& s, const std::vector<CrossCheck>& cross_checks = {}, int bits = 0);
 /// json_spectrum's object with "surface", "sites", "field_strength" and "checks": {"verdict", "list"} added.
-nlohmann::ordered_json json_surface_spectrum(const SurfaceSpectrum& s);
-std::string csv_surface_spectrum(const SurfaceSpectrum& s);
+nlohmann::ordered_json json_surface_spectrum(const SurfaceSpectrum& s, const std::vector<CrossCheck>& cross_checks = {}, int bits = 0);
+std::string csv_surface_spectrum(const SurfaceSpectrum& s, const std::vector<CrossCheck>& cross_checks = {});
 
 /// One line per M: N_d, l_B/h, the level's labels, mean, width and gap against b, the verdict.
 std::string text_surface_levels(const std::string& surface, const std::vector<SurfaceLevelCheck>& levels);

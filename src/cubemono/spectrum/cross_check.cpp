@@ -11,6 +11,11 @@
 #include <Eigen/SparseLU>
 
 #include "cubemono/group/character_table.h"
+#include "cubemono/group/polyhedral_characters.h"
+#include "cubemono/surface/surface_gauge_field.h"
+#include "cubemono/surface/surface_group.h"
+#include "cubemono/surface/surface_hamiltonian.h"
+#include "cubemono/surface/surface_rotation.h"
 #include "cubemono/numeric/parallel_for.h"
 #include "cubemono/spectrum/mpfr_real.h"
 
@@ -44,6 +49,9 @@ struct HpMatrix {
   bool diagonal = true;
   std::vector<int> offset, column;  // compressed rows
   std::vector<long> degree;         // per row
+  // Empty for the cube. On a surface H = -scale (S Z S - I), S = diag(1/sqrt(k_i)) with k_i the
+  // small triangles at site i (the symmetric cotangent form): these are the s_i, and degree is 1.
+  std::vector<Real> site_scale;
   std::vector<PhaseKind> kind;      // per entry
   std::vector<int> general;         // per entry: its index into re/im if General
   std::vector<Real> re, im;         // the General phases
@@ -89,6 +97,19 @@ PhaseKind phase_kind(long long k, long long D) {
          : 2 * k == 3 * D ? PhaseKind::MinusI : PhaseKind::General;
 }
 
+// One entry of row i: column j with z_ij = exp(i pi k / D), typed (General phases tabulated).
+void append_entry(HpMatrix& h, int j, long long k, long long D, PhaseTable& phase) {
+  h.column.push_back(j);
+  h.kind.push_back(phase_kind(k, D));
+  h.general.push_back(-1);
+  if (h.kind.back() == PhaseKind::General) {
+    const CNumber& z = phase(k);
+    h.general.back() = static_cast<int>(h.re.size());
+    h.re.push_back(z.re);
+    h.im.push_back(z.im);
+  }
+}
+
 HpMatrix hp_hamiltonian(const GaugeField& f, HamiltonianKind kind, PhaseTable& phase) {
   const CubeLattice& l = *f.lattice;
   const HamiltonianRule rule = hamiltonian_rule(l, kind);
@@ -102,24 +123,50 @@ HpMatrix hp_hamiltonian(const GaugeField& f, HamiltonianKind kind, PhaseTable& p
     for (const auto& [j, signed_link] : links.neighbours(i)) {
       // z_ij = exp(-i pi theta_ij / D), theta read along i -> j.
       const long long k = -theta_along(f, signed_link);
-      h.column.push_back(j);
-      h.kind.push_back(phase_kind(k, f.D));
-      h.general.push_back(-1);
-      if (h.kind.back() == PhaseKind::General) {
-        const CNumber& z = phase(k);
-        h.general.back() = static_cast<int>(h.re.size());
-        h.re.push_back(z.re);
-        h.im.push_back(z.im);
-      }
+      append_entry(h, j, k, f.D, phase);
     }
     h.offset.push_back(static_cast<int>(h.column.size()));
   }
   return h;
 }
 
-// y = H x, as y_i = -scale (sum_j z_ij x_j - deg(i) x_i).
-void multiply(const HpMatrix& h, const CVec& x, CVec& y) {
-  Real t(x.re.empty() ? MPFR_PREC_MIN : x.re[0].bits());
+// The surface's symmetric cotangent Laplacian: scale 4 n^2, degree 1, s_i = 1/sqrt(k_i), and
+// z_ij = exp(-i pi theta_ij / D) with theta read along i -> j (surface_hamiltonian.h).
+HpMatrix hp_surface_hamiltonian(const SurfaceGaugeField& f, PhaseTable& phase) {
+  const TriangleMesh& m = *f.mesh;
+  const mpfr_prec_t bits = static_cast<mpfr_prec_t>(phase(0).re.bits());
+  HpMatrix h;
+  h.scale = 4L * m.n * m.n;
+  h.diagonal = true;
+  h.offset.push_back(0);
+  const auto adjacency = m.neighbours();
+  for (std::size_t i = 0; i < m.site_count(); ++i) {
+    h.degree.push_back(1);
+    Real s(bits);
+    mpfr_set_ui(s.get(), static_cast<unsigned long>(m.triangles_at[i]), MPFR_RNDN);
+    mpfr_rec_sqrt(s.get(), s.get(), MPFR_RNDN);
+    h.site_scale.push_back(std::move(s));
+    for (const auto& [j, link] : adjacency[i]) {
+      (void)link;
+      const long long k = -oriented_surface_theta(f, static_cast<int>(i), j);
+      append_entry(h, j, k, f.D, phase);
+    }
+    h.offset.push_back(static_cast<int>(h.column.size()));
+  }
+  return h;
+}
+
+// y = H x, as y_i = -scale (sum_j z_ij x_j - deg(i) x_i), or on a surface
+// y_i = -scale (s_i sum_j z_ij s_j x_j - x_i).
+void multiply(const HpMatrix& h, const CVec& x_in, CVec& y) {
+  Real t(x_in.re.empty() ? MPFR_PREC_MIN : x_in.re[0].bits());
+  CVec scaled(h.site_scale.empty() ? 0 : x_in.size(), t.bits());
+  if (!h.site_scale.empty())
+    for (std::size_t j = 0; j < x_in.size(); ++j) {
+      mpfr_mul(scaled.re[j].get(), x_in.re[j].get(), h.site_scale[j].get(), MPFR_RNDN);
+      mpfr_mul(scaled.im[j].get(), x_in.im[j].get(), h.site_scale[j].get(), MPFR_RNDN);
+    }
+  const CVec& x = h.site_scale.empty() ? x_in : scaled;
   for (std::size_t i = 0; i + 1 < h.offset.size(); ++i) {
     Real& yr = y.re[i];
     Real& yi = y.im[i];
@@ -154,11 +201,15 @@ void multiply(const HpMatrix& h, const CVec& x, CVec& y) {
         }
       }
     }
+    if (!h.site_scale.empty()) {
+      mpfr_mul(yr.get(), yr.get(), h.site_scale[i].get(), MPFR_RNDN);
+      mpfr_mul(yi.get(), yi.get(), h.site_scale[i].get(), MPFR_RNDN);
+    }
     if (h.diagonal) {
-      t = x.re[i];
+      t = x_in.re[i];
       t *= h.degree[i];
       yr -= t;
-      t = x.im[i];
+      t = x_in.im[i];
       t *= h.degree[i];
       yi -= t;
     }
@@ -235,22 +286,102 @@ void correct(const Eigen::SparseLU<SparseComplex>& lu, const CVec& r, CVec& x) {
   }
 }
 
+// One class representative's action: (U x)_{R(i)} = exp(i pi phase[R(i)] / D) x_i.
+struct HpClassAction {
+  const std::vector<int>* image;
+  const std::vector<long long>* phase;
+};
+
+// The cube's characters, (a + b sqrt2) |C| rounded once at `bits` (real: O and 2O have real tables).
+std::vector<std::vector<CNumber>> weighted_characters(const CharacterTable& table, mpfr_prec_t bits) {
+  Real sqrt2(bits);
+  mpfr_sqrt_ui(sqrt2.get(), 2, MPFR_RNDN);
+  std::vector<std::vector<CNumber>> out;
+  for (const auto& row : table.irr) {
+    std::vector<CNumber> w;
+    for (std::size_t c = 0; c < row.size(); ++c) {
+      CNumber z(bits);
+      z.re = from_rational(row[c].rational_part(), bits);
+      z.re.add_product(from_rational(row[c].sqrt2_part(), bits), sqrt2);
+      z.re *= static_cast<long>(table.class_sizes[c]);
+      w.push_back(std::move(z));
+    }
+    out.push_back(std::move(w));
+  }
+  return out;
+}
+
+// A polyhedral table's characters in Q(zeta_N), conjugated and weighted: conj(chi) |C| =
+// sum_k c_k exp(-2 pi i k / N) |C| at `bits` (T's characters are complex).
+template <int N>
+std::vector<std::vector<CNumber>> weighted_characters(const PolyhedralCharacterTable<N>& table, mpfr_prec_t bits) {
+  Real pi(bits);
+  mpfr_const_pi(pi.get(), MPFR_RNDN);
+  std::vector<std::vector<CNumber>> out;
+  for (const auto& row : table.irr) {
+    std::vector<CNumber> w;
+    for (std::size_t c = 0; c < row.size(); ++c) {
+      CNumber z(bits);
+      const std::vector<Rational> coefficients = row[c].coefficients();
+      for (std::size_t k = 0; k < coefficients.size(); ++k) {
+        if (coefficients[k] == 0) continue;
+        Real angle = pi, cosine(bits), sine(bits);
+        angle *= static_cast<long>(2 * k);
+        angle /= static_cast<long>(N);
+        mpfr_sin_cos(sine.get(), cosine.get(), angle.get(), MPFR_RNDN);
+        const Real q = from_rational(coefficients[k], bits);
+        z.re.add_product(q, cosine);
+        z.im.subtract_product(q, sine);
+      }
+      z.re *= static_cast<long>(table.class_sizes[c]);
+      z.im *= static_cast<long>(table.class_sizes[c]);
+      w.push_back(std::move(z));
+    }
+    out.push_back(std::move(w));
+  }
+  return out;
+}
+
 // What all manifolds of one Hamiltonian share, built once: H in high precision and in double, its
-// norm bound, and every phase that H and the class operators use.
+// norm bound, one operator per class with every phase it uses, and the table's characters.
 struct HpProblem {
   int bits;
   PhaseTable phase;
   HpMatrix h;
   SparseComplex hd;
   double hnorm;
-  std::vector<int> class_operators;  // indices into ops, per class of the group of M
-  HpProblem(const GaugeField& f, HamiltonianKind kind, const CrossCheckOptions& options)
+  std::size_t sites = 0;
+  long M = 0;
+  const LabelTable* table = nullptr;
+  std::vector<HpClassAction> classes;                 // per class of the table
+  std::vector<std::vector<CNumber>> characters;       // per irrep, per class: conj(chi) |C|
+  HpProblem(const GaugeField& f, HamiltonianKind kind, const std::vector<GaugeRotation>& ops, const CrossCheckOptions& options)
       : bits(checked_bits(options)), phase(f.D, bits), h(hp_hamiltonian(f, kind, phase)), hd(build_hamiltonian(f, kind)),
-        hnorm(std::max(gershgorin_norm(hd), 1.0)),
-        class_operators(class_operator_indices(group_for_monopole(f.M.get_num().get_si()))) {}
-  void tabulate_class_phases(const std::vector<GaugeRotation>& ops) {
-    for (int e : class_operators)
-      for (long long k : ops.at(e).phase) phase(k);
+        hnorm(std::max(gershgorin_norm(hd), 1.0)), sites(f.lattice->sites.size()), M(f.M.get_num().get_si()),
+        table(&cube_label_table(M)) {
+    for (int e : class_operator_indices(group_for_monopole(M))) classes.push_back({&ops.at(e).image, &ops.at(e).phase});
+    characters = weighted_characters(cached_character_table(group_for_monopole(M)), bits);
+    tabulate_class_phases();
+  }
+  HpProblem(const SurfaceGaugeField& f, const std::vector<SurfaceRotation>& ops, const SurfaceGroup& g, const std::string& family,
+            const CrossCheckOptions& options)
+      : bits(checked_bits(options)), phase(f.D, bits), h(hp_surface_hamiltonian(f, phase)), hd(build_surface_hamiltonian(f)),
+        hnorm(std::max(gershgorin_norm(hd), 1.0)), sites(f.mesh->site_count()), M(f.M.get_num().get_si()),
+        table(&surface_label_table(f.mesh->solid->name, M)) {
+    // O's classes through their lifts in 2O (as the labels take them); T's and I's from 2G itself.
+    std::vector<int> representatives;
+    if (family == "O") representatives = class_operator_indices(group_for_monopole(M));
+    else
+      for (const auto& cls : g.classes) representatives.push_back(cls.front());
+    for (int e : representatives) classes.push_back({&ops.at(static_cast<std::size_t>(e)).image, &ops.at(static_cast<std::size_t>(e)).phase});
+    if (family == "O") characters = weighted_characters(cached_character_table(group_for_monopole(M)), bits);
+    else if (family == "T") characters = weighted_characters(cached_binary_tetrahedral_table(), bits);
+    else characters = weighted_characters(cached_binary_icosahedral_table(), bits);
+    tabulate_class_phases();
+  }
+  void tabulate_class_phases() {
+    for (const HpClassAction& a : classes)
+      for (long long k : *a.phase) phase(k);
   }
   static int checked_bits(const CrossCheckOptions& options) {
     if (options.bits < kMinCrossCheckBits || options.bits > kMaxCrossCheckBits)
@@ -275,10 +406,9 @@ CrossCheck unresolved(int bits, std::string note) {
   return out;
 }
 
-CrossCheck refine_and_label(const HpProblem& p, const GaugeField& f, const std::vector<GaugeRotation>& ops,
-                            const Eigen::MatrixXcd& w, double energy, double gap, double neighbour_error,
+CrossCheck refine_and_label(const HpProblem& p, const Eigen::MatrixXcd& w, double energy, double gap, double neighbour_error,
                             const std::optional<std::string>& double_label, const CrossCheckOptions& options) {
-  const Eigen::Index n = static_cast<Eigen::Index>(f.lattice->sites.size()), d = w.cols();
+  const Eigen::Index n = static_cast<Eigen::Index>(p.sites), d = w.cols();
   if (w.rows() != n || d == 0) throw std::invalid_argument("cross-check: the manifold basis does not match the lattice");
   const mpfr_prec_t bits = p.bits;
   CrossCheck out;
@@ -369,18 +499,16 @@ CrossCheck refine_and_label(const HpProblem& p, const GaugeField& f, const std::
   out.spread = spread.to_double();
 
   // Characters of one operator per class: tr(X^* U X) with (U x)_{R(i)} = exp(i pi chi(R(i))) x_i.
-  const long M = f.M.get_num().get_si();
-  const CharacterTable& table = cached_character_table(group_for_monopole(M));
+  const long M = p.M;
   std::vector<CNumber> traces;
   Real a(bits), b(bits);
-  for (int e : p.class_operators) {
-    const GaugeRotation& u = ops.at(e);
+  for (const HpClassAction& u : p.classes) {
     CNumber tr(bits);
     for (std::size_t c = 0; c < ud; ++c)
       for (std::size_t i = 0; i < un; ++i) {
         // conj(x_{R(i)}) exp(i pi chi(R(i))) x_i
-        const auto r = static_cast<std::size_t>(u.image[i]);
-        const CNumber& z = p.phase.at(u.phase[r]);
+        const auto r = static_cast<std::size_t>((*u.image)[i]);
+        const CNumber& z = p.phase.at((*u.phase)[r]);
         mpfr_mul(a.get(), z.re.get(), x[c].re[i].get(), MPFR_RNDN);  // (zr + i zi)(xr + i xi)
         a.subtract_product(z.im, x[c].im[i]);
         mpfr_mul(b.get(), z.re.get(), x[c].im[i].get(), MPFR_RNDN);
@@ -401,20 +529,19 @@ CrossCheck refine_and_label(const HpProblem& p, const GaugeField& f, const std::
   out.bound = separation > 0 ? 2.0 * dd * out.residual / separation + rounding : std::numeric_limits<double>::infinity();
   std::vector<long> nearest;
   std::vector<double> distance;
-  Real sqrt2(bits);
-  mpfr_sqrt_ui(sqrt2.get(), 2, MPFR_RNDN);
-  for (const auto& row : table.irr) {
+  for (const auto& row : p.characters) {
     CNumber sum(bits);
     for (std::size_t c = 0; c < traces.size(); ++c) {
-      // chi = (a + b sqrt2) |C|, exact rationals rounded once to this precision.
-      Real chi = from_rational(row[c].rational_part(), bits);
-      chi.add_product(from_rational(row[c].sqrt2_part(), bits), sqrt2);
-      chi *= static_cast<long>(table.class_sizes[c]);
-      sum.re.add_product(chi, traces[c].re);
-      sum.im.add_product(chi, traces[c].im);
+      // n = sum conj(chi) |C| tr / |G|, the weighted characters exact values rounded once.
+      sum.re.add_product(row[c].re, traces[c].re);
+      sum.im.add_product(row[c].re, traces[c].im);
+      if (!row[c].im.is_zero()) {
+        sum.re.subtract_product(row[c].im, traces[c].im);
+        sum.im.add_product(row[c].im, traces[c].re);
+      }
     }
-    sum.re /= static_cast<long>(table.order);
-    sum.im /= static_cast<long>(table.order);
+    sum.re /= p.table->order;
+    sum.im /= p.table->order;
     Real rounded(bits);
     mpfr_round(rounded.get(), sum.re.get());
     nearest.push_back(mpfr_get_si(rounded.get(), MPFR_RNDN));
@@ -424,7 +551,7 @@ CrossCheck refine_and_label(const HpProblem& p, const GaugeField& f, const std::
     out.integer_distance = std::max(out.integer_distance, dist);
   }
   // The rounding of these sums is inside the allowance already.
-  LabelDecision decision = decide_label(M, nearest, distance, out.bound, 0.0, static_cast<std::size_t>(d));
+  LabelDecision decision = decide_label(*p.table, M, nearest, distance, out.bound, 0.0, static_cast<std::size_t>(d));
   out.label = decision.label;
   out.multiplicity = decision.multiplicity;
   if (!decision.detail.empty()) out.detail = out.detail.empty() ? decision.detail : out.detail + "; " + decision.detail;
@@ -433,26 +560,8 @@ CrossCheck refine_and_label(const HpProblem& p, const GaugeField& f, const std::
   return out;
 }
 
-}  // namespace
-
-CrossCheck cross_check_manifold(const GaugeField& f, const std::vector<GaugeRotation>& ops, HamiltonianKind kind,
-                                const Eigen::MatrixXcd& w, double energy, double gap, double neighbour_error,
-                                const std::optional<std::string>& double_label, const CrossCheckOptions& options) {
-  const MpfrCacheRelease release;  // destroyed after p
-  HpProblem p(f, kind, options);
-  p.tabulate_class_phases(ops);
-  return refine_and_label(p, f, ops, w, energy, gap, neighbour_error, double_label, options);
-}
-
-std::vector<CrossCheck> cross_check_labels(const SpectrumResult& s, const GaugeField& f,
-                                           const std::vector<GaugeRotation>& ops, HamiltonianKind kind,
-                                           const CrossCheckOptions& options,
-                                           const std::function<void(std::size_t, std::size_t)>& progress) {
-  if (s.solver.vectors.cols() != s.solver.values.size() || s.solver.vectors.cols() == 0)
-    throw std::invalid_argument("cross-check: the spectrum carries no eigenvectors (keep_vectors = false?)");
-  const MpfrCacheRelease release;  // destroyed after p
-  HpProblem p(f, kind, options);
-  p.tabulate_class_phases(ops);
+std::vector<CrossCheck> refine_all(const HpProblem& p, const SpectrumResult& s, const CrossCheckOptions& options,
+                                   const std::function<void(std::size_t, std::size_t)>& progress) {
   std::vector<Eigen::Index> start(s.manifolds.size(), 0);
   for (std::size_t i = 1; i < s.manifolds.size(); ++i)
     start[i] = start[i - 1] + static_cast<Eigen::Index>(s.manifolds[i - 1].degeneracy);
@@ -464,13 +573,49 @@ std::vector<CrossCheck> cross_check_labels(const SpectrumResult& s, const GaugeF
       [&](std::size_t i) {
         const MpfrCacheRelease release;  // the worker thread may end after this piece
         const Manifold& m = s.manifolds[i];
-        out[i] = refine_and_label(p, f, ops, s.solver.vectors.middleCols(start[i], static_cast<Eigen::Index>(m.degeneracy)),
-                                  m.energy, std::min(m.gap_below, m.gap_above), s.solver.residual_tolerance, m.label,
-                                  options);
+        out[i] = refine_and_label(p, s.solver.vectors.middleCols(start[i], static_cast<Eigen::Index>(m.degeneracy)), m.energy,
+                                  std::min(m.gap_below, m.gap_above), s.solver.residual_tolerance, m.label, options);
       },
       progress);
   return out;
 }
+
+}  // namespace
+
+CrossCheck cross_check_manifold(const GaugeField& f, const std::vector<GaugeRotation>& ops, HamiltonianKind kind,
+                                const Eigen::MatrixXcd& w, double energy, double gap, double neighbour_error,
+                                const std::optional<std::string>& double_label, const CrossCheckOptions& options) {
+  const MpfrCacheRelease release;  // destroyed after p
+  const HpProblem p(f, kind, ops, options);
+  return refine_and_label(p, w, energy, gap, neighbour_error, double_label, options);
+}
+
+std::vector<CrossCheck> cross_check_labels(const SpectrumResult& s, const GaugeField& f,
+                                           const std::vector<GaugeRotation>& ops, HamiltonianKind kind,
+                                           const CrossCheckOptions& options,
+                                           const std::function<void(std::size_t, std::size_t)>& progress) {
+  if (s.solver.vectors.cols() != s.solver.values.size() || s.solver.vectors.cols() == 0)
+    throw std::invalid_argument("cross-check: the spectrum carries no eigenvectors (keep_vectors = false?)");
+  const MpfrCacheRelease release;  // destroyed after p
+  const HpProblem p(f, kind, ops, options);
+  return refine_all(p, s, options, progress);
+}
+
+std::vector<CrossCheck> cross_check_surface_labels(const SurfaceSpectrum& s, const CrossCheckOptions& options,
+                                                   const std::function<void(std::size_t, std::size_t)>& progress) {
+  if (s.solver.vectors.cols() == 0 || static_cast<std::size_t>(s.solver.vectors.rows()) != s.sites)
+    throw std::invalid_argument("cross-check: the surface spectrum carries no eigenvectors (keep_vectors = false?)");
+  const auto solid = cached_platonic_solid(s.surface);
+  const auto mesh = std::make_shared<const TriangleMesh>(triangle_mesh(solid, s.nd));
+  const SurfaceGaugeField f = surface_gauge_field(mesh, make_rational(s.M));
+  const SurfaceGroup g = surface_group(*solid);
+  const std::vector<SurfaceRotation> ops = surface_rotations(f, g);
+  const MpfrCacheRelease release;  // destroyed after p
+  const HpProblem p(f, ops, g, solid->group, options);
+  return refine_all(p, as_spectrum_result(s), options, progress);
+}
+
+
 
 Check CheckedSpectrum::outcome() const {
   const SpectrumResult& s = spectrum;
@@ -494,6 +639,23 @@ CheckedSpectrum cross_checked_spectrum(int nd, long M, std::size_t count, Spectr
     cc.bits = bits;
     out.cross_checks = cross_check_labels(out.spectrum, f, gauge_rotations(f), options.kind, cc, progress);
   }
+  return out;
+}
+
+Check CheckedSurfaceSpectrum::outcome() const {
+  if (!spectrum.checks.holds()) return {"the surface's checks pass", Verdict::Fails, "a mesh, flux or symmetry check failed"};
+  return CheckedSpectrum{as_spectrum_result(spectrum), cross_checks, bits}.outcome();
+}
+
+CheckedSurfaceSpectrum cross_checked_surface_spectrum(const std::string& surface, long M, int nd, std::size_t count, int bits,
+                                                      const std::function<void(std::size_t, std::size_t)>& progress) {
+  CheckedSurfaceSpectrum out{surface_spectrum(surface, M, nd, count, {}, bits > 0), {}, bits};
+  if (bits > 0 && out.spectrum.solver.status == SolverStatus::Converged) {
+    CrossCheckOptions cc;
+    cc.bits = bits;
+    out.cross_checks = cross_check_surface_labels(out.spectrum, cc, progress);
+  }
+  out.spectrum.solver.vectors = Eigen::MatrixXcd();
   return out;
 }
 

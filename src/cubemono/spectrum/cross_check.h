@@ -34,6 +34,7 @@
 
 #include "cubemono/core/verdict.h"
 #include "cubemono/spectrum/spectrum.h"
+#include "cubemono/spectrum/surface_spectrum.h"
 
 namespace cubemono {
 
@@ -78,6 +79,15 @@ std::vector<CrossCheck> cross_check_labels(const SpectrumResult& s, const GaugeF
                                            const CrossCheckOptions& options = {},
                                            const std::function<void(std::size_t, std::size_t)>& progress = {});
 
+/// The same on a triangle-faced surface (spectrum/surface_spectrum.h): H in MPFR is the symmetric
+/// cotangent Laplacian, -4 n^2 (S Z S - I) with S = diag(1/sqrt(k_i)) rounded once per site, the
+/// operators are the surface's gauge-modified rotations (one per class of the label table: T/2T,
+/// O/2O or I/2I) and the multiplicities n = sum conj(chi) |C| tr / |G| use the exact tables
+/// (Q(zeta_3) for T, Q(zeta_5) for I) rounded once. The bound and the rule are the cube's.
+/// \param s from surface_spectrum(..., keep_vectors = true).
+std::vector<CrossCheck> cross_check_surface_labels(const SurfaceSpectrum& s, const CrossCheckOptions& options = {},
+                                                   const std::function<void(std::size_t, std::size_t)>& progress = {});
+
 /// What `cubemono spectrum` computes: the lowest manifolds and, at `bits` > 0 and only if the
 /// solver converged, each manifold's cross-check.
 struct CheckedSpectrum {
@@ -95,6 +105,18 @@ struct CheckedSpectrum {
 /// \param progress as for cross_check_labels.
 CheckedSpectrum cross_checked_spectrum(int nd, long M, std::size_t count, SpectrumOptions options, int bits,
                                        const std::function<void(std::size_t, std::size_t)>& progress = {});
+
+/// What `cubemono spectrum --surface S` computes: surface_spectrum and, at `bits` > 0 and only if
+/// the solver converged, cross_check_surface_labels at that precision.
+struct CheckedSurfaceSpectrum {
+  SurfaceSpectrum spectrum;               // vectors dropped
+  std::vector<CrossCheck> cross_checks;  // one per manifold, or none
+  int bits = 0;
+  /// CheckedSpectrum::outcome's rule, and the surface's mesh, flux and operator checks pass.
+  Check outcome() const;
+};
+CheckedSurfaceSpectrum cross_checked_surface_spectrum(const std::string& surface, long M, int nd, std::size_t count, int bits,
+                                                      const std::function<void(std::size_t, std::size_t)>& progress = {});
 
 /// Refines one manifold from its double-precision basis w (N x d, orthonormal columns) and labels
 /// it. energy: its double-precision mean eigenvalue; gap: distance to the nearest other

@@ -22,8 +22,21 @@ TEST_CASE("spectrum --surface icosahedron: labelled manifolds with bounds", "[to
   CHECK(j["checks"]["verdict"] == "holds");
 }
 
+TEST_CASE("spectrum --surface --cross-check: every label relabelled in MPFR, in text and JSON", "[tools]") {
+  Result r = run("cubemono spectrum --surface tetrahedron --M 3 --Nd 9 --manifolds 3 --cross-check 128");
+  REQUIRE(r.status == 0);
+  CHECK(r.out.find("high-precision cross-check (MPFR, 128 bits") != std::string::npos);
+  CHECK(r.err.find("cross-check 3/3 manifolds") != std::string::npos);
+  auto j = nlohmann::json::parse(run("cubemono spectrum --surface icosahedron --M 2 --Nd 6 --manifolds 2 --cross-check 128 --format json").out);
+  REQUIRE(j["cross_check"]["manifolds"].size() == 2);
+  CHECK(j["cross_check"]["manifolds"][0]["label"] == j["manifolds"][0]["label"]);
+  r = run("cubemono spectrum --surface octahedron --M 1 --Nd 6 --manifolds 2 --cross-check 32");
+  CHECK(r.status == 2);
+  CHECK(r.err.find("32") != std::string::npos);
+}
+
 TEST_CASE("spectrum --surface refuses what only the cube has, naming it", "[tools]") {
-  for (const char* bad : {"--hofstadter", "--onsite", "--cross-check 128", "--vectors d", "--method full"}) {
+  for (const char* bad : {"--hofstadter", "--onsite", "--vectors d", "--method full"}) {
     INFO(bad);
     Result r = run(std::string("cubemono spectrum --surface tetrahedron --M 2 --Nd 8 --manifolds 2 ") + bad);
     CHECK(r.status == 2);
