@@ -1,8 +1,11 @@
+#include <algorithm>
+#include <cmath>
 #include <memory>
 
 #include <Eigen/Dense>
 
 #include "cubemono/analysis/oracle.h"
+#include "cubemono/surface/tetrahedron_spectrum.h"
 #include "cubemono/output/analysis_report.h"
 #include "test_support.h"
 
@@ -116,4 +119,30 @@ TEST_CASE("oracle: a value beyond the Gershgorin bound is a stray at once, and t
   CHECK(mixed.unmatched == std::vector<double>{-1e6, 1e6});
   REQUIRE(mixed.manifolds.size() == 1);
   CHECK(mixed.manifolds[0].match == Match::Complete);
+}
+
+TEST_CASE("oracle --surface: the tetrahedron's closed form passes, a dropped partner and a stray are named", "[oracle]") {
+  // The values from another code path: the M = 0 mesh spectrum in closed form (the folded
+  // triangular-lattice torus, tetrahedron_spectrum.h), the lowest 20 eigenvalues ending at a whole level.
+  const int nd = 9;
+  std::vector<double> closed = tetrahedron_mesh_eigenvalues(nd - 1);
+  std::size_t keep = 20;
+  while (keep < closed.size() && closed[keep] - closed[keep - 1] < 1e-9 * closed.back()) ++keep;
+  closed.resize(keep);
+  OracleReport r = compare_with_surface_spectrum(closed, "tetrahedron", nd, 0, 0);
+  CHECK(r.verdict() == Verdict::Holds);
+  CHECK(r.surface == "tetrahedron");
+  CHECK(r.max_deviation < 1e-9);
+  // Drop one partner of the first threefold level and add a value that is no eigenvalue.
+  std::vector<double> broken = closed;
+  const auto three = std::find_if(r.manifolds.begin(), r.manifolds.end(), [](const OracleManifold& m) { return m.degeneracy == 3; });
+  REQUIRE(three != r.manifolds.end());
+  broken.erase(std::find_if(broken.begin(), broken.end(), [&](double v) { return std::abs(v - three->energy) < 1e-6; }));
+  broken.push_back(closed[3] + 0.5 * (closed[4] - closed[3]) + 1e-3);
+  r = compare_with_surface_spectrum(broken, "tetrahedron", nd, 0, 0);
+  CHECK(r.verdict() == Verdict::Fails);
+  CHECK(r.missing == 1);
+  CHECK(r.unmatched.size() == 1);
+  CHECK_THROWS_AS(compare_with_surface_spectrum(closed, "cube", nd, 0, 0), std::invalid_argument);
+  CHECK_THROWS_AS(compare_with_surface_spectrum(closed, "tetrahedron", 300, 0, 0), std::invalid_argument);
 }

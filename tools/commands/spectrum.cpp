@@ -110,15 +110,20 @@ Command declare_oracle(CLI::App& app) {
   auto tolerance = std::make_shared<double>(0);
   auto format = std::make_shared<std::string>();
   const RequestOptions request = add_spectrum_request(sub, *r, false, false);
+  auto surface = std::make_shared<std::string>("cube");
+  auto* surface_option = sub->add_option("--surface", *surface, "cube (default), tetrahedron, octahedron or icosahedron: whose spectrum the values are of")
+                             ->check(one_of({"cube", "tetrahedron", "octahedron", "icosahedron"}));
   auto* values = sub->add_option("--eigenvalues", *file, "numbers separated by blanks, commas or newlines ('#' comments; at most 64 MiB), or a .npy float64 vector (at most 4 GiB)")->check(non_empty());
   auto* labelled = sub->add_option("--claims", *claims, "labelled manifolds as JSON (M, Nd, hamiltonian, manifolds; README; at most 64 MiB, no key twice in an object, vectors .npy files at most 4 GiB)")->check(non_empty());
   values->excludes(labelled);
-  for (CLI::Option* o : {request.M, request.nd, request.hofstadter, request.onsite}) labelled->excludes(o);
+  for (CLI::Option* o : {request.M, request.nd, request.hofstadter, request.onsite, surface_option}) labelled->excludes(o);
+  surface_option->excludes(request.hofstadter)->excludes(request.onsite);
   sub->add_option("--tolerance", *tolerance, "matching tolerance (default 1e-8 ||H||)")->check(positive_number());
   format_option(sub, *format, {"text", "json"});
   sub->footer("--eigenvalues (with --Nd, --M): each value is matched to the nearest manifold within the tolerance, and\n"
               "every manifold up to the largest value must be complete. Reports partners missing, ghost copies, a\n"
               "multiplet cut by the list's end, and values that match no eigenvalue.\n"
+              "--surface S: the values are of the triangle mesh's cotangent Laplacian (as spectrum --surface S).\n"
               "--claims: each claimed manifold's energy, degeneracy and label against the certified ones (and, with\n"
               "its vectors, the label recomputed from them), manifolds claimed by none, and the lowest Landau level\n"
               "against the branching rule.\n"
@@ -133,7 +138,10 @@ Command declare_oracle(CLI::App& app) {
     if (file->empty()) throw UsageError("oracle: give --eigenvalues FILE (with --Nd and --M) or --claims FILE");
     if (request.M->count() == 0 || request.nd->count() == 0) throw UsageError("oracle: --eigenvalues needs --Nd and --M");
     const std::vector<double> list = read_eigenvalues(*file);
-    OracleReport rep = compare_with_spectrum(list, r->nd, r->M, r->kind(), *tolerance);
+    if (*surface != "cube" && r->nd > kMaxSurfaceNd)
+      throw UsageError("--Nd " + std::to_string(r->nd) + ": the surface meshes take N_d up to " + std::to_string(kMaxSurfaceNd));
+    OracleReport rep = *surface == "cube" ? compare_with_spectrum(list, r->nd, r->M, r->kind(), *tolerance)
+                                          : compare_with_surface_spectrum(list, *surface, r->nd, r->M, *tolerance);
     if (*format == "json") print_json(json_oracle_report(rep));
     else print(text_oracle_report(rep));
     return rep.consistent() ? 0 : 1;

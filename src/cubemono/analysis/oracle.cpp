@@ -8,53 +8,25 @@
 #include <memory>
 #include <stdexcept>
 
+#include "cubemono/spectrum/surface_spectrum.h"
+#include "cubemono/surface/surface_gauge_field.h"
+#include "cubemono/surface/surface_hamiltonian.h"
+#include "cubemono/surface/triangle_mesh.h"
+
 namespace cubemono {
 
-SpectrumResult spectrum_through(int nd, long M, HamiltonianKind kind, double top, std::size_t at_least, double tolerance,
-                                double& used_tolerance) {
-  SpectrumOptions options;
-  options.kind = kind;
-  options.keep_vectors = false;
-  const std::size_t n = cube_site_count(nd);
-  std::size_t count = std::min(n, std::max<std::size_t>(at_least, 1));
-  SpectrumResult s;
-  while (true) {
-    s = lowest_manifolds(nd, M, count, options);
-    // Not converged: a status for the caller to answer as undecided, never an exception.
-    if (s.solver.status != SolverStatus::Converged) return s;
-    used_tolerance = tolerance > 0 ? tolerance : 1e-8 * s.solver.norm_bound;
-    std::size_t states = 0;
-    for (const Manifold& m : s.manifolds) states += m.degeneracy;
-    if (s.manifolds.back().energy > top + used_tolerance || states >= n || count >= n) return s;
-    count = std::min(n, 2 * count);
-  }
-}
+namespace {
 
-OracleReport compare_with_spectrum(std::vector<double> values, int nd, long M, HamiltonianKind kind, double tolerance) {
+void check_values(const std::vector<double>& values) {
   if (values.empty()) throw std::invalid_argument("oracle: no eigenvalues to compare");
   for (double v : values)
     if (!std::isfinite(v)) throw std::invalid_argument("oracle: an eigenvalue is not a finite number");
-  std::sort(values.begin(), values.end());
-  SpectrumOptions options;
-  options.kind = kind;
-  options.keep_vectors = false;
-  check_spectrum_request(nd, 1, options);
-  const std::size_t n = cube_site_count(nd);
-  if (values.size() > n)
-    throw std::invalid_argument("oracle: " + std::to_string(values.size()) + " eigenvalues, but the N_d = " +
-                                std::to_string(nd) + " matrix has only " + std::to_string(n));
-  OracleReport r;
-  r.nd = nd;
-  r.M = M;
-  r.kind = kind;
-  r.values = values.size();
-  // Every eigenvalue lies within the Gershgorin bound |lambda| <= max_i sum_j |H_ij|: a value
-  // beyond it by more than the tolerance matches nothing and is answered as a stray without
-  // solving that far (a value of 1e6 once made the oracle solve the whole spectrum).
-  const double bound =
-      std::max(gershgorin_norm(build_hamiltonian(gauge_field(nd, Rational(M)), kind)), 1.0);
-  const double matching = tolerance > 0 ? tolerance : 1e-8 * bound;  // the solver's default, from the same bound
-  const double reach = bound + matching;
+}
+
+// The values that lie within the Gershgorin bound (plus the matching tolerance) and the largest of
+// them: a value beyond it matches nothing and is answered as a stray without solving that far (a
+// value of 1e6 once made the oracle solve the whole spectrum).
+std::pair<std::size_t, double> values_inside(const std::vector<double>& values, double reach) {
   std::size_t inside = 0;
   double top = -INFINITY;
   for (double v : values)
@@ -62,19 +34,12 @@ OracleReport compare_with_spectrum(std::vector<double> values, int nd, long M, H
       ++inside;
       top = std::max(top, v);
     }
-  std::vector<const Manifold*> range;
-  SpectrumResult s;
-  if (inside > 0) {
-    s = spectrum_through(nd, M, kind, top, inside + 1, tolerance, r.tolerance);
-    if (s.solver.status != SolverStatus::Converged) {
-      r.undecided = "cubemono's solver did not converge: " + s.solver.detail;
-      return r;
-    }
-    for (const Manifold& m : s.manifolds)
-      if (m.energy - m.spread <= top + r.tolerance) range.push_back(&m);
-  } else {
-    r.tolerance = matching;
-  }
+  return {inside, top};
+}
+
+// Each value to the nearest manifold of `range` (the certified ones through the largest value)
+// within the tolerance, then each manifold complete, missing, extra or cut.
+void match_values(OracleReport& r, const std::vector<double>& values, const std::vector<const Manifold*>& range) {
   for (std::size_t k = 0; k + 1 < range.size(); ++k) {
     const double gap = range[k + 1]->energy - range[k]->energy;
     if (2 * r.tolerance >= gap) {
@@ -120,6 +85,108 @@ OracleReport compare_with_spectrum(std::vector<double> values, int nd, long M, H
       r.missing += m.degeneracy - m.found;
     }
   }
+}
+
+}  // namespace
+
+SpectrumResult spectrum_through(int nd, long M, HamiltonianKind kind, double top, std::size_t at_least, double tolerance,
+                                double& used_tolerance) {
+  SpectrumOptions options;
+  options.kind = kind;
+  options.keep_vectors = false;
+  const std::size_t n = cube_site_count(nd);
+  std::size_t count = std::min(n, std::max<std::size_t>(at_least, 1));
+  SpectrumResult s;
+  while (true) {
+    s = lowest_manifolds(nd, M, count, options);
+    // Not converged: a status for the caller to answer as undecided, never an exception.
+    if (s.solver.status != SolverStatus::Converged) return s;
+    used_tolerance = tolerance > 0 ? tolerance : 1e-8 * s.solver.norm_bound;
+    std::size_t states = 0;
+    for (const Manifold& m : s.manifolds) states += m.degeneracy;
+    if (s.manifolds.back().energy > top + used_tolerance || states >= n || count >= n) return s;
+    count = std::min(n, 2 * count);
+  }
+}
+
+OracleReport compare_with_spectrum(std::vector<double> values, int nd, long M, HamiltonianKind kind, double tolerance) {
+  check_values(values);
+  std::sort(values.begin(), values.end());
+  SpectrumOptions options;
+  options.kind = kind;
+  options.keep_vectors = false;
+  check_spectrum_request(nd, 1, options);
+  const std::size_t n = cube_site_count(nd);
+  if (values.size() > n)
+    throw std::invalid_argument("oracle: " + std::to_string(values.size()) + " eigenvalues, but the N_d = " +
+                                std::to_string(nd) + " matrix has only " + std::to_string(n));
+  OracleReport r;
+  r.nd = nd;
+  r.M = M;
+  r.kind = kind;
+  r.values = values.size();
+  // Every eigenvalue lies within the Gershgorin bound |lambda| <= max_i sum_j |H_ij|.
+  const double bound =
+      std::max(gershgorin_norm(build_hamiltonian(gauge_field(nd, Rational(M)), kind)), 1.0);
+  const double matching = tolerance > 0 ? tolerance : 1e-8 * bound;  // the solver's default, from the same bound
+  const auto [inside, top] = values_inside(values, bound + matching);
+  std::vector<const Manifold*> range;
+  SpectrumResult s;
+  if (inside > 0) {
+    s = spectrum_through(nd, M, kind, top, inside + 1, tolerance, r.tolerance);
+    if (s.solver.status != SolverStatus::Converged) {
+      r.undecided = "cubemono's solver did not converge: " + s.solver.detail;
+      return r;
+    }
+    for (const Manifold& m : s.manifolds)
+      if (m.energy - m.spread <= top + r.tolerance) range.push_back(&m);
+  } else {
+    r.tolerance = matching;
+  }
+  match_values(r, values, range);
+  return r;
+}
+
+OracleReport compare_with_surface_spectrum(std::vector<double> values, const std::string& surface, int nd, long M, double tolerance) {
+  check_values(values);
+  std::sort(values.begin(), values.end());
+  if (surface == "cube") throw std::invalid_argument("oracle: the cube's lattice is compare_with_spectrum's");
+  const auto solid = cached_platonic_solid(surface);  // refuses an unknown name
+  if (nd < 2 || nd > kMaxSurfaceNd) throw std::invalid_argument("oracle: N_d = " + std::to_string(nd) + " is outside 2.." + std::to_string(kMaxSurfaceNd));
+  if (M < 0 || M > 1000) throw std::invalid_argument("oracle: M = " + std::to_string(M) + " is outside 0..1000");
+  const std::size_t n = triangle_mesh_site_count(*solid, nd);
+  if (values.size() > n)
+    throw std::invalid_argument("oracle: " + std::to_string(values.size()) + " eigenvalues, but the N_d = " + std::to_string(nd) + " " +
+                                surface + " matrix has only " + std::to_string(n));
+  OracleReport r;
+  r.surface = surface;
+  r.nd = nd;
+  r.M = M;
+  r.values = values.size();
+  const auto mesh = std::make_shared<const TriangleMesh>(triangle_mesh(solid, nd));
+  const double bound = std::max(gershgorin_norm(build_surface_hamiltonian(surface_gauge_field(mesh, make_rational(M)))), 1.0);
+  r.tolerance = tolerance > 0 ? tolerance : 1e-8 * bound;
+  const auto [inside, top] = values_inside(values, bound + r.tolerance);
+  std::vector<const Manifold*> range;
+  SurfaceSpectrum s;
+  if (inside > 0) {
+    // Manifolds through the largest value: at most one per value and one more, doubled until passed.
+    std::size_t count = std::min(n, inside + 1);
+    while (true) {
+      s = surface_spectrum(surface, M, nd, count);
+      if (s.solver.status != SolverStatus::Converged) {
+        r.undecided = "cubemono's solver did not converge: " + s.solver.detail;
+        return r;
+      }
+      std::size_t states = 0;
+      for (const Manifold& m : s.manifolds) states += m.degeneracy;
+      if (s.manifolds.back().energy > top + r.tolerance || states >= n || count >= n) break;
+      count = std::min(n, 2 * count);
+    }
+    for (const Manifold& m : s.manifolds)
+      if (m.energy - m.spread <= top + r.tolerance) range.push_back(&m);
+  }
+  match_values(r, values, range);
   return r;
 }
 

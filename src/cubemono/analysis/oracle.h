@@ -32,7 +32,8 @@ struct OracleManifold {
 };
 
 struct OracleReport {
-  int nd = 0;                             // the problem compared with
+  std::string surface = "cube";           // the problem compared with: the cube's lattice, or a triangle mesh
+  int nd = 0;
   long M = 0;
   HamiltonianKind kind = HamiltonianKind::Continuum;
   std::size_t values = 0;                 // external values given
@@ -65,6 +66,11 @@ struct OracleReport {
 ///      between manifolds in range (matching would be ambiguous); std::invalid_argument otherwise.
 /// Example: examples/oracle.cpp.
 OracleReport compare_with_spectrum(std::vector<double> values, int nd, long M, HamiltonianKind kind, double tolerance);
+
+/// The same against a triangle-faced surface's certified spectrum (spectrum/surface_spectrum.h:
+/// its cotangent Laplacian at N_d for monopole M); tolerance <= 0 means 1e-8 ||H||.
+/// \pre as above, surface one of tetrahedron, octahedron, icosahedron and N_d in 2..kMaxSurfaceNd.
+OracleReport compare_with_surface_spectrum(std::vector<double> values, const std::string& surface, int nd, long M, double tolerance);
 
 /// cubemono's certified spectrum far enough to pass `top` (or the whole spectrum), and the matching
 /// tolerance (tolerance <= 0: 1e-8 ||H||) through `used_tolerance`. Shared by the two oracles.

@@ -99,15 +99,21 @@ std::string csv_spectrum_report(const SpectrumResult& s, const std::vector<Cross
 }
 
 std::string text_oracle_report(const OracleReport& r) {
+  const std::string problem = r.surface == "cube" ? hamiltonian_kind_name(r.kind) : "the " + r.surface + "'s cotangent Laplacian";
   return "oracle: " + std::to_string(r.values) + " eigenvalues against cubemono's certified spectrum (N_d = " +
-         std::to_string(r.nd) + ", M = " + std::to_string(r.M) + ", " + hamiltonian_kind_name(r.kind) + ")\n" + text_oracle(r);
+         std::to_string(r.nd) + ", M = " + std::to_string(r.M) + ", " + problem + ")\n" + text_oracle(r);
 }
 
 Json json_oracle_report(const OracleReport& r) {
   Json j = json_oracle(r);
   j["M"] = r.M;
   j["Nd"] = r.nd;
-  j["hamiltonian"] = hamiltonian_kind_name(r.kind);
+  if (r.surface != "cube") {
+    j["surface"] = r.surface;
+    j["hamiltonian"] = "cotangent";
+  } else {
+    j["hamiltonian"] = hamiltonian_kind_name(r.kind);
+  }
   return j;
 }
 

@@ -35,6 +35,28 @@ TEST_CASE("spectrum --surface --cross-check: every label relabelled in MPFR, in 
   CHECK(r.err.find("32") != std::string::npos);
 }
 
+TEST_CASE("oracle --surface: another solver's values of a surface, with exit status 0 or 1", "[tools]") {
+  // cubemono's own CSV as the other solver's list (the values to 12 digits, each repeated by its
+  // degeneracy): consistent; without the last value the top multiplet is cut.
+  auto j = nlohmann::json::parse(run("cubemono spectrum --surface octahedron --M 2 --Nd 8 --manifolds 4 --format json").out);
+  std::string values;
+  std::size_t count = 0;
+  for (const auto& m : j["manifolds"])
+    for (int k = 0; k < m["degeneracy"].get<int>(); ++k, ++count) values += std::to_string(m["energy"].get<double>()) + "\n";
+  const std::string all = cubemono::test::scratch_file("oracle_surface", "all.txt", values);
+  Result r = run("cubemono oracle --surface octahedron --M 2 --Nd 8 --eigenvalues " + all);
+  CHECK(r.status == 0);
+  CHECK(r.out.find("the octahedron's cotangent Laplacian") != std::string::npos);
+  const std::string cut = cubemono::test::scratch_file("oracle_surface", "cut.txt", values.substr(0, values.rfind('\n', values.size() - 2) + 1));
+  auto k = nlohmann::json::parse(run("cubemono oracle --surface octahedron --M 2 --Nd 8 --format json --eigenvalues " + cut).out);
+  CHECK(k["surface"] == "octahedron");
+  CHECK(k["verdict"] == "fails");
+  r = run("cubemono oracle --surface octahedron --M 2 --Nd 8 --hofstadter --eigenvalues " + all);
+  CHECK(r.status == 2);
+  CHECK(r.err.find("--hofstadter") != std::string::npos);
+  CHECK(count == 11);  // T1, T2, E, T1
+}
+
 TEST_CASE("spectrum --surface refuses what only the cube has, naming it", "[tools]") {
   for (const char* bad : {"--hofstadter", "--onsite", "--vectors d", "--method full"}) {
     INFO(bad);
