@@ -87,7 +87,7 @@ cubemono_module(extrapolation SOURCES ${L}/numeric/extrapolation.cpp DEPS Eigen3
 # tree/co-tree gauge field, the cotangent Laplacian, the gauge-modified rotations of 2T, 2O, 2I.
 cubemono_module(surface SOURCES ${L}/surface/polyhedron.cpp ${L}/surface/triangle_mesh.cpp ${L}/surface/surface_gauge_field.cpp
                 ${L}/surface/surface_group.cpp ${L}/surface/surface_rotation.cpp ${L}/surface/surface_hamiltonian.cpp
-                ${L}/surface/tetrahedron_spectrum.cpp DEPS cubemono::group cubemono::hamiltonian)
+                ${L}/surface/tetrahedron_spectrum.cpp ${L}/surface/surface_ball_operators.cpp DEPS cubemono::group cubemono::hamiltonian cubemono::ball)
 
 # spectrum: symmetry sectors, manifolds and their labels, the high-precision cross-check.
 cubemono_module(spectrum SOURCES ${L}/spectrum/sectors.cpp ${L}/spectrum/labels.cpp ${L}/spectrum/spectrum.cpp
@@ -104,7 +104,7 @@ cubemono_module(corner_states SOURCES ${L}/analysis/corner_states.cpp DEPS cubem
 cubemono_module(butterfly SOURCES ${L}/analysis/butterfly.cpp DEPS cubemono::spectrum)
 cubemono_module(lowest_landau_level SOURCES ${L}/analysis/lowest_landau_level.cpp
                 DEPS cubemono::cross_check cubemono::branching cubemono::ball_operators)
-cubemono_module(surface_landau_level SOURCES ${L}/analysis/surface_landau_level.cpp DEPS cubemono::spectrum)
+cubemono_module(surface_landau_level SOURCES ${L}/analysis/surface_landau_level.cpp DEPS cubemono::spectrum cubemono::lowest_landau_level)
 cubemono_module(continuum SOURCES ${L}/analysis/continuum.cpp DEPS cubemono::spectrum cubemono::extrapolation cubemono::branching)
 # The computations behind the figures (output/figure_data renders them).
 cubemono_module(figure_studies SOURCES ${L}/analysis/figure_studies.cpp

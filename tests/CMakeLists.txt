@@ -60,7 +60,8 @@ cubemono_test(gauge_field SOURCES lattice/test_gauge_field.cpp DEPS cubemono::ga
 cubemono_test(gauge_rotation SOURCES lattice/test_gauge_rotation.cpp DEPS cubemono::lattice_checks cubemono::hamiltonian cubemono::branching)
 cubemono_test(surface SOURCES surface/test_polyhedron.cpp surface/test_triangle_mesh.cpp surface/test_surface_field.cpp
               surface/test_surface_spectrum.cpp surface/test_surface_labels.cpp surface/test_surface_cross_check.cpp
-              DEPS cubemono::surface cubemono::eigensolver cubemono::spectrum cubemono::cross_check)
+              surface/test_surface_proof.cpp
+              DEPS cubemono::surface cubemono::eigensolver cubemono::spectrum cubemono::cross_check cubemono::surface_landau_level)
 cubemono_test(hamiltonian SOURCES lattice/test_hamiltonian.cpp DEPS cubemono::hamiltonian cubemono::output)
 cubemono_test(eigensolver SOURCES numeric/test_eigensolver.cpp DEPS cubemono::eigensolver)
 cubemono_test(extrapolation SOURCES numeric/test_extrapolation.cpp DEPS cubemono::extrapolation)

@@ -60,8 +60,9 @@ Command declare_verify_branching(CLI::App* sub) {
       "every manifold independently (--bits). Progress on stderr. --group T and --group I run the exact checks only.\n"
       "--surface tetrahedron|octahedron|icosahedron: the exact checks of its group (T, O, I), then for M up to\n"
       "--numerical-Mmax (at most 60) the lowest Landau level on its triangle mesh at the same rule (b = 2 pi M / area,\n"
-      "unit edge), labelled by the exact gauge-modified rotations of 2T, 2O, 2I: certified in double precision (the\n"
-      "solver's Sylvester count and Davis-Kahan label bounds), not proved in ball arithmetic as the cube's is.\n"
+      "unit edge), labelled by the exact gauge-modified rotations of 2T, 2O, 2I and proved in ball arithmetic as the\n"
+      "cube's (the level's enclosure, Sylvester's count at the shift, its content as n_Gamma balls), the double-precision\n"
+      "certificate beside it.\n"
       "Exit status: 0 every check holds and every level is proved and agrees, 1 a check failed, a level\n"
       "disagrees or is not proved, 2 bad input or internal error.");
   return [=] {

@@ -41,10 +41,21 @@ void HermitianBallMatrix::add_diagonal(int i, long value) {
 }
 
 void HermitianBallMatrix::add_pair(int i, int j, long c, long long k, PhaseTable& phases) {
+  Acb z;
+  acb_mul_si(z.get(), phases(k).get(), c, prec_);
+  add_entry_pair(i, j, std::move(z));
+}
+
+void HermitianBallMatrix::add_pair(int i, int j, const Arb& c, long long k, PhaseTable& phases) {
+  Acb z;
+  acb_mul_arb(z.get(), phases(k).get(), c.get(), prec_);
+  add_entry_pair(i, j, std::move(z));
+}
+
+void HermitianBallMatrix::add_entry_pair(int i, int j, Acb z) {
   if (finished_) throw std::logic_error("HermitianBallMatrix: entries added after finish()");
   if (i == j) throw std::invalid_argument("HermitianBallMatrix: add_pair needs i != j");
-  Acb z, w;
-  acb_mul_si(z.get(), phases(k).get(), c, prec_);
+  Acb w;
   acb_conj(w.get(), z.get());
   columns_.at(static_cast<std::size_t>(i)).push_back(j);
   values_[static_cast<std::size_t>(i)].push_back(std::move(z));

@@ -42,6 +42,8 @@ class HermitianBallMatrix {
   void add_diagonal(int i, long value);
   /// Adds H_ij = c exp(i pi k / D) and its mirror H_ji = conj(H_ij) (i != j).
   void add_pair(int i, int j, long c, long long k, PhaseTable& phases);
+  /// The same with a real coefficient given as a ball (a surface's -4 n^2 / sqrt(k_i k_j)).
+  void add_pair(int i, int j, const Arb& c, long long k, PhaseTable& phases);
   /// Freezes the rows (sorted by column); no entries can be added after.
   void finish();
 
@@ -54,6 +56,7 @@ class HermitianBallMatrix {
   double norm_bound() const;
 
  private:
+  void add_entry_pair(int i, int j, Acb z);  // H_ij = z, H_ji = conj(z)
   int n_;
   slong prec_;
   bool finished_ = false;

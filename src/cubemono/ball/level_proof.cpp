@@ -22,15 +22,6 @@ double difference_lower(double lo, double hi) {
   return lower_bound(d);
 }
 
-Arb rational_arb(const Rational& q, slong prec) {
-  fmpq_t f;
-  fmpq_init(f);
-  fmpq_set_mpq(f, q.get_mpq_t());
-  Arb out;
-  arb_set_fmpq(out.get(), f, prec);
-  fmpq_clear(f);
-  return out;
-}
 
 // The proof of one manifold's content (step 4), given its subspace and delta.
 void label(ManifoldProof& m, const Subspace& s, const ClassData& classes, long M, PhaseTable& phases, slong prec) {
@@ -54,6 +45,13 @@ void label(ManifoldProof& m, const Subspace& s, const ClassData& classes, long M
   for (std::size_t g = 0; g < classes.irrep_names.size(); ++g) {
     Acb n;
     for (std::size_t c = 0; c < chi.size(); ++c) {
+      if (!classes.complex_characters.empty()) {
+        Acb w;
+        acb_conj(w.get(), classes.complex_characters[g][c].get());
+        acb_mul_si(w.get(), w.get(), classes.class_sizes[c], prec);
+        acb_addmul(n.get(), chi[c].get(), w.get(), prec);
+        continue;
+      }
       Arb w = to_arb(classes.characters[g][c], prec);
       arb_mul_si(w.get(), w.get(), classes.class_sizes[c], prec);
       acb_addmul_arb(n.get(), chi[c].get(), w.get(), prec);
@@ -86,6 +84,16 @@ void label(ManifoldProof& m, const Subspace& s, const ClassData& classes, long M
 
 }  // namespace
 
+Arb rational_arb(const Rational& q, slong prec) {
+  fmpq_t f;
+  fmpq_init(f);
+  fmpq_set_mpq(f, q.get_mpq_t());
+  Arb out;
+  arb_set_fmpq(out.get(), f, prec);
+  fmpq_clear(f);
+  return out;
+}
+
 Arb to_arb(const QSqrt2& x, slong prec) {
   Arb a = rational_arb(x.rational_part(), prec), b = rational_arb(x.sqrt2_part(), prec), r2;
   arb_sqrt_ui(r2.get(), 2, prec);
@@ -94,18 +102,23 @@ Arb to_arb(const QSqrt2& x, slong prec) {
 }
 
 bool is_landau_level(const LevelProof& p, long M, std::string& why) {
-  if (!p.separated) {
-    why = "the level is not separated";
-    return false;
-  }
   const slong prec = kProofPrecision;
-  Arb b, ref, tol, lo, hi;
+  Arb b, ref;
   arb_const_pi(b.get(), prec);
   arb_mul_si(b.get(), b.get(), M, prec);
   arb_div_ui(b.get(), b.get(), 3, prec);
   arb_const_pi(ref.get(), prec);
   arb_mul_si(ref.get(), ref.get(), M == 0 ? 1 : M, prec);
   arb_div_ui(ref.get(), ref.get(), 3, prec);
+  return is_landau_level(p, b, ref, M == 0 ? "pi/3" : "B", why);
+}
+
+bool is_landau_level(const LevelProof& p, const Arb& b, const Arb& ref, const std::string& ref_name, std::string& why) {
+  if (!p.separated) {
+    why = "the level is not separated";
+    return false;
+  }
+  const slong prec = kProofPrecision;
   // |mean - B| < kMeanTolerance ref, width < kWidthTolerance ref, gap >= kMinGapOverB ref.
   Arb dev, mean_tol, width_tol, gap_min, width(p.width_upper), gap(p.gap_lower);
   arb_sub(dev.get(), p.mean.get(), b.get(), prec);
@@ -115,12 +128,12 @@ bool is_landau_level(const LevelProof& p, long M, std::string& why) {
   arb_mul(gap_min.get(), ref.get(), Arb(kMinGapOverB).get(), prec);
   const bool mean_ok = arb_lt(dev.get(), mean_tol.get()), width_ok = arb_lt(width.get(), width_tol.get()),
              gap_ok = arb_ge(gap.get(), gap_min.get());
-  Arb mean_over_b, gap_over;
+  Arb mean_over_b;
   arb_div(mean_over_b.get(), p.mean.get(), ref.get(), prec);
   char text[200];
   std::snprintf(text, sizeof text, "mean %.6g B_ref, width <= %.3g B_ref, gap >= %.4g B_ref (B_ref = %s)",
                 arf_get_d(arb_midref(mean_over_b.get()), ARF_RND_NEAR), p.width_upper / upper_bound(ref), p.gap_lower / upper_bound(ref),
-                M == 0 ? "pi/3" : "B");
+                ref_name.c_str());
   why = std::string(mean_ok ? "" : "the mean is not within 5% of B; ") + (width_ok ? "" : "the width is not below 5% of B; ") +
         (gap_ok ? "" : "the gap above is below B; ") + text;
   return mean_ok && width_ok && gap_ok;
@@ -141,7 +154,8 @@ LevelProof prove_level(const HermitianBallMatrix& h, const std::vector<Eigen::Ma
   out.tau = tau;
   const slong prec = h.precision();
   if (bases.empty()) throw std::invalid_argument("prove_level: no manifolds");
-  if (classes.operators.size() != classes.class_sizes.size() || classes.characters.size() != classes.irrep_names.size())
+  if (classes.operators.size() != classes.class_sizes.size() ||
+      (classes.complex_characters.empty() ? classes.characters.size() : classes.complex_characters.size()) != classes.irrep_names.size())
     throw std::invalid_argument("prove_level: the class data do not fit together");
 
   // Step 1: one subspace per basis, merged with its neighbour while their enclosures overlap.

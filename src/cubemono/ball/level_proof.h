@@ -41,7 +41,10 @@ struct ClassData {
   std::vector<std::string> irrep_names;
   std::vector<long> dimensions;
   std::vector<bool> spinorial;
-  std::vector<std::vector<QSqrt2>> characters;  // [irrep][class], real
+  std::vector<std::vector<QSqrt2>> characters;  // [irrep][class], real (O, 2O)
+  // Or, when not empty (then `characters` is), the characters as balls of their exact values,
+  // complex for T: n_Gamma = (1/|G|) sum_C |C| conj(chi_Gamma(C)) chi_k(C).
+  std::vector<std::vector<Acb>> complex_characters;
   std::vector<PhasePermutation> operators;      // [class]
 };
 
@@ -82,8 +85,13 @@ LevelProof prove_level(const HermitianBallMatrix& h, const std::vector<Eigen::Ma
 /// arithmetic (B = pi M / 3 as a ball): mean within kMeanTolerance B_ref of B, width below
 /// kWidthTolerance B_ref, gap at least kMinGapOverB B_ref. `why` says which fails (or the numbers).
 bool is_landau_level(const LevelProof& p, long M, std::string& why);
+/// The same rule for any field strength: b the level's place (0 for M = 0) and ref the scale of
+/// the tolerances (b, or b at M = 1 for M = 0), as balls; ref_name names ref in `why`.
+bool is_landau_level(const LevelProof& p, const Arb& b, const Arb& ref, const std::string& ref_name, std::string& why);
 
 /// a + b sqrt2 as a ball.
 Arb to_arb(const QSqrt2& x, slong prec = kProofPrecision);
+/// A rational as a ball.
+Arb rational_arb(const Rational& q, slong prec = kProofPrecision);
 
 }  // namespace cubemono::ball

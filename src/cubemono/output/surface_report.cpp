@@ -1,5 +1,7 @@
 #include "cubemono/output/surface_report.h"
 
+#include "cubemono/surface/surface_hamiltonian.h"
+
 #include <cmath>
 #include <cstdio>
 
@@ -39,15 +41,20 @@ std::string csv_surface_spectrum(const SurfaceSpectrum& s, const std::vector<Cro
 std::string text_surface_levels(const std::string& surface, const std::vector<SurfaceLevelCheck>& levels) {
   std::string out = "lowest Landau levels on the " + surface +
                     " (the rule: N_d >= 8 with l_B/h >= 3; mean within 5% of b, width < 5% of b, gap >= b;\n"
-                    "double precision with the Sylvester count and Davis-Kahan label bounds: certified, not a ball-arithmetic proof)\n";
-  out += "   M  N_d  l_B/h   b           mean/b    width/b   gap/b     content                      verdict\n";
+                    "proved in ball arithmetic (Arb): Kahan's enclosure of the level, Sylvester's count on a ball LDL^H at the\n"
+                    "shift, its content as n_Gamma balls by Davis-Kahan on the exact operators; bounds below are the proof's)\n";
+  out += "   M  N_d  l_B/h   b           mean/b    width/b   gap/b     n radius  content                      verdict\n";
   for (const SurfaceLevelCheck& c : levels) {
-    const double ref = c.M == 0 ? 1.0 : c.field_strength;
-    char line[512];
-    std::snprintf(line, sizeof line, "%4ld  %3d  %-6s  %-10s  %-8s  %-8s  %-8s  %-27s  %s%s\n", c.M, c.nd,
+    const double ref = c.M == 0 ? 2 * M_PI / surface_area(*cached_platonic_solid(surface)) : c.field_strength;
+    const bool proved = !c.proved_content.empty();
+    char radius[32];
+    std::snprintf(radius, sizeof radius, "%.1e", c.proved_radius);
+    char line[640];
+    std::snprintf(line, sizeof line, "%4ld  %3d  %-6s  %-10s  %-8s  %-8s  %-8s  %-8s  %-27s  %s%s\n", c.M, c.nd,
                   std::isfinite(c.length_ratio) ? fixed(c.length_ratio, 2).c_str() : "inf", fixed(c.field_strength, 5).c_str(),
-                  fixed(c.mean / ref, 4).c_str(), fixed(c.width / ref, 4).c_str(), fixed(c.gap_above / ref, 3).c_str(),
-                  (c.content.empty() ? std::string("-") : irrep_label(c.irrep_names, c.content)).c_str(), verdict_word(c.verdict),
+                  c.separated ? fixed(c.proved_mean_upper / ref, 4).c_str() : "-", c.separated ? fixed(c.proved_width_upper / ref, 4).c_str() : "-",
+                  c.separated ? fixed(c.proved_gap_lower / ref, 3).c_str() : "-", proved ? radius : "-",
+                  (proved ? irrep_label(c.irrep_names, c.proved_content) : std::string("-")).c_str(), verdict_word(c.verdict),
                   c.detail.empty() ? "" : ("  " + c.detail).c_str());
     out += line;
   }
@@ -62,8 +69,9 @@ nlohmann::ordered_json json_surface_levels(const std::string& surface, const std
   Verdict all = levels.empty() ? Verdict::Inconclusive : Verdict::Holds;
   for (const SurfaceLevelCheck& c : levels) {
     all = combine(all, c.verdict);
-    J content = J::object(), expected = J::object();
+    J content = J::object(), expected = J::object(), proved = c.proved_content.empty() ? J(nullptr) : J::object();
     for (std::size_t i = 0; i < c.expected.size(); ++i) {
+      if (i < c.proved_content.size() && c.proved_content[i] != 0) proved[c.irrep_names[i]] = c.proved_content[i];
       if (i < c.content.size() && c.content[i] != 0) content[c.irrep_names[i]] = c.content[i];
       if (c.expected[i] != 0) expected[c.irrep_names[i]] = c.expected[i];
     }
@@ -81,13 +89,23 @@ nlohmann::ordered_json json_surface_levels(const std::string& surface, const std
              {"sylvester_count", c.sylvester_count},
              {"content", c.content.empty() ? J(nullptr) : content},
              {"expected", expected},
+             {"proof", {{"shift", c.shift},
+                        {"below_shift", c.below_shift},
+                        {"separated", c.separated},
+                        {"mean", {{"lower", c.proved_mean_lower}, {"upper", c.proved_mean_upper}}},
+                        {"width_upper", c.proved_width_upper},
+                        {"gap_lower", c.proved_gap_lower},
+                        {"radius", c.proved_radius},
+                        {"content", proved},
+                        {"criteria", c.criteria}}},
              {"verdict", verdict_name(c.verdict)}};
     if (!c.detail.empty()) row["detail"] = c.detail;
     rows.push_back(row);
   }
   return {{"surface", surface},
-          {"kind", "certified"},
-          {"basis", "double precision: the Sylvester count and Davis-Kahan label bounds (not a ball-arithmetic proof)"},
+          {"kind", "proved"},
+          {"basis", "ball arithmetic (Arb): Kahan enclosure, Sylvester count on a ball LDL^H, Davis-Kahan n_Gamma balls; "
+                    "content/label_bound/level_bound are the double-precision certificate beside it"},
           {"levels", rows},
           {"verdict", verdict_name(all)}};
 }

@@ -78,11 +78,14 @@ TEST_CASE("verify-branching --surface: the exact rows and each lowest Landau lev
     Result r = run(std::string("verify-branching --surface ") + surface + " --Mmax 6");
     CHECK(r.status == 0);
     CHECK(r.out.find("lattice check: PASS") != std::string::npos);
-    CHECK(r.out.find("certified, not a ball-arithmetic proof") != std::string::npos);
+    CHECK(r.out.find("proved in ball arithmetic (Arb)") != std::string::npos);
   }
   auto j = nlohmann::json::parse(run("verify-branching --surface icosahedron --Mmax 6 --format json").out);
   CHECK(j["verdict"] == "holds");
-  CHECK(j["lattice"]["kind"] == "certified");
+  CHECK(j["lattice"]["kind"] == "proved");
+  CHECK(j["lattice"]["levels"][5]["proof"]["separated"] == true);
+  CHECK(j["lattice"]["levels"][5]["proof"]["below_shift"] == 6);
+  CHECK(j["lattice"]["levels"][5]["proof"]["content"]["I5/2"] == 1);
   REQUIRE(j["lattice"]["levels"].size() == 7);
   CHECK(j["lattice"]["levels"][5]["content"]["I5/2"] == 1);
   CHECK(j["lattice"]["levels"][6]["content"]["T2"] == 1);
