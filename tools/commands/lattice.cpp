@@ -14,6 +14,9 @@
 #include "cubemono/output/command_reports.h"
 #include "cubemono/output/lattice_export.h"
 #include "cubemono/output/lattice_report.h"
+#include "cubemono/surface/surface_gauge_field.h"
+#include "cubemono/surface/surface_lattice_checks.h"
+#include "cubemono/surface/triangle_mesh.h"
 
 namespace cubemono::cli {
 
@@ -30,12 +33,23 @@ Command declare_lattice_check(CLI::App& app) {
   sub->add_option("--M", *M, "monopole number: an integer, or p/q to see the Dirac condition fail")
       ->required()
       ->check(rational_in(0, kMaxLatticeM, 1000));
+  auto surface = std::make_shared<std::string>("cube");
+  sub->add_option("--surface", *surface, "cube (default), tetrahedron, octahedron or icosahedron (its triangle mesh)")
+      ->check(one_of({"cube", "tetrahedron", "octahedron", "icosahedron"}));
   format_option(sub, *format, {"text", "json"});
   sub->footer("Counts, Euler characteristic, coordination, every plaquette flux, Hermiticity, total flux, and for\n"
               "integer m the 48 gauge-modified rotations (commutation with H link by link, relations, group law,\n"
-              "fixed-point rule). Exit status: 0 all checks hold, 1 one fails, 2 bad input.");
+              "fixed-point rule). --surface S: the mesh, every small triangle's flux 2 pi m / P (a fractional m fails at\n"
+              "the root plaquette), the spanning tree, and for integer m the operators of 2T, 2O or 2I (commutation, group\n"
+              "law, U(-1) = (-1)^m, the vertex rule). Exit status: 0 all checks hold, 1 one fails, 2 bad input.");
   return [=] {
     const Rational m = parse_rational(*M);
+    if (*surface != "cube") {
+      const CheckList r = surface_lattice_checks(*surface, *nd, m);
+      if (*format == "json") print_json(json_surface_lattice_check(*surface, *nd, m, r));
+      else print(text_surface_lattice_check(*surface, *nd, m, r));
+      return r.holds() ? 0 : 1;
+    }
     CheckList r = lattice_checks(*nd, m);
     if (*format == "json") print_json(json_lattice_check(*nd, m, r));
     else print(text_lattice_check(*nd, m, r));
@@ -70,9 +84,20 @@ Command declare_dirac(CLI::App& app) {
   auto nd = std::make_shared<int>();
   auto format = std::make_shared<std::string>();
   sub->add_option("--Nd", *nd, "grid points per face edge")->required()->check(integer_in(2, kMaxNd));
+  auto surface = std::make_shared<std::string>("cube");
+  sub->add_option("--surface", *surface, "cube (default), tetrahedron, octahedron or icosahedron (its triangle mesh, N_d <= 256)")
+      ->check(one_of({"cube", "tetrahedron", "octahedron", "icosahedron"}));
   format_option(sub, *format, {"text", "json"});
-  sub->footer("With B a free rational multiple of pi, every plaquette and the belt transition impose d B in 2 pi Z.");
+  sub->footer("With B a free rational multiple of pi, every plaquette and the belt transition impose d B in 2 pi Z.\n"
+              "--surface S: the oriented sums of all small triangles cancel on every link, so P Phi = 2 pi M in 2 pi Z.");
   return [=] {
+    if (*surface != "cube") {
+      if (*nd > kMaxSurfaceNd) throw UsageError("--Nd " + std::to_string(*nd) + ": the surface meshes take N_d up to " + std::to_string(kMaxSurfaceNd));
+      const SurfaceDiracCondition d = derive_surface_dirac_condition(triangle_mesh(cached_platonic_solid(*surface), *nd));
+      if (*format == "json") print_json(json_surface_dirac(*surface, *nd, d));
+      else print(text_surface_dirac(*surface, *nd, d));
+      return d.incidence_cancels ? 0 : 1;
+    }
     require_memory(estimated_dirac_bytes(*nd), "dirac at N_d = " + std::to_string(*nd));
     CubeLattice l = cube_lattice(*nd);
     DiracCondition d = derive_dirac_condition(l);

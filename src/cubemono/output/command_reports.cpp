@@ -7,6 +7,7 @@
 #include "cubemono/output/checks_report.h"
 #include "cubemono/output/cross_check_report.h"
 #include "cubemono/output/spectrum_report.h"
+#include "cubemono/surface/polyhedron.h"
 
 namespace cubemono {
 
@@ -67,6 +68,36 @@ Json json_dirac(const CubeLattice& l, const DiracCondition& d) {
           {"unconstrained_plaquettes", l.plaquettes.size() - d.constraints.size()},
           {"allowed_B_over_pi_multiples_of", to_string(d.quantum_over_pi)},
           {"allowed_M_multiples_of", to_string(d.quantum_over_pi * 3)}};
+}
+
+std::string text_surface_lattice_check(const std::string& surface, int nd, const Rational& M, const CheckList& checks) {
+  const long faces = static_cast<long>(cached_platonic_solid(surface)->faces.size());
+  return "lattice-check " + surface + " N_d = " + std::to_string(nd) + ", M = " + to_string(M) + " (B = " +
+         pi_multiple_text(M * make_rational(2, faces)) + " per face)\n" + text_checks(checks) + "verdict: " + verdict_word(checks.verdict()) + "\n";
+}
+
+Json json_surface_lattice_check(const std::string& surface, int nd, const Rational& M, const CheckList& checks) {
+  return {{"surface", surface}, {"Nd", nd}, {"M", to_string(M)}, {"checks", json_checks(checks)}, {"verdict", verdict_name(checks.verdict())}};
+}
+
+std::string text_surface_dirac(const std::string& surface, int nd, const SurfaceDiracCondition& d) {
+  const long faces = static_cast<long>(cached_platonic_solid(surface)->faces.size());
+  std::ostringstream out;
+  out << "Dirac quantization on the " << surface << " at N_d = " << nd << ", with M a free rational:\n"
+      << "  each of the " << d.plaquettes << " small triangles carries Phi = 2 pi M / " << d.plaquettes << "; the oriented sums of all of\n"
+      << "  them cancel on every link: " << (d.incidence_cancels ? "yes" : "NO") << ", so the total " << d.plaquettes
+      << " Phi = 2 pi M must lie in 2 pi Z\n"
+      << "allowed: M in Z, i.e. B = 2 pi M / " << faces << " per face in (" << pi_multiple_text(d.quantum_over_pi) << ") Z\n";
+  return out.str();
+}
+
+Json json_surface_dirac(const std::string& surface, int nd, const SurfaceDiracCondition& d) {
+  return {{"surface", surface},
+          {"Nd", nd},
+          {"plaquettes", d.plaquettes},
+          {"incidence_cancels", d.incidence_cancels},
+          {"allowed_B_over_pi_multiples_of", to_string(d.quantum_over_pi)},
+          {"allowed_M_multiples_of", "1"}};
 }
 
 std::string text_certificate_checks(const CertificateResults& results) {

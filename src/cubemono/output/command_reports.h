@@ -8,6 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cubemono/surface/surface_gauge_field.h"
+
 #include "cubemono/analysis/butterfly.h"
 #include "cubemono/analysis/corner_states.h"
 #include "cubemono/analysis/oracle.h"
@@ -30,6 +32,12 @@ std::string text_sweep_verdict(const std::vector<SweepRow>& rows);
 /// dirac: the constraints the lattice puts on B and the resulting set.
 std::string text_dirac(const CubeLattice& l, const DiracCondition& d);
 nlohmann::ordered_json json_dirac(const CubeLattice& l, const DiracCondition& d);
+
+/// lattice-check --surface and dirac --surface: the same on a triangle mesh (B = 2 pi M / F per face).
+std::string text_surface_lattice_check(const std::string& surface, int nd, const Rational& M, const CheckList& checks);
+nlohmann::ordered_json json_surface_lattice_check(const std::string& surface, int nd, const Rational& M, const CheckList& checks);
+std::string text_surface_dirac(const std::string& surface, int nd, const SurfaceDiracCondition& d);
+nlohmann::ordered_json json_surface_dirac(const std::string& surface, int nd, const SurfaceDiracCondition& d);
 
 /// check-certificate: per file its verdict and checks; JSON [{file, passed, verdict, checks}].
 using CertificateResults = std::vector<std::pair<std::string, CheckList>>;

@@ -57,6 +57,32 @@ TEST_CASE("oracle --surface: another solver's values of a surface, with exit sta
   CHECK(count == 11);  // T1, T2, E, T1
 }
 
+TEST_CASE("lattice-check --surface and dirac --surface: the exact checks and the derived condition", "[tools]") {
+  Result r = run("cubemono lattice-check --surface icosahedron --Nd 5 --M 3");
+  CHECK(r.status == 0);
+  CHECK(r.out.find("all 120 operators of 2I commute with H link by link") != std::string::npos);
+  CHECK(r.out.find("verdict: PASS") != std::string::npos);
+  // A fractional M fails at the root plaquette only (the last, 35 of 36 at N_d = 4), and no operators are built.
+  r = run("cubemono lattice-check --surface tetrahedron --Nd 4 --M 7/3 --format json");
+  CHECK(r.status == 1);
+  auto j = nlohmann::json::parse(r.out);
+  CHECK(j["surface"] == "tetrahedron");
+  CHECK(j["verdict"] == "fails");
+  int failing = 0;
+  for (const auto& c : j["checks"]) failing += c["verdict"] == "fails" ? 1 : 0;
+  CHECK(failing == 1);
+  CHECK(r.out.find("plaquette 35") != std::string::npos);
+  r = run("cubemono dirac --surface octahedron --Nd 5 --format json");
+  CHECK(r.status == 0);
+  j = nlohmann::json::parse(r.out);
+  CHECK(j["plaquettes"] == 8 * 16);
+  CHECK(j["incidence_cancels"] == true);
+  CHECK(j["allowed_B_over_pi_multiples_of"] == "1/4");
+  r = run("cubemono dirac --surface octahedron --Nd 300");
+  CHECK(r.status == 2);
+  CHECK(r.err.find("300") != std::string::npos);
+}
+
 TEST_CASE("spectrum --surface refuses what only the cube has, naming it", "[tools]") {
   for (const char* bad : {"--hofstadter", "--onsite", "--vectors d", "--method full"}) {
     INFO(bad);
