@@ -14,6 +14,9 @@
 #include "cubemono/output/command_reports.h"
 #include "cubemono/output/lattice_export.h"
 #include "cubemono/output/lattice_report.h"
+#include "cubemono/output/surface_export.h"
+#include "cubemono/surface/surface_group.h"
+#include "cubemono/surface/surface_rotation.h"
 #include "cubemono/surface/surface_gauge_field.h"
 #include "cubemono/surface/surface_lattice_checks.h"
 #include "cubemono/surface/triangle_mesh.h"
@@ -118,10 +121,32 @@ Command declare_lattice(CLI::App& app) {
   CLI::Option* e = sub->add_option("--export", *dir, "write hamiltonian.mtx, hamiltonian_phases.csv, sites.csv, sites.json,\n"
                                                       "symmetry_operators.json and manifest.json into DIR")->check(non_empty());
   CLI::Option* s = sub->add_option("--sites", *sites, "print the site table")->check(one_of({"csv", "json"}));
+  auto surface = std::make_shared<std::string>("cube");
+  sub->add_option("--surface", *surface, "cube (default), tetrahedron, octahedron or icosahedron (its triangle mesh, N_d <= 256)")
+      ->check(one_of({"cube", "tetrahedron", "octahedron", "icosahedron"}));
   e->needs(m);
   e->excludes(s);
   s->excludes(m);
+  sub->footer("--surface S --export DIR writes hamiltonian.mtx (the cotangent Laplacian), hamiltonian_phases.csv (exact\n"
+              "phases and the triangle counts of its weights), sites.csv (exact keys, positions), triangles.csv,\n"
+              "symmetry_operators.json (2T, 2O or 2I) and manifest.json; --surface S --sites csv prints its site table.");
   return [=] {
+    if (*surface != "cube") {
+      if (*nd > kMaxSurfaceNd) throw UsageError("--Nd " + std::to_string(*nd) + ": the surface meshes take N_d up to " + std::to_string(kMaxSurfaceNd));
+      const auto mesh = std::make_shared<const TriangleMesh>(triangle_mesh(cached_platonic_solid(*surface), *nd));
+      if (!sites->empty()) {
+        if (*sites != "csv") throw UsageError("--sites " + *sites + ": the surfaces' site table is csv");
+        print(surface_site_table_csv(*mesh));
+        return 0;
+      }
+      if (dir->empty()) throw UsageError("give --export DIR or --sites csv");
+      const SurfaceGaugeField f = surface_gauge_field(mesh, make_rational(*M));
+      const SurfaceGroup g = surface_group(*mesh->solid);
+      const auto files = surface_lattice_export_files(f, g, surface_rotations(f, g));
+      write_files(*dir, files);
+      print(text_wrote(*dir, files));
+      return 0;
+    }
     if (!sites->empty()) {
       CubeLattice l = cube_lattice(*nd);
       print(*sites == "csv" ? site_table_csv(l) : site_table_json(l));

@@ -18,6 +18,7 @@
 #include "cubemono/output/format.h"
 #include "cubemono/output/lattice_report.h"
 #include "cubemono/output/spectrum_report.h"
+#include "cubemono/output/surface_export.h"
 #include "cubemono/output/vectors_export.h"
 #include "cubemono/spectrum/spectrum.h"
 #include "cubemono/spectrum/surface_spectrum.h"
@@ -379,23 +380,6 @@ std::string content_text(const Manifold& m, const std::vector<std::string>& irre
   return out;
 }
 
-// The mesh for the drawings: sites.csv (site, x, y, z, the solid vertex it is or -1) and
-// triangles.csv (the small triangles, counterclockwise from outside, and their face).
-std::pair<std::string, std::string> mesh_csv(const TriangleMesh& m) {
-  std::ostringstream sites, triangles;
-  sites << "site,x,y,z,vertex\n";
-  std::vector<int> vertex_of(m.site_count(), -1);
-  for (std::size_t v = 0; v < m.solid->vertices.size(); ++v) vertex_of[static_cast<std::size_t>(vertex_site(m, static_cast<int>(v)))] = static_cast<int>(v);
-  for (std::size_t i = 0; i < m.site_count(); ++i) {
-    const auto p = m.position(static_cast<int>(i));
-    sites << i << "," << num(p[0]) << "," << num(p[1]) << "," << num(p[2]) << "," << vertex_of[i] << "\n";
-  }
-  triangles << "a,b,c,face\n";
-  for (std::size_t t = 0; t < m.plaquettes.size(); ++t)
-    triangles << m.plaquettes[t][0] << "," << m.plaquettes[t][1] << "," << m.plaquettes[t][2] << "," << m.plaquette_face[t] << "\n";
-  return {sites.str(), triangles.str()};
-}
-
 FigureData surface_irreps(const FigureOptions& o, const Progress& progress) {
   const long mmax = o.quick ? 3 : kTableThreeMmax;
   const std::size_t count = o.quick ? 4 : static_cast<std::size_t>(kTableThreeManifolds);
@@ -510,10 +494,9 @@ FigureData surface_gallery(const FigureOptions& o, const Progress& progress) {
     const int nd = o.quick ? 5 : (surface == "tetrahedron" ? 19 : surface == "octahedron" ? 13 : 9);
     say(progress, surface + ": gallery, N_d = " + std::to_string(nd) + ", M = " + std::to_string(M));
     const SurfaceGalleryStudy g = surface_gallery_study(surface, nd, M, states);
-    auto [sites, triangles] = mesh_csv(*g.mesh);
     const std::string tag = surface;
-    files.emplace_back("sites_" + tag + ".csv", sites);
-    files.emplace_back("triangles_" + tag + ".csv", triangles);
+    files.emplace_back("sites_" + tag + ".csv", surface_site_table_csv(*g.mesh));
+    files.emplace_back("triangles_" + tag + ".csv", surface_triangles_csv(*g.mesh));
     Json ms = Json::array();
     std::size_t columns = 0;
     for (const auto& m : g.manifolds) columns += m.states.size();

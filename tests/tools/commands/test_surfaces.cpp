@@ -1,5 +1,10 @@
 // spectrum --surface and verify-branching --surface, run as a user would: the issue's commands,
 // JSON next to text, and every refusal with exit 2 and the bad value named.
+#include <cmath>
+#include <complex>
+#include <filesystem>
+#include <map>
+#include <sstream>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -81,6 +86,59 @@ TEST_CASE("lattice-check --surface and dirac --surface: the exact checks and the
   r = run("cubemono dirac --surface octahedron --Nd 300");
   CHECK(r.status == 2);
   CHECK(r.err.find("300") != std::string::npos);
+}
+
+TEST_CASE("lattice --surface --export: the matrix agrees with its exact sidecar entry by entry", "[tools]") {
+  const std::string dir = fresh_dir("surface_export").string();
+  Result r = run("cubemono lattice --surface octahedron --Nd 4 --M 3 --export " + dir);
+  REQUIRE(r.status == 0);
+  // H_row,col = -4 n^2 exp(-i pi theta) / sqrt(k_row k_col), recomputed here from the sidecar's exact
+  // phase and triangle counts, against the Matrix Market value (17 digits; tolerance 1e-12).
+  std::map<std::pair<int, int>, std::complex<double>> mtx;
+  {
+    std::istringstream in(cubemono::test::read_file(dir + "/hamiltonian.mtx"));
+    std::string line;
+    bool size_line = true;
+    while (std::getline(in, line)) {
+      if (line.empty() || line[0] == '%') continue;
+      if (size_line) { size_line = false; continue; }
+      std::istringstream row(line);
+      int a, b;
+      double re, im;
+      row >> a >> b >> re >> im;
+      mtx[{a, b}] = {re, im};
+    }
+  }
+  const int n = 3;
+  std::istringstream phases(cubemono::test::read_file(dir + "/hamiltonian_phases.csv"));
+  std::string line;
+  std::getline(phases, line);
+  std::size_t rows = 0;
+  while (std::getline(phases, line)) {
+    int a, b, ka, kb;
+    char comma;
+    std::string theta;
+    std::istringstream row(line);
+    row >> a >> comma >> b >> comma;
+    std::getline(row, theta, ',');
+    row >> ka >> comma >> kb;
+    const auto slash = theta.find('/');
+    const double t = slash == std::string::npos ? std::stod(theta) : std::stod(theta.substr(0, slash)) / std::stod(theta.substr(slash + 1));
+    const std::complex<double> expected = -4.0 * n * n * std::exp(std::complex<double>(0, -M_PI * t)) / std::sqrt(double(ka) * kb);
+    REQUIRE(mtx.count({a, b}) == 1);
+    CHECK(std::abs(mtx[{a, b}] - expected) < 1e-12);
+    ++rows;
+  }
+  CHECK(rows == 3 * 8 * n * n / 2);  // the links
+  auto manifest = nlohmann::json::parse(cubemono::test::read_file(dir + "/manifest.json"));
+  CHECK(manifest["sites"] == 4 * n * n + 2);
+  auto ops = nlohmann::json::parse(cubemono::test::read_file(dir + "/symmetry_operators.json"));
+  CHECK(ops["group"] == "2O");
+  CHECK(ops["operators"].size() == 48);
+  r = run("cubemono lattice --surface octahedron --Nd 4 --sites csv");
+  CHECK(r.status == 0);
+  CHECK(r.out.rfind("site,x,y,z,vertex,triangles,key\n", 0) == 0);
+  std::filesystem::remove_all(dir);
 }
 
 TEST_CASE("spectrum --surface refuses what only the cube has, naming it", "[tools]") {
