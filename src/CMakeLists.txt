@@ -140,7 +140,7 @@ cubemono_module(report SOURCES ${L}/output/format.cpp ${L}/output/checks_report.
                 ${L}/output/cross_check_report.cpp ${L}/output/report.cpp ${L}/output/latex.cpp ${L}/output/latex_polyhedral.cpp
                 ${L}/output/surface_report.cpp
                 DEPS cubemono::branching cubemono::spectrum cubemono::cross_check cubemono::lowest_landau_level cubemono::surface_landau_level
-                     nlohmann_json::nlohmann_json)
+                     cubemono::surface_figure_studies nlohmann_json::nlohmann_json)
 cubemono_module(output SOURCES ${L}/output/lattice_export.cpp ${L}/output/surface_export.cpp ${L}/output/analysis_report.cpp ${L}/output/lattice_report.cpp ${L}/output/command_reports.cpp
                 ${L}/output/vectors_export.cpp ${L}/output/continuum_report.cpp
                 ${L}/output/figure_data.cpp

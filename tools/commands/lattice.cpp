@@ -68,15 +68,22 @@ Command declare_lattice_sweep(CLI::App& app) {
   sub->add_option("--Ndmin", *ndmin, "smallest N_d")->check(integer_in(2, kMaxNdChecks));
   sub->add_option("--Ndmax", *ndmax, "largest N_d")->required()->check(integer_in(2, kMaxNdChecks));
   sub->add_option("--Mmax", *mmax, "largest M")->required()->check(integer_in(0, kMaxLatticeM));
+  auto surface = std::make_shared<std::string>("cube");
+  sub->add_option("--surface", *surface, "cube (default), tetrahedron, octahedron or icosahedron (lattice-check --surface for each)")
+      ->check(one_of({"cube", "tetrahedron", "octahedron", "icosahedron"}));
   sub->footer("One line per N_d, progress on stderr. Exit 0 only if every check passes.");
   return [=] {
     if (*ndmin > *ndmax)
       throw UsageError("--Ndmin must be at most --Ndmax = " + std::to_string(*ndmax) + ", got " + std::to_string(*ndmin));
-    const std::vector<SweepRow> rows = lattice_sweep(*ndmin, *ndmax, *mmax, [&](const SweepRow& row) {
+    const auto done = [&](const SweepRow& row) {
       print(text_sweep_line(row, *mmax));
       std::cout.flush();
       std::cerr << "lattice-sweep: N_d = " << row.nd << " done\n";
-    });
+    };
+    const std::string name = *surface;
+    const std::vector<SweepRow> rows =
+        name == "cube" ? lattice_sweep(*ndmin, *ndmax, *mmax, done)
+                       : checks_sweep(*ndmin, *ndmax, *mmax, [&](int nd, const Rational& M) { return surface_lattice_checks(name, nd, M); }, done);
     print(text_sweep_verdict(rows));
     return sweep_verdict(rows) == Verdict::Holds ? 0 : 1;
   };

@@ -10,6 +10,7 @@
 #include "cubemono/analysis/claims.h"
 #include "cubemono/analysis/corner_states.h"
 #include "cubemono/analysis/oracle.h"
+#include "cubemono/analysis/surface_figure_studies.h"
 #include "cubemono/io/claims_file.h"
 #include "cubemono/io/eigenvalue_file.h"
 #include "cubemono/lattice/gauge_field.h"
@@ -155,12 +156,39 @@ Command declare_corners(CLI::App& app) {
   auto format = std::make_shared<std::string>();
   add_spectrum_request(sub, *r);
   sub->add_option("--radius", *radius, "corner weight within r links (default round((N_d-1)/5))")->check(integer_in(1, kMaxNd));
+  auto surface = std::make_shared<std::string>("cube");
+  sub->add_option("--surface", *surface, "cube (default), tetrahedron, octahedron or icosahedron: its vertex (cone) states")
+      ->check(one_of({"cube", "tetrahedron", "octahedron", "icosahedron"}));
   format_option(sub, *format, {"text", "json"});
   sub->footer("Manifolds with at least twice the corner weight of an even spread are corner-localized; together\n"
               "they must hold eight states with exactly the predicted irreps.\n"
               "Example: cubemono corners --Nd 16 --M 24 --manifolds 12 --hofstadter.\n"
+              "--surface S: the vertex states of the triangle mesh's cotangent Laplacian against the exact cone prediction\n"
+              "(near a vertex the solid is a cone of angle 2 pi/nu; its m = -1 state sits at (1 + 2 nu) b, one per vertex):\n"
+              "the states between the n = 1 and n = 2 levels counted on the whole spectrum (dense, at most 4000 sites),\n"
+              "where they sit, and the lowest --manifolds labelled. Example: cubemono corners --surface octahedron --Nd 21\n"
+              "--M 30 --manifolds 40.\n"
               "Exit status: 0 they match, 1 they do not (or the solver did not converge), 2 bad input.");
   return [=] {
+    if (*surface != "cube") {
+      for (const char* o : {"--hofstadter", "--onsite", "--radius"})
+        if (sub->count(o) > 0) throw UsageError(std::string(o) + ": not available with --surface " + *surface + " (the cube's lattice only)");
+      if (r->nd > kMaxSurfaceNd)
+        throw UsageError("--Nd " + std::to_string(r->nd) + ": the surface meshes take N_d up to " + std::to_string(kMaxSurfaceNd));
+      const std::size_t sites = triangle_mesh_site_count(*cached_platonic_solid(*surface), r->nd);
+      if (sites > 4000)
+        throw UsageError("--Nd " + std::to_string(r->nd) + ": the " + *surface + " has " + std::to_string(sites) +
+                         " sites, above the 4000 of the dense whole-spectrum count");
+      std::cerr << "corners: the " << *surface << " at N_d = " << r->nd << ": the whole spectrum and the lowest manifolds\n";
+      const VertexStateStudy v = vertex_state_study(*surface, r->nd, r->M, static_cast<std::size_t>(r->count));
+      if (v.spectrum.solver.status != SolverStatus::Converged) {
+        std::cerr << "corners: " << solver_status_name(v.spectrum.solver.status) << ": " << v.spectrum.solver.detail << "\n";
+        return 1;
+      }
+      if (*format == "json") print_json(json_vertex_states(v));
+      else print(text_vertex_states(v));
+      return v.verdict == Verdict::Holds ? 0 : 1;
+    }
     CornerOptions corner;
     corner.radius = static_cast<int>(*radius);
     const CornerStudy c = corner_study(r->nd, r->M, static_cast<std::size_t>(r->count), r->kind(), corner);

@@ -103,8 +103,13 @@ std::vector<double> region_weights(const Eigen::MatrixXcd& vectors, const std::v
 }
 
 LandauFan landau_fan(const std::string& surface, int nd, long mmax, const StudyProgress& progress) {
+  return landau_fan(surface, nd, 0, mmax, progress);
+}
+
+LandauFan landau_fan(const std::string& surface, int nd, long mmin, long mmax, const StudyProgress& progress) {
   if (nd < 2 || nd > kMaxSurfaceNd) throw std::invalid_argument("N_d = " + std::to_string(nd) + " is outside 2.." + std::to_string(kMaxSurfaceNd));
   if (mmax < 0 || mmax > 1000) throw std::invalid_argument("Mmax = " + std::to_string(mmax) + " is outside 0..1000");
+  if (mmin < 0 || mmin > mmax) throw std::invalid_argument("Mmin = " + std::to_string(mmin) + " is outside 0.." + std::to_string(mmax));
   const auto solid = cached_platonic_solid(surface);  // refuses an unknown name
   const bool cube = surface == "cube";
   LandauFan fan;
@@ -137,9 +142,9 @@ LandauFan landau_fan(const std::string& surface, int nd, long mmax, const StudyP
   fan.even_share = static_cast<double>(region.size()) / static_cast<double>(fan.sites);
   const double unit = 2 * M_PI / fan.area;  // E in units of 2 pi / A: E_n = (2n + 1) M
 
-  fan.columns.resize(static_cast<std::size_t>(mmax + 1));
+  fan.columns.resize(static_cast<std::size_t>(mmax - mmin + 1));
   parallel_for_with_progress(fan.columns.size(), 0, [&](std::size_t k) {
-    const long M = static_cast<long>(k);
+    const long M = mmin + static_cast<long>(k);
     const SparseComplex h = cube ? build_hamiltonian(gauge_field(nd, make_rational(M)), HamiltonianKind::Continuum)
                                  : build_surface_hamiltonian(surface_gauge_field(mesh, make_rational(M)));
     const EigenResult r = whole_spectrum(h);
@@ -216,6 +221,28 @@ SurfaceGalleryStudy surface_gallery_study(const std::string& surface, int nd, lo
   }
   s.solver.vectors = Eigen::MatrixXcd();
   out.spectrum = std::move(s);
+  return out;
+}
+
+VertexStateStudy vertex_state_study(const std::string& surface, int nd, long M, std::size_t count) {
+  if (surface == "cube") throw std::invalid_argument("vertex_state_study: the cube's corners are corner_study's");
+  if (triangle_mesh_site_count(*cached_platonic_solid(surface), nd) > 4000)
+    throw std::invalid_argument("N_d = " + std::to_string(nd) + ": the " + surface + " has more than 4000 sites (the study solves the whole spectrum densely)");
+  VertexStateStudy out;
+  out.fan = landau_fan(surface, nd, M, M, {});
+  out.spectrum = surface_spectrum(surface, M, nd, count);
+  const double unit = 2 * M_PI / out.fan.area;
+  for (std::size_t k = 0; k < out.spectrum.manifolds.size(); ++k) {
+    const double x = out.spectrum.manifolds[k].energy / unit;
+    if (x > 3.5 * static_cast<double>(M) && x < 4.5 * static_cast<double>(M)) out.in_gap_manifolds.push_back(k);
+  }
+  const FanColumn& c = out.fan.columns.front();
+  if (c.in_gap == out.fan.predicted_in_gap) {
+    out.verdict = Verdict::Holds;
+  } else {
+    out.detail = std::to_string(c.in_gap) + " states between n = 1 and n = 2, the cone predicts " + std::to_string(out.fan.predicted_in_gap) +
+                 " for resolved levels (large M on a lattice that resolves l_B; the fan figure shows from which M)";
+  }
   return out;
 }
 

@@ -96,6 +96,22 @@ struct LandauFan {
 /// \throws std::invalid_argument for an unknown surface, N_d outside 2..kMaxSurfaceNd or Mmax
 ///         outside 0..1000; StudyNotComputed if a dense solve fails.
 LandauFan landau_fan(const std::string& surface, int nd, long mmax, const StudyProgress& progress = {});
+/// The same for M = mmin..mmax only (columns in that order).
+LandauFan landau_fan(const std::string& surface, int nd, long mmin, long mmax, const StudyProgress& progress);
+
+/// What `corners --surface S` computes at one (N_d, M): the fan's column (the whole spectrum, the
+/// in-gap states between n = 1 and n = 2 and where they sit) against the cone prediction, and the
+/// lowest `count` manifolds labelled, those in the counted window (7/2, 9/2) M marked.
+struct VertexStateStudy {
+  LandauFan fan;                              // one column, M
+  SurfaceSpectrum spectrum;                   // the lowest count manifolds (vectors dropped)
+  std::vector<std::size_t> in_gap_manifolds;  // indices into spectrum.manifolds inside the window
+  Verdict verdict = Verdict::Inconclusive;    // Holds: the in-gap count is the prediction; Inconclusive
+                                              // otherwise (the prediction is for resolved levels, large M)
+  std::string detail;
+};
+/// 	hrows as landau_fan and surface_spectrum; std::invalid_argument above 4000 sites (dense).
+VertexStateStudy vertex_state_study(const std::string& surface, int nd, long M, std::size_t count);
 
 /// The smallest M of the fan from which in_gap equals `count` for every M up to the last, or -1
 /// (for the cube, count 8: the paper's octet; predicted_in_gap for each solid).

@@ -27,6 +27,11 @@ CheckList lattice_checks(int nd, const Rational& M) {
 }
 
 std::vector<SweepRow> lattice_sweep(int ndmin, int ndmax, long Mmax, const std::function<void(const SweepRow&)>& done) {
+  return checks_sweep(ndmin, ndmax, Mmax, [](int nd, const Rational& M) { return lattice_checks(nd, M); }, done);
+}
+
+std::vector<SweepRow> checks_sweep(int ndmin, int ndmax, long Mmax, const std::function<CheckList(int, const Rational&)>& checks,
+                                   const std::function<void(const SweepRow&)>& done) {
   if (ndmin < 2 || ndmin > ndmax)
     throw std::invalid_argument("the smallest N_d must be in 2.." + std::to_string(ndmax) + ", got " + std::to_string(ndmin));
   if (Mmax < 0) throw std::invalid_argument("Mmax must be at least 0, got " + std::to_string(Mmax));
@@ -36,7 +41,7 @@ std::vector<SweepRow> lattice_sweep(int ndmin, int ndmax, long Mmax, const std::
     SweepRow row;
     row.nd = nd;
     for (long M = 0; M <= Mmax; ++M)
-      if (!lattice_checks(nd, Rational(M)).holds()) row.failing.push_back(M);
+      if (!checks(nd, Rational(M)).holds()) row.failing.push_back(M);
     row.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (done) done(row);
     rows.push_back(std::move(row));

@@ -26,6 +26,9 @@ struct SweepRow {
 /// row as it is finished (the sweep is long: the command prints as it goes).
 /// \pre 2 <= ndmin <= ndmax, Mmax >= 0 (std::invalid_argument otherwise).
 std::vector<SweepRow> lattice_sweep(int ndmin, int ndmax, long Mmax, const std::function<void(const SweepRow&)>& done = {});
+/// The same sweep with any (N_d, M) -> CheckList (a surface's surface_lattice_checks).
+std::vector<SweepRow> checks_sweep(int ndmin, int ndmax, long Mmax, const std::function<CheckList(int, const Rational&)>& checks,
+                                   const std::function<void(const SweepRow&)>& done = {});
 /// Holds when no row has a failing M (an empty sweep is inconclusive, as an empty CheckList is).
 Verdict sweep_verdict(const std::vector<SweepRow>& rows);
 

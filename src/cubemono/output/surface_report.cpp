@@ -3,6 +3,8 @@
 #include "cubemono/surface/surface_hamiltonian.h"
 
 #include <cmath>
+#include <sstream>
+#include <algorithm>
 #include <cstdio>
 
 #include "cubemono/output/checks_report.h"
@@ -36,6 +38,58 @@ nlohmann::ordered_json json_surface_spectrum(const SurfaceSpectrum& s, const std
 std::string csv_surface_spectrum(const SurfaceSpectrum& s, const std::vector<CrossCheck>& cross_checks) {
   const SpectrumResult r = as_spectrum_result(s);
   return cross_checks.empty() ? csv_spectrum(r) : csv_with_cross_check(r, cross_checks);
+}
+
+std::string text_vertex_states(const VertexStateStudy& v) {
+  const LandauFan& f = v.fan;
+  const FanColumn& c = f.columns.front();
+  const double unit = 2 * M_PI / f.area;
+  std::ostringstream out;
+  out << "vertex states on the " << f.surface << ", N_d = " << f.nd << ", M = " << c.M << " (" << f.sites << " sites, " << f.vertices
+      << " vertices where " << f.valence << " faces meet)\n";
+  out << "cone prediction (exact): nu = 2 pi / cone angle = " << f.nu.get_str() << "; the m = -1 state about each vertex at (1 + 2 nu) b = "
+      << f.first_cone_level.get_str() << " b, so " << f.predicted_in_gap << " states between the n = 1 and n = 2 levels\n";
+  out << "measured (dense, double precision): " << c.in_gap << " states in the window (7/2, 9/2) b";
+  if (c.in_gap > 0) out << ", mean " << fixed(c.in_gap_mean, 4) << " b";
+  out << "; lowest level " << c.lll_states << " states (M + 1 = " << c.M + 1 << ")\n";
+  if (!c.in_gap_profile.empty()) {
+    out << "where they sit (density at graph distance d from the nearest vertex over an even spread's):";
+    for (std::size_t d = 0; d < c.in_gap_profile.size(); ++d) out << " " << d << ":" << fixed(c.in_gap_profile[d], 2);
+    out << "\n";
+  }
+  out << "  #  energy        E/b       deg  label\n";
+  for (std::size_t k = 0; k < v.spectrum.manifolds.size(); ++k) {
+    const Manifold& m = v.spectrum.manifolds[k];
+    const bool inside = std::find(v.in_gap_manifolds.begin(), v.in_gap_manifolds.end(), k) != v.in_gap_manifolds.end();
+    char line[256];
+    std::snprintf(line, sizeof line, "%3zu  %-12s  %-8s  %3zu  %-14s%s\n", k + 1, fixed(m.energy, 6).c_str(),
+                  c.M > 0 ? fixed(m.energy / unit / static_cast<double>(c.M), 4).c_str() : "-", m.degeneracy, label_text(m.label).c_str(),
+                  inside ? "  in the gap" : "");
+    out << line;
+  }
+  out << "verdict: " << verdict_word(v.verdict) << (v.detail.empty() ? "" : " - " + v.detail) << "\n";
+  return out.str();
+}
+
+nlohmann::ordered_json json_vertex_states(const VertexStateStudy& v) {
+  using J = nlohmann::ordered_json;
+  const LandauFan& f = v.fan;
+  const FanColumn& c = f.columns.front();
+  J manifolds = J::array();
+  for (std::size_t k = 0; k < v.spectrum.manifolds.size(); ++k) {
+    const Manifold& m = v.spectrum.manifolds[k];
+    manifolds.push_back({{"energy", m.energy},
+                         {"degeneracy", m.degeneracy},
+                         {"label", m.label ? J(*m.label) : J(nullptr)},
+                         {"label_bound", m.label_bound},
+                         {"in_gap", std::find(v.in_gap_manifolds.begin(), v.in_gap_manifolds.end(), k) != v.in_gap_manifolds.end()}});
+  }
+  J j = {{"surface", f.surface}, {"Nd", f.nd}, {"M", c.M}, {"sites", f.sites}, {"vertices", f.vertices}, {"valence", f.valence},
+         {"cone_nu", f.nu.get_str()}, {"first_cone_level_over_b", f.first_cone_level.get_str()}, {"predicted_in_gap", f.predicted_in_gap},
+         {"in_gap", c.in_gap}, {"in_gap_mean_over_b", c.in_gap_mean}, {"lll_states", c.lll_states}, {"in_gap_profile", c.in_gap_profile},
+         {"radius", f.radius}, {"even_share", f.even_share}, {"manifolds", manifolds}, {"verdict", verdict_name(v.verdict)}};
+  if (!v.detail.empty()) j["detail"] = v.detail;
+  return j;
 }
 
 std::string text_surface_levels(const std::string& surface, const std::vector<SurfaceLevelCheck>& levels) {

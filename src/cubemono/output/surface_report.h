@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cubemono/analysis/surface_figure_studies.h"
 #include "cubemono/analysis/surface_landau_level.h"
 #include "cubemono/spectrum/cross_check.h"
 #include "cubemono/spectrum/surface_spectrum.h"
@@ -19,6 +20,11 @@ std::string text_surface_spectrum(const SurfaceSpectrum& s, const std::vector<Cr
 /// json_spectrum's object with "surface", "sites", "field_strength" and "checks": {"verdict", "list"} added.
 nlohmann::ordered_json json_surface_spectrum(const SurfaceSpectrum& s, const std::vector<CrossCheck>& cross_checks = {}, int bits = 0);
 std::string csv_surface_spectrum(const SurfaceSpectrum& s, const std::vector<CrossCheck>& cross_checks = {});
+
+/// corners --surface: the cone prediction, the in-gap count and where those states sit, then the
+/// labelled manifolds with the window's marked; JSON the same fields.
+std::string text_vertex_states(const VertexStateStudy& v);
+nlohmann::ordered_json json_vertex_states(const VertexStateStudy& v);
 
 /// One line per M: N_d, l_B/h, the level's labels, mean, width and gap against b, the verdict.
 std::string text_surface_levels(const std::string& surface, const std::vector<SurfaceLevelCheck>& levels);

@@ -1,5 +1,6 @@
 // spectrum --surface and verify-branching --surface, run as a user would: the issue's commands,
 // JSON next to text, and every refusal with exit 2 and the bad value named.
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <filesystem>
@@ -83,6 +84,9 @@ TEST_CASE("lattice-check --surface and dirac --surface: the exact checks and the
   CHECK(j["plaquettes"] == 8 * 16);
   CHECK(j["incidence_cancels"] == true);
   CHECK(j["allowed_B_over_pi_multiples_of"] == "1/4");
+  r = run("cubemono lattice-sweep --surface tetrahedron --Ndmin 2 --Ndmax 5 --Mmax 3");
+  CHECK(r.status == 0);
+  CHECK(r.out.find("N_d = 5: M = 0..3 all PASS") != std::string::npos);
   r = run("cubemono dirac --surface octahedron --Nd 300");
   CHECK(r.status == 2);
   CHECK(r.err.find("300") != std::string::npos);
@@ -139,6 +143,36 @@ TEST_CASE("lattice --surface --export: the matrix agrees with its exact sidecar 
   CHECK(r.status == 0);
   CHECK(r.out.rfind("site,x,y,z,vertex,triangles,key\n", 0) == 0);
   std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("corners --surface: the vertex states against the cone prediction", "[tools]") {
+  // The octahedron (nu = 3/2): six states between n = 1 and n = 2 at 4 b, one per vertex; the
+  // tetrahedron (nu = 2): none, its m = -1 level is n = 2 itself.
+  Result r = run("cubemono corners --surface octahedron --Nd 11 --M 8 --manifolds 14 --format json");
+  REQUIRE(r.status == 0);
+  auto j = nlohmann::json::parse(r.out);
+  CHECK(j["cone_nu"] == "3/2");
+  CHECK(j["first_cone_level_over_b"] == "4");
+  CHECK(j["in_gap"] == 6);
+  CHECK(j["predicted_in_gap"] == 6);
+  int in_gap = 0;
+  for (const auto& m : j["manifolds"]) in_gap += m["in_gap"].get<bool>() ? m["degeneracy"].get<int>() : 0;
+  CHECK(in_gap == 6);
+  // Where they sit: a ring about each vertex (the m = -1 state, density r^3 e^{-b r^2/2}), little at
+  // the vertex itself and most a few links out.
+  double peak = 0;
+  for (const auto& x : j["in_gap_profile"]) peak = std::max(peak, x.get<double>());
+  CHECK(j["in_gap_profile"][0].get<double>() < 0.2 * peak);
+  CHECK(peak > 1.5);
+  r = run("cubemono corners --surface tetrahedron --Nd 13 --M 6 --manifolds 6");
+  CHECK(r.status == 0);
+  CHECK(r.out.find("(1 + 2 nu) b = 5 b, so 0 states") != std::string::npos);
+  r = run("cubemono corners --surface icosahedron --Nd 30 --M 6 --manifolds 6");
+  CHECK(r.status == 2);
+  CHECK(r.err.find("8412 sites") != std::string::npos);
+  r = run("cubemono corners --surface icosahedron --Nd 8 --M 6 --manifolds 6 --hofstadter");
+  CHECK(r.status == 2);
+  CHECK(r.err.find("--hofstadter") != std::string::npos);
 }
 
 TEST_CASE("spectrum --surface refuses what only the cube has, naming it", "[tools]") {
