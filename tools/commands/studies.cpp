@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "cli/run.h"
+#include "cubemono/surface/triangle_mesh.h"
 #include "cubemono/analysis/butterfly.h"
 #include "cubemono/analysis/continuum.h"
 #include "cubemono/output/analysis_report.h"
@@ -32,12 +33,35 @@ Command declare_butterfly(CLI::App& app) {
   sub->add_option("--Mmax", *mmax, "last M (one period: 6 (N_d-1)^2 on the cube, LX LY on the torus)")
       ->required()
       ->check(integer_in(0, LONG_MAX));
+  auto surface = std::make_shared<std::string>("cube");
+  CLI::Option* sf = sub->add_option("--surface", *surface, "cube (default), tetrahedron, octahedron or icosahedron: its triangle mesh's -A_U")
+                        ->check(one_of({"cube", "tetrahedron", "octahedron", "icosahedron"}));
   format_option(sub, *format, {"csv", "json"});
   t->excludes(n)->excludes(o);
+  sf->excludes(t)->excludes(o);
   sub->footer("Every eigenvalue for M = a..b, i.e. a flux per plaquette of M pi / (3 (N_d-1)^2) on the cube (the union of\n"
               "the dense spectra of its symmetry sectors) or 2 pi M / (LX LY) on the torus (22x33 has the 726 plaquettes\n"
-              "of the N_d = 12 cube). CSV rows M,flux,energy (flux per plaquette over 2 pi). Progress on stderr.");
+              "of the N_d = 12 cube). CSV rows M,flux,energy (flux per plaquette over 2 pi). Progress on stderr.\n"
+              "--surface S: the triangle mesh's pure hopping -A_U, flux 2 pi M / P per small triangle (one period M = 0..P),\n"
+              "dense full-matrix spectra up to 2500 sites.");
   return [=] {
+    if (*surface != "cube") {
+      if (*nd == 0) throw UsageError("give --Nd n with --surface " + *surface);
+      const long period = static_cast<long>(cached_platonic_solid(*surface)->faces.size()) * (*nd - 1) * (*nd - 1);
+      if (*mmax > period) throw UsageError("--Mmax must be in 0.." + std::to_string(period) + ", got " + std::to_string(*mmax));
+      if (*mmin > *mmax) throw UsageError("--Mmin must be in 0.." + std::to_string(*mmax) + ", got " + std::to_string(*mmin));
+      const std::size_t sites = triangle_mesh_site_count(*cached_platonic_solid(*surface), *nd);
+      if (sites > kMaxSurfaceButterflySites)
+        throw UsageError("--Nd " + std::to_string(*nd) + ": the " + *surface + " has " + std::to_string(sites) + " sites, above the " +
+                         std::to_string(kMaxSurfaceButterflySites) + " of the dense butterfly");
+      const std::size_t total = static_cast<std::size_t>(*mmax - *mmin + 1);
+      const std::vector<ButterflyColumn> columns = surface_butterfly(*surface, *nd, *mmin, *mmax, [total](std::size_t done, std::size_t) {
+        if (total >= 50 && (done % 50 == 0 || done == total)) std::cerr << "butterfly: " << done << "/" << total << " values of M\n";
+      });
+      if (*format == "json") print_json(json_surface_butterfly(*surface, *nd, columns));
+      else print(csv_butterfly(columns));
+      return 0;
+    }
     TorusSize torus_size;
     long period = 0;
     if (!torus->empty()) {

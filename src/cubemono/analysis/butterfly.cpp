@@ -1,5 +1,9 @@
 #include "cubemono/analysis/butterfly.h"
 
+#include "cubemono/surface/surface_gauge_field.h"
+#include "cubemono/surface/surface_hamiltonian.h"
+#include "cubemono/surface/triangle_mesh.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -144,6 +148,34 @@ ButterflyColumn torus_spectrum(int lx, int ly, long M) {
   c.flux = static_cast<double>(M) / static_cast<double>(n);
   c.energies.assign(es.eigenvalues().data(), es.eigenvalues().data() + n);
   return c;
+}
+
+std::vector<ButterflyColumn> surface_butterfly(const std::string& surface, int nd, long Mmin, long Mmax,
+                                               const std::function<void(std::size_t, std::size_t)>& progress) {
+  if (surface == "cube") throw std::invalid_argument("butterfly: the cube's lattice is hofstadter_butterfly's");
+  const auto solid = cached_platonic_solid(surface);
+  if (nd < 2 || nd > kMaxSurfaceNd) throw std::invalid_argument("butterfly: N_d = " + std::to_string(nd) + " is outside 2.." + std::to_string(kMaxSurfaceNd));
+  const std::size_t sites = triangle_mesh_site_count(*solid, nd);
+  if (sites > kMaxSurfaceButterflySites)
+    throw std::invalid_argument("butterfly: the " + surface + " at N_d = " + std::to_string(nd) + " has " + std::to_string(sites) + " sites, above " +
+                                std::to_string(kMaxSurfaceButterflySites) + " (dense solves)");
+  const long period = static_cast<long>(solid->faces.size()) * (nd - 1) * (nd - 1);
+  if (Mmin > Mmax) throw std::invalid_argument("butterfly: Mmin = " + std::to_string(Mmin) + " exceeds Mmax = " + std::to_string(Mmax));
+  if (Mmin < 0 || Mmax > period)
+    throw std::invalid_argument("butterfly: M = " + std::to_string(Mmin < 0 ? Mmin : Mmax) + " is outside 0.." + std::to_string(period) +
+                                " (one period of the flux per small triangle)");
+  require_butterfly_memory(sites, sites, Mmin, Mmax, "butterfly: the " + surface + " at N_d = " + std::to_string(nd));
+  const auto mesh = std::make_shared<const TriangleMesh>(triangle_mesh(solid, nd));
+  return columns_for(Mmin, Mmax, progress, [&](long M) {
+    const SparseComplex h = build_surface_hopping(surface_gauge_field(mesh, make_rational(M)));
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd> es(Eigen::MatrixXcd(h), Eigen::EigenvaluesOnly);
+    if (es.info() != Eigen::Success) throw std::runtime_error("butterfly: a dense solve failed");
+    ButterflyColumn c;
+    c.M = M;
+    c.flux = static_cast<double>(M) / static_cast<double>(period);
+    c.energies.assign(es.eigenvalues().data(), es.eigenvalues().data() + es.eigenvalues().size());
+    return c;
+  });
 }
 
 std::vector<ButterflyColumn> torus_butterfly(int lx, int ly, long Mmin, long Mmax,

@@ -28,6 +28,8 @@ struct ButterflyColumn {
 
 /// Largest N_d for the butterfly: the dense sector solves grow like (N/4)^3.
 constexpr int kMaxButterflyNd = 24;
+/// Largest number of sites of a surface's butterfly (dense full-matrix solves, no sectors yet).
+constexpr std::size_t kMaxSurfaceButterflySites = 2500;
 
 /// The whole spectrum at one M. Throws std::invalid_argument for N_d outside 2..kMaxButterflyNd or
 /// M outside 0..6 (N_d - 1)^2, or kind Continuum (the butterfly is of the hopping matrices).
@@ -72,6 +74,13 @@ Check check_torus_flux(const TorusField& t);
 /// The whole spectrum of -A on the torus (dense), as a butterfly column (flux = M / (Lx Ly)).
 ButterflyColumn torus_spectrum(int lx, int ly, long M);
 /// Columns for M = Mmin..Mmax, concurrently.
+/// Every eigenvalue of a triangle-faced surface's hopping matrix -A_U (surface_hamiltonian.h) for
+/// M = Mmin..Mmax, flux per small triangle 2 pi M / P (ButterflyColumn::flux = M / P), dense.
+/// \throws std::invalid_argument for a surface that is not triangle-faced, more than
+///         kMaxSurfaceButterflySites sites, or M outside 0..P.
+std::vector<ButterflyColumn> surface_butterfly(const std::string& surface, int nd, long Mmin, long Mmax,
+                                               const std::function<void(std::size_t, std::size_t)>& progress = {});
+
 std::vector<ButterflyColumn> torus_butterfly(int lx, int ly, long Mmin, long Mmax,
                                              const std::function<void(std::size_t, std::size_t)>& progress = {});
 

@@ -161,6 +161,13 @@ Json json_torus_butterfly(int lx, int ly, const std::vector<ButterflyColumn>& co
   return j;
 }
 
+Json json_surface_butterfly(const std::string& surface, int nd, const std::vector<ButterflyColumn>& columns) {
+  Json j = json_butterfly(nd, HamiltonianKind::Hofstadter, columns);
+  j["surface"] = surface;
+  j["hamiltonian"] = "hopping";
+  return j;
+}
+
 std::string text_wrote(const std::string& dir, const std::vector<std::pair<std::string, std::string>>& files) {
   std::string out;
   for (const auto& f : files) out += "wrote " + dir + "/" + f.first + "\n";

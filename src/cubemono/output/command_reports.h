@@ -58,6 +58,8 @@ std::string text_corners_report(const SpectrumResult& s, const CornerReport& r);
 
 /// butterfly of the torus: JSON {torus: [Lx, Ly], hamiltonian: "hofstadter", columns}.
 nlohmann::ordered_json json_torus_butterfly(int lx, int ly, const std::vector<ButterflyColumn>& columns);
+/// butterfly --surface: json_butterfly's columns with "surface", "Nd" and "hamiltonian": "hopping".
+nlohmann::ordered_json json_surface_butterfly(const std::string& surface, int nd, const std::vector<ButterflyColumn>& columns);
 
 /// "wrote DIR/NAME" per file written.
 std::string text_wrote(const std::string& dir, const std::vector<std::pair<std::string, std::string>>& files);

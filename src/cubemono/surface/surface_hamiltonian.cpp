@@ -21,6 +21,20 @@ std::vector<double> dual_areas(const TriangleMesh& m) {
   return a;
 }
 
+SparseComplex build_surface_hopping(const SurfaceGaugeField& f) {
+  const TriangleMesh& m = *f.mesh;
+  std::vector<Eigen::Triplet<std::complex<double>>> entries;
+  entries.reserve(2 * m.links.size());
+  for (std::size_t e = 0; e < m.links.size(); ++e) {
+    const std::complex<double> u = unit_phase(-f.theta[e], f.D);  // exp(-i theta_ij)
+    entries.emplace_back(m.links[e][0], m.links[e][1], -u);
+    entries.emplace_back(m.links[e][1], m.links[e][0], -std::conj(u));
+  }
+  SparseComplex h(static_cast<Eigen::Index>(m.site_count()), static_cast<Eigen::Index>(m.site_count()));
+  h.setFromTriplets(entries.begin(), entries.end());
+  return h;
+}
+
 SparseComplex build_surface_hamiltonian(const SurfaceGaugeField& f) {
   const TriangleMesh& m = *f.mesh;
   const double scale = 4.0 * m.n * m.n;

@@ -22,6 +22,11 @@ namespace cubemono {
 
 /// H as above, in double precision (each phase rounded once from its exact value).
 SparseComplex build_surface_hamiltonian(const SurfaceGaugeField& f);
+/// The pure hopping matrix -A_U of the mesh (Sec. VI's Hofstadter problem on the triangle lattice):
+/// (H)_ij = -exp(-i theta_ij) for neighbours, no diagonal, no weights. Flux 2 pi M / P per small
+/// triangle, so M = 0..P is one period.
+SparseComplex build_surface_hopping(const SurfaceGaugeField& f);
+
 /// The dual areas A_i of the sites, in units of the solid's edge squared.
 std::vector<double> dual_areas(const TriangleMesh& m);
 /// The field strength b = 2 pi M / (F sqrt3 / 4) of the unit-edge solid, where the continuum's

@@ -175,6 +175,35 @@ TEST_CASE("corners --surface: the vertex states against the cone prediction", "[
   CHECK(r.err.find("--hofstadter") != std::string::npos);
 }
 
+TEST_CASE("butterfly --surface: the triangle mesh's hopping spectra against exact traces and the period", "[tools]") {
+  // The icosahedron at N_d = 4 (n = 3, P = 180 triangles, 92 sites, 270 links): for every M the
+  // eigenvalues of -A_U add up to tr H = 0 and their squares to tr H^2 = 2 links = 540 (exact, from
+  // the graph); M = P is M = 0 (flux 2 pi per triangle) and M, P - M are complex conjugates.
+  Result r = run("cubemono butterfly --surface icosahedron --Nd 4 --Mmin 0 --Mmax 180 --format json");
+  REQUIRE(r.status == 0);
+  auto j = nlohmann::json::parse(r.out);
+  CHECK(j["surface"] == "icosahedron");
+  REQUIRE(j["columns"].size() == 181);
+  std::vector<std::vector<double>> e;
+  for (const auto& c : j["columns"]) e.push_back(c["energies"].get<std::vector<double>>());
+  for (std::size_t m = 0; m < e.size(); ++m) {
+    INFO("M = " << m);
+    REQUIRE(e[m].size() == 92);
+    double sum = 0, squares = 0;
+    for (double x : e[m]) {
+      sum += x;
+      squares += x * x;
+    }
+    CHECK(std::abs(sum) < 1e-9);
+    CHECK(std::abs(squares - 540) < 1e-8);
+    for (std::size_t k = 0; k < 92; ++k) CHECK(std::abs(e[m][k] - e[180 - m][k]) < 1e-9);
+  }
+  for (std::size_t k = 0; k < 92; ++k) CHECK(std::abs(e[0][k] - e[180][k]) < 1e-9);
+  r = run("cubemono butterfly --surface icosahedron --Nd 4 --Mmax 181");
+  CHECK(r.status == 2);
+  CHECK(r.err.find("181") != std::string::npos);
+}
+
 TEST_CASE("spectrum --surface refuses what only the cube has, naming it", "[tools]") {
   for (const char* bad : {"--hofstadter", "--onsite", "--vectors d", "--method full"}) {
     INFO(bad);
