@@ -61,8 +61,8 @@ std::vector<int> graph_distances(std::size_t sites, const std::vector<std::array
 }  // namespace
 
 Rational cone_nu(const Polyhedron& solid) {
-  const long k = static_cast<long>(solid.faces.front().size());
-  const long valence = static_cast<long>(2 * solid.edges.size() / solid.vertices.size());
+  const long k = static_cast<long>(solid.face_size());
+  const long valence = solid.vertex_valence();
   return make_rational(2 * k, valence * (k - 2));
 }
 
@@ -116,7 +116,7 @@ LandauFan landau_fan(const std::string& surface, int nd, long mmin, long mmax, c
   fan.surface = surface;
   fan.nd = nd;
   fan.vertices = solid->vertices.size();
-  fan.valence = static_cast<int>(2 * solid->edges.size() / solid->vertices.size());
+  fan.valence = solid->vertex_valence();
   fan.area = surface_area(*solid);
   fan.radius = default_corner_radius(nd);
   fan.nu = cone_nu(*solid);
@@ -194,7 +194,7 @@ SurfaceGalleryStudy surface_gallery_study(const std::string& surface, int nd, lo
   const SurfaceGroup g = surface_group(*solid);
   const std::vector<SurfaceRotation> ops = surface_rotations(f, g);
   const SurfaceRotation& u = ops[static_cast<std::size_t>(vertex_generator(*solid, g, 0))];
-  out.generator_valence = static_cast<int>(2 * solid->edges.size() / solid->vertices.size());
+  out.generator_valence = solid->vertex_valence();
   std::vector<std::complex<double>> phase(out.mesh->site_count());
   for (std::size_t i = 0; i < phase.size(); ++i) phase[i] = unit_phase(u.phase[i], f.D);
   const std::vector<int> region = vertex_region(*out.mesh, default_corner_radius(nd));

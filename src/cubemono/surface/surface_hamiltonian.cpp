@@ -6,7 +6,7 @@ namespace cubemono {
 
 // Regular faces with k sides of unit length: k / (4 tan(pi/k)) each (sqrt(3)/4 for triangles, 1 for squares).
 double surface_area(const Polyhedron& solid) {
-  const double k = static_cast<double>(solid.faces.front().size());
+  const double k = static_cast<double>(solid.face_size());
   return static_cast<double>(solid.faces.size()) * k / (4 * std::tan(M_PI / k));
 }
 
