@@ -67,16 +67,10 @@ void prove_surface_level(SurfaceLevelCheck& c, const std::string& surface, const
   const SurfaceGaugeField f = surface_gauge_field(mesh, make_rational(c.M));
   const SurfaceGroup g = surface_group(*solid);
   const std::vector<SurfaceRotation> ops = surface_rotations(f, g);
-  ball::ClassData classes;
-  std::vector<int> representatives;
-  if (solid->group == "O") {
-    classes = class_table_data(c.M);
-    representatives = class_operator_indices(group_for_monopole(c.M));
-  } else {
-    classes = solid->group == "T" ? polyhedral_class_data(cached_binary_tetrahedral_table()) : polyhedral_class_data(cached_binary_icosahedral_table());
-    for (const auto& cls : g.classes) representatives.push_back(cls.front());
-  }
-  for (int e : representatives) classes.operators.push_back(surface_ball_operator(ops.at(static_cast<std::size_t>(e))));
+  ball::ClassData classes = solid->group == "O"   ? class_table_data(c.M)
+                            : solid->group == "T" ? polyhedral_class_data(cached_binary_tetrahedral_table())
+                                                  : polyhedral_class_data(cached_binary_icosahedral_table());
+  for (int e : surface_class_representatives(surface, g, c.M)) classes.operators.push_back(surface_ball_operator(ops.at(static_cast<std::size_t>(e))));
   ball::PhaseTable phases(f.D, ball::kProofPrecision);
   const ball::HermitianBallMatrix h = surface_ball_hamiltonian(f, phases);
   // The shift just below the next eigenvalue, as the cube's (a decimal, so that a reader can redo it).

@@ -368,12 +368,7 @@ struct HpProblem {
       : bits(checked_bits(options)), phase(f.D, bits), h(hp_surface_hamiltonian(f, phase)), hd(build_surface_hamiltonian(f)),
         hnorm(std::max(gershgorin_norm(hd), 1.0)), sites(f.mesh->site_count()), M(f.M.get_num().get_si()),
         table(&surface_label_table(f.mesh->solid->name, M)) {
-    // O's classes through their lifts in 2O (as the labels take them); T's and I's from 2G itself.
-    std::vector<int> representatives;
-    if (family == "O") representatives = class_operator_indices(group_for_monopole(M));
-    else
-      for (const auto& cls : g.classes) representatives.push_back(cls.front());
-    for (int e : representatives) classes.push_back({&ops.at(static_cast<std::size_t>(e)).image, &ops.at(static_cast<std::size_t>(e)).phase});
+    for (int e : surface_class_representatives(f.mesh->solid->name, g, M)) classes.push_back({&ops.at(static_cast<std::size_t>(e)).image, &ops.at(static_cast<std::size_t>(e)).phase});
     if (family == "O") characters = weighted_characters(cached_character_table(group_for_monopole(M)), bits);
     else if (family == "T") characters = weighted_characters(cached_binary_tetrahedral_table(), bits);
     else characters = weighted_characters(cached_binary_icosahedral_table(), bits);

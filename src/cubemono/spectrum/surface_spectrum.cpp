@@ -44,6 +44,13 @@ const LabelTable& surface_label_table(const std::string& surface, long M) {
   return family == "T" ? two_t : two_i;
 }
 
+std::vector<int> surface_class_representatives(const std::string& surface, const SurfaceGroup& g, long M) {
+  if (family_of(surface) == "O") return class_operator_indices(group_for_monopole(M));
+  std::vector<int> out;
+  for (const auto& cls : g.classes) out.push_back(cls.front());
+  return out;
+}
+
 std::vector<long> surface_branching(const std::string& surface, long M) {
   const std::string& family = family_of(surface);
   if (family == "O") return branching(M).multiplicity;
@@ -96,11 +103,7 @@ SurfaceSpectrum surface_spectrum(const std::string& surface, long M, int nd, std
   out.class_names = family == "O" ? group_for_monopole(M).class_names
                                   : (family == "T" ? cached_binary_tetrahedral_table().class_names : cached_binary_icosahedral_table().class_names);
 
-  // The class representatives, as operators of 2G: O's classes through their lifts in 2O.
-  std::vector<int> representatives;
-  if (family == "O") representatives = class_operator_indices(group_for_monopole(M));
-  else
-    for (const auto& cls : g.classes) representatives.push_back(cls.front());
+  const std::vector<int> representatives = surface_class_representatives(surface, g, M);
   std::vector<std::vector<std::complex<double>>> phases;
   for (int e : representatives) {
     std::vector<std::complex<double>> p(out.sites);

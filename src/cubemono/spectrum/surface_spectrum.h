@@ -14,11 +14,17 @@
 #include "cubemono/numeric/eigensolver.h"
 #include "cubemono/spectrum/labels.h"
 #include "cubemono/spectrum/spectrum.h"
+#include "cubemono/surface/surface_group.h"
 
 namespace cubemono {
 
 /// The table labels are decided against on `surface` at monopole M.
 const LabelTable& surface_label_table(const std::string& surface, long M);
+/// One element of 2G per class of surface_label_table(surface, M), in its class order, as indices
+/// into surface_rotations: O's classes through their lifts in 2O (the cube's choice), T's and I's
+/// from 2G itself. The labels, the MPFR cross-check and the ball proof all read traces there.
+std::vector<int> surface_class_representatives(const std::string& surface, const SurfaceGroup& g, long M);
+
 /// D^(M/2) restricted to the surface's group, in the order of surface_label_table(surface, M)
 /// (branching.h for O, polyhedral_branching_row for T and I: exact).
 std::vector<long> surface_branching(const std::string& surface, long M);
