@@ -65,6 +65,9 @@ if(CUBEMONO_NATIVE)
   endif()
 endif()
 
+# The install directories for every folder (src/ installs the libraries and headers, tools/ the
+# executables and the plotting script): included here so that none of them sees them empty.
+include(GNUInstallDirs)
 add_subdirectory(src)
 add_subdirectory(tools)
 if(CUBEMONO_BUILD_PYTHON)

@@ -10,8 +10,6 @@
 # Headers are included as "cubemono/<layer>/<file>.h" from src/.
 #
 # Every module is installed and exported as cubemono::<name> (see the package rules at the end).
-include(GNUInstallDirs)
-
 function(cubemono_export name)
   set_target_properties(cubemono_${name} PROPERTIES EXPORT_NAME ${name})
   install(TARGETS cubemono_${name} EXPORT cubemonoTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
@@ -25,6 +23,13 @@ function(cubemono_module name)
   target_include_directories(cubemono_${name} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
                                                      $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_link_libraries(cubemono_${name} PUBLIC ${ARG_DEPS})
+  # Code that uses Eigen types across cubemono's interfaces must be compiled with the same vector
+  # units (Eigen's alignment of fixed-size and dynamic objects depends on them: a consumer without
+  # AVX frees a library's AVX-aligned matrix with the wrong allocator): every module carries the
+  # flag it was built with to whoever links it, alone or through cubemono::cubemono.
+  if(CUBEMONO_NATIVE AND CUBEMONO_HAS_MARCH_NATIVE)
+    target_compile_options(cubemono_${name} INTERFACE -march=native)
+  endif()
   cubemono_export(${name})
 endfunction()
 
@@ -92,6 +97,7 @@ cubemono_module(surface SOURCES ${L}/surface/polyhedron.cpp ${L}/surface/triangl
 
 # spectrum: symmetry sectors, manifolds and their labels, the high-precision cross-check.
 cubemono_module(spectrum SOURCES ${L}/spectrum/sectors.cpp ${L}/spectrum/labels.cpp ${L}/spectrum/spectrum.cpp
+                ${L}/spectrum/surface_sectors.cpp
                 ${L}/spectrum/surface_spectrum.cpp
                 DEPS cubemono::branching cubemono::eigensolver cubemono::gauge_rotation cubemono::surface
                      cubemono::hamiltonian cubemono::character_table)
@@ -154,11 +160,7 @@ add_library(cubemono_all INTERFACE)
 add_library(cubemono::cubemono ALIAS cubemono_all)
 target_link_libraries(cubemono_all INTERFACE ${modules})
 set_target_properties(cubemono_all PROPERTIES EXPORT_NAME cubemono)
-# Code that uses Eigen types across cubemono's interfaces is compiled with the same vector units
-# (Eigen's alignment and kernels depend on them), so a native build passes -march=native on.
-if(CUBEMONO_NATIVE AND CUBEMONO_HAS_MARCH_NATIVE)
-  target_compile_options(cubemono_all INTERFACE -march=native)
-endif()
+# (Each module carries -march=native of a native build itself, see cubemono_module.)
 install(TARGETS cubemono_all EXPORT cubemonoTargets)
 
 # The public headers (the eigensolver's shift_invert.h and the checker's checker_support.h are

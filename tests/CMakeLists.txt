@@ -59,7 +59,7 @@ cubemono_test(cube_lattice SOURCES lattice/test_cube_lattice.cpp DEPS cubemono::
 cubemono_test(gauge_field SOURCES lattice/test_gauge_field.cpp DEPS cubemono::gauge_field)
 cubemono_test(gauge_rotation SOURCES lattice/test_gauge_rotation.cpp DEPS cubemono::lattice_checks cubemono::hamiltonian cubemono::branching)
 cubemono_test(surface SOURCES surface/test_polyhedron.cpp surface/test_triangle_mesh.cpp surface/test_surface_field.cpp
-              surface/test_surface_spectrum.cpp surface/test_surface_labels.cpp surface/test_surface_cross_check.cpp
+              surface/test_surface_spectrum.cpp surface/test_surface_sectors.cpp surface/test_surface_labels.cpp surface/test_surface_cross_check.cpp
               surface/test_surface_proof.cpp
               DEPS cubemono::surface cubemono::eigensolver cubemono::spectrum cubemono::cross_check cubemono::surface_landau_level)
 cubemono_test(hamiltonian SOURCES lattice/test_hamiltonian.cpp DEPS cubemono::hamiltonian cubemono::output)
@@ -68,7 +68,7 @@ cubemono_test(extrapolation SOURCES numeric/test_extrapolation.cpp DEPS cubemono
 cubemono_test(spectrum SOURCES spectrum/test_spectrum.cpp DEPS cubemono::spectrum)
 cubemono_test(cross_check SOURCES spectrum/test_cross_check.cpp DEPS cubemono::cross_check)
 cubemono_test(oracle SOURCES analysis/test_oracle.cpp DEPS cubemono::oracle cubemono::output)
-cubemono_test(claims SOURCES analysis/test_claims.cpp DEPS cubemono::claims cubemono::output)
+cubemono_test(claims SOURCES analysis/test_claims.cpp analysis/test_surface_claims.cpp DEPS cubemono::claims cubemono::output)
 cubemono_test(corner_states SOURCES analysis/test_corner_states.cpp DEPS cubemono::corner_states cubemono::output)
 cubemono_test(butterfly SOURCES analysis/test_butterfly.cpp DEPS cubemono::butterfly cubemono::output)
 cubemono_test(surface_figure_studies SOURCES analysis/test_surface_figure_studies.cpp DEPS cubemono::surface_figure_studies)

@@ -288,3 +288,42 @@ TEST_CASE("the sector solver counts every sector at one shift above the top it r
   CHECK(r.result.inertia_backward_error < r.result.inertia_clearance);
   for (Eigen::Index i = 0; i < r.result.values.size(); ++i) CHECK(std::abs(r.result.values[i] - values[i]) < 1e-8);
 }
+
+TEST_CASE("a ghost copy of a found vector is dropped, a valid mixture of an eigenspace kept", "[eigensolver]") {
+  // H = diag(1, 1, 2, 3): e0, e1 span the eigenspace of 1.
+  SparseHermitian h(4, 4);
+  for (int i = 0; i < 4; ++i) h.insert(i, i) = std::complex<double>(i < 2 ? 1.0 : i);
+  const double tol = 1e-10;
+  const Eigen::VectorXcd e0 = Eigen::VectorXcd::Unit(4, 0), e1 = Eigen::VectorXcd::Unit(4, 1), e2 = Eigen::VectorXcd::Unit(4, 2);
+  {
+    // The same vector twice at value 1 (a ghost), then the pair at 2: the copy goes, 2 moves up.
+    Eigen::VectorXd values(3), residuals = Eigen::VectorXd::Zero(3);
+    values << 1, 1, 2;
+    Eigen::MatrixXcd v(4, 3);
+    v << e0, std::complex<double>(0, 1) * e0, e2;
+    CHECK(detail::drop_ghost_copies(h, values, v, residuals, 3, tol, tol) == 2);
+    CHECK(values[0] == 1.0);
+    CHECK(values[1] == 2.0);
+    CHECK((v.col(1) - e2).norm() == 0.0);
+  }
+  {
+    // Two different unit vectors of the eigenspace, overlapping: the second is orthogonalized and
+    // kept (it is still an eigenvector, residual 0), giving an orthonormal basis of the space.
+    Eigen::VectorXd values(2), residuals = Eigen::VectorXd::Zero(2);
+    values << 1, 1;
+    Eigen::MatrixXcd v(4, 2);
+    v << e0, (e0 + e1).normalized();
+    CHECK(detail::drop_ghost_copies(h, values, v, residuals, 2, tol, tol) == 2);
+    CHECK((v.adjoint() * v - Eigen::MatrixXcd::Identity(2, 2)).norm() < 1e-15);
+    CHECK(residuals[1] < 1e-15);
+  }
+  {
+    // Equal vectors at values further apart than the window are not compared (they cannot be
+    // copies of one eigenvector with these residuals); nothing is dropped.
+    Eigen::VectorXd values(2), residuals = Eigen::VectorXd::Zero(2);
+    values << 1, 2;
+    Eigen::MatrixXcd v(4, 2);
+    v << e0, e2;
+    CHECK(detail::drop_ghost_copies(h, values, v, residuals, 2, tol, tol) == 2);
+  }
+}

@@ -51,13 +51,14 @@ Command declare_spectrum(CLI::App& app) {
       "its bound, the energy to 30 digits and the spread of its eigenvalues (progress on stderr).\n"
       "--surface tetrahedron|octahedron|icosahedron: the unit-edge solid meshed with N_d points per edge into\n"
       "equilateral triangles, the cotangent Laplacian of an exact tree/co-tree field (b = 2 pi m / area), labels by\n"
-      "T, O, I (m even) or 2T, 2O, 2I (m odd) from the exact gauge-modified rotations; N_d up to 256; the full matrix\n"
-      "(no sectors), with --cross-check; no --vectors or hopping Hamiltonians yet.\n"
+      "T, O, I (m even) or 2T, 2O, 2I (m odd) from the exact gauge-modified rotations; N_d up to 256; solved per\n"
+      "eigenspace of the rotation about a vertex (mirrored pairs once; --method full: the whole matrix), with\n"
+      "--cross-check; no --vectors or hopping Hamiltonians yet.\n"
       "Exit status: 0 converged (and every cross-checked label agrees), 1 the solver did not converge or a\n"
       "cross-check disagrees, 2 bad input (including a problem too large for the available memory).");
   return [=] {
     if (*surface != "cube") {
-      for (const char* o : {"--hofstadter", "--onsite", "--vectors", "--method", "--max-basis"})
+      for (const char* o : {"--hofstadter", "--onsite", "--vectors", "--max-basis"})
         if (sub->count(o) > 0) throw UsageError(std::string(o) + ": not available with --surface " + *surface + " (the cube's lattice only)");
       if (r->nd > kMaxSurfaceNd)
         throw UsageError("--Nd " + std::to_string(r->nd) + ": the surface meshes take N_d up to " + std::to_string(kMaxSurfaceNd));
@@ -65,7 +66,8 @@ Command declare_spectrum(CLI::App& app) {
       if (r->nd >= 60) std::cerr << "spectrum: the " << *surface << " at N_d = " << r->nd << ": factorizing and iterating\n";
       const CheckedSurfaceSpectrum c = cross_checked_surface_spectrum(
           *surface, r->M, r->nd, static_cast<std::size_t>(r->count), static_cast<int>(*bits),
-          [](std::size_t done, std::size_t total) { std::cerr << "spectrum: cross-check " << done << "/" << total << " manifolds\n"; });
+          [](std::size_t done, std::size_t total) { std::cerr << "spectrum: cross-check " << done << "/" << total << " manifolds\n"; },
+          *method == "full" ? SolverMethod::Full : SolverMethod::Sectors);
       const SurfaceSpectrum& s = c.spectrum;
       if (*format == "json") print_json(json_surface_spectrum(s, c.cross_checks, c.bits));
       else if (*format == "csv") print(csv_surface_spectrum(s, c.cross_checks));

@@ -6,24 +6,33 @@
 #include <memory>
 #include <stdexcept>
 
+#include <functional>
+
 #include "cubemono/analysis/oracle.h"
 #include "cubemono/group/branching.h"
 #include "cubemono/group/character_table.h"
+#include "cubemono/spectrum/surface_spectrum.h"
+#include "cubemono/surface/surface_hamiltonian.h"
+#include "cubemono/surface/surface_rotation.h"
+#include "cubemono/surface/triangle_mesh.h"
 
 namespace cubemono {
 
 namespace {
 
-long dimension_of(long M, const std::vector<long>& multiplicity) {
-  const CharacterTable& t = cached_character_table(group_for_monopole(M));
+long dimension_of(const LabelTable& t, const std::vector<long>& multiplicity) {
   long d = 0;
-  for (std::size_t i = 0; i < multiplicity.size(); ++i) d += multiplicity[i] * t.dimension(i);
+  for (std::size_t i = 0; i < multiplicity.size(); ++i) d += multiplicity[i] * t.dimensions[i];
   return d;
 }
 
+// A manifold's label from an orthonormal basis, its Ritz values and residuals, and its gaps: the
+// cube's through its class actions, a surface's through the traces of its operators.
+using Labeller = std::function<Manifold(const Eigen::MatrixXcd&, const Eigen::VectorXd&, const Eigen::VectorXd&, double, double)>;
+
 // The claimed vectors' own label: their span, orthonormalized, with cubemono's H and gaps.
-void label_vectors(const Claim& k, const std::vector<long>& claimed, const Manifold& m, const GaugeField& f,
-                   const std::vector<ClassAction>& actions, const SparseComplex& h, double neighbour_error, ClaimFinding& out) {
+void label_vectors(const Claim& k, const std::vector<long>& claimed, const Manifold& m, const SparseComplex& h, const Labeller& label,
+                   ClaimFinding& out) {
   Eigen::HouseholderQR<Eigen::MatrixXcd> qr(*k.vectors);
   const Eigen::MatrixXcd q = qr.householderQ() * Eigen::MatrixXcd::Identity(k.vectors->rows(), k.vectors->cols());
   const Eigen::MatrixXcd hq = h * q;
@@ -36,26 +45,91 @@ void label_vectors(const Claim& k, const std::vector<long>& claimed, const Manif
     residuals[i] = (h * basis.col(i) - values[i] * basis.col(i)).norm();
   // The Ritz values lie near m; the rest of the spectrum is as far as m's neighbours, less the offset.
   const double offset = std::max(std::abs(values.maxCoeff() - m.energy), std::abs(values.minCoeff() - m.energy));
-  const Manifold own = label_manifold(f, actions, basis, values, residuals, m.gap_below - offset, m.gap_above - offset,
-                                      neighbour_error);
+  const Manifold own = label(basis, values, residuals, m.gap_below - offset, m.gap_above - offset);
   out.vector_label = own.label;
   out.vector_bound = own.label_bound;
   if (!own.label) out.vectors = Verdict::Inconclusive;
   else out.vectors = own.multiplicity == claimed ? Verdict::Holds : Verdict::Fails;
 }
 
+// What labelling claimed vectors needs: H and the labeller (they keep the field and operators).
+struct VectorLabelling {
+  SparseComplex h;
+  Labeller label;
+};
+
+VectorLabelling cube_labelling(const ClaimSet& c, double neighbour_error) {
+  auto f = std::make_shared<GaugeField>(gauge_field(c.nd, Rational(c.M)));
+  auto actions = std::make_shared<std::vector<ClassAction>>(class_actions(*f, gauge_rotations(*f), group_for_monopole(c.M)));
+  VectorLabelling out{build_hamiltonian(*f, c.kind), {}};
+  out.label = [f, actions, neighbour_error](const Eigen::MatrixXcd& basis, const Eigen::VectorXd& values, const Eigen::VectorXd& residuals,
+                                            double below, double above) {
+    return label_manifold(*f, *actions, basis, values, residuals, below, above, neighbour_error);
+  };
+  return out;
+}
+
+VectorLabelling surface_labelling(const ClaimSet& c, double neighbour_error) {
+  const auto solid = cached_platonic_solid(c.surface);
+  const auto mesh = std::make_shared<const TriangleMesh>(triangle_mesh(solid, c.nd));
+  const SurfaceGaugeField f = surface_gauge_field(mesh, make_rational(c.M));
+  const SurfaceGroup g = surface_group(*solid);
+  const std::vector<SurfaceRotation> ops = surface_rotations(f, g);
+  // The operators of one element per class, as site actions (image, phase at the target).
+  auto actions = std::make_shared<std::vector<std::pair<std::vector<int>, std::vector<std::complex<double>>>>>();
+  for (int e : surface_class_representatives(c.surface, g, c.M)) {
+    const SurfaceRotation& u = ops[static_cast<std::size_t>(e)];
+    std::vector<std::complex<double>> phase(u.phase.size());
+    for (std::size_t i = 0; i < phase.size(); ++i) phase[i] = unit_phase(u.phase[i], f.D);
+    actions->emplace_back(u.image, std::move(phase));
+  }
+  const LabelTable* table = &surface_label_table(c.surface, c.M);
+  const long M = c.M;
+  VectorLabelling out{build_surface_hamiltonian(f), {}};
+  out.label = [actions, table, M, neighbour_error](const Eigen::MatrixXcd& basis, const Eigen::VectorXd& values,
+                                                   const Eigen::VectorXd& residuals, double below, double above) {
+    std::vector<std::complex<double>> traces;
+    for (const auto& [image, phase] : *actions) traces.push_back(restricted_trace(image, phase, basis));
+    return label_from_traces(*table, M, std::move(traces), values, residuals, static_cast<std::size_t>(basis.rows()), below, above,
+                             neighbour_error);
+  };
+  return out;
+}
+
+const LabelTable& table_of(const ClaimSet& c) { return c.surface == "cube" ? cube_label_table(c.M) : surface_label_table(c.surface, c.M); }
+
+std::vector<long> parse_claim_label(const ClaimSet& c, const std::string& label) {
+  return c.surface == "cube" ? parse_label(c.M, label) : parse_label(c.surface, c.M, label);
+}
+
 }  // namespace
 
+std::size_t claim_site_count(const std::string& surface, int nd) {
+  return surface == "cube" ? cube_site_count(nd) : triangle_mesh_site_count(*cached_platonic_solid(surface), nd);
+}
+
 void check_claims(const ClaimSet& c) {
+  if (c.surface != "cube") {
+    const auto solid = cached_platonic_solid(c.surface);  // names an unknown solid
+    if (solid->face_size() != 3)
+      throw std::invalid_argument("claims: surface '" + c.surface + "' is not meshed (the cube, tetrahedron, octahedron or icosahedron)");
+    if (c.kind != HamiltonianKind::Continuum)
+      throw std::invalid_argument("claims: hamiltonian '" + hamiltonian_kind_name(c.kind) + "' is the cube's only; the " + c.surface +
+                                  " has the continuum one");
+    if (c.nd < 2 || c.nd > kMaxSurfaceNd)
+      throw std::invalid_argument("claims: Nd " + std::to_string(c.nd) + " is outside 2.." + std::to_string(kMaxSurfaceNd) + " on the " +
+                                  c.surface);
+    if (c.M < 0 || c.M > 1000) throw std::invalid_argument("claims: M " + std::to_string(c.M) + " is outside 0..1000 on the " + c.surface);
+  }
   if (c.claims.empty()) throw std::invalid_argument("claims: no manifolds claimed");
-  const std::size_t n = cube_site_count(c.nd);
+  const std::size_t n = claim_site_count(c.surface, c.nd);
   for (std::size_t i = 0; i < c.claims.size(); ++i) {
     const Claim& k = c.claims[i];
     const std::string where = "claims: manifolds[" + std::to_string(i) + "]";
     if (!std::isfinite(k.energy)) throw std::invalid_argument(where + ".energy is not a finite number");
     if (k.degeneracy == 0) throw std::invalid_argument(where + ".degeneracy must be at least 1");
     try {
-      parse_label(c.M, k.label);
+      parse_claim_label(c, k.label);
     } catch (const std::invalid_argument& e) {
       throw std::invalid_argument(where + ".label: " + e.what());
     }
@@ -63,7 +137,7 @@ void check_claims(const ClaimSet& c) {
                       static_cast<std::size_t>(k.vectors->cols()) != k.degeneracy))
       throw std::invalid_argument(where + ".vectors: " + std::to_string(k.vectors->rows()) + " x " +
                                   std::to_string(k.vectors->cols()) + ", but the N_d = " + std::to_string(c.nd) +
-                                  " lattice has " + std::to_string(n) + " sites and the degeneracy is " +
+                                  (c.surface == "cube" ? std::string(" lattice") : " " + c.surface + " mesh") + " has " + std::to_string(n) + " sites and the degeneracy is " +
                                   std::to_string(k.degeneracy));
     if (k.vectors && !k.vectors->allFinite()) throw std::invalid_argument(where + ".vectors: not all entries are finite");
   }
@@ -92,6 +166,45 @@ std::vector<long> parse_label(long M, const std::string& label) {
   return out;
 }
 
+std::vector<long> parse_label(const std::string& surface, long M, const std::string& label) {
+  const LabelTable& t = surface_label_table(surface, M);
+  std::vector<long> out(t.irrep_names.size(), 0);
+  if (label.empty()) throw std::invalid_argument("an empty label");
+  // The group of M: 2G for odd M (all of its irreps), G for even M (the non-spinorial ones; the
+  // tables of T and I are those of 2T and 2I, read with the parity rule).
+  const std::string group = M % 2 != 0 || t.group.empty() || t.group[0] != '2' ? t.group : t.group.substr(1);
+  auto index = [&](const std::string& name) {
+    std::size_t i = 0;
+    while (i < t.irrep_names.size() && (t.irrep_names[i] != name || (M % 2 == 0 && t.spinorial[i]))) ++i;
+    return i;
+  };
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t plus = label.find('+', start);
+    const std::string part = label.substr(start, plus == std::string::npos ? std::string::npos : plus - start);
+    // A name as it stands ("1E", "T"), "k name" ("2 1E"), or k run into a name without a leading digit ("2T").
+    std::size_t i = index(part);
+    long k = 1;
+    if (i == t.irrep_names.size()) {
+      std::size_t digits = 0;
+      while (digits < part.size() && std::isdigit(static_cast<unsigned char>(part[digits]))) ++digits;
+      const bool spaced = digits < part.size() && part[digits] == ' ';
+      const std::string name = part.substr(digits + (spaced ? 1 : 0));
+      if (digits == 0 || digits > 6 || part[0] == '0') throw std::invalid_argument("'" + part + "' is not an irrep of " + group +
+                                                                                  " (the group of M = " + std::to_string(M) + ") or a multiple of one");
+      i = index(name);
+      if (i == t.irrep_names.size() || (!spaced && std::isdigit(static_cast<unsigned char>(name.empty() ? 'x' : name[0]))))
+        throw std::invalid_argument("'" + part + "' is not an irrep of " + group + " (the group of M = " + std::to_string(M) +
+                                    ") or a multiple of one");
+      k = std::stol(part.substr(0, digits));
+    }
+    out[i] += k;
+    if (plus == std::string::npos) break;
+    start = plus + 1;
+  }
+  return out;
+}
+
 Verdict ClaimFinding::verdict() const {
   Verdict v = combine(combine(energy, degeneracy), label);
   return vectors ? combine(v, *vectors) : v;
@@ -105,14 +218,17 @@ Verdict ClaimsReport::verdict() const {
 }
 
 ClaimsReport judge_claims(const ClaimSet& claims, double tolerance) {
-  check_spectrum_request(claims.nd, 1);
+  if (claims.surface == "cube") check_spectrum_request(claims.nd, 1);
   check_claims(claims);
+  const bool cube = claims.surface == "cube";
   ClaimsReport r;
   r.claims = claims;
   for (Claim& k : r.claims.claims) k.vectors.reset();
   double top = -std::numeric_limits<double>::infinity();
   for (const Claim& k : claims.claims) top = std::max(top, k.energy);
-  const SpectrumResult s = spectrum_through(claims.nd, claims.M, claims.kind, top, claims.claims.size() + 1, tolerance, r.tolerance);
+  const SpectrumResult s = cube ? spectrum_through(claims.nd, claims.M, claims.kind, top, claims.claims.size() + 1, tolerance, r.tolerance)
+                                : surface_spectrum_through(claims.surface, claims.nd, claims.M, top, claims.claims.size() + 1, tolerance,
+                                                           r.tolerance);
   if (s.solver.status != SolverStatus::Converged) {
     r.undecided = "cubemono's solver did not converge: " + s.solver.detail;
     return r;
@@ -124,14 +240,10 @@ ClaimsReport judge_claims(const ClaimSet& claims, double tolerance) {
 
   bool want_vectors = false;
   for (const Claim& k : claims.claims) want_vectors = want_vectors || k.vectors.has_value();
-  std::unique_ptr<GaugeField> f;
-  std::vector<ClassAction> actions;
-  SparseComplex h;
-  if (want_vectors) {
-    f = std::make_unique<GaugeField>(gauge_field(claims.nd, Rational(claims.M)));
-    actions = class_actions(*f, gauge_rotations(*f), group_for_monopole(claims.M));
-    h = build_hamiltonian(*f, claims.kind);
-  }
+  VectorLabelling vl;
+  if (want_vectors)
+    vl = cube ? cube_labelling(claims, s.solver.residual_tolerance) : surface_labelling(claims, s.solver.residual_tolerance);
+  const LabelTable& table = table_of(claims);
 
   std::vector<int> matches(s.manifolds.size(), 0);
   std::vector<std::vector<long>> claimed_all;  // each claim's multiplicities, parsed once
@@ -142,17 +254,17 @@ ClaimsReport judge_claims(const ClaimSet& claims, double tolerance) {
       if (std::abs(k.energy - s.manifolds[m].energy) < std::abs(k.energy - s.manifolds[best].energy)) best = m;
     const Manifold& m = s.manifolds[best];
     out.deviation = std::abs(k.energy - m.energy);
-    const std::vector<long>& claimed = claimed_all.emplace_back(parse_label(claims.M, k.label));
+    const std::vector<long>& claimed = claimed_all.emplace_back(parse_claim_label(claims, k.label));
     if (out.deviation <= r.tolerance + m.spread) {
       out.manifold = best;
       ++matches[best];
       out.energy = Verdict::Holds;
       out.cubemono_degeneracy = m.degeneracy;
       out.cubemono_label = m.label;
-      const bool sums = dimension_of(claims.M, claimed) == static_cast<long>(k.degeneracy);
+      const bool sums = dimension_of(table, claimed) == static_cast<long>(k.degeneracy);
       out.degeneracy = sums && k.degeneracy == m.degeneracy ? Verdict::Holds : Verdict::Fails;
       out.label = !m.label ? Verdict::Inconclusive : claimed == m.multiplicity ? Verdict::Holds : Verdict::Fails;
-      if (k.vectors) label_vectors(k, claimed, m, *f, actions, h, s.solver.residual_tolerance, out);
+      if (k.vectors) label_vectors(k, claimed, m, vl.h, vl.label, out);
     } else if (k.vectors) {
       out.vectors = Verdict::Inconclusive;  // no certified manifold to compare the span with
     }
@@ -167,13 +279,14 @@ ClaimsReport judge_claims(const ClaimSet& claims, double tolerance) {
   const auto covering = manifolds_covering(s.manifolds, static_cast<std::size_t>(claims.M + 1));
   if (covering && *covering <= range.size()) {
     const std::size_t level = *covering;
-    std::vector<long> content(branching(claims.M).multiplicity.size(), 0);
+    const std::vector<long> rule = cube ? branching(claims.M).multiplicity : surface_branching(claims.surface, claims.M);
+    std::vector<long> content(rule.size(), 0);
     bool complete = true;
     for (std::size_t m = 0; m < level; ++m) complete = complete && matches[m] == 1;
     for (std::size_t i = 0; i < claims.claims.size(); ++i)
       if (r.findings[i].manifold && *r.findings[i].manifold < level)
         for (std::size_t g = 0; g < content.size(); ++g) content[g] += claimed_all[i][g];
-    r.lowest_landau_level = complete && content == branching(claims.M).multiplicity ? Verdict::Holds : Verdict::Fails;
+    r.lowest_landau_level = complete && content == rule ? Verdict::Holds : Verdict::Fails;
   }
   return r;
 }

@@ -28,6 +28,7 @@ struct Claim {
 };
 
 struct ClaimSet {
+  std::string surface = "cube";  // or a triangle-faced solid: tetrahedron, octahedron, icosahedron
   long M = 0;
   int nd = 0;
   HamiltonianKind kind = HamiltonianKind::Continuum;
@@ -64,13 +65,20 @@ struct ClaimsReport {
 /// The irrep multiplicities of a label such as "E+2T2" in the character-table order of the group of
 /// M. Throws std::invalid_argument naming an unknown or malformed part.
 std::vector<long> parse_label(long M, const std::string& label);
+/// The same on `surface` (its group's table, surface_label_table): a multiplicity before a name
+/// that begins with a digit is set off by a space ("2 1E+T", as the labels are printed).
+std::vector<long> parse_label(const std::string& surface, long M, const std::string& label);
 
-/// The checks judge_claims makes before any work: at least one claim, finite energies, degeneracies
-/// >= 1, labels of irreps of the group of M, vectors N x degeneracy and finite. Throws
+/// The number of sites of the claims' lattice (the cube's or the surface's mesh at N_d).
+std::size_t claim_site_count(const std::string& surface, int nd);
+
+/// The checks judge_claims makes before any work: a known surface (the continuum Hamiltonian only
+/// on the triangle meshes, N_d up to kMaxSurfaceNd there), at least one claim, finite energies,
+/// degeneracies >= 1, labels of irreps of the group of M, vectors N x degeneracy and finite. Throws
 /// std::invalid_argument naming the claim ("claims: manifolds[2].label: ...").
 void check_claims(const ClaimSet& claims);
 
-/// Judges the claims.
+/// Judges the claims, on the cube or a triangle-faced surface (claims.surface).
 /// \param claims as read by read_claims (io/claims_file.h) or built in code.
 /// \param tolerance absolute energy tolerance; <= 0: 1e-8 ||H||.
 /// \returns one finding per claim and the findings over all claims; verdict() is the oracle's answer.

@@ -109,6 +109,28 @@ SpectrumResult spectrum_through(int nd, long M, HamiltonianKind kind, double top
   }
 }
 
+SpectrumResult surface_spectrum_through(const std::string& surface, int nd, long M, double top, std::size_t at_least,
+                                        double tolerance, double& used_tolerance) {
+  const auto solid = cached_platonic_solid(surface);
+  const std::size_t n = triangle_mesh_site_count(*solid, nd);
+  if (tolerance > 0) {
+    used_tolerance = tolerance;
+  } else {
+    const auto mesh = std::make_shared<const TriangleMesh>(triangle_mesh(solid, nd));
+    used_tolerance = 1e-8 * std::max(gershgorin_norm(build_surface_hamiltonian(surface_gauge_field(mesh, make_rational(M)))), 1.0);
+  }
+  // Manifolds through `top`: at least at_least, doubled until passed.
+  std::size_t count = std::min(n, std::max<std::size_t>(at_least, 1));
+  while (true) {
+    const SurfaceSpectrum s = surface_spectrum(surface, M, nd, count);
+    if (s.solver.status != SolverStatus::Converged) return as_spectrum_result(s);
+    std::size_t states = 0;
+    for (const Manifold& m : s.manifolds) states += m.degeneracy;
+    if (s.manifolds.back().energy > top + used_tolerance || states >= n || count >= n) return as_spectrum_result(s);
+    count = std::min(n, 2 * count);
+  }
+}
+
 OracleReport compare_with_spectrum(std::vector<double> values, int nd, long M, HamiltonianKind kind, double tolerance) {
   check_values(values);
   std::sort(values.begin(), values.end());
@@ -168,20 +190,12 @@ OracleReport compare_with_surface_spectrum(std::vector<double> values, const std
   r.tolerance = tolerance > 0 ? tolerance : 1e-8 * bound;
   const auto [inside, top] = values_inside(values, bound + r.tolerance);
   std::vector<const Manifold*> range;
-  SurfaceSpectrum s;
+  SpectrumResult s;
   if (inside > 0) {
-    // Manifolds through the largest value: at most one per value and one more, doubled until passed.
-    std::size_t count = std::min(n, inside + 1);
-    while (true) {
-      s = surface_spectrum(surface, M, nd, count);
-      if (s.solver.status != SolverStatus::Converged) {
-        r.undecided = "cubemono's solver did not converge: " + s.solver.detail;
-        return r;
-      }
-      std::size_t states = 0;
-      for (const Manifold& m : s.manifolds) states += m.degeneracy;
-      if (s.manifolds.back().energy > top + r.tolerance || states >= n || count >= n) break;
-      count = std::min(n, 2 * count);
+    s = surface_spectrum_through(surface, nd, M, top, inside + 1, r.tolerance, r.tolerance);  // the tolerance is decided
+    if (s.solver.status != SolverStatus::Converged) {
+      r.undecided = "cubemono's solver did not converge: " + s.solver.detail;
+      return r;
     }
     for (const Manifold& m : s.manifolds)
       if (m.energy - m.spread <= top + r.tolerance) range.push_back(&m);

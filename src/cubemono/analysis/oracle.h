@@ -78,6 +78,11 @@ OracleReport compare_with_surface_spectrum(std::vector<double> values, const std
 /// to answer as undecided.
 SpectrumResult spectrum_through(int nd, long M, HamiltonianKind kind, double top, std::size_t at_least, double tolerance,
                                 double& used_tolerance);
+/// The same on a triangle-faced surface (its continuum Hamiltonian): the matching tolerance is
+/// 1e-8 times H's Gershgorin bound (at least 1) when tolerance <= 0, decided before the solve, so
+/// that `top` may be any value. \pre surface, N_d and M as for compare_with_surface_spectrum.
+SpectrumResult surface_spectrum_through(const std::string& surface, int nd, long M, double top, std::size_t at_least,
+                                        double tolerance, double& used_tolerance);
 
 
 }  // namespace cubemono

@@ -39,6 +39,7 @@ class ClaimsReader : public nlohmann::json_sax<Json> {
   // After the first pass: what the second needs.
   std::size_t count() const { return index_; }
   int nd() const { return nd_; }
+  const std::string& surface() const { return surface_; }
 
   bool null() override { return scalar("null"); }
   bool boolean(bool) override { return scalar("a boolean"); }
@@ -65,6 +66,12 @@ class ClaimsReader : public nlohmann::json_sax<Json> {
     }
     if (depth_ == 3 && key_ == "label") {
       claim_.label = v;
+      return true;
+    }
+    if (depth_ == 1 && key_ == "surface") {
+      static const std::set<std::string> meshed = {"cube", "tetrahedron", "octahedron", "icosahedron"};
+      if (meshed.count(v) == 0) bad(path_ + ": surface", "'" + v + "' is not one of cube, tetrahedron, octahedron, icosahedron");
+      surface_ = v;
       return true;
     }
     if (depth_ == 3 && key_ == "vectors") {
@@ -98,7 +105,7 @@ class ClaimsReader : public nlohmann::json_sax<Json> {
   bool key(string_t& k) override {
     std::set<std::string>& seen = keys_[depth_ == 1 ? 0 : 1];
     if (!seen.insert(k).second) bad(path_, "not usable JSON: " + std::string(DuplicateJsonKey(k).what()));
-    static const std::set<std::string> top = {"M", "Nd", "hamiltonian", "manifolds"};
+    static const std::set<std::string> top = {"surface", "M", "Nd", "hamiltonian", "manifolds"};
     static const std::set<std::string> entry = {"energy", "degeneracy", "label", "vectors"};
     if (depth_ == 1 && top.count(k) == 0) bad(path_, "unknown key '" + k + "'");
     if (depth_ == 3 && entry.count(k) == 0) bad(where(), "unknown key '" + k + "'");
@@ -119,6 +126,7 @@ class ClaimsReader : public nlohmann::json_sax<Json> {
       if (keys_[0].count(k) == 0) bad(path_, std::string("the key '") + k + "' is missing");
     if (index_ == 0) bad(path_ + ": manifolds", "expected a non-empty array");
     if (store_ != nullptr) {
+      store_->surface = surface_;
       store_->M = M_;
       store_->nd = nd_;
       store_->kind = kind_;
@@ -151,6 +159,7 @@ class ClaimsReader : public nlohmann::json_sax<Json> {
     if (depth_ == 0) bad(path_, "expected a JSON object");
     if (depth_ == 1 && key_ == "manifolds") bad(path_ + ": manifolds", "expected a non-empty array");
     if (depth_ == 1 && key_ == "hamiltonian") bad(path_ + ": hamiltonian", "expected a string");
+    if (depth_ == 1 && key_ == "surface") bad(path_ + ": surface", "expected a string");
     if (depth_ == 1) bad(path_ + ": " + key_, "expected an integer, got " + found);
     if (depth_ == 2) bad(where(), "expected an object");
     if (key_ == "energy") bad(where() + ".energy", "expected a number");
@@ -187,6 +196,7 @@ class ClaimsReader : public nlohmann::json_sax<Json> {
   long M_ = 0;
   int nd_ = 0;
   HamiltonianKind kind_ = HamiltonianKind::Continuum;
+  std::string surface_ = "cube";
   Claim claim_;
   std::size_t index_ = 0;
 };
@@ -204,10 +214,11 @@ ClaimSet read_claims(const std::string& path) {
   ClaimsReader first(path, nullptr, 0);  // its BoundedFileBuffer checks the file and its size
   read_pass(path, first);
   // More manifolds than the lattice has states cannot all be right; answered before any is stored.
-  const std::size_t sites = cube_site_count(first.nd());
+  const std::size_t sites = claim_site_count(first.surface(), first.nd());
   if (first.count() > sites)
     bad(path + ": manifolds", std::to_string(first.count()) + " claimed, more than the " + std::to_string(sites) +
-                                  " states of the N_d = " + std::to_string(first.nd()) + " lattice");
+                                  " states of the N_d = " + std::to_string(first.nd()) +
+                                  (first.surface() == "cube" ? std::string(" lattice") : " " + first.surface() + " mesh"));
   ClaimSet c;
   c.claims.reserve(first.count());
   ClaimsReader second(path, &c, sites);

@@ -1,8 +1,10 @@
 #pragma once
 /// \file claims_file.h
 /// The claims file that `cubemono oracle --claims` reads: JSON
-///   {"M": m, "Nd": n, "hamiltonian": "continuum" | "hofstadter" | "onsite",
+///   {"surface": "cube", "M": m, "Nd": n, "hamiltonian": "continuum" | "hofstadter" | "onsite",
 ///    "manifolds": [{"energy": E, "degeneracy": d, "label": "E+T2", "vectors": "file.npy"}, ...]}
+/// "surface" is optional (cube, the default, or tetrahedron, octahedron, icosahedron: their triangle
+/// meshes, the continuum Hamiltonian, N_d up to 256, labels by T/2T, O/2O, I/2I, "2 1E" for two 1E).
 /// "vectors" is optional: a NumPy complex128 array, N x d, in the documented site order, its path
 /// relative to the claims file. Strict: a missing or unknown key, a wrong type, a non-finite
 /// number, a key given twice in one object, a value out of range, a file that is not a regular

@@ -62,16 +62,18 @@ HamiltonianKind parse_hamiltonian_kind(const std::string& name) {
   throw std::invalid_argument("'" + name + "' is not continuum, hofstadter or onsite");
 }
 
-SparseComplex operator_matrix(const GaugeField& f, const GaugeRotation& u) {
-  const auto n = static_cast<Eigen::Index>(u.image.size());
+SparseComplex phased_permutation_matrix(const std::vector<int>& image, const std::vector<long long>& phase, long long D) {
+  const auto n = static_cast<Eigen::Index>(image.size());
   std::vector<Eigen::Triplet<std::complex<double>>> t;
   for (Eigen::Index i = 0; i < n; ++i) {
-    const int r = u.image[static_cast<std::size_t>(i)];
-    t.emplace_back(r, i, unit_phase(u.phase[static_cast<std::size_t>(r)], f.D));
+    const int r = image[static_cast<std::size_t>(i)];
+    t.emplace_back(r, i, unit_phase(phase[static_cast<std::size_t>(r)], D));
   }
   SparseComplex m(n, n);
   m.setFromTriplets(t.begin(), t.end());
   return m;
 }
+
+SparseComplex operator_matrix(const GaugeField& f, const GaugeRotation& u) { return phased_permutation_matrix(u.image, u.phase, f.D); }
 
 }  // namespace cubemono

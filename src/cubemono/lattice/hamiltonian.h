@@ -44,6 +44,9 @@ SparseComplex build_hamiltonian(const GaugeField& f, HamiltonianKind kind = Hami
 /// A gauge-modified rotation as a sparse N x N unitary in double precision:
 /// U[R(i), i] = exp(i pi phase[R(i)] / D), i.e. (U psi)(R(i)) = exp(i pi chi(R(i))) psi(i).
 SparseComplex operator_matrix(const GaugeField& f, const GaugeRotation& u);
+/// The same from the permutation and phases alone (chi(r) = phase[r] / D at the target site r),
+/// for operators on any mesh (the surfaces' SurfaceRotation).
+SparseComplex phased_permutation_matrix(const std::vector<int>& image, const std::vector<long long>& phase, long long D);
 
 
 }  // namespace cubemono

@@ -180,6 +180,7 @@ EigenResult lanczos_lowest(const ShiftInvert& p, std::size_t k, const EigenOptio
   const std::size_t mcap = opt.max_basis ? std::min(n, opt.max_basis) : automatic_basis(n, k, b);
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> gauss;
+  std::size_t ghosts = 0;  // Ritz vectors dropped as copies of others (below)
   // The basis grows by doubling up to mcap: most runs need far less than the limit, and touching
   // memory that is never used costs page faults.
   std::size_t capacity = std::min(mcap, std::max<std::size_t>(4 * b, 2 * (k + b) + 8));
@@ -304,10 +305,14 @@ EigenResult lanczos_lowest(const ShiftInvert& p, std::size_t k, const EigenOptio
         accepted = accepted && res[i] <= (i < kk ? r.residual_tolerance : std::max(r.residual_tolerance, 0.1 * r.cluster_tolerance));
       if (accepted || last_chance) {
         std::size_t keep = std::min(kk, check);
+        const double next = keep < m ? lambda[keep] : std::numeric_limits<double>::infinity();
+        const std::size_t found = keep;
+        keep = drop_ghost_copies(h, lambda, y, res, keep, std::max(r.cluster_tolerance, r.residual_tolerance), r.residual_tolerance);
+        ghosts += found - keep;
         r.values = lambda.head(keep);
         r.vectors = y.leftCols(keep);
         r.residuals = res.head(keep);
-        r.next_value = keep < m ? lambda[keep] : std::numeric_limits<double>::infinity();
+        r.next_value = next;
         if (!accepted) {
           r.status = SolverStatus::NotConverged;
           r.detail = "basis limit " + std::to_string(mcap) + " reached after " + std::to_string(it) +
@@ -327,10 +332,45 @@ EigenResult lanczos_lowest(const ShiftInvert& p, std::size_t k, const EigenOptio
     m += b;
   }
   r.detail = "shift-invert block Lanczos, block " + std::to_string(b) + ", " + std::to_string(r.iterations) + " iterations";
+  if (ghosts > 0) r.detail += "; " + std::to_string(ghosts) + " ghost cop" + (ghosts == 1 ? "y" : "ies") + " of a found vector dropped";
   return r;
 }
 
 }  // namespace
+
+std::size_t drop_ghost_copies(const SparseHermitian& h, Eigen::VectorXd& values, Eigen::MatrixXcd& vectors, Eigen::VectorXd& residuals,
+                              std::size_t count, double window, double residual_tolerance) {
+  std::vector<Eigen::Index> kept;
+  for (std::size_t i = 0; i < count; ++i) {
+    const auto ii = static_cast<Eigen::Index>(i);
+    Eigen::VectorXcd x = vectors.col(ii);
+    bool mixed = false;
+    for (Eigen::Index j : kept)
+      if (std::abs(values[ii] - values[j]) <= window) {
+        x -= vectors.col(j).dot(x) * vectors.col(j);
+        mixed = true;
+      }
+    if (mixed) {
+      const double remainder = x.norm();
+      if (remainder < 0.5) continue;  // a ghost, or too much of one
+      if (remainder < 1 - 1e-12) {
+        const Eigen::VectorXcd z = x / remainder;
+        const double rz = (h * z - values[ii] * z).norm();
+        if (rz > residual_tolerance) continue;
+        vectors.col(ii) = z;
+        residuals[ii] = rz;
+      }
+    }
+    kept.push_back(ii);
+  }
+  for (std::size_t c = 0; c < kept.size(); ++c) {
+    const auto cc = static_cast<Eigen::Index>(c);
+    values[cc] = values[kept[c]];
+    vectors.col(cc) = vectors.col(kept[c]);
+    residuals[cc] = residuals[kept[c]];
+  }
+  return kept.size();
+}
 
 bool factor_at(ShiftInvert& p, double shift) {
   if (p.factor_shift == shift) return true;

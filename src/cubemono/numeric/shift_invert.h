@@ -45,6 +45,20 @@ std::size_t extend_cluster(const Eigen::VectorXd& values, std::size_t k, double 
 /// "%.3e" of x, for solver messages.
 std::string scientific(double x);
 
+/// Removes ghost copies from the first `count` converged pairs (values ascending, vectors of h's
+/// order), compacting them to the front; returns how many remain. A repeated eigenvalue that a
+/// single vector block finds only through rounding can show up twice along one vector (the
+/// basis lost orthogonality along the first copy): small residuals cannot see it, and Sylvester's
+/// count would take the copy for the missing partner. A copy can only sit within a cluster of
+/// equal values (two pairs with residuals r_i, r_j and values Delta apart overlap by at most
+/// about (r_i + r_j)/Delta), so each vector is orthogonalized against the kept ones whose values
+/// lie within `window` of its own: a remainder below 1/2 is dropped (the count then finds the
+/// partner it stood for, by a deflated restart); a larger one is a valid mixture of the
+/// eigenspace, kept renormalized if its residual, taken again, still meets residual_tolerance
+/// (else dropped too: dropping is always safe, the restart finds what is missing).
+std::size_t drop_ghost_copies(const SparseHermitian& h, Eigen::VectorXd& values, Eigen::MatrixXcd& vectors, Eigen::VectorXd& residuals,
+                              std::size_t count, double window, double residual_tolerance);
+
 /// Bounds, tolerances, shift sigma = lower - 1 and the LDL^T factor of H - sigma (none when
 /// N <= dense_limit); p.failed if the factorization fails or a pivot is not positive.
 void prepare(ShiftInvert& p, const SparseHermitian& h, const EigenOptions& opt, double residual_tolerance,

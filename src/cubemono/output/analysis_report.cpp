@@ -81,8 +81,9 @@ std::string manifold_list(const std::vector<std::size_t>& ms, const ClaimsReport
 
 std::string text_claims(const ClaimsReport& r) {
   char line[512];
-  std::snprintf(line, sizeof line, "claims: %zu manifolds against cubemono's certified spectrum (N_d = %d, M = %ld, %s); tolerance %.3g\n",
-                r.claims.claims.size(), r.claims.nd, r.claims.M, hamiltonian_kind_name(r.claims.kind).c_str(), r.tolerance);
+  const std::string where = r.claims.surface == "cube" ? "" : "the " + r.claims.surface + ", ";
+  std::snprintf(line, sizeof line, "claims: %zu manifolds against cubemono's certified spectrum (%sN_d = %d, M = %ld, %s); tolerance %.3g\n",
+                r.claims.claims.size(), where.c_str(), r.claims.nd, r.claims.M, hamiltonian_kind_name(r.claims.kind).c_str(), r.tolerance);
   std::string out = line;
   out += "  #  energy        deg  label        cubemono      energy  degeneracy  label      vectors\n";
   for (std::size_t i = 0; i < r.findings.size(); ++i) {
@@ -129,7 +130,8 @@ nlohmann::ordered_json json_claims(const ClaimsReport& r) {
   std::vector<std::size_t> missing, twice;
   for (std::size_t m : r.unclaimed) missing.push_back(m + 1);
   for (std::size_t m : r.claimed_twice) twice.push_back(m + 1);
-  return {{"M", r.claims.M},
+  return {{"surface", r.claims.surface},
+          {"M", r.claims.M},
           {"Nd", r.claims.nd},
           {"hamiltonian", hamiltonian_kind_name(r.claims.kind)},
           {"tolerance", r.tolerance},

@@ -643,8 +643,9 @@ Check CheckedSurfaceSpectrum::outcome() const {
 }
 
 CheckedSurfaceSpectrum cross_checked_surface_spectrum(const std::string& surface, long M, int nd, std::size_t count, int bits,
-                                                      const std::function<void(std::size_t, std::size_t)>& progress) {
-  CheckedSurfaceSpectrum out{surface_spectrum(surface, M, nd, count, {}, bits > 0), {}, bits};
+                                                      const std::function<void(std::size_t, std::size_t)>& progress,
+                                                      SolverMethod method) {
+  CheckedSurfaceSpectrum out{surface_spectrum(surface, M, nd, count, {}, bits > 0, method), {}, bits};
   if (bits > 0 && out.spectrum.solver.status == SolverStatus::Converged) {
     CrossCheckOptions cc;
     cc.bits = bits;

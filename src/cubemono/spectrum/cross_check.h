@@ -116,7 +116,8 @@ struct CheckedSurfaceSpectrum {
   Check outcome() const;
 };
 CheckedSurfaceSpectrum cross_checked_surface_spectrum(const std::string& surface, long M, int nd, std::size_t count, int bits,
-                                                      const std::function<void(std::size_t, std::size_t)>& progress = {});
+                                                      const std::function<void(std::size_t, std::size_t)>& progress = {},
+                                                      SolverMethod method = SolverMethod::Sectors);
 
 /// Refines one manifold from its double-precision basis w (N x d, orthonormal columns) and labels
 /// it. energy: its double-precision mean eigenvalue; gap: distance to the nearest other

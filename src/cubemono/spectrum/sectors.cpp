@@ -9,34 +9,39 @@
 
 namespace cubemono {
 
-std::vector<Sector> c4_sectors(const GaugeField& f, const GaugeRotation& c4) {
-  const std::size_t n = c4.image.size();
-  const long long D = f.D;
-  const double M = f.M.get_d();
-  std::vector<std::complex<double>> lambda(4);
-  for (int s = 0; s < 4; ++s) lambda[s] = std::polar(1.0, M_PI * (M / 4.0 + s / 2.0));
-  std::vector<std::vector<Eigen::Triplet<std::complex<double>>>> triplets(4);
-  std::vector<int> columns(4, 0);
+std::vector<Sector> rotation_sectors(const std::vector<int>& image, const std::vector<long long>& phase, long long D, int order,
+                                     double M) {
+  const std::size_t n = image.size();
+  const std::size_t k = static_cast<std::size_t>(order);
+  std::vector<std::complex<double>> lambda(k);
+  // lambda^k = (-1)^M: exp(i pi (M + 2s)/k), written M/k + 2s/k so that the cube's C4 (k = 4)
+  // rounds exactly as M/4 + s/2.
+  for (std::size_t s = 0; s < k; ++s) lambda[s] = std::polar(1.0, M_PI * (M / static_cast<double>(k) + 2.0 * s / static_cast<double>(k)));
+  const double amplitude = 1.0 / std::sqrt(static_cast<double>(k));  // 0.5 for C4, exactly
+  std::vector<std::vector<Eigen::Triplet<std::complex<double>>>> triplets(k);
+  std::vector<int> columns(k, 0);
   std::vector<bool> seen(n, false);
   for (std::size_t r = 0; r < n; ++r) {
     if (seen[r]) continue;
-    // The orbit r, R r, R^2 r, ... with U^k e_r = c_k e_{r_k}.
+    // The orbit r, R r, R^2 r, ... with U^j e_r = c_j e_{r_j}.
     std::vector<int> orbit{static_cast<int>(r)};
     std::vector<std::complex<double>> c{1.0};
     while (true) {
-      int next = c4.image[orbit.back()];
-      std::complex<double> cn = c.back() * unit_phase(c4.phase[next], D);
+      int next = image[orbit.back()];
+      std::complex<double> cn = c.back() * unit_phase(phase[next], D);
       if (next == static_cast<int>(r)) {
-        // U^len e_r = cn e_r: a one-site orbit is a sector by itself; a four-site orbit closes with (-1)^M.
+        // U^len e_r = cn e_r: a site on the axis is a sector by itself; an orbit off the axis has
+        // all k sites (a rotation fixes only its axis) and closes with (-1)^M.
         if (orbit.size() == 1) {
-          int s = 0;
+          std::size_t s = 0;
           double best = 1e9;
-          for (int t = 0; t < 4; ++t)
+          for (std::size_t t = 0; t < k; ++t)
             if (std::abs(cn - lambda[t]) < best) best = std::abs(cn - lambda[t]), s = t;
-          if (best > 1e-9) throw std::logic_error("c4_sectors: fixed site phase is not a C4 eigenvalue");
+          if (best > 1e-9) throw std::logic_error("rotation_sectors: a fixed site's phase is not an eigenvalue of U");
           triplets[s].emplace_back(static_cast<int>(r), columns[s]++, 1.0);
-        } else if (orbit.size() != 4) {
-          throw std::logic_error("c4_sectors: an orbit of C4 has " + std::to_string(orbit.size()) + " sites");
+        } else if (orbit.size() != k) {
+          throw std::logic_error("rotation_sectors: an orbit of a rotation of order " + std::to_string(k) + " has " +
+                                 std::to_string(orbit.size()) + " sites");
         }
         break;
       }
@@ -44,20 +49,24 @@ std::vector<Sector> c4_sectors(const GaugeField& f, const GaugeRotation& c4) {
       c.push_back(cn);
     }
     for (int site : orbit) seen[site] = true;
-    if (orbit.size() == 4)
-      for (int s = 0; s < 4; ++s) {
-        for (int k = 0; k < 4; ++k)
-          triplets[s].emplace_back(orbit[k], columns[s], 0.5 * std::pow(lambda[s], -k) * c[k]);
+    if (orbit.size() == k)
+      for (std::size_t s = 0; s < k; ++s) {
+        for (std::size_t j = 0; j < k; ++j)
+          triplets[s].emplace_back(orbit[j], columns[s], amplitude * std::pow(lambda[s], -static_cast<int>(j)) * c[j]);
         ++columns[s];
       }
   }
-  std::vector<Sector> sectors(4);
-  for (int s = 0; s < 4; ++s) {
+  std::vector<Sector> sectors(k);
+  for (std::size_t s = 0; s < k; ++s) {
     sectors[s].basis.resize(static_cast<Eigen::Index>(n), columns[s]);
     sectors[s].basis.setFromTriplets(triplets[s].begin(), triplets[s].end());
     sectors[s].eigenvalue = lambda[s];
   }
   return sectors;
+}
+
+std::vector<Sector> c4_sectors(const GaugeField& f, const GaugeRotation& c4) {
+  return rotation_sectors(c4.image, c4.phase, f.D, 4, f.M.get_d());
 }
 
 namespace {
@@ -71,7 +80,9 @@ Eigen::SparseMatrix<std::complex<double>> c2x_matrix(const GaugeField& f, const 
   return operator_matrix(f, ops.at(c2x_index()));
 }
 
-void mark_mirrors(const Eigen::SparseMatrix<std::complex<double>>& w, std::vector<Sector>& sectors) {
+}  // namespace
+
+void mark_mirror_sectors(const Eigen::SparseMatrix<std::complex<double>>& w, std::vector<Sector>& sectors) {
   for (std::size_t s = 0; s < sectors.size(); ++s)
     for (std::size_t r = s + 1; r < sectors.size(); ++r)
       if (sectors[r].mirror_of < 0 && sectors[s].mirror_of < 0 &&
@@ -81,7 +92,7 @@ void mark_mirrors(const Eigen::SparseMatrix<std::complex<double>>& w, std::vecto
       }
 }
 
-void split_by(const Eigen::SparseMatrix<std::complex<double>>& w, std::vector<Sector>& sectors) {
+void split_sectors_by(const Eigen::SparseMatrix<std::complex<double>>& w, std::vector<Sector>& sectors) {
   using Complex = std::complex<double>;
   // The tolerance for reading the monomial matrix B^* U_x B: its entries are sums of at most four
   // unit phases times 1/4 in double precision, exact to a few ulps; 1e-9 separates 0 from 1.
@@ -104,7 +115,7 @@ void split_by(const Eigen::SparseMatrix<std::complex<double>>& w, std::vector<Se
       for (Eigen::SparseMatrix<Complex>::InnerIterator it(m, j); it; ++it) {
         if (std::abs(it.value()) < tol) continue;
         if (partner[j] >= 0 || std::abs(std::abs(it.value()) - 1.0) > tol)
-          throw std::logic_error("split_self_conjugate_sectors: U_x does not permute the orbit vectors");
+          throw std::logic_error("split_sectors_by: W does not permute the orbit vectors");
         partner[j] = it.row();
         eta[j] = it.value();
       }
@@ -114,17 +125,17 @@ void split_by(const Eigen::SparseMatrix<std::complex<double>>& w, std::vector<Se
     const double r = std::sqrt(0.5);
     for (Eigen::Index j = 0; j < ns; ++j) {
       const Eigen::Index jp = partner[j];
-      if (jp < 0) throw std::logic_error("split_self_conjugate_sectors: U_x does not preserve the sector");
+      if (jp < 0) throw std::logic_error("split_sectors_by: W does not preserve the sector");
       if (jp == j) {
         // U_x b_j = eta b_j with eta = +-1 (U_x^2 = 1).
         if (std::abs(eta[j] - 1.0) < tol) plus.emplace_back(j, np++, 1.0);
         else if (std::abs(eta[j] + 1.0) < tol) minus.emplace_back(j, nm++, 1.0);
-        else throw std::logic_error("split_self_conjugate_sectors: U_x^2 is not 1 on the sector");
+        else throw std::logic_error("split_sectors_by: W^2 is not 1 on the sector");
         continue;
       }
       if (jp < j) continue;  // the pair was taken at its first column
       if (partner[jp] != j || std::abs(eta[jp] * eta[j] - 1.0) > tol)
-        throw std::logic_error("split_self_conjugate_sectors: U_x^2 is not 1 on the sector");
+        throw std::logic_error("split_sectors_by: W^2 is not 1 on the sector");
       // U_x (b_j +- eta b_j') = eta b_j' +- eta eta_j' b_j = +-(b_j +- eta b_j').
       plus.emplace_back(j, np, r);
       plus.emplace_back(jp, np++, r * eta[j]);
@@ -149,14 +160,12 @@ void split_by(const Eigen::SparseMatrix<std::complex<double>>& w, std::vector<Se
   sectors = std::move(out);
 }
 
-}  // namespace
-
 void mirror_conjugate_sectors(const GaugeField& f, const std::vector<GaugeRotation>& ops, std::vector<Sector>& sectors) {
-  mark_mirrors(c2x_matrix(f, ops), sectors);
+  mark_mirror_sectors(c2x_matrix(f, ops), sectors);
 }
 
 void split_self_conjugate_sectors(const GaugeField& f, const std::vector<GaugeRotation>& ops, std::vector<Sector>& sectors) {
-  split_by(c2x_matrix(f, ops), sectors);
+  split_sectors_by(c2x_matrix(f, ops), sectors);
 }
 
 std::vector<int> sector_operator_indices() { return {c4_index(), c2x_index()}; }
@@ -164,8 +173,8 @@ std::vector<int> sector_operator_indices() { return {c4_index(), c2x_index()}; }
 std::vector<Sector> symmetry_sectors(const GaugeField& f, const std::vector<GaugeRotation>& ops) {
   std::vector<Sector> sectors = c4_sectors(f, ops.at(c4_index()));
   const Eigen::SparseMatrix<std::complex<double>> w = c2x_matrix(f, ops);
-  mark_mirrors(w, sectors);
-  split_by(w, sectors);
+  mark_mirror_sectors(w, sectors);
+  split_sectors_by(w, sectors);
   return sectors;
 }
 

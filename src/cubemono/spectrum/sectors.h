@@ -11,9 +11,30 @@
 
 namespace cubemono {
 
+/// The k eigenspaces of a gauge-modified rotation U by 2 pi / k about an axis (on the cube or any
+/// surface), given as its site permutation `image` and phases chi/D at the target sites
+/// (U e_i = exp(i pi chi(R i)/D) e_{R i}): since U^k = U(-1) = (-1)^M, its eigenvalues are
+/// lambda_s = exp(i pi (M + 2 s)/k), s = 0..k-1, in that order. Each orbit of k sites gives one
+/// column per sector, (1/sqrt k) sum_j lambda_s^-j c_j e_{R^j r} (U^j e_r = c_j e_{R^j r}); a site
+/// on the axis is an orbit by itself and lies in the sector of its phase. Sparse and orthonormal.
+/// \throws std::logic_error if an orbit has neither 1 nor k sites or a fixed site's phase is not
+///         one of the lambda_s (U is then not such a rotation).
+std::vector<Sector> rotation_sectors(const std::vector<int>& image, const std::vector<long long>& phase, long long D, int order,
+                                     double M);
+
 /// The four eigenspaces of the gauge-modified C4 (eigenvalues exp(i pi (M/4 + s/2))), each with an
 /// orthonormal basis of orbit vectors; sites on the C4 axis form their own one-site orbits.
 std::vector<Sector> c4_sectors(const GaugeField& f, const GaugeRotation& c4);
+
+/// Given a unitary W commuting with H with W U W^-1 = U^-1 (U the sectors' rotation), W maps the
+/// sector of lambda onto that of conj(lambda): marks the later of each such pair as W's image of
+/// the earlier (Sector::mirror_of), to be solved once.
+void mark_mirror_sectors(const Eigen::SparseMatrix<std::complex<double>>& w, std::vector<Sector>& sectors);
+
+/// Splits each unmirrored sector of real lambda into its W = +1 and W = -1 halves (W as above,
+/// with W^2 = 1): W maps each orbit column to a phase times one orbit column, so the halves have
+/// sparse orthonormal bases (b +- eta b')/sqrt 2. \throws std::logic_error if W is not such.
+void split_sectors_by(const Eigen::SparseMatrix<std::complex<double>>& w, std::vector<Sector>& sectors);
 
 /// The rotation by pi about x conjugates C4 (U_x U_4 U_x^-1 = U_4^-1), so it maps the sector of
 /// lambda onto that of conj(lambda) and both have the same spectrum: each such pair is solved

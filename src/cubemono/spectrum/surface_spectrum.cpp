@@ -7,6 +7,7 @@
 #include "cubemono/group/polyhedral_characters.h"
 #include "cubemono/lattice/gauge_rotation.h"
 #include "cubemono/spectrum/spectrum.h"
+#include "cubemono/spectrum/surface_sectors.h"
 #include "cubemono/surface/surface_hamiltonian.h"
 #include "cubemono/surface/surface_rotation.h"
 
@@ -78,7 +79,7 @@ SpectrumResult as_spectrum_result(const SurfaceSpectrum& s) {
 }
 
 SurfaceSpectrum surface_spectrum(const std::string& surface, long M, int nd, std::size_t count, const EigenOptions& options,
-                                 bool keep_vectors) {
+                                 bool keep_vectors, SolverMethod method) {
   const std::string& family = family_of(surface);
   if (M < 0 || M > 1000) throw std::invalid_argument("M = " + std::to_string(M) + " is outside 0..1000");
   if (count == 0) throw std::invalid_argument("the number of manifolds must be at least 1");
@@ -113,14 +114,19 @@ SurfaceSpectrum surface_spectrum(const std::string& surface, long M, int nd, std
 
   const SparseComplex h = build_surface_hamiltonian(f);
   const std::size_t n = out.sites;
+  std::vector<Sector> sectors;
+  if (method == SolverMethod::Sectors) sectors = surface_symmetry_sectors(f, g, ops);
   std::size_t k = std::min(n, 3 * count + 6);
   while (true) {
     // Asking for a large part of a small matrix: solve it densely (the Lanczos basis would be the
     // whole space; the tetrahedron's manifolds are whole Landau levels, so a few manifolds can be
-    // most of a coarse mesh's states).
+    // most of a coarse mesh's states). A sector is about a k-th of the space and asked for about
+    // its share: the same rule applies to it.
     EigenOptions o = options;
-    if (6 * k >= n || n <= 400) o.dense_limit = std::max(o.dense_limit, n);
-    out.solver = lowest_eigenpairs(h, k, o);
+    const bool dense = 6 * k >= n || n <= 400;
+    if (dense) o.dense_limit = std::max(o.dense_limit, n);
+    out.solver = method == SolverMethod::Sectors && !dense ? std::move(lowest_eigenpairs_in_sectors(h, sectors, k, o).result)
+                                                           : lowest_eigenpairs(h, k, o);
     const EigenResult& r = out.solver;
     if (r.status != SolverStatus::Converged) {
       out.solver.vectors = Eigen::MatrixXcd();

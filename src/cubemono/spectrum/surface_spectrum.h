@@ -2,8 +2,9 @@
 /// \file surface_spectrum.h
 /// The labelled spectrum of a triangle-faced Platonic surface (tetrahedron, octahedron,
 /// icosahedron): the cotangent Laplacian of the tree/co-tree field (surface/), its lowest
-/// eigenpairs by the certified solver (numeric/eigensolver.h, the full matrix: the sector split by
-/// C4 and U_x is the cube's), manifolds grouped by the residual rule of spectrum.h and labelled by
+/// eigenpairs by the certified solver per symmetry sector (surface_sectors.h: the eigenspaces of
+/// the rotation about a vertex, mirrored and split as the cube's; numeric/sector_solver.h) or on
+/// the full matrix, manifolds grouped by the residual rule of spectrum.h and labelled by
 /// the traces of the exact gauge-modified rotations with the bound and rule of labels.h.
 /// The irreps are those of G for even M and of 2G for odd M: O/2O as the cube's (the octahedron
 /// shares the cube's group and names), and the tables of 2T and 2I (polyhedral_characters.h)
@@ -55,10 +56,12 @@ SpectrumResult as_spectrum_result(const SurfaceSpectrum& s);
 
 /// The lowest `count` manifolds on `surface` (triangle-faced: tetrahedron, octahedron,
 /// icosahedron) at N_d for monopole M, labelled; keep_vectors keeps the manifolds' eigenvectors
-/// in solver.vectors (N x the manifolds' states), else they are dropped.
+/// in solver.vectors (N x the manifolds' states), else they are dropped. `method` Sectors (the
+/// default) solves sector by sector, Full the whole matrix; a small problem (N <= 400, or a
+/// sixth of it asked for) is solved densely either way.
 /// \throws std::invalid_argument naming a surface that is not triangle-faced, N_d outside
 ///         2..kMaxSurfaceNd, M outside 0..1000, or count 0.
 SurfaceSpectrum surface_spectrum(const std::string& surface, long M, int nd, std::size_t count, const EigenOptions& options = {},
-                                 bool keep_vectors = false);
+                                 bool keep_vectors = false, SolverMethod method = SolverMethod::Sectors);
 
 }  // namespace cubemono

@@ -63,6 +63,49 @@ TEST_CASE("oracle --surface: another solver's values of a surface, with exit sta
   CHECK(count == 11);  // T1, T2, E, T1
 }
 
+TEST_CASE("spectrum --surface --method: by sectors (the default) and on the full matrix, the same manifolds", "[tools]") {
+  auto a = nlohmann::json::parse(run("cubemono spectrum --surface icosahedron --M 4 --Nd 24 --manifolds 5 --format json").out);
+  auto b = nlohmann::json::parse(run("cubemono spectrum --surface icosahedron --M 4 --Nd 24 --manifolds 5 --method full --format json").out);
+  CHECK(a["solver"]["detail"].get<std::string>().find("per symmetry sector (6 sectors, 4 solved") != std::string::npos);
+  CHECK(b["solver"]["detail"].get<std::string>().find("per symmetry sector") == std::string::npos);
+  REQUIRE(a["manifolds"].size() == 5);
+  REQUIRE(b["manifolds"].size() == 5);
+  for (std::size_t m = 0; m < 5; ++m) {
+    CHECK(a["manifolds"][m]["label"] == b["manifolds"][m]["label"]);
+    // Both within their residual target 1e-8 relative of H's bound (~36): 1e-6 apart at most.
+    CHECK(std::abs(a["manifolds"][m]["energy"].get<double>() - b["manifolds"][m]["energy"].get<double>()) < 1e-6);
+  }
+}
+
+TEST_CASE("oracle --claims on a surface: the file's surface key, judged and reported", "[tools]") {
+  // cubemono's own labels as the claims, one of them wrong.
+  auto j = nlohmann::json::parse(run("cubemono spectrum --surface tetrahedron --M 3 --Nd 9 --manifolds 3 --format json").out);
+  std::string manifolds;
+  for (const auto& m : j["manifolds"])
+    manifolds += std::string(manifolds.empty() ? "" : ",") + "{\"energy\": " + std::to_string(m["energy"].get<double>()) +
+                 ", \"degeneracy\": " + std::to_string(m["degeneracy"].get<int>()) + ", \"label\": \"" + m["label"].get<std::string>() + "\"}";
+  const std::string head = "{\"surface\": \"tetrahedron\", \"M\": 3, \"Nd\": 9, \"hamiltonian\": \"continuum\", \"manifolds\": [";
+  const std::string good = cubemono::test::scratch_file("claims_surface", "good.json", head + manifolds + "]}");
+  Result r = run("cubemono oracle --claims " + good);
+  CHECK(r.status == 0);
+  CHECK(r.out.find("(the tetrahedron, N_d = 9, M = 3, continuum)") != std::string::npos);
+  auto k = nlohmann::json::parse(run("cubemono oracle --claims " + good + " --format json").out);
+  CHECK(k["surface"] == "tetrahedron");
+  CHECK(k["verdict"] == "holds");
+  CHECK(k["lowest_landau_level"] == "holds");
+  std::string wrong = manifolds;
+  const std::string first = j["manifolds"][0]["label"].get<std::string>();
+  std::string other = j["manifolds"][1]["label"].get<std::string>();
+  if (other == first) other = j["manifolds"][2]["label"].get<std::string>();
+  REQUIRE(other != first);
+  wrong.replace(wrong.find(first), first.size(), other);
+  const std::string bad = cubemono::test::scratch_file("claims_surface", "bad.json", head + wrong + "]}");
+  r = run("cubemono oracle --claims " + bad);
+  CHECK(r.status == 1);
+  r = run("cubemono oracle --claims " + good + " --surface octahedron");
+  CHECK(r.status == 2);
+}
+
 TEST_CASE("lattice-check --surface and dirac --surface: the exact checks and the derived condition", "[tools]") {
   Result r = run("cubemono lattice-check --surface icosahedron --Nd 5 --M 3");
   CHECK(r.status == 0);
@@ -205,7 +248,7 @@ TEST_CASE("butterfly --surface: the triangle mesh's hopping spectra against exac
 }
 
 TEST_CASE("spectrum --surface refuses what only the cube has, naming it", "[tools]") {
-  for (const char* bad : {"--hofstadter", "--onsite", "--vectors d", "--method full"}) {
+  for (const char* bad : {"--hofstadter", "--onsite", "--vectors d", "--max-basis 50"}) {
     INFO(bad);
     Result r = run(std::string("cubemono spectrum --surface tetrahedron --M 2 --Nd 8 --manifolds 2 ") + bad);
     CHECK(r.status == 2);
