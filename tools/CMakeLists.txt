@@ -18,10 +18,13 @@ if(EXISTS /usr/bin/python3)
 else()
   set(CUBEMONO_PLOT_PYTHON python3)
 endif()
+# The installed script is found relative to the installed executable (bin/../share/cubemono), so
+# that an install under any prefix, moved or staged with DESTDIR, finds its own copy.
+file(RELATIVE_PATH CUBEMONO_PLOT_SCRIPT_RELATIVE "/${CMAKE_INSTALL_BINDIR}" "/${CMAKE_INSTALL_DATADIR}/cubemono/plot_figures.py")
 target_compile_definitions(cubemono_cli PRIVATE
   CUBEMONO_PLOT_PYTHON="${CUBEMONO_PLOT_PYTHON}"
   CUBEMONO_PLOT_SCRIPT_SOURCE="${CMAKE_CURRENT_SOURCE_DIR}/plot_figures.py"
-  CUBEMONO_PLOT_SCRIPT_INSTALLED="${CMAKE_INSTALL_FULL_DATADIR}/cubemono/plot_figures.py")
+  CUBEMONO_PLOT_SCRIPT_RELATIVE="${CUBEMONO_PLOT_SCRIPT_RELATIVE}")
 install(FILES plot_figures.py DESTINATION ${CMAKE_INSTALL_DATADIR}/cubemono)
 add_executable(verify-branching verify_branching.cpp commands/verify_branching.cpp)
 target_include_directories(verify-branching PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -26,8 +26,9 @@ namespace {
 
 
 /// The interpreter and the script: $CUBEMONO_PYTHON and $CUBEMONO_PLOT_SCRIPT if set, else the
-/// interpreter found at configure time and the script in the source's tools/ (where it was built
-/// from), or the installed copy when the source tree is gone.
+/// interpreter found at configure time and the installed copy next to this executable
+/// (bin/../share/cubemono, under whatever prefix it was installed), else the script in the
+/// source's tools/ (a build tree's executable).
 std::string plot_python() {
   const char* env = std::getenv("CUBEMONO_PYTHON");
   return env && *env ? env : CUBEMONO_PLOT_PYTHON;
@@ -35,8 +36,13 @@ std::string plot_python() {
 std::string plot_script() {
   const char* env = std::getenv("CUBEMONO_PLOT_SCRIPT");
   if (env && *env) return env;
-  if (std::filesystem::exists(CUBEMONO_PLOT_SCRIPT_SOURCE)) return CUBEMONO_PLOT_SCRIPT_SOURCE;
-  return CUBEMONO_PLOT_SCRIPT_INSTALLED;
+  std::error_code ec;
+  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const std::filesystem::path installed = (self.parent_path() / CUBEMONO_PLOT_SCRIPT_RELATIVE).lexically_normal();
+    if (std::filesystem::exists(installed, ec)) return installed.string();
+  }
+  return CUBEMONO_PLOT_SCRIPT_SOURCE;
 }
 
 std::string shell_quote(const std::string& s) {
