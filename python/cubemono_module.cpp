@@ -8,6 +8,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "cubemono/core/version.h"
 #include "cubemono/analysis/claims.h"
 #include "cubemono/analysis/oracle.h"
 #include "cubemono/group/branching.h"
@@ -157,6 +158,9 @@ PYBIND11_MODULE(cubemono, m) {
   m.doc() = "cubemono: the exact group theory and a certified spectrum of Landau levels on the surface of a cube, "
             "as a test oracle for other solvers. Every lattice argument is keyword-only (M=, Nd=), so that no call "
             "depends on an argument order (the C++ library's is (Nd, M)).";
+  // What made a result, as the command line's --version and JSON record it (core/version.h).
+  m.attr("__version__") = version();
+  m.attr("__commit__") = commit();
   m.def("branching", &branching_py, py::arg("M"), "The decomposition of D^(M/2) into irreps of O (M even) or 2O (M odd).");
   m.def("character_table", &character_table_py, py::arg("group"), "The character table of 'O' or '2O', derived exactly.");
   m.def("hamiltonian", &hamiltonian_py, py::kw_only(), py::arg("M"), py::arg("Nd"), py::arg("kind") = "continuum",

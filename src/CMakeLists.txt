@@ -47,6 +47,17 @@ set(L ${CMAKE_CURRENT_SOURCE_DIR}/cubemono)
 
 # core: the verdict type every check returns, the one JSON type, the input rules.
 cubemono_header_module(core DEPS nlohmann_json::nlohmann_json)
+# core: the version and the git commit every output records (the commit read at every build).
+set(CUBEMONO_GENERATED ${CMAKE_CURRENT_BINARY_DIR}/generated)
+add_custom_target(cubemono_commit_stamp ALL
+                  COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DOUT=${CUBEMONO_GENERATED}/cubemono_commit.h
+                          -P ${PROJECT_SOURCE_DIR}/cmake/write_commit.cmake
+                  BYPRODUCTS ${CUBEMONO_GENERATED}/cubemono_commit.h
+                  COMMENT "the git commit cubemono records")
+cubemono_module(version SOURCES ${L}/core/version.cpp DEPS cubemono::core)
+target_include_directories(cubemono_version PRIVATE ${CUBEMONO_GENERATED})
+target_compile_definitions(cubemono_version PRIVATE CUBEMONO_VERSION="${PROJECT_VERSION}")
+add_dependencies(cubemono_version cubemono_commit_stamp)
 # core: all-or-nothing, locked multi-file writes (POSIX and Linux calls only).
 cubemono_module(folder_write SOURCES ${L}/core/folder_write.cpp DEPS cubemono::core)
 
@@ -146,7 +157,7 @@ cubemono_module(report SOURCES ${L}/output/format.cpp ${L}/output/checks_report.
                 ${L}/output/cross_check_report.cpp ${L}/output/report.cpp ${L}/output/latex.cpp ${L}/output/latex_polyhedral.cpp
                 ${L}/output/surface_report.cpp
                 DEPS cubemono::branching cubemono::spectrum cubemono::cross_check cubemono::lowest_landau_level cubemono::surface_landau_level
-                     cubemono::surface_figure_studies nlohmann_json::nlohmann_json)
+                     cubemono::surface_figure_studies cubemono::version nlohmann_json::nlohmann_json)
 cubemono_module(output SOURCES ${L}/output/lattice_export.cpp ${L}/output/surface_export.cpp ${L}/output/analysis_report.cpp ${L}/output/lattice_report.cpp ${L}/output/command_reports.cpp
                 ${L}/output/vectors_export.cpp ${L}/output/continuum_report.cpp
                 ${L}/output/figure_data.cpp

@@ -66,6 +66,21 @@ inline std::string read_file(const std::string& path) {
   return s.str();
 }
 
+/// `text` without its provenance lines ("% Made by: cubemono <version> (commit <hash>)"): they name
+/// the commit that generated a file, so a committed table and a fresh one differ there and only
+/// there; everything else is compared byte for byte.
+inline std::string without_provenance(const std::string& text) {
+  std::string out;
+  std::size_t start = 0;
+  while (start < text.size()) {
+    std::size_t end = text.find('\n', start);
+    end = end == std::string::npos ? text.size() : end + 1;
+    if (text.compare(start, 20, "% Made by: cubemono ") != 0) out.append(text, start, end - start);
+    start = end;
+  }
+  return out;
+}
+
 /// A file `name` holding `content` in a fresh folder under the system's temporary directory (one per
 /// call, named after `prefix` and a seeded random number); returns its path.
 inline std::string scratch_file(const std::string& prefix, const std::string& name, const std::string& content) {

@@ -8,7 +8,7 @@ add_library(cubemono_cli OBJECT cubemono.cpp commands/exact.cpp commands/verify_
 target_include_directories(cubemono_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cubemono_cli PUBLIC CLI11::CLI11 cubemono::certificates cubemono::lattice_checks cubemono::output cubemono::io
                       cubemono::spectrum cubemono::cross_check cubemono::oracle cubemono::corner_states cubemono::butterfly
-                      cubemono::lowest_landau_level cubemono::lll_certificates cubemono::folder_write)
+                      cubemono::lowest_landau_level cubemono::lll_certificates cubemono::folder_write cubemono::version)
 add_executable(cubemono cubemono_main.cpp)
 target_link_libraries(cubemono PRIVATE cubemono_cli)
 # The figures' plotting script and the interpreter that runs it (Debian's python3 with
@@ -28,5 +28,5 @@ target_compile_definitions(cubemono_cli PRIVATE
 install(FILES plot_figures.py DESTINATION ${CMAKE_INSTALL_DATADIR}/cubemono)
 add_executable(verify-branching verify_branching.cpp commands/verify_branching.cpp)
 target_include_directories(verify-branching PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(verify-branching PRIVATE CLI11::CLI11 cubemono::report cubemono::lowest_landau_level cubemono::surface_landau_level cubemono::folder_write)
+target_link_libraries(verify-branching PRIVATE CLI11::CLI11 cubemono::report cubemono::lowest_landau_level cubemono::surface_landau_level cubemono::folder_write cubemono::version)
 install(TARGETS cubemono verify-branching RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -45,7 +45,9 @@ int cubemono_main(int argc, char** argv, bool execute) {
                "cubemono");
   cli::configure(app);
   app.require_subcommand(1);
-  app.footer("Exit status: 0 every check holds, 1 a check was refuted, 2 bad input (one line naming the value).");
+  app.footer("Exit status: 0 every check holds, 1 a check was refuted, 2 bad input (one line naming the value).\n"
+             "Cite the paper, A. Kura, B. Tekin and M. O. Oktel, \"Landau Levels on the Surface of a Cube\", and cubemono\n"
+             "itself with its version and commit (cubemono --version; CITATION.cff in the source).");
   std::vector<std::pair<CLI::App*, cli::Command>> commands;
   for (Declare declare : kCommands) {
     cli::Command c = declare(app);

@@ -1,3 +1,4 @@
+#include "cubemono/core/version.h"
 #include "cubemono/output/latex.h"
 #include "cubemono/output/latex_polyhedral.h"
 #include "cubemono/surface/tetrahedron_spectrum.h"
@@ -24,14 +25,19 @@ TEST_CASE("LaTeX values and names", "[latex]") {
 
 TEST_CASE("the committed tables/ are exactly what the generator writes", "[latex]") {
   const std::string dir = std::string(CUBEMONO_SOURCE_DIR) + "/tables/";
-  CHECK(test::read_file(dir + "table1_O_character_table.tex") ==
-        latex_character_table(cached_character_table(cached_octahedral())));
-  CHECK(test::read_file(dir + "table2_2O_character_table.tex") ==
-        latex_character_table(cached_character_table(cached_binary_octahedral())));
-  CHECK(test::read_file(dir + "table4_lll_branching.tex") == latex_branching_table(branching_table(12)));
+  // Byte for byte but for the line that names the generating commit (test::without_provenance).
+  auto committed = [&](const char* name) { return test::without_provenance(test::read_file(dir + name)); };
+  CHECK(committed("table1_O_character_table.tex") ==
+        test::without_provenance(latex_character_table(cached_character_table(cached_octahedral()))));
+  CHECK(committed("table2_2O_character_table.tex") ==
+        test::without_provenance(latex_character_table(cached_character_table(cached_binary_octahedral()))));
+  CHECK(committed("table4_lll_branching.tex") == test::without_provenance(latex_branching_table(branching_table(12))));
   // As make-tables computes it: the M values concurrently.
   std::vector<SpectrumResult> columns = lowest_manifolds_for_each(18, {0, 1, 2, 3, 4, 5, 6, 7, 8, 9}, 10);
-  CHECK(test::read_file(dir + "table3_spectrum.tex") == latex_spectrum_table(columns));
+  CHECK(committed("table3_spectrum.tex") == test::without_provenance(latex_spectrum_table(columns)));
+  // The provenance line itself: the version and a commit (a hash, possibly -dirty, or unknown).
+  const std::string fresh = latex_branching_table(branching_table(12));
+  CHECK(fresh.find("% Made by: cubemono " + version() + " (commit " + commit() + ")\n") != std::string::npos);
 }
 
 TEST_CASE("Table I rows in the LaTeX match the paper's transcription", "[latex]") {
@@ -56,7 +62,7 @@ TEST_CASE("the surfaces' Table III analogues: committed as generated, and the te
   rules.other = {test::FieldKind::Mixed, 1e-9};
   for (const auto& [name, text] : surface_table_files(spectra)) {
     INFO(name);
-    const auto diffs = test::numdiff(test::read_file(dir + name), text, rules);
+    const auto diffs = test::numdiff(test::without_provenance(test::read_file(dir + name)), test::without_provenance(text), rules);
     for (const std::string& d : diffs) INFO(d);
     CHECK(diffs.empty());
   }

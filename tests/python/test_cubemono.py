@@ -111,3 +111,16 @@ def test_vectors_written_by_the_cli_load_in_numpy(tmp_path):
         assert v.dtype == np.complex128 and v.shape == (488, m["degeneracy"])
         assert np.allclose(v.conj().T @ v, np.eye(v.shape[1]), atol=1e-12)
         assert np.linalg.norm(h @ v - m["energy"] * v) < 1e-6
+
+
+def test_version_and_commit_match_the_command_line():
+    # The same provenance as `cubemono --version` prints (the executable next to the module's build).
+    import os
+    import re
+    import subprocess
+    exe = os.path.join(os.path.dirname(cubemono.__file__), "..", "bin", "cubemono")
+    assert re.fullmatch(r"[0-9]+\.[0-9]+\.[0-9]+", cubemono.__version__)
+    assert re.fullmatch(r"[0-9a-f]{40}(-dirty)?|unknown", cubemono.__commit__)
+    if os.path.exists(exe):
+        out = subprocess.run([exe, "--version"], capture_output=True, text=True, check=True).stdout
+        assert out == "cubemono %s (commit %s)\n" % (cubemono.__version__, cubemono.__commit__)

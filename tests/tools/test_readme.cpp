@@ -93,7 +93,12 @@ TEST_CASE("every sample output in the README is what the command prints", "[tool
     if (!s.expected.empty() && s.expected.front().rfind("{", 0) == 0) {
       std::string text;
       for (const std::string& l : s.expected) text += l + "\n";
-      CHECK(nlohmann::json::parse(out) == nlohmann::json::parse(text));
+      // The samples leave out the "cubemono" entry (the version and the commit, which change with
+      // every commit); the output must have it.
+      nlohmann::json got = nlohmann::json::parse(out);
+      CHECK(got.contains("cubemono"));
+      got.erase("cubemono");
+      CHECK(got == nlohmann::json::parse(text));
       continue;
     }
     std::istringstream lines(out);

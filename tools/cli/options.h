@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/validators.h"
+#include "cubemono/core/version.h"
 #include "cubemono/lattice/cube_lattice.h"
 #include "cubemono/lattice/hamiltonian.h"
 
@@ -25,7 +26,12 @@ using Command = std::function<int()>;
 constexpr long kMaxLatticeM = 1000;
 
 inline void print(const std::string& s) { std::cout << s; }
-inline void print_json(const nlohmann::ordered_json& j) { std::cout << j.dump(1) << "\n"; }
+/// A command's JSON on stdout, an object with cubemono's version and commit added as "cubemono"
+/// (core/version.h), so that every JSON result says what made it.
+inline void print_json(nlohmann::ordered_json j) {
+  if (j.is_object()) j["cubemono"] = provenance();
+  std::cout << j.dump(1) << "\n";
+}
 
 /// --format with the given choices, the first the default.
 inline CLI::Option* format_option(CLI::App* sub, std::string& format, const std::vector<std::string>& choices) {

@@ -6,6 +6,8 @@
 // all-or-nothing file writes that the commands share.
 #include <CLI/CLI.hpp>
 
+#include "cubemono/core/version.h"
+
 #include <iostream>
 #include <stdexcept>
 #include <string>
@@ -27,6 +29,7 @@ inline void configure(CLI::App& app) {
   app.get_formatter()->label("Usage", "usage");
   app.get_formatter()->column_width(34);
   app.set_help_flag("-h,--help", "print this help and exit");
+  app.set_version_flag("--version", provenance_line(), "print the version and the git commit, and exit");
 }
 
 /// Writes every (name, content) into `dir` all or nothing (cubemono::write_into_folder: one
@@ -80,6 +83,9 @@ int run(CLI::App& app, int argc, char** argv, Body body) {
   } catch (const CLI::CallForHelp&) {
     // help() shows the subcommand that was given, if any.
     std::cout << app.help();
+    return written(0);
+  } catch (const CLI::CallForVersion& e) {
+    std::cout << e.what() << "\n";
     return written(0);
   } catch (const std::bad_alloc&) {
     say("out of memory (the problem is too large for this process's memory)");

@@ -102,7 +102,7 @@ Command declare_verify_branching(CLI::App* sub) {
         nlohmann::ordered_json j = {{"surface", *surface}, {"exact", exact_json}};
         if (!levels.empty()) j["lattice"] = json_surface_levels(*surface, levels);
         j["verdict"] = verdict_name(all);
-        std::cout << j.dump(1) << "\n";
+        print_json(j);
       } else {
         std::cout << exact_text;
         if (!levels.empty()) std::cout << text_surface_levels(*surface, levels);
@@ -117,7 +117,7 @@ Command declare_verify_branching(CLI::App* sub) {
       if (*mmax > 20000) std::cerr << "verify-branching: M = 0.." << *mmax << " for " << *group << "\n";
       const PolyhedralVerification v = verify_polyhedral_branching(*group, *mmax);
       if (*format == "latex") std::cout << latex_polyhedral_branching_table(v);
-      else if (*format == "json") std::cout << json_verification(v).dump(1) << "\n";
+      else if (*format == "json") print_json(json_verification(v));
       else std::cout << text_verification(v);
       return v.verdict() == Verdict::Holds ? 0 : 1;
     }
@@ -135,7 +135,7 @@ Command declare_verify_branching(CLI::App* sub) {
       });
     }
     if (*format == "json") {
-      std::cout << json_verification(v, numerical).dump(1) << "\n";
+      print_json(json_verification(v, numerical));
     } else if (*format == "latex") {
       std::vector<Branching> rows;
       for (const BranchingCheck& r : v.rows) rows.push_back(r.row);

@@ -1,6 +1,8 @@
 #include "cubemono/core/json.h"
 #include "cubemono/output/figure_data.h"
 
+#include "cubemono/core/version.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -44,7 +46,7 @@ FigureData assemble(const std::string& name, const std::string& paper, Json para
   Json files = Json::array();
   for (const auto& f : data) files.push_back(f.first);
   Json figure = {{"name", name}, {"paper_figure", paper}, {"parameters", std::move(parameters)},
-                 {"numbers", std::move(numbers)}, {"checks", std::move(checks)}, {"files", files}};
+                 {"numbers", std::move(numbers)}, {"checks", std::move(checks)}, {"files", files}, {"cubemono", provenance()}};
   FigureData out;
   out.name = name;
   out.caption = caption;

@@ -42,8 +42,10 @@ TEST_CASE("make-tables and make-certificates regenerate the committed files: exa
       if (e.is_directory()) continue;
       ++n;
       INFO(e.path());
-      const std::string fresh = cubemono::test::read_file(e.path().string());
-      const std::string committed = cubemono::test::read_file(src + "/" + dir + "/" + e.path().filename().string());
+      // The tables' line naming the generating commit aside (test::without_provenance).
+      const std::string fresh = cubemono::test::without_provenance(cubemono::test::read_file(e.path().string()));
+      const std::string committed =
+          cubemono::test::without_provenance(cubemono::test::read_file(src + "/" + dir + "/" + e.path().filename().string()));
       if (e.path().filename() == "table3_spectrum.tex") {
         const auto diffs = cubemono::test::numdiff(committed, fresh, table3);
         for (const std::string& d : diffs) INFO(d);

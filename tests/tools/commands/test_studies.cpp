@@ -91,8 +91,10 @@ TEST_CASE("continuum table: --Mmax 12 --tables regenerates tables/continuum_lll.
   tex_rules.fields = {{FieldKind::Text}, {FieldKind::Text}, {FieldKind::Mixed, 1e-9}, {FieldKind::Mixed, 1e-9}, {FieldKind::Text}};
   for (const auto& [name, rules] : {std::pair{"continuum_lll.tex", tex_rules}, std::pair{"continuum_lll.csv", csv_rules}}) {
     INFO(name);
-    const auto diffs = cubemono::test::numdiff(cubemono::test::read_file(std::string(CUBEMONO_SOURCE_DIR) + "/tables/" + name),
-                                               cubemono::test::read_file((out / name).string()), rules);
+    // The line naming the generating commit aside (test::without_provenance).
+    const auto diffs = cubemono::test::numdiff(
+        cubemono::test::without_provenance(cubemono::test::read_file(std::string(CUBEMONO_SOURCE_DIR) + "/tables/" + name)),
+        cubemono::test::without_provenance(cubemono::test::read_file((out / name).string())), rules);
     for (const std::string& d : diffs) INFO(d);
     CHECK(diffs.empty());
   }
