@@ -5,8 +5,12 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <cmath>
+#include <cstdio>
 #include <memory>
 #include <stdexcept>
+
+#include <pybind11/numpy.h>
 
 #include "cubemono/core/version.h"
 #include "cubemono/analysis/claims.h"
@@ -14,6 +18,8 @@
 #include "cubemono/group/branching.h"
 #include "cubemono/group/character_table.h"
 #include "cubemono/lattice/gauge_rotation.h"
+#include "cubemono/output/analysis_report.h"
+#include "cubemono/output/command_reports.h"
 #include "cubemono/spectrum/spectrum.h"
 
 namespace py = pybind11;
@@ -31,10 +37,48 @@ HamiltonianKind kind_named(const std::string& name) {
   }
 }
 
-GaugeField field(long M, int nd) {
-  if (M < 0) throw std::invalid_argument("M = " + std::to_string(M) + " is negative");
-  if (nd < 2 || nd > kMaxNd) throw std::invalid_argument("Nd = " + std::to_string(nd) + " is outside 2.." + std::to_string(kMaxNd));
-  return gauge_field(nd, Rational(M));
+// The command line's ranges and messages (check_lattice_request): M=-1 is refused as --M -1 is,
+// never read as another problem.
+GaugeField field(long M, long nd) {
+  check_lattice_request(M, nd);
+  return gauge_field(static_cast<int>(nd), Rational(M));
+}
+
+// The oracle's tolerance: None for the default (1e-8 ||H||), else a positive number, as --tolerance.
+double tolerance_of(const std::optional<double>& tolerance) {
+  if (!tolerance) return 0;
+  if (!(*tolerance > 0) || !std::isfinite(*tolerance)) {
+    char got[64];
+    std::snprintf(got, sizeof got, "%g", *tolerance);
+    throw std::invalid_argument(std::string("tolerance: must be a positive number, got ") + got);
+  }
+  return *tolerance;
+}
+
+// A Python object's type name, for messages.
+std::string type_name(const py::handle& o) { return py::str(py::type::handle_of(o).attr("__name__")).cast<std::string>(); }
+
+// The nlohmann JSON the command line prints, as Python dicts and lists (the reports' .json).
+py::object to_python(const nlohmann::ordered_json& j) {
+  switch (j.type()) {
+    case nlohmann::ordered_json::value_t::null: return py::none();
+    case nlohmann::ordered_json::value_t::boolean: return py::bool_(j.get<bool>());
+    case nlohmann::ordered_json::value_t::number_integer: return py::int_(j.get<long long>());
+    case nlohmann::ordered_json::value_t::number_unsigned: return py::int_(j.get<unsigned long long>());
+    case nlohmann::ordered_json::value_t::number_float: return py::float_(j.get<double>());
+    case nlohmann::ordered_json::value_t::string: return py::str(j.get<std::string>());
+    case nlohmann::ordered_json::value_t::array: {
+      py::list out;
+      for (const auto& e : j) out.append(to_python(e));
+      return out;
+    }
+    case nlohmann::ordered_json::value_t::object: {
+      py::dict out;
+      for (const auto& [k, v] : j.items()) out[py::str(k)] = to_python(v);
+      return out;
+    }
+    default: return py::none();
+  }
 }
 
 py::dict named(long M, const std::vector<long>& multiplicity) {
@@ -72,9 +116,9 @@ py::dict character_table_py(const std::string& group) {
   return out;
 }
 
-CsrMatrix hamiltonian_py(long M, int nd, const std::string& kind) { return CsrMatrix(build_hamiltonian(field(M, nd), kind_named(kind))); }
+CsrMatrix hamiltonian_py(long M, long nd, const std::string& kind) { return CsrMatrix(build_hamiltonian(field(M, nd), kind_named(kind))); }
 
-std::vector<CsrMatrix> gauge_rotations_py(long M, int nd) {
+std::vector<CsrMatrix> gauge_rotations_py(long M, long nd) {
   const GaugeField f = field(M, nd);
   std::vector<CsrMatrix> out;
   for (const GaugeRotation& u : gauge_rotations(f)) out.emplace_back(operator_matrix(f, u));
@@ -87,11 +131,12 @@ struct NotConverged : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-py::list spectrum_py(long M, int nd, std::size_t manifolds, const std::string& kind, bool vectors) {
+py::list spectrum_py(long M, long nd, long manifolds, const std::string& kind, bool vectors) {
+  check_lattice_request(M, nd, manifolds);
   SpectrumOptions options;
   options.kind = kind_named(kind);
   options.keep_vectors = vectors;
-  const SpectrumResult s = lowest_manifolds(nd, M, manifolds, options);
+  const SpectrumResult s = lowest_manifolds(static_cast<int>(nd), M, static_cast<std::size_t>(manifolds), options);
   if (s.solver.status != SolverStatus::Converged) throw NotConverged(solver_status_name(s.solver.status) + ": " + s.solver.detail);
   py::list out;
   Eigen::Index offset = 0;
@@ -116,11 +161,29 @@ py::list spectrum_py(long M, int nd, std::size_t manifolds, const std::string& k
 struct EigenvalueReport {
   OracleReport r;
   bool consistent() const { return r.consistent(); }
+  std::string repr() const {
+    char line[256];
+    std::snprintf(line, sizeof line, "<cubemono.OracleReport %s: %zu values, %zu missing, %zu extra, %s, %zu unmatched; tolerance %.3g%s%s>",
+                  verdict_name(r.verdict()), r.values, r.missing, r.extra, r.cut ? "the top multiplet cut" : "none cut",
+                  r.unmatched.size(), r.tolerance, r.undecided.empty() ? "" : "; undecided: ", r.undecided.c_str());
+    return line;
+  }
 };
 
 struct ClaimsAnswer {
   ClaimsReport r;
   bool consistent() const { return r.verdict() == Verdict::Holds; }
+  std::string repr() const {
+    auto list = [](const std::vector<std::size_t>& v) {
+      std::string out = "[";
+      for (std::size_t i = 0; i < v.size(); ++i) out += (i ? ", " : "") + std::to_string(v[i] + 1);
+      return out + "]";
+    };
+    return std::string("<cubemono.ClaimsReport ") + verdict_name(r.verdict()) + ": " + std::to_string(r.findings.size()) +
+           " claims; missing manifolds " + list(r.unclaimed) + ", claimed twice " + list(r.claimed_twice) +
+           "; lowest Landau level " + (r.lowest_landau_level ? std::string(verdict_name(*r.lowest_landau_level)) : std::string("not reached")) +
+           (r.undecided.empty() ? "" : "; undecided: " + r.undecided) + ">";
+  }
   std::vector<std::size_t> refuted_labels() const {
     std::vector<std::size_t> out;
     for (std::size_t i = 0; i < r.findings.size(); ++i)
@@ -129,27 +192,54 @@ struct ClaimsAnswer {
   }
 };
 
-py::object oracle_py(long M, int nd, std::optional<std::vector<double>> eigenvalues, std::optional<py::list> claims,
-                     const std::string& kind, double tolerance) {
+// One claim from a dict with the claims file's keys and types (io/claims_file.h): unknown keys, a
+// missing key or a value of the wrong type is a ValueError naming the place, as the file's are.
+Claim claim_from(const py::handle& item, const std::string& where) {
+  if (!py::isinstance<py::dict>(item)) throw std::invalid_argument(where + ": expected a dict, got " + type_name(item));
+  const py::dict c = py::reinterpret_borrow<py::dict>(item);
+  for (const auto& [key, value] : c) {
+    const std::string k = py::isinstance<py::str>(key) ? key.cast<std::string>() : std::string(py::repr(key));
+    if (k != "energy" && k != "degeneracy" && k != "label" && k != "vectors") throw std::invalid_argument(where + ": unknown key '" + k + "'");
+  }
+  for (const char* key : {"energy", "degeneracy", "label"})
+    if (!c.contains(key)) throw std::invalid_argument(where + ": the key '" + std::string(key) + "' is missing");
+  Claim k;
+  const py::handle e = c["energy"], d = c["degeneracy"], l = c["label"];
+  if (py::isinstance<py::bool_>(e) || !(py::isinstance<py::float_>(e) || py::isinstance<py::int_>(e)))
+    throw std::invalid_argument(where + ".energy: expected a number, got " + type_name(e));
+  k.energy = e.cast<double>();
+  if (py::isinstance<py::bool_>(d) || !py::isinstance<py::int_>(d))
+    throw std::invalid_argument(where + ".degeneracy: expected an integer, got " + std::string(py::repr(d)));
+  const long long degeneracy = d.cast<long long>();
+  if (degeneracy < 1) throw std::invalid_argument(where + ".degeneracy must be at least 1");
+  k.degeneracy = static_cast<std::size_t>(degeneracy);
+  if (!py::isinstance<py::str>(l)) throw std::invalid_argument(where + ".label: expected a string, got " + type_name(l));
+  k.label = l.cast<std::string>();
+  if (c.contains("vectors")) {
+    const py::handle v = c["vectors"];
+    if (!py::isinstance<py::array>(v))
+      throw std::invalid_argument(where + ".vectors: expected a NumPy array (N x degeneracy, complex), got " + type_name(v));
+    try {
+      k.vectors = v.cast<Eigen::MatrixXcd>();
+    } catch (const py::cast_error&) {
+      throw std::invalid_argument(where + ".vectors: expected a two-dimensional array of numbers");
+    }
+  }
+  return k;
+}
+
+py::object oracle_py(long M, long nd, std::optional<std::vector<double>> eigenvalues, std::optional<py::list> claims,
+                     const std::string& kind, std::optional<double> tolerance) {
   if (eigenvalues.has_value() == claims.has_value()) throw std::invalid_argument("give exactly one of eigenvalues= and claims=");
-  if (eigenvalues) return py::cast(EigenvalueReport{compare_with_spectrum(*eigenvalues, nd, M, kind_named(kind), tolerance)});
+  check_lattice_request(M, nd);
+  const double t = tolerance_of(tolerance);
+  if (eigenvalues) return py::cast(EigenvalueReport{compare_with_spectrum(*eigenvalues, static_cast<int>(nd), M, kind_named(kind), t)});
   ClaimSet set;
   set.M = M;
-  set.nd = nd;
+  set.nd = static_cast<int>(nd);
   set.kind = kind_named(kind);
-  for (std::size_t i = 0; i < claims->size(); ++i) {
-    const py::dict c = (*claims)[i].cast<py::dict>();
-    const std::string where = "claims[" + std::to_string(i) + "]";
-    for (const char* key : {"energy", "degeneracy", "label"})
-      if (!c.contains(key)) throw std::invalid_argument(where + ": the key '" + std::string(key) + "' is missing");
-    Claim k;
-    k.energy = c["energy"].cast<double>();
-    k.degeneracy = c["degeneracy"].cast<std::size_t>();
-    k.label = c["label"].cast<std::string>();
-    if (c.contains("vectors")) k.vectors = c["vectors"].cast<Eigen::MatrixXcd>();
-    set.claims.push_back(std::move(k));
-  }
-  return py::cast(ClaimsAnswer{judge_claims(set, tolerance)});
+  for (std::size_t i = 0; i < claims->size(); ++i) set.claims.push_back(claim_from((*claims)[i], "claims[" + std::to_string(i) + "]"));
+  return py::cast(ClaimsAnswer{judge_claims(set, t)});
 }
 
 }  // namespace
@@ -193,6 +283,9 @@ PYBIND11_MODULE(cubemono, m) {
         }
         return out;
       })
+      .def_property_readonly("json", [](const EigenvalueReport& e) { return to_python(json_oracle_report(e.r)); },
+                             "The command line's JSON report (oracle --format json) as dicts, with its keys and numbering.")
+      .def("__repr__", &EigenvalueReport::repr)
       .def("__bool__", &EigenvalueReport::consistent);
   py::class_<ClaimsAnswer>(m, "ClaimsReport")
       .def_property_readonly("consistent", &ClaimsAnswer::consistent)
@@ -218,9 +311,13 @@ PYBIND11_MODULE(cubemono, m) {
         }
         return out;
       })
+      .def_property_readonly("json", [](const ClaimsAnswer& a) { return to_python(json_claims(a.r)); },
+                             "The command line's JSON report (oracle --claims --format json) as dicts: its keys, 1-based "
+                             "manifold numbers, deviations, bounds, verdicts and reasons.")
+      .def("__repr__", &ClaimsAnswer::repr)
       .def("__bool__", &ClaimsAnswer::consistent);
   m.def("oracle", &oracle_py, py::kw_only(), py::arg("M"), py::arg("Nd"), py::arg("eigenvalues") = py::none(),
-        py::arg("claims") = py::none(), py::arg("kind") = "continuum", py::arg("tolerance") = 0.0,
+        py::arg("claims") = py::none(), py::arg("kind") = "continuum", py::arg("tolerance") = py::none(),
         "Judge another solver's eigenvalues (a list) or labelled claims (a list of dicts with energy, degeneracy, "
         "label and optionally vectors) against cubemono's certified spectrum; the report's `consistent` says whether "
         "they pass.");

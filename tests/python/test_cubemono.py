@@ -124,3 +124,82 @@ def test_version_and_commit_match_the_command_line():
     if os.path.exists(exe):
         out = subprocess.run([exe, "--version"], capture_output=True, text=True, check=True).stdout
         assert out == "cubemono %s (commit %s)\n" % (cubemono.__version__, cubemono.__commit__)
+
+
+def _cli():
+    import os
+    return os.path.join(os.path.dirname(cubemono.__file__), "..", "bin", "cubemono")
+
+
+def _cli_error(args):
+    """The command line's one-line message for bad input (exit 2), without the 'cubemono: ' and
+    ' (see cubemono --help)' around it, and with the option's dashes dropped."""
+    import subprocess
+    r = subprocess.run([_cli(), *args], capture_output=True, text=True)
+    assert r.returncode == 2, r.stderr
+    line = r.stderr.strip().splitlines()[-1]
+    line = line.removeprefix("cubemono: ").removesuffix(" (see cubemono --help)")
+    return line.lstrip("-")
+
+
+@pytest.mark.parametrize("python_call, cli_args", [
+    (lambda: cubemono.spectrum(M=-1, Nd=18, manifolds=4), ["spectrum", "--M", "-1", "--Nd", "18", "--manifolds", "4"]),
+    (lambda: cubemono.spectrum(M=1001, Nd=18, manifolds=4), ["spectrum", "--M", "1001", "--Nd", "18", "--manifolds", "4"]),
+    (lambda: cubemono.spectrum(M=2, Nd=1, manifolds=4), ["spectrum", "--M", "2", "--Nd", "1", "--manifolds", "4"]),
+    (lambda: cubemono.spectrum(M=2, Nd=1025, manifolds=4), ["spectrum", "--M", "2", "--Nd", "1025", "--manifolds", "4"]),
+    (lambda: cubemono.spectrum(M=2, Nd=8, manifolds=0), ["spectrum", "--M", "2", "--Nd", "8", "--manifolds", "0"]),
+    (lambda: cubemono.hamiltonian(M=10**6, Nd=18), ["lattice", "--M", "1000000", "--Nd", "18", "--export", "/nonexistent"]),
+    (lambda: cubemono.oracle(M=2, Nd=8, eigenvalues=[1.0], tolerance=-1),
+     ["oracle", "--M", "2", "--Nd", "8", "--eigenvalues", "/dev/null", "--tolerance", "-1"]),
+])
+def test_bad_values_raise_value_error_with_the_command_lines_message(python_call, cli_args):
+    with pytest.raises(ValueError) as e:
+        python_call()
+    assert str(e.value).replace("'", "") == _cli_error(cli_args).replace("'", "")
+
+
+@pytest.mark.parametrize("claim, message", [
+    ({"energy": 1.0, "degeneracy": 3.0, "label": "T2"}, "claims[0].degeneracy: expected an integer, got 3.0"),
+    ({"energy": 1.0, "degeneracy": True, "label": "T2"}, "claims[0].degeneracy: expected an integer, got True"),
+    ({"energy": "1", "degeneracy": 3, "label": "T2"}, "claims[0].energy: expected a number, got str"),
+    ({"energy": 1.0, "degeneracy": 3, "label": 2}, "claims[0].label: expected a string, got int"),
+    ({"energy": 1.0, "degeneracy": 3, "label": "T2", "vectors": "t.npy"}, "claims[0].vectors: expected a NumPy array"),
+    ({"energy": 1.0, "degeneracy": 3, "label": "T2", "vector": 1}, "claims[0]: unknown key 'vector'"),
+    ({"energy": 1.0, "label": "T2"}, "claims[0]: the key 'degeneracy' is missing"),
+    ({"energy": 1.0, "degeneracy": 3, "label": "T3"}, "'T3' is not an irrep of O"),
+    ({"energy": 1.0, "degeneracy": 0, "label": "T2"}, "claims[0].degeneracy must be at least 1"),
+])
+def test_bad_claims_raise_value_error_naming_the_place(claim, message):
+    with pytest.raises(ValueError) as e:
+        cubemono.oracle(M=4, Nd=6, claims=[claim])
+    assert message in str(e.value)
+
+
+def test_reports_are_the_command_lines_json_with_a_readable_repr(tmp_path):
+    """report.json is what `oracle --format json` prints (its keys, 1-based manifold numbers,
+    deviations and verdicts), less the "cubemono" provenance entry; repr says the verdict."""
+    import json, subprocess
+    levels = cubemono.spectrum(M=4, Nd=8, manifolds=3)
+    claims = [{"energy": m["energy"], "degeneracy": m["degeneracy"], "label": m["label"]} for m in levels]
+    claims[0]["label"] = "T1"  # planted: refuted
+    report = cubemono.oracle(M=4, Nd=8, claims=claims)
+    path = tmp_path / "claims.json"
+    path.write_text(json.dumps({"M": 4, "Nd": 8, "hamiltonian": "continuum", "manifolds": claims}))
+    r = subprocess.run([_cli(), "oracle", "--claims", str(path), "--format", "json"], capture_output=True, text=True)
+    assert r.returncode == 1
+    cli = json.loads(r.stdout)
+    assert cli.pop("cubemono")["version"] == cubemono.__version__
+    assert report.json == cli
+    assert report.json["claims"][0]["matched"] == 1 and report.json["claims"][0]["label_check"] == "fails"
+    assert repr(report).startswith("<cubemono.ClaimsReport fails: 3 claims")
+    values = [m["energy"] for m in levels for _ in range(m["degeneracy"])]
+    evs = tmp_path / "values.txt"
+    evs.write_text("\n".join(repr(v) for v in values) + "\n")
+    r = subprocess.run([_cli(), "oracle", "--M", "4", "--Nd", "8", "--eigenvalues", str(evs), "--format", "json"],
+                       capture_output=True, text=True)
+    assert r.returncode == 0
+    cli = json.loads(r.stdout)
+    cli.pop("cubemono")
+    report = cubemono.oracle(M=4, Nd=8, eigenvalues=values)
+    assert report.json == cli
+    assert repr(report).startswith("<cubemono.OracleReport holds: %d values, 0 missing" % len(values))

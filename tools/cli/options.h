@@ -21,10 +21,6 @@ namespace cubemono::cli {
 /// A declared command: runs it and returns the exit status (0, 1; bad input throws, see run.h).
 using Command = std::function<int()>;
 
-/// The monopole numbers the lattice commands accept (the exact phases grow with M; beyond this a
-/// lattice has more flux quanta per plaquette than any study asks for).
-constexpr long kMaxLatticeM = 1000;
-
 inline void print(const std::string& s) { std::cout << s; }
 /// A command's JSON on stdout, an object with cubemono's version and commit added as "cubemono"
 /// (core/version.h), so that every JSON result says what made it.
@@ -58,7 +54,7 @@ inline RequestOptions add_spectrum_request(CLI::App* sub, SpectrumRequest& r, bo
   o.M = sub->add_option("--M", r.M, "monopole number m (flux B = m pi/3 per face)")->required(required)->check(integer_in(0, kMaxLatticeM));
   o.nd = sub->add_option("--Nd", r.nd, "grid points per face edge")->required(required)->check(integer_in(2, kMaxNd));
   if (manifolds)
-    sub->add_option("--manifolds", r.count, "how many of the lowest manifolds")->required()->check(integer_in(1, 1000000));
+    sub->add_option("--manifolds", r.count, "how many of the lowest manifolds")->required()->check(integer_in(1, kMaxManifolds));
   o.hofstadter = sub->add_flag("--hofstadter", r.hofstadter, "the pure hopping matrix -A_U (Sec. VI)");
   o.onsite = sub->add_flag("--onsite", r.onsite, "the hopping matrix with the diagonal restored, D - A_U");
   o.hofstadter->excludes(o.onsite);

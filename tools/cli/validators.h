@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "cubemono/core/decimal.h"
+#include "cubemono/lattice/cube_lattice.h"
 
 namespace cubemono::cli {
 
@@ -25,7 +26,7 @@ inline CLI::Validator integer_in(long lo, long hi) {
         if (!is_plain_decimal(s, true, std::string::npos)) return "must be an integer, got '" + s + "'";
         errno = 0;
         const long v = std::strtol(s.c_str(), nullptr, 10);
-        if (errno == ERANGE || v < lo || v > hi) return "must be in " + range + ", got " + s;
+        if (errno == ERANGE || v < lo || v > hi) return range_message(lo, hi, s);
         return "";
       },
       range);

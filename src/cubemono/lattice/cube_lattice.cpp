@@ -38,6 +38,17 @@ int CubeLattice::site_index(int X, int Y, int Z) const {
   return layer + (Z - 1) * ring + in_ring;
 }
 
+std::string range_message(long lo, long hi, const std::string& got) {
+  return "must be in " + std::to_string(lo) + ".." + std::to_string(hi) + ", got " + got;
+}
+
+void check_lattice_request(long M, long nd, long manifolds) {
+  if (M < 0 || M > kMaxLatticeM) throw std::invalid_argument("M: " + range_message(0, kMaxLatticeM, std::to_string(M)));
+  if (nd < 2 || nd > kMaxNd) throw std::invalid_argument("Nd: " + range_message(2, kMaxNd, std::to_string(nd)));
+  if (manifolds < 1 || manifolds > kMaxManifolds)
+    throw std::invalid_argument("manifolds: " + range_message(1, kMaxManifolds, std::to_string(manifolds)));
+}
+
 std::size_t cube_site_count(int nd) { return static_cast<std::size_t>(6L * nd * nd - 12L * nd + 8); }
 
 CubeLattice cube_lattice(int nd) {

@@ -24,6 +24,19 @@ namespace cubemono {
 
 /// Largest N_d accepted by the lattice commands (memory grows as 6 N_d^2 sites).
 constexpr int kMaxNd = 1024;
+/// The monopole numbers every front end takes on the cube's lattice (--M, Python's M=).
+constexpr long kMaxLatticeM = 1000;
+/// The largest number of manifolds a request may ask for (--manifolds, Python's manifolds=).
+constexpr long kMaxManifolds = 1000000;
+
+/// "must be in lo..hi, got <got>": the one message for an integer out of its range, used by the
+/// command line's validators and the Python module alike.
+std::string range_message(long lo, long hi, const std::string& got);
+/// The command line's ranges for a lattice request, as the library's own check: M in
+/// 0..kMaxLatticeM, N_d in 2..kMaxNd and (when asked) manifolds in 1..kMaxManifolds.
+/// \throws std::invalid_argument "M: must be in 0..1000, got -1" (the name without the dashes of
+///         the option it is on the command line).
+void check_lattice_request(long M, long nd, long manifolds = 1);
 
 struct CubeLattice {
   int nd = 0;                                  // N_d, grid points per face edge
