@@ -96,10 +96,17 @@ set_tests_properties(figures:quick PROPERTIES LABELS figures)
 # The Python module, through pytest with Debian's python3.
 if(CUBEMONO_BUILD_PYTHON)
   add_test(NAME python:pytest COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
-  set_tests_properties(python:pytest PROPERTIES ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python" LABELS python)
+  set_tests_properties(python:pytest PROPERTIES ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python" LABELS python
+                                                RESOURCE_LOCK python_module)
 endif()
 
 # The installed CMake package, used by examples/oracle_consumer through find_package(cubemono).
+# pip install --no-build-isolation . into a fresh virtual environment (pyproject.toml).
+if(CUBEMONO_BUILD_PYTHON)
+  add_test(NAME python:pip_install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/python/pip_install.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  # It brings build/python's module up to date (cmake --build): not while pytest loads it.
+  set_tests_properties(python:pip_install PROPERTIES LABELS "python;package" RESOURCE_LOCK python_module)
+endif()
 add_test(NAME package:oracle_consumer COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/consumer.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(package:oracle_consumer PROPERTIES LABELS package)
 

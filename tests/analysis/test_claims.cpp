@@ -9,22 +9,18 @@
 #include "cubemono/lattice/gauge_rotation.h"
 #include "cubemono/io/claims_file.h"
 #include "cubemono/io/npy.h"
+#include "independent_manifold.h"
 #include "test_support.h"
 
 using namespace cubemono;
+using test::IndependentManifold;
+using test::claims_from;
 
 namespace {
 
 // A small solver of the tests' own, independent of cubemono's: dense diagonalization of H, the
 // eigenvalues grouped where they differ by less than 1e-6, and each group labelled by projecting
 // its eigenvectors with the gauge-modified rotations written out as dense matrices.
-struct IndependentManifold {
-  double energy;
-  std::size_t degeneracy;
-  std::string label;
-  Eigen::MatrixXcd vectors;
-};
-
 std::vector<IndependentManifold> independent_solver(int nd, long M, std::size_t count) {
   const GaugeField f = gauge_field(nd, Rational(M));
   const Eigen::MatrixXcd h = Eigen::MatrixXcd(build_hamiltonian(f));
@@ -62,18 +58,6 @@ std::vector<IndependentManifold> independent_solver(int nd, long M, std::size_t 
   return out;
 }
 
-ClaimSet claims_from(int nd, long M, const std::vector<IndependentManifold>& ms, bool with_vectors) {
-  ClaimSet c;
-  c.M = M;
-  c.nd = nd;
-  for (const IndependentManifold& m : ms) {
-    Claim k{m.energy, m.degeneracy, m.label, std::nullopt};
-    if (with_vectors) k.vectors = m.vectors;
-    c.claims.push_back(k);
-  }
-  return c;
-}
-
 std::string temp_dir() {
   const auto dir = std::filesystem::temp_directory_path() / ("cubemono_claims_" + std::to_string(test::rng()()));
   std::filesystem::create_directories(dir);
@@ -89,7 +73,7 @@ TEST_CASE("claims: an independent solver's labelled spectrum is confirmed, with 
   REQUIRE(ms[0].label == "T2");  // the paper's Table III order at M = 4: T2 below E
   REQUIRE(ms[1].label == "E");
   for (bool vectors : {false, true}) {
-    const ClaimsReport r = judge_claims(claims_from(6, 4, ms, vectors), 0);
+    const ClaimsReport r = judge_claims(claims_from("cube", 6, 4, ms, vectors), 0);
     CHECK(r.verdict() == Verdict::Holds);
     CHECK(r.unclaimed.empty());
     REQUIRE(r.lowest_landau_level.has_value());
@@ -108,7 +92,7 @@ TEST_CASE("claims: an independent solver's labelled spectrum is confirmed, with 
 TEST_CASE("claims: a planted wrong label, a dropped partner and a dropped multiplet are caught", "[claims]") {
   const auto ms = independent_solver(6, 4, 5);
   SECTION("a wrong label (T1 for the lowest T2), with its vectors") {
-    ClaimSet c = claims_from(6, 4, ms, true);
+    ClaimSet c = claims_from("cube", 6, 4, ms, true);
     c.claims[0].label = "T1";
     const ClaimsReport r = judge_claims(c, 0);
     CHECK(r.verdict() == Verdict::Fails);
@@ -119,21 +103,21 @@ TEST_CASE("claims: a planted wrong label, a dropped partner and a dropped multip
     CHECK(r.findings[1].verdict() == Verdict::Holds);
   }
   SECTION("a partner dropped: the T2 claimed with two states") {
-    ClaimSet c = claims_from(6, 4, ms, false);
+    ClaimSet c = claims_from("cube", 6, 4, ms, false);
     c.claims[0].degeneracy = 2;
     const ClaimsReport r = judge_claims(c, 0);
     CHECK(r.verdict() == Verdict::Fails);
     CHECK(r.findings[0].degeneracy == Verdict::Fails);
   }
   SECTION("a whole multiplet dropped") {
-    ClaimSet c = claims_from(6, 4, ms, false);
+    ClaimSet c = claims_from("cube", 6, 4, ms, false);
     c.claims.erase(c.claims.begin() + 2);
     const ClaimsReport r = judge_claims(c, 0);
     CHECK(r.verdict() == Verdict::Fails);
     CHECK(r.unclaimed == std::vector<std::size_t>{2});
   }
   SECTION("an energy that is no eigenvalue") {
-    ClaimSet c = claims_from(6, 4, ms, false);
+    ClaimSet c = claims_from("cube", 6, 4, ms, false);
     c.claims[3].energy += 0.01;
     const ClaimsReport r = judge_claims(c, 0);
     CHECK(r.findings[3].energy == Verdict::Fails);

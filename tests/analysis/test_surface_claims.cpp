@@ -17,18 +17,14 @@
 #include "cubemono/spectrum/surface_spectrum.h"
 #include "cubemono/surface/surface_hamiltonian.h"
 #include "cubemono/surface/surface_rotation.h"
+#include "independent_manifold.h"
 #include "test_support.h"
 
 using namespace cubemono;
+using test::IndependentManifold;
+using test::claims_from;
 
 namespace {
-
-struct IndependentManifold {
-  double energy;
-  std::size_t degeneracy;
-  std::string label;
-  Eigen::MatrixXcd vectors;
-};
 
 std::vector<IndependentManifold> independent_surface_solver(const std::string& surface, int nd, long M, std::size_t count) {
   const auto solid = cached_platonic_solid(surface);
@@ -74,19 +70,6 @@ std::string round_trip(double x) {
   char text[32];
   std::snprintf(text, sizeof text, "%.17g", x);
   return text;
-}
-
-ClaimSet claims_from(const std::string& surface, int nd, long M, const std::vector<IndependentManifold>& ms, bool with_vectors) {
-  ClaimSet c;
-  c.surface = surface;
-  c.M = M;
-  c.nd = nd;
-  for (const IndependentManifold& m : ms) {
-    Claim k{m.energy, m.degeneracy, m.label, std::nullopt};
-    if (with_vectors) k.vectors = m.vectors;
-    c.claims.push_back(k);
-  }
-  return c;
 }
 
 }  // namespace

@@ -21,19 +21,18 @@ test -x "$work/prefix/bin/cubemono"
 # The consumer is compiled the way cubemono was (same compiler and flags: a sanitized or portable
 # build links only with code built alike).
 cached() { sed -n "s/^$1:[A-Z]*=//p" "$build/CMakeCache.txt"; }
-cmake -S "$source/examples/oracle_consumer" -B "$work/consumer" -DCMAKE_PREFIX_PATH="$work/prefix" \
-  -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER="$(cached CMAKE_CXX_COMPILER)" \
-  -DCMAKE_CXX_FLAGS="$(cached CMAKE_CXX_FLAGS)" -DCMAKE_EXE_LINKER_FLAGS="$(cached CMAKE_EXE_LINKER_FLAGS)" \
-  > "$work/configure.log" || { cat "$work/configure.log"; exit 1; }
-cmake --build "$work/consumer" -j2 > "$work/build.log" || { cat "$work/build.log"; exit 1; }
-"$work/consumer/oracle_consumer"
+# build_and_run SOURCE_DIR NAME: configure, build and run the consumer project NAME.
+build_and_run() {
+  cmake -S "$1" -B "$work/$2" -DCMAKE_PREFIX_PATH="$work/prefix" \
+    -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER="$(cached CMAKE_CXX_COMPILER)" \
+    -DCMAKE_CXX_FLAGS="$(cached CMAKE_CXX_FLAGS)" -DCMAKE_EXE_LINKER_FLAGS="$(cached CMAKE_EXE_LINKER_FLAGS)" \
+    > "$work/$2_configure.log" || { cat "$work/$2_configure.log"; exit 1; }
+  cmake --build "$work/$2" -j2 > "$work/$2_build.log" || { cat "$work/$2_build.log"; exit 1; }
+  "$work/$2/$2"
+}
+build_and_run "$source/examples/oracle_consumer" oracle_consumer
 # Single modules through COMPONENTS, linked without the umbrella target: the ABI flags come with them.
-cmake -S "$source/tests/package/abi_consumer" -B "$work/abi" -DCMAKE_PREFIX_PATH="$work/prefix" \
-  -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER="$(cached CMAKE_CXX_COMPILER)" \
-  -DCMAKE_CXX_FLAGS="$(cached CMAKE_CXX_FLAGS)" -DCMAKE_EXE_LINKER_FLAGS="$(cached CMAKE_EXE_LINKER_FLAGS)" \
-  > "$work/abi_configure.log" || { cat "$work/abi_configure.log"; exit 1; }
-cmake --build "$work/abi" -j2 > "$work/abi_build.log" || { cat "$work/abi_build.log"; exit 1; }
-"$work/abi/abi_consumer"
+build_and_run "$source/tests/package/abi_consumer" abi_consumer
 # A QUIET find fails cleanly: an unknown component, and a dependency pkg-config cannot find.
 quiet() { cmake -S "$source/tests/package/quiet_consumer" -B "$work/quiet_$1" -DCMAKE_PREFIX_PATH="$work/prefix" "${@:2}" 2>&1; }
 out=$(quiet component -DWANTED=no_such_module) || { echo "$out"; exit 1; }

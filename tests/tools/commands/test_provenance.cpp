@@ -83,7 +83,7 @@ TEST_CASE("every JSON result, figure.json and table header records the version a
   check_commit(m[2]);
 }
 
-TEST_CASE("LICENSE and CITATION.cff: the license named alike, the version and the paper cited", "[tools]") {
+TEST_CASE("LICENSE, CITATION.cff and pyproject.toml: the license named alike, the version and the paper cited", "[tools]") {
   const std::string src = CUBEMONO_SOURCE_DIR;
   const std::string license = cubemono::test::read_file(src + "/LICENSE");
   const std::string cff = cubemono::test::read_file(src + "/CITATION.cff");
@@ -92,4 +92,6 @@ TEST_CASE("LICENSE and CITATION.cff: the license named alike, the version and th
   CHECK(cff.find("license: MIT") != std::string::npos);
   CHECK(cff.find("\nversion: " + project_version() + "\n") != std::string::npos);
   CHECK(cff.find("title: \"Landau Levels on the Surface of a Cube\"") != std::string::npos);
+  // pyproject.toml's version is the package's (the wheel's metadata takes CMakeLists.txt's).
+  CHECK(cubemono::test::read_file(src + "/pyproject.toml").find("\nversion = \"" + project_version() + "\"\n") != std::string::npos);
 }
