@@ -30,20 +30,8 @@ std::vector<IndependentManifold> independent_solver(int nd, long M, std::size_t 
   const CharacterTable& t = cached_character_table(g);
   const std::vector<int> reps = class_operator_indices(g);
   std::vector<Eigen::MatrixXcd> u;
-  for (int e : reps) {
-    Eigen::MatrixXcd m = Eigen::MatrixXcd::Zero(h.rows(), h.cols());
-    for (Eigen::Index i = 0; i < h.rows(); ++i) {
-      const int r = ops[e].image[i];
-      m(r, i) = std::polar(1.0, M_PI * static_cast<double>(ops[e].phase[r]) / static_cast<double>(f.D));
-    }
-    u.push_back(m);
-  }
-  std::vector<IndependentManifold> out;
-  Eigen::Index i = 0;
-  while (out.size() < count) {
-    Eigen::Index j = i + 1;
-    while (j < es.eigenvalues().size() && es.eigenvalues()[j] - es.eigenvalues()[j - 1] < 1e-6) ++j;
-    const Eigen::MatrixXcd v = es.eigenvectors().middleCols(i, j - i);
+  for (int e : reps) u.push_back(test::dense_operator(ops[e].image, ops[e].phase, f.D));
+  return test::grouped_manifolds(es, count, [&](const Eigen::MatrixXcd& v) {
     std::string label;
     for (std::size_t irrep = 0; irrep < t.irr.size(); ++irrep) {
       std::complex<double> s = 0;
@@ -52,10 +40,8 @@ std::vector<IndependentManifold> independent_solver(int nd, long M, std::size_t 
       const long n = std::lround(s.real() / static_cast<double>(t.order));
       if (n > 0) label += (label.empty() ? "" : "+") + (n > 1 ? std::to_string(n) : "") + t.irrep_names[irrep];
     }
-    out.push_back({es.eigenvalues().segment(i, j - i).mean(), static_cast<std::size_t>(j - i), label, v});
-    i = j;
-  }
-  return out;
+    return label;
+  });
 }
 
 std::string temp_dir() {
@@ -73,19 +59,7 @@ TEST_CASE("claims: an independent solver's labelled spectrum is confirmed, with 
   REQUIRE(ms[0].label == "T2");  // the paper's Table III order at M = 4: T2 below E
   REQUIRE(ms[1].label == "E");
   for (bool vectors : {false, true}) {
-    const ClaimsReport r = judge_claims(claims_from("cube", 6, 4, ms, vectors), 0);
-    CHECK(r.verdict() == Verdict::Holds);
-    CHECK(r.unclaimed.empty());
-    REQUIRE(r.lowest_landau_level.has_value());
-    CHECK(*r.lowest_landau_level == Verdict::Holds);
-    for (const ClaimFinding& f : r.findings) {
-      CHECK(f.label == Verdict::Holds);
-      CHECK(f.vectors.has_value() == vectors);
-      if (vectors) {
-        CHECK(*f.vectors == Verdict::Holds);
-        CHECK(f.vector_bound < 1e-6);
-      }
-    }
+    test::check_confirmed(judge_claims(claims_from("cube", 6, 4, ms, vectors), 0), vectors);
   }
 }
 

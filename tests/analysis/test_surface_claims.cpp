@@ -38,20 +38,8 @@ std::vector<IndependentManifold> independent_surface_solver(const std::string& s
   // The class of each element in the table's order: the table's classes are g's for T and I
   // (surface_label_table), O's through the cube's tables, not used here.
   std::vector<Eigen::MatrixXcd> u;
-  for (const SurfaceRotation& op : ops) {
-    Eigen::MatrixXcd m = Eigen::MatrixXcd::Zero(h.rows(), h.cols());
-    for (Eigen::Index i = 0; i < h.rows(); ++i) {
-      const int r = op.image[static_cast<std::size_t>(i)];
-      m(r, i) = std::polar(1.0, M_PI * static_cast<double>(op.phase[static_cast<std::size_t>(r)]) / static_cast<double>(f.D));
-    }
-    u.push_back(m);
-  }
-  std::vector<IndependentManifold> out;
-  Eigen::Index i = 0;
-  while (out.size() < count) {
-    Eigen::Index j = i + 1;
-    while (j < es.eigenvalues().size() && es.eigenvalues()[j] - es.eigenvalues()[j - 1] < 1e-6) ++j;
-    const Eigen::MatrixXcd v = es.eigenvectors().middleCols(i, j - i);
+  for (const SurfaceRotation& op : ops) u.push_back(test::dense_operator(op.image, op.phase, f.D));
+  return test::grouped_manifolds(es, count, [&](const Eigen::MatrixXcd& v) {
     std::vector<long> multiplicity(t.irrep_names.size(), 0);
     for (std::size_t irrep = 0; irrep < t.irrep_names.size(); ++irrep) {
       std::complex<double> s = 0;
@@ -59,10 +47,8 @@ std::vector<IndependentManifold> independent_surface_solver(const std::string& s
         s += std::conj(t.values[irrep][static_cast<std::size_t>(g.class_of[e])]) * (v.adjoint() * u[e] * v).trace();
       multiplicity[irrep] = std::lround(s.real() / static_cast<double>(ops.size()));
     }
-    out.push_back({es.eigenvalues().segment(i, j - i).mean(), static_cast<std::size_t>(j - i), irrep_label(t, multiplicity), v});
-    i = j;
-  }
-  return out;
+    return irrep_label(t, multiplicity);
+  });
 }
 
 // A double as text that reads back as the same double.
@@ -84,19 +70,7 @@ TEST_CASE("surface claims: an independent solver's labels are confirmed on the t
     const auto ms = independent_surface_solver(surface, nd, M, 5);
     if (std::string(surface) == "icosahedron" && M == 5) REQUIRE(ms[0].label == "I5/2");
     for (bool vectors : {false, true}) {
-      const ClaimsReport r = judge_claims(claims_from(surface, nd, M, ms, vectors), 0);
-      INFO(r.undecided);
-      CHECK(r.verdict() == Verdict::Holds);
-      CHECK(r.unclaimed.empty());
-      REQUIRE(r.lowest_landau_level.has_value());
-      CHECK(*r.lowest_landau_level == Verdict::Holds);
-      for (const ClaimFinding& f : r.findings) {
-        CHECK(f.label == Verdict::Holds);
-        if (vectors) {
-          REQUIRE(f.vectors.has_value());
-          CHECK(*f.vectors == Verdict::Holds);
-        }
-      }
+      test::check_confirmed(judge_claims(claims_from(surface, nd, M, ms, vectors), 0), vectors);
     }
   }
 }
