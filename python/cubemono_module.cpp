@@ -125,6 +125,40 @@ std::vector<CsrMatrix> gauge_rotations_py(long M, long nd) {
   return out;
 }
 
+// The sites' positions (x, y, z) on the cube of unit edge centred at the origin, N x 3, in the
+// documented site order (the rows of `cubemono lattice --sites csv`).
+Eigen::MatrixXd sites_py(long nd) {
+  check_lattice_request(0, nd);
+  const CubeLattice l = cube_lattice(static_cast<int>(nd));
+  Eigen::MatrixXd out(static_cast<Eigen::Index>(l.sites.size()), 3);
+  for (std::size_t i = 0; i < l.sites.size(); ++i)
+    for (int c = 0; c < 3; ++c)
+      out(static_cast<Eigen::Index>(i), c) = static_cast<double>(l.sites[i][static_cast<std::size_t>(c)]) / l.n - 0.5;
+  return out;
+}
+
+// The 48 elements of 2O in the order of gauge_rotations: each unit quaternion (w, x, y, z) exactly
+// (strings over Q(sqrt2)) and as floats, its conjugacy class (Table II's names) and its rotation
+// R(q) in SO(3), v -> q v q*.
+py::list group_elements_py() {
+  const CubeGroup& g = cached_binary_octahedral();
+  py::list out;
+  for (std::size_t e = 0; e < g.lifts.size(); ++e) {
+    const Quat& q = g.lifts[e];
+    py::dict d;
+    d["index"] = e;
+    d["class"] = g.class_names[static_cast<std::size_t>(g.class_of[e])];
+    d["quaternion"] = std::vector<double>{q.w.to_double(), q.x.to_double(), q.y.to_double(), q.z.to_double()};
+    d["quaternion_exact"] = std::vector<std::string>{to_string(q.w), to_string(q.x), to_string(q.y), to_string(q.z)};
+    Eigen::Matrix3d r;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) r(i, j) = g.rotations[e](static_cast<std::size_t>(i), static_cast<std::size_t>(j)).get_d();
+    d["rotation"] = r;
+    out.append(d);
+  }
+  return out;
+}
+
 // A solve that did not converge: a status, not a bug (Python's cubemono.NotConvergedError, a
 // RuntimeError, with the solver's status and reason), as the command line's exit 1 is.
 struct NotConverged : std::runtime_error {
@@ -257,6 +291,13 @@ PYBIND11_MODULE(cubemono, m) {
         "The lattice Hamiltonian as a scipy.sparse.csr_matrix in the documented site order.");
   m.def("gauge_rotations", &gauge_rotations_py, py::kw_only(), py::arg("M"), py::arg("Nd"),
         "The 48 gauge-modified rotations (indexed like 2O) as scipy.sparse.csr_matrix.");
+  m.def("sites", &sites_py, py::kw_only(), py::arg("Nd"),
+        "The site positions (x, y, z) as an N x 3 float array, on the cube of unit edge centred at the origin (faces "
+        "at +-1/2, lattice spacing 1/(Nd-1)), in the documented site order: row i is the site of row/column i of "
+        "hamiltonian() and of `cubemono lattice --sites csv`.");
+  m.def("group_elements", &group_elements_py,
+        "The 48 elements of 2O in the order of gauge_rotations(): index, class (Table II's names), the unit "
+        "quaternion (w, x, y, z) as floats and exactly, and its rotation R(q) (3 x 3, v -> q v q*).");
   py::register_exception<NotConverged>(m, "NotConvergedError", PyExc_RuntimeError);
   m.def("spectrum", &spectrum_py, py::kw_only(), py::arg("M"), py::arg("Nd"), py::arg("manifolds"), py::arg("kind") = "continuum",
         py::arg("vectors") = false,

@@ -203,3 +203,34 @@ def test_reports_are_the_command_lines_json_with_a_readable_repr(tmp_path):
     report = cubemono.oracle(M=4, Nd=8, eigenvalues=values)
     assert report.json == cli
     assert repr(report).startswith("<cubemono.OracleReport holds: %d values, 0 missing" % len(values))
+
+
+def test_sites_are_the_command_lines_site_table(tmp_path):
+    import subprocess
+    from fractions import Fraction
+    x = cubemono.sites(Nd=5)
+    assert x.shape == (6 * 5 * 5 - 12 * 5 + 8, 3)
+    out = subprocess.run([_cli(), "lattice", "--Nd", "5", "--sites", "csv"], capture_output=True, text=True, check=True).stdout
+    rows = [line.split(",") for line in out.strip().splitlines()[1:]]
+    expected = np.array([[float(Fraction(c)) for c in row[2:5]] for row in rows])
+    assert np.array_equal(x, expected)  # k/4 - 1/2 is exact in binary
+    assert np.all(np.isclose(np.abs(x).max(axis=1), 0.5))  # every site on the surface
+
+
+def test_group_elements_rotate_the_sites_as_the_gauge_rotations_permute_them():
+    # Computed another way: R(q) from the quaternion by the textbook formula, applied to the site
+    # positions, must land on the site that the gauge-modified rotation's sparse matrix maps to.
+    elements = cubemono.group_elements()
+    assert len(elements) == 48
+    assert sum(e["class"] == "12C2p" for e in elements) == 12
+    x = cubemono.sites(Nd=4)
+    ops = cubemono.gauge_rotations(M=2, Nd=4)
+    for e, u in zip(elements, ops):
+        w, a, b, c = e["quaternion"]
+        assert abs(w * w + a * a + b * b + c * c - 1) < 1e-15
+        r = np.array([[1 - 2 * (b * b + c * c), 2 * (a * b - w * c), 2 * (a * c + w * b)],
+                      [2 * (a * b + w * c), 1 - 2 * (a * a + c * c), 2 * (b * c - w * a)],
+                      [2 * (a * c - w * b), 2 * (b * c + w * a), 1 - 2 * (a * a + b * b)]])
+        assert np.allclose(r, e["rotation"], atol=1e-15)
+        coo = u.tocoo()
+        assert np.allclose(x[coo.col] @ r.T, x[coo.row], atol=1e-12)  # U[R i, i] != 0
