@@ -62,7 +62,6 @@ Command declare_spectrum(CLI::App& app) {
         if (sub->count(o) > 0) throw UsageError(std::string(o) + ": not available with --surface " + *surface + " (the cube's lattice only)");
       if (r->nd > kMaxSurfaceNd)
         throw UsageError("--Nd " + std::to_string(r->nd) + ": the surface meshes take N_d up to " + std::to_string(kMaxSurfaceNd));
-      if (r->M > 1000) throw UsageError("--M " + std::to_string(r->M) + ": the surfaces take M up to 1000");
       if (r->nd >= 60) std::cerr << "spectrum: the " << *surface << " at N_d = " << r->nd << ": factorizing and iterating\n";
       const CheckedSurfaceSpectrum c = cross_checked_surface_spectrum(
           *surface, r->M, r->nd, static_cast<std::size_t>(r->count), static_cast<int>(*bits),

@@ -79,9 +79,7 @@ VectorLabelling surface_labelling(const ClaimSet& c, double neighbour_error) {
   auto actions = std::make_shared<std::vector<std::pair<std::vector<int>, std::vector<std::complex<double>>>>>();
   for (int e : surface_class_representatives(c.surface, g, c.M)) {
     const SurfaceRotation& u = ops[static_cast<std::size_t>(e)];
-    std::vector<std::complex<double>> phase(u.phase.size());
-    for (std::size_t i = 0; i < phase.size(); ++i) phase[i] = unit_phase(u.phase[i], f.D);
-    actions->emplace_back(u.image, std::move(phase));
+    actions->emplace_back(u.image, unit_phases(u.phase, f.D));
   }
   const LabelTable* table = &surface_label_table(c.surface, c.M);
   const long M = c.M;
@@ -119,7 +117,8 @@ void check_claims(const ClaimSet& c) {
     if (c.nd < 2 || c.nd > kMaxSurfaceNd)
       throw std::invalid_argument("claims: Nd " + std::to_string(c.nd) + " is outside 2.." + std::to_string(kMaxSurfaceNd) + " on the " +
                                   c.surface);
-    if (c.M < 0 || c.M > 1000) throw std::invalid_argument("claims: M " + std::to_string(c.M) + " is outside 0..1000 on the " + c.surface);
+    if (c.M < 0 || c.M > kMaxLatticeM)
+      throw std::invalid_argument("claims: M on the " + c.surface + ": " + range_message(0, kMaxLatticeM, std::to_string(c.M)));
   }
   if (c.claims.empty()) throw std::invalid_argument("claims: no manifolds claimed");
   const std::size_t n = claim_site_count(c.surface, c.nd);
@@ -218,9 +217,9 @@ Verdict ClaimsReport::verdict() const {
 }
 
 ClaimsReport judge_claims(const ClaimSet& claims, double tolerance) {
-  if (claims.surface == "cube") check_spectrum_request(claims.nd, 1);
-  check_claims(claims);
   const bool cube = claims.surface == "cube";
+  if (cube) check_spectrum_request(claims.nd, 1);
+  check_claims(claims);
   ClaimsReport r;
   r.claims = claims;
   for (Claim& k : r.claims.claims) k.vectors.reset();

@@ -111,19 +111,14 @@ SpectrumResult spectrum_through(int nd, long M, HamiltonianKind kind, double top
 
 SpectrumResult surface_spectrum_through(const std::string& surface, int nd, long M, double top, std::size_t at_least,
                                         double tolerance, double& used_tolerance) {
-  const auto solid = cached_platonic_solid(surface);
-  const std::size_t n = triangle_mesh_site_count(*solid, nd);
-  if (tolerance > 0) {
-    used_tolerance = tolerance;
-  } else {
-    const auto mesh = std::make_shared<const TriangleMesh>(triangle_mesh(solid, nd));
-    used_tolerance = 1e-8 * std::max(gershgorin_norm(build_surface_hamiltonian(surface_gauge_field(mesh, make_rational(M)))), 1.0);
-  }
+  const std::size_t n = triangle_mesh_site_count(*cached_platonic_solid(surface), nd);
   // Manifolds through `top`: at least at_least, doubled until passed.
   std::size_t count = std::min(n, std::max<std::size_t>(at_least, 1));
   while (true) {
     const SurfaceSpectrum s = surface_spectrum(surface, M, nd, count);
     if (s.solver.status != SolverStatus::Converged) return as_spectrum_result(s);
+    // The default tolerance from the solver's own bound on ||H||, as spectrum_through does.
+    used_tolerance = tolerance > 0 ? tolerance : 1e-8 * std::max(s.solver.norm_bound, 1.0);
     std::size_t states = 0;
     for (const Manifold& m : s.manifolds) states += m.degeneracy;
     if (s.manifolds.back().energy > top + used_tolerance || states >= n || count >= n) return as_spectrum_result(s);
@@ -175,7 +170,7 @@ OracleReport compare_with_surface_spectrum(std::vector<double> values, const std
   if (surface == "cube") throw std::invalid_argument("oracle: the cube's lattice is compare_with_spectrum's");
   const auto solid = cached_platonic_solid(surface);  // refuses an unknown name
   if (nd < 2 || nd > kMaxSurfaceNd) throw std::invalid_argument("oracle: N_d = " + std::to_string(nd) + " is outside 2.." + std::to_string(kMaxSurfaceNd));
-  if (M < 0 || M > 1000) throw std::invalid_argument("oracle: M = " + std::to_string(M) + " is outside 0..1000");
+  if (M < 0 || M > kMaxLatticeM) throw std::invalid_argument("oracle: M: " + range_message(0, kMaxLatticeM, std::to_string(M)));
   const std::size_t n = triangle_mesh_site_count(*solid, nd);
   if (values.size() > n)
     throw std::invalid_argument("oracle: " + std::to_string(values.size()) + " eigenvalues, but the N_d = " + std::to_string(nd) + " " +

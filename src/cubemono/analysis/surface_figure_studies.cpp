@@ -195,8 +195,7 @@ SurfaceGalleryStudy surface_gallery_study(const std::string& surface, int nd, lo
   const std::vector<SurfaceRotation> ops = surface_rotations(f, g);
   const SurfaceRotation& u = ops[static_cast<std::size_t>(vertex_generator(*solid, g, 0))];
   out.generator_valence = solid->vertex_valence();
-  std::vector<std::complex<double>> phase(out.mesh->site_count());
-  for (std::size_t i = 0; i < phase.size(); ++i) phase[i] = unit_phase(u.phase[i], f.D);
+  const std::vector<std::complex<double>> phase = unit_phases(u.phase, f.D);
   const std::vector<int> region = vertex_region(*out.mesh, default_corner_radius(nd));
 
   Eigen::Index start = 0;

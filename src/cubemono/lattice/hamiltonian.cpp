@@ -62,6 +62,12 @@ HamiltonianKind parse_hamiltonian_kind(const std::string& name) {
   throw std::invalid_argument("'" + name + "' is not continuum, hofstadter or onsite");
 }
 
+std::vector<std::complex<double>> unit_phases(const std::vector<long long>& k, long long D) {
+  std::vector<std::complex<double>> out(k.size());
+  for (std::size_t i = 0; i < k.size(); ++i) out[i] = unit_phase(k[i], D);
+  return out;
+}
+
 SparseComplex phased_permutation_matrix(const std::vector<int>& image, const std::vector<long long>& phase, long long D) {
   const auto n = static_cast<Eigen::Index>(image.size());
   std::vector<Eigen::Triplet<std::complex<double>>> t;

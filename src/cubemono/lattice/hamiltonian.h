@@ -24,6 +24,9 @@ using SparseComplex = Eigen::SparseMatrix<std::complex<double>>;
 /// exp(i pi k / D) in double precision, with k reduced first so the argument lies in [0, 2pi).
 std::complex<double> unit_phase(long long k, long long D);
 
+/// unit_phase of every entry: a gauge-modified operator's site phases exp(i pi chi(r) / D).
+std::vector<std::complex<double>> unit_phases(const std::vector<long long>& k, long long D);
+
 /// The entry rule of `kind`, shared by every builder of H (double precision here, MPFR in the
 /// cross-check): the diagonal is scale * degree when `diagonal`, the entry (i, j) of a link i -> j
 /// is -scale exp(-i pi theta_ij / D) and (j, i) its conjugate.

@@ -44,8 +44,7 @@ std::vector<ClassAction> class_actions(const GaugeField& f, const std::vector<Ga
     if (u.image.size() != f.lattice->sites.size())
       throw std::invalid_argument("class_actions: the operator of class " + g.class_names[c] + " was not built");
     actions[c].image = u.image;
-    actions[c].phase.resize(u.phase.size());
-    for (std::size_t i = 0; i < u.phase.size(); ++i) actions[c].phase[i] = unit_phase(u.phase[i], f.D);
+    actions[c].phase = unit_phases(u.phase, f.D);
   });
   return actions;
 }

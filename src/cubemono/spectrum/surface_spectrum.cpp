@@ -81,7 +81,7 @@ SpectrumResult as_spectrum_result(const SurfaceSpectrum& s) {
 SurfaceSpectrum surface_spectrum(const std::string& surface, long M, int nd, std::size_t count, const EigenOptions& options,
                                  bool keep_vectors, SolverMethod method) {
   const std::string& family = family_of(surface);
-  if (M < 0 || M > 1000) throw std::invalid_argument("M = " + std::to_string(M) + " is outside 0..1000");
+  if (M < 0 || M > kMaxLatticeM) throw std::invalid_argument("M: " + range_message(0, kMaxLatticeM, std::to_string(M)));
   if (count == 0) throw std::invalid_argument("the number of manifolds must be at least 1");
   const auto solid = cached_platonic_solid(surface);
   const auto mesh = std::make_shared<const TriangleMesh>(triangle_mesh(solid, nd));
@@ -106,16 +106,11 @@ SurfaceSpectrum surface_spectrum(const std::string& surface, long M, int nd, std
 
   const std::vector<int> representatives = surface_class_representatives(surface, g, M);
   std::vector<std::vector<std::complex<double>>> phases;
-  for (int e : representatives) {
-    std::vector<std::complex<double>> p(out.sites);
-    for (std::size_t i = 0; i < out.sites; ++i) p[i] = unit_phase(ops[static_cast<std::size_t>(e)].phase[i], f.D);
-    phases.push_back(std::move(p));
-  }
+  for (int e : representatives) phases.push_back(unit_phases(ops[static_cast<std::size_t>(e)].phase, f.D));
 
   const SparseComplex h = build_surface_hamiltonian(f);
   const std::size_t n = out.sites;
-  std::vector<Sector> sectors;
-  if (method == SolverMethod::Sectors) sectors = surface_symmetry_sectors(f, g, ops);
+  std::vector<Sector> sectors;  // built on the first sparse solve: a dense solve does not use them
   std::size_t k = std::min(n, 3 * count + 6);
   while (true) {
     // Asking for a large part of a small matrix: solve it densely (the Lanczos basis would be the
@@ -125,8 +120,9 @@ SurfaceSpectrum surface_spectrum(const std::string& surface, long M, int nd, std
     EigenOptions o = options;
     const bool dense = 6 * k >= n || n <= 400;
     if (dense) o.dense_limit = std::max(o.dense_limit, n);
-    out.solver = method == SolverMethod::Sectors && !dense ? std::move(lowest_eigenpairs_in_sectors(h, sectors, k, o).result)
-                                                           : lowest_eigenpairs(h, k, o);
+    const bool by_sectors = method == SolverMethod::Sectors && !dense;
+    if (by_sectors && sectors.empty()) sectors = surface_symmetry_sectors(f, g, ops);
+    out.solver = by_sectors ? std::move(lowest_eigenpairs_in_sectors(h, sectors, k, o).result) : lowest_eigenpairs(h, k, o);
     const EigenResult& r = out.solver;
     if (r.status != SolverStatus::Converged) {
       out.solver.vectors = Eigen::MatrixXcd();
