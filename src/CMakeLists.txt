@@ -101,7 +101,7 @@ cubemono_module(extrapolation SOURCES ${L}/numeric/extrapolation.cpp DEPS Eigen3
 
 # surface: the Platonic solids beyond the cube's lattice: exact polyhedra, triangle meshes, the
 # tree/co-tree gauge field, the cotangent Laplacian, the gauge-modified rotations of 2T, 2O, 2I.
-cubemono_module(surface SOURCES ${L}/surface/polyhedron.cpp ${L}/surface/triangle_mesh.cpp ${L}/surface/surface_gauge_field.cpp
+cubemono_module(surface SOURCES ${L}/surface/polyhedron.cpp ${L}/surface/surface_mesh.cpp ${L}/surface/surface_gauge_field.cpp
                 ${L}/surface/surface_group.cpp ${L}/surface/surface_rotation.cpp ${L}/surface/surface_hamiltonian.cpp
                 ${L}/surface/tetrahedron_spectrum.cpp ${L}/surface/surface_ball_operators.cpp
                 ${L}/surface/surface_lattice_checks.cpp DEPS cubemono::group cubemono::hamiltonian cubemono::ball)

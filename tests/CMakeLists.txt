@@ -58,9 +58,9 @@ add_test(NAME latex_tables_compile_with_pdflatex
 cubemono_test(cube_lattice SOURCES lattice/test_cube_lattice.cpp DEPS cubemono::cube_lattice cubemono::output)
 cubemono_test(gauge_field SOURCES lattice/test_gauge_field.cpp DEPS cubemono::gauge_field)
 cubemono_test(gauge_rotation SOURCES lattice/test_gauge_rotation.cpp DEPS cubemono::lattice_checks cubemono::hamiltonian cubemono::branching)
-cubemono_test(surface SOURCES surface/test_polyhedron.cpp surface/test_triangle_mesh.cpp surface/test_surface_field.cpp
+cubemono_test(surface SOURCES surface/test_polyhedron.cpp surface/test_surface_mesh.cpp surface/test_surface_field.cpp
               surface/test_surface_spectrum.cpp surface/test_surface_sectors.cpp surface/test_surface_labels.cpp surface/test_surface_cross_check.cpp
-              surface/test_surface_proof.cpp
+              surface/test_surface_proof.cpp surface/test_cube_instance.cpp
               DEPS cubemono::surface cubemono::eigensolver cubemono::spectrum cubemono::cross_check cubemono::surface_landau_level)
 cubemono_test(hamiltonian SOURCES lattice/test_hamiltonian.cpp DEPS cubemono::hamiltonian cubemono::output)
 cubemono_test(eigensolver SOURCES numeric/test_eigensolver.cpp DEPS cubemono::eigensolver)

@@ -28,7 +28,7 @@ namespace {
 
 std::vector<IndependentManifold> independent_surface_solver(const std::string& surface, int nd, long M, std::size_t count) {
   const auto solid = cached_platonic_solid(surface);
-  const auto mesh = std::make_shared<const TriangleMesh>(triangle_mesh(solid, nd));
+  const auto mesh = std::make_shared<const SurfaceMesh>(surface_mesh(solid, nd));
   const SurfaceGaugeField f = surface_gauge_field(mesh, make_rational(M));
   const SurfaceGroup g = surface_group(*solid);
   const std::vector<SurfaceRotation> ops = surface_rotations(f, g);

@@ -25,7 +25,7 @@ TEST_CASE("vertex regions hold the cone's rings: 1 + k + 2k + ... sites about ea
     int valence;
   };
   for (const Solid s : {Solid{"tetrahedron", 4, 3}, Solid{"octahedron", 6, 4}, Solid{"icosahedron", 12, 5}}) {
-    const TriangleMesh m = triangle_mesh(cached_platonic_solid(s.name), 9);  // n = 8: balls of radius <= 3 are disjoint
+    const SurfaceMesh m = surface_mesh(cached_platonic_solid(s.name), 9);  // n = 8: balls of radius <= 3 are disjoint
     for (int r = 0; r <= 3; ++r) {
       const std::size_t ball = 1 + static_cast<std::size_t>(s.valence * r * (r + 1) / 2);  // ring j holds k j sites
       INFO(s.name << " radius " << r);
@@ -69,7 +69,7 @@ TEST_CASE("each surface's fan: the constant state at M = 0, and M + 1 states in 
     INFO(s);
     const int nd = std::string(s) == "tetrahedron" ? 13 : std::string(s) == "octahedron" ? 9 : 7;
     const LandauFan fan = landau_fan(s, nd, 4);
-    CHECK(fan.sites == triangle_mesh_site_count(*cached_platonic_solid(s), nd));
+    CHECK(fan.sites == surface_mesh_site_count(*cached_platonic_solid(s), nd));
     CHECK(std::abs(fan.columns[0].energies[0]) < 1e-9);
     for (const FanColumn& c : fan.columns) {
       INFO("M = " << c.M);

@@ -13,8 +13,8 @@ using namespace cubemono;
 
 namespace {
 
-std::shared_ptr<const TriangleMesh> mesh(const char* name, int nd) {
-  return std::make_shared<const TriangleMesh>(triangle_mesh(cached_platonic_solid(name), nd));
+std::shared_ptr<const SurfaceMesh> mesh(const char* name, int nd) {
+  return std::make_shared<const SurfaceMesh>(surface_mesh(cached_platonic_solid(name), nd));
 }
 
 SparseComplex operator_of(const SurfaceGaugeField& f, const SurfaceRotation& u) {

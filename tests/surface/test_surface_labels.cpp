@@ -50,7 +50,6 @@ TEST_CASE("an icosahedron's spectrum at M = 5, N_d = 12: ten labelled manifolds"
 }
 
 TEST_CASE("the surface spectrum refuses what it cannot mesh, naming it", "[surface]") {
-  CHECK_THROWS_WITH(surface_spectrum("cube", 2, 8, 3), Catch::Contains("cube"));
   CHECK_THROWS_WITH(surface_spectrum("dodecahedron", 2, 8, 3), Catch::Contains("dodecahedron"));
   CHECK_THROWS_WITH(surface_spectrum("tetrahedron", -1, 8, 3), Catch::Contains("M: must be in 0..1000, got -1"));
   CHECK_THROWS_WITH(surface_spectrum("tetrahedron", 1, 1, 3), Catch::Contains("N_d = 1"));

@@ -20,7 +20,7 @@ using namespace cubemono;
 TEST_CASE("the surface's ball Hamiltonian is the double one, entry by entry", "[surface]") {
   for (const char* surface : {"tetrahedron", "octahedron", "icosahedron"}) {
     INFO(surface);
-    const auto mesh = std::make_shared<const TriangleMesh>(triangle_mesh(cached_platonic_solid(surface), 5));
+    const auto mesh = std::make_shared<const SurfaceMesh>(surface_mesh(cached_platonic_solid(surface), 5));
     const SurfaceGaugeField f = surface_gauge_field(mesh, make_rational(3));
     ball::PhaseTable phases(f.D, ball::kProofPrecision);
     const ball::HermitianBallMatrix hb = surface_ball_hamiltonian(f, phases);
@@ -66,7 +66,7 @@ TEST_CASE("a basis that is not the lowest states is not proved a level", "[surfa
   // lowest) below a shift under state 5: Sylvester counts 4 eigenvalues there, not 3.
   const SurfaceSpectrum s = surface_spectrum("octahedron", 2, 8, 3, {}, true);
   REQUIRE(s.solver.values.size() >= 5);
-  const auto mesh = std::make_shared<const TriangleMesh>(triangle_mesh(cached_platonic_solid("octahedron"), 8));
+  const auto mesh = std::make_shared<const SurfaceMesh>(surface_mesh(cached_platonic_solid("octahedron"), 8));
   const SurfaceGaugeField f = surface_gauge_field(mesh, make_rational(2));
   const SurfaceGroup g = surface_group(*mesh->solid);
   const auto ops = surface_rotations(f, g);

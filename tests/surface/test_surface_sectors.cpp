@@ -19,7 +19,7 @@ TEST_CASE("the surface sectors are the vertex rotation's eigenspaces, mirrored w
     for (long M : {0L, 3L, 4L, 5L}) {
       INFO(surface << " M = " << M);
       const auto solid = cached_platonic_solid(surface);
-      const auto mesh = std::make_shared<const TriangleMesh>(triangle_mesh(solid, 13));
+      const auto mesh = std::make_shared<const SurfaceMesh>(surface_mesh(solid, 13));
       const SurfaceGaugeField f = surface_gauge_field(mesh, make_rational(M));
       const SurfaceGroup g = surface_group(*solid);
       const std::vector<SurfaceRotation> ops = surface_rotations(f, g);

@@ -17,7 +17,7 @@ using namespace cubemono;
 namespace {
 
 SparseComplex hamiltonian(const char* name, int nd, long M) {
-  const auto m = std::make_shared<const TriangleMesh>(triangle_mesh(cached_platonic_solid(name), nd));
+  const auto m = std::make_shared<const SurfaceMesh>(surface_mesh(cached_platonic_solid(name), nd));
   return build_surface_hamiltonian(surface_gauge_field(m, make_rational(M)));
 }
 

@@ -19,7 +19,7 @@
 #include "cubemono/surface/surface_rotation.h"
 #include "cubemono/surface/surface_gauge_field.h"
 #include "cubemono/surface/surface_lattice_checks.h"
-#include "cubemono/surface/triangle_mesh.h"
+#include "cubemono/surface/surface_mesh.h"
 
 namespace cubemono::cli {
 
@@ -103,7 +103,7 @@ Command declare_dirac(CLI::App& app) {
   return [=] {
     if (*surface != "cube") {
       if (*nd > kMaxSurfaceNd) throw UsageError("--Nd " + std::to_string(*nd) + ": the surface meshes take N_d up to " + std::to_string(kMaxSurfaceNd));
-      const SurfaceDiracCondition d = derive_surface_dirac_condition(triangle_mesh(cached_platonic_solid(*surface), *nd));
+      const SurfaceDiracCondition d = derive_surface_dirac_condition(surface_mesh(cached_platonic_solid(*surface), *nd));
       if (*format == "json") print_json(json_surface_dirac(*surface, *nd, d));
       else print(text_surface_dirac(*surface, *nd, d));
       return d.incidence_cancels ? 0 : 1;
@@ -140,7 +140,7 @@ Command declare_lattice(CLI::App& app) {
   return [=] {
     if (*surface != "cube") {
       if (*nd > kMaxSurfaceNd) throw UsageError("--Nd " + std::to_string(*nd) + ": the surface meshes take N_d up to " + std::to_string(kMaxSurfaceNd));
-      const auto mesh = std::make_shared<const TriangleMesh>(triangle_mesh(cached_platonic_solid(*surface), *nd));
+      const auto mesh = std::make_shared<const SurfaceMesh>(surface_mesh(cached_platonic_solid(*surface), *nd));
       if (!sites->empty()) {
         if (*sites != "csv") throw UsageError("--sites " + *sites + ": the surfaces' site table is csv");
         print(surface_site_table_csv(*mesh));

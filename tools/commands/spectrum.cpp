@@ -19,7 +19,7 @@
 #include "cubemono/output/spectrum_report.h"
 #include "cubemono/output/surface_report.h"
 #include "cubemono/spectrum/surface_spectrum.h"
-#include "cubemono/surface/triangle_mesh.h"
+#include "cubemono/surface/surface_mesh.h"
 #include "cubemono/output/vectors_export.h"
 #include "cubemono/spectrum/cross_check.h"
 #include "cubemono/spectrum/spectrum.h"
@@ -176,7 +176,7 @@ Command declare_corners(CLI::App& app) {
         if (sub->count(o) > 0) throw UsageError(std::string(o) + ": not available with --surface " + *surface + " (the cube's lattice only)");
       if (r->nd > kMaxSurfaceNd)
         throw UsageError("--Nd " + std::to_string(r->nd) + ": the surface meshes take N_d up to " + std::to_string(kMaxSurfaceNd));
-      const std::size_t sites = triangle_mesh_site_count(*cached_platonic_solid(*surface), r->nd);
+      const std::size_t sites = surface_mesh_site_count(*cached_platonic_solid(*surface), r->nd);
       if (sites > 4000)
         throw UsageError("--Nd " + std::to_string(r->nd) + ": the " + *surface + " has " + std::to_string(sites) +
                          " sites, above the 4000 of the dense whole-spectrum count");

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "cli/run.h"
-#include "cubemono/surface/triangle_mesh.h"
+#include "cubemono/surface/surface_mesh.h"
 #include "cubemono/analysis/butterfly.h"
 #include "cubemono/analysis/continuum.h"
 #include "cubemono/output/analysis_report.h"
@@ -50,7 +50,7 @@ Command declare_butterfly(CLI::App& app) {
       const long period = static_cast<long>(cached_platonic_solid(*surface)->faces.size()) * (*nd - 1) * (*nd - 1);
       if (*mmax > period) throw UsageError("--Mmax must be in 0.." + std::to_string(period) + ", got " + std::to_string(*mmax));
       if (*mmin > *mmax) throw UsageError("--Mmin must be in 0.." + std::to_string(*mmax) + ", got " + std::to_string(*mmin));
-      const std::size_t sites = triangle_mesh_site_count(*cached_platonic_solid(*surface), *nd);
+      const std::size_t sites = surface_mesh_site_count(*cached_platonic_solid(*surface), *nd);
       if (sites > kMaxSurfaceButterflySites)
         throw UsageError("--Nd " + std::to_string(*nd) + ": the " + *surface + " has " + std::to_string(sites) + " sites, above the " +
                          std::to_string(kMaxSurfaceButterflySites) + " of the dense butterfly");

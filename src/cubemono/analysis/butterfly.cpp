@@ -2,7 +2,7 @@
 
 #include "cubemono/surface/surface_gauge_field.h"
 #include "cubemono/surface/surface_hamiltonian.h"
-#include "cubemono/surface/triangle_mesh.h"
+#include "cubemono/surface/surface_mesh.h"
 
 #include <algorithm>
 #include <cmath>
@@ -155,7 +155,7 @@ std::vector<ButterflyColumn> surface_butterfly(const std::string& surface, int n
   if (surface == "cube") throw std::invalid_argument("butterfly: the cube's lattice is hofstadter_butterfly's");
   const auto solid = cached_platonic_solid(surface);
   if (nd < 2 || nd > kMaxSurfaceNd) throw std::invalid_argument("butterfly: N_d = " + std::to_string(nd) + " is outside 2.." + std::to_string(kMaxSurfaceNd));
-  const std::size_t sites = triangle_mesh_site_count(*solid, nd);
+  const std::size_t sites = surface_mesh_site_count(*solid, nd);
   if (sites > kMaxSurfaceButterflySites)
     throw std::invalid_argument("butterfly: the " + surface + " at N_d = " + std::to_string(nd) + " has " + std::to_string(sites) + " sites, above " +
                                 std::to_string(kMaxSurfaceButterflySites) + " (dense solves)");
@@ -165,7 +165,7 @@ std::vector<ButterflyColumn> surface_butterfly(const std::string& surface, int n
     throw std::invalid_argument("butterfly: M = " + std::to_string(Mmin < 0 ? Mmin : Mmax) + " is outside 0.." + std::to_string(period) +
                                 " (one period of the flux per small triangle)");
   require_butterfly_memory(sites, sites, Mmin, Mmax, "butterfly: the " + surface + " at N_d = " + std::to_string(nd));
-  const auto mesh = std::make_shared<const TriangleMesh>(triangle_mesh(solid, nd));
+  const auto mesh = std::make_shared<const SurfaceMesh>(surface_mesh(solid, nd));
   return columns_for(Mmin, Mmax, progress, [&](long M) {
     const SparseComplex h = build_surface_hopping(surface_gauge_field(mesh, make_rational(M)));
     Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd> es(Eigen::MatrixXcd(h), Eigen::EigenvaluesOnly);

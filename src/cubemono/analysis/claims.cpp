@@ -14,7 +14,7 @@
 #include "cubemono/spectrum/surface_spectrum.h"
 #include "cubemono/surface/surface_hamiltonian.h"
 #include "cubemono/surface/surface_rotation.h"
-#include "cubemono/surface/triangle_mesh.h"
+#include "cubemono/surface/surface_mesh.h"
 
 namespace cubemono {
 
@@ -71,7 +71,7 @@ VectorLabelling cube_labelling(const ClaimSet& c, double neighbour_error) {
 
 VectorLabelling surface_labelling(const ClaimSet& c, double neighbour_error) {
   const auto solid = cached_platonic_solid(c.surface);
-  const auto mesh = std::make_shared<const TriangleMesh>(triangle_mesh(solid, c.nd));
+  const auto mesh = std::make_shared<const SurfaceMesh>(surface_mesh(solid, c.nd));
   const SurfaceGaugeField f = surface_gauge_field(mesh, make_rational(c.M));
   const SurfaceGroup g = surface_group(*solid);
   const std::vector<SurfaceRotation> ops = surface_rotations(f, g);
@@ -103,7 +103,7 @@ std::vector<long> parse_claim_label(const ClaimSet& c, const std::string& label)
 }  // namespace
 
 std::size_t claim_site_count(const std::string& surface, int nd) {
-  return surface == "cube" ? cube_site_count(nd) : triangle_mesh_site_count(*cached_platonic_solid(surface), nd);
+  return surface == "cube" ? cube_site_count(nd) : surface_mesh_site_count(*cached_platonic_solid(surface), nd);
 }
 
 void check_claims(const ClaimSet& c) {

@@ -11,7 +11,7 @@
 #include "cubemono/group/branching.h"
 #include "cubemono/spectrum/spectrum.h"
 #include "cubemono/spectrum/surface_spectrum.h"
-#include "cubemono/surface/triangle_mesh.h"
+#include "cubemono/surface/surface_mesh.h"
 
 namespace cubemono {
 namespace {
@@ -216,7 +216,7 @@ ContinuumStudy continuum_limit(long M, const ContinuumOptions& options,
   for (std::size_t i = 0; i < ladder.size(); ++i) {
     study.h.push_back(1.0 / (ladder[i] - 1));
     // Small N_d have fewer states than asked for: take what there is.
-    const std::size_t sites = cube ? cube_site_count(ladder[i]) : triangle_mesh_site_count(*cached_platonic_solid(options.surface), ladder[i]);
+    const std::size_t sites = cube ? cube_site_count(ladder[i]) : surface_mesh_site_count(*cached_platonic_solid(options.surface), ladder[i]);
     if (cube) {
       spectra.push_back(lowest_manifolds(ladder[i], M, std::min(solved, sites / 2), so));
     } else {

@@ -11,7 +11,7 @@
 #include "cubemono/spectrum/surface_spectrum.h"
 #include "cubemono/surface/surface_gauge_field.h"
 #include "cubemono/surface/surface_hamiltonian.h"
-#include "cubemono/surface/triangle_mesh.h"
+#include "cubemono/surface/surface_mesh.h"
 
 namespace cubemono {
 
@@ -111,7 +111,7 @@ SpectrumResult spectrum_through(int nd, long M, HamiltonianKind kind, double top
 
 SpectrumResult surface_spectrum_through(const std::string& surface, int nd, long M, double top, std::size_t at_least,
                                         double tolerance, double& used_tolerance) {
-  const std::size_t n = triangle_mesh_site_count(*cached_platonic_solid(surface), nd);
+  const std::size_t n = surface_mesh_site_count(*cached_platonic_solid(surface), nd);
   // Manifolds through `top`: at least at_least, doubled until passed.
   std::size_t count = std::min(n, std::max<std::size_t>(at_least, 1));
   while (true) {
@@ -171,7 +171,7 @@ OracleReport compare_with_surface_spectrum(std::vector<double> values, const std
   const auto solid = cached_platonic_solid(surface);  // refuses an unknown name
   if (nd < 2 || nd > kMaxSurfaceNd) throw std::invalid_argument("oracle: N_d = " + std::to_string(nd) + " is outside 2.." + std::to_string(kMaxSurfaceNd));
   if (M < 0 || M > kMaxLatticeM) throw std::invalid_argument("oracle: M: " + range_message(0, kMaxLatticeM, std::to_string(M)));
-  const std::size_t n = triangle_mesh_site_count(*solid, nd);
+  const std::size_t n = surface_mesh_site_count(*solid, nd);
   if (values.size() > n)
     throw std::invalid_argument("oracle: " + std::to_string(values.size()) + " eigenvalues, but the N_d = " + std::to_string(nd) + " " +
                                 surface + " matrix has only " + std::to_string(n));
@@ -180,7 +180,7 @@ OracleReport compare_with_surface_spectrum(std::vector<double> values, const std
   r.nd = nd;
   r.M = M;
   r.values = values.size();
-  const auto mesh = std::make_shared<const TriangleMesh>(triangle_mesh(solid, nd));
+  const auto mesh = std::make_shared<const SurfaceMesh>(surface_mesh(solid, nd));
   const double bound = std::max(gershgorin_norm(build_surface_hamiltonian(surface_gauge_field(mesh, make_rational(M)))), 1.0);
   r.tolerance = tolerance > 0 ? tolerance : 1e-8 * bound;
   const auto [inside, top] = values_inside(values, bound + r.tolerance);

@@ -70,9 +70,9 @@ Rational cone_level(const Rational& nu, long n_r, long m) {
   return make_rational(2 * n_r + 1) + nu * make_rational(std::labs(m) - m);
 }
 
-std::vector<int> vertex_distances(const TriangleMesh& m) {
+std::vector<int> vertex_distances(const SurfaceMesh& m) {
   std::vector<int> sources;
-  for (std::size_t v = 0; v < m.solid->vertices.size(); ++v) sources.push_back(vertex_site(m, static_cast<int>(v)));
+  for (std::size_t v = 0; v < m.solid->vertices.size(); ++v) sources.push_back(m.vertex_site(static_cast<int>(v)));
   return graph_distances(m.site_count(), m.links, sources);
 }
 
@@ -87,7 +87,7 @@ std::vector<int> corner_distances(const CubeLattice& l) {
   return graph_distances(l.sites.size(), l.links, corners);
 }
 
-std::vector<int> vertex_region(const TriangleMesh& m, int radius) {
+std::vector<int> vertex_region(const SurfaceMesh& m, int radius) {
   const std::vector<int> d = vertex_distances(m);
   std::vector<int> out;
   for (std::size_t i = 0; i < d.size(); ++i)
@@ -123,12 +123,12 @@ LandauFan landau_fan(const std::string& surface, int nd, long mmin, long mmax, c
   fan.first_cone_level = cone_level(fan.nu, 0, -1);
   fan.predicted_in_gap = fan.first_cone_level > make_rational(7, 2) && fan.first_cone_level < make_rational(9, 2) ? static_cast<long>(fan.vertices) : 0;
 
-  std::shared_ptr<const TriangleMesh> mesh;
+  std::shared_ptr<const SurfaceMesh> mesh;
   std::vector<int> distance;
   if (cube) {
     distance = corner_distances(cube_lattice(nd));
   } else {
-    mesh = std::make_shared<const TriangleMesh>(triangle_mesh(solid, nd));
+    mesh = std::make_shared<const SurfaceMesh>(surface_mesh(solid, nd));
     distance = vertex_distances(*mesh);
   }
   fan.sites = distance.size();
@@ -189,7 +189,7 @@ SurfaceGalleryStudy surface_gallery_study(const std::string& surface, int nd, lo
   SurfaceSpectrum s = surface_spectrum(surface, M, nd, std::max<std::size_t>(states, 1), {}, true);
   if (s.solver.status != SolverStatus::Converged) throw StudyNotComputed(surface + ": the solver did not converge: " + s.solver.detail);
   const auto solid = cached_platonic_solid(surface);
-  out.mesh = std::make_shared<const TriangleMesh>(triangle_mesh(solid, nd));
+  out.mesh = std::make_shared<const SurfaceMesh>(surface_mesh(solid, nd));
   const SurfaceGaugeField f = surface_gauge_field(out.mesh, make_rational(M));
   const SurfaceGroup g = surface_group(*solid);
   const std::vector<SurfaceRotation> ops = surface_rotations(f, g);
@@ -225,7 +225,7 @@ SurfaceGalleryStudy surface_gallery_study(const std::string& surface, int nd, lo
 
 VertexStateStudy vertex_state_study(const std::string& surface, int nd, long M, std::size_t count) {
   if (surface == "cube") throw std::invalid_argument("vertex_state_study: the cube's corners are corner_study's");
-  if (triangle_mesh_site_count(*cached_platonic_solid(surface), nd) > 4000)
+  if (surface_mesh_site_count(*cached_platonic_solid(surface), nd) > 4000)
     throw std::invalid_argument("N_d = " + std::to_string(nd) + ": the " + surface + " has more than 4000 sites (the study solves the whole spectrum densely)");
   VertexStateStudy out;
   out.fan = landau_fan(surface, nd, M, M, {});

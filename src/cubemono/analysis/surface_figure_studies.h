@@ -41,16 +41,16 @@
 #include "cubemono/exact/rational.h"
 #include "cubemono/lattice/cube_lattice.h"
 #include "cubemono/spectrum/surface_spectrum.h"
-#include "cubemono/surface/triangle_mesh.h"
+#include "cubemono/surface/surface_mesh.h"
 
 namespace cubemono {
 
 /// Per site, the graph distance (number of links) to the nearest solid vertex of `m`.
-std::vector<int> vertex_distances(const TriangleMesh& m);
+std::vector<int> vertex_distances(const SurfaceMesh& m);
 /// The same on the cube's lattice: the distance to the nearest corner (a site with three links).
 std::vector<int> corner_distances(const CubeLattice& l);
 /// The sites within graph distance `radius` of a solid vertex, ascending.
-std::vector<int> vertex_region(const TriangleMesh& m, int radius);
+std::vector<int> vertex_region(const SurfaceMesh& m, int radius);
 
 /// Per column of `vectors`, its probability on `region` (the sum of |psi_i|^2 over i in region).
 std::vector<double> region_weights(const Eigen::MatrixXcd& vectors, const std::vector<int>& region);
@@ -129,7 +129,7 @@ struct SurfaceGalleryManifold {
 };
 struct SurfaceGalleryStudy {
   SurfaceSpectrum spectrum;         // vectors dropped
-  std::shared_ptr<const TriangleMesh> mesh;
+  std::shared_ptr<const SurfaceMesh> mesh;
   int generator_valence = 0;        // the order k of the rotation about vertex 0 (its lift has order 2k for odd M)
   std::vector<SurfaceGalleryManifold> manifolds;
 };

@@ -63,7 +63,7 @@ ball::ClassData polyhedral_class_data(const PolyhedralCharacterTable<N>& t) {
 // `basis` the level's M + 1 solver vectors, `next` the solver's next eigenvalue above the level.
 void prove_surface_level(SurfaceLevelCheck& c, const std::string& surface, const Eigen::MatrixXcd& basis, double top, double next) {
   const auto solid = cached_platonic_solid(surface);
-  const auto mesh = std::make_shared<const TriangleMesh>(triangle_mesh(solid, c.nd));
+  const auto mesh = std::make_shared<const SurfaceMesh>(surface_mesh(solid, c.nd));
   const SurfaceGaugeField f = surface_gauge_field(mesh, make_rational(c.M));
   const SurfaceGroup g = surface_group(*solid);
   const std::vector<SurfaceRotation> ops = surface_rotations(f, g);

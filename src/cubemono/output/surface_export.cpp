@@ -1,6 +1,7 @@
 #include "cubemono/output/surface_export.h"
 
 #include <sstream>
+#include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
@@ -16,22 +17,22 @@ std::string phase_text(long long k, long long D) { return to_string(make_rationa
 
 }  // namespace
 
-std::string surface_site_table_csv(const TriangleMesh& m) {
+std::string surface_site_table_csv(const SurfaceMesh& m) {
   std::ostringstream out;
   out << "site,x,y,z,vertex,triangles,key\n";
   std::vector<int> vertex_of(m.site_count(), -1);
-  for (std::size_t v = 0; v < m.solid->vertices.size(); ++v) vertex_of[static_cast<std::size_t>(vertex_site(m, static_cast<int>(v)))] = static_cast<int>(v);
+  for (std::size_t v = 0; v < m.solid->vertices.size(); ++v) vertex_of[static_cast<std::size_t>(m.vertex_site(static_cast<int>(v)))] = static_cast<int>(v);
   for (std::size_t i = 0; i < m.site_count(); ++i) {
     const auto p = m.position(static_cast<int>(i));
     std::string key;
     for (const auto& [v, w] : m.keys[i]) key += (key.empty() ? "" : " ") + std::to_string(v) + ":" + std::to_string(w);
     out << i << "," << general(p[0], 17) << "," << general(p[1], 17) << "," << general(p[2], 17) << "," << vertex_of[i] << ","
-        << m.triangles_at[i] << "," << key << "\n";
+        << m.plaquettes_at[i] << "," << key << "\n";
   }
   return out.str();
 }
 
-std::string surface_triangles_csv(const TriangleMesh& m) {
+std::string surface_triangles_csv(const SurfaceMesh& m) {
   std::ostringstream out;
   out << "a,b,c,face\n";
   for (std::size_t t = 0; t < m.plaquettes.size(); ++t)
@@ -41,8 +42,11 @@ std::string surface_triangles_csv(const TriangleMesh& m) {
 
 std::vector<std::pair<std::string, std::string>> surface_lattice_export_files(const SurfaceGaugeField& f, const SurfaceGroup& g,
                                                                               const std::vector<SurfaceRotation>& ops) {
-  const TriangleMesh& m = *f.mesh;
+  const SurfaceMesh& m = *f.mesh;
   const std::string name = m.solid->name;
+  // The files below describe the cotangent form of triangle meshes; the cube's lattice exports
+  // the paper's own field (lattice_export_files).
+  if (m.plaquette_size != 3) throw std::invalid_argument("surface_lattice_export_files: the " + name + " is not triangle-faced");
   const std::string header = "cubemono cotangent Laplacian of the " + name + ", N_d = " + std::to_string(m.nd) + ", M = " + to_string(f.M) +
                              " (b = 2 pi M / area, unit edge)\n"
                              "H_ii = 4 n^2, H_ij = -4 n^2 exp(-i theta_ij) / sqrt(k_i k_j) for neighbours (n = N_d - 1, k_i the small\n"
@@ -52,8 +56,8 @@ std::vector<std::pair<std::string, std::string>> surface_lattice_export_files(co
   for (std::size_t e = 0; e < m.links.size(); ++e) {
     // The lower triangle, 1-based, as the Matrix Market file: row > col, theta read row -> col.
     const int i = m.links[e][0], j = m.links[e][1];
-    phases << j + 1 << "," << i + 1 << "," << phase_text(-f.theta[e], f.D) << "," << m.triangles_at[static_cast<std::size_t>(j)] << ","
-           << m.triangles_at[static_cast<std::size_t>(i)] << "\n";
+    phases << j + 1 << "," << i + 1 << "," << phase_text(-f.theta[e], f.D) << "," << m.plaquettes_at[static_cast<std::size_t>(j)] << ","
+           << m.plaquettes_at[static_cast<std::size_t>(i)] << "\n";
   }
   nlohmann::ordered_json operators;
   operators["surface"] = name;

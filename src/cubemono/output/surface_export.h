@@ -19,9 +19,9 @@ namespace cubemono {
 /// site,x,y,z,vertex,triangles,key: the position (17 significant digits: a double as computed
 /// here, its last digit may differ on another machine), the solid vertex it is (or -1), the small
 /// triangles at it (k_i) and its exact key "v:w v:w ..." (weights over n = N_d - 1).
-std::string surface_site_table_csv(const TriangleMesh& m);
+std::string surface_site_table_csv(const SurfaceMesh& m);
 /// a,b,c,face: the small triangles, counterclockwise from outside (0-based sites).
-std::string surface_triangles_csv(const TriangleMesh& m);
+std::string surface_triangles_csv(const SurfaceMesh& m);
 
 std::vector<std::pair<std::string, std::string>> surface_lattice_export_files(const SurfaceGaugeField& f, const SurfaceGroup& g,
                                                                               const std::vector<SurfaceRotation>& ops);

@@ -49,8 +49,9 @@ struct HpMatrix {
   bool diagonal = true;
   std::vector<int> offset, column;  // compressed rows
   std::vector<long> degree;         // per row
-  // Empty for the cube. On a surface H = -scale (S Z S - I), S = diag(1/sqrt(k_i)) with k_i the
-  // small triangles at site i (the symmetric cotangent form): these are the s_i, and degree is 1.
+  // Empty for the cube and the square meshes. On a triangle mesh H = -scale (S Z S - I),
+  // S = diag(1/sqrt(t_i)) with t_i the small triangles at site i (the symmetric cotangent form):
+  // these are the s_i, and degree is 1.
   std::vector<Real> site_scale;
   std::vector<PhaseKind> kind;      // per entry
   std::vector<int> general;         // per entry: its index into re/im if General
@@ -130,22 +131,27 @@ HpMatrix hp_hamiltonian(const GaugeField& f, HamiltonianKind kind, PhaseTable& p
   return h;
 }
 
-// The surface's symmetric cotangent Laplacian: scale 4 n^2, degree 1, s_i = 1/sqrt(k_i), and
-// z_ij = exp(-i pi theta_ij / D) with theta read along i -> j (surface_hamiltonian.h).
+// The surface's symmetric Laplacian (surface_hamiltonian.h): scale c, degree t_i / a_i,
+// s_i = 1/sqrt(a_i) (none on squares, where every a_i = 1: the cube's form), and
+// z_ij = exp(-i pi theta_ij / D) with theta read along i -> j.
 HpMatrix hp_surface_hamiltonian(const SurfaceGaugeField& f, PhaseTable& phase) {
-  const TriangleMesh& m = *f.mesh;
+  const SurfaceMesh& m = *f.mesh;
   const mpfr_prec_t bits = static_cast<mpfr_prec_t>(phase(0).re.bits());
   HpMatrix h;
-  h.scale = 4L * m.n * m.n;
+  h.scale = stencil_scale(m);
   h.diagonal = true;
   h.offset.push_back(0);
   const auto adjacency = m.neighbours();
+  bool weighted = false;  // some a_i != 1
+  for (std::size_t i = 0; i < m.site_count(); ++i) weighted = weighted || area_weight(m, i) != 1;
   for (std::size_t i = 0; i < m.site_count(); ++i) {
-    h.degree.push_back(1);
-    Real s(bits);
-    mpfr_set_ui(s.get(), static_cast<unsigned long>(m.triangles_at[i]), MPFR_RNDN);
-    mpfr_rec_sqrt(s.get(), s.get(), MPFR_RNDN);
-    h.site_scale.push_back(std::move(s));
+    h.degree.push_back(m.plaquettes_at[i] / area_weight(m, i));
+    if (weighted) {
+      Real s(bits);
+      mpfr_set_ui(s.get(), static_cast<unsigned long>(area_weight(m, i)), MPFR_RNDN);
+      mpfr_rec_sqrt(s.get(), s.get(), MPFR_RNDN);
+      h.site_scale.push_back(std::move(s));
+    }
     for (const auto& [j, link] : adjacency[i]) {
       (void)link;
       const long long k = -oriented_surface_theta(f, static_cast<int>(i), j);
@@ -601,7 +607,7 @@ std::vector<CrossCheck> cross_check_surface_labels(const SurfaceSpectrum& s, con
   if (s.solver.vectors.cols() == 0 || static_cast<std::size_t>(s.solver.vectors.rows()) != s.sites)
     throw std::invalid_argument("cross-check: the surface spectrum carries no eigenvectors (keep_vectors = false?)");
   const auto solid = cached_platonic_solid(s.surface);
-  const auto mesh = std::make_shared<const TriangleMesh>(triangle_mesh(solid, s.nd));
+  const auto mesh = std::make_shared<const SurfaceMesh>(surface_mesh(solid, s.nd));
   const SurfaceGaugeField f = surface_gauge_field(mesh, make_rational(s.M));
   const SurfaceGroup g = surface_group(*solid);
   const std::vector<SurfaceRotation> ops = surface_rotations(f, g);

@@ -84,7 +84,7 @@ SurfaceSpectrum surface_spectrum(const std::string& surface, long M, int nd, std
   if (M < 0 || M > kMaxLatticeM) throw std::invalid_argument("M: " + range_message(0, kMaxLatticeM, std::to_string(M)));
   if (count == 0) throw std::invalid_argument("the number of manifolds must be at least 1");
   const auto solid = cached_platonic_solid(surface);
-  const auto mesh = std::make_shared<const TriangleMesh>(triangle_mesh(solid, nd));
+  const auto mesh = std::make_shared<const SurfaceMesh>(surface_mesh(solid, nd));
   const SurfaceGaugeField f = surface_gauge_field(mesh, make_rational(M));
   const SurfaceGroup g = surface_group(*solid);
   const std::vector<SurfaceRotation> ops = surface_rotations(f, g);

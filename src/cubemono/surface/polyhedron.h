@@ -1,7 +1,7 @@
 #pragma once
 /// \file polyhedron.h
 /// Polyhedron: a Platonic solid as exact combinatorics with its rotation group acting on it, the
-/// bottom of the surface layer (a mesh of it is triangle_mesh.h).
+/// bottom of the surface layer (a mesh of it is surface_mesh.h).
 ///
 /// Vertices are exact points of Q(sqrt5)^3 (held in Q(zeta_5), the field of the icosians), in the
 /// frames of the group generators (polyhedral_groups.h, cube_groups.h), so that the groups act on

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <deque>
+#include <numeric>
 #include <stdexcept>
 
 #include "cubemono/lattice/gauge_field.h"
@@ -10,38 +11,41 @@ namespace cubemono {
 
 namespace {
 
-std::pair<int, int> find_link(const TriangleMesh& m, int a, int b) {
+std::pair<int, int> find_link(const SurfaceMesh& m, int a, int b) {
   const auto link = m.link_of(a, b);
   if (link.first < 0) throw std::logic_error("surface gauge field: a plaquette edge is not a link");
   return link;
 }
 
-// The three (link, sign) of each plaquette, counterclockwise.
-std::vector<std::array<std::pair<int, int>, 3>> plaquette_links(const TriangleMesh& m) {
-  std::vector<std::array<std::pair<int, int>, 3>> out(m.plaquettes.size());
+// The (link, sign) of each plaquette's edges, counterclockwise.
+std::vector<std::vector<std::pair<int, int>>> plaquette_links(const SurfaceMesh& m) {
+  const int s = m.plaquette_size;
+  std::vector<std::vector<std::pair<int, int>>> out(m.plaquettes.size());
   for (std::size_t p = 0; p < m.plaquettes.size(); ++p)
-    for (int k = 0; k < 3; ++k) out[p][k] = find_link(m, m.plaquettes[p][k], m.plaquettes[p][(k + 1) % 3]);
+    for (int k = 0; k < s; ++k) out[p].push_back(find_link(m, m.plaquettes[p][k], m.plaquettes[p][(k + 1) % s]));
   return out;
 }
 
 }  // namespace
 
+long long phase_lcm(const Polyhedron& solid) { return std::lcm<long long>(solid.vertex_valence(), static_cast<long long>(solid.face_size())); }
+
 long long SurfaceGaugeField::flux_per_plaquette() const {
-  // Phi / pi = 2 M / P = 2 p k / D with D = q P k (k the vertex valence; see the header).
+  // Phi / pi = 2 M / P = 2 p L / D with D = q P L (L = lcm of valence and face size; see the header).
   const long long p = M.get_num().get_si();
-  return reduce_phase(2 * p * mesh->solid->vertex_valence(), D);
+  return reduce_phase(2 * p * phase_lcm(*mesh->solid), D);
 }
 
-SurfaceGaugeField surface_gauge_field(std::shared_ptr<const TriangleMesh> mesh, const Rational& M) {
+SurfaceGaugeField surface_gauge_field(std::shared_ptr<const SurfaceMesh> mesh, const Rational& M) {
   if (!mesh) throw std::invalid_argument("surface_gauge_field: no mesh");
   if (!M.get_num().fits_slong_p() || !M.get_den().fits_slong_p() || abs(M) > 1000000)
     throw std::invalid_argument("M = " + to_string(M) + " is too large");
-  const TriangleMesh& m = *mesh;
+  const SurfaceMesh& m = *mesh;
   SurfaceGaugeField f;
   f.mesh = mesh;
   f.M = M;
   const long long P = static_cast<long long>(m.plaquettes.size());
-  f.D = M.get_den().get_si() * P * mesh->solid->vertex_valence();
+  f.D = M.get_den().get_si() * P * phase_lcm(*mesh->solid);
   const long long phi = f.flux_per_plaquette();
   const std::size_t nl = m.links.size();
   f.theta.assign(nl, 0);
@@ -98,10 +102,11 @@ long long oriented_surface_theta(const SurfaceGaugeField& f, int a, int b) {
 }
 
 long long plaquette_phase(const SurfaceGaugeField& f, int p) {
-  const TriangleMesh& m = *f.mesh;
+  const SurfaceMesh& m = *f.mesh;
   long long sum = 0;
-  for (int k = 0; k < 3; ++k) {
-    const auto [e, s] = find_link(m, m.plaquettes[p][k], m.plaquettes[p][(k + 1) % 3]);
+  const int corners = m.plaquette_size;
+  for (int k = 0; k < corners; ++k) {
+    const auto [e, s] = find_link(m, m.plaquettes[p][k], m.plaquettes[p][(k + 1) % corners]);
     sum += s * f.theta[e];
   }
   return sum;
@@ -115,17 +120,17 @@ std::vector<int> failing_surface_plaquettes(const SurfaceGaugeField& f) {
   return out;
 }
 
-std::string surface_plaquette_description(const TriangleMesh& m, int p) {
+std::string surface_plaquette_description(const SurfaceMesh& m, int p) {
   const int face = m.plaquette_face[p];
   const long n = m.n, per_face = n * n, up = n * (n + 1) / 2;
   const long local = p - face * per_face;
-  std::string where = "plaquette " + std::to_string(p) + (local < up ? " (upward)" : " (downward)") + " on face " + std::to_string(face);
-  where += " at sites " + std::to_string(m.plaquettes[p][0]) + ", " + std::to_string(m.plaquettes[p][1]) + ", " +
-           std::to_string(m.plaquettes[p][2]);
+  const std::string kind = m.plaquette_size == 4 ? " (square)" : (local < up ? " (upward)" : " (downward)");
+  std::string where = "plaquette " + std::to_string(p) + kind + " on face " + std::to_string(face) + " at sites ";
+  for (int k = 0; k < m.plaquette_size; ++k) where += (k ? ", " : "") + std::to_string(m.plaquettes[p][k]);
   return where;
 }
 
-SurfaceDiracCondition derive_surface_dirac_condition(const TriangleMesh& m) {
+SurfaceDiracCondition derive_surface_dirac_condition(const SurfaceMesh& m) {
   SurfaceDiracCondition d;
   d.plaquettes = static_cast<long long>(m.plaquettes.size());
   std::vector<long> coefficient(m.links.size(), 0);

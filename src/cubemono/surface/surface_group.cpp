@@ -52,4 +52,16 @@ int vertex_generator(const Polyhedron& solid, const SurfaceGroup& g, int v) {
   throw std::logic_error("vertex_generator: no rotation about vertex " + std::to_string(v) + " of the " + solid.name);
 }
 
+int face_generator(const Polyhedron& solid, const SurfaceGroup& g, int f) {
+  const auto& face = solid.faces.at(static_cast<std::size_t>(f));
+  for (int e = 0; e < static_cast<int>(g.table.order()); ++e) {
+    if (g.scalar_sign[e] <= 0) continue;
+    bool cycles = true;
+    for (std::size_t k = 0; k < face.size() && cycles; ++k)
+      cycles = g.vertex_permutations[e][face[k]] == face[(k + 1) % face.size()];
+    if (cycles) return e;
+  }
+  throw std::logic_error("face_generator: no rotation about face " + std::to_string(f) + " of the " + solid.name);
+}
+
 }  // namespace cubemono

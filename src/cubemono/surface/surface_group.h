@@ -34,4 +34,8 @@ SurfaceGroup surface_group(const Polyhedron& solid);
 /// exactly alpha = 2 pi / k, with q = cos(alpha/2) + sin(alpha/2) v/|v|.
 int vertex_generator(const Polyhedron& solid, const SurfaceGroup& g, int v);
 
+/// The lift with w > 0 of the counterclockwise rotation by 2 pi / s about the centre of face f (s
+/// its size): the element that maps each vertex of the face to the next one counterclockwise.
+int face_generator(const Polyhedron& solid, const SurfaceGroup& g, int f);
+
 }  // namespace cubemono

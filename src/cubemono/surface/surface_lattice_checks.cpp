@@ -6,15 +6,14 @@
 #include "cubemono/surface/surface_gauge_field.h"
 #include "cubemono/surface/surface_group.h"
 #include "cubemono/surface/surface_rotation.h"
-#include "cubemono/surface/triangle_mesh.h"
+#include "cubemono/surface/surface_mesh.h"
 
 namespace cubemono {
 
 CheckList surface_lattice_checks(const std::string& surface, int nd, const Rational& M) {
-  if (surface == "cube") throw std::invalid_argument("surface_lattice_checks: the cube's lattice has lattice_checks");
   const auto solid = cached_platonic_solid(surface);
   if (nd < 2 || nd > kMaxSurfaceNd) throw std::invalid_argument("N_d = " + std::to_string(nd) + " is outside 2.." + std::to_string(kMaxSurfaceNd));
-  const auto mesh = std::make_shared<const TriangleMesh>(triangle_mesh(solid, nd));
+  const auto mesh = std::make_shared<const SurfaceMesh>(surface_mesh(solid, nd));
   CheckList list = mesh_checks(*mesh);
   const SurfaceGaugeField f = surface_gauge_field(mesh, M);
   list.append(surface_flux_checks(f));

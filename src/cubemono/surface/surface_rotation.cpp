@@ -1,5 +1,6 @@
 #include "cubemono/surface/surface_rotation.h"
 
+#include <algorithm>
 #include <deque>
 #include <stdexcept>
 
@@ -15,18 +16,82 @@ long long integer_charge(const SurfaceGaugeField& f) {
   return f.M.get_num().get_si();
 }
 
-// The two generators' elements: at vertex 0 and at its first neighbour (adjacent vertices, whose
-// rotations generate 2G).
+// The element closure of a set of generators: its size.
+std::size_t closure_size(const FiniteGroup& t, const std::vector<int>& generators) {
+  std::vector<char> reached(t.order(), 0);
+  reached[static_cast<std::size_t>(t.identity)] = 1;
+  std::deque<int> queue{t.identity};
+  std::size_t count = 1;
+  while (!queue.empty()) {
+    const int p = queue.front();
+    queue.pop_front();
+    for (int s : generators) {
+      const int b = t.multiply(p, s);
+      if (!reached[static_cast<std::size_t>(b)]) reached[static_cast<std::size_t>(b)] = 1, ++count, queue.push_back(b);
+    }
+  }
+  return count;
+}
+
+// The two generators' elements: the rotations at vertex 0 and at its first neighbour (adjacent
+// vertices, whose rotations generate 2G on the triangle-faced solids), or, where they generate
+// less (the cube: its C3s generate 2T), the rotation at vertex 0 and the one about face 0.
 std::vector<int> generator_elements(const Polyhedron& solid, const SurfaceGroup& g) {
-  return {vertex_generator(solid, g, 0), vertex_generator(solid, g, solid.edges.front()[1])};
+  std::vector<int> vertices{vertex_generator(solid, g, 0), vertex_generator(solid, g, solid.edges.front()[1])};
+  if (closure_size(g.table, vertices) == g.table.order()) return vertices;
+  return {vertices.front(), face_generator(solid, g, 0)};
+}
+
+// Where the continuum rule is read at the centre of face f, for the face's rotation with site
+// image `image`: the centre itself when it is a site (the key with weight W/s on each of the
+// face's s vertices), else the plaquette centred there, corners p_0..p_{s-1} with R p_k = p_{k+1}.
+struct FaceCentre {
+  int site = -1;
+  std::vector<int> corners;
+};
+
+FaceCentre face_centre(const SurfaceMesh& m, int f, const std::vector<int>& image) {
+  const auto& face = m.solid->faces[static_cast<std::size_t>(f)];
+  const int s = static_cast<int>(face.size()), W = m.weight_total();
+  FaceCentre c;
+  if (W % s == 0) {
+    std::vector<std::pair<int, int>> key;
+    for (int v : face) key.push_back({v, W / s});
+    std::sort(key.begin(), key.end());
+    c.site = m.site_of(key);
+    if (c.site >= 0) return c;
+  }
+  for (std::size_t p = 0; p < m.plaquettes.size(); ++p) {
+    if (m.plaquette_face[p] != f) continue;
+    bool rotated = true;
+    for (int k = 0; k < s && rotated; ++k) rotated = image[static_cast<std::size_t>(m.plaquettes[p][k])] == m.plaquettes[p][(k + 1) % s];
+    if (!rotated) continue;
+    c.corners.assign(m.plaquettes[p].begin(), m.plaquettes[p].begin() + s);
+    return c;
+  }
+  throw std::logic_error("surface_rotation: face " + std::to_string(f) + " has neither a centre site nor a centre plaquette");
+}
+
+// The continuum rule at a face centre for the power u = U(g^j) of the face's generator, as a
+// gauge-invariant numerator over D and the value it must take (both reduced):
+// at a centre site c, chi(c) = j M / s; at a centre plaquette, chi(p_j) minus the phase carried
+// along its boundary p_0 -> p_1 -> ... -> p_j is j (M / s - Phi / (s pi)): in a gauge regular
+// at the centre (no vortex there) and symmetric about it, U(g^j) = exp(i pi j M / s) R^j and each
+// side of the central plaquette carries Phi / s.
+std::pair<long long, long long> face_rule(const SurfaceGaugeField& f, const FaceCentre& c, const SurfaceRotation& u, long long j, long long M) {
+  const long long s = static_cast<long long>(f.mesh->solid->face_size());
+  if (c.site >= 0) return {reduce_phase(u.phase[static_cast<std::size_t>(c.site)], f.D), reduce_phase(j * M * f.D / s, f.D)};
+  long long carried = 0;
+  for (long long k = 0; k < j; ++k)
+    carried += oriented_surface_theta(f, c.corners[static_cast<std::size_t>(k % s)], c.corners[static_cast<std::size_t>((k + 1) % s)]);
+  const long long end = c.corners[static_cast<std::size_t>(j % s)];
+  return {reduce_phase(u.phase[static_cast<std::size_t>(end)] - carried, f.D), reduce_phase(j * (M * f.D - f.flux_per_plaquette()) / s, f.D)};
 }
 
 }  // namespace
 
-int vertex_site(const TriangleMesh& m, int v) { return m.site_of({{v, m.n}}); }
-
 SurfaceRotation solve_surface_rotation(const SurfaceGaugeField& f, const std::vector<int>& image, int anchor, long long anchor_phase) {
-  const TriangleMesh& m = *f.mesh;
+  const SurfaceMesh& m = *f.mesh;
   const std::size_t n = m.site_count();
   if (image.size() != n) throw std::invalid_argument("solve_surface_rotation: the permutation has the wrong size");
   std::vector<int> preimage(n, -1);
@@ -58,17 +123,30 @@ SurfaceRotation solve_surface_rotation(const SurfaceGaugeField& f, const std::ve
 
 std::vector<SurfaceRotation> surface_rotations(const SurfaceGaugeField& f, const SurfaceGroup& g) {
   const long long M = integer_charge(f);
-  const TriangleMesh& m = *f.mesh;
+  const SurfaceMesh& m = *f.mesh;
   const Polyhedron& solid = *m.solid;
   const long long k = solid.vertex_valence();
-  // The generators, each with chi(v) = M / k at its vertex v (the one site it fixes among the
-  // solid's vertices: vertex 0 and its first neighbour).
+  // The generators, each anchored by the continuum rule: chi(v) = M / k at the vertex v it turns
+  // about, and for a face generator the face rule at face 0's centre (face_rule, j = 1).
   const std::vector<int> generators = generator_elements(solid, g);
-  const int vertices[2] = {0, solid.edges.front()[1]};
   std::vector<SurfaceRotation> ops(g.table.order());
-  for (std::size_t i = 0; i < 2; ++i) {
-    const int e = generators[i];
-    SurfaceRotation u = solve_surface_rotation(f, m.permute_sites(g.vertex_permutations[e]), vertex_site(m, vertices[i]), M * f.D / k);
+  for (int e : generators) {
+    const std::vector<int> image = m.permute_sites(g.vertex_permutations[static_cast<std::size_t>(e)]);
+    SurfaceRotation u;
+    if (e == vertex_generator(solid, g, 0)) {
+      u = solve_surface_rotation(f, image, m.vertex_site(0), M * f.D / k);
+    } else if (e == vertex_generator(solid, g, solid.edges.front()[1])) {
+      u = solve_surface_rotation(f, image, m.vertex_site(solid.edges.front()[1]), M * f.D / k);
+    } else {
+      const FaceCentre c = face_centre(m, 0, image);
+      const long long s = static_cast<long long>(solid.face_size());
+      if (c.site >= 0) {
+        u = solve_surface_rotation(f, image, c.site, M * f.D / s);
+      } else {
+        const long long carried = oriented_surface_theta(f, c.corners[0], c.corners[1]);
+        u = solve_surface_rotation(f, image, c.corners[1], (M * f.D - f.flux_per_plaquette()) / s + carried);
+      }
+    }
     u.element = e;
     ops[static_cast<std::size_t>(e)] = std::move(u);
   }
@@ -104,10 +182,10 @@ std::vector<SurfaceRotation> surface_rotations(const SurfaceGaugeField& f, const
 }
 
 std::string surface_commutation_failure(const SurfaceGaugeField& f, const SurfaceRotation& u) {
-  const TriangleMesh& m = *f.mesh;
+  const SurfaceMesh& m = *f.mesh;
   for (std::size_t i = 0; i < m.site_count(); ++i)
-    if (m.triangles_at[i] != m.triangles_at[static_cast<std::size_t>(u.image[i])])
-      return "site " + std::to_string(i) + " goes to a site with another triangle count";
+    if (m.plaquettes_at[i] != m.plaquettes_at[static_cast<std::size_t>(u.image[i])])
+      return "site " + std::to_string(i) + " goes to a site with another plaquette count";
   for (std::size_t e = 0; e < m.links.size(); ++e) {
     const int i = m.links[e][0], j = m.links[e][1];
     const int ri = u.image[static_cast<std::size_t>(i)], rj = u.image[static_cast<std::size_t>(j)];
@@ -121,7 +199,7 @@ std::string surface_commutation_failure(const SurfaceGaugeField& f, const Surfac
 
 CheckList surface_rotation_checks(const SurfaceGaugeField& f, const SurfaceGroup& g, const std::vector<SurfaceRotation>& ops) {
   const long long M = integer_charge(f);
-  const TriangleMesh& m = *f.mesh;
+  const SurfaceMesh& m = *f.mesh;
   const Polyhedron& solid = *m.solid;
   CheckList list;
   std::string failure;
@@ -153,7 +231,7 @@ CheckList surface_rotation_checks(const SurfaceGaugeField& f, const SurfaceGroup
   failure.clear();
   const long long k = solid.vertex_valence();
   for (int v = 0; v < static_cast<int>(solid.vertices.size()) && failure.empty(); ++v) {
-    const int s = vertex_generator(solid, g, v), c = vertex_site(m, v);
+    const int s = vertex_generator(solid, g, v), c = m.vertex_site(v);
     int power = g.table.identity;
     for (long long p = 0; p < 2 * k; ++p) {
       if (ops[static_cast<std::size_t>(power)].phase[static_cast<std::size_t>(c)] != reduce_phase(p * M * f.D / k, f.D)) {
@@ -164,6 +242,25 @@ CheckList surface_rotation_checks(const SurfaceGaugeField& f, const SurfaceGroup
     }
   }
   list.add(check_from_failure("the continuum rule chi(v) = m M / " + std::to_string(k) + " at every solid vertex for every power m of its generator",
+                              failure));
+
+  failure.clear();
+  const long long sides = static_cast<long long>(solid.face_size());
+  for (int face = 0; face < static_cast<int>(solid.faces.size()) && failure.empty(); ++face) {
+    const int s = face_generator(solid, g, face);
+    const FaceCentre c = face_centre(m, face, ops[static_cast<std::size_t>(s)].image);
+    int power = g.table.identity;
+    for (long long j = 0; j < 2 * sides; ++j) {
+      const auto [got, rule] = face_rule(f, c, ops[static_cast<std::size_t>(power)], j, M);
+      if (got != rule) {
+        failure = "face " + std::to_string(face) + ", power " + std::to_string(j);
+        break;
+      }
+      power = g.table.multiply(power, s);
+    }
+  }
+  list.add(check_from_failure("the continuum rule at every face centre for every power j of its generator (chi = j M / " +
+                                  std::to_string(sides) + " at a centre site, less the phase along the boundary of a centre plaquette)",
                               failure));
   return list;
 }

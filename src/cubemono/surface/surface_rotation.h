@@ -39,9 +39,6 @@ SurfaceRotation solve_surface_rotation(const SurfaceGaugeField& f, const std::ve
 /// All |2G| operators, indexed like g. \pre f.M an integer (std::invalid_argument otherwise).
 std::vector<SurfaceRotation> surface_rotations(const SurfaceGaugeField& f, const SurfaceGroup& g);
 
-/// The site of solid vertex v on the mesh.
-int vertex_site(const TriangleMesh& m, int v);
-
 /// One line per check: every operator commutes with H link by link; the group law
 /// U(g) U(s) = U(g s) for every g and both generators (with the words, this is the law on all
 /// pairs by induction; tests also run all pairs); U(-1) = (-1)^M; and the continuum rule

@@ -18,7 +18,7 @@ TEST_CASE("spectrum --surface icosahedron: labelled manifolds with bounds", "[to
   REQUIRE(r.status == 0);
   CHECK(r.out.find("surface icosahedron: 1212 sites") != std::string::npos);
   CHECK(r.out.find("I5/2") != std::string::npos);
-  CHECK(r.out.find("PASS, 12 checks") != std::string::npos);
+  CHECK(r.out.find("PASS, 13 checks") != std::string::npos);
   auto j = nlohmann::json::parse(run("cubemono spectrum --surface octahedron --M 3 --Nd 10 --manifolds 3 --format json").out);
   CHECK(j["surface"] == "octahedron");
   CHECK(j["group"] == "2O");
