@@ -26,7 +26,8 @@
 #             150 runs of cubemono, 180 s under the sanitizers; the library's own kill-at-every-step
 #             tests run there), the surfaces' two sector tests (dense checks of every sector and a full
 #             matrix solved beside the sectors, six surfaces and M: 220 s under the sanitizers; the
-#             tetrahedron's sector solve of "exactly degenerate manifolds by sectors" runs there) and the
+#             tetrahedron's sector solve of "exactly degenerate manifolds by sectors" runs there), the
+#             three surfaces' whole --Mmax 30 proofs (40 s natively; their --Mmax 6 runs there) and the
 #             certificate mutation tests (thousands of checker runs,
 #             each 10-40 times slower under the sanitizers; the default and clang builds run them,
 #             and fuzz_certificate feeds the same checker hostile files under the sanitizers).
@@ -81,7 +82,7 @@ for name in "${builds[@]}"; do
       config=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" -DCMAKE_CXX_COMPILER=clang++
               -DCMAKE_CXX_FLAGS="$flags -fsanitize=fuzzer-no-link" -DCMAKE_EXE_LINKER_FLAGS="$flags"
               -DCUBEMONO_NATIVE=OFF -DCUBEMONO_BUILD_FUZZ=ON -DCUBEMONO_BUILD_PYTHON=OFF -DCUBEMONO_BUILD_BENCH=OFF)
-      exclude=(-E "continuum table|twelve ladders|verify-branching --Mmax 30 prints|every committed lowest-Landau-level|deflated restart|every sample output in the README|make-tables and make-certificates regenerate|extrapolates to 2 pi|extrapolate to one level|N_d = 160|killed at every step of its write|Table III analogues|converge to the closed form at order|continuum on the surfaces|continuum --surface|in-gap octet is the m = -1|six in-gap states are|by sectors is the full matrix|the vertex rotation's eigenspaces" -LE "mutation|package")
+      exclude=(-E "continuum table|twelve ladders|verify-branching --Mmax 30 prints|every committed lowest-Landau-level|deflated restart|every sample output in the README|make-tables and make-certificates regenerate|extrapolates to 2 pi|extrapolate to one level|N_d = 160|killed at every step of its write|Table III analogues|converge to the closed form at order|continuum on the surfaces|continuum --surface|in-gap octet is the m = -1|six in-gap states are|by sectors is the full matrix|--Mmax 30 proves every level on all three|the vertex rotation's eigenspaces" -LE "mutation|package")
       [ "$name" = fuzz ] && targets=(--target "${harnesses[@]}")
       export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ;;
     clang)

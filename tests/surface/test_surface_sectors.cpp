@@ -99,3 +99,15 @@ TEST_CASE("the tetrahedron's exactly degenerate manifolds by sectors: orthonorma
     CHECK(a.manifolds[m].label == b.manifolds[m].label);
   }
 }
+
+TEST_CASE("a request ending inside the tetrahedron's degenerate level is widened, not reported as a count mismatch", "[surface]") {
+  // M = 25 at N_d = 30 (the proof rule's mesh): two manifolds asked, each sector's share ends inside
+  // the 26-state lowest level, whose sector thirds are near-degenerate clusters.
+  const SurfaceSpectrum s = surface_spectrum("tetrahedron", 25, 30, 2);
+  INFO(s.solver.detail);
+  REQUIRE(s.solver.status == SolverStatus::Converged);
+  REQUIRE(s.manifolds.size() == 2);
+  std::size_t states = 0;
+  for (const Manifold& m : s.manifolds) states += m.degeneracy;
+  CHECK(states >= 26);
+}

@@ -112,6 +112,7 @@ SurfaceSpectrum surface_spectrum(const std::string& surface, long M, int nd, std
   const std::size_t n = out.sites;
   std::vector<Sector> sectors;  // built on the first sparse solve: a dense solve does not use them
   std::size_t k = std::min(n, 3 * count + 6);
+  int widened = 0;
   while (true) {
     // Asking for a large part of a small matrix: solve it densely (the Lanczos basis would be the
     // whole space; the tetrahedron's manifolds are whole Landau levels, so a few manifolds can be
@@ -124,6 +125,16 @@ SurfaceSpectrum surface_spectrum(const std::string& surface, long M, int nd, std
     if (by_sectors && sectors.empty()) sectors = surface_symmetry_sectors(f, g, ops);
     out.solver = by_sectors ? std::move(lowest_eigenpairs_in_sectors(h, sectors, k, o).result) : lowest_eigenpairs(h, k, o);
     const EigenResult& r = out.solver;
+    // A Sylvester count that disagrees or is undecided at a shift inside a cluster of (near-)equal
+    // values: the request ended inside a degenerate level (the tetrahedron's Landau levels are
+    // whole clusters, a sector holding a third of one), which more values move past. Widen a few
+    // times, as for too few manifolds, before reporting the solver's status.
+    const bool count_inside = r.status == SolverStatus::InertiaMismatch || r.status == SolverStatus::InertiaUndecided;
+    if (count_inside && widened < 3 && k < n) {
+      ++widened;
+      k = std::min(n, 2 * k);
+      continue;
+    }
     if (r.status != SolverStatus::Converged) {
       out.solver.vectors = Eigen::MatrixXcd();
       return out;

@@ -262,6 +262,19 @@ TEST_CASE("spectrum --surface refuses what only the cube has, naming it", "[tool
   CHECK(r.err.find("dodecahedron") != std::string::npos);
 }
 
+TEST_CASE("verify-branching --surface S --Mmax 30 proves every level on all three solids", "[tools]") {
+  // The issue's done-when, at the rule's meshes (N_d up to 33): every M a proved PASS, none
+  // undecided (the tetrahedron's exactly degenerate levels once ended a sector's request inside a
+  // level, a Sylvester mismatch at M = 25, 26, 27, 29).
+  for (const char* surface : {"tetrahedron", "octahedron", "icosahedron"}) {
+    INFO(surface);
+    Result r = run(std::string("verify-branching --surface ") + surface + " --Mmax 30");
+    CHECK(r.status == 0);
+    CHECK(r.out.find("lattice check: PASS") != std::string::npos);
+    CHECK(r.out.find("UNDECIDED") == std::string::npos);
+  }
+}
+
 TEST_CASE("verify-branching --surface: the exact rows and each lowest Landau level", "[tools]") {
   for (const char* surface : {"tetrahedron", "octahedron", "icosahedron"}) {
     INFO(surface);
