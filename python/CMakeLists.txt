@@ -6,6 +6,7 @@
 pybind11_add_module(cubemono_python MODULE NO_EXTRAS cubemono_module.cpp)
 set_target_properties(cubemono_python PROPERTIES OUTPUT_NAME cubemono LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
 # The modules it binds (not the umbrella target): the quick start builds this and verify-branching alone.
-target_link_libraries(cubemono_python PRIVATE cubemono::claims cubemono::oracle cubemono::branching cubemono::spectrum
+target_link_libraries(cubemono_python PRIVATE cubemono::claims cubemono::oracle cubemono::butterfly cubemono::continuum
+                                              cubemono::corner_states cubemono::surface_figure_studies cubemono::branching cubemono::spectrum
                                               cubemono::gauge_rotation cubemono::version cubemono::output)
 install(TARGETS cubemono_python LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/python3/dist-packages)

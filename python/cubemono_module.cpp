@@ -6,6 +6,7 @@
 #include <pybind11/stl.h>
 
 #include <cmath>
+#include <limits>
 #include <cstdio>
 #include <memory>
 #include <stdexcept>
@@ -13,13 +14,19 @@
 #include <pybind11/numpy.h>
 
 #include "cubemono/core/version.h"
+#include "cubemono/analysis/butterfly.h"
 #include "cubemono/analysis/claims.h"
+#include "cubemono/analysis/continuum.h"
+#include "cubemono/analysis/corner_states.h"
+#include "cubemono/analysis/surface_figure_studies.h"
 #include "cubemono/analysis/oracle.h"
 #include "cubemono/group/branching.h"
 #include "cubemono/group/character_table.h"
 #include "cubemono/lattice/gauge_rotation.h"
 #include "cubemono/output/analysis_report.h"
 #include "cubemono/output/command_reports.h"
+#include "cubemono/output/continuum_report.h"
+#include "cubemono/output/surface_report.h"
 #include "cubemono/spectrum/spectrum.h"
 
 namespace py = pybind11;
@@ -276,19 +283,97 @@ py::object oracle_py(long M, long nd, std::optional<std::vector<double>> eigenva
   return py::cast(ClaimsAnswer{judge_claims(set, t)});
 }
 
+// The lattice of a request: the cube's (check_lattice_request) or a surface's mesh.
+ClaimSet lattice_of(long M, long nd, const std::string& kind, const std::string& surface) {
+  ClaimSet where;
+  where.surface = surface;
+  where.M = M;
+  where.nd = static_cast<int>(nd);
+  where.kind = kind_named(kind);
+  if (nd < 2 || nd > std::numeric_limits<int>::max()) check_lattice_request(M, nd);
+  check_claim_lattice(where);
+  return where;
+}
+
+py::object label_py(long M, long nd, const Eigen::MatrixXcd& vectors, const std::string& kind, const std::string& surface,
+                    std::optional<double> tolerance) {
+  return to_python(json_vector_labels(label_vectors(lattice_of(M, nd, kind, surface), vectors, tolerance_of(tolerance))));
+}
+
+// The ladder as the command line's --Nd takes it: a list of integers or the comma-separated text.
+std::vector<int> ladder_of(const py::object& nd) {
+  if (nd.is_none()) return default_continuum_ladder();
+  std::string text;
+  if (py::isinstance<py::str>(nd)) {
+    text = nd.cast<std::string>();
+  } else {
+    for (const py::handle& item : nd) {
+      if (py::isinstance<py::bool_>(item) || !py::isinstance<py::int_>(item))
+        throw std::invalid_argument("Nd: each N_d must be an integer, got " + std::string(py::repr(item)));
+      text += (text.empty() ? "" : ",") + std::string(py::str(item));
+    }
+  }
+  try {
+    return parse_nd_ladder(text);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("Nd: ") + e.what());
+  }
+}
+
+py::object continuum_py(long M, const py::object& nd, long manifolds, const std::string& kind, const std::string& surface) {
+  if (manifolds < 0 || manifolds > 1000) throw std::invalid_argument("manifolds: " + range_message(0, 1000, std::to_string(manifolds)));
+  ContinuumOptions options;
+  options.ladder = ladder_of(nd);
+  options.manifolds = static_cast<std::size_t>(manifolds);
+  options.kind = kind_named(kind);
+  options.surface = surface;
+  return to_python(json_continuum(continuum_limit(M, options)));
+}
+
+py::object butterfly_py(long nd, long mmin, long mmax, const std::string& kind, const std::string& surface) {
+  if (nd < 2 || nd > 1024) throw std::invalid_argument("Nd: " + range_message(2, kMaxButterflyNd, std::to_string(nd)));
+  check_butterfly_request(surface, static_cast<int>(nd), mmin, mmax);
+  if (surface != "cube") {
+    if (kind != "hofstadter") throw std::invalid_argument("kind: the " + surface + "'s butterfly is of its hopping matrix -A_U ('hofstadter')");
+    return to_python(json_surface_butterfly(surface, static_cast<int>(nd), surface_butterfly(surface, static_cast<int>(nd), mmin, mmax)));
+  }
+  const HamiltonianKind k = kind_named(kind);
+  if (k == HamiltonianKind::Continuum) throw std::invalid_argument("kind: the butterfly is of 'hofstadter' (-A_U) or 'onsite' (D - A_U)");
+  return to_python(json_butterfly(static_cast<int>(nd), k, hofstadter_butterfly(static_cast<int>(nd), mmin, mmax, k)));
+}
+
+py::object corners_py(long M, long nd, long manifolds, const std::string& kind, const std::string& surface) {
+  lattice_of(M, nd, kind, surface);
+  if (manifolds < 1 || manifolds > kMaxManifolds) throw std::invalid_argument("manifolds: " + range_message(1, kMaxManifolds, std::to_string(manifolds)));
+  if (surface != "cube") {
+    const VertexStateStudy v = vertex_state_study(surface, static_cast<int>(nd), M, static_cast<std::size_t>(manifolds));
+    if (v.spectrum.solver.status != SolverStatus::Converged)
+      throw NotConverged(solver_status_name(v.spectrum.solver.status) + ": " + v.spectrum.solver.detail);
+    return to_python(json_vertex_states(v));
+  }
+  const CornerStudy c = corner_study(static_cast<int>(nd), M, static_cast<std::size_t>(manifolds), kind_named(kind));
+  if (!c.report) throw NotConverged(solver_status_name(c.spectrum.solver.status) + ": " + c.spectrum.solver.detail);
+  return to_python(json_corner_states(c.spectrum, *c.report));
+}
+
 }  // namespace
 
 PYBIND11_MODULE(cubemono, m) {
   m.doc() = "cubemono: the exact group theory and a certified spectrum of Landau levels on the surface of a cube, "
             "as a test oracle for other solvers. Every lattice argument is keyword-only (M=, Nd=), so that no call "
-            "depends on an argument order (the C++ library's is (Nd, M)).";
+            "depends on an argument order. Units: the cube (or solid) has edge 1; energies are eigenvalues of "
+            "-(grad - iA)^2 (hbar^2/2m = 1, charge 1), so the lowest Landau level sits at B = pi M / 3 on the cube "
+            "(the flux per face); N_d points per edge, spacing h = 1/(N_d - 1). Hopping matrices (kind='hofstadter') "
+            "are in units of the hopping.";
   // What made a result, as the command line's --version and JSON record it (core/version.h).
   m.attr("__version__") = version();
   m.attr("__commit__") = commit();
   m.def("branching", &branching_py, py::arg("M"), "The decomposition of D^(M/2) into irreps of O (M even) or 2O (M odd).");
   m.def("character_table", &character_table_py, py::arg("group"), "The character table of 'O' or '2O', derived exactly.");
   m.def("hamiltonian", &hamiltonian_py, py::kw_only(), py::arg("M"), py::arg("Nd"), py::arg("kind") = "continuum",
-        "The lattice Hamiltonian as a scipy.sparse.csr_matrix in the documented site order.");
+        "The lattice Hamiltonian as a scipy.sparse.csr_matrix in the documented site order: kind 'continuum' "
+        "(N_d-1)^2 (deg - A_U), the paper's discretization of -(grad - iA)^2 on the unit-edge cube (energies in "
+        "1/edge^2), 'hofstadter' -A_U (units of the hopping), 'onsite' D - A_U. Flux M pi / (3 (N_d-1)^2) per plaquette.");
   m.def("gauge_rotations", &gauge_rotations_py, py::kw_only(), py::arg("M"), py::arg("Nd"),
         "The 48 gauge-modified rotations (indexed like 2O) as scipy.sparse.csr_matrix.");
   m.def("sites", &sites_py, py::kw_only(), py::arg("Nd"),
@@ -301,8 +386,10 @@ PYBIND11_MODULE(cubemono, m) {
   py::register_exception<NotConverged>(m, "NotConvergedError", PyExc_RuntimeError);
   m.def("spectrum", &spectrum_py, py::kw_only(), py::arg("M"), py::arg("Nd"), py::arg("manifolds"), py::arg("kind") = "continuum",
         py::arg("vectors") = false,
-        "The lowest manifolds: energy, degeneracy, label (None if undecided), bound, decomposition, eigenvalues, "
-        "residuals, and vectors (N x degeneracy) if asked for. Raises cubemono.NotConvergedError (a RuntimeError) "
+        "The lowest manifolds: energy (1/edge^2 for kind 'continuum', the hopping for the others), degeneracy, "
+        "label (None if undecided), bound (on the traces' and multiplicities' errors; a label is given only below 1/2), decomposition, eigenvalues, "
+        "residuals (||H v - E v||, energy units), and vectors (N x degeneracy, orthonormal) if asked for; label() gives "
+        "their C4 eigenvalues. Raises cubemono.NotConvergedError (a RuntimeError) "
         "with the solver's status and reason if the solver did not converge, ValueError for bad input.");
   py::class_<EigenvalueReport>(m, "OracleReport")
       .def_property_readonly("consistent", &EigenvalueReport::consistent)
@@ -357,6 +444,34 @@ PYBIND11_MODULE(cubemono, m) {
                              "manifold numbers, deviations, bounds, verdicts and reasons.")
       .def("__repr__", &ClaimsAnswer::repr)
       .def("__bool__", &ClaimsAnswer::consistent);
+  m.def("label", &label_py, py::kw_only(), py::arg("M"), py::arg("Nd"), py::arg("vectors"), py::arg("kind") = "continuum",
+        py::arg("surface") = "cube", py::arg("tolerance") = py::none(),
+        "Label your own vectors without claiming a label (oracle --label-vectors): vectors is an N x d complex array "
+        "(columns spanning the space to label, in the documented site order). Returns the command line's JSON as a "
+        "dict: the span's Ritz values and residuals (energies in units of 1/edge^2: eigenvalues of -(grad - iA)^2 on the "
+        "unit-edge surface), the certified manifold it lies in ('manifold', 1-based, None if none), its own 'label' "
+        "(None if undecided) with its 'label_bound', its 'decomposition', and 'rotation_eigenvalues' [re, im] of the "
+        "rotation named in 'rotation' (the cube: C4 about +z; a surface: C_k about its vertex 0) compressed to the span "
+        "-- the lambda of the vectors (on an invariant span, lambda^4 = (-1)^M on the cube). tolerance: energy, None for 1e-8 ||H||.");
+  m.def("continuum", &continuum_py, py::kw_only(), py::arg("M"), py::arg("Nd") = py::none(), py::arg("manifolds") = 0,
+        py::arg("kind") = "continuum", py::arg("surface") = "cube",
+        "The continuum limit (cubemono continuum --M): the lowest levels at a ladder of N_d (a list of integers or "
+        "'17,21,...'; None for the default 17,21,25,33,41,49,65,81), each extrapolated to h = 1/(N_d - 1) -> 0 with an "
+        "error bar (an estimate, not a bound), and the lowest Landau level's splittings and mean minus B with a "
+        "conclusion. Energies in units of 1/edge^2 (B = pi M / 3 on the cube, 2 pi M / area on a surface). "
+        "manifolds: levels to follow, 0 for the LLL's and four more. Returns the command line's JSON as a dict.");
+  m.def("butterfly", &butterfly_py, py::kw_only(), py::arg("Nd"), py::arg("Mmin") = 0, py::arg("Mmax"), py::arg("kind") = "hofstadter",
+        py::arg("surface") = "cube",
+        "Every eigenvalue of the hopping matrix for M = Mmin..Mmax (cubemono butterfly): kind 'hofstadter' (-A_U, "
+        "energies in units of the hopping) or 'onsite' (D - A_U, the cube only); flux per plaquette 2 pi M / P (P = 6 "
+        "(N_d-1)^2 on the cube: one period M = 0..P). Returns the command line's JSON as a dict: columns of M, flux "
+        "(over 2 pi) and energies.");
+  m.def("corners", &corners_py, py::kw_only(), py::arg("M"), py::arg("Nd"), py::arg("manifolds"), py::arg("kind") = "continuum",
+        py::arg("surface") = "cube",
+        "The corner (vertex) states against their exact irreps (cubemono corners): the corner representations induced "
+        "from the gauge phases at the corners, each manifold's corner weight (probability within a radius of a corner) "
+        "and whether the corner-localized ones hold the predicted states. Energies as in spectrum(). Returns the "
+        "command line's JSON as a dict; raises NotConvergedError if the solver did not converge.");
   m.def("oracle", &oracle_py, py::kw_only(), py::arg("M"), py::arg("Nd"), py::arg("eigenvalues") = py::none(),
         py::arg("claims") = py::none(), py::arg("kind") = "continuum", py::arg("tolerance") = py::none(),
         "Judge another solver's eigenvalues (a list) or labelled claims (a list of dicts with energy, degeneracy, "

@@ -144,3 +144,35 @@ TEST_CASE("surface labels parse as they are printed, and what does not fit the s
   CHECK_THROWS_WITH(read_claims((dir / "bad2.json").string()), Catch::Contains("surface: expected a string"));
   std::filesystem::remove_all(dir);
 }
+
+TEST_CASE("label_vectors: a surface manifold's vectors get its label, and the vertex rotation's eigenvalues on them", "[claims]") {
+  // The tetrahedron at M = 3: each manifold's span carries its own label, lambda^3 = (-1)^M = -1
+  // for the C3 about vertex 0 (gauge-modified: U^3 = U(-1) = (-1)^M), and the span is invariant.
+  const SurfaceSpectrum s = surface_spectrum("tetrahedron", 3, 10, 3, {}, true);
+  REQUIRE(s.solver.status == SolverStatus::Converged);
+  ClaimSet where;
+  where.surface = "tetrahedron";
+  where.M = 3;
+  where.nd = 10;
+  Eigen::Index start = 0;
+  for (std::size_t k = 0; k < s.manifolds.size(); ++k) {
+    INFO("manifold " << k + 1);
+    const auto d = static_cast<Eigen::Index>(s.manifolds[k].degeneracy);
+    const VectorLabelReport r = label_vectors(where, s.solver.vectors.middleCols(start, d), 0);
+    start += d;
+    REQUIRE(r.undecided.empty());
+    CHECK(r.manifold == k);
+    CHECK(r.own.label == s.manifolds[k].label);
+    CHECK(r.rotation_invariance < 1e-8);
+    REQUIRE(r.rotation_eigenvalues.size() == static_cast<std::size_t>(d));
+    for (const auto& z : r.rotation_eigenvalues) CHECK(std::abs(std::pow(z, 3) + 1.0) < 1e-8);
+  }
+  // One vector from each of two manifolds: in no manifold, no label.
+  Eigen::MatrixXcd mixed(s.solver.vectors.rows(), 2);
+  mixed << s.solver.vectors.col(0), s.solver.vectors.col(static_cast<Eigen::Index>(s.manifolds[0].degeneracy));
+  const VectorLabelReport r = label_vectors(where, mixed, 0);
+  CHECK_FALSE(r.manifold.has_value());
+  CHECK_FALSE(r.own.label.has_value());
+  CHECK_THROWS_WITH(label_vectors(where, Eigen::MatrixXcd::Ones(s.solver.vectors.rows(), 2), 0), Catch::Contains("linearly dependent"));
+  CHECK_THROWS_WITH(label_vectors(where, Eigen::MatrixXcd::Ones(7, 1), 0), Catch::Contains("vectors: 7 x 1"));
+}

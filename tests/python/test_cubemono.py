@@ -13,6 +13,18 @@ def small_scipy_solver(h, k):
     return np.sort(sla.eigsh(h, k=k, sigma=-1.0, return_eigenvectors=False))
 
 
+def _same_meaning(a, b, rel=1e-9):
+    """Equal JSON, floats to rel (two processes' solves round differently: their Lanczos runs
+    converge to 1e-8 ||H||, and their values agree far better than rel)."""
+    if isinstance(a, dict):
+        return isinstance(b, dict) and a.keys() == b.keys() and all(_same_meaning(a[k], b[k], rel) for k in a)
+    if isinstance(a, list):
+        return isinstance(b, list) and len(a) == len(b) and all(_same_meaning(x, y, rel) for x, y in zip(a, b))
+    if isinstance(a, float) and isinstance(b, (float, int)):
+        return abs(a - b) <= rel * max(abs(a), abs(b), 1e-300) or abs(a - b) < 1e-12
+    return a == b
+
+
 def test_branching_and_character_tables_match_the_paper():
     # Table IV of the paper (M = 0..5) and the irreps of Tables I and II.
     assert [cubemono.branching(M) for M in range(6)] == [
@@ -189,7 +201,9 @@ def test_reports_are_the_command_lines_json_with_a_readable_repr(tmp_path):
     assert r.returncode == 1
     cli = json.loads(r.stdout)
     assert cli.pop("cubemono")["version"] == cubemono.__version__
-    assert report.json == cli
+    # The command line solves again in its own process: its energies (and so the deviations from
+    # the claimed ones, which are this process's) agree to rounding, ~1e-14 here.
+    assert _same_meaning(report.json, cli)
     assert report.json["claims"][0]["matched"] == 1 and report.json["claims"][0]["label_check"] == "fails"
     assert repr(report).startswith("<cubemono.ClaimsReport fails: 3 claims")
     values = [m["energy"] for m in levels for _ in range(m["degeneracy"])]
@@ -201,7 +215,7 @@ def test_reports_are_the_command_lines_json_with_a_readable_repr(tmp_path):
     cli = json.loads(r.stdout)
     cli.pop("cubemono")
     report = cubemono.oracle(M=4, Nd=8, eigenvalues=values)
-    assert report.json == cli
+    assert _same_meaning(report.json, cli)
     assert repr(report).startswith("<cubemono.OracleReport holds: %d values, 0 missing" % len(values))
 
 
@@ -234,3 +248,93 @@ def test_group_elements_rotate_the_sites_as_the_gauge_rotations_permute_them():
         assert np.allclose(r, e["rotation"], atol=1e-15)
         coo = u.tocoo()
         assert np.allclose(x[coo.col] @ r.T, x[coo.row], atol=1e-12)  # U[R i, i] != 0
+
+
+def _cli_json(args, code=0):
+    """The command line's JSON for args, less its "cubemono" provenance entry."""
+    import json, subprocess
+    r = subprocess.run([_cli(), *args, "--format", "json"], capture_output=True, text=True)
+    assert r.returncode == code, r.stderr
+    out = json.loads(r.stdout)
+    assert out.pop("cubemono")["version"] == cubemono.__version__
+    return out
+
+
+def test_label_gives_a_certified_manifolds_vectors_its_label_and_their_c4_eigenvalues(tmp_path):
+    levels = cubemono.spectrum(M=4, Nd=10, manifolds=3, vectors=True)
+    for k, level in enumerate(levels):
+        r = cubemono.label(M=4, Nd=10, vectors=level["vectors"])
+        assert r["label"] == level["label"] and r["manifold"] == k + 1
+        assert r["label_bound"] < 1e-6
+    # The lambda of the vectors, computed here another way: C4 about +z is the element with
+    # quaternion (cos pi/4, 0, 0, sin pi/4); its matrix from gauge_rotations, compressed to the span.
+    q4 = next(e["index"] for e in cubemono.group_elements()
+              if np.allclose(e["quaternion"], [np.cos(np.pi / 4), 0, 0, np.sin(np.pi / 4)]))
+    u = cubemono.gauge_rotations(M=4, Nd=10)[q4]
+    v, _ = np.linalg.qr(levels[0]["vectors"])
+    ours = np.linalg.eigvals(v.conj().T @ (u @ v))
+    theirs = np.array([complex(a, b) for a, b in cubemono.label(M=4, Nd=10, vectors=levels[0]["vectors"])["rotation_eigenvalues"]])
+    assert np.allclose(np.sort_complex(np.round(ours, 9)), np.sort_complex(np.round(theirs, 9)), atol=1e-8)
+    assert np.allclose(ours ** 4, 1.0)  # lambda^4 = (-1)^M
+    # A span across two manifolds lies in none and has no label.
+    mixed = np.hstack([levels[0]["vectors"][:, :1], levels[1]["vectors"][:, :1]])
+    r = cubemono.label(M=4, Nd=10, vectors=mixed)
+    assert r["manifold"] is None and r["label"] is None
+    # The command line's oracle --label-vectors gives the same JSON.
+    path = tmp_path / "v.npy"
+    np.save(path, levels[1]["vectors"])
+    assert _same_meaning(cubemono.label(M=4, Nd=10, vectors=levels[1]["vectors"]), _cli_json(
+        ["oracle", "--M", "4", "--Nd", "10", "--label-vectors", str(path)]), rel=1e-6)
+
+
+def test_label_on_a_surface_and_bad_vectors():
+    r = cubemono.label(M=5, Nd=8, surface="icosahedron", vectors=np.eye(cubemono_sites("icosahedron", 8), 6, dtype=complex))
+    assert r["surface"] == "icosahedron" and r["dimension"] == 6
+    with pytest.raises(ValueError, match="vectors: 10 x 2"):
+        cubemono.label(M=4, Nd=10, vectors=np.zeros((10, 2), dtype=complex))
+    with pytest.raises(ValueError, match="linearly dependent"):
+        cubemono.label(M=4, Nd=4, vectors=np.ones((56, 2), dtype=complex))
+
+
+def cubemono_sites(surface, nd):
+    faces = {"tetrahedron": 4, "octahedron": 8, "icosahedron": 20}[surface]
+    return faces * (nd - 1) ** 2 // 2 + 2
+
+
+def _continuum_meaning(a, b):
+    """Two processes' continuum studies: the wall time aside, equal to 1e-4 relative (the error
+    bars are differences of fits, which move by 1e-7 relative when the energies move by rounding)."""
+    a.pop("seconds"), b.pop("seconds")
+    return _same_meaning(a, b, rel=1e-4)
+
+
+def test_continuum_butterfly_and_corners_are_the_command_lines():
+    assert _continuum_meaning(cubemono.continuum(M=2, Nd=[9, 11, 13, 15, 17]), _cli_json(["continuum", "--M", "2", "--Nd", "9,11,13,15,17"]))
+    assert _continuum_meaning(cubemono.continuum(M=3, Nd="9,11,13,15,17", surface="octahedron"), _cli_json(
+        ["continuum", "--M", "3", "--Nd", "9,11,13,15,17", "--surface", "octahedron"]))
+    assert _same_meaning(cubemono.butterfly(Nd=4, Mmax=5), _cli_json(["butterfly", "--Nd", "4", "--Mmax", "5"]))
+    assert _same_meaning(cubemono.butterfly(Nd=4, Mmin=2, Mmax=3, surface="tetrahedron"), _cli_json(
+        ["butterfly", "--Nd", "4", "--Mmin", "2", "--Mmax", "3", "--surface", "tetrahedron"]))
+    assert _same_meaning(cubemono.corners(M=4, Nd=12, manifolds=3), _cli_json(["corners", "--M", "4", "--Nd", "12", "--manifolds", "3"], code=1),
+                         rel=1e-6)
+
+
+def test_the_butterfly_is_the_hopping_matrixs_whole_spectrum():
+    """Computed another way: numpy's dense eigvalsh of hamiltonian(kind='hofstadter')."""
+    columns = cubemono.butterfly(Nd=5, Mmin=3, Mmax=4)["columns"]
+    for c in columns:
+        h = cubemono.hamiltonian(M=c["M"], Nd=5, kind="hofstadter").toarray()
+        assert np.allclose(np.sort(c["energies"]), np.linalg.eigvalsh(h), atol=1e-10)
+
+
+@pytest.mark.parametrize("python_call, cli_args", [
+    (lambda: cubemono.butterfly(Nd=4, Mmax=55), ["butterfly", "--Nd", "4", "--Mmax", "55"]),
+    (lambda: cubemono.butterfly(Nd=4, Mmin=3, Mmax=2), ["butterfly", "--Nd", "4", "--Mmin", "3", "--Mmax", "2"]),
+    (lambda: cubemono.butterfly(Nd=30, Mmax=3, surface="icosahedron"), ["butterfly", "--Nd", "30", "--Mmax", "3", "--surface", "icosahedron"]),
+    (lambda: cubemono.continuum(M=2, Nd=[9, 11]), ["continuum", "--M", "2", "--Nd", "9,11"]),
+    (lambda: cubemono.continuum(M=2, Nd=[9, 11, 10, 13, 15]), ["continuum", "--M", "2", "--Nd", "9,11,10,13,15"]),
+])
+def test_the_studies_refuse_what_the_command_line_refuses(python_call, cli_args):
+    with pytest.raises(ValueError) as e:
+        python_call()
+    assert str(e.value).replace("'", "") == _cli_error(cli_args).replace("'", "")

@@ -122,6 +122,13 @@ TEST_CASE("the README glossary holds every JSON key cubemono writes, and every v
   // The files the exporting commands write, and the committed certificates.
   output_of("cubemono lattice --Nd 3 --M 1 --export " + (dir / "export").string());
   output_of("cubemono spectrum --M 3 --Nd 6 --manifolds 2 --vectors " + (dir / "vectors").string());
+  {
+    // Labelling vectors without a claim (oracle --label-vectors), with a manifold's vectors just written.
+    auto docs = documents(output_of("cubemono oracle --M 3 --Nd 6 --label-vectors " + (dir / "vectors" / "manifold_01.npy").string() +
+                                    " --format json"));
+    REQUIRE(docs.size() == 1);
+    walk(docs.front(), keys, verdicts);
+  }
   std::vector<fs::path> files;
   for (const fs::path& folder : {dir / "export", dir / "vectors", fs::path(src) / "proofs", fs::path(src) / "proofs" / "lowest_landau_level"})
     for (const auto& e : fs::directory_iterator(folder))

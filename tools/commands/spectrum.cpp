@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "cli/run.h"
+#include "cubemono/io/npy.h"
 #include "cubemono/analysis/claims.h"
 #include "cubemono/analysis/corner_states.h"
 #include "cubemono/analysis/oracle.h"
@@ -116,8 +117,12 @@ Command declare_oracle(CLI::App& app) {
   auto* surface_option = sub->add_option("--surface", *surface, "cube (default), tetrahedron, octahedron or icosahedron: whose spectrum the values are of")
                              ->check(one_of({"cube", "tetrahedron", "octahedron", "icosahedron"}));
   auto* values = sub->add_option("--eigenvalues", *file, "numbers separated by blanks, commas or newlines ('#' comments; at most 64 MiB), or a .npy float64 vector (at most 4 GiB)")->check(non_empty());
+  auto vectors = std::make_shared<std::string>();
+  auto* to_label = sub->add_option("--label-vectors", *vectors, "an N x d complex .npy array (at most 4 GiB): label its span without a claim (with --Nd, --M)")
+                       ->check(non_empty());
   auto* labelled = sub->add_option("--claims", *claims, "labelled manifolds as JSON (M, Nd, hamiltonian, manifolds; README; at most 64 MiB, no key twice in an object, vectors .npy files at most 4 GiB)")->check(non_empty());
   values->excludes(labelled);
+  to_label->excludes(values)->excludes(labelled);
   for (CLI::Option* o : {request.M, request.nd, request.hofstadter, request.onsite, surface_option}) labelled->excludes(o);
   surface_option->excludes(request.hofstadter)->excludes(request.onsite);
   sub->add_option("--tolerance", *tolerance, "matching tolerance (default 1e-8 ||H||)")->check(positive_number());
@@ -129,7 +134,11 @@ Command declare_oracle(CLI::App& app) {
               "--claims: each claimed manifold's energy, degeneracy and label against the certified ones (and, with\n"
               "its vectors, the label recomputed from them), manifolds claimed by none, and the lowest Landau level\n"
               "against the branching rule.\n"
-              "Exit status: 0 consistent, 1 inconsistent or undecided, 2 bad input (including an ambiguous tolerance).");
+              "--label-vectors (with --Nd, --M; --surface, --hofstadter, --onsite as for --eigenvalues): the span's Ritz\n"
+              "values and residuals, the certified manifold it lies in, its own label with the bound of the labels' rule,\n"
+              "and the eigenvalues of the vertex (cube: C4 about +z) rotation on it.\n"
+              "Exit status: 0 consistent (--label-vectors: the span lies in a certified manifold and is labelled), 1\n"
+              "inconsistent or undecided, 2 bad input (including an ambiguous tolerance).");
   return [=] {
     if (!claims->empty()) {
       const ClaimsReport rep = judge_claims(read_claims(*claims), *tolerance);
@@ -137,7 +146,19 @@ Command declare_oracle(CLI::App& app) {
       else print(text_claims(rep));
       return rep.verdict() == Verdict::Holds ? 0 : 1;
     }
-    if (file->empty()) throw UsageError("oracle: give --eigenvalues FILE (with --Nd and --M) or --claims FILE");
+    if (!vectors->empty()) {
+      if (request.M->count() == 0 || request.nd->count() == 0) throw UsageError("oracle: --label-vectors needs --Nd and --M");
+      ClaimSet where;
+      where.surface = *surface;
+      where.M = r->M;
+      where.nd = r->nd;
+      where.kind = r->kind();
+      const VectorLabelReport rep = label_vectors(where, read_npy_complex(*vectors), *tolerance);
+      if (*format == "json") print_json(json_vector_labels(rep));
+      else print(text_vector_labels(rep));
+      return rep.manifold && rep.own.label ? 0 : 1;
+    }
+    if (file->empty()) throw UsageError("oracle: give --eigenvalues FILE (with --Nd and --M), --claims FILE or --label-vectors FILE");
     if (request.M->count() == 0 || request.nd->count() == 0) throw UsageError("oracle: --eigenvalues needs --Nd and --M");
     const std::vector<double> list = read_eigenvalues(*file);
     if (*surface != "cube" && r->nd > kMaxSurfaceNd)

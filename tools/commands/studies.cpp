@@ -26,7 +26,8 @@ Command declare_butterfly(CLI::App& app) {
   auto mmax = std::make_shared<long>();
   auto onsite = std::make_shared<bool>(false);
   auto format = std::make_shared<std::string>();
-  CLI::Option* n = sub->add_option("--Nd", *nd, "the cube's grid points per face edge")->check(integer_in(2, kMaxButterflyNd));
+  // The cube's limit and a surface's site count are check_butterfly_request's (one message for every front end).
+  CLI::Option* n = sub->add_option("--Nd", *nd, "grid points per edge (the cube: up to 24; a surface: up to 2500 sites)")->check(integer_in(2, kMaxNd));
   CLI::Option* t = sub->add_option("--torus", *torus, "LXxLY: the square-lattice torus instead (sides 3..200)")->check(non_empty());
   CLI::Option* o = sub->add_flag("--onsite", *onsite, "D - A_U instead of -A_U (the cube only)");
   sub->add_option("--Mmin", *mmin, "first M")->check(integer_in(0, LONG_MAX));
@@ -47,13 +48,7 @@ Command declare_butterfly(CLI::App& app) {
   return [=] {
     if (*surface != "cube") {
       if (*nd == 0) throw UsageError("give --Nd n with --surface " + *surface);
-      const long period = static_cast<long>(cached_platonic_solid(*surface)->faces.size()) * (*nd - 1) * (*nd - 1);
-      if (*mmax > period) throw UsageError("--Mmax must be in 0.." + std::to_string(period) + ", got " + std::to_string(*mmax));
-      if (*mmin > *mmax) throw UsageError("--Mmin must be in 0.." + std::to_string(*mmax) + ", got " + std::to_string(*mmin));
-      const std::size_t sites = surface_mesh_site_count(*cached_platonic_solid(*surface), *nd);
-      if (sites > kMaxSurfaceButterflySites)
-        throw UsageError("--Nd " + std::to_string(*nd) + ": the " + *surface + " has " + std::to_string(sites) + " sites, above the " +
-                         std::to_string(kMaxSurfaceButterflySites) + " of the dense butterfly");
+      check_butterfly_request(*surface, *nd, *mmin, *mmax);
       const std::size_t total = static_cast<std::size_t>(*mmax - *mmin + 1);
       const std::vector<ButterflyColumn> columns = surface_butterfly(*surface, *nd, *mmin, *mmax, [total](std::size_t done, std::size_t) {
         if (total >= 50 && (done % 50 == 0 || done == total)) std::cerr << "butterfly: " << done << "/" << total << " values of M\n";
@@ -67,12 +62,12 @@ Command declare_butterfly(CLI::App& app) {
     if (!torus->empty()) {
       torus_size = parse_torus_size(*torus);
       period = torus_size.plaquettes();
+      if (*mmax > period) throw UsageError("--Mmax: " + range_message(0, period, std::to_string(*mmax)));
+      if (*mmin > *mmax) throw UsageError("--Mmin: " + range_message(0, *mmax, std::to_string(*mmin)));
     } else {
       if (*nd == 0) throw UsageError("give --Nd n or --torus LXxLY");
-      period = 6L * (*nd - 1) * (*nd - 1);
+      check_butterfly_request("cube", *nd, *mmin, *mmax);
     }
-    if (*mmax > period) throw UsageError("--Mmax must be in 0.." + std::to_string(period) + ", got " + std::to_string(*mmax));
-    if (*mmin > *mmax) throw UsageError("--Mmin must be in 0.." + std::to_string(*mmax) + ", got " + std::to_string(*mmin));
     const HamiltonianKind kind = *onsite ? HamiltonianKind::Onsite : HamiltonianKind::Hofstadter;
     const std::size_t total = static_cast<std::size_t>(*mmax - *mmin + 1);
     auto progress = [total](std::size_t done, std::size_t) {

@@ -1,5 +1,6 @@
 #include "cubemono/analysis/butterfly.h"
 
+#include "cubemono/lattice/cube_lattice.h"
 #include "cubemono/surface/surface_gauge_field.h"
 #include "cubemono/surface/surface_hamiltonian.h"
 #include "cubemono/surface/surface_mesh.h"
@@ -19,6 +20,24 @@
 #include "cubemono/spectrum/spectrum.h"
 
 namespace cubemono {
+
+void check_butterfly_request(const std::string& surface, int nd, long Mmin, long Mmax) {
+  long period = 0;
+  if (surface == "cube") {
+    if (nd < 2 || nd > kMaxButterflyNd) throw std::invalid_argument("Nd: " + range_message(2, kMaxButterflyNd, std::to_string(nd)));
+    period = 6L * (nd - 1) * (nd - 1);
+  } else {
+    const auto solid = cached_platonic_solid(surface);  // refuses an unknown name
+    if (nd < 2 || nd > kMaxSurfaceNd) throw std::invalid_argument("Nd: " + range_message(2, kMaxSurfaceNd, std::to_string(nd)));
+    const std::size_t sites = surface_mesh_site_count(*solid, nd);
+    if (sites > kMaxSurfaceButterflySites)
+      throw std::invalid_argument("Nd: the " + surface + " at N_d = " + std::to_string(nd) + " has " + std::to_string(sites) +
+                                  " sites, above the " + std::to_string(kMaxSurfaceButterflySites) + " of the dense butterfly");
+    period = static_cast<long>(solid->faces.size()) * (nd - 1) * (nd - 1);
+  }
+  if (Mmax < 0 || Mmax > period) throw std::invalid_argument("Mmax: " + range_message(0, period, std::to_string(Mmax)));
+  if (Mmin < 0 || Mmin > Mmax) throw std::invalid_argument("Mmin: " + range_message(0, Mmax, std::to_string(Mmin)));
+}
 
 namespace {
 

@@ -31,6 +31,13 @@ constexpr int kMaxButterflyNd = 24;
 /// Largest number of sites of a surface's butterfly (dense full-matrix solves, no sectors yet).
 constexpr std::size_t kMaxSurfaceButterflySites = 2500;
 
+/// The butterfly request every front end takes (the command line's --surface, --Nd, --Mmin,
+/// --Mmax; Python's butterfly()): on the cube N_d in 2..kMaxButterflyNd, on a surface at most
+/// kMaxSurfaceButterflySites sites; 0 <= Mmin <= Mmax <= one period, 6 (N_d - 1)^2 on the cube and
+/// F (N_d - 1)^2 on a surface of F faces.
+/// \throws std::invalid_argument "Mmax: must be in 0..726, got 800" (range_message), naming the value.
+void check_butterfly_request(const std::string& surface, int nd, long Mmin, long Mmax);
+
 /// The whole spectrum at one M. Throws std::invalid_argument for N_d outside 2..kMaxButterflyNd or
 /// M outside 0..6 (N_d - 1)^2, or kind Continuum (the butterfly is of the hopping matrices).
 ButterflyColumn full_spectrum(int nd, long M, HamiltonianKind kind);

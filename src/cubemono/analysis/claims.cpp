@@ -8,7 +8,13 @@
 
 #include <functional>
 
+#include <Eigen/Eigenvalues>
+
 #include "cubemono/analysis/oracle.h"
+#include "cubemono/lattice/hamiltonian.h"
+#include "cubemono/lattice/gauge_field.h"
+#include "cubemono/surface/surface_group.h"
+#include "cubemono/lattice/gauge_rotation.h"
 #include "cubemono/group/branching.h"
 #include "cubemono/group/character_table.h"
 #include "cubemono/spectrum/surface_spectrum.h"
@@ -30,22 +36,35 @@ long dimension_of(const LabelTable& t, const std::vector<long>& multiplicity) {
 // cube's through its class actions, a surface's through the traces of its operators.
 using Labeller = std::function<Manifold(const Eigen::MatrixXcd&, const Eigen::VectorXd&, const Eigen::VectorXd&, double, double)>;
 
-// The claimed vectors' own label: their span, orthonormalized, with cubemono's H and gaps.
-void label_vectors(const Claim& k, const std::vector<long>& claimed, const Manifold& m, const SparseComplex& h, const Labeller& label,
-                   ClaimFinding& out) {
-  Eigen::HouseholderQR<Eigen::MatrixXcd> qr(*k.vectors);
-  const Eigen::MatrixXcd q = qr.householderQ() * Eigen::MatrixXcd::Identity(k.vectors->rows(), k.vectors->cols());
+// The orthonormalized span of `vectors` in the Ritz basis of h, with its Ritz values and residuals.
+struct RitzSpan {
+  Eigen::MatrixXcd basis;
+  Eigen::VectorXd values, residuals;
+};
+
+RitzSpan ritz_span(const Eigen::MatrixXcd& vectors, const SparseComplex& h) {
+  Eigen::HouseholderQR<Eigen::MatrixXcd> qr(vectors);
+  const Eigen::MatrixXcd q = qr.householderQ() * Eigen::MatrixXcd::Identity(vectors.rows(), vectors.cols());
   const Eigen::MatrixXcd hq = h * q;
   const Eigen::MatrixXcd g = q.adjoint() * hq;
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd> ritz(g);
-  const Eigen::MatrixXcd basis = q * ritz.eigenvectors();
-  const Eigen::VectorXd values = ritz.eigenvalues();
-  Eigen::VectorXd residuals(values.size());
-  for (Eigen::Index i = 0; i < values.size(); ++i)
-    residuals[i] = (h * basis.col(i) - values[i] * basis.col(i)).norm();
-  // The Ritz values lie near m; the rest of the spectrum is as far as m's neighbours, less the offset.
-  const double offset = std::max(std::abs(values.maxCoeff() - m.energy), std::abs(values.minCoeff() - m.energy));
-  const Manifold own = label(basis, values, residuals, m.gap_below - offset, m.gap_above - offset);
+  RitzSpan out{q * ritz.eigenvectors(), ritz.eigenvalues(), Eigen::VectorXd(ritz.eigenvalues().size())};
+  for (Eigen::Index i = 0; i < out.values.size(); ++i)
+    out.residuals[i] = (h * out.basis.col(i) - out.values[i] * out.basis.col(i)).norm();
+  return out;
+}
+
+// The span's own label, with the gaps of the manifold m it lies near: the rest of the spectrum is
+// as far as m's neighbours, less the offset of the Ritz values from m.
+Manifold span_label(const RitzSpan& span, const Manifold& m, const Labeller& label) {
+  const double offset = std::max(std::abs(span.values.maxCoeff() - m.energy), std::abs(span.values.minCoeff() - m.energy));
+  return label(span.basis, span.values, span.residuals, m.gap_below - offset, m.gap_above - offset);
+}
+
+// The claimed vectors' own label: their span, orthonormalized, with cubemono's H and gaps.
+void label_claimed_vectors(const Claim& k, const std::vector<long>& claimed, const Manifold& m, const SparseComplex& h, const Labeller& label,
+                           ClaimFinding& out) {
+  const Manifold own = span_label(ritz_span(*k.vectors, h), m, label);
   out.vector_label = own.label;
   out.vector_bound = own.label_bound;
   if (!own.label) out.vectors = Verdict::Inconclusive;
@@ -106,7 +125,8 @@ std::size_t claim_site_count(const std::string& surface, int nd) {
   return surface == "cube" ? cube_site_count(nd) : surface_mesh_site_count(*cached_platonic_solid(surface), nd);
 }
 
-void check_claims(const ClaimSet& c) {
+void check_claim_lattice(const ClaimSet& c) {
+  if (c.surface == "cube") check_lattice_request(c.M, c.nd);
   if (c.surface != "cube") {
     const auto solid = cached_platonic_solid(c.surface);  // names an unknown solid
     if (solid->face_size() != 3)
@@ -120,6 +140,10 @@ void check_claims(const ClaimSet& c) {
     if (c.M < 0 || c.M > kMaxLatticeM)
       throw std::invalid_argument("claims: M on the " + c.surface + ": " + range_message(0, kMaxLatticeM, std::to_string(c.M)));
   }
+}
+
+void check_claims(const ClaimSet& c) {
+  check_claim_lattice(c);
   if (c.claims.empty()) throw std::invalid_argument("claims: no manifolds claimed");
   const std::size_t n = claim_site_count(c.surface, c.nd);
   for (std::size_t i = 0; i < c.claims.size(); ++i) {
@@ -263,7 +287,7 @@ ClaimsReport judge_claims(const ClaimSet& claims, double tolerance) {
       const bool sums = dimension_of(table, claimed) == static_cast<long>(k.degeneracy);
       out.degeneracy = sums && k.degeneracy == m.degeneracy ? Verdict::Holds : Verdict::Fails;
       out.label = !m.label ? Verdict::Inconclusive : claimed == m.multiplicity ? Verdict::Holds : Verdict::Fails;
-      if (k.vectors) label_vectors(k, claimed, m, vl.h, vl.label, out);
+      if (k.vectors) label_claimed_vectors(k, claimed, m, vl.h, vl.label, out);
     } else if (k.vectors) {
       out.vectors = Verdict::Inconclusive;  // no certified manifold to compare the span with
     }
@@ -287,6 +311,72 @@ ClaimsReport judge_claims(const ClaimSet& claims, double tolerance) {
         for (std::size_t g = 0; g < content.size(); ++g) content[g] += claimed_all[i][g];
     r.lowest_landau_level = complete && content == rule ? Verdict::Holds : Verdict::Fails;
   }
+  return r;
+}
+
+VectorLabelReport label_vectors(const ClaimSet& where, const Eigen::MatrixXcd& vectors, double tolerance) {
+  check_claim_lattice(where);
+  const std::size_t n = claim_site_count(where.surface, where.nd);
+  const std::string mesh = where.surface == "cube" ? std::string("lattice") : where.surface + " mesh";
+  if (vectors.cols() < 1 || static_cast<std::size_t>(vectors.rows()) != n || static_cast<std::size_t>(vectors.cols()) > n)
+    throw std::invalid_argument("vectors: " + std::to_string(vectors.rows()) + " x " + std::to_string(vectors.cols()) + ", but the N_d = " +
+                                std::to_string(where.nd) + " " + mesh + " has " + std::to_string(n) + " sites (N x d, d >= 1 columns)");
+  if (!vectors.allFinite()) throw std::invalid_argument("vectors: not all entries are finite");
+  if (Eigen::HouseholderQR<Eigen::MatrixXcd>(vectors).matrixQR().diagonal().cwiseAbs().minCoeff() <= 1e-12 * vectors.norm())
+    throw std::invalid_argument("vectors: the columns are linearly dependent (their span has a smaller dimension)");
+  const bool cube = where.surface == "cube";
+  VectorLabelReport r;
+  r.where = where;
+  r.where.claims.clear();
+  r.dimension = static_cast<std::size_t>(vectors.cols());
+
+  // cubemono's spectrum through the span's top Ritz value, for the manifold it lies near and its gaps.
+  const SparseComplex h = cube ? build_hamiltonian(gauge_field(where.nd, Rational(where.M)), where.kind)
+                               : build_surface_hamiltonian(surface_gauge_field(std::make_shared<const SurfaceMesh>(surface_mesh(
+                                                                                   cached_platonic_solid(where.surface), where.nd)),
+                                                                               make_rational(where.M)));
+  const RitzSpan span = ritz_span(vectors, h);
+  r.ritz_values = span.values;
+  r.residuals = span.residuals;
+  const double top = span.values.maxCoeff();
+  const SpectrumResult s = cube ? spectrum_through(where.nd, where.M, where.kind, top, 2, tolerance, r.tolerance)
+                                : surface_spectrum_through(where.surface, where.nd, where.M, top, 2, tolerance, r.tolerance);
+  if (s.solver.status != SolverStatus::Converged) {
+    r.undecided = "cubemono's solver did not converge: " + s.solver.detail;
+    return r;
+  }
+  const double mean = span.values.mean();
+  std::size_t best = 0;
+  for (std::size_t m = 1; m < s.manifolds.size(); ++m)
+    if (std::abs(mean - s.manifolds[m].energy) < std::abs(mean - s.manifolds[best].energy)) best = m;
+  const Manifold& m = s.manifolds[best];
+  r.nearest = m;
+  const double offset = std::max(std::abs(span.values.maxCoeff() - m.energy), std::abs(span.values.minCoeff() - m.energy));
+  if (offset <= r.tolerance + m.spread) r.manifold = best;
+  const VectorLabelling vl = cube ? cube_labelling(r.where, s.solver.residual_tolerance) : surface_labelling(r.where, s.solver.residual_tolerance);
+  r.own = span_label(span, m, vl.label);
+
+  // The rotation about the labels' first axis, compressed to the span: Q^H U Q.
+  SparseComplex u;
+  if (cube) {
+    const GaugeField f = gauge_field(where.nd, Rational(where.M));
+    u = operator_matrix(f, gauge_generators(f).first);
+    r.rotation = "C4 about +z (q4)";
+  } else {
+    const auto solid = cached_platonic_solid(where.surface);
+    const SurfaceGaugeField f = surface_gauge_field(std::make_shared<const SurfaceMesh>(surface_mesh(solid, where.nd)), make_rational(where.M));
+    const SurfaceGroup g = surface_group(*solid);
+    const std::vector<SurfaceRotation> ops = surface_rotations(f, g);
+    const SurfaceRotation& v = ops[static_cast<std::size_t>(vertex_generator(*solid, g, 0))];
+    u = phased_permutation_matrix(v.image, v.phase, f.D);
+    r.rotation = "C" + std::to_string(solid->vertex_valence()) + " about solid vertex 0";
+  }
+  const Eigen::MatrixXcd compressed = span.basis.adjoint() * (u * span.basis);
+  const Eigen::VectorXcd lambda = Eigen::ComplexEigenSolver<Eigen::MatrixXcd>(compressed, false).eigenvalues();
+  r.rotation_eigenvalues.assign(lambda.data(), lambda.data() + lambda.size());
+  std::sort(r.rotation_eigenvalues.begin(), r.rotation_eigenvalues.end(),
+            [](const std::complex<double>& a, const std::complex<double>& b) { return std::arg(a) < std::arg(b); });
+  r.rotation_invariance = (Eigen::MatrixXcd(u * span.basis) - span.basis * compressed).norm();
   return r;
 }
 

@@ -9,6 +9,7 @@
 /// cubemono's H and gaps). Over all claims: cubemono's manifolds below the highest claim that no
 /// claim matches (partners missing), manifolds claimed twice, and, when the claims reach the
 /// lowest Landau level, whether their content there equals the branching rule.
+#include <complex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -17,6 +18,7 @@
 
 #include "cubemono/core/verdict.h"
 #include "cubemono/lattice/hamiltonian.h"
+#include "cubemono/spectrum/labels.h"
 
 namespace cubemono {
 
@@ -77,6 +79,32 @@ std::size_t claim_site_count(const std::string& surface, int nd);
 /// degeneracies >= 1, labels of irreps of the group of M, vectors N x degeneracy and finite. Throws
 /// std::invalid_argument naming the claim ("claims: manifolds[2].label: ...").
 void check_claims(const ClaimSet& claims);
+
+/// The lattice part of check_claims (surface, kind, N_d, M), for a request with no claims.
+void check_claim_lattice(const ClaimSet& where);
+
+/// Vectors labelled without a claim (Python's label(), `cubemono label`): their span,
+/// orthonormalized, under cubemono's H and exact operators.
+struct VectorLabelReport {
+  ClaimSet where;                       // surface, M, N_d, kind (no claims)
+  std::size_t dimension = 0;            // of the span: the vectors' columns
+  Eigen::VectorXd ritz_values;          // eigenvalues of Q^H H Q, ascending
+  Eigen::VectorXd residuals;            // ||H q_i - theta_i q_i|| of each Ritz vector
+  double tolerance = 0;                 // energy tolerance of the match (1e-8 ||H|| by default)
+  std::optional<std::size_t> manifold;  // cubemono's manifold (0-based) the Ritz values lie in, within tolerance + its spread
+  Manifold nearest;                     // the certified manifold nearest the Ritz mean (its energy, label, gaps)
+  Manifold own;                         // the span's own label by labels.h's rule, with the gaps of `nearest`
+                                        // less the Ritz offset: own.label empty when undecided, own.label_bound its bound
+  std::string rotation;                 // the rotation compressed below: C4 about +z on the cube, C_k about solid vertex 0
+  std::vector<std::complex<double>> rotation_eigenvalues;  // of Q^H U Q, by argument: on an invariant span the
+                                        // rotation's eigenvalues there, lambda^k = (-1)^M
+  double rotation_invariance = 0;       // ||U Q - Q (Q^H U Q)||_F: 0 for a span the rotation maps to itself
+  std::string undecided;                // cubemono's solver did not converge (nothing labelled)
+};
+/// \param tolerance absolute energy tolerance; <= 0: 1e-8 ||H||.
+/// \throws std::invalid_argument for a bad lattice (check_claim_lattice), vectors not N x d with
+///         d >= 1, non-finite entries, or linearly dependent columns.
+VectorLabelReport label_vectors(const ClaimSet& where, const Eigen::MatrixXcd& vectors, double tolerance);
 
 /// Judges the claims, on the cube or a triangle-faced surface (claims.surface).
 /// \param claims as read by read_claims (io/claims_file.h) or built in code.

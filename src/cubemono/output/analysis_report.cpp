@@ -4,6 +4,9 @@
 #include <cstdio>
 #include <sstream>
 
+#include "cubemono/output/format.h"
+#include "cubemono/spectrum/surface_spectrum.h"
+
 namespace cubemono {
 
 namespace {
@@ -140,6 +143,71 @@ nlohmann::ordered_json json_claims(const ClaimsReport& r) {
           {"claimed_twice", twice},
           {"lowest_landau_level", r.lowest_landau_level ? nlohmann::ordered_json(verdict_name(*r.lowest_landau_level)) : nlohmann::ordered_json(nullptr)},
           {"verdict", verdict_name(r.verdict())},
+          {"detail", r.undecided}};
+}
+
+namespace {
+
+// Six decimals, with parts below the last digit shown as 0 (the sign of a rounding-level part
+// would differ between machines).
+std::string lambda_text(const std::complex<double>& z) {
+  auto part = [](double x) { return std::abs(x) < 5e-7 ? 0.0 : x; };
+  char t[64];
+  std::snprintf(t, sizeof t, "%.6f%+.6fi", part(z.real()), part(z.imag()));
+  return t;
+}
+
+}  // namespace
+
+std::string text_vector_labels(const VectorLabelReport& r) {
+  const std::string where = r.where.surface == "cube" ? "" : "the " + r.where.surface + ", ";
+  std::string out = "vectors labelled: " + where + "N_d = " + std::to_string(r.where.nd) + ", M = " + std::to_string(r.where.M) + ", " +
+                    hamiltonian_kind_name(r.where.kind) + " Hamiltonian; a span of dimension " + std::to_string(r.dimension) + "\n";
+  if (!r.undecided.empty()) return out + "undecided: " + r.undecided + "\n";
+  char line[256];
+  out += "Ritz values (largest residual " + bound_text(r.residuals.maxCoeff()) + "):";
+  for (Eigen::Index i = 0; i < r.ritz_values.size(); ++i) {
+    std::snprintf(line, sizeof line, " %.6f", r.ritz_values[i]);
+    out += line;
+  }
+  out += "\n";
+  std::snprintf(line, sizeof line, "nearest certified manifold: %.6f (%zu, %s)", r.nearest.energy, r.nearest.degeneracy, label_text(r.nearest.label).c_str());
+  out += line;
+  out += r.manifold ? ", manifold " + std::to_string(*r.manifold + 1) + ": the span lies in it\n"
+                    : ": the span does not lie in one manifold (tolerance " + bound_text(r.tolerance) + ")\n";
+  out += "label of the span: " + (r.own.label ? *r.own.label + " (bound " + bound_text(r.own.label_bound) + ")" : std::string("undecided")) + "\n";
+  out += r.rotation + " on the span:";
+  for (const auto& z : r.rotation_eigenvalues) out += " " + lambda_text(z);
+  out += " (invariance " + bound_text(r.rotation_invariance) + ")\n";
+  return out;
+}
+
+nlohmann::ordered_json json_vector_labels(const VectorLabelReport& r) {
+  nlohmann::ordered_json lambdas = nlohmann::ordered_json::array();
+  for (const auto& z : r.rotation_eigenvalues) lambdas.push_back({z.real(), z.imag()});
+  const LabelTable& table = r.where.surface == "cube" ? cube_label_table(r.where.M) : surface_label_table(r.where.surface, r.where.M);
+  nlohmann::ordered_json decomposition = nlohmann::ordered_json::object();
+  for (std::size_t i = 0; i < r.own.multiplicity.size() && r.own.label; ++i)
+    if (r.own.multiplicity[i] != 0) decomposition[table.irrep_names[i]] = r.own.multiplicity[i];
+  const bool judged = r.undecided.empty();
+  return {{"surface", r.where.surface},
+          {"M", r.where.M},
+          {"Nd", r.where.nd},
+          {"hamiltonian", hamiltonian_kind_name(r.where.kind)},
+          {"dimension", r.dimension},
+          {"ritz_values", std::vector<double>(r.ritz_values.data(), r.ritz_values.data() + r.ritz_values.size())},
+          {"residuals", std::vector<double>(r.residuals.data(), r.residuals.data() + r.residuals.size())},
+          {"tolerance", r.tolerance},
+          {"manifold", r.manifold ? nlohmann::ordered_json(*r.manifold + 1) : nlohmann::ordered_json(nullptr)},
+          {"nearest", judged ? nlohmann::ordered_json{{"energy", r.nearest.energy}, {"degeneracy", r.nearest.degeneracy},
+                                                      {"label", label_text(r.nearest.label)}}
+                             : nlohmann::ordered_json(nullptr)},
+          {"label", r.own.label ? nlohmann::ordered_json(*r.own.label) : nlohmann::ordered_json(nullptr)},
+          {"label_bound", judged ? nlohmann::ordered_json(r.own.label_bound) : nlohmann::ordered_json(nullptr)},
+          {"decomposition", decomposition},
+          {"rotation", r.rotation},
+          {"rotation_eigenvalues", lambdas},
+          {"rotation_invariance", r.rotation_invariance},
           {"detail", r.undecided}};
 }
 

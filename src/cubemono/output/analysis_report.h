@@ -24,6 +24,14 @@ nlohmann::ordered_json json_oracle(const OracleReport& r);
 std::string text_claims(const ClaimsReport& r);
 nlohmann::ordered_json json_claims(const ClaimsReport& r);
 
+/// Vectors labelled without a claim (oracle --label-vectors): the span's Ritz values and residuals,
+/// the certified manifold it lies in (1-based "manifold", null if none), its own label and bound,
+/// the rotation's eigenvalues on it; JSON {"surface", "M", "Nd", "hamiltonian", "dimension",
+/// "ritz_values", "residuals", "tolerance", "manifold", "nearest", "label", "label_bound",
+/// "decomposition", "rotation", "rotation_eigenvalues", "rotation_invariance", "detail"}.
+std::string text_vector_labels(const VectorLabelReport& r);
+nlohmann::ordered_json json_vector_labels(const VectorLabelReport& r);
+
 std::string text_corner_states(const SpectrumResult& s, const CornerReport& r);
 
 nlohmann::ordered_json json_corner_states(const SpectrumResult& s, const CornerReport& r);
