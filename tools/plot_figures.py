@@ -22,10 +22,14 @@ from matplotlib.colors import hsv_to_rgb  # noqa: E402
 
 plt.rcParams.update({"font.size": 9, "axes.titlesize": 9, "legend.fontsize": 7, "savefig.dpi": 150})
 
-IRREP_STYLE = {  # one symbol per irrep, as in the paper's figures
-    "A1": ("o", "tab:blue"), "A2": ("s", "tab:orange"), "E": ("D", "tab:green"), "T1": ("^", "tab:red"),
-    "T2": ("v", "tab:purple"), "G1": ("o", "tab:brown"), "G2": ("s", "tab:pink"), "H": ("*", "tab:olive"),
+# One marker shape and one colour per irrep, every shape different (so that no pair is told apart
+# by colour alone), colours from the Okabe-Ito palette (distinguishable with the common colour-vision
+# deficiencies).
+IRREP_STYLE = {
+    "A1": ("o", "#0072B2"), "A2": ("s", "#E69F00"), "E": ("D", "#009E73"), "T1": ("^", "#D55E00"),
+    "T2": ("v", "#CC79A7"), "G1": ("p", "#56B4E9"), "G2": ("h", "#000000"), "H": ("*", "#8C6D31"),
 }
+IRREP_TEX = {"A1": "$A_1$", "A2": "$A_2$", "E": "$E$", "T1": "$T_1$", "T2": "$T_2$", "G1": "$G_1$", "G2": "$G_2$", "H": "$H$"}
 
 
 def read_csv(path):
@@ -93,10 +97,10 @@ def net_raster(points, values, nd):
 VISIBLE = (("x", +1), ("y", -1), ("z", +1))
 
 
-def draw_cube_3d(ax, points, density, nd, cmap="gray_r"):
+def draw_cube_3d(ax, points, density, nd, cmap="gray_r", vmax=None):
     """|psi|^2 on the closed cube, seen from outside: each visible face a surface coloured by the
-    mean of its cells' four corners (darker = larger)."""
-    vmax = float(np.max(density)) or 1.0
+    mean of its cells' four corners (darker = larger), on the scale 0..vmax (default: its maximum)."""
+    vmax = vmax or float(np.max(density)) or 1.0
     colormap = plt.get_cmap(cmap)
     coords = np.round((points + 0.5) * (nd - 1)).astype(int)
     for face, members in faces_of(points).items():
@@ -136,14 +140,37 @@ def signed_pi_fraction(text):
     return t - 2 if t > 1 else t
 
 
+FACE_NAMES = (("front\n$y=-1/2$", ("y", -1)), ("top\n$z=+1/2$", ("z", 1)), ("bottom\n$z=-1/2$", ("z", -1)),
+              ("right\n$x=+1/2$", ("x", 1)), ("back\n$y=+1/2$", ("y", 1)), ("left\n$x=-1/2$", ("x", -1)))
+
+
+def phase_colormap():
+    """PuOr (orange-purple, readable with the common colour-vision deficiencies) with a mid-grey
+    centre, so that a link of phase 0 is drawn visibly rather than white on white."""
+    from matplotlib.colors import LinearSegmentedColormap
+    base = plt.get_cmap("PuOr")
+    return LinearSegmentedColormap.from_list("PuOr_grey", [base(0.0), base(0.25), (0.55, 0.55, 0.55), base(0.75), base(1.0)])
+
+
+def face_key(ax, anchor, size):
+    """A small key of the unfolded cross with the face names, in an empty corner of the net."""
+    u0, v0 = anchor
+    for name, face in FACE_NAMES:
+        cu, cv = NET[face](*(0.5 * np.array([1 if a == face[0] else 0 for a in "xyz"]) * face[1]))
+        ax.add_patch(plt.Rectangle((u0 + size * (cu - 0.5), v0 + size * (cv - 0.5)), size, size, facecolor="white",
+                                   edgecolor="0.3", linewidth=0.6, zorder=1))
+        ax.text(u0 + size * cu, v0 + size * cv, name, ha="center", va="center", fontsize=5.2, color="0.2", zorder=2)
+
+
 def link_variables(folder, fig_json):
     points = read_sites(os.path.join(folder, "sites.csv"))
     links = read_csv(os.path.join(folder, "links.csv"))
     nd = fig_json["parameters"]["Nd"]
-    fig, ax = plt.subplots(figsize=(8.5, 6.5))
+    M = fig_json["parameters"]["M"]
+    fig, ax = plt.subplots(figsize=(7.2, 5.6))
     ordinary = [abs(float(signed_pi_fraction(l["theta_over_pi"]))) for l in links if l["seam"] == "0"]
     scale = max(ordinary) if ordinary and max(ordinary) > 0 else 1.0
-    cmap = plt.get_cmap("PuOr")
+    cmap = phase_colormap()
     norm = plt.Normalize(-scale, scale)
     for face, f in NET.items():
         corners = [f(*p) for p in points if on_face(p, *face)]
@@ -158,53 +185,90 @@ def link_variables(folder, fig_json):
             if not (on_face(points[a], *face) and on_face(points[b], *face)):
                 continue
             (u0, v0), (u1, v1) = f(*points[a]), f(*points[b])
-            colour = "red" if seam else cmap(norm(float(theta)))
+            colour = "#d62728" if seam else cmap(norm(float(theta)))
             ax.annotate("", xy=(u1, v1), xytext=(u0, v0),
                         arrowprops=dict(arrowstyle="<|-|>" if seam else "-|>", color=colour,
-                                        lw=2.4 if seam else 1.8, shrinkA=4, shrinkB=4))
-            ax.text((u0 + u1) / 2, (v0 + v1) / 2, str(theta), fontsize=5, ha="center", va="center",
-                    color="darkred" if seam else "k", bbox=dict(boxstyle="round,pad=0.1", fc="white", ec="none", alpha=0.75))
-    for label, face in (("front y=-1/2", ("y", -1)), ("top z=+1/2", ("z", 1)), ("bottom z=-1/2", ("z", -1)),
-                        ("right x=+1/2", ("x", 1)), ("back y=+1/2", ("y", 1)), ("left x=-1/2", ("x", -1))):
-        u, v = NET[face](*(0.5 * np.array([1 if a == face[0] else 0 for a in "xyz"]) * face[1]))
-        ax.text(u, v + 0.08, label, ha="center", fontsize=6.5, color="0.45", style="italic")
+                                        lw=2.2 if seam else 1.6, shrinkA=3, shrinkB=3))
+            # The label beside its link (above a horizontal one, right of a vertical one), so the arrow shows.
+            horizontal = abs(v1 - v0) < abs(u1 - u0)
+            ax.text((u0 + u1) / 2 + (0 if horizontal else 0.025), (v0 + v1) / 2 + (0.035 if horizontal else 0), str(theta),
+                    fontsize=6, ha="center" if horizontal else "left", va="bottom" if horizontal else "center",
+                    color="#8b0000" if seam else "k", bbox=dict(boxstyle="round,pad=0.04", fc="white", ec="none", alpha=0.8))
+    face_key(ax, (1.62, 1.14), 0.31)
     sm = plt.cm.ScalarMappable(cmap=cmap, norm=norm)
-    fig.colorbar(sm, ax=ax, shrink=0.6, label=r"link phase $\theta_{ij}/\pi$ in $(-1, 1]$ (labels: exact)")
-    ax.plot([], [], color="red", lw=2.4, label="links across the cut z = 0: Wu-Yang factor $\Lambda(s) = 3Bs/2$")
-    ax.legend(loc="lower right")
+    bar = fig.colorbar(sm, ax=ax, shrink=0.55, pad=0.01)
+    bar.set_label(r"link phase $\theta_{ij}/\pi$ (colour scale $\pm$%s; the labels are exact)" % str(Fraction(scale).limit_denominator(10**6)),
+                  fontsize=7.5)
+    bar.ax.tick_params(labelsize=7)
+    ax.plot([], [], color="#d62728", lw=2.2, label="links across the cut $z = 0$:\nWu-Yang factor $\\Lambda(s) = 3Bs/2$")
+    ax.legend(loc="center", bbox_to_anchor=(1.55, -1.05), bbox_transform=ax.transData, fontsize=7, frameon=False)
     ax.set_xlim(-1.6, 2.6)
     ax.set_ylim(-1.6, 1.6)
     ax.set_aspect("equal")
-    ax.set_title(f"Link variables on the unfolded N_d = {nd} cube, M = {fig_json['parameters']['M']} (B = M pi/3): "
-                 f"every plaquette carries phi = B/9 = {fig_json['numbers']['flux_per_plaquette']}\n"
-                 "arrow: the direction i -> j in which theta_ij is accumulated")
+    phi = fig_json["numbers"]["flux_per_plaquette"].replace("pi", r"\pi")
+    ax.set_title(f"Link variables on the unfolded cube, $N_d = {nd}$, $M = {M}$ ($B = M\\pi/3$ per face):\n"
+                 f"every plaquette carries $\\phi = B/{(nd - 1) ** 2} = {phi}$; an arrow points along $i \\to j$, "
+                 r"the direction in which $\theta_{ij}$ is accumulated", fontsize=8)
     ax.set_axis_off()
     save(fig, folder, "link_variables")
 
 
-def scatter_by_irrep(ax, xs, ys, labels, size=18):
+def dodged(xs, ys, close, step=0.16):
+    """x offsets that spread points of one x whose y lie within `close` of each other (degenerate
+    or near-degenerate manifolds), symmetrically about x, so that no marker hides another."""
+    out = list(xs)
+    by_x = {}
+    for i, x in enumerate(xs):
+        by_x.setdefault(x, []).append(i)
+    for members in by_x.values():
+        members.sort(key=lambda i: ys[i])
+        group = [members[0]]
+        for i in members[1:] + [None]:
+            if i is not None and ys[i] - ys[group[-1]] <= close:
+                group.append(i)
+                continue
+            for k, j in enumerate(group):
+                out[j] = xs[j] + step * (k - (len(group) - 1) / 2)
+            group = [i] if i is not None else []
+    return out
+
+
+def scatter_by_irrep(ax, xs, ys, labels, size=18, dodge=None, legend_outside=False):
     seen = set()
+    if dodge:
+        xs = dodged(xs, ys, dodge)
     for x, y, label in zip(xs, ys, labels):
         irrep = irrep_of(label)
         marker, colour = IRREP_STYLE.get(irrep, ("x", "k"))
-        name = irrep if irrep else "compound / unresolved"
+        name = IRREP_TEX.get(irrep, irrep) if irrep else "compound / unresolved"
         ax.scatter([x], [y], marker=marker, color=colour, s=size, label=None if name in seen else name,
                    edgecolors="none" if marker != "x" else None, zorder=3)
         seen.add(name)
-    order = ["A1", "A2", "E", "T1", "T2", "G1", "G2", "H", "compound / unresolved"]
+    order = [IRREP_TEX[k] for k in IRREP_STYLE] + ["compound / unresolved"]
     handles, names = ax.get_legend_handles_labels()
     pairs = sorted(zip(handles, names), key=lambda p: order.index(p[1]) if p[1] in order else 99)
-    ax.legend([h for h, _ in pairs], [n for _, n in pairs], loc="best", ncol=2)
+    if legend_outside:
+        ax.legend([h for h, _ in pairs], [n for _, n in pairs], loc="upper left", bbox_to_anchor=(1.01, 1.0), frameon=False)
+    else:
+        ax.legend([h for h, _ in pairs], [n for _, n in pairs], loc="best", ncol=2)
 
 
 def low_energy_irreps(folder, fig_json):
     rows = read_csv(os.path.join(folder, "manifolds.csv"))
     p = fig_json["parameters"]
-    fig, ax = plt.subplots(figsize=(6, 4.5))
-    scatter_by_irrep(ax, [int(r["M"]) for r in rows], [float(r["energy"]) for r in rows], [r["label"] for r in rows], 30)
-    ax.set_xlabel("monopole number M")
-    ax.set_ylabel("energy E")
-    ax.set_title(f"The {p['manifolds']} lowest manifolds, N_d = {p['Nd']} (irreps of O for even M, 2O for odd M)")
+    fig, ax = plt.subplots(figsize=(6.4, 4.4))
+    ms = [int(r["M"]) for r in rows]
+    es = [float(r["energy"]) for r in rows]
+    top = max(es)
+    scatter_by_irrep(ax, ms, es, [r["label"] for r in rows], 34, dodge=0.012 * top, legend_outside=True)
+    grid = np.linspace(min(ms) - 0.4, max(ms) + 0.4, 2)
+    ax.plot(grid, np.pi * grid / 3, color="0.6", lw=0.8, ls="--", zorder=1, label="_")
+    ax.text(max(ms) + 0.35, np.pi * (max(ms) + 0.35) / 3 - 0.03 * top, r"$E = B = \pi M/3$", fontsize=7, color="0.4", ha="right", va="top")
+    ax.set_xticks(range(min(ms), max(ms) + 1))
+    ax.set_xlabel(r"monopole number $M$ (flux $B = M\pi/3$ per face)")
+    ax.set_ylabel(r"energy $E$ (units of $\hbar^2/2m a^2$, $a$ the cube edge)")
+    ax.set_title(f"The {p['manifolds']} lowest manifolds at $N_d = {p['Nd']}$: irreps of $O$ (even $M$) and $2O$ (odd $M$)\n"
+                 "(markers of nearly degenerate manifolds set side by side)", fontsize=8.5)
     save(fig, folder, "low_energy_irreps")
 
 
@@ -212,23 +276,40 @@ def landau_levels(folder, fig_json):
     rows = read_csv(os.path.join(folder, "spectrum.csv"))
     counts = read_csv(os.path.join(folder, "counts.csv"))
     p = fig_json["parameters"]
-    fig, (ax, bx) = plt.subplots(2, 1, figsize=(6.5, 7), gridspec_kw={"height_ratios": [3, 1.2]}, sharex=True)
-    ax.scatter([int(r["M"]) for r in rows], [float(r["energy"]) for r in rows], s=40, color="k", marker="_", lw=0.7)
-    Ms = np.linspace(0, p["Mmax"], 200)
-    for n, colour in ((0, "tab:blue"), (1, "tab:orange"), (2, "tab:green")):
-        ax.plot(Ms, math.pi / 3 * (2 * n + 1) * Ms, "--", color=colour, lw=1, label=f"$E_{n}=(\\pi/3)({2*n+1})M$")
+    fig = plt.figure(figsize=(7.0, 7.4))
+    grid = fig.add_gridspec(2, 2, height_ratios=[3, 1.25], width_ratios=[1.55, 1], hspace=0.28, wspace=0.42)
+    ax, zx, bx = fig.add_subplot(grid[0, 0]), fig.add_subplot(grid[0, 1]), fig.add_subplot(grid[1, :])
+    band = [r.get("band", "") for r in rows]
+    Ms, Es = np.array([int(r["M"]) for r in rows]), np.array([float(r["energy"]) for r in rows])
+    gap = np.array([b == "gap" for b in band])
+    lines = np.linspace(0, p["Mmax"], 200)
+    colours = ("#0072B2", "#E69F00", "#009E73")
+    for n, colour in enumerate(colours):  # thin, behind the levels, so that the broadening shows
+        ax.plot(lines, math.pi / 3 * (2 * n + 1) * lines, "-", color=colour, lw=0.7, alpha=0.7, zorder=1,
+                label=f"$E_{n} = {2 * n + 1 if n else ''}\\pi M/3$")
+    ax.scatter(Ms[~gap], Es[~gap], s=30, color="k", marker="_", lw=0.6, zorder=2)
+    ax.scatter(Ms[gap], Es[gap], s=34, color="#D55E00", marker="_", lw=1.4, zorder=3,
+               label="between $n = 1$ and $n = 2$: the corner octet")
     ax.set_ylim(0, p["energy_max"])
-    ax.set_ylabel("energy E")
-    ax.legend(loc="upper left")
-    ax.set_title(f"Spectrum up to M = {p['Mmax']}, N_d = {p['Nd']}, with the continuum Landau levels")
+    ax.set_xlabel("monopole number $M$")
+    ax.set_ylabel(r"energy $E$ ($\hbar^2/2ma^2$)")
+    ax.legend(loc="upper left", fontsize=6.5, framealpha=0.9)
+    ax.set_title(f"Spectrum for $M \\leq {p['Mmax']}$ at $N_d = {p['Nd']}$ with the continuum Landau levels", fontsize=8.5)
+    # The broadening, drawn where the lines hide it: the lowest level's states over B = pi M / 3.
+    lll = np.array([b == "lll" for b in band]) & (Ms > 0)
+    zx.scatter(Ms[lll], Es[lll] / (math.pi * Ms[lll] / 3), s=22, color="k", marker="_", lw=0.8)
+    zx.axhline(1.0, color=colours[0], lw=0.7)
+    zx.set_xlabel("monopole number $M$")
+    zx.set_ylabel(r"$E / B$ in the lowest level ($B = \pi M/3$)")
+    zx.set_title("the lowest level's broadening", fontsize=8.5)
     M = [int(c["M"]) for c in counts]
-    bx.plot(M, [int(c["lll_states"]) for c in counts], "o", ms=3, label="states in the broadened LLL")
-    bx.plot(M, [int(c["expected"]) for c in counts], "-", color="tab:blue", lw=0.8, label="M + 1")
-    bx.plot(M, [int(c["between_n1_n2"]) for c in counts], "s", ms=3, color="tab:red", label="states between n = 1 and n = 2")
-    bx.axhline(8, color="tab:red", lw=0.6, ls=":", label="eight (the corner octet)")
-    bx.set_xlabel("monopole number M")
-    bx.set_ylabel("count")
-    bx.legend(loc="upper left")
+    bx.plot(M, [int(c["expected"]) for c in counts], "-", color=colours[0], lw=0.8, label="$M + 1$")
+    bx.plot(M, [int(c["lll_states"]) for c in counts], "o", ms=3.5, color=colours[0], label="states in the broadened lowest level")
+    bx.plot(M, [int(c["between_n1_n2"]) for c in counts], "s", ms=3.5, color="#D55E00", label="states between $n = 1$ and $n = 2$")
+    bx.axhline(8, color="#D55E00", lw=0.6, ls=":", label="eight: the corner octet")
+    bx.set_xlabel("monopole number $M$")
+    bx.set_ylabel("number of states")
+    bx.legend(loc="upper left", fontsize=6.5, frameon=False)
     save(fig, folder, "landau_levels")
 
 
@@ -268,47 +349,76 @@ def butterfly_points(path):
     return np.array([float(r["flux"]) for r in rows]), np.array([float(r["energy"]) for r in rows]), rows
 
 
+CUBE_COLOUR, TORUS_COLOUR = "#E69F00", "#0072B2"  # orange and blue: told apart with any common colour-vision deficiency
+
+
 def cube_vs_torus(folder, fig_json):
     p = fig_json["parameters"]
     cf, ce, _ = butterfly_points(os.path.join(folder, "cube.csv"))
     tf, te, _ = butterfly_points(os.path.join(folder, "torus.csv"))
     marked = read_csv(os.path.join(folder, "marked.csv"))
-    fig = plt.figure(figsize=(9, 8))
-    grid = fig.add_gridspec(2, 2, height_ratios=[1, 1.15])
+    mf, me = np.array([float(r["flux"]) for r in marked]), np.array([float(r["energy"]) for r in marked])
+    fig = plt.figure(figsize=(7.2, 7.6))
+    grid = fig.add_gridspec(2, 2, height_ratios=[1, 1.25], hspace=0.32, wspace=0.25)
     top = p["window"] / p["period"]
-    for k, (f, e, colour, name) in enumerate(((tf, te, "purple", f"torus {p['torus'][0]}x{p['torus'][1]}"),
-                                               (cf, ce, "red", f"cube N_d = {p['Nd']}"))):
+    for k, (f, e, colour, name) in enumerate(((tf, te, TORUS_COLOUR, f"torus ${p['torus'][0]}\\times{p['torus'][1]}$"),
+                                               (cf, ce, CUBE_COLOUR, f"cube, $N_d = {p['Nd']}$"))):
         ax = fig.add_subplot(grid[0, k])
-        ax.scatter(f, e, s=0.15, color=colour, lw=0)
+        ax.scatter(f, e, s=0.15, color=colour, lw=0, rasterized=True)
         for x0 in (0, 1 - top):
             ax.add_patch(plt.Rectangle((x0, -4.1), top, 8.2, fill=False, ec="k", lw=0.8))
         ax.set_xlabel(r"flux per plaquette $\phi/2\pi$")
-        ax.set_ylabel("energy E")
-        ax.set_title(name + " (pure hopping)")
-    bx = fig.add_subplot(grid[1, :])
-    sel_t, sel_c = tf <= top + 1e-12, cf <= top + 1e-12
-    bx.scatter(cf[sel_c], ce[sel_c], s=2.0, color="red", lw=0, label="cube")
-    bx.scatter(tf[sel_t], te[sel_t], s=0.8, color="purple", lw=0, label="torus (drawn over the cube)")
-    bx.scatter([float(r["flux"]) for r in marked], [float(r["energy"]) for r in marked], s=14, facecolors="none",
-               edgecolors="k", lw=0.6, label="cube, in a torus gap and corner-localized")
-    bx.set_xlim(0, top)
-    bx.set_xlabel(r"flux per plaquette $\phi/2\pi$ (M = 0..%d)" % p["window"])
-    bx.set_ylabel("energy E")
-    bx.set_title("the boxed low-M window, overlaid")
-    bx.legend(loc="upper right", markerscale=3)
-    fig.tight_layout()
+        ax.set_ylabel("energy $E$ (units of the hopping)")
+        ax.set_title(name + " (pure hopping $-A_U$)", fontsize=8.5)
+    # Both boxes enlarged: the low-M window and its mirror image at the end of the period.
+    for k, (lo, hi) in enumerate(((0, top), (1 - top, 1))):
+        bx = fig.add_subplot(grid[1, k])
+        sel_t, sel_c, sel_m = ((x >= lo - 1e-12) & (x <= hi + 1e-12) for x in (tf, cf, mf))
+        bx.scatter(cf[sel_c], ce[sel_c], s=1.6, color=CUBE_COLOUR, lw=0, label="cube", rasterized=True)
+        bx.scatter(tf[sel_t], te[sel_t], s=0.7, color=TORUS_COLOUR, lw=0, label="torus (drawn over the cube)", rasterized=True)
+        bx.scatter(mf[sel_m], me[sel_m], s=11, facecolors="none", edgecolors="k", lw=0.4,
+                   label="cube: a corner octet in a torus gap", rasterized=True)
+        bx.set_xlim(lo, hi)
+        bx.set_ylim(-4.1, 4.1)
+        first, last = round(lo * p["period"]), round(hi * p["period"])
+        bx.set_xlabel(r"$\phi/2\pi$ ($M = %d..%d$)" % (first, last))
+        bx.set_ylabel("energy $E$")
+        bx.set_title("the %s box, enlarged" % ("left" if k == 0 else "right"), fontsize=8.5)
+        if k == 0:
+            bx.legend(loc="upper center", bbox_to_anchor=(1.1, -0.16), ncol=3, markerscale=3, fontsize=7, frameon=False)
     save(fig, folder, "cube_vs_torus")
+
+
+def butterfly_image(ax, flux, energy, period, lo, hi, bins=900, cmap="gray_r"):
+    """A butterfly as an image, one pixel column per value of M (no aliasing stripes from points
+    that fall between pixels), the grey level the number of states in each energy bin."""
+    columns = period + 1
+    counts, _, _ = np.histogram2d(flux, energy, bins=[columns, bins], range=[[-0.5 / period, 1 + 0.5 / period], [lo, hi]])
+    image = np.log1p(counts.T)
+    ax.imshow(image, origin="lower", aspect="auto", extent=(-0.5 / period, 1 + 0.5 / period, lo, hi), cmap=cmap, vmin=0, vmax=np.log1p(4),
+              interpolation="nearest", rasterized=True)
+    return counts
 
 
 def onsite(folder, fig_json):
     f, e, _ = butterfly_points(os.path.join(folder, "spectrum.csv"))
-    fig, ax = plt.subplots(figsize=(7, 4.5))
-    ax.scatter(f, e, s=0.3, color="k", lw=0)
-    ax.axhline(4, color="tab:blue", lw=0.6, ls=":", label="E = 4 (the centre without the corners' onsite 3)")
-    ax.set_xlabel(r"flux per plaquette $\phi/2\pi$")
-    ax.set_ylabel("energy E")
-    ax.set_title(f"Hofstadter spectrum with the onsite terms, D - A_U, N_d = {fig_json['parameters']['Nd']}")
-    ax.legend(loc="upper right")
+    mirror = read_csv(os.path.join(folder, "mirror.csv"))
+    p = fig_json["parameters"]
+    fig, (ax, bx) = plt.subplots(2, 1, figsize=(7, 6.4), sharex=True, gridspec_kw={"height_ratios": [2.2, 1], "hspace": 0.12})
+    butterfly_image(ax, f, e, p["period"], -0.1, 8.1)
+    ax.axhline(4, color="#0072B2", lw=0.7, ls=":", label="$E = 4$: the centre of $E \\to 8 - E$ without the corners")
+    ax.set_ylabel(r"energy $E$ (units of the hopping)")
+    ax.set_title(f"Hofstadter spectrum with the onsite terms, $D - A_U$, $N_d = {p['Nd']}$ (grey level: states per bin, log scale)",
+                 fontsize=8.5)
+    ax.legend(loc="upper right", fontsize=7, framealpha=0.9)
+    mf = np.array([float(r["flux"]) for r in mirror])
+    md = np.array([float(r["deviation"]) for r in mirror])
+    bx.scatter(mf, md, s=0.3, color="#D55E00", lw=0, rasterized=True)
+    bx.axhline(0, color="0.5", lw=0.6)
+    bx.set_xlabel(r"flux per plaquette $\phi/2\pi$")
+    bx.set_ylabel(r"$E_k + E_{N-1-k} - 8$")
+    bx.set_title(r"the broken symmetry: every mirrored pair's deviation (0 if $E \to 8 - E$ held; "
+                 f"largest {fig_json['numbers']['asymmetry_about_4']:.3f})", fontsize=8.5)
     save(fig, folder, "onsite")
 
 
@@ -317,29 +427,71 @@ def butterfly_corners(folder, fig_json):
     w = np.array([float(r["corner_weight"]) for r in rows])
     order = np.argsort(w)
     fig, ax = plt.subplots(figsize=(7, 4.5))
-    sc = ax.scatter(f[order], e[order], c=w[order], s=0.6, lw=0, cmap="viridis", vmin=0, vmax=max(0.3, float(w.max())))
-    fig.colorbar(sc, ax=ax, label="corner weight (probability within %d links of a corner)" % round((fig_json["parameters"]["Nd"] - 1) / 5))
+    # Rasterized inside the vector PDF (half a million points), drawn in order of weight so that the
+    # corner-localized states lie on top.
+    sc = ax.scatter(f[order], e[order], c=w[order], s=0.6, lw=0, cmap="viridis", vmin=0, vmax=max(0.3, float(w.max())), rasterized=True)
+    bar = fig.colorbar(sc, ax=ax)
+    bar.set_label("corner weight: probability within %d links of a corner" % round((fig_json["parameters"]["Nd"] - 1) / 5), fontsize=8)
     ax.set_xlabel(r"flux per plaquette $\phi/2\pi$")
-    ax.set_ylabel("energy E")
-    ax.set_title(f"Hofstadter butterfly of the N_d = {fig_json['parameters']['Nd']} cube, coloured by corner weight "
-                 f"(even spread {fig_json['numbers']['even_share']:.3f})")
+    ax.set_ylabel("energy $E$ (units of the hopping)")
+    ax.set_title(f"Hofstadter butterfly of the $N_d = {fig_json['parameters']['Nd']}$ cube, $-A_U$, coloured by corner weight "
+                 f"(an even spread: {fig_json['numbers']['even_share']:.3f})", fontsize=8.5)
     save(fig, folder, "butterfly_corners")
+
+
+def unit_text(z):
+    """A unit complex number as TeX: exactly 1, -1, i, -i, or e^{i k pi/4} when it is one (to 1e-9,
+    far above the rounding of an eigenvalue of an exact unitary), else its argument over pi."""
+    k = 4 * math.atan2(z.imag, z.real) / math.pi
+    if abs(abs(z) - 1) < 1e-9 and abs(k - round(k)) < 1e-9:
+        named = {0: "1", 2: "i", 4: "-1", -4: "-1", -2: "-i"}
+        r = int(round(k))
+        return named.get(r, r"e^{%si\pi/4}" % ("" if r == 1 else "-" if r == -1 else str(r)))
+    return r"e^{i\pi \cdot %.4f}" % (k / 4)
 
 
 def corner_state(folder, fig_json):
     states = fig_json["numbers"]["states"]
-    fig = plt.figure(figsize=(4.5 * len(states), 4.5))
+    fig = plt.figure(figsize=(3.4 * len(states) + 0.9, 3.9))
+    # N |psi_i|^2: 1 for an even spread over the N sites, so that meshes of different N compare on one scale.
+    densities = [np.array([float(r["density"]) for r in read_csv(os.path.join(folder, s["density"]))]) for s in states]
+    densities = [d * len(d) for d in densities]
+    vmax = max(float(np.max(d)) for d in densities)
     for k, s in enumerate(states):
         points = read_sites(os.path.join(folder, s["sites"]))
-        density = np.array([float(r["density"]) for r in read_csv(os.path.join(folder, s["density"]))])
         ax = fig.add_subplot(1, len(states), k + 1, projection="3d")
-        draw_cube_3d(ax, points, density, s["Nd"])
+        draw_cube_3d(ax, points, densities[k], s["Nd"], vmax=vmax)
         lam = complex(*s["lambda"])
-        ax.set_title(f"N_d = {s['Nd']}: T2 corner multiplet ({s['group_label']})\n"
-                     f"E = {s['energy']:.4f}, $\\lambda$ = {lam.real:+.2f}{lam.imag:+.2f}i\n"
-                     f"corner weight {s['corner_weight']:.3f} (even spread {s['even_share']:.3f})", fontsize=8)
-    fig.suptitle(f"$|\\psi|^2$ of a corner state, M = {fig_json['parameters']['M']}, pure hopping (darker: larger)", y=1.05)
+        ax.set_title(f"$N_d = {s['Nd']}$: the $T_2$ member of {s['group_label']}\n"
+                     f"$E = {s['energy']:.4f}$, $\\lambda_{{C_4}} = {unit_text(lam)}$\n"
+                     f"corner weight {s['corner_weight']:.3f} (even spread {s['even_share']:.3f})", fontsize=7.5)
+    sm = plt.cm.ScalarMappable(cmap="gray_r", norm=plt.Normalize(0, vmax))
+    bar = fig.colorbar(sm, ax=fig.axes, shrink=0.6, pad=0.02)
+    bar.set_label(r"$N|\psi_i|^2$ (1: an even spread over the $N$ sites)", fontsize=7.5)
+    bar.ax.tick_params(labelsize=7)
+    fig.suptitle(f"$|\\psi|^2$ of a corner state, $M = {fig_json['parameters']['M']}$, pure hopping $-A_U$", y=1.04, fontsize=9)
     save(fig, folder, "corner_state")
+
+
+def energy_text(e, decimals=3):
+    """E to `decimals` places, with a value that rounds to zero printed as 0 (no "-0.000": the sign
+    of a rounding-level ground-state energy differs between machines)."""
+    return f"{0.0 if abs(e) < 0.5 * 10 ** -decimals else e:.{decimals}f}"
+
+
+def phase_wheel(fig, rect):
+    """The colour key of domain_colour: hue = arg psi around the wheel, brightness = |psi| outwards."""
+    wx = fig.add_axes(rect)
+    x, y = np.meshgrid(np.linspace(-1, 1, 241), np.linspace(-1, 1, 241))
+    psi = (x + 1j * y).astype(complex)
+    psi[np.abs(psi) > 1] = np.nan  # transparent outside the unit disc
+    wx.imshow(domain_colour(psi), origin="lower", extent=(-1, 1, -1, 1), interpolation="bilinear")
+    wx.set_aspect("equal")
+    wx.set_axis_off()
+    for angle, name in ((0, "0"), (np.pi / 2, r"$\pi/2$"), (np.pi, r"$\pi$"), (-np.pi / 2, r"$-\pi/2$")):
+        wx.text(1.28 * np.cos(angle), 1.28 * np.sin(angle), name, ha="center", va="center", fontsize=7)
+    wx.set_title(r"$\arg\psi$ (hue), $|\psi|$ (brightness)", fontsize=7, pad=14)
+    return wx
 
 
 def gallery_page(folder, spectrum, nd):
@@ -352,22 +504,31 @@ def gallery_page(folder, spectrum, nd):
             panels.append((m, j, V[:, j]))
     cols = 4  # two states per row, each as 3D density and unfolded phase
     rows = (len(panels) + 1) // 2
-    fig = plt.figure(figsize=(11, 2.6 * rows))
+    fig = plt.figure(figsize=(11, 2.6 * rows + 0.9))
+    # One grey scale for the page, in N |psi|^2 (1 = an even spread; the constant state is mid-grey).
+    n = len(points)
+    vmax = max(2.0, max(float(np.max(np.abs(psi) ** 2)) * n for _, _, psi in panels))
     for k, (m, j, psi) in enumerate(panels):
-        lam = m["lambda_phase_over_pi"][j]
-        title = f"{m['label']}  E = {m['eigenvalues'][j]:.3f}  $\\lambda = e^{{i\\pi({lam:+.2f})}}$"
+        lam = complex(np.cos(np.pi * m["lambda_phase_over_pi"][j]), np.sin(np.pi * m["lambda_phase_over_pi"][j]))
+        title = f"{IRREP_TEX.get(m['label'], m['label'])}, $E = {energy_text(m['eigenvalues'][j])}$, $\\lambda_{{C_4}} = {unit_text(lam)}$"
         ax = fig.add_subplot(rows, cols, 2 * k + 1, projection="3d")
-        draw_cube_3d(ax, points, np.abs(psi) ** 2, nd)
-        ax.set_title(title, fontsize=7)
+        draw_cube_3d(ax, points, n * np.abs(psi) ** 2, nd, vmax=vmax)
+        ax.set_title(title, fontsize=8)
         bx = fig.add_subplot(rows, cols, 2 * k + 2)
         bx.imshow(domain_colour(net_raster(points, psi, nd)), origin="lower", interpolation="nearest",
                   extent=(-1.5 - 0.5 / (nd - 1), 2.5 + 0.5 / (nd - 1), -1.5 - 0.5 / (nd - 1), 1.5 + 0.5 / (nd - 1)))
         bx.set_aspect("equal")
         bx.set_axis_off()
-        bx.set_title("unfolded: hue = arg psi, brightness |psi|", fontsize=6)
-    fig.suptitle(f"Wavefunction gallery, M = {index['M']}, N_d = {nd}: the lowest manifold of each irrep, C4 eigenbasis",
+        bx.set_title(r"unfolded: hue $\arg\psi$, brightness $|\psi|$", fontsize=7)
+    fig.suptitle(f"Wavefunction gallery, $M = {index['M']}$, $N_d = {nd}$: the lowest manifold of each irrep, in the $C_4$ eigenbasis",
                  y=1.0)
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0.9 / (2.6 * rows + 0.9), 1, 1))
+    # The keys, below the panels: the grey scale of the densities and the phase wheel.
+    gx = fig.add_axes((0.12, 0.25 / (2.6 * rows + 0.9), 0.3, 0.12 / (2.6 * rows + 0.9)))
+    bar = fig.colorbar(plt.cm.ScalarMappable(cmap="gray_r", norm=plt.Normalize(0, vmax)), cax=gx, orientation="horizontal")
+    bar.set_label(r"$N|\psi_i|^2$ on the cubes (1: an even spread over the $N$ sites)", fontsize=7.5)
+    bar.ax.tick_params(labelsize=7)
+    phase_wheel(fig, (0.62, 0.05 / (2.6 * rows + 0.9), 0.12, 0.75 / (2.6 * rows + 0.9)))
     return fig
 
 

@@ -9,6 +9,10 @@
 #include <complex>
 #include <numeric>
 
+#include "cubemono/lattice/gauge_field.h"
+#include "cubemono/lattice/hamiltonian.h"
+#include <Eigen/Eigenvalues>
+#include "cubemono/analysis/butterfly.h"
 #include "cubemono/analysis/corner_states.h"
 #include "cubemono/analysis/figure_studies.h"
 #include "cubemono/lattice/gauge_rotation.h"
@@ -201,4 +205,28 @@ TEST_CASE("the octahedron's six in-gap states are the m = -1 cone state at 4 M")
     if (k == 1) CHECK(in_window(s.manifolds, unit, M).states == 6);
   }
   CHECK(std::abs(richardson(w[0].mean, nds[0], w[1].mean, nds[1]) - 4.0) < 1e-2);
+}
+
+TEST_CASE("the corner octets: the paper's in-gap corner state at M = 24 on the N_d = 12 cube, and none on the torus's levels", "[figures]") {
+  // The paper's caption: a corner state at E = -3.77 (pure hopping, N_d = 12, M = 24), which its
+  // comparison with the 22 x 33 torus finds in a gap of the torus.
+  const auto cube = corner_weighted_butterfly(12, 24, 24);
+  const auto torus = torus_butterfly(22, 33, 0, 24);
+  const double threshold = 2 * even_corner_share(12);
+  const auto octets = corner_octets(cube, torus, threshold, 2e-3);
+  REQUIRE(octets.size() % 8 == 0);
+  REQUIRE_FALSE(octets.empty());
+  bool found = false;
+  for (std::size_t i = 0; i < octets.size(); i += 8) found = found || std::abs(octets[i].energy + 3.77) < 0.005;
+  CHECK(found);
+  for (const auto& s : octets) {
+    CHECK(s.M == 24);
+    CHECK(s.corner_weight > 0);
+    CHECK(s.torus_distance > 2e-3);
+  }
+  // All eigenpairs by sectors (the corner weights' path) against the whole matrix solved densely.
+  const GaugeField f = gauge_field(12, make_rational(24));
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd> dense(Eigen::MatrixXcd(build_hamiltonian(f, HamiltonianKind::Hofstadter)));
+  REQUIRE(static_cast<std::size_t>(dense.eigenvalues().size()) == cube.front().energies.size());
+  for (std::size_t k = 0; k < cube.front().energies.size(); ++k) CHECK(std::abs(cube.front().energies[k] - dense.eigenvalues()[static_cast<Eigen::Index>(k)]) < 1e-9);
 }

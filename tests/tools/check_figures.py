@@ -129,6 +129,13 @@ for r in rows("low_energy_irreps", "manifolds.csv"):
 # landau_levels: M + 1 states in the broadened lowest level.
 for c in rows("landau_levels", "counts.csv"):
     check(int(c["lll_states"]) == int(c["M"]) + 1, f"landau_levels: M = {c['M']}: {c['lll_states']} states in the LLL")
+# The states drawn as the lowest level and the octet's window are the counted ones.
+bands = {}
+for r in rows("landau_levels", "spectrum.csv"):
+    bands.setdefault(int(r["M"]), []).append(r["band"])
+for c in rows("landau_levels", "counts.csv"):
+    b = bands.get(int(c["M"]), [])
+    check(b.count("lll") == int(c["lll_states"]) and b.count("gap") == int(c["between_n1_n2"]), f"landau_levels: M = {c['M']}: bands")
 
 # lll_splitting: the level's labels add up to Table IV of the paper.
 table4 = {int(r[0]): r for r in reference("table4_lll_branching.txt")}
@@ -158,6 +165,21 @@ for f, n in (("cube.csv", sites_count(fj["parameters"]["Nd"])), ("torus.csv", fj
         if f == "cube.csv":
             check(np.max(np.abs(e + e[::-1])) < 1e-9, f"cube_vs_torus: {f}: M = {m} not symmetric")
 check(fj["numbers"]["marked_states"] > 0, "cube_vs_torus: no corner states marked")
+# The circled states are corner octets: eight per octet at each M, and the right box's circles are
+# the left box's at P - M, where the cube's whole spectrum is the same (phi -> 1 - phi: H(P - M) is
+# gauge-equivalent to the conjugate of H(M)), checked here on cube.csv itself.
+period = fj["parameters"]["period"]
+octets, cube_by_M = {}, {}
+for r in rows("cube_vs_torus", "marked.csv"):
+    octets.setdefault(int(r["M"]), []).append(float(r["energy"]))
+for r in rows("cube_vs_torus", "cube.csv"):
+    cube_by_M.setdefault(int(r["M"]), []).append(float(r["energy"]))
+for m, e in octets.items():
+    check(len(e) % 8 == 0, f"cube_vs_torus: M = {m}: {len(e)} circled states, not octets")
+    if 0 < m <= fj["parameters"]["window"]:
+        check(sorted(e) == sorted(octets.get(period - m, [])), f"cube_vs_torus: the octets at M = {m} and {period - m} differ")
+for m in range(1, period):
+    check(np.allclose(np.sort(cube_by_M[m]), np.sort(cube_by_M[period - m]), atol=1e-9), f"cube_vs_torus: M = {m} and {period - m} differ")
 
 # corner_state
 for s in figure_json("corner_state")["numbers"]["states"]:
@@ -170,6 +192,19 @@ for s in figure_json("corner_state")["numbers"]["states"]:
 
 # onsite
 check(figure_json("onsite")["numbers"]["asymmetry_about_4"] > 0.1, "onsite: symmetric about E = 4")
+# Its difference panel: E_k + E_(N-1-k) - 8, recomputed here from the spectrum, and its largest size.
+spectra = {}
+for r in rows("onsite", "spectrum.csv"):
+    spectra.setdefault(int(r["M"]), []).append(float(r["energy"]))
+deviation = {}
+for r in rows("onsite", "mirror.csv"):
+    deviation.setdefault(int(r["M"]), []).append(float(r["deviation"]))
+for m, e in spectra.items():
+    e = np.sort(e)
+    n = len(e)
+    check(np.allclose(deviation[m], (e + e[::-1] - 8)[: n // 2], atol=1e-9), f"onsite: M = {m}: the mirror deviations")
+check(abs(max(abs(d) for v in deviation.values() for d in v) - figure_json("onsite")["numbers"]["asymmetry_about_4"]) < 1e-9,
+      "onsite: the largest deviation is not the caption's")
 
 # gallery
 for spec in figure_json("gallery")["numbers"]["spectra"]:

@@ -7,6 +7,7 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -94,12 +95,19 @@ Command declare_figures(CLI::App& app) {
     const std::vector<std::string> list = figure_list(*only);
     FigureOptions options;
     options.quick = *quick;
+    const auto run_start = std::chrono::steady_clock::now();
+    auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - run_start).count(); };
+    double typical_left = 0, typical_done = 0;
+    for (const std::string& name : list) typical_left += figure_typical_seconds(name, *quick);
+    std::size_t done = 0;
     for (const std::string& name : list) {
       const auto start = std::chrono::steady_clock::now();
-      std::cerr << "figures: " << name << ": computing\n";
+      std::cerr << "figures: [" << static_cast<long>(elapsed()) << " s] " << name << ": computing\n";
       FigureData data;
       try {
-        data = figure_data(name, options, [&](const std::string& m) { std::cerr << "figures: " << name << ": " << m << "\n"; });
+        data = figure_data(name, options, [&](const std::string& m) {
+          std::cerr << "figures: [" << static_cast<long>(elapsed()) << " s] " << name << ": " << m << "\n";
+        });
       } catch (const FigureNotComputed& e) {
         std::cerr << "figures: " << name << ": could not be computed: " << e.what() << "; its folder is unchanged\n";
         return 2;
@@ -125,6 +133,14 @@ Command declare_figures(CLI::App& app) {
       std::snprintf(took, sizeof took, "%.1f s", seconds);
       std::cout << name << ": " << (final_dir / (name + ".png")).string() << ", " << (final_dir / (name + ".pdf")).string() << " ("
                 << data.files.size() << " data files, " << took << ")\n  " << data.caption << "\n";
+      // The estimate: the typical times of the figures left, scaled by this run's speed so far.
+      ++done;
+      const double typical = figure_typical_seconds(name, *quick);
+      typical_done += typical;
+      typical_left -= typical;
+      std::cerr << "figures: " << done << " of " << list.size() << " done in " << static_cast<long>(elapsed()) << " s";
+      if (done < list.size()) std::cerr << ", about " << static_cast<long>(typical_left * elapsed() / std::max(typical_done, 1e-9) + 0.5) << " s left";
+      std::cerr << "\n";
     }
     return 0;
   };

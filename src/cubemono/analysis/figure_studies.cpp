@@ -1,4 +1,6 @@
 #include "cubemono/analysis/figure_studies.h"
+#include "cubemono/spectrum/sectors.h"
+#include "cubemono/numeric/sector_solver.h"
 
 #include <algorithm>
 #include <cmath>
@@ -104,9 +106,13 @@ std::vector<LandauLevelCount> landau_level_counts(int nd, long mmax) {
     // here, ||H|| <= 8 (N_d-1)^2) must not decide, so the cut sits 1e-9 ||H|| higher.
     const double rounding = 1e-9 * 8 * scale;
     const auto& e = r.energies;
-    r.lll_states = std::count_if(e.begin(), e.end(), [&](double x) { return x < (r.e0 + r.e1) / 2 + rounding; });
     const double q = (r.e2 - r.e1) / 4;
-    r.between_n1_n2 = std::count_if(e.begin(), e.end(), [&](double x) { return x > r.e1 + q && x < r.e2 - q; });
+    for (double x : e) {
+      r.in_lll.push_back(x < (r.e0 + r.e1) / 2 + rounding);
+      r.in_gap.push_back(x > r.e1 + q && x < r.e2 - q);
+    }
+    r.lll_states = std::count(r.in_lll.begin(), r.in_lll.end(), 1);
+    r.between_n1_n2 = std::count(r.in_gap.begin(), r.in_gap.end(), 1);
     out.push_back(std::move(r));
   }
   return out;
@@ -165,15 +171,17 @@ std::vector<CornerWeightedColumn> corner_weighted_butterfly(int nd, long mmin, l
   parallel_for_with_progress(out.size(), 0, [&](std::size_t i) {
     const long M = mmin + static_cast<long>(i);
     const GaugeField f = gauge_field(lattice, Rational(M));
-    const Eigen::MatrixXcd H = Eigen::MatrixXcd(build_hamiltonian(f, HamiltonianKind::Hofstadter));
-    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd> eig(H);
+    // By the symmetry sectors (dense in each, about 16 times cheaper than the whole matrix).
+    const EigenResult r = all_eigenpairs_in_sectors(build_hamiltonian(f, HamiltonianKind::Hofstadter),
+                                                    symmetry_sectors(f, gauge_rotations(f, sector_operator_indices())));
+    if (r.status != SolverStatus::Converged) throw StudyNotComputed("corner weights at M = " + std::to_string(M) + ": " + r.detail);
     CornerWeightedColumn& c = out[i];
     c.M = M;
     c.flux = static_cast<double>(M) / period;
-    for (Eigen::Index k = 0; k < H.rows(); ++k) {
-      c.energies.push_back(eig.eigenvalues()(k));
+    for (Eigen::Index k = 0; k < r.values.size(); ++k) {
+      c.energies.push_back(r.values[k]);
       double w = 0;
-      for (int s : region) w += std::norm(eig.eigenvectors()(s, k));
+      for (int s : region) w += std::norm(r.vectors(s, k));
       c.corner_weight.push_back(w);
     }
   }, std::function<void(std::size_t, std::size_t)>([&](std::size_t done, std::size_t total) {
@@ -187,18 +195,36 @@ double even_corner_share(int nd) {
   return static_cast<double>(corner_region(l, default_corner_radius(nd)).size()) / static_cast<double>(l.sites.size());
 }
 
-std::vector<InGapCornerState> in_gap_corner_states(const std::vector<CornerWeightedColumn>& cube, const std::vector<ButterflyColumn>& torus,
-                                                   double threshold, double gap) {
+namespace {
+
+// Distance from e to the nearest value of the ascending list t.
+double distance_to(const std::vector<double>& t, double e) {
+  const auto it = std::lower_bound(t.begin(), t.end(), e);
+  double d = std::numeric_limits<double>::infinity();
+  if (it != t.end()) d = std::min(d, *it - e);
+  if (it != t.begin()) d = std::min(d, e - *(it - 1));
+  return d;
+}
+
+}  // namespace
+
+std::vector<InGapCornerState> corner_octets(const std::vector<CornerWeightedColumn>& cube, const std::vector<ButterflyColumn>& torus,
+                                            double threshold, double cluster) {
   std::vector<InGapCornerState> out;
   for (const auto& c : cube) {
     const std::vector<double>& t = torus.at(static_cast<std::size_t>(c.M)).energies;  // ascending
-    for (std::size_t k = 0; k < c.energies.size(); ++k) {
-      const double e = c.energies[k];
-      const auto it = std::lower_bound(t.begin(), t.end(), e);
-      double d = std::numeric_limits<double>::infinity();
-      if (it != t.end()) d = std::min(d, *it - e);
-      if (it != t.begin()) d = std::min(d, e - *(it - 1));
-      if (c.corner_weight[k] >= threshold && d > gap) out.push_back({c.M, c.flux, e, c.corner_weight[k], d});
+    const std::vector<double>& e = c.energies;
+    std::size_t start = 0;
+    for (std::size_t k = 1; k <= e.size(); ++k) {
+      if (k < e.size() && e[k] - e[k - 1] <= cluster) continue;
+      // [start, k) is a run of states each within `cluster` of the next.
+      if (k - start == 8) {
+        double weight = 0, nearest = std::numeric_limits<double>::infinity();
+        for (std::size_t i = start; i < k; ++i) weight += c.corner_weight[i] / 8, nearest = std::min(nearest, distance_to(t, e[i]));
+        if (weight >= threshold && nearest > cluster)
+          for (std::size_t i = start; i < k; ++i) out.push_back({c.M, c.flux, e[i], c.corner_weight[i], distance_to(t, e[i])});
+      }
+      start = k;
     }
   }
   return out;

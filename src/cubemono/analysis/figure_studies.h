@@ -11,7 +11,7 @@
 ///   lll_splitting_study      per M, the manifolds of the lowest level, their mean, whether their
 ///                            labels add up to the branching of D^(M/2), and their continuum values;
 ///   corner_weighted_butterfly  dense eigenpairs of the hopping matrix with each state's corner weight;
-///   in_gap_corner_states     the cube states in a gap of the torus with a corner weight above a threshold;
+///   corner_octets            the cube's corner octets in a gap of the torus (the paper's circled states);
 ///   spectral_asymmetry       max |E_k + E_(N-1-k) - 2c| over a butterfly (symmetry about E = c);
 ///   corner_state_study       the lambda = i state of the T2 manifold of the lowest corner group;
 ///   gallery_study            the lowest manifold of each irrep, with its vectors.
@@ -74,6 +74,7 @@ struct LandauLevelCount {
   double e0 = 0, e1 = 0, e2 = 0;  // E_n = (pi/3)(2n + 1) M
   long lll_states = 0;            // below (E_0 + E_1)/2 (+ a rounding margin 1e-9 ||H||, for M = 0)
   long between_n1_n2 = 0;         // farther than (E_2 - E_1)/4 from both E_1 and E_2, between them
+  std::vector<char> in_lll, in_gap;  // per energy: counted in lll_states, counted in between_n1_n2
 };
 /// M = 0..Mmax at N_d (whole spectra, dense sectors).
 std::vector<LandauLevelCount> landau_level_counts(int nd, long mmax);
@@ -113,10 +114,12 @@ struct InGapCornerState {
   long M = 0;
   double flux = 0, energy = 0, corner_weight = 0, torus_distance = 0;
 };
-/// The states of `cube` with corner weight >= threshold farther than `gap` from every level of
-/// `torus` at the same M (torus indexed by M, ascending energies).
-std::vector<InGapCornerState> in_gap_corner_states(const std::vector<CornerWeightedColumn>& cube, const std::vector<ButterflyColumn>& torus,
-                                                   double threshold, double gap);
+/// The corner octets of `cube` (the paper's circled states): per M, runs of eight consecutive states
+/// within `cluster` of each other (the corner representation A1+A2+T1+T2 or its twist, nearly
+/// degenerate), of mean corner weight >= threshold, with no level of `torus` at the same M within
+/// `cluster` of the run (a gap of the torus, which has no corners). Each octet's eight states, by M.
+std::vector<InGapCornerState> corner_octets(const std::vector<CornerWeightedColumn>& cube, const std::vector<ButterflyColumn>& torus,
+                                            double threshold, double cluster);
 
 /// max over columns and k of |E_k + E_(N-1-k) - 2 centre|: 0 for a spectrum symmetric about centre.
 double spectral_asymmetry(const std::vector<ButterflyColumn>& columns, double centre);

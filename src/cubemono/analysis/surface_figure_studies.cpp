@@ -7,6 +7,8 @@
 #include <functional>
 #include <stdexcept>
 
+#include <Eigen/Eigenvalues>
+
 #include "cubemono/analysis/corner_states.h"
 #include "cubemono/lattice/gauge_field.h"
 #include "cubemono/lattice/hamiltonian.h"
@@ -14,6 +16,10 @@
 #include "cubemono/numeric/parallel_for.h"
 #include "cubemono/spectrum/c4_eigenbasis.h"
 #include "cubemono/spectrum/spectrum.h"
+#include "cubemono/spectrum/surface_sectors.h"
+#include "cubemono/spectrum/sectors.h"
+#include "cubemono/lattice/gauge_rotation.h"
+#include "cubemono/numeric/sector_solver.h"
 #include "cubemono/surface/surface_gauge_field.h"
 #include "cubemono/surface/surface_group.h"
 #include "cubemono/surface/surface_hamiltonian.h"
@@ -124,6 +130,7 @@ LandauFan landau_fan(const std::string& surface, int nd, long mmin, long mmax, c
   fan.predicted_in_gap = fan.first_cone_level > make_rational(7, 2) && fan.first_cone_level < make_rational(9, 2) ? static_cast<long>(fan.vertices) : 0;
 
   std::shared_ptr<const SurfaceMesh> mesh;
+  const SurfaceGroup group = surface_group(*solid);
   std::vector<int> distance;
   if (cube) {
     distance = corner_distances(cube_lattice(nd));
@@ -145,9 +152,16 @@ LandauFan landau_fan(const std::string& surface, int nd, long mmin, long mmax, c
   fan.columns.resize(static_cast<std::size_t>(mmax - mmin + 1));
   parallel_for_with_progress(fan.columns.size(), 0, [&](std::size_t k) {
     const long M = mmin + static_cast<long>(k);
-    const SparseComplex h = cube ? build_hamiltonian(gauge_field(nd, make_rational(M)), HamiltonianKind::Continuum)
-                                 : build_surface_hamiltonian(surface_gauge_field(mesh, make_rational(M)));
-    const EigenResult r = whole_spectrum(h);
+    EigenResult r;
+    if (cube) {
+      const GaugeField f = gauge_field(nd, make_rational(M));
+      r = all_eigenpairs_in_sectors(build_hamiltonian(f, HamiltonianKind::Continuum),
+                                    symmetry_sectors(f, gauge_rotations(f, sector_operator_indices())));
+    } else {
+      const SurfaceGaugeField f = surface_gauge_field(mesh, make_rational(M));
+      r = all_eigenpairs_in_sectors(build_surface_hamiltonian(f), surface_symmetry_sectors(f, group, surface_rotations(f, group)));
+    }
+    if (r.status != SolverStatus::Converged) throw StudyNotComputed("the dense eigensolver did not converge: " + r.detail);
     FanColumn& c = fan.columns[k];
     c.M = M;
     for (Eigen::Index i = 0; i < r.values.size(); ++i) c.energies.push_back(r.values[i] / unit);

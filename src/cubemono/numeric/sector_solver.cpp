@@ -9,6 +9,8 @@
 #include <random>
 #include <stdexcept>
 
+#include <Eigen/Eigenvalues>
+
 #include "cubemono/numeric/parallel_for.h"
 #include "cubemono/numeric/shift_invert.h"
 
@@ -244,6 +246,50 @@ SectorResult lowest_eigenpairs_in_sectors(const SparseHermitian& h, const std::v
   merged.status = SolverStatus::NotConverged;
   merged.detail = "sectors did not settle after 40 rounds";
   return out;
+}
+
+EigenResult all_eigenpairs_in_sectors(const SparseHermitian& h, const std::vector<Sector>& sectors) {
+  const Eigen::Index n = h.rows();
+  Eigen::Index total = 0;
+  for (const Sector& sector : sectors) total += sector.basis.cols();
+  if (total != n) throw std::invalid_argument("all_eigenpairs_in_sectors: the sectors hold " + std::to_string(total) + " of " + std::to_string(n) + " states");
+  EigenResult r;
+  std::vector<Eigen::VectorXd> values(sectors.size());
+  std::vector<Eigen::MatrixXcd> vectors(sectors.size());
+  for (std::size_t s = 0; s < sectors.size(); ++s) {
+    const Sector& sector = sectors[s];
+    if (sector.mirror_of >= 0) continue;
+    const Eigen::MatrixXcd hs(sector_hamiltonian(h, sector.basis));
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd> eig(hs);
+    if (eig.info() != Eigen::Success) {
+      r.status = SolverStatus::NotConverged;
+      r.detail = "the dense eigensolver did not converge in sector " + std::to_string(s);
+      return r;
+    }
+    values[s] = eig.eigenvalues();
+    vectors[s] = sector.basis * eig.eigenvectors();
+  }
+  for (std::size_t s = 0; s < sectors.size(); ++s)
+    if (sectors[s].mirror_of >= 0) {
+      const auto t = static_cast<std::size_t>(sectors[s].mirror_of);
+      values[s] = values[t];
+      vectors[s] = sectors[s].mirror * vectors[t];
+    }
+  std::vector<std::pair<double, std::pair<std::size_t, Eigen::Index>>> order;
+  for (std::size_t s = 0; s < sectors.size(); ++s)
+    for (Eigen::Index j = 0; j < values[s].size(); ++j) order.push_back({values[s][j], {s, j}});
+  std::sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  r.status = SolverStatus::Converged;
+  r.detail = "dense, per symmetry sector (" + std::to_string(sectors.size()) + " sectors)";
+  r.values.resize(n);
+  r.vectors.resize(n, n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const auto& [value, where] = order[static_cast<std::size_t>(i)];
+    r.values[i] = value;
+    r.vectors.col(i) = vectors[where.first].col(where.second);
+  }
+  r.norm_bound = std::max(gershgorin_norm(h), 1.0);
+  return r;
 }
 
 }  // namespace cubemono

@@ -40,4 +40,11 @@ struct SectorResult {
 SectorResult lowest_eigenpairs_in_sectors(const SparseHermitian& h, const std::vector<Sector>& sectors, std::size_t k,
                                           const EigenOptions& options = {}, std::size_t sector_block = 1);
 
+/// Every eigenpair of h, sector by sector: each sector's B^* H B densely, a mirrored sector's pairs
+/// W times its source's. The sectors' dimensions are about N/k, so the dense solves cost about k^2
+/// less than the whole matrix's. Values ascending, vectors those of the whole space (N x N), in the
+/// same order; status NotConverged (with the sector named) if a dense solve fails.
+/// \throws std::invalid_argument when the sectors' dimensions do not add up to N.
+EigenResult all_eigenpairs_in_sectors(const SparseHermitian& h, const std::vector<Sector>& sectors);
+
 }  // namespace cubemono

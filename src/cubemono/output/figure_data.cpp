@@ -7,6 +7,8 @@
 #include <cmath>
 #include <cstdio>
 #include <numeric>
+#include <map>
+#include <mutex>
 #include <sstream>
 #include <stdexcept>
 
@@ -152,13 +154,14 @@ FigureData landau_levels(const FigureOptions& o, const Progress& progress) {
   const auto counted = landau_level_counts(nd, mmax);
   const double top = M_PI / 3 * 7 * static_cast<double>(std::max<long>(mmax, 1));  // E_3 at Mmax
   std::ostringstream spectrum, counts;
-  spectrum << "M,energy\n";
+  spectrum << "M,energy,band\n";  // band: lll (counted in the broadened LLL), gap (between n = 1 and n = 2), or empty
   counts << "M,lll_states,expected,between_n1_n2,E0,E1,E2\n";
   Json rows = Json::array();
   std::size_t lll_ok = 0;
   for (const LandauLevelCount& c : counted) {
-    for (double x : c.energies)
-      if (x <= top) spectrum << c.M << "," << num(x) << "\n";
+    for (std::size_t k = 0; k < c.energies.size(); ++k)
+      if (c.energies[k] <= top)
+        spectrum << c.M << "," << num(c.energies[k]) << "," << (c.in_lll[k] ? "lll" : c.in_gap[k] ? "gap" : "") << "\n";
     lll_ok += c.lll_states == c.M + 1 ? 1 : 0;
     counts << c.M << "," << c.lll_states << "," << c.M + 1 << "," << c.between_n1_n2 << "," << num(c.e0) << "," << num(c.e1) << ","
            << num(c.e2) << "\n";
@@ -168,7 +171,8 @@ FigureData landau_levels(const FigureOptions& o, const Progress& progress) {
   const long eight_from = eight_in_gap_from(counted);
   std::ostringstream caption;
   caption << "Spectrum up to M = " << mmax << " at N_d = " << nd << " with the continuum Landau levels E_n = (pi/3)(2n+1)M, "
-          << "n = 0, 1, 2 (dashed). The broadened lowest level (states below (E_0 + E_1)/2) holds M + 1 states for "
+          << "n = 0, 1, 2 (thin lines), the states between n = 1 and n = 2 in orange, and on the right the lowest level's "
+          << "states over B = pi M/3 (its broadening). The broadened lowest level (states below (E_0 + E_1)/2) holds M + 1 states for "
           << lll_ok << " of " << counted.size() << " values of M; the states a quarter spacing or more away from both the "
           << "n = 1 and n = 2 lines are ";
   if (eight_from >= 0)
@@ -224,37 +228,60 @@ std::string weighted_csv(const std::vector<CornerWeightedColumn>& columns) {
   return out.str();
 }
 
+// The corner-weighted butterfly of a whole period at N_d, computed once per process and shared by
+// the figures that show it (cube_vs_torus's window and cube spectrum, butterfly_corners).
+const std::vector<CornerWeightedColumn>& whole_period_corner_weights(int nd, const Progress& progress) {
+  static std::mutex lock;
+  static std::map<int, std::vector<CornerWeightedColumn>> cache;
+  const std::lock_guard<std::mutex> hold(lock);
+  auto it = cache.find(nd);
+  if (it == cache.end()) it = cache.emplace(nd, corner_weighted_butterfly(nd, 0, 6L * (nd - 1) * (nd - 1), progress)).first;
+  return it->second;
+}
+
 FigureData cube_vs_torus(const FigureOptions& o, const Progress& progress) {
   const int nd = o.quick ? 6 : 12;
   const int lx = o.quick ? 10 : 22, ly = o.quick ? 15 : 33;
   const long period = 6L * (nd - 1) * (nd - 1);  // = lx * ly plaquettes
   const long window = period / 6;                 // the low-M interval enlarged below
-  say(progress, "cube butterfly, N_d = " + std::to_string(nd));
-  const auto cube = hofstadter_butterfly(nd, 0, period, HamiltonianKind::Hofstadter);
+  say(progress, "cube butterfly with corner weights, N_d = " + std::to_string(nd));
+  const std::vector<CornerWeightedColumn>& all = whole_period_corner_weights(nd, progress);
+  std::vector<ButterflyColumn> cube;
+  for (const CornerWeightedColumn& c : all) cube.push_back({c.M, c.flux, c.energies});
   say(progress, "torus butterfly, " + std::to_string(lx) + "x" + std::to_string(ly));
   const auto torus = torus_butterfly(lx, ly, 0, period, [&](std::size_t done, std::size_t total) {
     if (done % 100 == 0 || done == total) say(progress, "torus: " + std::to_string(done) + "/" + std::to_string(total));
   });
-  const auto weighted = corner_weighted_butterfly(nd, 0, window, progress);
-  // A cube state is marked as an in-gap corner state when its corner weight is at least twice an
-  // even spread's and it lies in a gap of the torus at the same flux: farther than kTorusGap from
-  // every torus level (the torus has no corners; the paper: its empty gaps hold the extra cube states).
-  constexpr double kTorusGap = 0.05;
+  const std::vector<CornerWeightedColumn> weighted(all.begin(), all.begin() + window + 1);
+  // The corner octets are marked (the paper's circled states): eight nearly degenerate cube states
+  // (within kOctetCluster of each other) with at least twice an even spread's corner weight on
+  // average, in a gap of the torus (no torus level within kOctetCluster; the torus has no corners).
+  // The boxed window at the other end of the period, M = P - window..P, is the same by symmetry:
+  // H(P - M) is gauge-equivalent to the complex conjugate of H(M), with the same energies and |psi|^2,
+  // so each octet at M is marked at P - M too.
+  constexpr double kOctetCluster = 2e-3;
   const double share = even_corner_share(nd), threshold = 2 * share;
-  const auto in_gap = in_gap_corner_states(weighted, torus, threshold, kTorusGap);
-  const std::size_t corner_states = in_gap.size();
+  const auto octets = corner_octets(weighted, torus, threshold, kOctetCluster);
   std::ostringstream marked;
   marked << "M,flux,energy,corner_weight,torus_distance\n";
-  for (const InGapCornerState& c : in_gap)
+  for (const InGapCornerState& c : octets)
     marked << c.M << "," << num(c.flux) << "," << num(c.energy) << "," << fixed(c.corner_weight, 4) << "," << num(c.torus_distance) << "\n";
+  for (const InGapCornerState& c : octets)
+    if (c.M > 0)
+      marked << period - c.M << "," << num(static_cast<double>(period - c.M) / static_cast<double>(period)) << "," << num(c.energy) << ","
+             << fixed(c.corner_weight, 4) << "," << num(c.torus_distance) << "\n";
+  std::size_t with_octet = 0;
+  for (std::size_t i = 0; i < octets.size(); i += 8) with_octet += i == 0 || octets[i].M != octets[i - 8].M;
+  const std::size_t corner_states = octets.size();
   std::ostringstream caption;
   caption << "Hofstadter spectra of the N_d = " << nd << " cube (" << cube_site_count(nd) << " sites, " << period
-          << " plaquettes; red) and the " << lx << "x" << ly << " torus (" << lx * ly << " sites; purple), against the flux per "
-          << "plaquette; pure hopping -A_U. Below: M = 0.." << window << " enlarged, with the cube states that lie in a gap of the "
-          << "torus (farther than " << kTorusGap << " from every torus level at the same flux) and carry at least twice an even "
-          << "spread's corner weight (" << fixed(threshold, 3) << ") circled: " << corner_states << " such states.";
+          << " plaquettes; orange) and the " << lx << "x" << ly << " torus (" << lx * ly << " sites; blue), against the flux per "
+          << "plaquette; pure hopping -A_U. Below: the two boxed windows M = 0.." << window << " and " << period - window << ".." << period
+          << " enlarged (the same spectra by the symmetry M -> P - M), with the corner octets circled: eight nearly degenerate "
+          << "cube states (within " << kOctetCluster << ") with at least twice an even spread's corner weight (" << fixed(threshold, 3)
+          << ") in a gap of the torus, " << corner_states / 8 << " octets at " << with_octet << " values of M in the first window.";
   return assemble("cube_vs_torus", "cube vs torus", {{"Nd", nd}, {"torus", {lx, ly}}, {"period", period}, {"window", window}},
-                  {{"corner_threshold", threshold}, {"torus_gap", kTorusGap}, {"marked_states", corner_states}},
+                  {{"corner_threshold", threshold}, {"octet_cluster", kOctetCluster}, {"marked_states", corner_states}},
                   {{"cube_states_per_M", cube_site_count(nd)}, {"torus_states_per_M", lx * ly}}, caption.str(),
                   {{"cube.csv", butterfly_csv(cube)}, {"torus.csv", butterfly_csv(torus)}, {"window.csv", weighted_csv(weighted)},
                    {"marked.csv", marked.str()}});
@@ -272,15 +299,23 @@ FigureData onsite(const FigureOptions& o, const Progress& progress) {
   caption << "Hofstadter spectrum of the N_d = " << nd << " cube with the onsite terms of the graph Laplacian restored "
           << "(D - A_U: 4 at ordinary sites, 3 at the eight corners). Without the corners' 3 the spectrum would be symmetric "
           << "about E = 4; the largest |E_k + E_(N-1-k) - 8| is " << fixed(asymmetry, 4) << ".";
+  // The broken symmetry itself: E_k + E_(N-1-k) - 8 for every mirrored pair (0 if E -> 8 - E held).
+  std::ostringstream mirror;
+  mirror << "M,flux,k,deviation\n";
+  for (const auto& c : columns) {
+    const std::size_t n = c.energies.size();
+    for (std::size_t k = 0; k < n / 2; ++k) mirror << c.M << "," << num(c.flux) << "," << k << "," << num(c.energies[k] + c.energies[n - 1 - k] - 8) << "\n";
+  }
+  caption << " Below: that deviation E_k + E_(N-1-k) - 8 of every mirrored pair against the flux.";
   return assemble("onsite", "onsite", {{"Nd", nd}, {"period", period}}, {{"asymmetry_about_4", asymmetry}}, Json::object(),
-                  caption.str(), {{"spectrum.csv", butterfly_csv(columns)}});
+                  caption.str(), {{"spectrum.csv", butterfly_csv(columns)}, {"mirror.csv", mirror.str()}});
 }
 
 FigureData butterfly_corners(const FigureOptions& o, const Progress& progress) {
   const int nd = o.quick ? 5 : 12;
   const long period = 6L * (nd - 1) * (nd - 1);
   say(progress, "corner-weighted butterfly, N_d = " + std::to_string(nd));
-  const auto columns = corner_weighted_butterfly(nd, 0, period, progress);
+  const std::vector<CornerWeightedColumn>& columns = whole_period_corner_weights(nd, progress);
   const double share = even_corner_share(nd);
   std::size_t localized = 0, total = 0;
   for (const auto& c : columns)
@@ -537,6 +572,16 @@ const std::vector<std::pair<std::string, Builder>>& builders() {
 }
 
 }  // namespace
+
+double figure_typical_seconds(const std::string& name, bool quick) {
+  static const std::map<std::string, double> measured = {
+      {"link_variables", 1.6},  {"low_energy_irreps", 0.7}, {"landau_levels", 1.1},     {"lll_splitting", 11.5},
+      {"cube_vs_torus", 26.0},  {"corner_state", 0.7},      {"onsite", 3.3},            {"gallery", 7.4},
+      {"butterfly_corners", 3.5}, {"surface_irreps", 3.8},  {"surface_landau_levels", 9.6}, {"surface_gallery", 9.4}};
+  const auto it = measured.find(name);
+  const double full = it == measured.end() ? 5.0 : it->second;
+  return quick ? std::max(0.5, full / 10) : full;
+}
 
 const std::vector<std::string>& figure_names() {
   static const std::vector<std::string> names = [] {

@@ -55,6 +55,11 @@ struct FigureData {
 /// The names above, in that order.
 const std::vector<std::string>& figure_names();
 
+/// What a figure typically takes, computing and drawing, in seconds: measured on the two-core
+/// development machine (cubemono figures --out, 2026-12-24; --quick about a tenth). Only the
+/// proportions matter: the progress estimate scales them by the speed observed so far.
+double figure_typical_seconds(const std::string& name, bool quick);
+
 /// The data of one figure.
 /// \param name one of figure_names() (std::invalid_argument otherwise).
 /// \param progress called with a short message as the work goes (never concurrently).
