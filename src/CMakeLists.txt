@@ -141,7 +141,7 @@ cubemono_module(checker SOURCES ${L}/certify/check_certificate.cpp ${L}/certify/
                 DEPS cubemono::exact cubemono::core cubemono::ball nlohmann_json::nlohmann_json)
 # proofs: the certificates' generators, from the main code path (the checker above re-checks them).
 cubemono_module(certificates SOURCES ${L}/proofs/certificates.cpp ${L}/proofs/polyhedral_certificates.cpp
-                DEPS cubemono::checker cubemono::representation cubemono::branching cubemono::gauge_rotation)
+                DEPS cubemono::checker cubemono::representation cubemono::branching cubemono::gauge_rotation cubemono::version)
 # The lowest Landau levels' certificates (re-proved by the checker above).
 cubemono_module(lll_certificates SOURCES ${L}/proofs/lll_certificates.cpp DEPS cubemono::lowest_landau_level cubemono::certificates nlohmann_json::nlohmann_json)
 

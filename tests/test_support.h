@@ -66,16 +66,18 @@ inline std::string read_file(const std::string& path) {
   return s.str();
 }
 
-/// `text` without its provenance lines ("% Made by: cubemono <version> (commit <hash>)"): they name
-/// the commit that generated a file, so a committed table and a fresh one differ there and only
-/// there; everything else is compared byte for byte.
+/// `text` without its provenance lines (a table's "% Made by: cubemono <version> (commit <hash>)", a
+/// certificate's "commit": "<hash>"): they name the commit that generated a file, so a committed
+/// file and a fresh one differ there and only there; everything else is compared byte for byte.
 inline std::string without_provenance(const std::string& text) {
   std::string out;
   std::size_t start = 0;
   while (start < text.size()) {
     std::size_t end = text.find('\n', start);
     end = end == std::string::npos ? text.size() : end + 1;
-    if (text.compare(start, 20, "% Made by: cubemono ") != 0) out.append(text, start, end - start);
+    const std::size_t first = text.find_first_not_of(' ', start);
+    const bool commit_line = first < end && text.compare(first, 11, "\"commit\": \"") == 0;  // a certificate's
+    if (text.compare(start, 20, "% Made by: cubemono ") != 0 && !commit_line) out.append(text, start, end - start);
     start = end;
   }
   return out;

@@ -67,7 +67,8 @@ constexpr long long kMaxLatticeNd = 16, kMaxLattices = 16, kMaxFields = 16, kMax
 constexpr long long kMaxLllM = 200, kMaxLllNd = 40;  // a re-proof at N_d = 40 takes seconds
 
 Json kind_schema(const std::string& kind, Json data, Json defs) {
-  Json s = object({{"kind", constant(kind)}, {"claim", prose()}, {"recheck", prose()}, {"generated_by", prose()}, {"data", std::move(data)}});
+  Json s = object({{"kind", constant(kind)}, {"claim", prose()}, {"recheck", prose()}, {"generated_by", prose()},
+                   {"cubemono", object({{"version", prose()}, {"commit", prose()}})}, {"data", std::move(data)}});
   s["$schema"] = "https://json-schema.org/draft/2020-12/schema";
   s["title"] = "cubemono certificate: " + kind;
   s["$defs"] = std::move(defs);

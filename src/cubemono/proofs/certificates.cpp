@@ -3,6 +3,8 @@
 
 #include "cubemono/group/branching.h"
 #include "cubemono/proofs/certificates.h"
+
+#include "cubemono/core/version.h"
 #include "cubemono/proofs/polyhedral_certificates.h"
 #include "cubemono/lattice/gauge_rotation.h"
 #include "cubemono/group/representation.h"
@@ -11,12 +13,6 @@ namespace cubemono {
 
 namespace {
 
-CertificateJson envelope(const std::string& kind, const std::string& file, const std::string& claim) {
-  return {{"kind", kind},
-          {"claim", claim},
-          {"recheck", "build/bin/cubemono check-certificate proofs/" + file},
-          {"generated_by", "build/bin/cubemono make-certificates --out proofs"}};
-}
 
 CertificateJson json_classes(const CubeGroup& g) {
   CertificateJson classes = CertificateJson::array();
@@ -64,7 +60,7 @@ CertificateJson json_elements(const CubeGroup& g) {
 CertificateJson cube_groups_certificate() {
   const CubeGroup& two_o = cached_binary_octahedral();
   const CubeGroup& o = cached_octahedral();
-  CertificateJson c = envelope(
+  CertificateJson c = certificate_envelope(
       "cube_groups", "cube_groups.json",
       "The closure of q4 = (1+k)/sqrt2 and q3 = (1+i+j+k)/2 under the quaternion product is a group 2O of 48 unit "
       "quaternions with centre {+1,-1} and eight conjugacy classes E, Ebar, 8C3, 8C3bar, 6C4, 6C4bar, 6C2, 12C2p of "
@@ -84,7 +80,7 @@ CertificateJson cube_groups_certificate() {
 
 CertificateJson character_table_certificate(const CubeGroup& g) {
   const std::string file = "character_table_" + g.name + ".json";
-  CertificateJson c = envelope(
+  CertificateJson c = certificate_envelope(
       "character_table", file,
       "The " + std::to_string(g.classes.size()) + " class functions listed are orthonormal, pairwise orthogonal as "
       "columns, as many as the classes of " + g.name + ", with squared degrees summing to |" + g.name + "| = " +
@@ -98,7 +94,7 @@ CertificateJson representations_certificate(const CubeGroup& g) {
   const std::string file = "representations_" + g.name + ".json";
   const CharacterTable& t = cached_character_table(g);
   std::vector<Representation> reps = explicit_irreps(g, t);
-  CertificateJson c = envelope(
+  CertificateJson c = certificate_envelope(
       "representations", file,
       "For every irrep of " + g.name + " the listed matrices over Q(zeta8) satisfy rho(g) rho(h) = rho(gh) for all " +
           std::to_string(g.table.order() * g.table.order()) +
@@ -130,7 +126,7 @@ CertificateJson representations_certificate(const CubeGroup& g) {
 }
 
 CertificateJson branching_certificate(long Mmax) {
-  CertificateJson c = envelope(
+  CertificateJson c = certificate_envelope(
       "branching", "branching.json",
       "For M = 0.." + std::to_string(Mmax) + " the listed multiplicities n_Gamma are non-negative integers with "
       "sum_Gamma n_Gamma chi_Gamma = chi_{M/2} on every class of O (M even) or 2O (M odd) and dimensions summing to "
@@ -151,7 +147,7 @@ CertificateJson branching_certificate(long Mmax) {
 }
 
 CertificateJson periodicity_certificate() {
-  CertificateJson c = envelope("periodicity", "periodicity.json", periodicity_law_statement());
+  CertificateJson c = certificate_envelope("periodicity", "periodicity.json", periodicity_law_statement());
   std::vector<Branching> table = branching_table(kCertificatePeriodicityMmax + 24);
   c["data"] = {{"lemma",
                 "U_n(w) obeys a second-order recurrence, so U_24(w) = U_0(w) and U_25(w) = U_1(w) imply "
@@ -164,7 +160,7 @@ CertificateJson periodicity_certificate() {
 }
 
 CertificateJson lattice_certificate() {
-  CertificateJson c = envelope(
+  CertificateJson c = certificate_envelope(
       "lattice", "lattice.json",
       "For N_d = " + std::to_string(kCertificateLatticeNdMin) + ".." + std::to_string(kCertificateLatticeNdMax) +
           " and M = 0.." + std::to_string(kCertificateLatticeMmax) +
@@ -212,6 +208,14 @@ std::vector<std::pair<std::string, CertificateJson>> make_certificates(long bran
           {"lattice.json", lattice_certificate()},
           {"polyhedral_T.json", polyhedral_certificate("T")},
           {"polyhedral_I.json", polyhedral_certificate("I")}};
+}
+
+CertificateJson certificate_envelope(const std::string& kind, const std::string& file, const std::string& claim) {
+  return {{"kind", kind},
+          {"claim", claim},
+          {"recheck", "build/bin/cubemono check-certificate proofs/" + file},
+          {"generated_by", "build/bin/cubemono make-certificates --out proofs"},
+          {"cubemono", provenance()}};
 }
 
 std::string serialize_certificate(const CertificateJson& c) {

@@ -42,4 +42,9 @@ CertificateJson character_table_json(const CubeGroup& g);
 /// Serialized form written to proofs/: indented JSON and a final newline (stable bytes).
 std::string serialize_certificate(const CertificateJson& c);
 
+/// A certificate's envelope: kind, claim, the recheck command for proofs/<file>, the generating
+/// command, and "cubemono": {"version", "commit"}, what made it (read by no check, like the prose;
+/// the committed-versus-fresh comparisons skip the commit).
+CertificateJson certificate_envelope(const std::string& kind, const std::string& file, const std::string& claim);
+
 }  // namespace cubemono

@@ -53,16 +53,13 @@ CertificateJson lll_certificate(const LllVerification& l, int bits) {
   }
   const std::string content = decomposition_text(branching(l.M));
   const std::string B = "B = " + std::to_string(l.M) + " pi/3";
-  CertificateJson c = {
-      {"kind", "lowest_landau_level"},
-      {"claim", "At N_d = " + std::to_string(l.nd) + " (the rule's: l_B/h >= " + std::to_string(kMinLengthRatio) + ") exactly " +
+  CertificateJson c = certificate_envelope("lowest_landau_level", "lowest_landau_level/" + file_name(l.M),
+      "At N_d = " + std::to_string(l.nd) + " (the rule's: l_B/h >= " + std::to_string(kMinLengthRatio) + ") exactly " +
                     std::to_string(l.M + 1) + " eigenvalues of the continuum lattice Hamiltonian for M = " + std::to_string(l.M) +
                     " lie below the shift, in " + std::to_string(l.manifolds.size()) + " manifolds of the stored energy intervals, "
                     "proved in ball arithmetic to carry the irreps " + labels + " in ascending energy; their content " + content +
                     " is the branching of D^(M/2), and they form a Landau level: mean within 5% of B, width below 5% of B, "
-                    "gap above at least B (" + (l.M == 0 ? std::string("B_ref = pi/3 for M = 0") : B) + ")."},
-      {"recheck", "build/bin/cubemono check-certificate proofs/lowest_landau_level/" + file_name(l.M)},
-      {"generated_by", "build/bin/cubemono make-certificates --out proofs"}};
+                    "gap above at least B (" + (l.M == 0 ? std::string("B_ref = pi/3 for M = 0") : B) + ").");
   c["data"] = {
       {"format_version", certificate_format::lowest_landau_level_version},
       {"M", l.M},

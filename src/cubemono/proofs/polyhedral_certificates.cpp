@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "cubemono/group/polyhedral_verification.h"
+#include "cubemono/proofs/certificates.h"
 
 namespace cubemono {
 
@@ -43,15 +44,12 @@ CertificateJson polyhedral_certificate(const std::string& family) {
   const bool t = family == "T";
   const std::string file = "polyhedral_" + family + ".json";
   const long P = periodicity_period(family);
-  CertificateJson c = {
-      {"kind", "polyhedral"},
-      {"claim", std::string("The listed ") + (t ? "24 Hurwitz units form the binary tetrahedral group 2T" : "120 icosians form the binary icosahedral group 2I") +
+  CertificateJson c = certificate_envelope("polyhedral", file,
+      std::string("The listed ") + (t ? "24 Hurwitz units form the binary tetrahedral group 2T" : "120 icosians form the binary icosahedral group 2I") +
                     "; the listed classes, with their names, and the listed characters are the conjugacy classes and the irreducible "
                     "characters of " + family + " and 2" + family + " (names as the character rules say); each listed row is the "
                     "decomposition of D^(M/2) into irreps of " + family + " (M even) or 2" + family + " (M odd); and " +
-                    periodicity_statement(family)},
-      {"recheck", "build/bin/cubemono check-certificate proofs/" + file},
-      {"generated_by", "build/bin/cubemono make-certificates --out proofs"}};
+                    periodicity_statement(family));
   CertificateJson elements = CertificateJson::array();
   for (const GoldenQuat& q : binary.lifts) elements.push_back(quaternion_text(q));
   const PolyhedralVerification v = verify_polyhedral_branching(family, kCertificatePolyhedralMmax);
