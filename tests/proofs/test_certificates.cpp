@@ -31,7 +31,8 @@ TEST_CASE("every certificate in proofs/ re-checks through the independent path",
 TEST_CASE("the committed proofs/ are byte-identical to a fresh generation", "[certificate]") {
   for (const auto& [name, c] : make_certificates()) {
     INFO(name);
-    CHECK(test::read_file(kProofs + name) == serialize_certificate(c));
+    // The commit that made them aside (test::without_provenance): everything else byte for byte.
+    CHECK(test::without_provenance(test::read_file(kProofs + name)) == test::without_provenance(serialize_certificate(c)));
   }
 }
 
