@@ -20,7 +20,7 @@ int main(int argc, char** argv) {
   int nd = argc > 1 ? std::atoi(argv[1]) : 32;
   long M = argc > 2 ? std::atol(argv[2]) : 30;
   bool passed = false;
-  double all = best_of(3, [&] { passed = lattice_checks(nd, Rational(M)).holds(); });
+  double all = best_of(3, [&] { passed = lattice_checks(Rational(M), nd).holds(); });
   CubeLattice l = cube_lattice(nd);
   GaugeField f = gauge_field(l, Rational(M));
   double flux_int = best_of(3, [&] { failing_plaquettes(f); });

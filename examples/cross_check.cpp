@@ -8,8 +8,8 @@ int main() {
   using namespace cubemono;
   const int nd = 6;
   const long M = 3;
-  const SpectrumResult s = lowest_manifolds(nd, M, 2);  // keeps the eigenvectors by default
-  const GaugeField f = gauge_field(nd, Rational(M));
+  const SpectrumResult s = lowest_manifolds(M, nd, 2);  // keeps the eigenvectors by default
+  const GaugeField f = gauge_field(Rational(M), nd);
   CrossCheckOptions options;
   options.bits = 128;
   const std::vector<CrossCheck> checks = cross_check_labels(s, f, gauge_rotations(f), s.kind, options);

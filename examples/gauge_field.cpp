@@ -9,7 +9,7 @@ int main() {
   using namespace cubemono;
   const int nd = 4;
   const long M = 1;
-  const GaugeField f = gauge_field(nd, Rational(M));
+  const GaugeField f = gauge_field(Rational(M), nd);
   const Rational per_plaquette = f.phase_over_pi(f.flux_per_plaquette());
   const Rational expected = Rational(M) / Rational(3 * (nd - 1) * (nd - 1));
   std::cout << "N_d = " << nd << ", M = " << M << ": flux per plaquette " << pi_multiple_text(per_plaquette)

@@ -7,7 +7,7 @@
 
 int main() {
   using namespace cubemono;
-  const GaugeField f = gauge_field(5, Rational(3));
+  const GaugeField f = gauge_field(Rational(3), 5);
   const std::vector<GaugeRotation> ops = gauge_rotations(f);
   int failures = 0;
   for (const GaugeRotation& u : ops)

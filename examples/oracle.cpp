@@ -12,7 +12,7 @@ int main() {
   using namespace cubemono;
   const int nd = 4;
   const long M = 2;
-  const GaugeField f = gauge_field(nd, Rational(M));
+  const GaugeField f = gauge_field(Rational(M), nd);
   const Eigen::MatrixXcd h = Eigen::MatrixXcd(build_hamiltonian(f));
   const Eigen::VectorXd all = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd>(h, Eigen::EigenvaluesOnly).eigenvalues();
   // The two lowest multiplets, as the solver sees them: eigenvalues closer than 1e-6 are partners
@@ -24,10 +24,10 @@ int main() {
     if (multiplets > 2) break;
     lowest.push_back(all[i]);
   }
-  const OracleReport good = compare_with_spectrum(lowest, nd, M, HamiltonianKind::Continuum, 0);
+  const OracleReport good = compare_with_spectrum(lowest, M, nd, HamiltonianKind::Continuum, 0);
   std::vector<double> dropped = lowest;
   dropped.erase(dropped.begin() + 1);  // a partner of the lowest T1
-  const OracleReport bad = compare_with_spectrum(dropped, nd, M, HamiltonianKind::Continuum, 0);
+  const OracleReport bad = compare_with_spectrum(dropped, M, nd, HamiltonianKind::Continuum, 0);
   std::cout << "dense solver: " << verdict_name(good.verdict()) << "; with a partner dropped: "
             << verdict_name(bad.verdict()) << " (" << bad.missing << " missing)\n";
   return good.consistent() && !bad.consistent() && bad.missing == 1 ? 0 : 1;

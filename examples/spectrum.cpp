@@ -10,7 +10,7 @@ int main() {
   const long M = 4;
   SpectrumOptions options;
   options.keep_vectors = false;
-  const SpectrumResult s = lowest_manifolds(12, M, 3, options);
+  const SpectrumResult s = lowest_manifolds(M, 12, 3, options);
   if (s.solver.status != SolverStatus::Converged) return 1;
   std::vector<long> lll(s.irrep_names.size(), 0);
   std::size_t states = 0;

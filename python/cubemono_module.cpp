@@ -48,7 +48,7 @@ HamiltonianKind kind_named(const std::string& name) {
 // never read as another problem.
 GaugeField field(long M, long nd) {
   check_lattice_request(M, nd);
-  return gauge_field(static_cast<int>(nd), Rational(M));
+  return gauge_field(Rational(M), static_cast<int>(nd));
 }
 
 // The oracle's tolerance: None for the default (1e-8 ||H||), else a positive number, as --tolerance.
@@ -177,7 +177,7 @@ py::list spectrum_py(long M, long nd, long manifolds, const std::string& kind, b
   SpectrumOptions options;
   options.kind = kind_named(kind);
   options.keep_vectors = vectors;
-  const SpectrumResult s = lowest_manifolds(static_cast<int>(nd), M, static_cast<std::size_t>(manifolds), options);
+  const SpectrumResult s = lowest_manifolds(M, static_cast<int>(nd), static_cast<std::size_t>(manifolds), options);
   if (s.solver.status != SolverStatus::Converged) throw NotConverged(solver_status_name(s.solver.status) + ": " + s.solver.detail);
   py::list out;
   Eigen::Index offset = 0;
@@ -274,7 +274,7 @@ py::object oracle_py(long M, long nd, std::optional<std::vector<double>> eigenva
   if (eigenvalues.has_value() == claims.has_value()) throw std::invalid_argument("give exactly one of eigenvalues= and claims=");
   check_lattice_request(M, nd);
   const double t = tolerance_of(tolerance);
-  if (eigenvalues) return py::cast(EigenvalueReport{compare_with_spectrum(*eigenvalues, static_cast<int>(nd), M, kind_named(kind), t)});
+  if (eigenvalues) return py::cast(EigenvalueReport{compare_with_spectrum(*eigenvalues, M, static_cast<int>(nd), kind_named(kind), t)});
   ClaimSet set;
   set.M = M;
   set.nd = static_cast<int>(nd);
@@ -346,12 +346,12 @@ py::object corners_py(long M, long nd, long manifolds, const std::string& kind, 
   lattice_of(M, nd, kind, surface);
   if (manifolds < 1 || manifolds > kMaxManifolds) throw std::invalid_argument("manifolds: " + range_message(1, kMaxManifolds, std::to_string(manifolds)));
   if (surface != "cube") {
-    const VertexStateStudy v = vertex_state_study(surface, static_cast<int>(nd), M, static_cast<std::size_t>(manifolds));
+    const VertexStateStudy v = vertex_state_study(surface, M, static_cast<int>(nd), static_cast<std::size_t>(manifolds));
     if (v.spectrum.solver.status != SolverStatus::Converged)
       throw NotConverged(solver_status_name(v.spectrum.solver.status) + ": " + v.spectrum.solver.detail);
     return to_python(json_vertex_states(v));
   }
-  const CornerStudy c = corner_study(static_cast<int>(nd), M, static_cast<std::size_t>(manifolds), kind_named(kind));
+  const CornerStudy c = corner_study(M, static_cast<int>(nd), static_cast<std::size_t>(manifolds), kind_named(kind));
   if (!c.report) throw NotConverged(solver_status_name(c.spectrum.solver.status) + ": " + c.spectrum.solver.detail);
   return to_python(json_corner_states(c.spectrum, *c.report));
 }

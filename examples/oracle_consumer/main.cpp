@@ -7,13 +7,13 @@
 
 int main() {
   using namespace cubemono;
-  const GaugeField f = gauge_field(6, Rational(4));
+  const GaugeField f = gauge_field(Rational(4), 6);
   const Eigen::MatrixXcd h(build_hamiltonian(f));
   const Eigen::VectorXd w = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd>(h, Eigen::EigenvaluesOnly).eigenvalues();
   std::vector<double> mine(w.data(), w.data() + 5);  // the lowest Landau level: T2 (3) + E (2)
-  const OracleReport complete = compare_with_spectrum(mine, 6, 4, HamiltonianKind::Continuum, 0);
+  const OracleReport complete = compare_with_spectrum(mine, 4, 6, HamiltonianKind::Continuum, 0);
   mine.erase(mine.begin() + 1);  // a partner dropped
-  const OracleReport dropped = compare_with_spectrum(mine, 6, 4, HamiltonianKind::Continuum, 0);
+  const OracleReport dropped = compare_with_spectrum(mine, 4, 6, HamiltonianKind::Continuum, 0);
   std::cout << "complete: " << complete.consistent() << ", dropped partner caught: " << !dropped.consistent() << "\n";
   return complete.consistent() && dropped.missing == 1 ? 0 : 1;
 }

@@ -33,7 +33,7 @@ TEST_CASE("butterfly: the sector spectra together are the whole dense spectrum",
   for (auto [nd, M] : {std::pair<int, long>{5, 0}, {5, 7}, {6, 12}, {4, 53}}) {
     INFO("N_d = " << nd << ", M = " << M);
     for (HamiltonianKind kind : {HamiltonianKind::Hofstadter, HamiltonianKind::Onsite}) {
-      ButterflyColumn c = full_spectrum(nd, M, kind);
+      ButterflyColumn c = full_spectrum(M, nd, kind);
       Eigen::VectorXd exact = dense_spectrum(nd, M, kind);
       REQUIRE(c.energies.size() == static_cast<std::size_t>(exact.size()));
       CHECK(max_difference(c.energies, exact) < 1e-11);
@@ -43,12 +43,12 @@ TEST_CASE("butterfly: the sector spectra together are the whole dense spectrum",
 }
 
 TEST_CASE("butterfly: E -> -E for the bipartite hopping matrix, broken by the onsite terms", "[butterfly]") {
-  ButterflyColumn hop = full_spectrum(6, 11, HamiltonianKind::Hofstadter);
+  ButterflyColumn hop = full_spectrum(11, 6, HamiltonianKind::Hofstadter);
   const std::size_t n = hop.energies.size();
   double asymmetry = 0;
   for (std::size_t i = 0; i < n; ++i) asymmetry = std::max(asymmetry, std::abs(hop.energies[i] + hop.energies[n - 1 - i]));
   CHECK(asymmetry < 1e-11);
-  ButterflyColumn onsite = full_spectrum(6, 11, HamiltonianKind::Onsite);
+  ButterflyColumn onsite = full_spectrum(11, 6, HamiltonianKind::Onsite);
   double broken = 0;
   for (std::size_t i = 0; i < n; ++i)
     broken = std::max(broken, std::abs((onsite.energies[i] - 4) + (onsite.energies[n - 1 - i] - 4)));
@@ -58,18 +58,18 @@ TEST_CASE("butterfly: E -> -E for the bipartite hopping matrix, broken by the on
 TEST_CASE("butterfly: flux phi and 2 pi - phi per plaquette have the same spectrum", "[butterfly]") {
   // N_d = 4: the period is 6 * 9 = 54 monopole units.
   for (long M : {1L, 5L, 20L}) {
-    ButterflyColumn a = full_spectrum(4, M, HamiltonianKind::Hofstadter), b = full_spectrum(4, 54 - M, HamiltonianKind::Hofstadter);
+    ButterflyColumn a = full_spectrum(M, 4, HamiltonianKind::Hofstadter), b = full_spectrum(54 - M, 4, HamiltonianKind::Hofstadter);
     Eigen::VectorXd bv = Eigen::Map<Eigen::VectorXd>(b.energies.data(), static_cast<Eigen::Index>(b.energies.size()));
     CHECK(max_difference(a.energies, bv) < 1e-11);
   }
-  ButterflyColumn zero = full_spectrum(4, 0, HamiltonianKind::Hofstadter), full = full_spectrum(4, 54, HamiltonianKind::Hofstadter);
+  ButterflyColumn zero = full_spectrum(0, 4, HamiltonianKind::Hofstadter), full = full_spectrum(54, 4, HamiltonianKind::Hofstadter);
   CHECK(max_difference(zero.energies, Eigen::Map<Eigen::VectorXd>(full.energies.data(), 56)) < 1e-11);
 }
 
 TEST_CASE("butterfly: refuses what it does not compute", "[butterfly]") {
-  CHECK_THROWS_WITH(full_spectrum(25, 1, HamiltonianKind::Hofstadter), Catch::Contains("N_d = 25"));
-  CHECK_THROWS_WITH(full_spectrum(4, 55, HamiltonianKind::Hofstadter), Catch::Contains("M = 55"));
-  CHECK_THROWS_AS(full_spectrum(4, 1, HamiltonianKind::Continuum), std::invalid_argument);
+  CHECK_THROWS_WITH(full_spectrum(1, 25, HamiltonianKind::Hofstadter), Catch::Contains("N_d = 25"));
+  CHECK_THROWS_WITH(full_spectrum(55, 4, HamiltonianKind::Hofstadter), Catch::Contains("M = 55"));
+  CHECK_THROWS_AS(full_spectrum(1, 4, HamiltonianKind::Continuum), std::invalid_argument);
   CHECK_THROWS_AS(hofstadter_butterfly(4, 3, 2, HamiltonianKind::Hofstadter), std::invalid_argument);
   std::size_t calls = 0;
   auto columns = hofstadter_butterfly(3, 0, 4, HamiltonianKind::Onsite, [&](std::size_t, std::size_t) { ++calls; });

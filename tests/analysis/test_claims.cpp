@@ -22,7 +22,7 @@ namespace {
 // eigenvalues grouped where they differ by less than 1e-6, and each group labelled by projecting
 // its eigenvectors with the gauge-modified rotations written out as dense matrices.
 std::vector<IndependentManifold> independent_solver(int nd, long M, std::size_t count) {
-  const GaugeField f = gauge_field(nd, Rational(M));
+  const GaugeField f = gauge_field(Rational(M), nd);
   const Eigen::MatrixXcd h = Eigen::MatrixXcd(build_hamiltonian(f));
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd> es(h);
   const std::vector<GaugeRotation> ops = gauge_rotations(f);

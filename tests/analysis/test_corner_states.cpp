@@ -53,7 +53,7 @@ TEST_CASE("corner states of the Hofstadter cube at N_d = 16: eight, carrying the
     GaugeField f = gauge_field(lattice, Rational(M));
     SpectrumOptions o;
     o.kind = HamiltonianKind::Hofstadter;
-    SpectrumResult s = lowest_manifolds(16, M, 12, o);
+    SpectrumResult s = lowest_manifolds(M, 16, 12, o);
     CornerReport r = corner_states(s, f, gauge_rotations(f));
     INFO(text_corner_states(s, r));
     CHECK(r.verdict == Verdict::Holds);
@@ -78,11 +78,11 @@ TEST_CASE("corner states: no match is reported as such, and the eigenvectors are
   GaugeField f = gauge_field(lattice, Rational(4));
   SpectrumOptions o;
   o.kind = HamiltonianKind::Hofstadter;
-  SpectrumResult s = lowest_manifolds(16, 4, 6, o);
+  SpectrumResult s = lowest_manifolds(4, 16, 6, o);
   CornerReport r = corner_states(s, f, gauge_rotations(f));
   CHECK(r.verdict == Verdict::Fails);
   CHECK_FALSE(r.detail.empty());
   o.keep_vectors = false;
-  SpectrumResult lean = lowest_manifolds(16, 4, 2, o);
+  SpectrumResult lean = lowest_manifolds(4, 16, 2, o);
   CHECK_THROWS_AS(corner_states(lean, f, gauge_rotations(f)), std::invalid_argument);
 }

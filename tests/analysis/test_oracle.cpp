@@ -17,7 +17,7 @@ namespace {
 // independent solver: LAPACK-style dense diagonalization of H (Eigen), grouped where neighbours
 // differ by less than 1e-6 (||H|| ~ 650: far above the dense rounding, far below the gaps).
 std::vector<double> own_values(std::vector<std::size_t>& degeneracy) {
-  const GaugeField f = gauge_field(10, Rational(5));
+  const GaugeField f = gauge_field(Rational(5), 10);
   const Eigen::VectorXd all =
       Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd>(Eigen::MatrixXcd(build_hamiltonian(f)), Eigen::EigenvaluesOnly).eigenvalues();
   degeneracy.clear();
@@ -39,7 +39,7 @@ TEST_CASE("oracle: a complete list passes, in any order and perturbed within the
   std::vector<double> v = own_values(deg);
   std::reverse(v.begin(), v.end());
   for (double& x : v) x += 1e-9;  // an external solver's rounding
-  OracleReport r = compare_with_spectrum(v, 10, 5, HamiltonianKind::Continuum, 0);
+  OracleReport r = compare_with_spectrum(v, 5, 10, HamiltonianKind::Continuum, 0);
   CHECK(r.consistent());
   REQUIRE(r.manifolds.size() == deg.size());
   for (std::size_t k = 0; k < deg.size(); ++k) {
@@ -58,7 +58,7 @@ TEST_CASE("oracle: names a dropped partner, a cut multiplet, a ghost and a stray
   {  // drop one partner of the second manifold
     std::vector<double> w = v;
     w.erase(w.begin() + static_cast<long>(deg[0]));
-    OracleReport r = compare_with_spectrum(w, 10, 5, HamiltonianKind::Continuum, 0);
+    OracleReport r = compare_with_spectrum(w, 5, 10, HamiltonianKind::Continuum, 0);
     CHECK_FALSE(r.consistent());
     CHECK(r.missing == 1);
     CHECK(r.manifolds[1].match == Match::Missing);
@@ -66,7 +66,7 @@ TEST_CASE("oracle: names a dropped partner, a cut multiplet, a ghost and a stray
   }
   {  // stop one value short: the top multiplet is cut
     std::vector<double> w(v.begin(), v.end() - 1);
-    OracleReport r = compare_with_spectrum(w, 10, 5, HamiltonianKind::Continuum, 0);
+    OracleReport r = compare_with_spectrum(w, 5, 10, HamiltonianKind::Continuum, 0);
     CHECK_FALSE(r.consistent());
     CHECK(r.cut);
     CHECK(r.missing == 0);
@@ -75,7 +75,7 @@ TEST_CASE("oracle: names a dropped partner, a cut multiplet, a ghost and a stray
   {  // a ghost copy of the lowest eigenvalue
     std::vector<double> w = v;
     w.push_back(v[0] + 1e-10);
-    OracleReport r = compare_with_spectrum(w, 10, 5, HamiltonianKind::Continuum, 0);
+    OracleReport r = compare_with_spectrum(w, 5, 10, HamiltonianKind::Continuum, 0);
     CHECK(r.extra == 1);
     CHECK(r.manifolds[0].match == Match::Extra);
     CHECK(r.manifolds[0].found == r.manifolds[0].degeneracy + 1);
@@ -83,13 +83,13 @@ TEST_CASE("oracle: names a dropped partner, a cut multiplet, a ghost and a stray
   {  // a value between two manifolds
     std::vector<double> w = v;
     w.push_back(0.5 * (v[0] + v[deg[0]]));
-    OracleReport r = compare_with_spectrum(w, 10, 5, HamiltonianKind::Continuum, 0);
+    OracleReport r = compare_with_spectrum(w, 5, 10, HamiltonianKind::Continuum, 0);
     REQUIRE(r.unmatched.size() == 1);
     CHECK_FALSE(r.consistent());
   }
   {  // the whole lowest manifold missing
     std::vector<double> w(v.begin() + static_cast<long>(deg[0]), v.end());
-    OracleReport r = compare_with_spectrum(w, 10, 5, HamiltonianKind::Continuum, 0);
+    OracleReport r = compare_with_spectrum(w, 5, 10, HamiltonianKind::Continuum, 0);
     CHECK(r.manifolds[0].match == Match::Missing);
     CHECK(r.manifolds[0].found == 0);
   }
@@ -98,24 +98,24 @@ TEST_CASE("oracle: names a dropped partner, a cut multiplet, a ghost and a stray
 TEST_CASE("oracle: refuses an ambiguous tolerance and empty or oversized lists", "[oracle]") {
   std::vector<std::size_t> deg;
   const std::vector<double> v = own_values(deg);
-  CHECK_THROWS_WITH(compare_with_spectrum(v, 10, 5, HamiltonianKind::Continuum, 100.0), Catch::Contains("ambiguous"));
-  CHECK_THROWS_AS(compare_with_spectrum({}, 10, 5, HamiltonianKind::Continuum, 0), std::invalid_argument);
-  CHECK_THROWS_WITH(compare_with_spectrum(std::vector<double>(9, 1.0), 2, 0, HamiltonianKind::Continuum, 0),
+  CHECK_THROWS_WITH(compare_with_spectrum(v, 5, 10, HamiltonianKind::Continuum, 100.0), Catch::Contains("ambiguous"));
+  CHECK_THROWS_AS(compare_with_spectrum({}, 5, 10, HamiltonianKind::Continuum, 0), std::invalid_argument);
+  CHECK_THROWS_WITH(compare_with_spectrum(std::vector<double>(9, 1.0), 0, 2, HamiltonianKind::Continuum, 0),
                     Catch::Contains("only 8"));
 }
 
 TEST_CASE("oracle: a value beyond the Gershgorin bound is a stray at once, and the rest is solved only as far as it needs",
           "[oracle]") {
   // N_d = 30: the spectrum of the continuum Hamiltonian lies in [0, 8 (N_d - 1)^2] = [0, 6728].
-  OracleReport alone = compare_with_spectrum({1e6}, 30, 1, HamiltonianKind::Continuum, 0);
+  OracleReport alone = compare_with_spectrum({1e6}, 1, 30, HamiltonianKind::Continuum, 0);
   CHECK(alone.unmatched == std::vector<double>{1e6});
   CHECK(alone.manifolds.empty());
   CHECK(alone.verdict() == Verdict::Fails);
   CHECK(alone.tolerance > 0);
   // The lowest manifold (G1, two states) and the stray: one manifold compared, the stray named.
-  const SpectrumResult s = lowest_manifolds(30, 1, 1);
+  const SpectrumResult s = lowest_manifolds(1, 30, 1);
   const double e = s.manifolds[0].energy;
-  OracleReport mixed = compare_with_spectrum({e, e, 1e6, -1e6}, 30, 1, HamiltonianKind::Continuum, 0);
+  OracleReport mixed = compare_with_spectrum({e, e, 1e6, -1e6}, 1, 30, HamiltonianKind::Continuum, 0);
   CHECK(mixed.unmatched == std::vector<double>{-1e6, 1e6});
   REQUIRE(mixed.manifolds.size() == 1);
   CHECK(mixed.manifolds[0].match == Match::Complete);
@@ -129,7 +129,7 @@ TEST_CASE("oracle --surface: the tetrahedron's closed form passes, a dropped par
   std::size_t keep = 20;
   while (keep < closed.size() && closed[keep] - closed[keep - 1] < 1e-9 * closed.back()) ++keep;
   closed.resize(keep);
-  OracleReport r = compare_with_surface_spectrum(closed, "tetrahedron", nd, 0, 0);
+  OracleReport r = compare_with_surface_spectrum(closed, "tetrahedron", 0, nd, 0);
   CHECK(r.verdict() == Verdict::Holds);
   CHECK(r.surface == "tetrahedron");
   CHECK(r.max_deviation < 1e-9);
@@ -139,10 +139,10 @@ TEST_CASE("oracle --surface: the tetrahedron's closed form passes, a dropped par
   REQUIRE(three != r.manifolds.end());
   broken.erase(std::find_if(broken.begin(), broken.end(), [&](double v) { return std::abs(v - three->energy) < 1e-6; }));
   broken.push_back(closed[3] + 0.5 * (closed[4] - closed[3]) + 1e-3);
-  r = compare_with_surface_spectrum(broken, "tetrahedron", nd, 0, 0);
+  r = compare_with_surface_spectrum(broken, "tetrahedron", 0, nd, 0);
   CHECK(r.verdict() == Verdict::Fails);
   CHECK(r.missing == 1);
   CHECK(r.unmatched.size() == 1);
-  CHECK_THROWS_AS(compare_with_surface_spectrum(closed, "cube", nd, 0, 0), std::invalid_argument);
-  CHECK_THROWS_AS(compare_with_surface_spectrum(closed, "tetrahedron", 300, 0, 0), std::invalid_argument);
+  CHECK_THROWS_AS(compare_with_surface_spectrum(closed, "cube", 0, nd, 0), std::invalid_argument);
+  CHECK_THROWS_AS(compare_with_surface_spectrum(closed, "tetrahedron", 0, 300, 0), std::invalid_argument);
 }

@@ -89,7 +89,7 @@ TEST_CASE("the gallery's states are eigenvectors of the vertex rotation with lam
   for (const char* s : {"tetrahedron", "octahedron", "icosahedron"}) {
     for (long M : {1L, 2L}) {
       INFO(s << " M = " << M);
-      const SurfaceGalleryStudy g = surface_gallery_study(s, 6, M, 4);
+      const SurfaceGalleryStudy g = surface_gallery_study(s, M, 6, 4);
       std::size_t states = 0;
       for (const auto& m : g.manifolds) {
         REQUIRE(m.states.size() == m.manifold.degeneracy);
@@ -167,7 +167,7 @@ TEST_CASE("the cube's in-gap octet is the m = -1 cone state at 11/3 M, with the 
   Window w[2];
   const int nds[2] = {18, 26};
   for (int k = 0; k < 2; ++k) {
-    const SpectrumResult s = lowest_manifolds(nds[k], M, 45, so);
+    const SpectrumResult s = lowest_manifolds(M, nds[k], 45, so);
     REQUIRE(s.solver.status == SolverStatus::Converged);
     w[k] = in_window(s.manifolds, unit, M);
     CHECK(w[k].states == 8);
@@ -177,14 +177,14 @@ TEST_CASE("the cube's in-gap octet is the m = -1 cone state at 11/3 M, with the 
   // (corner_states.h, exact), for even and odd M.
   for (long m : {27L, 28L, 30L}) {
     INFO("M = " << m);
-    const SpectrumResult s = lowest_manifolds(18, m, 45, so);
+    const SpectrumResult s = lowest_manifolds(m, 18, 45, so);
     REQUIRE(s.solver.status == SolverStatus::Converged);
     const Window ww = in_window(s.manifolds, unit, m);
     REQUIRE(ww.states == 8);
     std::vector<long> total(ww.multiplicities.front().size(), 0);
     for (const auto& mult : ww.multiplicities)
       for (std::size_t i = 0; i < mult.size(); ++i) total[i] += mult[i];
-    const GaugeField f = gauge_field(18, make_rational(m));
+    const GaugeField f = gauge_field(make_rational(m), 18);
     CHECK(total == corner_prediction(f, gauge_rotations(f)).induced[1].multiplicity);
   }
 }
@@ -225,7 +225,7 @@ TEST_CASE("the corner octets: the paper's in-gap corner state at M = 24 on the N
     CHECK(s.torus_distance > 2e-3);
   }
   // All eigenpairs by sectors (the corner weights' path) against the whole matrix solved densely.
-  const GaugeField f = gauge_field(12, make_rational(24));
+  const GaugeField f = gauge_field(make_rational(24), 12);
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd> dense(Eigen::MatrixXcd(build_hamiltonian(f, HamiltonianKind::Hofstadter)));
   REQUIRE(static_cast<std::size_t>(dense.eigenvalues().size()) == cube.front().energies.size());
   for (std::size_t k = 0; k < cube.front().energies.size(); ++k) CHECK(std::abs(cube.front().energies[k] - dense.eigenvalues()[static_cast<Eigen::Index>(k)]) < 1e-9);

@@ -59,20 +59,20 @@ TEST_CASE("the independent lattice carries B/n^2 through every plaquette and clo
   for (int nd : {2, 3, 4, 7, 10})
     for (long M : {0L, 1L, 5L, 12L}) {
       INFO("N_d = " << nd << ", M = " << M);
-      const checker::IndependentLattice l = checker::independent_lattice(nd, M);
+      const checker::IndependentLattice l = checker::independent_lattice(M, nd);
       CHECK(l.sites.size() == cube_site_count(nd));
       CHECK(l.links.size() == static_cast<std::size_t>(12 * (nd - 1) * (nd - 1)));
       CHECK(checker::independent_operators(l).size() == 48);
     }
-  CHECK_THROWS_AS(checker::independent_lattice(1, 2), std::invalid_argument);
-  CHECK_THROWS_AS(checker::independent_lattice(5, -1), std::invalid_argument);
+  CHECK_THROWS_AS(checker::independent_lattice(2, 1), std::invalid_argument);
+  CHECK_THROWS_AS(checker::independent_lattice(-1, 5), std::invalid_argument);
 }
 
 TEST_CASE("the independent H has the generator's spectrum (another gauge, another site order)", "[independent]") {
   for (int nd : {3, 4, 6})
     for (long M : {0L, 1L, 4L, 7L}) {
       INFO("N_d = " << nd << ", M = " << M);
-      const Eigen::VectorXd a = dense_spectrum(dense_independent(checker::independent_lattice(nd, M)));
+      const Eigen::VectorXd a = dense_spectrum(dense_independent(checker::independent_lattice(M, nd)));
       const Eigen::VectorXd b = dense_spectrum(Eigen::MatrixXcd(build_hamiltonian(gauge_field(cube_lattice(nd), Rational(M)))));
       REQUIRE(a.size() == b.size());
       CHECK((a - b).cwiseAbs().maxCoeff() < 1e-9 * (nd - 1) * (nd - 1));
@@ -83,7 +83,7 @@ TEST_CASE("the independent path proves every lowest Landau level equal to the ge
   for (int nd : {5, 6, 8, 9})
     for (long M = 0; M <= 9; ++M) {
       INFO("N_d = " << nd << ", M = " << M);
-      const checker::IndependentLattice l = checker::independent_lattice(nd, M);
+      const checker::IndependentLattice l = checker::independent_lattice(M, nd);
       const auto ops = checker::independent_operators(l);
       const checker::IndependentSpectrum s = checker::independent_lowest_states(l, static_cast<int>(M) + 1);
       REQUIRE(s.converged);
@@ -107,7 +107,7 @@ TEST_CASE("the independent path proves every lowest Landau level equal to the ge
       // The generator's labels of the same manifolds.
       SpectrumOptions o;
       o.keep_vectors = false;
-      const SpectrumResult g = lowest_manifolds(nd, M, p.manifolds.size() + 1, o);
+      const SpectrumResult g = lowest_manifolds(M, nd, p.manifolds.size() + 1, o);
       for (const ball::ManifoldProof& m : p.manifolds) {
         const Manifold& gm = g.manifolds[static_cast<std::size_t>(m.first_basis)];
         if (m.decomposition.empty() || m.bases != 1 || !gm.label || gm.degeneracy != static_cast<std::size_t>(m.degeneracy)) continue;

@@ -62,8 +62,8 @@ TEST_CASE("gauge-modified rotations pass every exact check on a sample of N_d an
 }
 
 TEST_CASE("lattice_checks: pass for integer M, fail with the plaquette named for M = 1/2", "[gauge_rotation]") {
-  CHECK(lattice_checks(6, Rational(4)).verdict() == Verdict::Holds);
-  CheckList r = lattice_checks(6, make_rational(1, 2));
+  CHECK(lattice_checks(Rational(4), 6).verdict() == Verdict::Holds);
+  CheckList r = lattice_checks(make_rational(1, 2), 6);
   CHECK(r.verdict() == Verdict::Fails);
   bool named = false;
   for (const Check& c : r.checks()) named = named || (c.fails() && c.name.find("plaquette 127 on face x=-1/2") != std::string::npos);

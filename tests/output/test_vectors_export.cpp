@@ -14,8 +14,8 @@ TEST_CASE("spectrum --vectors: each manifold's C4 eigenbasis read back is orthon
           "[vectors_export]") {
   for (long M : {4L, 5L}) {
     const int nd = 8;
-    const SpectrumResult s = lowest_manifolds(nd, M, 4);
-    const GaugeField f = gauge_field(nd, Rational(M));
+    const SpectrumResult s = lowest_manifolds(M, nd, 4);
+    const GaugeField f = gauge_field(Rational(M), nd);
     const auto dir = std::filesystem::temp_directory_path() / ("cubemono_vectors_" + std::to_string(test::rng()()));
     std::filesystem::create_directories(dir);
     for (const auto& [name, content] : vectors_export_files(s, f)) std::ofstream(dir / name, std::ios::binary) << content;

@@ -17,7 +17,7 @@ struct Problem {
       : lattice(std::make_shared<const CubeLattice>(cube_lattice(nd))),
         f(gauge_field(lattice, Rational(M))),
         ops(gauge_rotations(f)),
-        s(lowest_manifolds(nd, M, count)) {}
+        s(lowest_manifolds(M, nd, count)) {}
 };
 
 }  // namespace
@@ -112,7 +112,7 @@ TEST_CASE("the cross-check works for the Hofstadter and onsite Hamiltonians too"
     GaugeField f = gauge_field(lattice, Rational(5));
     SpectrumOptions so;
     so.kind = kind;
-    SpectrumResult s = lowest_manifolds(6, 5, 3, so);
+    SpectrumResult s = lowest_manifolds(5, 6, 3, so);
     CrossCheckOptions o;
     o.bits = 96;
     for (const CrossCheck& c : cross_check_labels(s, f, gauge_rotations(f), kind, o)) {
@@ -128,9 +128,9 @@ TEST_CASE("the cross-check refuses what it cannot use", "[projection]") {
   std::vector<GaugeRotation> ops = gauge_rotations(f);
   SpectrumOptions lean;
   lean.keep_vectors = false;
-  SpectrumResult s = lowest_manifolds(5, 1, 2, lean);
+  SpectrumResult s = lowest_manifolds(1, 5, 2, lean);
   CHECK_THROWS_WITH(cross_check_labels(s, f, ops, HamiltonianKind::Continuum), Catch::Contains("no eigenvectors"));
-  SpectrumResult full = lowest_manifolds(5, 1, 2);
+  SpectrumResult full = lowest_manifolds(1, 5, 2);
   CrossCheckOptions bad;
   bad.bits = 32;
   CHECK_THROWS_WITH(cross_check_labels(full, f, ops, HamiltonianKind::Continuum, bad), Catch::Contains("32 bits"));

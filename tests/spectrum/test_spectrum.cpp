@@ -12,7 +12,7 @@ TEST_CASE("Table III: all 100 entries at N_d = 18 (energies to 3 decimals, label
   REQUIRE(rows.size() == 100);
   std::map<long, SpectrumResult> columns;
   for (long M = 0; M <= 9; ++M) {
-    columns[M] = lowest_manifolds(18, M, 10);
+    columns[M] = lowest_manifolds(M, 18, 10);
     REQUIRE(columns[M].solver.status == SolverStatus::Converged);
     REQUIRE(columns[M].manifolds.size() == 10);
   }
@@ -31,7 +31,7 @@ TEST_CASE("Table III: all 100 entries at N_d = 18 (energies to 3 decimals, label
 }
 
 TEST_CASE("M = 4 at N_d = 18: T2 and E are near-degenerate, separate, and each certified", "[spectrum]") {
-  SpectrumResult s = lowest_manifolds(18, 4, 3);
+  SpectrumResult s = lowest_manifolds(4, 18, 3);
   REQUIRE(s.manifolds.size() == 3);
   const Manifold &t2 = s.manifolds[0], &e = s.manifolds[1];
   CHECK(t2.label == "T2");
@@ -48,7 +48,7 @@ TEST_CASE("the sector solver and the full-matrix solver agree", "[spectrum]") {
   for (long M : {0L, 3L, 8L}) {
     SpectrumOptions full;
     full.method = SolverMethod::Full;
-    SpectrumResult a = lowest_manifolds(12, M, 6), b = lowest_manifolds(12, M, 6, full);
+    SpectrumResult a = lowest_manifolds(M, 12, 6), b = lowest_manifolds(M, 12, 6, full);
     REQUIRE(a.manifolds.size() == b.manifolds.size());
     for (std::size_t i = 0; i < a.manifolds.size(); ++i) {
       INFO("M = " << M << ", manifold " << i);
@@ -62,14 +62,14 @@ TEST_CASE("the sector solver and the full-matrix solver agree", "[spectrum]") {
 TEST_CASE("onsite = continuum / (N_d-1)^2, and Hofstadter manifolds are labelled", "[spectrum]") {
   SpectrumOptions onsite;
   onsite.kind = HamiltonianKind::Onsite;
-  SpectrumResult c = lowest_manifolds(10, 5, 4), o = lowest_manifolds(10, 5, 4, onsite);
+  SpectrumResult c = lowest_manifolds(5, 10, 4), o = lowest_manifolds(5, 10, 4, onsite);
   for (std::size_t i = 0; i < 4; ++i) {
     CHECK(o.manifolds[i].energy * 81.0 == Approx(c.manifolds[i].energy).epsilon(1e-10));
     CHECK(o.manifolds[i].label == c.manifolds[i].label);
   }
   SpectrumOptions hof;
   hof.kind = HamiltonianKind::Hofstadter;
-  SpectrumResult h = lowest_manifolds(12, 24, 6, hof);
+  SpectrumResult h = lowest_manifolds(24, 12, 6, hof);
   REQUIRE(h.solver.status == SolverStatus::Converged);
   for (const Manifold& m : h.manifolds) {
     CHECK(m.label.has_value());
@@ -165,7 +165,7 @@ TEST_CASE("lowest_manifolds_for_each gives exactly what separate calls give", "[
   std::vector<SpectrumResult> together = lowest_manifolds_for_each(9, Ms, 5);
   REQUIRE(together.size() == Ms.size());
   for (std::size_t i = 0; i < Ms.size(); ++i) {
-    SpectrumResult alone = lowest_manifolds(9, Ms[i], 5);
+    SpectrumResult alone = lowest_manifolds(Ms[i], 9, 5);
     CHECK(together[i].M == Ms[i]);
     REQUIRE(together[i].manifolds.size() == alone.manifolds.size());
     for (std::size_t k = 0; k < alone.manifolds.size(); ++k) {
@@ -177,7 +177,7 @@ TEST_CASE("lowest_manifolds_for_each gives exactly what separate calls give", "[
   // Dropping the eigenvectors after labelling changes nothing else.
   SpectrumOptions light;
   light.keep_vectors = false;
-  SpectrumResult lean = lowest_manifolds(9, 3, 5, light), full = lowest_manifolds(9, 3, 5);
+  SpectrumResult lean = lowest_manifolds(3, 9, 5, light), full = lowest_manifolds(3, 9, 5);
   CHECK(lean.solver.vectors.size() == 0);
   CHECK(full.solver.vectors.cols() == full.solver.values.size());
   REQUIRE(lean.manifolds.size() == full.manifolds.size());
@@ -188,12 +188,12 @@ TEST_CASE("level_decomposition: the lowest M + 1 states carry the branching of D
   // Against the exact group theory (group/branching.h), an independent path from the traces.
   for (long M : {0L, 3L, 4L, 5L, 8L}) {
     INFO("M = " << M);
-    const SpectrumResult s = lowest_manifolds(12, M, 6);
+    const SpectrumResult s = lowest_manifolds(M, 12, 6);
     const auto level = level_decomposition(s.manifolds, static_cast<std::size_t>(M) + 1);
     REQUIRE(level.has_value());
     CHECK(*level == branching(M).multiplicity);
   }
-  const SpectrumResult s = lowest_manifolds(12, 5, 4);  // G2 (2) then H (4)
+  const SpectrumResult s = lowest_manifolds(5, 12, 4);  // G2 (2) then H (4)
   REQUIRE(s.manifolds.size() >= 2);
   CHECK_FALSE(level_decomposition(s.manifolds, 3).has_value());  // ends inside H
   CHECK_FALSE(level_decomposition(s.manifolds, 0).has_value());
@@ -204,9 +204,9 @@ TEST_CASE("level_decomposition: the lowest M + 1 states carry the branching of D
 }
 
 TEST_CASE("lowest_manifolds refuses bad requests before allocating", "[spectrum]") {
-  CHECK_THROWS_AS(lowest_manifolds(3, 1, 0), std::invalid_argument);
-  CHECK_THROWS_WITH(lowest_manifolds(3, 1, 27), Catch::Contains("only 26"));
-  CHECK_THROWS_WITH(lowest_manifolds(1024, 1, 3), Catch::Contains("refused before allocating"));
+  CHECK_THROWS_AS(lowest_manifolds(1, 3, 0), std::invalid_argument);
+  CHECK_THROWS_WITH(lowest_manifolds(1, 3, 27), Catch::Contains("only 26"));
+  CHECK_THROWS_WITH(lowest_manifolds(1, 1024, 3), Catch::Contains("refused before allocating"));
 }
 
 TEST_CASE("spectrum converges and labels every manifold across N_d in 2..80 and M in 0..30 (sample)", "[spectrum]") {
@@ -214,7 +214,7 @@ TEST_CASE("spectrum converges and labels every manifold across N_d in 2..80 and 
   for (auto [nd, M] : sample) {
     INFO("N_d = " << nd << ", M = " << M);
     const std::size_t wanted = nd == 2 ? 3 : 6;
-    SpectrumResult s = lowest_manifolds(nd, M, wanted);
+    SpectrumResult s = lowest_manifolds(M, nd, wanted);
     REQUIRE(s.solver.status == SolverStatus::Converged);
     std::size_t states = 0;
     for (const Manifold& m : s.manifolds) {
@@ -236,7 +236,7 @@ TEST_CASE("spectrum converges and labels every manifold across N_d in 2..80 and 
     // Where a dense solve is affordable, an independent one: the same lowest values, and exactly
     // inertia_count of them below the shift.
     if (nd <= 9) {
-      const GaugeField f = gauge_field(nd, Rational(M));
+      const GaugeField f = gauge_field(Rational(M), nd);
       const Eigen::VectorXd all =
           Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd>(Eigen::MatrixXcd(build_hamiltonian(f)), Eigen::EigenvaluesOnly).eigenvalues();
       for (Eigen::Index i = 0; i < v.size(); ++i) CHECK(std::abs(v[i] - all[i]) < 1e-9 * s.solver.norm_bound);
@@ -271,7 +271,7 @@ TEST_CASE("manifolds are resolved by the residuals: M = 4 at N_d = 160 is T2 and
   // within its residual (about 4e-11) of an exact eigenvalue, so 1.3e-5 is a resolved splitting.
   SpectrumOptions options;
   options.keep_vectors = false;
-  const SpectrumResult s = lowest_manifolds(160, 4, 2, options);
+  const SpectrumResult s = lowest_manifolds(4, 160, 2, options);
   REQUIRE(s.solver.status == SolverStatus::Converged);
   REQUIRE(s.manifolds.size() == 2);
   CHECK(s.manifolds[0].label == std::optional<std::string>("T2"));
@@ -316,4 +316,13 @@ TEST_CASE("class_actions refuses operators that were not built, and is the same 
     CHECK(one[c].image == two[c].image);
     CHECK(one[c].phase == two[c].phase);
   }
+}
+
+TEST_CASE("C++ takes (M, nd) in the order of the command line and Python", "[spectrum]") {
+  // lowest_manifolds(M, nd, count) as `spectrum --M 4 --Nd 8` and spectrum(M=4, Nd=8): a swap
+  // would solve M = 8 on N_d = 4, which this would show.
+  const SpectrumResult s = lowest_manifolds(4, 8, 1);
+  CHECK(s.M == 4);
+  CHECK(s.nd == 8);
+  CHECK(s.solver.values.size() >= 1);
 }

@@ -97,7 +97,7 @@ TEST_CASE("the cube's generic field and operators agree with the paper's Wu-Yang
       const SurfaceGaugeField f = surface_gauge_field(mesh, make_rational(M));
       const GaugeField paper = gauge_field(lattice, make_rational(M));
       // Both fields pass their own checks, and their plaquette flux is one number: 2 pi M / 6 n^2.
-      for (const Check& c : surface_lattice_checks("cube", nd, make_rational(M)).checks()) {
+      for (const Check& c : surface_lattice_checks("cube", make_rational(M), nd).checks()) {
         INFO(c.name << ": " << c.detail);
         CHECK(c.holds());
       }
@@ -137,7 +137,7 @@ TEST_CASE("the cube's generic Hamiltonian has the paper's spectrum at every M", 
   for (long M = 0; M <= 6; ++M) {
     INFO("M = " << M);
     const Eigen::MatrixXcd a(build_surface_hamiltonian(surface_gauge_field(mesh, make_rational(M))));
-    const Eigen::MatrixXcd b(build_hamiltonian(gauge_field(7, make_rational(M))));
+    const Eigen::MatrixXcd b(build_hamiltonian(gauge_field(make_rational(M), 7)));
     // The same operator up to the diagonal unitary of the gauge change: equal diagonals exactly,
     // equal moduli off it, and equal spectra (rounding of two Hermitian eigensolvers on a 218 x 218
     // matrix of norm ~ 8 n^2 = 288: far below 1e-9 relative).

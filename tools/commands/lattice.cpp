@@ -48,14 +48,14 @@ Command declare_lattice_check(CLI::App& app) {
   return [=] {
     const Rational m = parse_rational(*M);
     if (*surface != "cube") {
-      const CheckList r = surface_lattice_checks(*surface, *nd, m);
-      if (*format == "json") print_json(json_surface_lattice_check(*surface, *nd, m, r));
-      else print(text_surface_lattice_check(*surface, *nd, m, r));
+      const CheckList r = surface_lattice_checks(*surface, m, *nd);
+      if (*format == "json") print_json(json_surface_lattice_check(*surface, m, *nd, r));
+      else print(text_surface_lattice_check(*surface, m, *nd, r));
       return r.holds() ? 0 : 1;
     }
-    CheckList r = lattice_checks(*nd, m);
-    if (*format == "json") print_json(json_lattice_check(*nd, m, r));
-    else print(text_lattice_check(*nd, m, r));
+    CheckList r = lattice_checks(m, *nd);
+    if (*format == "json") print_json(json_lattice_check(m, *nd, r));
+    else print(text_lattice_check(m, *nd, r));
     return r.holds() ? 0 : 1;
   };
 }
@@ -83,7 +83,7 @@ Command declare_lattice_sweep(CLI::App& app) {
     const std::string name = *surface;
     const std::vector<SweepRow> rows =
         name == "cube" ? lattice_sweep(*ndmin, *ndmax, *mmax, done)
-                       : checks_sweep(*ndmin, *ndmax, *mmax, [&](int nd, const Rational& M) { return surface_lattice_checks(name, nd, M); }, done);
+                       : checks_sweep(*ndmin, *ndmax, *mmax, [&](int nd, const Rational& M) { return surface_lattice_checks(name, M, nd); }, done);
     print(text_sweep_verdict(rows));
     return sweep_verdict(rows) == Verdict::Holds ? 0 : 1;
   };
@@ -160,7 +160,7 @@ Command declare_lattice(CLI::App& app) {
       return 0;
     }
     if (dir->empty()) throw UsageError("give --export DIR or --sites csv|json");
-    GaugeField f = gauge_field(*nd, *M);
+    GaugeField f = gauge_field(*M, *nd);
     const auto files = lattice_export_files(f, gauge_rotations(f));
     write_files(*dir, files);
     print(text_wrote(*dir, files));

@@ -87,12 +87,12 @@ Command declare_spectrum(CLI::App& app) {
     check_spectrum_request(r->nd, count, options);
     if (r->nd >= 40)
       std::cerr << "spectrum: N_d = " << r->nd << ", " << cube_site_count(r->nd) << " sites: factorizing and iterating\n";
-    const CheckedSpectrum c = cross_checked_spectrum(r->nd, r->M, count, options, static_cast<int>(*bits), [](std::size_t done, std::size_t total) {
+    const CheckedSpectrum c = cross_checked_spectrum(r->M, r->nd, count, options, static_cast<int>(*bits), [](std::size_t done, std::size_t total) {
       std::cerr << "spectrum: cross-check " << done << "/" << total << " manifolds\n";
     });
     const SpectrumResult& s = c.spectrum;
     if (!vectors->empty() && s.solver.status == SolverStatus::Converged) {
-      const auto files = vectors_export_files(s, gauge_field(r->nd, r->M));
+      const auto files = vectors_export_files(s, gauge_field(r->M, r->nd));
       write_files(*vectors, files);
       std::cerr << text_wrote(*vectors, files);
     }
@@ -163,8 +163,8 @@ Command declare_oracle(CLI::App& app) {
     const std::vector<double> list = read_eigenvalues(*file);
     if (*surface != "cube" && r->nd > kMaxSurfaceNd)
       throw UsageError("--Nd " + std::to_string(r->nd) + ": the surface meshes take N_d up to " + std::to_string(kMaxSurfaceNd));
-    OracleReport rep = *surface == "cube" ? compare_with_spectrum(list, r->nd, r->M, r->kind(), *tolerance)
-                                          : compare_with_surface_spectrum(list, *surface, r->nd, r->M, *tolerance);
+    OracleReport rep = *surface == "cube" ? compare_with_spectrum(list, r->M, r->nd, r->kind(), *tolerance)
+                                          : compare_with_surface_spectrum(list, *surface, r->M, r->nd, *tolerance);
     if (*format == "json") print_json(json_oracle_report(rep));
     else print(text_oracle_report(rep));
     return rep.consistent() ? 0 : 1;
@@ -202,7 +202,7 @@ Command declare_corners(CLI::App& app) {
         throw UsageError("--Nd " + std::to_string(r->nd) + ": the " + *surface + " has " + std::to_string(sites) +
                          " sites, above the 4000 of the dense whole-spectrum count");
       std::cerr << "corners: the " << *surface << " at N_d = " << r->nd << ": the whole spectrum and the lowest manifolds\n";
-      const VertexStateStudy v = vertex_state_study(*surface, r->nd, r->M, static_cast<std::size_t>(r->count));
+      const VertexStateStudy v = vertex_state_study(*surface, r->M, r->nd, static_cast<std::size_t>(r->count));
       if (v.spectrum.solver.status != SolverStatus::Converged) {
         std::cerr << "corners: " << solver_status_name(v.spectrum.solver.status) << ": " << v.spectrum.solver.detail << "\n";
         return 1;
@@ -213,7 +213,7 @@ Command declare_corners(CLI::App& app) {
     }
     CornerOptions corner;
     corner.radius = static_cast<int>(*radius);
-    const CornerStudy c = corner_study(r->nd, r->M, static_cast<std::size_t>(r->count), r->kind(), corner);
+    const CornerStudy c = corner_study(r->M, r->nd, static_cast<std::size_t>(r->count), r->kind(), corner);
     if (!c.report) {
       std::cerr << "corners: " << solver_status_name(c.spectrum.solver.status) << ": " << c.spectrum.solver.detail << "\n";
       return 1;

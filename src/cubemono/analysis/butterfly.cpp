@@ -59,7 +59,7 @@ std::vector<ButterflyColumn> columns_for(long Mmin, long Mmax, const std::functi
 
 }  // namespace
 
-ButterflyColumn full_spectrum(int nd, long M, HamiltonianKind kind) {
+ButterflyColumn full_spectrum(long M, int nd, HamiltonianKind kind) {
   if (nd < 2 || nd > kMaxButterflyNd)
     throw std::invalid_argument("butterfly: N_d = " + std::to_string(nd) + " is outside 2.." + std::to_string(kMaxButterflyNd));
   const long period = 6L * (nd - 1) * (nd - 1);
@@ -96,11 +96,11 @@ ButterflyColumn full_spectrum(int nd, long M, HamiltonianKind kind) {
 std::vector<ButterflyColumn> hofstadter_butterfly(int nd, long Mmin, long Mmax, HamiltonianKind kind,
                                                   const std::function<void(std::size_t, std::size_t)>& progress) {
   if (Mmin > Mmax) throw std::invalid_argument("butterfly: Mmin = " + std::to_string(Mmin) + " exceeds Mmax = " + std::to_string(Mmax));
-  full_spectrum(nd, Mmax, kind);  // the argument checks before the long part (and a column we redo: cheap)
+  full_spectrum(Mmax, nd, kind);  // the argument checks before the long part (and a column we redo: cheap)
   // The sectors are at most a quarter of the sites, but the whole-lattice bound is the safe side.
   const std::size_t sites = cube_site_count(nd);
   require_butterfly_memory(sites, sites, Mmin, Mmax, "butterfly: N_d = " + std::to_string(nd) + ", M = " + std::to_string(Mmin) + ".." + std::to_string(Mmax));
-  return columns_for(Mmin, Mmax, progress, [&](long M) { return full_spectrum(nd, M, kind); });
+  return columns_for(Mmin, Mmax, progress, [&](long M) { return full_spectrum(M, nd, kind); });
 }
 
 TorusField torus_field(int lx, int ly, long M) {

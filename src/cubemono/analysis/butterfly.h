@@ -40,7 +40,7 @@ void check_butterfly_request(const std::string& surface, int nd, long Mmin, long
 
 /// The whole spectrum at one M. Throws std::invalid_argument for N_d outside 2..kMaxButterflyNd or
 /// M outside 0..6 (N_d - 1)^2, or kind Continuum (the butterfly is of the hopping matrices).
-ButterflyColumn full_spectrum(int nd, long M, HamiltonianKind kind);
+ButterflyColumn full_spectrum(long M, int nd, HamiltonianKind kind);
 
 /// Columns for M = Mmin..Mmax, computed concurrently (one M per core); `progress(done, total)` after
 /// each (if given, never concurrently).

@@ -78,7 +78,7 @@ struct VectorLabelling {
 };
 
 VectorLabelling cube_labelling(const ClaimSet& c, double neighbour_error) {
-  auto f = std::make_shared<GaugeField>(gauge_field(c.nd, Rational(c.M)));
+  auto f = std::make_shared<GaugeField>(gauge_field(Rational(c.M), c.nd));
   auto actions = std::make_shared<std::vector<ClassAction>>(class_actions(*f, gauge_rotations(*f), group_for_monopole(c.M)));
   VectorLabelling out{build_hamiltonian(*f, c.kind), {}};
   out.label = [f, actions, neighbour_error](const Eigen::MatrixXcd& basis, const Eigen::VectorXd& values, const Eigen::VectorXd& residuals,
@@ -249,8 +249,8 @@ ClaimsReport judge_claims(const ClaimSet& claims, double tolerance) {
   for (Claim& k : r.claims.claims) k.vectors.reset();
   double top = -std::numeric_limits<double>::infinity();
   for (const Claim& k : claims.claims) top = std::max(top, k.energy);
-  const SpectrumResult s = cube ? spectrum_through(claims.nd, claims.M, claims.kind, top, claims.claims.size() + 1, tolerance, r.tolerance)
-                                : surface_spectrum_through(claims.surface, claims.nd, claims.M, top, claims.claims.size() + 1, tolerance,
+  const SpectrumResult s = cube ? spectrum_through(claims.M, claims.nd, claims.kind, top, claims.claims.size() + 1, tolerance, r.tolerance)
+                                : surface_spectrum_through(claims.surface, claims.M, claims.nd, top, claims.claims.size() + 1, tolerance,
                                                            r.tolerance);
   if (s.solver.status != SolverStatus::Converged) {
     r.undecided = "cubemono's solver did not converge: " + s.solver.detail;
@@ -331,7 +331,7 @@ VectorLabelReport label_vectors(const ClaimSet& where, const Eigen::MatrixXcd& v
   r.dimension = static_cast<std::size_t>(vectors.cols());
 
   // cubemono's spectrum through the span's top Ritz value, for the manifold it lies near and its gaps.
-  const SparseComplex h = cube ? build_hamiltonian(gauge_field(where.nd, Rational(where.M)), where.kind)
+  const SparseComplex h = cube ? build_hamiltonian(gauge_field(Rational(where.M), where.nd), where.kind)
                                : build_surface_hamiltonian(surface_gauge_field(std::make_shared<const SurfaceMesh>(surface_mesh(
                                                                                    cached_platonic_solid(where.surface), where.nd)),
                                                                                make_rational(where.M)));
@@ -339,8 +339,8 @@ VectorLabelReport label_vectors(const ClaimSet& where, const Eigen::MatrixXcd& v
   r.ritz_values = span.values;
   r.residuals = span.residuals;
   const double top = span.values.maxCoeff();
-  const SpectrumResult s = cube ? spectrum_through(where.nd, where.M, where.kind, top, 2, tolerance, r.tolerance)
-                                : surface_spectrum_through(where.surface, where.nd, where.M, top, 2, tolerance, r.tolerance);
+  const SpectrumResult s = cube ? spectrum_through(where.M, where.nd, where.kind, top, 2, tolerance, r.tolerance)
+                                : surface_spectrum_through(where.surface, where.M, where.nd, top, 2, tolerance, r.tolerance);
   if (s.solver.status != SolverStatus::Converged) {
     r.undecided = "cubemono's solver did not converge: " + s.solver.detail;
     return r;
@@ -359,7 +359,7 @@ VectorLabelReport label_vectors(const ClaimSet& where, const Eigen::MatrixXcd& v
   // The rotation about the labels' first axis, compressed to the span: Q^H U Q.
   SparseComplex u;
   if (cube) {
-    const GaugeField f = gauge_field(where.nd, Rational(where.M));
+    const GaugeField f = gauge_field(Rational(where.M), where.nd);
     u = operator_matrix(f, gauge_generators(f).first);
     r.rotation = "C4 about +z (q4)";
   } else {

@@ -111,7 +111,7 @@ VectorLabelReport label_vectors(const ClaimSet& where, const Eigen::MatrixXcd& v
 /// \param tolerance absolute energy tolerance; <= 0: 1e-8 ||H||.
 /// \returns one finding per claim and the findings over all claims; verdict() is the oracle's answer.
 /// \pre at least one claim, finite energies, degeneracies >= 1, labels of irreps of the group of M,
-///      vectors N x degeneracy; (nd, M) valid; std::invalid_argument otherwise, naming the claim.
+///      vectors N x degeneracy; (M, nd) valid; std::invalid_argument otherwise, naming the claim.
 ClaimsReport judge_claims(const ClaimSet& claims, double tolerance);
 
 }  // namespace cubemono

@@ -218,7 +218,7 @@ ContinuumStudy continuum_limit(long M, const ContinuumOptions& options,
     // Small N_d have fewer states than asked for: take what there is.
     const std::size_t sites = cube ? cube_site_count(ladder[i]) : surface_mesh_site_count(*cached_platonic_solid(options.surface), ladder[i]);
     if (cube) {
-      spectra.push_back(lowest_manifolds(ladder[i], M, std::min(solved, sites / 2), so));
+      spectra.push_back(lowest_manifolds(M, ladder[i], std::min(solved, sites / 2), so));
     } else {
       const SurfaceSpectrum ss = surface_spectrum(options.surface, M, ladder[i], std::min(solved, sites / 2));
       study.field_strength = ss.field_strength;

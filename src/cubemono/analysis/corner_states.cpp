@@ -156,12 +156,12 @@ CornerReport corner_states(const SpectrumResult& s, const GaugeField& f, const s
   return r;
 }
 
-CornerStudy corner_study(int nd, long M, std::size_t count, HamiltonianKind kind, const CornerOptions& options) {
+CornerStudy corner_study(long M, int nd, std::size_t count, HamiltonianKind kind, const CornerOptions& options) {
   SpectrumOptions so;
   so.kind = kind;
-  CornerStudy out{lowest_manifolds(nd, M, count, so), std::nullopt};
+  CornerStudy out{lowest_manifolds(M, nd, count, so), std::nullopt};
   if (out.spectrum.solver.status == SolverStatus::Converged) {
-    const GaugeField f = gauge_field(nd, M);
+    const GaugeField f = gauge_field(M, nd);
     out.report = corner_states(out.spectrum, f, gauge_rotations(f), options);
   }
   return out;

@@ -95,7 +95,7 @@ struct CornerStudy {
   SpectrumResult spectrum;
   std::optional<CornerReport> report;  // empty if the solver did not converge
 };
-CornerStudy corner_study(int nd, long M, std::size_t count, HamiltonianKind kind, const CornerOptions& options = {});
+CornerStudy corner_study(long M, int nd, std::size_t count, HamiltonianKind kind, const CornerOptions& options = {});
 
 
 }  // namespace cubemono

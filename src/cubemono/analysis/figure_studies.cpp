@@ -58,8 +58,8 @@ SpectrumResult select_manifolds(const SpectrumResult& s, const std::vector<std::
 
 }  // namespace
 
-LinkVariablesStudy link_variables_study(int nd, long M) {
-  LinkVariablesStudy out{gauge_field(nd, M), {}, {}};
+LinkVariablesStudy link_variables_study(long M, int nd) {
+  LinkVariablesStudy out{gauge_field(M, nd), {}, {}};
   const GaugeField& f = out.field;
   const CubeLattice& l = *f.lattice;
   for (std::size_t e = 0; e < l.links.size(); ++e) {
@@ -132,7 +132,7 @@ std::vector<LllSplittingRow> lll_splitting_study(int nd, long mmax, const std::v
     const std::size_t lll_manifolds = static_cast<std::size_t>(std::accumulate(row.multiplicity.begin(), row.multiplicity.end(), 0L));
     SpectrumOptions so;
     so.keep_vectors = false;
-    const SpectrumResult s = lowest_manifolds(nd, M, lll_manifolds + 1, so);
+    const SpectrumResult s = lowest_manifolds(M, nd, lll_manifolds + 1, so);
     require_converged({s});
     LllSplittingRow r;
     r.M = M;
@@ -239,12 +239,12 @@ double spectral_asymmetry(const std::vector<ButterflyColumn>& columns, double ce
   return asymmetry;
 }
 
-CornerStateStudy corner_state_study(int nd, long M) {
+CornerStateStudy corner_state_study(long M, int nd) {
   SpectrumOptions so;
   so.kind = HamiltonianKind::Hofstadter;
-  const SpectrumResult s = lowest_manifolds(nd, M, 24, so);
+  const SpectrumResult s = lowest_manifolds(M, nd, 24, so);
   require_converged({s});
-  CornerStateStudy out{nd, M, 0, {}, 0, 0, {}, {}, gauge_field(nd, M)};
+  CornerStateStudy out{nd, M, 0, {}, 0, 0, {}, {}, gauge_field(M, nd)};
   const GaugeField& f = out.field;
   const auto ops = gauge_rotations(f);
   const CornerReport r = corner_states(s, f, ops);
@@ -268,9 +268,9 @@ CornerStateStudy corner_state_study(int nd, long M) {
   return out;
 }
 
-GalleryStudy gallery_study(int nd, long M, std::size_t manifolds) {
+GalleryStudy gallery_study(long M, int nd, std::size_t manifolds) {
   SpectrumOptions so;
-  const SpectrumResult s = lowest_manifolds(nd, M, manifolds, so);
+  const SpectrumResult s = lowest_manifolds(M, nd, manifolds, so);
   require_converged({s});
   const CharacterTable& t = cached_character_table(group_for_monopole(M));
   std::vector<std::size_t> keep;
@@ -283,7 +283,7 @@ GalleryStudy gallery_study(int nd, long M, std::size_t manifolds) {
     seen.push_back(*label);
     keep.push_back(k);
   }
-  return {select_manifolds(s, keep), seen, gauge_field(nd, M)};
+  return {select_manifolds(s, keep), seen, gauge_field(M, nd)};
 }
 
 }  // namespace cubemono

@@ -64,7 +64,7 @@ struct LinkVariablesStudy {
   std::size_t seam_links = 0, cut_plaquettes = 0;
   std::size_t wrong_flux = 0;  // plaquettes whose sum is not B/(N_d - 1)^2 (0 is the exact check)
 };
-LinkVariablesStudy link_variables_study(int nd, long M);
+LinkVariablesStudy link_variables_study(long M, int nd);
 
 // ---- Landau levels ------------------------------------------------------------------------
 
@@ -136,7 +136,7 @@ struct CornerStateStudy {
 };
 /// The 24 lowest manifolds of -A_U at (N_d, M), their lowest corner group, its T2 manifold in the
 /// C4 eigenbasis. Throws StudyNotComputed without convergence, corner group or T2 manifold.
-CornerStateStudy corner_state_study(int nd, long M);
+CornerStateStudy corner_state_study(long M, int nd);
 
 // ---- gallery ------------------------------------------------------------------------------
 
@@ -145,6 +145,6 @@ struct GalleryStudy {
   std::vector<std::string> irreps;  // their labels, in energy order
   GaugeField field;
 };
-GalleryStudy gallery_study(int nd, long M, std::size_t manifolds);
+GalleryStudy gallery_study(long M, int nd, std::size_t manifolds);
 
 }  // namespace cubemono

@@ -65,7 +65,7 @@ Stage solve_and_prove(long M, const LllOptions& options) {
   std::size_t count = std::min(n, std::max<std::size_t>(2, (states + 1) / 3 + 2));
   SpectrumResult& s = out.s;
   while (true) {
-    s = lowest_manifolds(v.nd, M, count, so);
+    s = lowest_manifolds(M, v.nd, count, so);
     if (s.solver.status != SolverStatus::Converged) {
       v.detail = "the solver did not converge at N_d = " + std::to_string(v.nd) + ": " + s.solver.detail;
       return out;
@@ -84,7 +84,7 @@ Stage solve_and_prove(long M, const LllOptions& options) {
 
   // 2. The proof in ball arithmetic, from the exact field.
   start = std::chrono::steady_clock::now();
-  const GaugeField f = gauge_field(v.nd, Rational(M));
+  const GaugeField f = gauge_field(Rational(M), v.nd);
   const std::vector<GaugeRotation> ops = gauge_rotations(f);
   ball::PhaseTable phases(f.D, ball::kProofPrecision);
   const ball::HermitianBallMatrix h = ball_hamiltonian(f, HamiltonianKind::Continuum, phases);
@@ -149,7 +149,7 @@ Stage solve_and_prove(long M, const LllOptions& options) {
 LllVerification cross_check(Stage stage, const LllOptions& options, unsigned threads) {
   LllVerification& v = stage.v;
   if (!stage.cross_check) return std::move(v);
-  const GaugeField f = gauge_field(v.nd, Rational(v.M));
+  const GaugeField f = gauge_field(Rational(v.M), v.nd);
   CrossCheckOptions cc;
   cc.bits = options.bits;
   cc.threads = threads;

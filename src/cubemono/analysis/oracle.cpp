@@ -89,7 +89,7 @@ void match_values(OracleReport& r, const std::vector<double>& values, const std:
 
 }  // namespace
 
-SpectrumResult spectrum_through(int nd, long M, HamiltonianKind kind, double top, std::size_t at_least, double tolerance,
+SpectrumResult spectrum_through(long M, int nd, HamiltonianKind kind, double top, std::size_t at_least, double tolerance,
                                 double& used_tolerance) {
   SpectrumOptions options;
   options.kind = kind;
@@ -98,7 +98,7 @@ SpectrumResult spectrum_through(int nd, long M, HamiltonianKind kind, double top
   std::size_t count = std::min(n, std::max<std::size_t>(at_least, 1));
   SpectrumResult s;
   while (true) {
-    s = lowest_manifolds(nd, M, count, options);
+    s = lowest_manifolds(M, nd, count, options);
     // Not converged: a status for the caller to answer as undecided, never an exception.
     if (s.solver.status != SolverStatus::Converged) return s;
     used_tolerance = tolerance > 0 ? tolerance : 1e-8 * s.solver.norm_bound;
@@ -109,7 +109,7 @@ SpectrumResult spectrum_through(int nd, long M, HamiltonianKind kind, double top
   }
 }
 
-SpectrumResult surface_spectrum_through(const std::string& surface, int nd, long M, double top, std::size_t at_least,
+SpectrumResult surface_spectrum_through(const std::string& surface, long M, int nd, double top, std::size_t at_least,
                                         double tolerance, double& used_tolerance) {
   const std::size_t n = surface_mesh_site_count(*cached_platonic_solid(surface), nd);
   // Manifolds through `top`: at least at_least, doubled until passed.
@@ -126,7 +126,7 @@ SpectrumResult surface_spectrum_through(const std::string& surface, int nd, long
   }
 }
 
-OracleReport compare_with_spectrum(std::vector<double> values, int nd, long M, HamiltonianKind kind, double tolerance) {
+OracleReport compare_with_spectrum(std::vector<double> values, long M, int nd, HamiltonianKind kind, double tolerance) {
   check_values(values);
   std::sort(values.begin(), values.end());
   SpectrumOptions options;
@@ -144,13 +144,13 @@ OracleReport compare_with_spectrum(std::vector<double> values, int nd, long M, H
   r.values = values.size();
   // Every eigenvalue lies within the Gershgorin bound |lambda| <= max_i sum_j |H_ij|.
   const double bound =
-      std::max(gershgorin_norm(build_hamiltonian(gauge_field(nd, Rational(M)), kind)), 1.0);
+      std::max(gershgorin_norm(build_hamiltonian(gauge_field(Rational(M), nd), kind)), 1.0);
   const double matching = tolerance > 0 ? tolerance : 1e-8 * bound;  // the solver's default, from the same bound
   const auto [inside, top] = values_inside(values, bound + matching);
   std::vector<const Manifold*> range;
   SpectrumResult s;
   if (inside > 0) {
-    s = spectrum_through(nd, M, kind, top, inside + 1, tolerance, r.tolerance);
+    s = spectrum_through(M, nd, kind, top, inside + 1, tolerance, r.tolerance);
     if (s.solver.status != SolverStatus::Converged) {
       r.undecided = "cubemono's solver did not converge: " + s.solver.detail;
       return r;
@@ -164,7 +164,7 @@ OracleReport compare_with_spectrum(std::vector<double> values, int nd, long M, H
   return r;
 }
 
-OracleReport compare_with_surface_spectrum(std::vector<double> values, const std::string& surface, int nd, long M, double tolerance) {
+OracleReport compare_with_surface_spectrum(std::vector<double> values, const std::string& surface, long M, int nd, double tolerance) {
   check_values(values);
   std::sort(values.begin(), values.end());
   if (surface == "cube") throw std::invalid_argument("oracle: the cube's lattice is compare_with_spectrum's");
@@ -187,7 +187,7 @@ OracleReport compare_with_surface_spectrum(std::vector<double> values, const std
   std::vector<const Manifold*> range;
   SpectrumResult s;
   if (inside > 0) {
-    s = surface_spectrum_through(surface, nd, M, top, inside + 1, r.tolerance, r.tolerance);  // the tolerance is decided
+    s = surface_spectrum_through(surface, M, nd, top, inside + 1, r.tolerance, r.tolerance);  // the tolerance is decided
     if (s.solver.status != SolverStatus::Converged) {
       r.undecided = "cubemono's solver did not converge: " + s.solver.detail;
       return r;

@@ -62,26 +62,26 @@ struct OracleReport {
 /// \param tolerance absolute matching tolerance; <= 0 means 1e-8 ||H|| (the Gershgorin bound).
 /// \returns per manifold the values found and how they match; verdict() Holds only if nothing is
 ///          missing, extra, cut or unmatched.
-/// \pre values non-empty and finite, (nd, M) valid, and the tolerance below half of every gap
+/// \pre values non-empty and finite, (M, nd) valid, and the tolerance below half of every gap
 ///      between manifolds in range (matching would be ambiguous); std::invalid_argument otherwise.
 /// Example: examples/oracle.cpp.
-OracleReport compare_with_spectrum(std::vector<double> values, int nd, long M, HamiltonianKind kind, double tolerance);
+OracleReport compare_with_spectrum(std::vector<double> values, long M, int nd, HamiltonianKind kind, double tolerance);
 
 /// The same against a triangle-faced surface's certified spectrum (spectrum/surface_spectrum.h:
 /// its cotangent Laplacian at N_d for monopole M); tolerance <= 0 means 1e-8 ||H||.
 /// \pre as above, surface one of tetrahedron, octahedron, icosahedron and N_d in 2..kMaxSurfaceNd.
-OracleReport compare_with_surface_spectrum(std::vector<double> values, const std::string& surface, int nd, long M, double tolerance);
+OracleReport compare_with_surface_spectrum(std::vector<double> values, const std::string& surface, long M, int nd, double tolerance);
 
 /// cubemono's certified spectrum far enough to pass `top` (or the whole spectrum), and the matching
 /// tolerance (tolerance <= 0: 1e-8 ||H||) through `used_tolerance`. Shared by the two oracles.
 /// A solver that does not converge is returned as it stands (its status says so), for the caller
 /// to answer as undecided.
-SpectrumResult spectrum_through(int nd, long M, HamiltonianKind kind, double top, std::size_t at_least, double tolerance,
+SpectrumResult spectrum_through(long M, int nd, HamiltonianKind kind, double top, std::size_t at_least, double tolerance,
                                 double& used_tolerance);
 /// The same on a triangle-faced surface (its continuum Hamiltonian): the matching tolerance is
 /// 1e-8 times H's Gershgorin bound (at least 1) when tolerance <= 0, decided before the solve, so
 /// that `top` may be any value. \pre surface, N_d and M as for compare_with_surface_spectrum.
-SpectrumResult surface_spectrum_through(const std::string& surface, int nd, long M, double top, std::size_t at_least,
+SpectrumResult surface_spectrum_through(const std::string& surface, long M, int nd, double top, std::size_t at_least,
                                         double tolerance, double& used_tolerance);
 
 

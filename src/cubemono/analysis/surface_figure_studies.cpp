@@ -154,7 +154,7 @@ LandauFan landau_fan(const std::string& surface, int nd, long mmin, long mmax, c
     const long M = mmin + static_cast<long>(k);
     EigenResult r;
     if (cube) {
-      const GaugeField f = gauge_field(nd, make_rational(M));
+      const GaugeField f = gauge_field(make_rational(M), nd);
       r = all_eigenpairs_in_sectors(build_hamiltonian(f, HamiltonianKind::Continuum),
                                     symmetry_sectors(f, gauge_rotations(f, sector_operator_indices())));
     } else {
@@ -197,7 +197,7 @@ long in_gap_count_from(const LandauFan& fan, long count) {
   return from;
 }
 
-SurfaceGalleryStudy surface_gallery_study(const std::string& surface, int nd, long M, std::size_t states) {
+SurfaceGalleryStudy surface_gallery_study(const std::string& surface, long M, int nd, std::size_t states) {
   SurfaceGalleryStudy out;
   // Enough manifolds to hold `states` states: at most `states` of them.
   SurfaceSpectrum s = surface_spectrum(surface, M, nd, std::max<std::size_t>(states, 1), {}, true);
@@ -237,7 +237,7 @@ SurfaceGalleryStudy surface_gallery_study(const std::string& surface, int nd, lo
   return out;
 }
 
-VertexStateStudy vertex_state_study(const std::string& surface, int nd, long M, std::size_t count) {
+VertexStateStudy vertex_state_study(const std::string& surface, long M, int nd, std::size_t count) {
   if (surface == "cube") throw std::invalid_argument("vertex_state_study: the cube's corners are corner_study's");
   if (surface_mesh_site_count(*cached_platonic_solid(surface), nd) > 4000)
     throw std::invalid_argument("N_d = " + std::to_string(nd) + ": the " + surface + " has more than 4000 sites (the study solves the whole spectrum densely)");

@@ -111,7 +111,7 @@ struct VertexStateStudy {
   std::string detail;
 };
 /// 	hrows as landau_fan and surface_spectrum; std::invalid_argument above 4000 sites (dense).
-VertexStateStudy vertex_state_study(const std::string& surface, int nd, long M, std::size_t count);
+VertexStateStudy vertex_state_study(const std::string& surface, long M, int nd, std::size_t count);
 
 /// The smallest M of the fan from which in_gap equals `count` for every M up to the last, or -1
 /// (for the cube, count 8: the paper's octet; predicted_in_gap for each solid).
@@ -137,6 +137,6 @@ struct SurfaceGalleryStudy {
 /// states, each in the eigenbasis of the gauge-modified rotation by 2 pi/k about solid vertex 0
 /// (k its valence), with each state's vertex weight.
 /// \throws as surface_spectrum; StudyNotComputed if the solver did not converge.
-SurfaceGalleryStudy surface_gallery_study(const std::string& surface, int nd, long M, std::size_t states);
+SurfaceGalleryStudy surface_gallery_study(const std::string& surface, long M, int nd, std::size_t states);
 
 }  // namespace cubemono

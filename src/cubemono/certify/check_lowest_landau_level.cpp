@@ -116,7 +116,7 @@ void check_lowest_landau_level(const Json& data, Report& rep) {
   if (!rep.holds()) return;
 
   // The re-proof: the checker's own lattice, operators, vectors; ball arithmetic at the stored shift.
-  const IndependentLattice lattice = independent_lattice(nd, M);
+  const IndependentLattice lattice = independent_lattice(M, nd);
   const std::vector<IndependentOperator> ops = independent_operators(lattice);
   rep.add(true, "the checker's own lattice, gauge field (flux B/(N_d-1)^2 on every plaquette) and 48 rotations commuting with H");
   const IndependentSpectrum own = independent_lowest_states(lattice, static_cast<int>(M) + 1);

@@ -141,7 +141,7 @@ long long IndependentLattice::theta_along(int a, int b) const {
   return along(theta, s);
 }
 
-IndependentLattice independent_lattice(int nd, long M) {
+IndependentLattice independent_lattice(long M, int nd) {
   if (nd < 2 || nd > kIndependentNdMax)
     throw std::invalid_argument("independent lattice: N_d = " + std::to_string(nd) + " is outside 2.." + std::to_string(kIndependentNdMax));
   if (M < 0) throw std::invalid_argument("independent lattice: M = " + std::to_string(M) + " is negative");

@@ -56,7 +56,7 @@ struct IndependentLattice {
 /// The lattice and its gauge field at N_d for integer M >= 0. Throws std::invalid_argument for N_d
 /// outside 2..kIndependentNdMax and std::logic_error if the flux does not close (it always does for
 /// integer M: that is the Dirac condition, and the check that the construction is right).
-IndependentLattice independent_lattice(int nd, long M);
+IndependentLattice independent_lattice(long M, int nd);
 constexpr int kIndependentNdMax = 64;
 
 /// H of the lattice as balls (ball::kProofPrecision), with the phase table it used.

@@ -118,7 +118,7 @@ long long reduce_phase(long long k, long long D) {
   return r < 0 ? r + 2 * D : r;
 }
 
-GaugeField gauge_field(int nd, const Rational& M) { return gauge_field(std::make_shared<const CubeLattice>(cube_lattice(nd)), M); }
+GaugeField gauge_field(const Rational& M, int nd) { return gauge_field(std::make_shared<const CubeLattice>(cube_lattice(nd)), M); }
 
 GaugeField gauge_field(const CubeLattice& l, const Rational& M) {
   return gauge_field(std::make_shared<const CubeLattice>(l), M);

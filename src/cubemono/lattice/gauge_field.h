@@ -61,7 +61,7 @@ GaugeField gauge_field(std::shared_ptr<const CubeLattice> l, const Rational& M);
 /// Convenience form that copies the lattice.
 GaugeField gauge_field(const CubeLattice& l, const Rational& M);
 /// The field on a fresh cube_lattice(nd): what most callers want.
-GaugeField gauge_field(int nd, const Rational& M);
+GaugeField gauge_field(const Rational& M, int nd);
 
 /// "0", "pi", "pi/6", "7pi/3", "-2pi/3": r pi as text.
 std::string pi_multiple_text(const Rational& r);

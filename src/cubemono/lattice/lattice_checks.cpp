@@ -10,7 +10,7 @@
 
 namespace cubemono {
 
-CheckList lattice_checks(int nd, const Rational& M) {
+CheckList lattice_checks(const Rational& M, int nd) {
   CheckList r;
   CubeLattice l = cube_lattice(nd);
   r.append(lattice_structure_checks(l));
@@ -27,7 +27,7 @@ CheckList lattice_checks(int nd, const Rational& M) {
 }
 
 std::vector<SweepRow> lattice_sweep(int ndmin, int ndmax, long Mmax, const std::function<void(const SweepRow&)>& done) {
-  return checks_sweep(ndmin, ndmax, Mmax, [](int nd, const Rational& M) { return lattice_checks(nd, M); }, done);
+  return checks_sweep(ndmin, ndmax, Mmax, [](int nd, const Rational& M) { return lattice_checks(M, nd); }, done);
 }
 
 std::vector<SweepRow> checks_sweep(int ndmin, int ndmax, long Mmax, const std::function<CheckList(int, const Rational&)>& checks,

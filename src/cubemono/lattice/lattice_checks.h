@@ -14,7 +14,7 @@ namespace cubemono {
 /// plaquette fluxes, Hermiticity and total flux, and (for integer M) the gauge-modified rotations.
 /// For non-integer M the rotations are inconclusive (not applicable) (the flux checks fail and name
 /// the plaquettes).
-CheckList lattice_checks(int nd, const Rational& M);
+CheckList lattice_checks(const Rational& M, int nd);
 
 /// One N_d of `cubemono lattice-sweep`: the M whose checks do not all hold, and the wall time.
 struct SweepRow {

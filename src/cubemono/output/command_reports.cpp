@@ -12,12 +12,12 @@
 namespace cubemono {
 
 
-std::string text_lattice_check(int nd, const Rational& M, const CheckList& checks) {
+std::string text_lattice_check(const Rational& M, int nd, const CheckList& checks) {
   return "lattice-check N_d = " + std::to_string(nd) + ", M = " + to_string(M) + " (B = " + pi_multiple_text(M / 3) + ")\n" +
          text_checks(checks) + "verdict: " + verdict_word(checks.verdict()) + "\n";
 }
 
-Json json_lattice_check(int nd, const Rational& M, const CheckList& checks) {
+Json json_lattice_check(const Rational& M, int nd, const CheckList& checks) {
   return {{"Nd", nd}, {"M", to_string(M)}, {"checks", json_checks(checks)}, {"verdict", verdict_name(checks.verdict())}};
 }
 
@@ -70,13 +70,13 @@ Json json_dirac(const CubeLattice& l, const DiracCondition& d) {
           {"allowed_M_multiples_of", to_string(d.quantum_over_pi * 3)}};
 }
 
-std::string text_surface_lattice_check(const std::string& surface, int nd, const Rational& M, const CheckList& checks) {
+std::string text_surface_lattice_check(const std::string& surface, const Rational& M, int nd, const CheckList& checks) {
   const long faces = static_cast<long>(cached_platonic_solid(surface)->faces.size());
   return "lattice-check " + surface + " N_d = " + std::to_string(nd) + ", M = " + to_string(M) + " (B = " +
          pi_multiple_text(M * make_rational(2, faces)) + " per face)\n" + text_checks(checks) + "verdict: " + verdict_word(checks.verdict()) + "\n";
 }
 
-Json json_surface_lattice_check(const std::string& surface, int nd, const Rational& M, const CheckList& checks) {
+Json json_surface_lattice_check(const std::string& surface, const Rational& M, int nd, const CheckList& checks) {
   return {{"surface", surface}, {"Nd", nd}, {"M", to_string(M)}, {"checks", json_checks(checks)}, {"verdict", verdict_name(checks.verdict())}};
 }
 

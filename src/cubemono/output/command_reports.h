@@ -22,8 +22,8 @@
 namespace cubemono {
 
 /// lattice-check: the checks with a header and a verdict line; JSON {N_d, M, checks, verdict}.
-std::string text_lattice_check(int nd, const Rational& M, const CheckList& checks);
-nlohmann::ordered_json json_lattice_check(int nd, const Rational& M, const CheckList& checks);
+std::string text_lattice_check(const Rational& M, int nd, const CheckList& checks);
+nlohmann::ordered_json json_lattice_check(const Rational& M, int nd, const CheckList& checks);
 /// One lattice-sweep line: "N_d = 4: M = 0..3 all PASS (0.01 s)" or "... FAIL at M = 1 3 (...)".
 std::string text_sweep_line(const SweepRow& row, long Mmax);
 /// The sweep's closing line: PASS when no row has a failing M, and the time of all rows.
@@ -34,8 +34,8 @@ std::string text_dirac(const CubeLattice& l, const DiracCondition& d);
 nlohmann::ordered_json json_dirac(const CubeLattice& l, const DiracCondition& d);
 
 /// lattice-check --surface and dirac --surface: the same on a triangle mesh (B = 2 pi M / F per face).
-std::string text_surface_lattice_check(const std::string& surface, int nd, const Rational& M, const CheckList& checks);
-nlohmann::ordered_json json_surface_lattice_check(const std::string& surface, int nd, const Rational& M, const CheckList& checks);
+std::string text_surface_lattice_check(const std::string& surface, const Rational& M, int nd, const CheckList& checks);
+nlohmann::ordered_json json_surface_lattice_check(const std::string& surface, const Rational& M, int nd, const CheckList& checks);
 std::string text_surface_dirac(const std::string& surface, int nd, const SurfaceDiracCondition& d);
 nlohmann::ordered_json json_surface_dirac(const std::string& surface, int nd, const SurfaceDiracCondition& d);
 

@@ -73,7 +73,7 @@ FigureData link_variables(const FigureOptions&, const Progress& progress) {
   constexpr int nd = 4;
   constexpr long M = 1;
   say(progress, "exact gauge field, N_d = 4, M = 1");
-  const LinkVariablesStudy study = link_variables_study(nd, M);
+  const LinkVariablesStudy study = link_variables_study(M, nd);
   const GaugeField& f = study.field;
   const CubeLattice& l = *f.lattice;
   std::ostringstream links;
@@ -348,7 +348,7 @@ FigureData corner_state(const FigureOptions& o, const Progress& progress) {
   std::size_t found = 0;
   for (int nd : nds) {
     say(progress, "corner states, N_d = " + std::to_string(nd) + ", M = " + std::to_string(M));
-    const CornerStateStudy c = corner_state_study(nd, M);
+    const CornerStateStudy c = corner_state_study(M, nd);
     std::ostringstream density;
     density << "site,density\n";
     for (std::size_t i = 0; i < c.density.size(); ++i) density << i << "," << num(c.density[i]) << "\n";
@@ -381,7 +381,7 @@ FigureData gallery(const FigureOptions& o, const Progress& progress) {
           << "unfolding, hue = arg psi from -pi to pi, brightness from |psi|.";
   for (long M : Ms) {
     say(progress, "gallery, N_d = " + std::to_string(nd) + ", M = " + std::to_string(M));
-    const GalleryStudy g = gallery_study(nd, M, o.quick ? 12 : 20);
+    const GalleryStudy g = gallery_study(M, nd, o.quick ? 12 : 20);
     char prefix[16];
     std::snprintf(prefix, sizeof prefix, "M%02ld_", M);
     for (auto& file : vectors_export_files(g.spectrum, g.field, prefix)) {
@@ -530,7 +530,7 @@ FigureData surface_gallery(const FigureOptions& o, const Progress& progress) {
   for (const std::string surface : {"tetrahedron", "octahedron", "icosahedron"}) {
     const int nd = o.quick ? 5 : (surface == "tetrahedron" ? 19 : surface == "octahedron" ? 13 : 9);
     say(progress, surface + ": gallery, N_d = " + std::to_string(nd) + ", M = " + std::to_string(M));
-    const SurfaceGalleryStudy g = surface_gallery_study(surface, nd, M, states);
+    const SurfaceGalleryStudy g = surface_gallery_study(surface, M, nd, states);
     const std::string tag = surface;
     files.emplace_back("sites_" + tag + ".csv", surface_site_table_csv(*g.mesh));
     files.emplace_back("triangles_" + tag + ".csv", surface_triangles_csv(*g.mesh));

@@ -630,12 +630,12 @@ Check CheckedSpectrum::outcome() const {
   return {"the solver converged and every cross-checked label agrees", Verdict::Holds, ""};
 }
 
-CheckedSpectrum cross_checked_spectrum(int nd, long M, std::size_t count, SpectrumOptions options, int bits,
+CheckedSpectrum cross_checked_spectrum(long M, int nd, std::size_t count, SpectrumOptions options, int bits,
                                        const std::function<void(std::size_t, std::size_t)>& progress) {
   if (bits > 0) options.keep_vectors = true;
-  CheckedSpectrum out{lowest_manifolds(nd, M, count, options), {}, bits};
+  CheckedSpectrum out{lowest_manifolds(M, nd, count, options), {}, bits};
   if (bits > 0 && out.spectrum.solver.status == SolverStatus::Converged) {
-    const GaugeField f = gauge_field(nd, M);
+    const GaugeField f = gauge_field(M, nd);
     CrossCheckOptions cc;
     cc.bits = bits;
     out.cross_checks = cross_check_labels(out.spectrum, f, gauge_rotations(f), options.kind, cc, progress);

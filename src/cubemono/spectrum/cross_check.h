@@ -100,10 +100,10 @@ struct CheckedSpectrum {
   Check outcome() const;
 };
 
-/// lowest_manifolds(nd, M, count, options) and, for bits > 0, cross_check_labels at that
-/// precision on the field and operators of (nd, M). options.keep_vectors is set when bits > 0.
+/// lowest_manifolds(M, nd, count, options) and, for bits > 0, cross_check_labels at that
+/// precision on the field and operators of (M, nd). options.keep_vectors is set when bits > 0.
 /// \param progress as for cross_check_labels.
-CheckedSpectrum cross_checked_spectrum(int nd, long M, std::size_t count, SpectrumOptions options, int bits,
+CheckedSpectrum cross_checked_spectrum(long M, int nd, std::size_t count, SpectrumOptions options, int bits,
                                        const std::function<void(std::size_t, std::size_t)>& progress = {});
 
 /// What `cubemono spectrum --surface S` computes: surface_spectrum and, at `bits` > 0 and only if

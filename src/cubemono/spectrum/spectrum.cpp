@@ -37,7 +37,7 @@ void check_spectrum_request(int nd, std::size_t count, const SpectrumOptions& op
   checked_problems_that_fit(nd, count, options);
 }
 
-SpectrumResult lowest_manifolds(int nd, long M, std::size_t count, const SpectrumOptions& options) {
+SpectrumResult lowest_manifolds(long M, int nd, std::size_t count, const SpectrumOptions& options) {
   check_spectrum_request(nd, count, options);
   auto lattice = std::make_shared<const CubeLattice>(cube_lattice(nd));
   const std::size_t n = lattice->sites.size();
@@ -130,7 +130,7 @@ std::vector<SpectrumResult> lowest_manifolds_for_each(int nd, const std::vector<
   // Whole problems per core keep every core busy through the serial parts (operators, sectors,
   // labels) too; with fewer problems than cores the spare cores go to the sectors.
   each.eigen.threads = Ms.size() >= cores ? 1 : std::max(1u, cores / static_cast<unsigned>(std::max<std::size_t>(Ms.size(), 1)));
-  parallel_for(Ms.size(), cores, [&](std::size_t i) { out[i] = lowest_manifolds(nd, Ms[i], count, each); });
+  parallel_for(Ms.size(), cores, [&](std::size_t i) { out[i] = lowest_manifolds(Ms[i], nd, count, each); });
   return out;
 }
 

@@ -57,7 +57,7 @@ struct SpectrumResult {
 /// \pre nd, M, count in range and the problem fits in memory (estimated before allocating
 ///      anything large); std::invalid_argument otherwise.
 /// Example: examples/spectrum.cpp.
-SpectrumResult lowest_manifolds(int nd, long M, std::size_t count, const SpectrumOptions& options = {});
+SpectrumResult lowest_manifolds(long M, int nd, std::size_t count, const SpectrumOptions& options = {});
 /// lowest_manifolds for each M in Ms at one N_d (a table such as the paper's Table III), the M
 /// values solved concurrently, one per core (fewer if that many would not fit in memory), each on
 /// one thread; results in the order of Ms and identical to separate lowest_manifolds calls. All

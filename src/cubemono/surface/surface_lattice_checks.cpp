@@ -10,7 +10,7 @@
 
 namespace cubemono {
 
-CheckList surface_lattice_checks(const std::string& surface, int nd, const Rational& M) {
+CheckList surface_lattice_checks(const std::string& surface, const Rational& M, int nd) {
   const auto solid = cached_platonic_solid(surface);
   if (nd < 2 || nd > kMaxSurfaceNd) throw std::invalid_argument("N_d = " + std::to_string(nd) + " is outside 2.." + std::to_string(kMaxSurfaceNd));
   const auto mesh = std::make_shared<const SurfaceMesh>(surface_mesh(solid, nd));

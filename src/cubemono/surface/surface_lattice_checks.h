@@ -14,6 +14,6 @@
 namespace cubemono {
 
 /// \throws std::invalid_argument for a surface that is not triangle-faced or N_d outside 2..kMaxSurfaceNd.
-CheckList surface_lattice_checks(const std::string& surface, int nd, const Rational& M);
+CheckList surface_lattice_checks(const std::string& surface, const Rational& M, int nd);
 
 }  // namespace cubemono

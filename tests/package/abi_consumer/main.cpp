@@ -22,7 +22,7 @@ int main() {
     }
   };
   {
-    const SpectrumResult s = lowest_manifolds(18, 4, 4);  // vectors kept: a dense N x k matrix
+    const SpectrumResult s = lowest_manifolds(4, 18, 4);  // vectors kept: a dense N x k matrix
     std::vector<SpectrumResult> copies(3, s);
     expect(s.solver.vectors.cols() > 0, "the eigenvectors were kept");
     expect(s.manifolds.at(0).label == std::optional<std::string>("T2"), "the lowest M = 4 manifold is T2 (Table III)");
@@ -39,13 +39,13 @@ int main() {
     expect(copy.manifolds.at(0).label == std::optional<std::string>("I5/2"), "the icosahedron's M = 5 LLL is I5/2");
   }
   {
-    const CheckedSpectrum c = cross_checked_spectrum(8, 3, 2, SpectrumOptions(), 128);
+    const CheckedSpectrum c = cross_checked_spectrum(3, 8, 2, SpectrumOptions(), 128);
     expect(c.outcome().holds(), "the MPFR cross-check agrees");
   }
   {
-    const OracleReport r = compare_with_spectrum({1.0, 2.0}, 6, 2, HamiltonianKind::Continuum, 0);
+    const OracleReport r = compare_with_spectrum({1.0, 2.0}, 2, 6, HamiltonianKind::Continuum, 0);
     expect(r.verdict() != Verdict::Holds, "two made-up values are not the spectrum");
-    const CheckList checks = lattice_checks(6, Rational(2));
+    const CheckList checks = lattice_checks(Rational(2), 6);
     expect(checks.holds(), "the lattice checks hold");
   }
   if (failures == 0) std::printf("abi_consumer: ok\n");
