@@ -320,14 +320,14 @@ def lll_splitting(folder, fig_json):
     fig, (ax, bx, cx) = plt.subplots(1, 3, figsize=(13, 4.2))
     scatter_by_irrep(ax, [int(r["M"]) for r in rows], [float(r["minus_B"]) for r in rows], [r["label"] for r in rows], 30)
     ax.axhline(0, color="0.5", lw=0.6)
-    ax.set_xlabel("monopole number M")
+    ax.set_xlabel("monopole number $M$")
     ax.set_ylabel(r"$E - \pi M/3$")
-    ax.set_title(f"(a) N_d = {p['Nd']}")
+    ax.set_title(f"(a) $N_d = {p['Nd']}$")
     scatter_by_irrep(bx, [int(r["M"]) for r in rows], [float(r["minus_mean"]) for r in rows], [r["label"] for r in rows], 30)
     bx.axhline(0, color="0.5", lw=0.6)
-    bx.set_xlabel("monopole number M")
+    bx.set_xlabel("monopole number $M$")
     bx.set_ylabel(r"$E - \bar E_{\rm LLL}$")
-    bx.set_title(f"(b) N_d = {p['Nd']}, relative to the level's mean")
+    bx.set_title(f"(b) $N_d = {p['Nd']}$, relative to the level's mean")
     # (c) the continuum limit: each LLL manifold's extrapolated E - pi M/3 with its error bar.
     for c in cont:
         irrep = irrep_of(c["label"])
@@ -336,10 +336,10 @@ def lll_splitting(folder, fig_json):
         cx.errorbar([int(c["M"]) + offset], [1e6 * float(c["continuum_minus_B"])], yerr=[1e6 * float(c["error"])],
                     fmt=marker, color=colour, ms=4, capsize=2, lw=0.8)
     cx.axhline(0, color="0.5", lw=0.6)
-    cx.set_xlabel("monopole number M")
+    cx.set_xlabel("monopole number $M$")
     cx.set_ylabel(r"continuum $E - \pi M/3$  $(\times 10^{-6})$")
-    cx.set_title("(c) extrapolated to h -> 0, with error bars")
-    fig.suptitle("Splitting of the lowest Landau level by the cube: at finite N_d (a, b), and in the continuum (c)", y=1.02)
+    cx.set_title(r"(c) extrapolated to $h \to 0$, with error bars (estimates)")
+    fig.suptitle(r"Splitting of the lowest Landau level by the cube: at finite $N_d$ (a, b), and in the continuum (c); $E$ in $\hbar^2/2ma^2$", y=1.02)
     fig.tight_layout()
     save(fig, folder, "lll_splitting")
 

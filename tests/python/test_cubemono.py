@@ -333,6 +333,12 @@ def test_the_butterfly_is_the_hopping_matrixs_whole_spectrum():
     (lambda: cubemono.butterfly(Nd=30, Mmax=3, surface="icosahedron"), ["butterfly", "--Nd", "30", "--Mmax", "3", "--surface", "icosahedron"]),
     (lambda: cubemono.continuum(M=2, Nd=[9, 11]), ["continuum", "--M", "2", "--Nd", "9,11"]),
     (lambda: cubemono.continuum(M=2, Nd=[9, 11, 10, 13, 15]), ["continuum", "--M", "2", "--Nd", "9,11,10,13,15"]),
+    (lambda: cubemono.continuum(M=2, Nd=[2, 11, 13, 15, 17]), ["continuum", "--M", "2", "--Nd", "2,11,13,15,17"]),
+    (lambda: cubemono.corners(M=4, Nd=12, manifolds=0), ["corners", "--M", "4", "--Nd", "12", "--manifolds", "0"]),
+    (lambda: cubemono.corners(M=-1, Nd=12, manifolds=3), ["corners", "--M", "-1", "--Nd", "12", "--manifolds", "3"]),
+    (lambda: cubemono.oracle(M=2, Nd=1025, eigenvalues=[1.0]), ["oracle", "--M", "2", "--Nd", "1025", "--eigenvalues", "/dev/null"]),
+    (lambda: cubemono.label(M=-1, Nd=10, vectors=np.eye(488, 1, dtype=complex)),
+     ["oracle", "--M", "-1", "--Nd", "10", "--label-vectors", "/dev/null"]),
 ])
 def test_the_studies_refuse_what_the_command_line_refuses(python_call, cli_args):
     with pytest.raises(ValueError) as e:
