@@ -29,16 +29,6 @@ namespace cubemono {
 
 namespace {
 
-// Every eigenpair of h, densely (the fan shows whole spectra and needs each state's weight).
-EigenResult whole_spectrum(const SparseComplex& h) {
-  const auto n = static_cast<std::size_t>(h.rows());
-  EigenOptions o;
-  o.dense_limit = n;
-  EigenResult r = lowest_eigenpairs(h, n, o);
-  if (r.status != SolverStatus::Converged) throw StudyNotComputed("the dense eigensolver did not converge: " + r.detail);
-  return r;
-}
-
 // Breadth first from all sources at once over the undirected links.
 std::vector<int> graph_distances(std::size_t sites, const std::vector<std::array<int, 2>>& links, const std::vector<int>& sources) {
   std::vector<std::vector<int>> adjacency(sites);
