@@ -33,13 +33,26 @@ std::size_t closure_size(const FiniteGroup& t, const std::vector<int>& generator
   return count;
 }
 
-// The two generators' elements: the rotations at vertex 0 and at its first neighbour (adjacent
-// vertices, whose rotations generate 2G on the triangle-faced solids), or, where they generate
-// less (the cube: its C3s generate 2T), the rotation at vertex 0 and the one about face 0.
+// The two generators and where the continuum rule anchors each: the rotations at vertex 0 and at
+// its first neighbour (adjacent vertices, whose rotations generate 2G on the triangle-faced
+// solids), or, where they generate less (the cube: its C3s generate 2T), the rotation at vertex 0
+// and the one about face 0 (vertex -1: anchored at the face's centre).
+struct Generator {
+  int element = -1;
+  int vertex = -1;
+};
+
+std::vector<Generator> generators_of(const Polyhedron& solid, const SurfaceGroup& g) {
+  const int neighbour = solid.edges.front()[1];
+  const std::vector<Generator> vertices{{vertex_generator(solid, g, 0), 0}, {vertex_generator(solid, g, neighbour), neighbour}};
+  if (closure_size(g.table, {vertices[0].element, vertices[1].element}) == g.table.order()) return vertices;
+  return {vertices.front(), {face_generator(solid, g, 0), -1}};
+}
+
 std::vector<int> generator_elements(const Polyhedron& solid, const SurfaceGroup& g) {
-  std::vector<int> vertices{vertex_generator(solid, g, 0), vertex_generator(solid, g, solid.edges.front()[1])};
-  if (closure_size(g.table, vertices) == g.table.order()) return vertices;
-  return {vertices.front(), face_generator(solid, g, 0)};
+  std::vector<int> out;
+  for (const Generator& s : generators_of(solid, g)) out.push_back(s.element);
+  return out;
 }
 
 // Where the continuum rule is read at the centre of face f, for the face's rotation with site
@@ -72,20 +85,34 @@ FaceCentre face_centre(const SurfaceMesh& m, int f, const std::vector<int>& imag
   throw std::logic_error("surface_rotation: face " + std::to_string(f) + " has neither a centre site nor a centre plaquette");
 }
 
-// The continuum rule at a face centre for the power u = U(g^j) of the face's generator, as a
-// gauge-invariant numerator over D and the value it must take (both reduced):
-// at a centre site c, chi(c) = j M / s; at a centre plaquette, chi(p_j) minus the phase carried
-// along its boundary p_0 -> p_1 -> ... -> p_j is j (M / s - Phi / (s pi)): in a gauge regular
-// at the centre (no vortex there) and symmetric about it, U(g^j) = exp(i pi j M / s) R^j and each
-// side of the central plaquette carries Phi / s.
-std::pair<long long, long long> face_rule(const SurfaceGaugeField& f, const FaceCentre& c, const SurfaceRotation& u, long long j, long long M) {
-  const long long s = static_cast<long long>(f.mesh->solid->face_size());
-  if (c.site >= 0) return {reduce_phase(u.phase[static_cast<std::size_t>(c.site)], f.D), reduce_phase(j * M * f.D / s, f.D)};
+// The continuum rule at a face centre for the j-th power U(g^j) of the face's generator. The
+// gauge-invariant datum: at a centre site c, chi(c); at a centre plaquette, chi(p_j) less the phase
+// carried along its boundary p_0 -> p_1 -> ... -> p_j (carried_to). The rule: j M / s at a site,
+// j (M / s - Phi / (s pi)) at a plaquette (rule_value): in a gauge regular at the centre (no vortex
+// there) and symmetric about it, U(g^j) = exp(i pi j M / s) R^j and each side of the central
+// plaquette carries Phi / s. Both as numerators over D, unreduced.
+long long carried_to(const SurfaceGaugeField& f, const FaceCentre& c, long long j) {
+  if (c.site >= 0) return 0;
+  const auto s = static_cast<long long>(c.corners.size());
   long long carried = 0;
   for (long long k = 0; k < j; ++k)
     carried += oriented_surface_theta(f, c.corners[static_cast<std::size_t>(k % s)], c.corners[static_cast<std::size_t>((k + 1) % s)]);
-  const long long end = c.corners[static_cast<std::size_t>(j % s)];
-  return {reduce_phase(u.phase[static_cast<std::size_t>(end)] - carried, f.D), reduce_phase(j * (M * f.D - f.flux_per_plaquette()) / s, f.D)};
+  return carried;
+}
+
+long long rule_value(const SurfaceGaugeField& f, const FaceCentre& c, long long j, long long M) {
+  const long long s = static_cast<long long>(f.mesh->solid->face_size());
+  return c.site >= 0 ? j * M * f.D / s : j * (M * f.D - f.flux_per_plaquette()) / s;
+}
+
+// The site where U(g^j) is read: the centre site, or the corner p_j of the centre plaquette.
+int rule_site(const FaceCentre& c, long long j) {
+  return c.site >= 0 ? c.site : c.corners[static_cast<std::size_t>(j % static_cast<long long>(c.corners.size()))];
+}
+
+// (the datum of u = U(g^j), the rule's value), both reduced.
+std::pair<long long, long long> face_rule(const SurfaceGaugeField& f, const FaceCentre& c, const SurfaceRotation& u, long long j, long long M) {
+  return {reduce_phase(u.phase[static_cast<std::size_t>(rule_site(c, j))] - carried_to(f, c, j), f.D), reduce_phase(rule_value(f, c, j, M), f.D)};
 }
 
 }  // namespace
@@ -128,27 +155,22 @@ std::vector<SurfaceRotation> surface_rotations(const SurfaceGaugeField& f, const
   const long long k = solid.vertex_valence();
   // The generators, each anchored by the continuum rule: chi(v) = M / k at the vertex v it turns
   // about, and for a face generator the face rule at face 0's centre (face_rule, j = 1).
-  const std::vector<int> generators = generator_elements(solid, g);
+  std::vector<int> generators;
   std::vector<SurfaceRotation> ops(g.table.order());
-  for (int e : generators) {
+  for (const Generator& gen : generators_of(solid, g)) {
+    const int e = gen.element;
     const std::vector<int> image = m.permute_sites(g.vertex_permutations[static_cast<std::size_t>(e)]);
     SurfaceRotation u;
-    if (e == vertex_generator(solid, g, 0)) {
-      u = solve_surface_rotation(f, image, m.vertex_site(0), M * f.D / k);
-    } else if (e == vertex_generator(solid, g, solid.edges.front()[1])) {
-      u = solve_surface_rotation(f, image, m.vertex_site(solid.edges.front()[1]), M * f.D / k);
+    if (gen.vertex >= 0) {
+      u = solve_surface_rotation(f, image, m.vertex_site(gen.vertex), M * f.D / k);
     } else {
+      // The face rule at j = 1 fixes chi at the rule's site.
       const FaceCentre c = face_centre(m, 0, image);
-      const long long s = static_cast<long long>(solid.face_size());
-      if (c.site >= 0) {
-        u = solve_surface_rotation(f, image, c.site, M * f.D / s);
-      } else {
-        const long long carried = oriented_surface_theta(f, c.corners[0], c.corners[1]);
-        u = solve_surface_rotation(f, image, c.corners[1], (M * f.D - f.flux_per_plaquette()) / s + carried);
-      }
+      u = solve_surface_rotation(f, image, rule_site(c, 1), rule_value(f, c, 1, M) + carried_to(f, c, 1));
     }
     u.element = e;
     ops[static_cast<std::size_t>(e)] = std::move(u);
+    generators.push_back(e);
   }
   // Every element as a word: U(p s) = U(p) U(s), breadth first from the identity.
   const int id = g.table.identity;
