@@ -89,7 +89,7 @@ cubemono_module(ball_operators SOURCES ${L}/lattice/ball_operators.cpp DEPS cube
 # numeric: the certified sparse eigensolver and the parallel loop (Eigen and threads only).
 cubemono_header_module(parallel DEPS Threads::Threads)
 cubemono_module(eigensolver SOURCES ${L}/numeric/lanczos.cpp ${L}/numeric/inertia.cpp
-                ${L}/numeric/sector_solver.cpp ${L}/numeric/memory_estimate.cpp DEPS Eigen3::Eigen cubemono::parallel)
+                ${L}/numeric/sector_solver.cpp ${L}/numeric/multiplet_span.cpp ${L}/numeric/memory_estimate.cpp DEPS Eigen3::Eigen cubemono::parallel)
 # Complex division by Smith's method inline (GCC's -fcx-fortran-rules) instead of the C99 library
 # routine, which spends most of its time recovering infinities and NaNs that the LDL^T solves of
 # the eigensolver never produce. Only this module: the flag changes how complex quotients round,
@@ -107,7 +107,7 @@ cubemono_module(surface SOURCES ${L}/surface/polyhedron.cpp ${L}/surface/surface
                 ${L}/surface/surface_lattice_checks.cpp DEPS cubemono::group cubemono::hamiltonian cubemono::ball)
 
 # spectrum: symmetry sectors, manifolds and their labels, the high-precision cross-check.
-cubemono_module(spectrum SOURCES ${L}/spectrum/sectors.cpp ${L}/spectrum/labels.cpp ${L}/spectrum/spectrum.cpp
+cubemono_module(spectrum SOURCES ${L}/spectrum/sectors.cpp ${L}/spectrum/irrep_sectors.cpp ${L}/spectrum/labels.cpp ${L}/spectrum/spectrum.cpp
                 ${L}/spectrum/surface_sectors.cpp
                 ${L}/spectrum/surface_spectrum.cpp
                 DEPS cubemono::branching cubemono::eigensolver cubemono::gauge_rotation cubemono::surface

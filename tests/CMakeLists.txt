@@ -61,11 +61,11 @@ cubemono_test(gauge_rotation SOURCES lattice/test_gauge_rotation.cpp DEPS cubemo
 cubemono_test(surface SOURCES surface/test_polyhedron.cpp surface/test_surface_mesh.cpp surface/test_surface_field.cpp
               surface/test_surface_spectrum.cpp surface/test_surface_sectors.cpp surface/test_surface_labels.cpp surface/test_surface_cross_check.cpp
               surface/test_surface_proof.cpp surface/test_cube_instance.cpp
-              DEPS cubemono::surface cubemono::eigensolver cubemono::spectrum cubemono::cross_check cubemono::surface_landau_level)
+              DEPS cubemono::surface cubemono::eigensolver cubemono::spectrum cubemono::cross_check cubemono::surface_landau_level cubemono::report)
 cubemono_test(hamiltonian SOURCES lattice/test_hamiltonian.cpp DEPS cubemono::hamiltonian cubemono::output)
 cubemono_test(eigensolver SOURCES numeric/test_eigensolver.cpp DEPS cubemono::eigensolver)
 cubemono_test(extrapolation SOURCES numeric/test_extrapolation.cpp DEPS cubemono::extrapolation)
-cubemono_test(spectrum SOURCES spectrum/test_spectrum.cpp DEPS cubemono::spectrum)
+cubemono_test(spectrum SOURCES spectrum/test_spectrum.cpp DEPS cubemono::spectrum cubemono::report)
 cubemono_test(cross_check SOURCES spectrum/test_cross_check.cpp DEPS cubemono::cross_check)
 cubemono_test(oracle SOURCES analysis/test_oracle.cpp DEPS cubemono::oracle cubemono::output)
 cubemono_test(claims SOURCES analysis/test_claims.cpp analysis/test_surface_claims.cpp DEPS cubemono::claims cubemono::output)

@@ -167,7 +167,14 @@ TEST_CASE("a quantity zero to rounding at every N_d is reported as such, not ext
   CHECK(s.levels.front().fit.zero_to_rounding);
   CHECK(!s.levels[1].fit.zero_to_rounding);  // the next level is far from 0
   const std::string csv = csv_continuum_table({s});
-  CHECK(csv.find("0,mean_minus_B,,19,0,1e-") != std::string::npos);
+  // The row's value is 0 and its error the bound, whose leading digit is the rounding's (a
+  // bound, printed rounded up): it is read back, not compared as text.
+  const std::string row = "0,mean_minus_B,,19,0,";
+  const std::size_t at = csv.find(row);
+  REQUIRE(at != std::string::npos);
+  const double bound = std::stod(csv.substr(at + row.size()));
+  CHECK(bound >= mean.error);
+  CHECK(bound < 1e-9);
   CHECK(latex_continuum_table({s}).find("$|x| < ") != std::string::npos);
   CHECK(latex_continuum_table({s}).find("\\times 10^{-") != std::string::npos);
   CHECK(text_continuum(s).find("mean - pi M/3: |x| < ") != std::string::npos);

@@ -1,7 +1,13 @@
+#include <algorithm>
 #include <cstdio>
 #include <map>
 
 #include "cubemono/group/branching.h"
+#include "cubemono/group/character_table.h"
+#include "cubemono/lattice/hamiltonian.h"
+#include "cubemono/numeric/multiplet_span.h"
+#include "cubemono/output/format.h"
+#include "cubemono/spectrum/sectors.h"
 #include "cubemono/spectrum/spectrum.h"
 #include "test_support.h"
 
@@ -20,10 +26,11 @@ TEST_CASE("Table III: all 100 entries at N_d = 18 (energies to 3 decimals, label
     long M = std::stol(row[0]);
     std::size_t k = std::stoul(row[1]) - 1;
     const Manifold& m = columns[M].manifolds[k];
-    char energy[32];
-    std::snprintf(energy, sizeof energy, "%.3f", m.energy);
+    // fixed() as the reports print it: an energy zero to rounding (M = 0's constant state) is
+    // "0.000" whichever sign the rounding gave it.
+    const std::string energy = fixed(m.energy, 3);
     INFO("M = " << M << ", manifold " << k + 1 << ": " << energy << " " << m.label.value_or("-") << " (" << m.degeneracy << ")");
-    CHECK(std::string(energy) == row[2]);
+    CHECK(energy == row[2]);
     CHECK(m.label == row[3]);
     CHECK(std::to_string(m.degeneracy) == row[4]);
     CHECK(m.label_bound < 1e-6);
@@ -45,13 +52,17 @@ TEST_CASE("M = 4 at N_d = 18: T2 and E are near-degenerate, separate, and each c
 }
 
 TEST_CASE("the sector solver and the full-matrix solver agree", "[spectrum]") {
-  for (long M : {0L, 3L, 8L}) {
+  // N_d = 12: the rows are solved densely; N_d = 30 (rows of 200 to 650 states): by Lanczos.
+  for (auto [nd, M] : {std::pair<int, long>{12, 0}, {12, 3}, {12, 8}, {30, 4}, {30, 5}}) {
     SpectrumOptions full;
     full.method = SolverMethod::Full;
-    SpectrumResult a = lowest_manifolds(M, 12, 6), b = lowest_manifolds(M, 12, 6, full);
+    SpectrumResult a = lowest_manifolds(M, nd, 6), b = lowest_manifolds(M, nd, 6, full);
+    REQUIRE(a.solver.status == SolverStatus::Converged);
+    CHECK(a.solver.detail.find("one row of each irrep") != std::string::npos);
     REQUIRE(a.manifolds.size() == b.manifolds.size());
     for (std::size_t i = 0; i < a.manifolds.size(); ++i) {
-      INFO("M = " << M << ", manifold " << i);
+      INFO("N_d = " << nd << ", M = " << M << ", manifold " << i);
+      CHECK(a.manifolds[i].degeneracy == b.manifolds[i].degeneracy);
       // Both converge to residuals below 1e-12 ||H|| (about 1e-9 here): energies agree far better than 1e-7.
       CHECK(std::abs(a.manifolds[i].energy - b.manifolds[i].energy) < 1e-7);
       CHECK(a.manifolds[i].label == b.manifolds[i].label);
@@ -97,67 +108,87 @@ TEST_CASE("a basis that is not an invariant subspace is reported unresolved, nev
   CHECK(loose.label_bound >= 0.5);
 }
 
-TEST_CASE("C4 sectors: orthonormal bases spanning the space, eigenvectors of C4", "[spectrum]") {
-  for (int nd : {5, 6}) {
-    auto lattice = std::make_shared<const CubeLattice>(cube_lattice(nd));
-    GaugeField f = gauge_field(lattice, Rational(nd == 5 ? 3 : 2));
-    std::vector<GaugeRotation> ops = gauge_rotations(f);
-    const GaugeRotation* c4 = &ops.at(element_index(cached_binary_octahedral(), generator_q4()));
-    std::vector<Sector> sectors = c4_sectors(f, *c4);
-    std::size_t total = 0;
-    for (const Sector& s : sectors) {
-      Eigen::MatrixXcd b = Eigen::MatrixXcd(s.basis);
-      total += b.cols();
-      CHECK((b.adjoint() * b - Eigen::MatrixXcd::Identity(b.cols(), b.cols())).cwiseAbs().maxCoeff() < 1e-14);
-      Eigen::MatrixXcd ub(b.rows(), b.cols());
-      for (Eigen::Index i = 0; i < b.rows(); ++i) ub.row(c4->image[i]) = b.row(i) * unit_phase(c4->phase[c4->image[i]], f.D);
-      CHECK((ub - s.eigenvalue * b).cwiseAbs().maxCoeff() < 1e-14);
-    }
-    CHECK(total == lattice->sites.size());
-  }
-}
-
-TEST_CASE("U_x splits the self-conjugate C4 sectors: orthonormal halves, eigenvectors of C4 and U_x", "[spectrum]") {
-  for (auto [nd, M] : {std::pair<int, long>{5, 2}, {6, 4}, {7, 3}}) {
+TEST_CASE("irrep rows: one row of each irrep of O or 2O, checked against the 48 stored operators", "[spectrum]") {
+  // The rows are built from C4 and C3 alone, orbit by orbit; the checks use every operator of
+  // gauge_rotations (each the product of the generators along its own word) directly.
+  for (auto [nd, M] : {std::pair<int, long>{5, 2}, {6, 4}, {7, 3}, {6, 1}, {8, 0}}) {
     INFO("N_d = " << nd << ", M = " << M);
     auto lattice = std::make_shared<const CubeLattice>(cube_lattice(nd));
     GaugeField f = gauge_field(lattice, Rational(M));
     std::vector<GaugeRotation> ops = gauge_rotations(f);
     const CubeGroup& g = cached_binary_octahedral();
-    const GaugeRotation& c4 = ops.at(element_index(g, generator_q4()));
-    const GaugeRotation& cx = ops.at(element_index(g, Quat{QSqrt2(), QSqrt2(1), QSqrt2(), QSqrt2()}));
+    const CharacterTable& table = cached_character_table(g);
+    const std::size_t n = lattice->sites.size();
     auto apply = [&](const GaugeRotation& u, const Eigen::MatrixXcd& b) {
       Eigen::MatrixXcd ub(b.rows(), b.cols());
       for (Eigen::Index i = 0; i < b.rows(); ++i) ub.row(u.image[i]) = b.row(i) * unit_phase(u.phase[u.image[i]], f.D);
       return ub;
     };
-    std::vector<Sector> sectors = symmetry_sectors(f, ops);
-    // Even M: two real C4 eigenvalues split in two, one conjugate pair; odd M: two conjugate pairs.
-    CHECK(sectors.size() == (M % 2 == 0 ? 6u : 4u));
-    std::size_t total = 0, split = 0, mirrored = 0;
-    Eigen::MatrixXcd all(lattice->sites.size(), 0);
+    const std::vector<Sector> sectors = symmetry_sectors(f, ops);
+    CHECK(sectors.size() == (M % 2 == 0 ? 5u : 3u));
+    CHECK(represented_states(sectors) == n);
+    // The solved share: 10/24 of N for O, 8/24 for 2O, up to the sites on the axes.
+    CHECK(static_cast<double>(solved_states(sectors)) <= 0.45 * static_cast<double>(n));
+    const GaugeRotation& c4 = ops.at(element_index(g, generator_q4()));
+    Eigen::MatrixXcd all(n, 0);
     for (const Sector& s : sectors) {
-      Eigen::MatrixXcd b = Eigen::MatrixXcd(s.basis);
-      total += b.cols();
-      Eigen::MatrixXcd joined(all.rows(), all.cols() + b.cols());
+      INFO("row of " << s.irrep);
+      const std::size_t irrep = table.irrep_index(s.irrep);
+      const Eigen::MatrixXcd b(s.basis);
+      CHECK(s.multiplicity == table.dimension(irrep));
+      // Sums of at most 48 unit phases in double precision: orthonormal to 1e-13.
+      CHECK((b.adjoint() * b - Eigen::MatrixXcd::Identity(b.cols(), b.cols())).cwiseAbs().maxCoeff() < 1e-13);
+      CHECK((apply(c4, b) - s.eigenvalue * b).cwiseAbs().maxCoeff() < 1e-13);
+      // The character projector of the irrep, from all 48 operators, leaves the row as it is.
+      Eigen::MatrixXcd projected = Eigen::MatrixXcd::Zero(b.rows(), b.cols());
+      std::complex<double> trace_sum = 0;
+      for (std::size_t e = 0; e < ops.size(); ++e) {
+        const double chi = table.irr[irrep][static_cast<std::size_t>(g.class_of[e])].to_double();
+        projected += chi * apply(ops[e], b);
+        std::complex<double> trace = 0;  // tr U(g): the phases of the sites g fixes
+        for (std::size_t i = 0; i < n; ++i)
+          if (ops[e].image[i] == static_cast<int>(i)) trace += unit_phase(ops[e].phase[i], f.D);
+        trace_sum += chi * trace;
+      }
+      projected *= static_cast<double>(s.multiplicity) / 48.0;
+      CHECK((projected - b).cwiseAbs().maxCoeff() < 1e-12);
+      // Its dimension is the multiplicity of the irrep in the operators' representation,
+      // (1/|G|) sum_g chi(g)^* tr U(g), from the traces of the stored operators.
+      CHECK(std::abs(trace_sum / 48.0 - static_cast<double>(b.cols())) < 1e-9);
+      Eigen::MatrixXcd joined(n, all.cols() + b.cols());
       joined << all, b;
       all = joined;
-      // Sums of a few unit phases in double precision: exact to a few ulps.
-      CHECK((b.adjoint() * b - Eigen::MatrixXcd::Identity(b.cols(), b.cols())).cwiseAbs().maxCoeff() < 1e-14);
-      CHECK((apply(c4, b) - s.eigenvalue * b).cwiseAbs().maxCoeff() < 1e-14);
-      if (s.c2x_eigenvalue != 0) {
-        ++split;
-        CHECK(std::abs(s.eigenvalue.imag()) < 1e-14);
-        CHECK((apply(cx, b) - s.c2x_eigenvalue * b).cwiseAbs().maxCoeff() < 1e-14);
-      }
-      if (s.mirror_of >= 0) ++mirrored;
     }
-    CHECK(total == lattice->sites.size());
-    CHECK(split == (M % 2 == 0 ? 4u : 0u));
-    CHECK(mirrored == (M % 2 == 0 ? 1u : 2u));
-    // Together the sectors are one orthonormal basis of the whole space.
+    // The rows of different irreps are orthogonal.
     CHECK((all.adjoint() * all - Eigen::MatrixXcd::Identity(all.cols(), all.cols())).cwiseAbs().maxCoeff() < 1e-13);
   }
+}
+
+TEST_CASE("multiplet_span: a row vector's partners are its irrep's multiplet; a mixture of two irreps is refused", "[spectrum]") {
+  auto lattice = std::make_shared<const CubeLattice>(cube_lattice(6));
+  GaugeField f = gauge_field(lattice, Rational(4));
+  const std::vector<GaugeRotation> ops = gauge_rotations(f);
+  const CubeGroup& g = cached_binary_octahedral();
+  const CharacterTable& table = cached_character_table(g);
+  const std::vector<Sector> sectors = symmetry_sectors(f, ops);
+  auto row = [&](const std::string& name) { return *std::find_if(sectors.begin(), sectors.end(), [&](const Sector& s) { return s.irrep == name; }); };
+  const Sector& t1 = row("T1");
+  const Sector& a1 = row("A1");
+  const Eigen::VectorXcd v = Eigen::MatrixXcd(t1.basis).col(0) + 0.5 * Eigen::MatrixXcd(t1.basis).col(1);
+  const Eigen::MatrixXcd q = multiplet_span(v, *t1.partners, 3);
+  REQUIRE(q.cols() == 3);
+  CHECK((q.adjoint() * q - Eigen::MatrixXcd::Identity(3, 3)).norm() < 1e-12);
+  // The span contains v and is T1's: the character projector from all 48 operators keeps it.
+  CHECK((v - q * (q.adjoint() * v)).norm() < 1e-12 * v.norm());
+  const std::size_t t1_index = table.irrep_index("T1");
+  Eigen::MatrixXcd projected = Eigen::MatrixXcd::Zero(q.rows(), 3);
+  for (std::size_t e = 0; e < ops.size(); ++e)
+    projected += table.irr[t1_index][static_cast<std::size_t>(g.class_of[e])].to_double() * Eigen::MatrixXcd(operator_matrix(f, ops[e]) * q);
+  CHECK((projected * (3.0 / 48.0) - q).norm() < 1e-12);
+  // A1 + T1 spans four directions, not three.
+  const Eigen::VectorXcd mixed = Eigen::MatrixXcd(t1.basis).col(0) + Eigen::MatrixXcd(a1.basis).col(0);
+  CHECK_THROWS_AS(multiplet_span(mixed, *t1.partners, 3), std::logic_error);
+  CHECK_THROWS_AS(multiplet_span(Eigen::VectorXcd::Zero(v.size()), *t1.partners, 3), std::invalid_argument);
 }
 
 TEST_CASE("lowest_manifolds_for_each gives exactly what separate calls give", "[spectrum]") {

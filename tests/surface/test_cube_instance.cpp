@@ -20,6 +20,7 @@
 #include "cubemono/lattice/gauge_field.h"
 #include "cubemono/lattice/gauge_rotation.h"
 #include "cubemono/lattice/hamiltonian.h"
+#include "cubemono/output/format.h"
 #include "cubemono/spectrum/surface_spectrum.h"
 #include "cubemono/surface/surface_hamiltonian.h"
 #include "cubemono/surface/surface_lattice_checks.h"
@@ -163,10 +164,10 @@ TEST_CASE("Table III from the generic surface path: surface_spectrum on the cube
   for (const auto& row : rows) {
     const long M = std::stol(row[0]);
     const Manifold& m = columns[M].manifolds[std::stoul(row[1]) - 1];
-    char energy[32];
-    std::snprintf(energy, sizeof energy, "%.3f", m.energy);
+    // As the reports print it: M = 0's constant state, zero to rounding, is "0.000" either sign.
+    const std::string energy = fixed(m.energy, 3);
     INFO("M = " << M << ", manifold " << row[1] << ": " << energy << " " << m.label.value_or("-") << " (" << m.degeneracy << ")");
-    CHECK(std::string(energy) == row[2]);
+    CHECK(energy == row[2]);
     CHECK(m.label == row[3]);
     CHECK(std::to_string(m.degeneracy) == row[4]);
   }

@@ -1,10 +1,10 @@
-// The surfaces' symmetry sectors: each an orthonormal eigenspace of the vertex rotation with the
-// eigenvalue it claims (checked by applying the operator's sparse matrix, a different code path
-// from the orbit construction), together the whole space, mirrored pairs mapped onto each other
-// by W; and the spectrum solved by sectors equal to the full matrix's, manifold by manifold, with
-// the same labels.
+// The surfaces' symmetry sectors: each one row of an irrep of 2G, checked with every stored
+// operator (a different code path from the rows' construction, which follows the generators
+// orbit by orbit), together the whole space; and the spectrum solved by sectors equal to the full
+// matrix's, manifold by manifold, with the same labels.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 #include "cubemono/lattice/hamiltonian.h"
@@ -14,8 +14,8 @@
 
 using namespace cubemono;
 
-TEST_CASE("the surface sectors are the vertex rotation's eigenspaces, mirrored where O and I invert it", "[surface]") {
-  for (const char* surface : {"tetrahedron", "octahedron", "icosahedron"})
+TEST_CASE("the surface sectors are one row of each irrep of 2G, checked with all |2G| operators", "[surface]") {
+  for (const char* surface : {"tetrahedron", "octahedron", "icosahedron", "cube"})
     for (long M : {0L, 3L, 4L, 5L}) {
       INFO(surface << " M = " << M);
       const auto solid = cached_platonic_solid(surface);
@@ -23,39 +23,47 @@ TEST_CASE("the surface sectors are the vertex rotation's eigenspaces, mirrored w
       const SurfaceGaugeField f = surface_gauge_field(mesh, make_rational(M));
       const SurfaceGroup g = surface_group(*solid);
       const std::vector<SurfaceRotation> ops = surface_rotations(f, g);
-      const SurfaceSectorOperators which = surface_sector_operators(*solid, g);
-      CHECK(which.order == solid->vertex_valence());
-      // T's C3 is not conjugate to its inverse; O's C4 and I's C5 are.
-      CHECK((which.mirror >= 0) == (std::string(surface) != "tetrahedron"));
+      const IrrepRowGroup group = surface_irrep_row_group(*solid, g, M);
       const std::vector<Sector> sectors = surface_symmetry_sectors(f, g, ops);
-      const auto& u = ops[static_cast<std::size_t>(which.rotation)];
+      const auto& u = ops[static_cast<std::size_t>(group.row_element)];
       const SparseComplex um = phased_permutation_matrix(u.image, u.phase, f.D);
       const SparseComplex h = build_surface_hamiltonian(f);
       const Eigen::Index n = static_cast<Eigen::Index>(mesh->site_count());
-      Eigen::Index total = 0;
-      for (std::size_t s = 0; s < sectors.size(); ++s) {
-        const Eigen::MatrixXcd b(sectors[s].basis);
-        total += b.cols();
-        // lambda^k = (-1)^M.
-        CHECK(std::abs(std::pow(sectors[s].eigenvalue, which.order) - (M % 2 ? -1.0 : 1.0)) < 1e-12);
-        // Orthonormal, an eigenspace of U, invariant under H (the last is what the solver needs).
+      const double order = static_cast<double>(g.table.order());
+      // The operators' traces, tr U(g): the phases at the sites each fixes (from the stored
+      // operators, not from the generators the rows are built with).
+      std::vector<std::complex<double>> trace(ops.size(), 0.0);
+      for (std::size_t e = 0; e < ops.size(); ++e)
+        for (Eigen::Index i = 0; i < n; ++i)
+          if (ops[e].image[static_cast<std::size_t>(i)] == i) trace[e] += unit_phase(ops[e].phase[static_cast<std::size_t>(i)], f.D);
+      CHECK(represented_states(sectors) == static_cast<std::size_t>(n));
+      double dimensions = 0;  // sum of d_Gamma over the irreps that occur
+      for (const Sector& s : sectors) {
+        INFO("row of " << s.irrep);
+        const auto at = std::find(group.irrep_names.begin(), group.irrep_names.end(), s.irrep);
+        REQUIRE(at != group.irrep_names.end());
+        const std::vector<std::complex<double>>& chi = group.characters[static_cast<std::size_t>(at - group.irrep_names.begin())];
+        CHECK(std::abs(chi[static_cast<std::size_t>(g.table.identity)] - static_cast<double>(s.multiplicity)) < 1e-12);
+        dimensions += s.multiplicity;
+        const Eigen::MatrixXcd b(s.basis);
+        // Orthonormal, an eigenspace of the row element's U, invariant under H.
         CHECK((b.adjoint() * b - Eigen::MatrixXcd::Identity(b.cols(), b.cols())).norm() < 1e-12);
-        CHECK((Eigen::MatrixXcd(um * b) - sectors[s].eigenvalue * b).norm() < 1e-11);
+        CHECK((Eigen::MatrixXcd(um * b) - s.eigenvalue * b).norm() < 1e-11);
         const Eigen::MatrixXcd hb = h * b;
         CHECK((hb - b * (b.adjoint() * hb)).norm() < 1e-9 * std::max(1.0, hb.norm()));
-        // About a k-th of the space (the sites on the axis aside), a half of that for W's halves.
-        const double share = static_cast<double>(n) / which.order / (sectors[s].c2x_eigenvalue != 0 ? 2.0 : 1.0);
-        CHECK(std::abs(static_cast<double>(b.cols()) / share - 1.0) < 0.15);
-        if (sectors[s].mirror_of >= 0) {
-          const Eigen::MatrixXcd src(sectors[static_cast<std::size_t>(sectors[s].mirror_of)].basis);
-          const Eigen::MatrixXcd image = sectors[s].mirror * src;
-          CHECK(src.cols() == b.cols());
-          CHECK((image - b * (b.adjoint() * image)).norm() < 1e-11);
-          CHECK(std::abs(sectors[s].eigenvalue - std::conj(sectors[static_cast<std::size_t>(sectors[s].mirror_of)].eigenvalue)) < 1e-12);
+        // The irrep's character projector from all |2G| operators leaves the row as it is, and its
+        // dimension is the irrep's multiplicity, (1/|G|) sum_g chi(g)^* tr U(g).
+        Eigen::MatrixXcd projected = Eigen::MatrixXcd::Zero(n, b.cols());
+        std::complex<double> multiplicity = 0;
+        for (std::size_t e = 0; e < ops.size(); ++e) {
+          projected += std::conj(chi[e]) * Eigen::MatrixXcd(phased_permutation_matrix(ops[e].image, ops[e].phase, f.D) * b);
+          multiplicity += std::conj(chi[e]) * trace[e];
         }
+        CHECK((projected * (s.multiplicity / order) - b).norm() < 1e-10);
+        CHECK(std::abs(multiplicity / order - static_cast<double>(b.cols())) < 1e-9);
       }
-      CHECK(total == n);
-      // Pairwise orthogonal: the sectors are different eigenspaces, or W's two halves of one.
+      // The rows together solve (sum d_Gamma) / |G| of the space, |G| the rotation group's order.
+      CHECK(static_cast<double>(solved_states(sectors)) / static_cast<double>(n) == Approx(dimensions / (order / 2)).margin(0.03));
       for (std::size_t s = 0; s < sectors.size(); ++s)
         for (std::size_t r = s + 1; r < sectors.size(); ++r)
           CHECK(Eigen::MatrixXcd(sectors[s].basis.adjoint() * sectors[r].basis).norm() < 1e-12);

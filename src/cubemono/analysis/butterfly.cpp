@@ -70,23 +70,19 @@ ButterflyColumn full_spectrum(long M, int nd, HamiltonianKind kind) {
     throw std::invalid_argument("butterfly: the butterfly is of the hopping matrices (Hofstadter or onsite)");
   auto lattice = std::make_shared<const CubeLattice>(cube_lattice(nd));
   GaugeField f = gauge_field(lattice, Rational(M));
-  const std::vector<GaugeRotation> ops = gauge_rotations(f);
+  const std::vector<GaugeRotation> ops = gauge_rotations(f, sector_operator_indices());
   const SparseComplex h = build_hamiltonian(f, kind);
+  // One row of each irrep: its values, each repeated over the irrep's dimension, are the whole
+  // spectrum (a multiplet has one vector in the row).
   const std::vector<Sector> sectors = symmetry_sectors(f, ops);
-  std::vector<Eigen::VectorXd> values(sectors.size());
-  for (std::size_t s = 0; s < sectors.size(); ++s) {
-    if (sectors[s].mirror_of >= 0 || sectors[s].basis.cols() == 0) continue;
-    const Eigen::MatrixXcd hs = Eigen::MatrixXcd(SparseComplex(sectors[s].basis.adjoint() * (h * sectors[s].basis)));
-    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd> es(hs, Eigen::EigenvaluesOnly);
-    if (es.info() != Eigen::Success) throw std::runtime_error("butterfly: a dense sector solve failed");
-    values[s] = es.eigenvalues();
-  }
   ButterflyColumn c;
   c.M = M;
   c.flux = static_cast<double>(M) / static_cast<double>(period);
-  for (std::size_t s = 0; s < sectors.size(); ++s) {
-    const Eigen::VectorXd& v = values[sectors[s].mirror_of >= 0 ? static_cast<std::size_t>(sectors[s].mirror_of) : s];
-    c.energies.insert(c.energies.end(), v.data(), v.data() + v.size());
+  for (const Sector& sector : sectors) {
+    const Eigen::MatrixXcd hs(sector_hamiltonian(h, sector.basis));
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd> es(hs, Eigen::EigenvaluesOnly);
+    if (es.info() != Eigen::Success) throw std::runtime_error("butterfly: a dense sector solve failed");
+    for (Eigen::Index j = 0; j < es.eigenvalues().size(); ++j) c.energies.insert(c.energies.end(), static_cast<std::size_t>(sector.multiplicity), es.eigenvalues()[j]);
   }
   if (c.energies.size() != lattice->sites.size()) throw std::logic_error("butterfly: the sectors do not give N eigenvalues");
   std::sort(c.energies.begin(), c.energies.end());

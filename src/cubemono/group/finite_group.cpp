@@ -13,6 +13,30 @@ std::vector<int> inverses(const FiniteGroup& g) {
   return inv;
 }
 
+std::vector<int> generated_subgroup(const FiniteGroup& g, const std::vector<int>& generators) {
+  std::vector<char> in(g.order(), 0);
+  std::vector<int> members{g.identity};
+  in[static_cast<std::size_t>(g.identity)] = 1;
+  for (std::size_t i = 0; i < members.size(); ++i)
+    for (int a : generators) {
+      const int p = g.multiply(a, members[i]);
+      if (!in[static_cast<std::size_t>(p)]) in[static_cast<std::size_t>(p)] = 1, members.push_back(p);
+    }
+  std::sort(members.begin(), members.end());
+  return members;
+}
+
+std::vector<int> generating_set(const FiniteGroup& g, int first) {
+  std::vector<int> set{first};
+  while (true) {
+    const std::vector<int> h = generated_subgroup(g, set);
+    if (h.size() == g.order()) return set;
+    int next = 0;
+    while (std::binary_search(h.begin(), h.end(), next)) ++next;
+    set.push_back(next);
+  }
+}
+
 std::vector<int> element_orders(const FiniteGroup& g) {
   std::vector<int> orders(g.order());
   for (std::size_t a = 0; a < g.order(); ++a) {

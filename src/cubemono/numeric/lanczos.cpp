@@ -382,9 +382,10 @@ bool factor_at(ShiftInvert& p, double shift) {
 }
 
 void prepare(ShiftInvert& p, const SparseHermitian& h, const EigenOptions& opt, double residual_tolerance,
-             double cluster_tolerance) {
+             double cluster_tolerance, double known_lower) {
   p.h = &h;
   auto [lower, upper] = gershgorin_bounds(h);
+  if (known_lower > lower) lower = known_lower;
   p.base.norm_bound = std::max({std::abs(lower), std::abs(upper), 1.0});
   p.base.residual_tolerance = residual_tolerance;
   p.base.cluster_tolerance = cluster_tolerance;

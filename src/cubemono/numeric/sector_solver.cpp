@@ -6,11 +6,15 @@
 #include <cstdio>
 #include <limits>
 #include <memory>
+#include <mutex>
 #include <random>
 #include <stdexcept>
+#include <string>
+#include <tuple>
 
 #include <Eigen/Eigenvalues>
 
+#include "cubemono/numeric/multiplet_span.h"
 #include "cubemono/numeric/parallel_for.h"
 #include "cubemono/numeric/shift_invert.h"
 
@@ -64,15 +68,38 @@ SparseHermitian sector_hamiltonian(const SparseHermitian& h, const SparseHermiti
   return out;
 }
 
+std::size_t represented_states(const std::vector<Sector>& sectors) {
+  std::size_t total = 0;
+  for (const Sector& s : sectors) total += static_cast<std::size_t>(s.basis.cols()) * static_cast<std::size_t>(s.multiplicity);
+  return total;
+}
+
+std::size_t solved_states(const std::vector<Sector>& sectors) {
+  std::size_t total = 0;
+  for (const Sector& s : sectors)
+    if (s.mirror_of < 0) total += static_cast<std::size_t>(s.basis.cols());
+  return total;
+}
+
+namespace {
+
+// The states a sector eigenvector stands for, in the full space: the vector itself, its mirror
+// image, or its whole multiplet (one row of an irrep, spanned by words in the partners).
+Eigen::MatrixXcd lifted_states(const Sector& sector, const Eigen::VectorXcd& full) {
+  if (sector.multiplicity <= 1) return full;
+  if (!sector.partners) throw std::logic_error("an irrep row of multiplicity " + std::to_string(sector.multiplicity) + " has no partners");
+  return multiplet_span(full, *sector.partners, sector.multiplicity);
+}
+
+}  // namespace
+
 SectorResult lowest_eigenpairs_in_sectors(const SparseHermitian& h, const std::vector<Sector>& sectors, std::size_t k,
                                           const EigenOptions& options, std::size_t sector_block) {
   const std::size_t n = static_cast<std::size_t>(h.rows());
   if (k == 0 || k > n)
     throw std::invalid_argument("lowest_eigenpairs_in_sectors: k = " + std::to_string(k) + " must be in 1.." +
                                 std::to_string(n) + " (the matrix dimension)");
-  std::size_t total = 0;
-  for (const Sector& s : sectors) total += static_cast<std::size_t>(s.basis.cols());
-  if (total != n) throw std::invalid_argument("lowest_eigenpairs_in_sectors: the sectors do not span the space");
+  if (represented_states(sectors) != n) throw std::invalid_argument("lowest_eigenpairs_in_sectors: the sectors do not span the space");
   SectorResult out;
   EigenResult& merged = out.result;
   merged.norm_bound = std::max(gershgorin_norm(h), 1.0);
@@ -84,11 +111,13 @@ SectorResult lowest_eigenpairs_in_sectors(const SparseHermitian& h, const std::v
   std::vector<ShiftInvert> prepared(S);
   std::vector<std::size_t> want(S), block(S, std::max<std::size_t>(sector_block, 1));
   std::vector<unsigned> seed(S);
-  // Projection and factorization, sector by sector in parallel (they are independent).
+  // Projection and factorization, sector by sector in parallel (they are independent). Each
+  // sector's spectrum lies inside H's, so H's Gershgorin bound serves every sector's shift.
+  const double lower = gershgorin_bounds(h).first;
   parallel_for(S, options.threads, [&](std::size_t s) {
     if (sectors[s].mirror_of >= 0) return;  // solved through its mirror
     hs[s] = sector_hamiltonian(h, sectors[s].basis);
-    if (hs[s].rows() > 0) prepare(prepared[s], hs[s], options, merged.residual_tolerance, merged.cluster_tolerance);
+    if (hs[s].rows() > 0) prepare(prepared[s], hs[s], options, merged.residual_tolerance, merged.cluster_tolerance, lower);
   });
   for (std::size_t s = 0; s < S; ++s) {
     if (prepared[s].failed) {
@@ -128,17 +157,19 @@ SectorResult lowest_eigenpairs_in_sectors(const SparseHermitian& h, const std::v
       solved[s] = true;
       if (out.per_sector[s].status != SolverStatus::Converged) return report_failed_sector(s);
     }
-    // Merge and find the k-th value overall, its cluster completed. A mirrored sector repeats
-    // its source's eigenvalues.
+    // Merge and find the k-th state overall, its cluster completed. A mirrored sector repeats
+    // its source's eigenvalues; an irrep row's eigenvalue is `multiplicity` states (copies
+    // 0..d-1, consecutive after sorting, so that a cluster never splits a multiplet).
     auto source = [&](std::size_t s) { return sectors[s].mirror_of >= 0 ? static_cast<std::size_t>(sectors[s].mirror_of) : s; };
-    std::vector<std::pair<double, std::pair<int, int>>> all;
+    std::vector<std::tuple<double, int, int, int>> all;  // value, sector, pair, copy
     for (std::size_t s = 0; s < S; ++s)
       for (Eigen::Index i = 0; i < out.per_sector[source(s)].values.size(); ++i)
-        all.push_back({out.per_sector[source(s)].values[i], {static_cast<int>(s), static_cast<int>(i)}});
+        for (int c = 0; c < sectors[s].multiplicity; ++c)
+          all.emplace_back(out.per_sector[source(s)].values[i], static_cast<int>(s), static_cast<int>(i), c);
     std::sort(all.begin(), all.end());
     std::size_t kk = std::min(k, all.size());
-    while (kk < all.size() && all[kk].first - all[kk - 1].first <= merged.cluster_tolerance) ++kk;
-    double top = all[kk - 1].first;
+    while (kk < all.size() && std::get<0>(all[kk]) - std::get<0>(all[kk - 1]) <= merged.cluster_tolerance) ++kk;
+    double top = std::get<0>(all[kk - 1]);
     // A sector whose next unreturned eigenvalue could belong to the wanted range must give more.
     bool complete = kk >= k;
     for (std::size_t s = 0; s < S; ++s) {
@@ -153,7 +184,7 @@ SectorResult lowest_eigenpairs_in_sectors(const SparseHermitian& h, const std::v
       }
     }
     if (!complete) continue;
-    double next = kk < all.size() ? all[kk].first : std::numeric_limits<double>::infinity();
+    double next = kk < all.size() ? std::get<0>(all[kk]) : std::numeric_limits<double>::infinity();
     for (std::size_t s = 0; s < S; ++s) next = std::min(next, out.per_sector[source(s)].next_value);
     // Sylvester's law in every sector at one common shift tau above the top of the merged list: a
     // sector counted at its own, lower shift could hide an eigenvalue between that shift and the
@@ -188,7 +219,7 @@ SectorResult lowest_eigenpairs_in_sectors(const SparseHermitian& h, const std::v
       clearance = std::min(clearance, out.per_sector[s].inertia_clearance);
     }
     if (restarted) continue;  // merge again with the completed sectors, and check them again
-    for (std::size_t s = 0; s < S; ++s) inertia += counted[source(s)];
+    for (std::size_t s = 0; s < S; ++s) inertia += counted[source(s)] * sectors[s].multiplicity;
     if (inertia != static_cast<long>(kk) && !std::isnan(tau)) {
       merged.status = SolverStatus::InertiaMismatch;
       merged.detail = "the sectors' Sylvester counts at tau = " + scientific(tau) + " add up to " + std::to_string(inertia) +
@@ -209,16 +240,39 @@ SectorResult lowest_eigenpairs_in_sectors(const SparseHermitian& h, const std::v
     merged.residuals.resize(kk);
     merged.vectors.resize(n, kk);
     out.sector_of.resize(kk);
-    // Each pair lifted to the full space and its residual taken there with H itself (a column each).
-    parallel_for(kk, options.threads, [&](std::size_t i) {
-      auto [s, j] = all[i].second;
-      merged.values[i] = all[i].first;
-      std::size_t src = source(s);
-      Eigen::VectorXcd v = sectors[src].basis * out.per_sector[src].vectors.col(j);
-      merged.vectors.col(i) = sectors[s].mirror_of >= 0 ? Eigen::VectorXcd(sectors[s].mirror * v) : v;
-      merged.residuals[i] = (h * merged.vectors.col(i) - merged.values[i] * merged.vectors.col(i)).norm();
-      out.sector_of[i] = s;
+    // Each pair lifted to the full space (with its multiplet's partners, at its first copy) and
+    // every state's residual taken there with H itself (a column each).
+    std::vector<std::size_t> firsts;
+    for (std::size_t i = 0; i < kk; ++i)
+      if (std::get<3>(all[i]) == 0) firsts.push_back(i);
+    std::string lift_error;
+    std::mutex lift_mutex;
+    parallel_for(firsts.size(), options.threads, [&](std::size_t f) {
+      const std::size_t i = firsts[f];
+      const auto [value, s, j, copy] = all[i];
+      const std::size_t src = source(static_cast<std::size_t>(s));
+      const Eigen::VectorXcd v = sectors[src].basis * out.per_sector[src].vectors.col(j);
+      const Sector& sector = sectors[static_cast<std::size_t>(s)];
+      Eigen::MatrixXcd states;
+      try {
+        states = sector.mirror_of >= 0 ? Eigen::MatrixXcd(sector.mirror * v) : lifted_states(sector, v);
+      } catch (const std::logic_error& e) {
+        const std::lock_guard<std::mutex> lock(lift_mutex);
+        lift_error = e.what();  // any one of them is the report
+        return;
+      }
+      for (Eigen::Index c = 0; c < states.cols(); ++c) {
+        merged.values[i + c] = value;
+        merged.vectors.col(i + c) = states.col(c);
+        merged.residuals[i + c] = (h * states.col(c) - value * states.col(c)).norm();
+        out.sector_of[i + c] = s;
+      }
     });
+    if (!lift_error.empty()) {
+      merged.status = SolverStatus::NotConverged;
+      merged.detail = "a multiplet could not be spanned from its sector vector: " + lift_error;
+      return out;
+    }
     merged.next_value = next;
     merged.inertia_count = inertia;
     merged.inertia_shift = tau;
@@ -228,8 +282,12 @@ SectorResult lowest_eigenpairs_in_sectors(const SparseHermitian& h, const std::v
     merged.block_size = *std::max_element(block.begin(), block.end());
     merged.iterations = 0;
     for (const EigenResult& r : out.per_sector) merged.iterations += r.iterations;
-    merged.detail = "per symmetry sector (" + std::to_string(S) + " sectors, " + std::to_string(solved_sectors) +
-                     " solved, the others their mirror images), shift-invert block Lanczos, block " +
+    const bool rows = std::any_of(sectors.begin(), sectors.end(), [](const Sector& x) { return !x.irrep.empty(); });
+    merged.detail = "per symmetry sector (" + std::to_string(S) + " sectors" +
+                     (rows ? ", one row of each irrep, " + std::to_string(solved_states(sectors)) + " of " + std::to_string(n) +
+                                 " states solved, the partners spanned by the generators"
+                           : ", " + std::to_string(solved_sectors) + " solved, the others their mirror images") +
+                     "), shift-invert block Lanczos, block " +
                      std::to_string(merged.block_size) + ", " + std::to_string(merged.iterations) +
                      " block iterations in all" +
                      (dense_sectors ? " (" + std::to_string(dense_sectors) + " small sectors solved densely: their whole "
@@ -250,9 +308,9 @@ SectorResult lowest_eigenpairs_in_sectors(const SparseHermitian& h, const std::v
 
 EigenResult all_eigenpairs_in_sectors(const SparseHermitian& h, const std::vector<Sector>& sectors) {
   const Eigen::Index n = h.rows();
-  Eigen::Index total = 0;
-  for (const Sector& sector : sectors) total += sector.basis.cols();
-  if (total != n) throw std::invalid_argument("all_eigenpairs_in_sectors: the sectors hold " + std::to_string(total) + " of " + std::to_string(n) + " states");
+  const std::size_t total = represented_states(sectors);
+  if (total != static_cast<std::size_t>(n))
+    throw std::invalid_argument("all_eigenpairs_in_sectors: the sectors hold " + std::to_string(total) + " of " + std::to_string(n) + " states");
   EigenResult r;
   std::vector<Eigen::VectorXd> values(sectors.size());
   std::vector<Eigen::MatrixXcd> vectors(sectors.size());
@@ -266,8 +324,14 @@ EigenResult all_eigenpairs_in_sectors(const SparseHermitian& h, const std::vecto
       r.detail = "the dense eigensolver did not converge in sector " + std::to_string(s);
       return r;
     }
-    values[s] = eig.eigenvalues();
-    vectors[s] = sector.basis * eig.eigenvectors();
+    const Eigen::MatrixXcd own = sector.basis * eig.eigenvectors();
+    const int d = sector.multiplicity;
+    values[s].resize(eig.eigenvalues().size() * d);
+    vectors[s].resize(n, own.cols() * d);
+    for (Eigen::Index j = 0; j < own.cols(); ++j) {
+      values[s].segment(j * d, d).setConstant(eig.eigenvalues()[j]);
+      vectors[s].middleCols(j * d, d) = lifted_states(sector, own.col(j));
+    }
   }
   for (std::size_t s = 0; s < sectors.size(); ++s)
     if (sectors[s].mirror_of >= 0) {
@@ -280,7 +344,8 @@ EigenResult all_eigenpairs_in_sectors(const SparseHermitian& h, const std::vecto
     for (Eigen::Index j = 0; j < values[s].size(); ++j) order.push_back({values[s][j], {s, j}});
   std::sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   r.status = SolverStatus::Converged;
-  r.detail = "dense, per symmetry sector (" + std::to_string(sectors.size()) + " sectors)";
+  r.detail = "dense, per symmetry sector (" + std::to_string(sectors.size()) + " sectors, " + std::to_string(solved_states(sectors)) +
+             " of " + std::to_string(n) + " states solved)";
   r.values.resize(n);
   r.vectors.resize(n, n);
   for (Eigen::Index i = 0; i < n; ++i) {

@@ -4,6 +4,8 @@
 /// by the certified solver of eigensolver.h (its own Sylvester count and deflated restarts), a
 /// sector is asked for more pairs until its next eigenvalue lies above the k-th overall, and
 /// sectors that are mirror images of one another are solved once.
+#include <memory>
+#include <string>
 #include <vector>
 
 #include "cubemono/numeric/eigensolver.h"
@@ -11,7 +13,9 @@
 namespace cubemono {
 
 /// A symmetry sector: an orthonormal basis (N x N_s, sparse) of one eigenspace of a symmetry
-/// operator that commutes with H, and that eigenvalue.
+/// operator that commutes with H, and that eigenvalue. A sector may be one row of a
+/// d-dimensional irrep (multiplicity d): each of its eigenvalues is then a multiplet of d states
+/// of H, the sector vector's span under words in `partners` (unitaries commuting with H).
 struct Sector {
   Eigen::SparseMatrix<std::complex<double>> basis;  // orthonormal columns spanning the sector
   std::complex<double> eigenvalue;                   // of the symmetry operator on the sector
@@ -20,7 +24,15 @@ struct Sector {
   // this sector's spectrum is that sector's and its eigenvectors are W times those. -1: none.
   int mirror_of = -1;
   Eigen::SparseMatrix<std::complex<double>> mirror;  // W, N x N, used when mirror_of >= 0
+  int multiplicity = 1;                              // states of H per sector eigenvalue
+  std::string irrep;                                 // the irrep whose row this is ("": none)
+  std::shared_ptr<const std::vector<SparseHermitian>> partners;  // used when multiplicity > 1
 };
+
+/// The states of H a set of sectors stands for: the sum of dim x multiplicity (N when they span
+/// the space), and the dimensions actually solved (mirrored sectors are not).
+std::size_t represented_states(const std::vector<Sector>& sectors);
+std::size_t solved_states(const std::vector<Sector>& sectors);
 
 /// B^* H B for a basis B (N x N_s) with few entries per column: column b is B^* (H b_b), summed in
 /// a dense accumulator over the rows it touches and written straight into compressed columns.
@@ -31,7 +43,8 @@ SparseHermitian sector_hamiltonian(const SparseHermitian& h, const SparseHermiti
 /// lowest_eigenpairs with `sector_block` as block size, each sector is asked for more pairs until
 /// its next (unreturned, converged) eigenvalue lies above the k-th overall (cluster completed),
 /// and the union is returned in ascending order with sector_of[i] naming the sector of pair i.
-/// The sectors must be orthogonal and together span the space (checked by dimension).
+/// The sectors must be orthogonal and together span the space (checked by dimension, counting
+/// each irrep row's multiplicity); a row's pairs come out as whole multiplets (multiplet_span).
 struct SectorResult {
   EigenResult result;           // merged pairs (vectors in the full space), as from lowest_eigenpairs
   std::vector<int> sector_of;   // sector index of each returned pair

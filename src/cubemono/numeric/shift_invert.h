@@ -4,6 +4,7 @@
 /// for shift-invert Lanczos, the Lanczos run on it, and Sylvester's certification with deflated
 /// restarts. lanczos.cpp, inertia.cpp and sector_solver.cpp share these.
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -60,9 +61,12 @@ std::size_t drop_ghost_copies(const SparseHermitian& h, Eigen::VectorXd& values,
                               std::size_t count, double window, double residual_tolerance);
 
 /// Bounds, tolerances, shift sigma = lower - 1 and the LDL^T factor of H - sigma (none when
-/// N <= dense_limit); p.failed if the factorization fails or a pivot is not positive.
+/// N <= dense_limit); p.failed if the factorization fails or a pivot is not positive. `lower` is
+/// h's Gershgorin bound, or `known_lower` when that is higher: a sector B^* H B (B orthonormal)
+/// has its spectrum inside H's, but its own Gershgorin discs can reach far below when B's columns
+/// mix many sites (the irrep rows), and a shift far below the spectrum slows Lanczos down.
 void prepare(ShiftInvert& p, const SparseHermitian& h, const EigenOptions& opt, double residual_tolerance,
-             double cluster_tolerance);
+             double cluster_tolerance, double known_lower = -std::numeric_limits<double>::infinity());
 /// At least k lowest pairs of the prepared matrix in the orthogonal complement of `locked`:
 /// dense when p has no factor, else block Lanczos with block b from a start block seeded by seed.
 EigenResult solve_prepared(ShiftInvert& p, std::size_t k, const EigenOptions& opt, std::size_t b, unsigned seed,

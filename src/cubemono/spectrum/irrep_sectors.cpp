@@ -1,0 +1,238 @@
+// Full-group sectors: one row of each irrep, from projectors built on each orbit of sites.
+#include "cubemono/spectrum/irrep_sectors.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include <Eigen/Dense>
+
+#include "cubemono/group/character_table.h"
+#include "cubemono/lattice/hamiltonian.h"
+#include "cubemono/numeric/parallel_for.h"
+#include "cubemono/spectrum/sectors.h"
+
+namespace cubemono {
+
+namespace {
+
+using Complex = std::complex<double>;
+
+// One irrep's row: its dimension, the lambda of c and the projector's weights w(g).
+struct Row {
+  std::size_t irrep = 0;
+  int dimension = 0;
+  Complex lambda;
+  std::vector<Complex> weight;  // [element]
+};
+
+// The rows that occur, each with an eigenvalue of U(c) of multiplicity one in the irrep.
+std::vector<Row> rows_of(const IrrepRowGroup& g) {
+  const FiniteGroup& t = *g.table;
+  const std::size_t order = t.order();
+  const std::vector<int> inv = inverses(t);
+  std::vector<int> powers{t.identity};  // c^j, j = 0..k-1
+  for (int p = g.row_element; p != t.identity; p = t.multiply(g.row_element, p)) powers.push_back(p);
+  const std::size_t k = powers.size();
+  std::vector<Row> rows;
+  for (std::size_t i = 0; i < g.characters.size(); ++i) {
+    const std::vector<Complex>& chi = g.characters[i];
+    const int d = static_cast<int>(std::lround(chi[static_cast<std::size_t>(t.identity)].real()));
+    if (g.central >= 0 && std::abs(chi[static_cast<std::size_t>(g.central)] - static_cast<double>(g.central_sign * d)) > 1e-9) continue;
+    Row row;
+    row.irrep = i;
+    row.dimension = d;
+    bool found = false;
+    for (std::size_t s = 0; s < k && !found; ++s) {
+      const Complex lambda = std::polar(1.0, 2 * M_PI * static_cast<double>(s) / static_cast<double>(k));
+      Complex mu = 0;
+      for (std::size_t j = 0; j < k; ++j) mu += chi[static_cast<std::size_t>(powers[j])] * std::pow(lambda, -static_cast<int>(j));
+      mu /= static_cast<double>(k);
+      if (std::abs(mu - 1.0) < 1e-9) row.lambda = lambda, found = true;
+    }
+    if (!found)
+      throw std::logic_error("irrep_row_sectors: " + g.irrep_names[i] + " has no eigenvalue of multiplicity one under the row element");
+    row.weight.assign(order, Complex(0));
+    const double scale = static_cast<double>(d) / static_cast<double>(order * k);
+    for (std::size_t e = 0; e < order; ++e)
+      for (std::size_t j = 0; j < k; ++j)
+        row.weight[e] += std::conj(chi[static_cast<std::size_t>(t.multiply(static_cast<int>(e), inv[static_cast<std::size_t>(powers[j])]))]) *
+                         std::pow(row.lambda, -static_cast<int>(j));
+    for (Complex& w : row.weight) w *= scale;
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+// Where U(g) takes the orbit's first site r: U(g) e_r = exp(i pi phase[g] / D) e_{site[g]}.
+struct OrbitAction {
+  std::vector<int> site;
+  std::vector<long long> phase;
+};
+
+OrbitAction orbit_action(int r, const std::vector<SiteAction>& generators, long long D, const FiniteGroup& t) {
+  const std::size_t order = t.order();
+  OrbitAction a;
+  a.site.assign(order, -1);
+  a.phase.assign(order, 0);
+  a.site[static_cast<std::size_t>(t.identity)] = r;
+  std::vector<int> queue{t.identity};
+  for (std::size_t q = 0; q < queue.size(); ++q) {
+    const int g = queue[q];
+    for (const SiteAction& gen : generators) {
+      const int h = t.multiply(gen.element, g);
+      const int s = (*gen.image)[static_cast<std::size_t>(a.site[static_cast<std::size_t>(g)])];
+      long long p = a.phase[static_cast<std::size_t>(g)] + (*gen.phase)[static_cast<std::size_t>(s)];
+      if (p >= 2 * D) p -= 2 * D;
+      if (a.site[static_cast<std::size_t>(h)] >= 0) {
+        if (a.site[static_cast<std::size_t>(h)] != s || a.phase[static_cast<std::size_t>(h)] != p)
+          throw std::logic_error("irrep_row_sectors: the generators' operators do not form a representation of the group (site " +
+                                 std::to_string(r) + ")");
+        continue;
+      }
+      a.site[static_cast<std::size_t>(h)] = s;
+      a.phase[static_cast<std::size_t>(h)] = p;
+      queue.push_back(h);
+    }
+  }
+  if (queue.size() != order) throw std::logic_error("irrep_row_sectors: the generators do not generate the group");
+  return a;
+}
+
+// One orbit's columns for one row: the range of P on the orbit's span, orthonormal.
+using Column = std::vector<std::pair<int, Complex>>;
+
+std::vector<Column> orbit_columns(const OrbitAction& a, const std::vector<int>& orbit, const std::vector<int>& first_element,
+                                  const std::vector<int>& local, const std::vector<Complex>& unit, const Row& row, const FiniteGroup& t) {
+  const Eigen::Index m = static_cast<Eigen::Index>(orbit.size());
+  const std::size_t order = t.order();
+  Eigen::MatrixXcd p = Eigen::MatrixXcd::Zero(m, m);  // column j: P e_{orbit[j]}
+  for (Eigen::Index j = 0; j < m; ++j) {
+    const int h = first_element[static_cast<std::size_t>(j)];
+    const Complex inv_ch = std::conj(unit[static_cast<std::size_t>(h)]);
+    for (std::size_t g = 0; g < order; ++g) {
+      if (row.weight[g] == Complex(0)) continue;
+      const std::size_t gh = static_cast<std::size_t>(t.multiply(static_cast<int>(g), h));
+      p(local[static_cast<std::size_t>(a.site[gh])], j) += row.weight[g] * unit[gh] * inv_ch;
+    }
+  }
+  const double trace = p.trace().real();
+  const long rank = std::lround(trace);
+  if (std::abs(trace - static_cast<double>(rank)) > 1e-8 || rank < 0 || rank > m)
+    throw std::logic_error("irrep_row_sectors: a projector's trace on an orbit is " + std::to_string(trace) + ", not an integer");
+  // Pivoted Gram-Schmidt on the columns of P: the largest remaining column each time, projected
+  // out of all the others (twice, for orthogonality to rounding).
+  std::vector<Column> out;
+  Eigen::MatrixXcd rest = p;
+  for (long r = 0; r < rank; ++r) {
+    Eigen::Index best = 0;
+    const double norm2 = rest.colwise().squaredNorm().maxCoeff(&best);
+    if (!(norm2 > 1e-3)) throw std::logic_error("irrep_row_sectors: a projector's range on an orbit is not clean");
+    Eigen::VectorXcd q = rest.col(best) / std::sqrt(norm2);
+    for (int pass = 0; pass < 2; ++pass) {
+      rest -= q * (q.adjoint() * rest);
+    }
+    Column col;
+    for (Eigen::Index i = 0; i < m; ++i)
+      if (std::abs(q[i]) > 1e-14) col.emplace_back(orbit[static_cast<std::size_t>(i)], q[i]);
+    out.push_back(std::move(col));
+  }
+  if (rank < m && rest.colwise().squaredNorm().maxCoeff() > 1e-16)
+    throw std::logic_error("irrep_row_sectors: a projector has more range on an orbit than its trace");
+  return out;
+}
+
+}  // namespace
+
+std::vector<Sector> irrep_row_sectors(std::size_t sites, const std::vector<SiteAction>& generators, long long D,
+                                      const IrrepRowGroup& group) {
+  const FiniteGroup& t = *group.table;
+  const std::vector<Row> rows = rows_of(group);
+  // The orbits, each by its first site (the generators' permutations generate the group's).
+  std::vector<int> first;
+  {
+    std::vector<char> seen(sites, 0);
+    std::vector<int> stack;
+    for (std::size_t r = 0; r < sites; ++r) {
+      if (seen[r]) continue;
+      first.push_back(static_cast<int>(r));
+      seen[r] = 1;
+      stack.assign(1, static_cast<int>(r));
+      while (!stack.empty()) {
+        const int s = stack.back();
+        stack.pop_back();
+        for (const SiteAction& gen : generators) {
+          const int u = (*gen.image)[static_cast<std::size_t>(s)];
+          if (!seen[static_cast<std::size_t>(u)]) seen[static_cast<std::size_t>(u)] = 1, stack.push_back(u);
+        }
+      }
+    }
+  }
+  // Each orbit's columns for every row, orbit by orbit (independent) on all cores.
+  std::vector<std::vector<std::vector<Column>>> columns(first.size());  // [orbit][row]
+  const std::size_t chunk = 256;
+  parallel_for((first.size() + chunk - 1) / chunk, 0, [&](std::size_t c) {
+    std::vector<int> local(sites, -1);
+    for (std::size_t o = c * chunk; o < std::min(first.size(), (c + 1) * chunk); ++o) {
+      const OrbitAction a = orbit_action(first[o], generators, D, t);
+      std::vector<int> orbit, first_element;
+      for (std::size_t g = 0; g < t.order(); ++g)
+        if (local[static_cast<std::size_t>(a.site[g])] < 0) {
+          local[static_cast<std::size_t>(a.site[g])] = static_cast<int>(orbit.size());
+          orbit.push_back(a.site[g]);
+          first_element.push_back(static_cast<int>(g));
+        }
+      std::vector<Complex> unit(t.order());
+      for (std::size_t g = 0; g < t.order(); ++g) unit[g] = unit_phase(a.phase[g], D);
+      columns[o].resize(rows.size());
+      for (std::size_t i = 0; i < rows.size(); ++i) columns[o][i] = orbit_columns(a, orbit, first_element, local, unit, rows[i], t);
+      for (int s : orbit) local[static_cast<std::size_t>(s)] = -1;
+    }
+  });
+  auto partners = std::make_shared<std::vector<SparseHermitian>>();
+  for (const SiteAction& gen : generators) partners->push_back(phased_permutation_matrix(*gen.image, *gen.phase, D));
+  std::vector<Sector> out;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    std::vector<Eigen::Triplet<Complex>> triplets;
+    int col = 0;
+    for (std::size_t o = 0; o < first.size(); ++o)
+      for (const Column& c : columns[o][i]) {
+        for (const auto& [site, value] : c) triplets.emplace_back(site, col, value);
+        ++col;
+      }
+    if (col == 0) continue;
+    Sector s;
+    s.basis.resize(static_cast<Eigen::Index>(sites), col);
+    s.basis.setFromTriplets(triplets.begin(), triplets.end());
+    s.eigenvalue = rows[i].lambda;
+    s.multiplicity = rows[i].dimension;
+    s.irrep = group.irrep_names[rows[i].irrep];
+    s.partners = partners;
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+std::vector<Sector> cube_irrep_sectors(const GaugeField& f, const std::vector<GaugeRotation>& ops) {
+  const CubeGroup& g = cached_binary_octahedral();
+  const CharacterTable& table = cached_character_table(g);
+  IrrepRowGroup group;
+  group.table = &g.table;
+  group.irrep_names = table.irrep_names;
+  for (const ClassFunction& chi : table.irr) {
+    std::vector<Complex> per_element(g.table.order());
+    for (std::size_t e = 0; e < per_element.size(); ++e) per_element[e] = chi[static_cast<std::size_t>(g.class_of[e])].to_double();
+    group.characters.push_back(std::move(per_element));
+  }
+  const std::vector<int> which = sector_operator_indices();  // C4 about +z, then C3 about (1,1,1)
+  group.row_element = which[0];
+  group.central = element_index(g, Quat{QSqrt2(-1), QSqrt2(), QSqrt2(), QSqrt2()});
+  group.central_sign = f.M.get_num().get_si() % 2 == 0 ? 1 : -1;
+  std::vector<SiteAction> generators;
+  for (int e : which) {
+    const GaugeRotation& u = ops.at(static_cast<std::size_t>(e));
+    generators.push_back({e, &u.image, &u.phase});
+  }
+  return irrep_row_sectors(f.lattice->sites.size(), generators, f.D, group);
+}
+
+}  // namespace cubemono

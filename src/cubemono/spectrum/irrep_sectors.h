@@ -1,0 +1,66 @@
+#pragma once
+/// \file irrep_sectors.h
+/// Full-group symmetry sectors: one row of each irrep of the surface's (double) group G, so that
+/// the solver works in subspaces of about d_Gamma N / |G| states instead of the eigenspaces of one
+/// rotation. The row of Gamma is picked by an element c of G (the cube's C4, a surface's vertex
+/// rotation): it is the image of
+///
+///   P_{Gamma,lambda} = P^Gamma P_lambda,  P^Gamma = (d/|G|) sum_g chi_Gamma(g)^* U(g),
+///   P_lambda = (1/k) sum_j lambda^-j U(c)^j   (k the order of c, lambda^k = 1),
+///
+/// with lambda an eigenvalue of U(c) of multiplicity one in Gamma restricted to <c> (that
+/// multiplicity, (1/k) sum_j chi_Gamma(c^j) lambda^-j, comes from the characters). Then every
+/// Gamma multiplet of H has exactly one vector in the row, and the G-span of that vector is the
+/// multiplet (Schur): the sector solver returns each sector eigenvalue d_Gamma times, its partners
+/// spanned by words in the generators (multiplet_span).
+///
+/// The U(g) are never stored: for each orbit of sites, U(g) e_r is followed from U(1) e_r = e_r
+/// along the Cayley graph of the generators, U(a g) e_r = U(a) U(g) e_r, in exact integer phases
+/// (multiples of pi/D); an element reached twice must give the same site and phase, which checks
+/// that the generators' operators form a representation of G. On the orbit's span P e_t (t = the
+/// site of U(h) e_r, reached with phase c_h) is (1/c_h) sum_g w(g) c_{gh} e_{t_gh}, with
+/// w(g) = (d/(|G| k)) sum_j chi_Gamma(g c^-j)^* lambda^-j; its rank is its trace, and its range
+/// gets an orthonormal basis by pivoted Gram-Schmidt, supported on the orbit.
+#include <complex>
+#include <string>
+#include <vector>
+
+#include "cubemono/group/finite_group.h"
+#include "cubemono/lattice/gauge_rotation.h"
+#include "cubemono/numeric/sector_solver.h"
+
+namespace cubemono {
+
+/// One generator's site action: U e_i = exp(i pi phase[R i] / D) e_{R i}, and its element.
+struct SiteAction {
+  int element = -1;                     // index in the group's table
+  const std::vector<int>* image = nullptr;
+  const std::vector<long long>* phase = nullptr;
+};
+
+/// What the irrep rows need to know of the group: its table, the characters (per irrep, per
+/// element, as complex doubles of the exact values) with the irreps' names, and the element c
+/// that picks the rows.
+struct IrrepRowGroup {
+  const FiniteGroup* table = nullptr;
+  std::vector<std::string> irrep_names;
+  std::vector<std::vector<std::complex<double>>> characters;  // [irrep][element]
+  int row_element = -1;
+  int central = -1;        // the element -1 of the double group (-1: none)
+  int central_sign = 1;    // how it acts, U(-1) = (-1)^M: the irreps with chi(-1) = -d for +1 do not occur
+};
+
+/// The rows: for each irrep Gamma that occurs, one Sector with `multiplicity` = d_Gamma, `irrep`
+/// its name, `eigenvalue` the lambda of c, and `partners` the generators' operator matrices.
+/// Sectors of no states are left out. \throws std::logic_error if the generators do not act as a
+/// representation of the table, if some Gamma has no eigenvalue of multiplicity one under c, or a
+/// projector's range is not numerically clean (eigenvalues of P on an orbit not near 0 or 1).
+std::vector<Sector> irrep_row_sectors(std::size_t sites, const std::vector<SiteAction>& generators, long long D,
+                                      const IrrepRowGroup& group);
+
+/// The cube's rows (the group 2O, c = C4 about +z, generators C4 and C3; the representation of O
+/// is that of 2O with U(-1) = 1 when M is even). \pre ops built for at least
+/// sector_operator_indices() (indexed like 2O).
+std::vector<Sector> cube_irrep_sectors(const GaugeField& f, const std::vector<GaugeRotation>& ops);
+
+}  // namespace cubemono
