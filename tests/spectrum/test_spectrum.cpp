@@ -164,7 +164,7 @@ TEST_CASE("irrep rows: one row of each irrep of O or 2O, checked against the 48 
   }
 }
 
-TEST_CASE("multiplet_span: a row vector's partners are its irrep's multiplet; a mixture of two irreps is refused", "[spectrum]") {
+TEST_CASE("multiplet_span: a row vector's partners are its irrep's multiplet, and a mixture of two irreps is refused", "[spectrum]") {
   auto lattice = std::make_shared<const CubeLattice>(cube_lattice(6));
   GaugeField f = gauge_field(lattice, Rational(4));
   const std::vector<GaugeRotation> ops = gauge_rotations(f);
