@@ -5,12 +5,13 @@ shifted matrix factored by a direct solver through PETSc.
 
   peer_slepc.py DIR K SOLVER [ORDERING]
     DIR/hamiltonian.mtx   the matrix (`cubemono lattice --export DIR`), read before the clock
-    SOLVER                mumps | superlu_dist | petsc (PETSc's own sparse LU)
+    SOLVER                mumps | superlu_dist | petsc (PETSc's own sparse LU) | petsc-cholesky
+                          (its Cholesky, Hermitian) | cholmod (SuiteSparse's, through PETSc)
     ORDERING              for mumps: its ICNTL(7) (0 AMD, 2 AMF, 3 SCOTCH, 4 PORD, 5 METIS,
                           6 QAMD, 7 automatic); for superlu_dist: MMD_AT_PLUS_A, METIS_AT_PLUS_A,
                           PARMETIS or NATURAL; for petsc: nd, rcm, qmd or amd (MatOrderingType)
 
-MUMPS has no Hermitian (LDL^H) factorization of complex matrices, so every solver here is an LU.
+MUMPS has no Hermitian (LDL^H) factorization of complex matrices, so MUMPS and SuperLU_dist are LUs.
 Timed: EPSSetUp and EPSSolve (the factorization and the iteration). Printed: the eigenvalues,
 `time_s`, the process's peak resident memory and what was used. Runs under `mpirun -n P` too
 (the matrix is then distributed by rows)."""
@@ -69,8 +70,11 @@ def main():
     ksp = st.getKSP()
     ksp.setType(PETSc.KSP.Type.PREONLY)
     pc = ksp.getPC()
-    pc.setType(PETSc.PC.Type.LU)
-    if solver != "petsc":
+    # "petsc" and "petsc-cholesky": PETSc's own sparse LU and (Hermitian) Cholesky; "cholmod":
+    # SuiteSparse's supernodal Cholesky through PETSc; the others: LU by that package.
+    cholesky = solver in ("petsc-cholesky", "cholmod")
+    pc.setType(PETSc.PC.Type.CHOLESKY if cholesky else PETSc.PC.Type.LU)
+    if solver not in ("petsc", "petsc-cholesky"):
         pc.setFactorSolverType(solver)
     elif ordering is not None:
         pc.setFactorOrdering(ordering)
@@ -84,8 +88,9 @@ def main():
     values = sorted(eps.getEigenvalue(i).real for i in range(eps.getConverged()))[:k]
     peak_mb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
     if comm.getRank() == 0:
-        print("peer: SLEPc %s, PETSc %s, %s LU%s, %d rank(s)" % (
+        print("peer: SLEPc %s, PETSc %s, %s %s%s, %d rank(s)" % (
             ".".join(map(str, SLEPc.Sys.getVersion())), ".".join(map(str, PETSc.Sys.getVersion())), solver,
+            "Cholesky" if cholesky else "LU",
             " (ordering %s)" % ordering if ordering else "", comm.getSize()))
         print("lowest:", " ".join("%.9f" % v for v in values))
         print("slepc %s N = %d: time_s %.3f peak_rss_mb %.0f (rank 0)" % (solver, n, t, peak_mb))

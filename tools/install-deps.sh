@@ -6,7 +6,9 @@
 #   (none)    that and what the test suite needs: Catch2, pdflatex for the LaTeX tables, SciPy,
 #             pytest and matplotlib for the Python tests and the figures (tools/test.sh)
 #   --builds  that and clang with its sanitizer and libFuzzer runtimes (tools/test-builds.sh)
-#   --bench   that and the peers: SciPy on OpenBLAS, Antic and Calcium (bench_number_field; not needed by the tests)
+#   --bench   that and the peers: SciPy on OpenBLAS, Antic and Calcium (bench_number_field), SLEPc and
+#             PETSc for complex scalars with MUMPS, SuperLU_dist and CHOLMOD (bench/run_slepc_bench.sh);
+#             none of these is needed by the tests
 set -euo pipefail
 
 quick=(
@@ -21,7 +23,7 @@ case "${1:-}" in
   --quick) packages=("${quick[@]}") ;;
   "") packages=("${quick[@]}" "${suite[@]}") ;;
   --builds) packages=("${quick[@]}" "${suite[@]}" "${builds[@]}") ;;
-  --bench) packages=("${quick[@]}" "${suite[@]}" "${builds[@]}" libopenblas0-pthread libantic-dev libcalcium-dev) ;;
+  --bench) packages=("${quick[@]}" "${suite[@]}" "${builds[@]}" libopenblas0-pthread libantic-dev libcalcium-dev python3-slepc4py-complex python3-petsc4py-complex) ;;
   *) echo "install-deps: unknown option '$1' (--quick, --builds or --bench)" >&2; exit 2 ;;
 esac
 

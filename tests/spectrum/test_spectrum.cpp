@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <map>
+#include <tuple>
 
 #include "cubemono/group/branching.h"
 #include "cubemono/group/character_table.h"
@@ -51,17 +52,19 @@ TEST_CASE("M = 4 at N_d = 18: T2 and E are near-degenerate, separate, and each c
   CHECK(t2.label_bound < 1e-6);
 }
 
-TEST_CASE("the sector solver and the full-matrix solver agree", "[spectrum]") {
+TEST_CASE("the sector solver, by C4 and U_x or by irrep rows, and the full-matrix solver agree", "[spectrum]") {
   // N_d = 12: the rows are solved densely; N_d = 30 (rows of 200 to 650 states): by Lanczos.
-  for (auto [nd, M] : {std::pair<int, long>{12, 0}, {12, 3}, {12, 8}, {30, 4}, {30, 5}}) {
-    SpectrumOptions full;
+  for (auto [nd, M, rows] : {std::tuple<int, long, bool>{12, 0, false}, {12, 3, false}, {12, 8, false}, {12, 0, true}, {12, 3, true},
+                             {30, 4, true}, {30, 5, true}, {30, 4, false}}) {
+    SpectrumOptions full, by;
     full.method = SolverMethod::Full;
-    SpectrumResult a = lowest_manifolds(M, nd, 6), b = lowest_manifolds(M, nd, 6, full);
+    by.method = rows ? SolverMethod::Rows : SolverMethod::Sectors;
+    SpectrumResult a = lowest_manifolds(M, nd, 6, by), b = lowest_manifolds(M, nd, 6, full);
     REQUIRE(a.solver.status == SolverStatus::Converged);
-    CHECK(a.solver.detail.find("one row of each irrep") != std::string::npos);
+    CHECK((a.solver.detail.find("one row of each irrep") != std::string::npos) == rows);
     REQUIRE(a.manifolds.size() == b.manifolds.size());
     for (std::size_t i = 0; i < a.manifolds.size(); ++i) {
-      INFO("N_d = " << nd << ", M = " << M << ", manifold " << i);
+      INFO("N_d = " << nd << ", M = " << M << (rows ? " by rows" : " by C4 and U_x") << ", manifold " << i);
       CHECK(a.manifolds[i].degeneracy == b.manifolds[i].degeneracy);
       // Both converge to residuals below 1e-12 ||H|| (about 1e-9 here): energies agree far better than 1e-7.
       CHECK(std::abs(a.manifolds[i].energy - b.manifolds[i].energy) < 1e-7);
@@ -108,6 +111,69 @@ TEST_CASE("a basis that is not an invariant subspace is reported unresolved, nev
   CHECK(loose.label_bound >= 0.5);
 }
 
+TEST_CASE("C4 sectors: orthonormal bases spanning the space, eigenvectors of C4", "[spectrum]") {
+  for (int nd : {5, 6}) {
+    auto lattice = std::make_shared<const CubeLattice>(cube_lattice(nd));
+    GaugeField f = gauge_field(lattice, Rational(nd == 5 ? 3 : 2));
+    std::vector<GaugeRotation> ops = gauge_rotations(f);
+    const GaugeRotation* c4 = &ops.at(element_index(cached_binary_octahedral(), generator_q4()));
+    std::vector<Sector> sectors = c4_sectors(f, *c4);
+    std::size_t total = 0;
+    for (const Sector& s : sectors) {
+      Eigen::MatrixXcd b = Eigen::MatrixXcd(s.basis);
+      total += b.cols();
+      CHECK((b.adjoint() * b - Eigen::MatrixXcd::Identity(b.cols(), b.cols())).cwiseAbs().maxCoeff() < 1e-14);
+      Eigen::MatrixXcd ub(b.rows(), b.cols());
+      for (Eigen::Index i = 0; i < b.rows(); ++i) ub.row(c4->image[i]) = b.row(i) * unit_phase(c4->phase[c4->image[i]], f.D);
+      CHECK((ub - s.eigenvalue * b).cwiseAbs().maxCoeff() < 1e-14);
+    }
+    CHECK(total == lattice->sites.size());
+  }
+}
+
+TEST_CASE("U_x splits the self-conjugate C4 sectors: orthonormal halves, eigenvectors of C4 and U_x", "[spectrum]") {
+  for (auto [nd, M] : {std::pair<int, long>{5, 2}, {6, 4}, {7, 3}}) {
+    INFO("N_d = " << nd << ", M = " << M);
+    auto lattice = std::make_shared<const CubeLattice>(cube_lattice(nd));
+    GaugeField f = gauge_field(lattice, Rational(M));
+    std::vector<GaugeRotation> ops = gauge_rotations(f);
+    const CubeGroup& g = cached_binary_octahedral();
+    const GaugeRotation& c4 = ops.at(element_index(g, generator_q4()));
+    const GaugeRotation& cx = ops.at(element_index(g, Quat{QSqrt2(), QSqrt2(1), QSqrt2(), QSqrt2()}));
+    auto apply = [&](const GaugeRotation& u, const Eigen::MatrixXcd& b) {
+      Eigen::MatrixXcd ub(b.rows(), b.cols());
+      for (Eigen::Index i = 0; i < b.rows(); ++i) ub.row(u.image[i]) = b.row(i) * unit_phase(u.phase[u.image[i]], f.D);
+      return ub;
+    };
+    std::vector<Sector> sectors = symmetry_sectors(f, ops);
+    // Even M: two real C4 eigenvalues split in two, one conjugate pair; odd M: two conjugate pairs.
+    CHECK(sectors.size() == (M % 2 == 0 ? 6u : 4u));
+    std::size_t total = 0, split = 0, mirrored = 0;
+    Eigen::MatrixXcd all(lattice->sites.size(), 0);
+    for (const Sector& s : sectors) {
+      Eigen::MatrixXcd b = Eigen::MatrixXcd(s.basis);
+      total += b.cols();
+      Eigen::MatrixXcd joined(all.rows(), all.cols() + b.cols());
+      joined << all, b;
+      all = joined;
+      // Sums of a few unit phases in double precision: exact to a few ulps.
+      CHECK((b.adjoint() * b - Eigen::MatrixXcd::Identity(b.cols(), b.cols())).cwiseAbs().maxCoeff() < 1e-14);
+      CHECK((apply(c4, b) - s.eigenvalue * b).cwiseAbs().maxCoeff() < 1e-14);
+      if (s.c2x_eigenvalue != 0) {
+        ++split;
+        CHECK(std::abs(s.eigenvalue.imag()) < 1e-14);
+        CHECK((apply(cx, b) - s.c2x_eigenvalue * b).cwiseAbs().maxCoeff() < 1e-14);
+      }
+      if (s.mirror_of >= 0) ++mirrored;
+    }
+    CHECK(total == lattice->sites.size());
+    CHECK(split == (M % 2 == 0 ? 4u : 0u));
+    CHECK(mirrored == (M % 2 == 0 ? 1u : 2u));
+    // Together the sectors are one orthonormal basis of the whole space.
+    CHECK((all.adjoint() * all - Eigen::MatrixXcd::Identity(all.cols(), all.cols())).cwiseAbs().maxCoeff() < 1e-13);
+  }
+}
+
 TEST_CASE("irrep rows: one row of each irrep of O or 2O, checked against the 48 stored operators", "[spectrum]") {
   // The rows are built from C4 and C3 alone, orbit by orbit; the checks use every operator of
   // gauge_rotations (each the product of the generators along its own word) directly.
@@ -124,7 +190,7 @@ TEST_CASE("irrep rows: one row of each irrep of O or 2O, checked against the 48 
       for (Eigen::Index i = 0; i < b.rows(); ++i) ub.row(u.image[i]) = b.row(i) * unit_phase(u.phase[u.image[i]], f.D);
       return ub;
     };
-    const std::vector<Sector> sectors = symmetry_sectors(f, ops);
+    const std::vector<Sector> sectors = irrep_sectors(f, ops);
     CHECK(sectors.size() == (M % 2 == 0 ? 5u : 3u));
     CHECK(represented_states(sectors) == n);
     // The solved share: 10/24 of N for O, 8/24 for 2O, up to the sites on the axes.
@@ -170,7 +236,7 @@ TEST_CASE("multiplet_span: a row vector's partners are its irrep's multiplet, an
   const std::vector<GaugeRotation> ops = gauge_rotations(f);
   const CubeGroup& g = cached_binary_octahedral();
   const CharacterTable& table = cached_character_table(g);
-  const std::vector<Sector> sectors = symmetry_sectors(f, ops);
+  const std::vector<Sector> sectors = irrep_sectors(f, ops);
   auto row = [&](const std::string& name) { return *std::find_if(sectors.begin(), sectors.end(), [&](const Sector& s) { return s.irrep == name; }); };
   const Sector& t1 = row("T1");
   const Sector& a1 = row("A1");

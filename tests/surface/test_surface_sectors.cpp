@@ -1,6 +1,8 @@
-// The surfaces' symmetry sectors: each one row of an irrep of 2G, checked with every stored
-// operator (a different code path from the rows' construction, which follows the generators
-// orbit by orbit), together the whole space; and the spectrum solved by sectors equal to the full
+// The surfaces' symmetry sectors: each an orthonormal eigenspace of the vertex rotation with the
+// eigenvalue it claims (checked by applying the operator's sparse matrix, a different code path
+// from the orbit construction), together the whole space, mirrored pairs mapped onto each other
+// by W; the irrep rows, each checked with every stored operator (the rows' construction follows
+// the generators orbit by orbit); and the spectrum solved by sectors or rows equal to the full
 // matrix's, manifold by manifold, with the same labels.
 #include <catch2/catch.hpp>
 
@@ -14,7 +16,56 @@
 
 using namespace cubemono;
 
-TEST_CASE("the surface sectors are one row of each irrep of 2G, checked with all |2G| operators", "[surface]") {
+
+TEST_CASE("the surface sectors are the vertex rotation's eigenspaces, mirrored where O and I invert it", "[surface]") {
+  for (const char* surface : {"tetrahedron", "octahedron", "icosahedron"})
+    for (long M : {0L, 3L, 4L, 5L}) {
+      INFO(surface << " M = " << M);
+      const auto solid = cached_platonic_solid(surface);
+      const auto mesh = std::make_shared<const SurfaceMesh>(surface_mesh(solid, 13));
+      const SurfaceGaugeField f = surface_gauge_field(mesh, make_rational(M));
+      const SurfaceGroup g = surface_group(*solid);
+      const std::vector<SurfaceRotation> ops = surface_rotations(f, g);
+      const SurfaceSectorOperators which = surface_sector_operators(*solid, g);
+      CHECK(which.order == solid->vertex_valence());
+      // T's C3 is not conjugate to its inverse; O's C4 and I's C5 are.
+      CHECK((which.mirror >= 0) == (std::string(surface) != "tetrahedron"));
+      const std::vector<Sector> sectors = surface_symmetry_sectors(f, g, ops);
+      const auto& u = ops[static_cast<std::size_t>(which.rotation)];
+      const SparseComplex um = phased_permutation_matrix(u.image, u.phase, f.D);
+      const SparseComplex h = build_surface_hamiltonian(f);
+      const Eigen::Index n = static_cast<Eigen::Index>(mesh->site_count());
+      Eigen::Index total = 0;
+      for (std::size_t s = 0; s < sectors.size(); ++s) {
+        const Eigen::MatrixXcd b(sectors[s].basis);
+        total += b.cols();
+        // lambda^k = (-1)^M.
+        CHECK(std::abs(std::pow(sectors[s].eigenvalue, which.order) - (M % 2 ? -1.0 : 1.0)) < 1e-12);
+        // Orthonormal, an eigenspace of U, invariant under H (the last is what the solver needs).
+        CHECK((b.adjoint() * b - Eigen::MatrixXcd::Identity(b.cols(), b.cols())).norm() < 1e-12);
+        CHECK((Eigen::MatrixXcd(um * b) - sectors[s].eigenvalue * b).norm() < 1e-11);
+        const Eigen::MatrixXcd hb = h * b;
+        CHECK((hb - b * (b.adjoint() * hb)).norm() < 1e-9 * std::max(1.0, hb.norm()));
+        // About a k-th of the space (the sites on the axis aside), a half of that for W's halves.
+        const double share = static_cast<double>(n) / which.order / (sectors[s].c2x_eigenvalue != 0 ? 2.0 : 1.0);
+        CHECK(std::abs(static_cast<double>(b.cols()) / share - 1.0) < 0.15);
+        if (sectors[s].mirror_of >= 0) {
+          const Eigen::MatrixXcd src(sectors[static_cast<std::size_t>(sectors[s].mirror_of)].basis);
+          const Eigen::MatrixXcd image = sectors[s].mirror * src;
+          CHECK(src.cols() == b.cols());
+          CHECK((image - b * (b.adjoint() * image)).norm() < 1e-11);
+          CHECK(std::abs(sectors[s].eigenvalue - std::conj(sectors[static_cast<std::size_t>(sectors[s].mirror_of)].eigenvalue)) < 1e-12);
+        }
+      }
+      CHECK(total == n);
+      // Pairwise orthogonal: the sectors are different eigenspaces, or W's two halves of one.
+      for (std::size_t s = 0; s < sectors.size(); ++s)
+        for (std::size_t r = s + 1; r < sectors.size(); ++r)
+          CHECK(Eigen::MatrixXcd(sectors[s].basis.adjoint() * sectors[r].basis).norm() < 1e-12);
+    }
+}
+
+TEST_CASE("the surface irrep rows are one row of each irrep of 2G, checked with all |2G| operators", "[surface]") {
   for (const char* surface : {"tetrahedron", "octahedron", "icosahedron", "cube"})
     for (long M : {0L, 3L, 4L, 5L}) {
       INFO(surface << " M = " << M);
@@ -24,7 +75,7 @@ TEST_CASE("the surface sectors are one row of each irrep of 2G, checked with all
       const SurfaceGroup g = surface_group(*solid);
       const std::vector<SurfaceRotation> ops = surface_rotations(f, g);
       const IrrepRowGroup group = surface_irrep_row_group(*solid, g, M);
-      const std::vector<Sector> sectors = surface_symmetry_sectors(f, g, ops);
+      const std::vector<Sector> sectors = surface_irrep_sectors(f, g, ops);
       const auto& u = ops[static_cast<std::size_t>(group.row_element)];
       const SparseComplex um = phased_permutation_matrix(u.image, u.phase, f.D);
       const SparseComplex h = build_surface_hamiltonian(f);
@@ -70,16 +121,18 @@ TEST_CASE("the surface sectors are one row of each irrep of 2G, checked with all
     }
 }
 
-TEST_CASE("the surface spectrum by sectors is the full matrix's, manifold by manifold", "[surface]") {
+TEST_CASE("the surface spectrum by sectors and by irrep rows is the full matrix's, manifold by manifold", "[surface]") {
   for (const char* surface : {"tetrahedron", "octahedron", "icosahedron"})
-    for (long M : {4L, 5L}) {
-      INFO(surface << " M = " << M);
+    for (long M : {4L, 5L})
+      for (SolverMethod method : {SolverMethod::Sectors, SolverMethod::Rows}) {
+      INFO(surface << " M = " << M << (method == SolverMethod::Rows ? " by rows" : " by sectors"));
       const int nd = std::string(surface) == "icosahedron" ? 24 : 36;  // well above the dense limit
-      const SurfaceSpectrum a = surface_spectrum(surface, M, nd, 6);
+      const SurfaceSpectrum a = surface_spectrum(surface, M, nd, 6, {}, false, method);
       const SurfaceSpectrum b = surface_spectrum(surface, M, nd, 6, {}, false, SolverMethod::Full);
       REQUIRE(a.solver.status == SolverStatus::Converged);
       REQUIRE(b.solver.status == SolverStatus::Converged);
       CHECK(a.solver.detail.find("per symmetry sector") != std::string::npos);
+      CHECK((a.solver.detail.find("one row of each irrep") != std::string::npos) == (method == SolverMethod::Rows));
       REQUIRE(a.manifolds.size() == b.manifolds.size());
       for (std::size_t m = 0; m < a.manifolds.size(); ++m) {
         // Both solvers' residual target is 1e-8 relative (EigenOptions::tolerance); the energies

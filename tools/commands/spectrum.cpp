@@ -27,6 +27,15 @@
 
 namespace cubemono::cli {
 
+namespace {
+
+// --method's value (checked by one_of) as the library's.
+SolverMethod solver_method(const std::string& name) {
+  return name == "full" ? SolverMethod::Full : name == "rows" ? SolverMethod::Rows : SolverMethod::Sectors;
+}
+
+}  // namespace
+
 Command declare_spectrum(CLI::App& app) {
   auto* sub = app.add_subcommand("spectrum", "the lowest manifolds with their irrep labels");
   auto r = std::make_shared<SpectrumRequest>();
@@ -39,7 +48,10 @@ Command declare_spectrum(CLI::App& app) {
   sub->add_option("--surface", *surface, "cube (default: the paper's lattice), tetrahedron, octahedron or icosahedron (triangle meshes)")
       ->check(one_of({"cube", "tetrahedron", "octahedron", "icosahedron"}));
   format_option(sub, *format, {"text", "json", "csv"});
-  sub->add_option("--method", *method, "per symmetry sector, or the full matrix")->check(one_of({"sectors", "full"}));
+  sub->add_option("--method", *method,
+                  "sectors: by C4 and U_x (a vertex rotation on a surface; the fastest), rows: one row of each irrep "
+                  "(fewer states, denser factors), full: the whole matrix")
+      ->check(one_of({"sectors", "rows", "full"}));
   sub->add_option("--max-basis", *max_basis, "cap on the Lanczos basis per solve (memory)")->check(integer_in(4, 100000));
   sub->add_option("--cross-check", *bits, "refine and relabel every manifold in MPFR at BITS")->check(integer_in(kMinCrossCheckBits, kMaxCrossCheckBits));
   auto vectors = std::make_shared<std::string>();
@@ -67,7 +79,7 @@ Command declare_spectrum(CLI::App& app) {
       const CheckedSurfaceSpectrum c = cross_checked_surface_spectrum(
           *surface, r->M, r->nd, static_cast<std::size_t>(r->count), static_cast<int>(*bits),
           [](std::size_t done, std::size_t total) { std::cerr << "spectrum: cross-check " << done << "/" << total << " manifolds\n"; },
-          *method == "full" ? SolverMethod::Full : SolverMethod::Sectors);
+          solver_method(*method));
       const SurfaceSpectrum& s = c.spectrum;
       if (*format == "json") print_json(json_surface_spectrum(s, c.cross_checks, c.bits));
       else if (*format == "csv") print(csv_surface_spectrum(s, c.cross_checks));
@@ -78,7 +90,7 @@ Command declare_spectrum(CLI::App& app) {
     }
     SpectrumOptions options;
     options.kind = r->kind();
-    options.method = *method == "full" ? SolverMethod::Full : SolverMethod::Sectors;
+    options.method = solver_method(*method);
     options.eigen.max_basis = static_cast<std::size_t>(*max_basis);
     // The reports print energies, labels, traces and residuals; only the cross-check (which sets it
     // itself) and the export read vectors.

@@ -70,11 +70,11 @@ ButterflyColumn full_spectrum(long M, int nd, HamiltonianKind kind) {
     throw std::invalid_argument("butterfly: the butterfly is of the hopping matrices (Hofstadter or onsite)");
   auto lattice = std::make_shared<const CubeLattice>(cube_lattice(nd));
   GaugeField f = gauge_field(lattice, Rational(M));
-  const std::vector<GaugeRotation> ops = gauge_rotations(f, sector_operator_indices());
+  const std::vector<GaugeRotation> ops = gauge_rotations(f, irrep_sector_operator_indices());
   const SparseComplex h = build_hamiltonian(f, kind);
   // One row of each irrep: its values, each repeated over the irrep's dimension, are the whole
   // spectrum (a multiplet has one vector in the row).
-  const std::vector<Sector> sectors = symmetry_sectors(f, ops);
+  const std::vector<Sector> sectors = irrep_sectors(f, ops);
   ButterflyColumn c;
   c.M = M;
   c.flux = static_cast<double>(M) / static_cast<double>(period);

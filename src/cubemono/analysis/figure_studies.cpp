@@ -171,9 +171,9 @@ std::vector<CornerWeightedColumn> corner_weighted_butterfly(int nd, long mmin, l
   parallel_for_with_progress(out.size(), 0, [&](std::size_t i) {
     const long M = mmin + static_cast<long>(i);
     const GaugeField f = gauge_field(lattice, Rational(M));
-    // By the symmetry sectors (dense in each, about 16 times cheaper than the whole matrix).
+    // By the irrep rows (dense in each: about 80 times cheaper than the whole matrix).
     const EigenResult r = all_eigenpairs_in_sectors(build_hamiltonian(f, HamiltonianKind::Hofstadter),
-                                                    symmetry_sectors(f, gauge_rotations(f, sector_operator_indices())));
+                                                    irrep_sectors(f, gauge_rotations(f, irrep_sector_operator_indices())));
     if (r.status != SolverStatus::Converged) throw StudyNotComputed("corner weights at M = " + std::to_string(M) + ": " + r.detail);
     CornerWeightedColumn& c = out[i];
     c.M = M;

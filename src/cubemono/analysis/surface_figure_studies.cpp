@@ -146,10 +146,10 @@ LandauFan landau_fan(const std::string& surface, int nd, long mmin, long mmax, c
     if (cube) {
       const GaugeField f = gauge_field(make_rational(M), nd);
       r = all_eigenpairs_in_sectors(build_hamiltonian(f, HamiltonianKind::Continuum),
-                                    symmetry_sectors(f, gauge_rotations(f, sector_operator_indices())));
+                                    irrep_sectors(f, gauge_rotations(f, irrep_sector_operator_indices())));
     } else {
       const SurfaceGaugeField f = surface_gauge_field(mesh, make_rational(M));
-      r = all_eigenpairs_in_sectors(build_surface_hamiltonian(f), surface_symmetry_sectors(f, group, surface_rotations(f, group)));
+      r = all_eigenpairs_in_sectors(build_surface_hamiltonian(f), surface_irrep_sectors(f, group, surface_rotations(f, group)));
     }
     if (r.status != SolverStatus::Converged) throw StudyNotComputed("the dense eigensolver did not converge: " + r.detail);
     FanColumn& c = fan.columns[k];

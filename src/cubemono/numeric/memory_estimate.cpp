@@ -17,18 +17,20 @@
 
 namespace cubemono {
 
-double estimated_solver_bytes(std::size_t n, std::size_t k, const EigenOptions& opt) {
+double estimated_solver_bytes(std::size_t n, std::size_t k, const EigenOptions& opt, double solved_fraction) {
   const double bytes = 16.0;  // complex double
-  const double logn = std::log2(std::max<double>(n, 2));
+  const double solved = std::max(1.0, solved_fraction * static_cast<double>(n));
+  const double logn = std::log2(std::max<double>(solved, 2));
   double matrix = 7.0 * n * (bytes + 4);
   // AMD on a surface mesh: fill grows like N log N. Measured (peak RSS of `spectrum --M 4
   // --manifolds 5`, everything included): 2.9, 2.4, 2.3 and 2.2 kB per site at N_d = 40, 80, 160,
   // 240, i.e. about 4 N log2 N factor entries; 8 N log2 N keeps a factor of two in hand (40 before
   // refused N_d = 320, which needs about 1.5 GB, as 27 GB). The whole estimate stays 6-10 times the
   // measured peak, because the basis term below reserves the basis at its cap.
-  double factor = 8.0 * n * logn * (bytes + 4);
+  // The factors are of the solved states only (the rows' together), and so are the bases.
+  double factor = 8.0 * solved * logn * (bytes + 4);
   std::size_t b = opt.block_size;
-  double basis = static_cast<double>(opt.max_basis ? opt.max_basis : detail::automatic_basis(n, k, b)) * n * bytes;
+  double basis = static_cast<double>(opt.max_basis ? opt.max_basis : detail::automatic_basis(n, k, b)) * solved * bytes;
   double ritz = static_cast<double>(k + 3 * b) * n * bytes * 2;
   return matrix * 3 + factor * 2 + basis + ritz;
 }

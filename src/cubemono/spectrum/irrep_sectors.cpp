@@ -167,11 +167,18 @@ std::vector<Sector> irrep_row_sectors(std::size_t sites, const std::vector<SiteA
       }
     }
   }
-  // Each orbit's columns for every row, orbit by orbit (independent) on all cores.
+  // Each orbit's columns for every row, orbit by orbit (independent) on all cores. On an orbit
+  // whose sites are moved by every element but the kernel {1, -1}, the basis f_h = U(h) e_r
+  // (h = the first element reaching each site, in table order: the same h for every such orbit)
+  // carries P as sum_g w(g) f_gh, the same matrix on each: the range found on the first such orbit
+  // of a chunk, taken to f-coordinates (times conj c_h), serves all the others (times their c_h).
+  // Orbits with stabilizers (sites on the axes) are done one by one.
+  const std::size_t generic_size = t.order() / (group.central >= 0 ? 2 : 1);
   std::vector<std::vector<std::vector<Column>>> columns(first.size());  // [orbit][row]
   const std::size_t chunk = 256;
   parallel_for((first.size() + chunk - 1) / chunk, 0, [&](std::size_t c) {
     std::vector<int> local(sites, -1);
+    std::vector<Eigen::MatrixXcd> templates;  // per row: the range in f-coordinates (generic orbits)
     for (std::size_t o = c * chunk; o < std::min(first.size(), (c + 1) * chunk); ++o) {
       const OrbitAction a = orbit_action(first[o], generators, D, t);
       std::vector<int> orbit, first_element;
@@ -184,7 +191,32 @@ std::vector<Sector> irrep_row_sectors(std::size_t sites, const std::vector<SiteA
       std::vector<Complex> unit(t.order());
       for (std::size_t g = 0; g < t.order(); ++g) unit[g] = unit_phase(a.phase[g], D);
       columns[o].resize(rows.size());
-      for (std::size_t i = 0; i < rows.size(); ++i) columns[o][i] = orbit_columns(a, orbit, first_element, local, unit, rows[i], t);
+      const bool generic = orbit.size() == generic_size;
+      const Eigen::Index m = static_cast<Eigen::Index>(orbit.size());
+      if (generic && !templates.empty()) {
+        for (std::size_t i = 0; i < rows.size(); ++i)
+          for (Eigen::Index r = 0; r < templates[i].cols(); ++r) {
+            Column col;
+            for (Eigen::Index j = 0; j < m; ++j) {
+              const Complex v = templates[i](j, r) * unit[static_cast<std::size_t>(first_element[static_cast<std::size_t>(j)])];
+              if (std::abs(v) > 1e-14) col.emplace_back(orbit[static_cast<std::size_t>(j)], v);
+            }
+            columns[o][i].push_back(std::move(col));
+          }
+      } else {
+        for (std::size_t i = 0; i < rows.size(); ++i) columns[o][i] = orbit_columns(a, orbit, first_element, local, unit, rows[i], t);
+        if (generic) {
+          templates.resize(rows.size());
+          for (std::size_t i = 0; i < rows.size(); ++i) {
+            templates[i] = Eigen::MatrixXcd::Zero(m, static_cast<Eigen::Index>(columns[o][i].size()));
+            for (std::size_t r = 0; r < columns[o][i].size(); ++r)
+              for (const auto& [site, value] : columns[o][i][r]) {
+                const int j = local[static_cast<std::size_t>(site)];
+                templates[i](j, static_cast<Eigen::Index>(r)) = value * std::conj(unit[static_cast<std::size_t>(first_element[static_cast<std::size_t>(j)])]);
+              }
+          }
+        }
+      }
       for (int s : orbit) local[static_cast<std::size_t>(s)] = -1;
     }
   });
@@ -223,7 +255,7 @@ std::vector<Sector> cube_irrep_sectors(const GaugeField& f, const std::vector<Ga
     for (std::size_t e = 0; e < per_element.size(); ++e) per_element[e] = chi[static_cast<std::size_t>(g.class_of[e])].to_double();
     group.characters.push_back(std::move(per_element));
   }
-  const std::vector<int> which = sector_operator_indices();  // C4 about +z, then C3 about (1,1,1)
+  const std::vector<int> which = irrep_sector_operator_indices();  // C4 about +z, then C3 about (1,1,1)
   group.row_element = which[0];
   group.central = element_index(g, Quat{QSqrt2(-1), QSqrt2(), QSqrt2(), QSqrt2()});
   group.central_sign = f.M.get_num().get_si() % 2 == 0 ? 1 : -1;

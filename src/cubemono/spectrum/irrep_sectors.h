@@ -60,7 +60,7 @@ std::vector<Sector> irrep_row_sectors(std::size_t sites, const std::vector<SiteA
 
 /// The cube's rows (the group 2O, c = C4 about +z, generators C4 and C3; the representation of O
 /// is that of 2O with U(-1) = 1 when M is even). \pre ops built for at least
-/// sector_operator_indices() (indexed like 2O).
+/// irrep_sector_operator_indices() (indexed like 2O).
 std::vector<Sector> cube_irrep_sectors(const GaugeField& f, const std::vector<GaugeRotation>& ops);
 
 }  // namespace cubemono

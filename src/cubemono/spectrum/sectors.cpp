@@ -1,17 +1,186 @@
-// The cube's symmetry sectors: one row of each irrep of O or 2O.
+// The symmetry sectors of the gauge-modified C4 and U_x, with sparse orthonormal bases.
 #include "cubemono/spectrum/sectors.h"
 
+#include <cmath>
+#include <complex>
+#include <stdexcept>
+
+#include "cubemono/lattice/hamiltonian.h"
 #include "cubemono/spectrum/irrep_sectors.h"
 
 namespace cubemono {
 
-std::vector<int> sector_operator_indices() {
-  const CubeGroup& g = cached_binary_octahedral();
-  return {element_index(g, generator_q4()), element_index(g, generator_q3())};
+std::vector<Sector> rotation_sectors(const std::vector<int>& image, const std::vector<long long>& phase, long long D, int order,
+                                     double M) {
+  const std::size_t n = image.size();
+  const std::size_t k = static_cast<std::size_t>(order);
+  std::vector<std::complex<double>> lambda(k);
+  // lambda^k = (-1)^M: exp(i pi (M + 2s)/k), written M/k + 2s/k so that the cube's C4 (k = 4)
+  // rounds exactly as M/4 + s/2.
+  for (std::size_t s = 0; s < k; ++s) lambda[s] = std::polar(1.0, M_PI * (M / static_cast<double>(k) + 2.0 * s / static_cast<double>(k)));
+  const double amplitude = 1.0 / std::sqrt(static_cast<double>(k));  // 0.5 for C4, exactly
+  std::vector<std::vector<Eigen::Triplet<std::complex<double>>>> triplets(k);
+  std::vector<int> columns(k, 0);
+  std::vector<bool> seen(n, false);
+  for (std::size_t r = 0; r < n; ++r) {
+    if (seen[r]) continue;
+    // The orbit r, R r, R^2 r, ... with U^j e_r = c_j e_{r_j}.
+    std::vector<int> orbit{static_cast<int>(r)};
+    std::vector<std::complex<double>> c{1.0};
+    while (true) {
+      int next = image[orbit.back()];
+      std::complex<double> cn = c.back() * unit_phase(phase[next], D);
+      if (next == static_cast<int>(r)) {
+        // U^len e_r = cn e_r: a site on the axis is a sector by itself; an orbit off the axis has
+        // all k sites (a rotation fixes only its axis) and closes with (-1)^M.
+        if (orbit.size() == 1) {
+          std::size_t s = 0;
+          double best = 1e9;
+          for (std::size_t t = 0; t < k; ++t)
+            if (std::abs(cn - lambda[t]) < best) best = std::abs(cn - lambda[t]), s = t;
+          if (best > 1e-9) throw std::logic_error("rotation_sectors: a fixed site's phase is not an eigenvalue of U");
+          triplets[s].emplace_back(static_cast<int>(r), columns[s]++, 1.0);
+        } else if (orbit.size() != k) {
+          throw std::logic_error("rotation_sectors: an orbit of a rotation of order " + std::to_string(k) + " has " +
+                                 std::to_string(orbit.size()) + " sites");
+        }
+        break;
+      }
+      orbit.push_back(next);
+      c.push_back(cn);
+    }
+    for (int site : orbit) seen[site] = true;
+    if (orbit.size() == k)
+      for (std::size_t s = 0; s < k; ++s) {
+        for (std::size_t j = 0; j < k; ++j)
+          triplets[s].emplace_back(orbit[j], columns[s], amplitude * std::pow(lambda[s], -static_cast<int>(j)) * c[j]);
+        ++columns[s];
+      }
+  }
+  std::vector<Sector> sectors(k);
+  for (std::size_t s = 0; s < k; ++s) {
+    sectors[s].basis.resize(static_cast<Eigen::Index>(n), columns[s]);
+    sectors[s].basis.setFromTriplets(triplets[s].begin(), triplets[s].end());
+    sectors[s].eigenvalue = lambda[s];
+  }
+  return sectors;
 }
 
+std::vector<Sector> c4_sectors(const GaugeField& f, const GaugeRotation& c4) {
+  return rotation_sectors(c4.image, c4.phase, f.D, 4, f.M.get_d());
+}
+
+namespace {
+
+// The rotation by pi/2 about z (q4) and by pi about x (the quaternion i), as indices into 2O.
+int c4_index() { return element_index(cached_binary_octahedral(), generator_q4()); }
+int c2x_index() { return element_index(cached_binary_octahedral(), Quat{QSqrt2(), QSqrt2(1), QSqrt2(), QSqrt2()}); }
+
+// The gauge-modified rotation by pi about x as a sparse N x N unitary.
+Eigen::SparseMatrix<std::complex<double>> c2x_matrix(const GaugeField& f, const std::vector<GaugeRotation>& ops) {
+  return operator_matrix(f, ops.at(c2x_index()));
+}
+
+}  // namespace
+
+void mark_mirror_sectors(const Eigen::SparseMatrix<std::complex<double>>& w, std::vector<Sector>& sectors) {
+  for (std::size_t s = 0; s < sectors.size(); ++s)
+    for (std::size_t r = s + 1; r < sectors.size(); ++r)
+      if (sectors[r].mirror_of < 0 && sectors[s].mirror_of < 0 &&
+          std::abs(sectors[r].eigenvalue - std::conj(sectors[s].eigenvalue)) < 1e-12) {
+        sectors[r].mirror_of = static_cast<int>(s);
+        sectors[r].mirror = w;
+      }
+}
+
+void split_sectors_by(const Eigen::SparseMatrix<std::complex<double>>& w, std::vector<Sector>& sectors) {
+  using Complex = std::complex<double>;
+  // The tolerance for reading the monomial matrix B^* U_x B: its entries are sums of at most four
+  // unit phases times 1/4 in double precision, exact to a few ulps; 1e-9 separates 0 from 1.
+  const double tol = 1e-9;
+  std::vector<Sector> out;
+  std::vector<int> new_index(sectors.size(), -1);
+  for (std::size_t s = 0; s < sectors.size(); ++s) {
+    const Sector& sec = sectors[s];
+    if (sec.mirror_of >= 0 || std::abs(sec.eigenvalue.imag()) > tol || sec.basis.cols() == 0) {
+      new_index[s] = static_cast<int>(out.size());
+      out.push_back(sec);
+      continue;
+    }
+    const Eigen::SparseMatrix<Complex> bt = sec.basis.adjoint();
+    const Eigen::SparseMatrix<Complex> m = bt * (w * sec.basis);  // N_s x N_s, one unit entry per column
+    const Eigen::Index ns = m.cols();
+    std::vector<Eigen::Index> partner(ns, -1);
+    std::vector<Complex> eta(ns);
+    for (Eigen::Index j = 0; j < ns; ++j)
+      for (Eigen::SparseMatrix<Complex>::InnerIterator it(m, j); it; ++it) {
+        if (std::abs(it.value()) < tol) continue;
+        if (partner[j] >= 0 || std::abs(std::abs(it.value()) - 1.0) > tol)
+          throw std::logic_error("split_sectors_by: W does not permute the orbit vectors");
+        partner[j] = it.row();
+        eta[j] = it.value();
+      }
+    // Columns of the halves as combinations of sector basis columns: U_x b_j = eta_j b_{j'}.
+    std::vector<Eigen::Triplet<Complex>> plus, minus;
+    Eigen::Index np = 0, nm = 0;
+    const double r = std::sqrt(0.5);
+    for (Eigen::Index j = 0; j < ns; ++j) {
+      const Eigen::Index jp = partner[j];
+      if (jp < 0) throw std::logic_error("split_sectors_by: W does not preserve the sector");
+      if (jp == j) {
+        // U_x b_j = eta b_j with eta = +-1 (U_x^2 = 1).
+        if (std::abs(eta[j] - 1.0) < tol) plus.emplace_back(j, np++, 1.0);
+        else if (std::abs(eta[j] + 1.0) < tol) minus.emplace_back(j, nm++, 1.0);
+        else throw std::logic_error("split_sectors_by: W^2 is not 1 on the sector");
+        continue;
+      }
+      if (jp < j) continue;  // the pair was taken at its first column
+      if (partner[jp] != j || std::abs(eta[jp] * eta[j] - 1.0) > tol)
+        throw std::logic_error("split_sectors_by: W^2 is not 1 on the sector");
+      // U_x (b_j +- eta b_j') = eta b_j' +- eta eta_j' b_j = +-(b_j +- eta b_j').
+      plus.emplace_back(j, np, r);
+      plus.emplace_back(jp, np++, r * eta[j]);
+      minus.emplace_back(j, nm, r);
+      minus.emplace_back(jp, nm++, -r * eta[j]);
+    }
+    new_index[s] = static_cast<int>(out.size());
+    for (auto* half : {&plus, &minus}) {
+      Eigen::Index cols = half == &plus ? np : nm;
+      if (cols == 0) continue;
+      Eigen::SparseMatrix<Complex> c(ns, cols);
+      c.setFromTriplets(half->begin(), half->end());
+      Sector h;
+      h.basis = sec.basis * c;
+      h.eigenvalue = sec.eigenvalue;
+      h.c2x_eigenvalue = half == &plus ? 1.0 : -1.0;
+      out.push_back(std::move(h));
+    }
+  }
+  for (Sector& sec : out)
+    if (sec.mirror_of >= 0) sec.mirror_of = new_index[sec.mirror_of];
+  sectors = std::move(out);
+}
+
+void mirror_conjugate_sectors(const GaugeField& f, const std::vector<GaugeRotation>& ops, std::vector<Sector>& sectors) {
+  mark_mirror_sectors(c2x_matrix(f, ops), sectors);
+}
+
+void split_self_conjugate_sectors(const GaugeField& f, const std::vector<GaugeRotation>& ops, std::vector<Sector>& sectors) {
+  split_sectors_by(c2x_matrix(f, ops), sectors);
+}
+
+std::vector<int> sector_operator_indices() { return {c4_index(), c2x_index()}; }
+
+std::vector<int> irrep_sector_operator_indices() { return {c4_index(), element_index(cached_binary_octahedral(), generator_q3())}; }
+
+std::vector<Sector> irrep_sectors(const GaugeField& f, const std::vector<GaugeRotation>& ops) { return cube_irrep_sectors(f, ops); }
+
 std::vector<Sector> symmetry_sectors(const GaugeField& f, const std::vector<GaugeRotation>& ops) {
-  return cube_irrep_sectors(f, ops);
+  std::vector<Sector> sectors = c4_sectors(f, ops.at(c4_index()));
+  const Eigen::SparseMatrix<std::complex<double>> w = c2x_matrix(f, ops);
+  mark_mirror_sectors(w, sectors);
+  split_sectors_by(w, sectors);
+  return sectors;
 }
 
 }  // namespace cubemono

@@ -24,7 +24,10 @@ std::size_t checked_problems_that_fit(int nd, std::size_t count, const SpectrumO
   const std::size_t n = cube_site_count(nd);
   if (count > n) throw std::invalid_argument("lowest_manifolds: " + std::to_string(count) + " manifolds requested but the N_d = " +
                                              std::to_string(nd) + " matrix has only " + std::to_string(n) + " rows");
-  double need = estimated_solver_bytes(n, 4 * count, options.eigen);
+  // By sectors the factors and bases are of the states solved: 0.75 N by C4 and U_x, at most
+  // 0.45 N by irrep rows (sectors.h).
+  const double solved = options.method == SolverMethod::Sectors ? 0.75 : options.method == SolverMethod::Rows ? 0.45 : 1.0;
+  double need = estimated_solver_bytes(n, 4 * count, options.eigen, solved);
   double have = available_memory_bytes();
   if (have <= 0 || need <= 0) return std::numeric_limits<std::size_t>::max();
   require_memory(need, "lowest_manifolds: N_d = " + std::to_string(nd));
@@ -45,7 +48,9 @@ SpectrumResult lowest_manifolds(long M, int nd, std::size_t count, const Spectru
   const CubeGroup& g = group_for_monopole(M);
   // Only the operators used: the sectors' two (when solving by sectors) and one per class for the
   // labels (of the 48, each 12 bytes per site: 87 MB at N_d = 160).
-  std::vector<int> used = options.method == SolverMethod::Sectors ? sector_operator_indices() : std::vector<int>();
+  std::vector<int> used = options.method == SolverMethod::Sectors ? sector_operator_indices()
+                          : options.method == SolverMethod::Rows  ? irrep_sector_operator_indices()
+                                                                  : std::vector<int>();
   for (int e : class_operator_indices(g)) used.push_back(e);
   SparseHermitian h;
   std::vector<GaugeRotation> ops;
@@ -59,6 +64,7 @@ SpectrumResult lowest_manifolds(long M, int nd, std::size_t count, const Spectru
     }
     ops = gauge_rotations(f, used);
     if (options.method == SolverMethod::Sectors) sectors = symmetry_sectors(f, ops);
+    if (options.method == SolverMethod::Rows) sectors = irrep_sectors(f, ops);
   });
   SpectrumResult out;
   out.nd = nd;
@@ -69,8 +75,8 @@ SpectrumResult lowest_manifolds(long M, int nd, std::size_t count, const Spectru
   out.class_names = cached_character_table(g).class_names;
   std::size_t k = std::min(n, 3 * count);
   while (true) {
-    out.solver = options.method == SolverMethod::Sectors ? std::move(lowest_eigenpairs_in_sectors(h, sectors, k, options.eigen).result)
-                                                         : lowest_eigenpairs(h, k, options.eigen);
+    out.solver = options.method != SolverMethod::Full ? std::move(lowest_eigenpairs_in_sectors(h, sectors, k, options.eigen).result)
+                                                      : lowest_eigenpairs(h, k, options.eigen);
     // The suite's way to a solver that does not converge in every command (as CUBEMONO_FAULT_STEP
     // is the writes' way to a crash): each command's exit code on non-convergence is held to its
     // --help (tests/tools/test_cli.cpp).

@@ -23,11 +23,14 @@
 
 namespace cubemono {
 
-enum class SolverMethod { Sectors, Full };
+/// Sectors: the eigenspaces of C4 split by U_x (the cube; a vertex rotation on a surface), the
+/// fastest for the sparse solves; Rows: one row of each irrep (fewer states, denser factors);
+/// Full: the whole matrix.
+enum class SolverMethod { Sectors, Rows, Full };
 
 struct SpectrumOptions {
   HamiltonianKind kind = HamiltonianKind::Continuum;
-  SolverMethod method = SolverMethod::Sectors;  // per symmetry sector (default) or the full matrix
+  SolverMethod method = SolverMethod::Sectors;  // per symmetry sector (default), per irrep row or the full matrix
   EigenOptions eigen;                            // tolerances and block size of the Lanczos runs
   double near_degenerate = 1e-3;                 // relative gap below which neighbours are flagged
   bool keep_vectors = true;                      // false: drop solver.vectors once the labels are made

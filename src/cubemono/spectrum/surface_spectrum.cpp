@@ -121,8 +121,9 @@ SurfaceSpectrum surface_spectrum(const std::string& surface, long M, int nd, std
     EigenOptions o = options;
     const bool dense = 6 * k >= n || n <= 400;
     if (dense) o.dense_limit = std::max(o.dense_limit, n);
-    const bool by_sectors = method == SolverMethod::Sectors && !dense;
-    if (by_sectors && sectors.empty()) sectors = surface_symmetry_sectors(f, g, ops);
+    const bool by_sectors = method != SolverMethod::Full && !dense;
+    if (by_sectors && sectors.empty())
+      sectors = method == SolverMethod::Rows ? surface_irrep_sectors(f, g, ops) : surface_symmetry_sectors(f, g, ops);
     out.solver = by_sectors ? std::move(lowest_eigenpairs_in_sectors(h, sectors, k, o).result) : lowest_eigenpairs(h, k, o);
     const EigenResult& r = out.solver;
     // A Sylvester count that disagrees or is undecided at a shift inside a cluster of (near-)equal

@@ -66,7 +66,7 @@ TEST_CASE("oracle --surface: another solver's values of a surface, with exit sta
 TEST_CASE("spectrum --surface --method: by sectors (the default) and on the full matrix, the same manifolds", "[tools]") {
   auto a = nlohmann::json::parse(run("cubemono spectrum --surface icosahedron --M 4 --Nd 24 --manifolds 5 --format json").out);
   auto b = nlohmann::json::parse(run("cubemono spectrum --surface icosahedron --M 4 --Nd 24 --manifolds 5 --method full --format json").out);
-  CHECK(a["solver"]["detail"].get<std::string>().find("per symmetry sector (5 sectors, one row of each irrep") != std::string::npos);
+  CHECK(a["solver"]["detail"].get<std::string>().find("per symmetry sector (6 sectors, 4 solved") != std::string::npos);
   CHECK(b["solver"]["detail"].get<std::string>().find("per symmetry sector") == std::string::npos);
   REQUIRE(a["manifolds"].size() == 5);
   REQUIRE(b["manifolds"].size() == 5);
