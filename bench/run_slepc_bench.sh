@@ -44,6 +44,7 @@ for nd in "${sizes[@]}"; do
   sites=$(awk -F, 'END { print NR - 1 }' "$work/nd$nd/sites.csv")
   echo "== N_d = $nd ($sites sites), M = 4: cubemono's five manifolds (12 states) vs the lowest 10"
   read -r c cm <<< "$(measure $bin/cubemono spectrum --M 4 --Nd "$nd" --manifolds 5)"
+  if [ -z "$c" ]; then echo "run_slepc_bench: cubemono spectrum failed at N_d = $nd" >&2; exit 1; fi
   echo "cubemono spectrum (whole process): time_s $c peak_rss_mb $cm"
   best="" best_t=""
   for cand in "${candidates[@]}"; do

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <thread>
 #include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
@@ -17,7 +18,7 @@
 
 namespace cubemono {
 
-double estimated_solver_bytes(std::size_t n, std::size_t k, const EigenOptions& opt, double solved_fraction) {
+double estimated_solver_bytes(std::size_t n, std::size_t k, const EigenOptions& opt, double solved_fraction, double largest_fraction) {
   const double bytes = 16.0;  // complex double
   const double solved = std::max(1.0, solved_fraction * static_cast<double>(n));
   const double logn = std::log2(std::max<double>(solved, 2));
@@ -27,10 +28,14 @@ double estimated_solver_bytes(std::size_t n, std::size_t k, const EigenOptions& 
   // 240, i.e. about 4 N log2 N factor entries; 8 N log2 N keeps a factor of two in hand (40 before
   // refused N_d = 320, which needs about 1.5 GB, as 27 GB). The whole estimate stays 6-10 times the
   // measured peak, because the basis term below reserves the basis at its cap.
-  // The factors are of the solved states only (the rows' together), and so are the bases.
+  // The factors are of the solved states only (all sectors' together). A Lanczos basis lives only
+  // while its sector is solved, and `threads` sectors are solved at once: the bases at their cap
+  // are those of that many of the largest sector.
   double factor = 8.0 * solved * logn * (bytes + 4);
   std::size_t b = opt.block_size;
-  double basis = static_cast<double>(opt.max_basis ? opt.max_basis : detail::automatic_basis(n, k, b)) * solved * bytes;
+  const unsigned threads = opt.threads ? opt.threads : std::max(1u, std::thread::hardware_concurrency());
+  const double at_once = std::min(solved, threads * std::max(1.0, largest_fraction * static_cast<double>(n)));
+  double basis = static_cast<double>(opt.max_basis ? opt.max_basis : detail::automatic_basis(n, k, b)) * at_once * bytes;
   double ritz = static_cast<double>(k + 3 * b) * n * bytes * 2;
   return matrix * 3 + factor * 2 + basis + ritz;
 }

@@ -12,9 +12,12 @@ namespace cubemono {
 /// Bytes the solver needs for an N x N lattice Hamiltonian and k wanted pairs (matrix, Cholesky
 /// factor with an allowance for fill-in, the Lanczos basis and the Ritz vectors): an estimate for
 /// refusing a problem before allocating it. `solved_fraction`: the share of the N states the
-/// factors and Lanczos bases are built on (1 for the whole matrix; the irrep rows solve at most
-/// 0.45 N), the matrix and the returned vectors being of the whole space either way.
-double estimated_solver_bytes(std::size_t n, std::size_t k, const EigenOptions& options = {}, double solved_fraction = 1.0);
+/// factors are built on (1 for the whole matrix; the irrep rows solve at most 0.45 N), and
+/// `largest_fraction` that of the largest single solve (a sector), of which options.threads are
+/// in flight at once with their Lanczos bases; the matrix and the returned vectors are of the
+/// whole space either way.
+double estimated_solver_bytes(std::size_t n, std::size_t k, const EigenOptions& options = {}, double solved_fraction = 1.0,
+                              double largest_fraction = 1.0);
 /// The memory this process may still take, in bytes: MemAvailable from /proc/meminfo, capped by
 /// the process's address-space limit (ulimit -v: RLIMIT_AS, less what it maps already) and by
 /// cgroup_memory_headroom() of its own cgroup; 0 if none is known.

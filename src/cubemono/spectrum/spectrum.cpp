@@ -24,10 +24,11 @@ std::size_t checked_problems_that_fit(int nd, std::size_t count, const SpectrumO
   const std::size_t n = cube_site_count(nd);
   if (count > n) throw std::invalid_argument("lowest_manifolds: " + std::to_string(count) + " manifolds requested but the N_d = " +
                                              std::to_string(nd) + " matrix has only " + std::to_string(n) + " rows");
-  // By sectors the factors and bases are of the states solved: 0.75 N by C4 and U_x, at most
-  // 0.45 N by irrep rows (sectors.h).
-  const double solved = options.method == SolverMethod::Sectors ? 0.75 : options.method == SolverMethod::Rows ? 0.45 : 1.0;
-  double need = estimated_solver_bytes(n, 4 * count, options.eigen, solved);
+  // By sectors the factors are of the states solved, 0.75 N by C4 and U_x (the largest sector
+  // N/4), at most 0.45 N by irrep rows (the largest N/8) (sectors.h).
+  const bool sectors = options.method == SolverMethod::Sectors, rows = options.method == SolverMethod::Rows;
+  double need = estimated_solver_bytes(n, 4 * count, options.eigen, sectors ? 0.75 : rows ? 0.45 : 1.0,
+                                       sectors ? 0.26 : rows ? 0.13 : 1.0);
   double have = available_memory_bytes();
   if (have <= 0 || need <= 0) return std::numeric_limits<std::size_t>::max();
   require_memory(need, "lowest_manifolds: N_d = " + std::to_string(nd));
