@@ -1,6 +1,8 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "cubemono/analysis/continuum.h"
 #include "cubemono/output/continuum_report.h"
@@ -167,14 +169,23 @@ TEST_CASE("a quantity zero to rounding at every N_d is reported as such, not ext
   CHECK(s.levels.front().fit.zero_to_rounding);
   CHECK(!s.levels[1].fit.zero_to_rounding);  // the next level is far from 0
   const std::string csv = csv_continuum_table({s});
-  // The row's value is 0 and its error the bound, whose leading digit is the rounding's (a
-  // bound, printed rounded up): it is read back, not compared as text.
+  // The row: M, quantity, between, finest N_d, its value (0), that value's bound, the continuum
+  // value (0) and its error. The bounds' leading digits are the rounding's (bounds, on a 1-2-5
+  // grid), so they are read back as numbers, not compared as text.
   const std::string row = "0,mean_minus_B,,19,0,";
   const std::size_t at = csv.find(row);
   REQUIRE(at != std::string::npos);
-  const double bound = std::stod(csv.substr(at + row.size()));
-  CHECK(bound >= mean.error);
-  CHECK(bound < 1e-9);
+  std::vector<std::string> fields;
+  std::stringstream line(csv.substr(at, csv.find('\n', at) - at));
+  for (std::string f; std::getline(line, f, ',');) fields.push_back(f);
+  REQUIRE(fields.size() >= 8);
+  CHECK(fields[4] == "0");
+  CHECK(fields[6] == "0");
+  for (std::size_t i : {5u, 7u}) {
+    const double bound = std::stod(fields[i]);
+    CHECK(bound > 0);
+    CHECK(bound < 1e-9);
+  }
   CHECK(latex_continuum_table({s}).find("$|x| < ") != std::string::npos);
   CHECK(latex_continuum_table({s}).find("\\times 10^{-") != std::string::npos);
   CHECK(text_continuum(s).find("mean - pi M/3: |x| < ") != std::string::npos);
