@@ -128,7 +128,7 @@ cubemono_module(continuum SOURCES ${L}/analysis/continuum.cpp DEPS cubemono::spe
 cubemono_module(figure_studies SOURCES ${L}/analysis/figure_studies.cpp
                 DEPS cubemono::butterfly cubemono::corner_states cubemono::continuum cubemono::branching cubemono::c4_eigenbasis)
 cubemono_module(surface_figure_studies SOURCES ${L}/analysis/surface_figure_studies.cpp
-                DEPS cubemono::figure_studies cubemono::corner_states cubemono::spectrum cubemono::c4_eigenbasis)
+                DEPS cubemono::figure_studies cubemono::corner_states cubemono::spectrum cubemono::c4_eigenbasis cubemono::ball)
 
 # certify: the independent checker of certificates, and nothing else.
 # The checker links only the exact layer, the ball kernel and the JSON reader: it cannot call the code it

@@ -10,6 +10,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "cubemono/analysis/corner_states.h"
+#include "cubemono/ball/arb.h"
 #include "cubemono/lattice/gauge_field.h"
 #include "cubemono/lattice/hamiltonian.h"
 #include "cubemono/numeric/eigensolver.h"
@@ -141,6 +142,9 @@ LandauFan landau_fan(const std::string& surface, int nd, long mmin, long mmax, c
 
   fan.columns.resize(static_cast<std::size_t>(mmax - mmin + 1));
   parallel_for_with_progress(fan.columns.size(), 0, [&](std::size_t k) {
+    // The rows read the 2T and 2I characters (FLINT's exact numbers) on this worker thread: its
+    // FLINT caches go with it (LeakSanitizer reports them otherwise).
+    const ball::ThreadCacheRelease release;
     const long M = mmin + static_cast<long>(k);
     EigenResult r;
     if (cube) {
