@@ -6,10 +6,8 @@
 
 #include <Eigen/Dense>
 
-#include "cubemono/group/character_table.h"
 #include "cubemono/lattice/hamiltonian.h"
 #include "cubemono/numeric/parallel_for.h"
-#include "cubemono/spectrum/sectors.h"
 
 namespace cubemono {
 
@@ -242,29 +240,6 @@ std::vector<Sector> irrep_row_sectors(std::size_t sites, const std::vector<SiteA
     out.push_back(std::move(s));
   }
   return out;
-}
-
-std::vector<Sector> cube_irrep_sectors(const GaugeField& f, const std::vector<GaugeRotation>& ops) {
-  const CubeGroup& g = cached_binary_octahedral();
-  const CharacterTable& table = cached_character_table(g);
-  IrrepRowGroup group;
-  group.table = &g.table;
-  group.irrep_names = table.irrep_names;
-  for (const ClassFunction& chi : table.irr) {
-    std::vector<Complex> per_element(g.table.order());
-    for (std::size_t e = 0; e < per_element.size(); ++e) per_element[e] = chi[static_cast<std::size_t>(g.class_of[e])].to_double();
-    group.characters.push_back(std::move(per_element));
-  }
-  const std::vector<int> which = irrep_sector_operator_indices();  // C4 about +z, then C3 about (1,1,1)
-  group.row_element = which[0];
-  group.central = element_index(g, Quat{QSqrt2(-1), QSqrt2(), QSqrt2(), QSqrt2()});
-  group.central_sign = f.M.get_num().get_si() % 2 == 0 ? 1 : -1;
-  std::vector<SiteAction> generators;
-  for (int e : which) {
-    const GaugeRotation& u = ops.at(static_cast<std::size_t>(e));
-    generators.push_back({e, &u.image, &u.phase});
-  }
-  return irrep_row_sectors(f.lattice->sites.size(), generators, f.D, group);
 }
 
 }  // namespace cubemono

@@ -23,8 +23,10 @@
 /// gets an orthonormal basis by pivoted Gram-Schmidt, supported on the orbit.
 #include <complex>
 #include <string>
+#include <type_traits>
 #include <vector>
 
+#include "cubemono/exact/qsqrt2.h"
 #include "cubemono/group/finite_group.h"
 #include "cubemono/lattice/gauge_rotation.h"
 #include "cubemono/numeric/sector_solver.h"
@@ -58,9 +60,22 @@ struct IrrepRowGroup {
 std::vector<Sector> irrep_row_sectors(std::size_t sites, const std::vector<SiteAction>& generators, long long D,
                                       const IrrepRowGroup& group);
 
-/// The cube's rows (the group 2O, c = C4 about +z, generators C4 and C3; the representation of O
-/// is that of 2O with U(-1) = 1 when M is even). \pre ops built for at least
-/// irrep_sector_operator_indices() (indexed like 2O).
-std::vector<Sector> cube_irrep_sectors(const GaugeField& f, const std::vector<GaugeRotation>& ops);
+/// Sets out.irrep_names and out.characters from a character table (the cube's, with QSqrt2 values,
+/// or a polyhedral one, with cyclotomic values), each irrep's class function expanded to every
+/// element through class_of.
+template <class Table>
+void set_irrep_characters(IrrepRowGroup& out, const Table& table, const std::vector<int>& class_of) {
+  out.irrep_names = table.irrep_names;
+  out.characters.clear();
+  for (const auto& chi : table.irr) {
+    std::vector<std::complex<double>> per_element(class_of.size());
+    for (std::size_t e = 0; e < per_element.size(); ++e) {
+      const auto& value = chi[static_cast<std::size_t>(class_of[e])];
+      if constexpr (std::is_same_v<std::decay_t<decltype(value)>, QSqrt2>) per_element[e] = value.to_double();
+      else per_element[e] = value.to_complex();
+    }
+    out.characters.push_back(std::move(per_element));
+  }
+}
 
 }  // namespace cubemono

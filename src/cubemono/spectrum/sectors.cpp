@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "cubemono/lattice/hamiltonian.h"
+#include "cubemono/group/character_table.h"
 #include "cubemono/spectrum/irrep_sectors.h"
 
 namespace cubemono {
@@ -173,7 +174,23 @@ std::vector<int> sector_operator_indices() { return {c4_index(), c2x_index()}; }
 
 std::vector<int> irrep_sector_operator_indices() { return {c4_index(), element_index(cached_binary_octahedral(), generator_q3())}; }
 
-std::vector<Sector> irrep_sectors(const GaugeField& f, const std::vector<GaugeRotation>& ops) { return cube_irrep_sectors(f, ops); }
+std::vector<Sector> irrep_sectors(const GaugeField& f, const std::vector<GaugeRotation>& ops) {
+  // The group 2O for both parities: for even M, U(-1) = 1 and only O's irreps occur.
+  const CubeGroup& g = cached_binary_octahedral();
+  IrrepRowGroup group;
+  group.table = &g.table;
+  set_irrep_characters(group, cached_character_table(g), g.class_of);
+  const std::vector<int> which = irrep_sector_operator_indices();  // C4 about +z, then C3 about (1,1,1)
+  group.row_element = which[0];
+  group.central = element_index(g, Quat{QSqrt2(-1), QSqrt2(), QSqrt2(), QSqrt2()});
+  group.central_sign = f.M.get_num().get_si() % 2 == 0 ? 1 : -1;
+  std::vector<SiteAction> generators;
+  for (int e : which) {
+    const GaugeRotation& u = ops.at(static_cast<std::size_t>(e));
+    generators.push_back({e, &u.image, &u.phase});
+  }
+  return irrep_row_sectors(f.lattice->sites.size(), generators, f.D, group);
+}
 
 std::vector<Sector> symmetry_sectors(const GaugeField& f, const std::vector<GaugeRotation>& ops) {
   std::vector<Sector> sectors = c4_sectors(f, ops.at(c4_index()));

@@ -60,8 +60,8 @@ std::vector<Sector> symmetry_sectors(const GaugeField& f, const std::vector<Gaug
 /// indices for gauge_rotations(f, elements).
 std::vector<int> sector_operator_indices();
 
-/// The full-group alternative on the cube: one row of each irrep of the group of M (irrep_sectors.h,
-/// cube_irrep_sectors), picked by C4 about +z: for even M the five of O (A1 A2 E T1 T2, about N/24,
+/// The full-group alternative on the cube: one row of each irrep of the group of M (irrep_sectors.h),
+/// picked by C4 about +z: for even M the five of O (A1 A2 E T1 T2, about N/24,
 /// N/24, 2N/24, 3N/24, 3N/24 states, 0.42 N in all), for odd M the three of 2O (0.33 N). A row has
 /// d columns per orbit of 24 sites, coupled in d x d blocks, so its sparse LDL^T costs about twice
 /// the six sectors above although it has fewer states (measured: `spectrum --method rows`); in a
