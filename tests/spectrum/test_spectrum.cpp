@@ -8,6 +8,7 @@
 #include "cubemono/lattice/hamiltonian.h"
 #include "cubemono/numeric/multiplet_span.h"
 #include "cubemono/output/format.h"
+#include "cubemono/output/spectrum_report.h"
 #include "cubemono/spectrum/sectors.h"
 #include "cubemono/spectrum/spectrum.h"
 #include "test_support.h"
@@ -422,4 +423,21 @@ TEST_CASE("C++ takes (M, nd) in the order of the command line and Python", "[spe
   CHECK(s.M == 4);
   CHECK(s.nd == 8);
   CHECK(s.solver.values.size() >= 1);
+}
+
+TEST_CASE("an unresolved manifold's traces print as a+bi, the sign of a zero-to-rounding part written", "[spectrum]") {
+  CHECK(signed_fixed(-1e-12, 6) == "+0.000000");  // fixed() drops the minus of "-0.000000"
+  CHECK(signed_fixed(0.5, 6) == "+0.500000");
+  CHECK(signed_fixed(-0.5, 6) == "-0.500000");
+  SpectrumResult s;
+  s.class_names = {"E", "8C3"};
+  Manifold m;
+  m.degeneracy = 3;
+  m.detail = "traces do not decompose";
+  m.traces = {{3.0, -1e-12}, {-1.0, 2e-13}};
+  s.manifolds = {m};
+  s.solver.status = SolverStatus::Converged;
+  const std::string text = text_spectrum(s);
+  INFO(text);
+  CHECK(text.find("E=3.000000+0.000000i 8C3=-1.000000+0.000000i") != std::string::npos);
 }

@@ -23,6 +23,12 @@ std::string fixed(double x, int decimals) {
   return s;
 }
 
+std::string signed_fixed(double x, int decimals) {
+  std::string s = fixed(x, decimals);
+  // The sign from the text: a value that rounds to zero has lost its minus sign there.
+  return s[0] == '-' ? s : "+" + s;
+}
+
 double decade_ceiling(double bound) {
   if (!(bound > 0) || !std::isfinite(bound)) return bound;
   double p = std::pow(10.0, std::floor(std::log10(bound)) + 1);

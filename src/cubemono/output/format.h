@@ -34,6 +34,9 @@
 namespace cubemono {
 
 std::string fixed(double x, int decimals);
+/// fixed() with its sign always written ("+0.000000" for -1e-12, whose "-0.000000" fixed drops):
+/// the imaginary part of "a+bi".
+std::string signed_fixed(double x, int decimals);
 /// \pre bound > 0 and finite (otherwise returns bound), as for decade_ceiling.
 double bound_ceiling(double bound);
 /// "5e-11"; a bound that is not positive and finite prints as "%g" of itself.

@@ -53,8 +53,7 @@ std::string text_spectrum(const SpectrumResult& s) {
     if (!m.label) {
       out += "     " + m.detail + "; traces:";
       for (std::size_t c = 0; c < m.traces.size(); ++c)
-        out += " " + s.class_names[c] + "=" + fixed(m.traces[c].real(), 6) + (m.traces[c].imag() < 0 ? "" : "+") +
-               fixed(m.traces[c].imag(), 6) + "i";
+        out += " " + s.class_names[c] + "=" + fixed(m.traces[c].real(), 6) + signed_fixed(m.traces[c].imag(), 6) + "i";
       out += "\n";
     }
   }
