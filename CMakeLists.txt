@@ -39,6 +39,29 @@ find_package(CLI11 2 REQUIRED CONFIG)
 # for, with sin and cos of rational multiples of pi enclosed directly (arb_sin_cos_pi_fmpq).
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 find_package(Arb REQUIRED)
+# SLEPc/PETSc with complex scalars (Debian libslepc-complex3.18-dev, which brings PETSc, MUMPS and
+# OpenMPI) for `spectrum --backend slepc` over MPI ranks: SLEPc's Krylov-Schur and MUMPS's
+# distributed LU are what a sector too large for one machine needs, and writing a distributed
+# factorization by hand is not a reasonable alternative. AUTO: built when pkg-config finds it.
+set(CUBEMONO_SLEPC AUTO CACHE STRING "SLEPc backend: AUTO (when found), ON (required) or OFF")
+set_property(CACHE CUBEMONO_SLEPC PROPERTY STRINGS AUTO ON OFF)
+set(CUBEMONO_HAVE_SLEPC OFF)
+if(NOT CUBEMONO_SLEPC STREQUAL "OFF")
+  if(CUBEMONO_SLEPC STREQUAL "ON")
+    pkg_check_modules(SLEPC REQUIRED IMPORTED_TARGET slepc)
+    find_package(MPI REQUIRED COMPONENTS CXX)
+  else()
+    pkg_check_modules(SLEPC QUIET IMPORTED_TARGET slepc)
+    find_package(MPI QUIET COMPONENTS CXX)
+  endif()
+  # Only the complex build: H is complex Hermitian.
+  if(SLEPC_FOUND AND MPI_CXX_FOUND AND SLEPC_LIBRARIES MATCHES "complex")
+    set(CUBEMONO_HAVE_SLEPC ON)
+  elseif(CUBEMONO_SLEPC STREQUAL "ON")
+    message(FATAL_ERROR "CUBEMONO_SLEPC=ON: SLEPc with complex scalars and MPI are needed (libslepc-complex3.18-dev)")
+  endif()
+endif()
+add_feature_info(slepc CUBEMONO_HAVE_SLEPC "spectrum --backend slepc (SLEPc/PETSc with MUMPS, over MPI)")
 
 add_compile_options(-Wall -Wextra)
 # Every build is warning-free; .ci/run turns warnings into errors so that it stays so.

@@ -97,6 +97,15 @@ cubemono_module(eigensolver SOURCES ${L}/numeric/lanczos.cpp ${L}/numeric/inerti
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   target_compile_options(cubemono_eigensolver PRIVATE -fcx-fortran-rules)
 endif()
+# The SLEPc backend (numeric/slepc_backend.h): a library of its own that only the command line
+# links, so that nothing else loads PETSc and MPI; not part of the installed package (whose users
+# would need the same PETSc build to link it), but inside the installed cubemono executable.
+if(CUBEMONO_HAVE_SLEPC)
+  add_library(cubemono_slepc_backend STATIC ${L}/numeric/slepc_backend.cpp)
+  add_library(cubemono::slepc_backend ALIAS cubemono_slepc_backend)
+  target_include_directories(cubemono_slepc_backend PUBLIC ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(cubemono_slepc_backend PUBLIC cubemono::eigensolver PkgConfig::SLEPC MPI::MPI_CXX)
+endif()
 cubemono_module(extrapolation SOURCES ${L}/numeric/extrapolation.cpp DEPS Eigen3::Eigen)
 
 # surface: the Platonic solids beyond the cube's lattice: exact polyhedra, triangle meshes, the
@@ -175,9 +184,10 @@ set_target_properties(cubemono_all PROPERTIES EXPORT_NAME cubemono)
 install(TARGETS cubemono_all EXPORT cubemonoTargets)
 
 # The public headers (the eigensolver's shift_invert.h and the checker's checker_support.h are
-# internal to their modules and stay out).
+# internal to their modules and stay out, as does the SLEPc backend's, which is not installed).
 install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/cubemono DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
-        FILES_MATCHING PATTERN "*.h" PATTERN "shift_invert.h" EXCLUDE PATTERN "checker_support.h" EXCLUDE)
+        FILES_MATCHING PATTERN "*.h" PATTERN "shift_invert.h" EXCLUDE PATTERN "checker_support.h" EXCLUDE
+        PATTERN "slepc_backend.h" EXCLUDE)
 
 # The package: exported targets, a configuration that finds the dependencies again, and a version
 # file (same major version is compatible).

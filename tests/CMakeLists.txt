@@ -48,7 +48,10 @@ cubemono_test(certificate SOURCES proofs/test_certificates.cpp certify/test_json
 cubemono_test(lll_certificates SOURCES proofs/test_lll_certificates.cpp DEPS cubemono::lll_certificates cubemono::checker)
 cubemono_test(tools SOURCES tools/test_cli.cpp tools/commands/test_exact.cpp tools/commands/test_certificates.cpp
               tools/commands/test_lattice.cpp tools/commands/test_spectrum.cpp tools/commands/test_studies.cpp
-              tools/commands/test_figures.cpp tools/commands/test_surfaces.cpp tools/commands/test_provenance.cpp tools/test_writes.cpp tools/test_readme.cpp tools/test_glossary.cpp tools/test_numdiff.cpp DEPS cubemono::exact nlohmann_json::nlohmann_json)
+              tools/commands/test_figures.cpp tools/commands/test_surfaces.cpp tools/commands/test_slepc_backend.cpp tools/commands/test_provenance.cpp tools/test_writes.cpp tools/test_readme.cpp tools/test_glossary.cpp tools/test_numdiff.cpp DEPS cubemono::exact nlohmann_json::nlohmann_json)
+if(CUBEMONO_HAVE_SLEPC)
+  target_compile_definitions(test_tools PRIVATE CUBEMONO_HAVE_SLEPC=1 CUBEMONO_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+endif()
 target_include_directories(test_tools PRIVATE ${PROJECT_SOURCE_DIR}/tools)  # cli/process_tuning.h (GMP allocation functions), cli/ headers
 add_dependencies(test_tools cubemono verify-branching)
 

@@ -9,6 +9,10 @@ target_include_directories(cubemono_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cubemono_cli PUBLIC CLI11::CLI11 cubemono::certificates cubemono::lattice_checks cubemono::output cubemono::io
                       cubemono::spectrum cubemono::cross_check cubemono::oracle cubemono::corner_states cubemono::butterfly
                       cubemono::lowest_landau_level cubemono::lll_certificates cubemono::folder_write cubemono::version)
+if(CUBEMONO_HAVE_SLEPC)
+  target_link_libraries(cubemono_cli PUBLIC cubemono::slepc_backend)
+  target_compile_definitions(cubemono_cli PRIVATE CUBEMONO_HAVE_SLEPC=1)
+endif()
 add_executable(cubemono cubemono_main.cpp)
 target_link_libraries(cubemono PRIVATE cubemono_cli)
 # The figures' plotting script and the interpreter that runs it (Debian's python3 with

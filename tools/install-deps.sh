@@ -4,10 +4,11 @@
 #   --quick   what the quick start's first command builds and runs: the libraries, verify-branching
 #             and the Python module (tools/quickstart.sh)
 #   (none)    that and what the test suite needs: Catch2, pdflatex for the LaTeX tables, SciPy,
-#             pytest and matplotlib for the Python tests and the figures (tools/test.sh)
+#             pytest and matplotlib for the Python tests and the figures, SLEPc/PETSc for complex
+#             scalars with MUMPS and Open MPI for spectrum --backend slepc (tools/test.sh)
 #   --builds  that and clang with its sanitizer and libFuzzer runtimes (tools/test-builds.sh)
 #   --bench   that and the peers: SciPy on OpenBLAS, Antic and Calcium (bench_number_field), SLEPc and
-#             PETSc for complex scalars with MUMPS, SuperLU_dist and CHOLMOD (bench/run_slepc_bench.sh);
+#             PETSc's Python bindings for complex scalars (bench/run_slepc_bench.sh);
 #             none of these is needed by the tests
 set -euo pipefail
 
@@ -16,7 +17,8 @@ quick=(
   libgmp-dev libmpfr-dev libeigen3-dev nlohmann-json3-dev libcli11-dev libflint-dev libflint-arb-dev
   pybind11-dev python3-dev python3-numpy
 )
-suite=(catch2 texlive-latex-base texlive-latex-recommended python3-pybind11 python3-scipy python3-pytest python3-matplotlib)
+suite=(catch2 texlive-latex-base texlive-latex-recommended python3-pybind11 python3-scipy python3-pytest python3-matplotlib
+       libslepc-complex3.18-dev libpetsc-complex3.18-dev openmpi-bin)
 builds=(clang libclang-rt-14-dev)
 
 case "${1:-}" in

@@ -81,7 +81,8 @@ for name in "${builds[@]}"; do
       flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
       config=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" -DCMAKE_CXX_COMPILER=clang++
               -DCMAKE_CXX_FLAGS="$flags -fsanitize=fuzzer-no-link" -DCMAKE_EXE_LINKER_FLAGS="$flags"
-              -DCUBEMONO_NATIVE=OFF -DCUBEMONO_BUILD_FUZZ=ON -DCUBEMONO_BUILD_PYTHON=OFF -DCUBEMONO_BUILD_BENCH=OFF)
+              -DCUBEMONO_NATIVE=OFF -DCUBEMONO_BUILD_FUZZ=ON -DCUBEMONO_BUILD_PYTHON=OFF -DCUBEMONO_BUILD_BENCH=OFF
+              -DCUBEMONO_SLEPC=OFF)  # Open MPI's allocations at start-up are reported as leaks; the other builds test the backend
       exclude=(-E "continuum table|twelve ladders|verify-branching --Mmax 30 prints|every committed lowest-Landau-level|deflated restart|every sample output in the README|make-tables and make-certificates regenerate|extrapolates to 2 pi|extrapolate to one level|N_d = 160|killed at every step of its write|Table III analogues|converge to the closed form at order|continuum on the surfaces|continuum --surface|in-gap octet is the m = -1|six in-gap states are|is the full matrix.s, manifold by manifold|surface irrep rows are one row|--Mmax 30 proves every level on all three|the vertex rotation's eigenspaces" -LE "mutation|package")
       [ "$name" = fuzz ] && targets=(--target "${harnesses[@]}")
       export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ;;

@@ -24,11 +24,13 @@ struct Result {
   std::string err;
 };
 
-inline Result run(const std::string& args) {
+/// One of build/bin's executables with its arguments (`args` starts with its name), started by
+/// `launcher` (e.g. "mpirun -n 2") when not empty.
+inline Result run_under(const std::string& launcher, const std::string& args) {
   namespace fs = std::filesystem;
   static int counter = 0;
   fs::path err = fs::temp_directory_path() / ("cubemono_cli_err_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-  std::string cmd = std::string(CUBEMONO_BIN_DIR) + "/" + args + " 2>" + err.string();
+  std::string cmd = (launcher.empty() ? "" : launcher + " ") + std::string(CUBEMONO_BIN_DIR) + "/" + args + " 2>" + err.string();
   FILE* p = popen(cmd.c_str(), "r");
   REQUIRE(p != nullptr);
   std::string out;
@@ -39,6 +41,8 @@ inline Result run(const std::string& args) {
   fs::remove(err);
   return r;
 }
+
+inline Result run(const std::string& args) { return run_under("", args); }
 
 inline std::filesystem::path fresh_dir(const std::string& name) {
   auto d = std::filesystem::temp_directory_path() / ("cubemono_" + name + "_" + std::to_string(::getpid()));
@@ -70,3 +74,4 @@ using cubemono::test::fresh_dir;
 using cubemono::test::made_dir;
 using cubemono::test::Result;
 using cubemono::test::run;
+using cubemono::test::run_under;

@@ -24,6 +24,9 @@
 #include "cubemono/output/vectors_export.h"
 #include "cubemono/spectrum/cross_check.h"
 #include "cubemono/spectrum/spectrum.h"
+#if defined(CUBEMONO_HAVE_SLEPC)
+#include "cubemono/numeric/slepc_backend.h"
+#endif
 
 namespace cubemono::cli {
 
@@ -32,6 +35,19 @@ namespace {
 // --method's value (checked by one_of) as the library's.
 SolverMethod solver_method(const std::string& name) {
   return name == "full" ? SolverMethod::Full : name == "rows" ? SolverMethod::Rows : SolverMethod::Sectors;
+}
+
+// --backend slepc: the process's SLEPc session (MPI started), or the reason this build has none.
+std::shared_ptr<const ExternalEigensolver> slepc_backend(int* rank) {
+#if defined(CUBEMONO_HAVE_SLEPC)
+  auto session = SlepcBackend::session();
+  *rank = session->rank();
+  return session;
+#else
+  (void)rank;
+  throw UsageError("--backend slepc: this build has no SLEPc backend (tools/install-deps.sh installs "
+                   "libslepc-complex3.18-dev; CMake finds it with -DCUBEMONO_SLEPC=AUTO or ON)");
+#endif
 }
 
 }  // namespace
@@ -52,6 +68,11 @@ Command declare_spectrum(CLI::App& app) {
                   "sectors: by C4 and U_x (a vertex rotation on a surface; the fastest), rows: one row of each irrep "
                   "(fewer states, denser factors), full: the whole matrix")
       ->check(one_of({"sectors", "rows", "full"}));
+  auto backend = std::make_shared<std::string>("native");
+  sub->add_option("--backend", *backend,
+                  "native: cubemono's certified shift-invert Lanczos; slepc: SLEPc Krylov-Schur with MUMPS over the "
+                  "MPI ranks of mpirun (no Sylvester count)")
+      ->check(one_of({"native", "slepc"}));
   sub->add_option("--max-basis", *max_basis, "cap on the Lanczos basis per solve (memory)")->check(integer_in(4, 100000));
   sub->add_option("--cross-check", *bits, "refine and relabel every manifold in MPFR at BITS")->check(integer_in(kMinCrossCheckBits, kMaxCrossCheckBits));
   auto vectors = std::make_shared<std::string>();
@@ -67,11 +88,15 @@ Command declare_spectrum(CLI::App& app) {
       "T, O, I (m even) or 2T, 2O, 2I (m odd) from the exact gauge-modified rotations; N_d up to 256; solved per\n"
       "eigenspace of the rotation about a vertex (mirrored pairs once; --method full: the whole matrix), with\n"
       "--cross-check; no --vectors or hopping Hamiltonians yet.\n"
+      "--backend slepc (the cube; run under mpirun -n R, or srun): each sector's solve is distributed over the\n"
+      "ranks (SLEPc Krylov-Schur, shift-and-invert, MUMPS LU; PETSC_OPTIONS applies); every rank builds H and\n"
+      "the sectors, rank 0 writes the report. Its pairs are not counted by Sylvester's law (MUMPS has no\n"
+      "complex Hermitian inertia): the report's sylvester_count is -1.\n"
       "Exit status: 0 converged (and every cross-checked label agrees), 1 the solver did not converge or a\n"
       "cross-check disagrees, 2 bad input (including a problem too large for the available memory).");
   return [=] {
     if (*surface != "cube") {
-      for (const char* o : {"--hofstadter", "--onsite", "--vectors", "--max-basis"})
+      for (const char* o : {"--hofstadter", "--onsite", "--vectors", "--max-basis", "--backend"})
         if (sub->count(o) > 0) throw UsageError(std::string(o) + ": not available with --surface " + *surface + " (the cube's lattice only)");
       if (r->nd > kMaxSurfaceNd)
         throw UsageError("--Nd " + std::to_string(r->nd) + ": the surface meshes take N_d up to " + std::to_string(kMaxSurfaceNd));
@@ -92,17 +117,20 @@ Command declare_spectrum(CLI::App& app) {
     options.kind = r->kind();
     options.method = solver_method(*method);
     options.eigen.max_basis = static_cast<std::size_t>(*max_basis);
+    int rank = 0;  // only rank 0 of an MPI run reports and writes
+    if (*backend == "slepc") options.eigen.external = slepc_backend(&rank);
     // The reports print energies, labels, traces and residuals; only the cross-check (which sets it
     // itself) and the export read vectors.
     options.keep_vectors = !vectors->empty();
     const std::size_t count = static_cast<std::size_t>(r->count);
     check_spectrum_request(r->nd, count, options);
-    if (r->nd >= 40)
+    if (r->nd >= 40 && rank == 0)
       std::cerr << "spectrum: N_d = " << r->nd << ", " << cube_site_count(r->nd) << " sites: factorizing and iterating\n";
-    const CheckedSpectrum c = cross_checked_spectrum(r->M, r->nd, count, options, static_cast<int>(*bits), [](std::size_t done, std::size_t total) {
-      std::cerr << "spectrum: cross-check " << done << "/" << total << " manifolds\n";
+    const CheckedSpectrum c = cross_checked_spectrum(r->M, r->nd, count, options, static_cast<int>(*bits), [rank](std::size_t done, std::size_t total) {
+      if (rank == 0) std::cerr << "spectrum: cross-check " << done << "/" << total << " manifolds\n";
     });
     const SpectrumResult& s = c.spectrum;
+    if (rank != 0) return c.outcome().holds() ? 0 : 1;  // the same result as rank 0's, reported there
     if (!vectors->empty() && s.solver.status == SolverStatus::Converged) {
       const auto files = vectors_export_files(s, gauge_field(r->M, r->nd));
       write_files(*vectors, files);

@@ -16,6 +16,7 @@
 /// orthogonal complement (deflation), where the missed partners are the lowest, and counts again.
 /// Small matrices (N <= dense_limit) are solved densely.
 #include <complex>
+#include <memory>
 #include <string>
 
 #include <Eigen/Dense>
@@ -24,6 +25,9 @@
 namespace cubemono {
 
 using SparseHermitian = Eigen::SparseMatrix<std::complex<double>>;
+
+struct EigenResult;
+class ExternalEigensolver;
 
 struct EigenOptions {
   std::size_t block_size = 8;       // Lanczos block size b
@@ -34,6 +38,9 @@ struct EigenOptions {
   unsigned seed = 20261212;         // start block; fixed so that runs are reproducible
   int attempts = 3;                 // Sylvester checks before giving up: the first, then deflated restarts
   unsigned threads = 0;             // sectors solved at once (0: one per core); results do not depend on it
+  // Null: cubemono's own shift-invert Lanczos. Else the sparse solves go to this solver (the SLEPc
+  // backend, numeric/slepc_backend.h), one sector at a time, and are not counted by Sylvester's law.
+  std::shared_ptr<const ExternalEigensolver> external;
 };
 
 /// InertiaUndecided: the Sylvester count matches, but the LDL^T backward error bound is not below
@@ -67,6 +74,30 @@ struct EigenResult {
   std::size_t block_size = 0;       // block size of the last attempt
   SolverStatus status = SolverStatus::NotConverged;
   std::string detail;              // what happened, for reports
+};
+
+/// A matrix handed to an external eigensolver, ready for its lowest pairs.
+class ExternalShiftInvert {
+ public:
+  virtual ~ExternalShiftInvert() = default;
+  /// At least the k lowest eigenpairs (a cluster that k cuts completed, `next_value` the first after
+  /// them, converged), with the explicit residuals ||H v - lambda v|| of the vectors returned;
+  /// `r` carries the bounds, tolerances and shift to fill in. Non-convergence is a status.
+  virtual EigenResult lowest(std::size_t k, EigenResult r) = 0;
+};
+
+/// An eigensolver outside cubemono for the sparse solves (EigenOptions::external). It has no
+/// Sylvester count: the solver reports its pairs as converged but uncounted (inertia_count -1),
+/// so an eigenvalue the external solver missed is not detected (a missed partner of a multiplet
+/// leaves the traces of its manifold no character, and its label unresolved). Calls may be collective (MPI): the sectors are then solved one
+/// after another, in the same order on every process.
+class ExternalEigensolver {
+ public:
+  virtual ~ExternalEigensolver() = default;
+  /// h prepared at the shift `shift` (below its spectrum).
+  virtual std::unique_ptr<ExternalShiftInvert> prepare(const SparseHermitian& h, double shift) const = 0;
+  /// The solver and its set-up, for the reports (e.g. "SLEPc Krylov-Schur, MUMPS LU, 2 MPI ranks").
+  virtual std::string name() const = 0;
 };
 
 /// Gershgorin's interval [lower, upper] containing the spectrum of a Hermitian matrix.

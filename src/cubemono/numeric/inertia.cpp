@@ -115,6 +115,14 @@ EigenResult merge_deflated(const EigenResult& known, const EigenResult& fresh, s
 EigenResult certify_with_restarts(ShiftInvert& p, EigenResult r, std::size_t k, const EigenOptions& opt,
                                   std::size_t b, unsigned seed, int* restarts, double tau) {
   const SparseHermitian& h = *p.h;
+  if (p.external) {
+    // No count: the pairs stand as the external solver found them (EigenOptions::external).
+    r.inertia_count = -1;
+    r.inertia_shift = tau;
+    r.detail += "; not counted by Sylvester's law (external solver)";
+    if (restarts) *restarts = 0;
+    return r;
+  }
   certify_inertia(p, r, tau);
   int done = 0;
   for (int attempt = 1; attempt < std::max(1, opt.attempts) && r.status == SolverStatus::InertiaMismatch; ++attempt) {

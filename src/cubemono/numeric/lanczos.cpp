@@ -392,6 +392,10 @@ void prepare(ShiftInvert& p, const SparseHermitian& h, const EigenOptions& opt, 
   if (static_cast<std::size_t>(h.rows()) <= opt.dense_limit) return;
   // Close to the spectrum for fast convergence, one unit away so that H - sigma stays well conditioned.
   p.base.shift = lower - 1.0;
+  if (opt.external) {
+    p.external = opt.external->prepare(h, p.base.shift);
+    return;
+  }
   {
     Ordering inverse;
     Eigen::AMDOrdering<int>()(h, inverse);  // the fill-reducing order of H's (symmetric) pattern
@@ -410,6 +414,7 @@ void prepare(ShiftInvert& p, const SparseHermitian& h, const EigenOptions& opt, 
 
 EigenResult solve_prepared(ShiftInvert& p, std::size_t k, const EigenOptions& opt, std::size_t b, unsigned seed,
                            const Eigen::MatrixXcd& locked) {
+  if (p.external) return p.external->lowest(k, p.base);  // an external solver deflates by asking for more (locked unused)
   if (!p.factor) return dense_solve(*p.h, k, p.base);
   if (!factor_at(p, p.base.shift)) {  // it held a count's shift; sigma factored once already
     EigenResult r = p.base;
@@ -456,7 +461,7 @@ EigenResult lowest_eigenpairs(const SparseHermitian& h, std::size_t k, const Eig
   if (p.failed) return p.base;
   const std::size_t b = std::max<std::size_t>(opt.block_size, 1);
   EigenResult r = solve_prepared(p, k, opt, b, opt.seed);
-  if (r.status != SolverStatus::Converged || !p.factor) return r;
+  if (r.status != SolverStatus::Converged || !p.sparse()) return r;
   return certify_with_restarts(p, std::move(r), k, opt, b, opt.seed, nullptr);
 }
 

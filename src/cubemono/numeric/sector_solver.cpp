@@ -114,7 +114,9 @@ SectorResult lowest_eigenpairs_in_sectors(const SparseHermitian& h, const std::v
   // Projection and factorization, sector by sector in parallel (they are independent). Each
   // sector's spectrum lies inside H's, so H's Gershgorin bound serves every sector's shift.
   const double lower = gershgorin_bounds(h).first;
-  parallel_for(S, options.threads, [&](std::size_t s) {
+  // An external solver's calls may be collective over processes: one sector at a time, in order.
+  const unsigned threads = options.external ? 1u : options.threads;
+  parallel_for(S, threads, [&](std::size_t s) {
     if (sectors[s].mirror_of >= 0) return;  // solved through its mirror
     hs[s] = sector_hamiltonian(h, sectors[s].basis);
     if (hs[s].rows() > 0) prepare(prepared[s], hs[s], options, merged.residual_tolerance, merged.cluster_tolerance, lower);
@@ -141,7 +143,7 @@ SectorResult lowest_eigenpairs_in_sectors(const SparseHermitian& h, const std::v
   };
   std::vector<bool> solved(S, false);
   for (int round = 0; round < 40; ++round) {
-    parallel_for(S, options.threads, [&](std::size_t s) {
+    parallel_for(S, threads, [&](std::size_t s) {
       if (solved[s] || hs[s].rows() == 0) return;
       out.per_sector[s] = solve_prepared(prepared[s], std::max<std::size_t>(want[s], 1), options, block[s], seed[s]);
       // A sector that hits the basis limit (two eigenvalues very close inside it) is solved again
@@ -192,8 +194,8 @@ SectorResult lowest_eigenpairs_in_sectors(const SparseHermitian& h, const std::v
     const double tau = std::isfinite(next) ? 0.5 * (top + next) : std::nan("");
     long inertia = 0;
     std::vector<int> restarts(S, 0);
-    parallel_for(S, options.threads, [&](std::size_t s) {
-      if (sectors[s].mirror_of < 0 && hs[s].rows() > 0 && prepared[s].factor)
+    parallel_for(S, threads, [&](std::size_t s) {
+      if (sectors[s].mirror_of < 0 && hs[s].rows() > 0 && prepared[s].sparse())
         out.per_sector[s] = certify_with_restarts(prepared[s], std::move(out.per_sector[s]), std::max<std::size_t>(want[s], 1),
                                                   options, block[s], seed[s], &restarts[s], tau);
     });
@@ -204,17 +206,21 @@ SectorResult lowest_eigenpairs_in_sectors(const SparseHermitian& h, const std::v
       return c;
     };
     double backward_error = 0, clearance = std::numeric_limits<double>::infinity();
-    bool restarted = false;
+    bool restarted = false, uncounted = false;
     std::vector<long> counted(S, 0);
     for (std::size_t s = 0; s < S; ++s) {
       if (sectors[s].mirror_of >= 0 || hs[s].rows() == 0) continue;
-      if (!prepared[s].factor) {
+      if (!prepared[s].sparse()) {
         counted[s] = below_tau(out.per_sector[s]);
         continue;
       }
       if (out.per_sector[s].status != SolverStatus::Converged) return report_failed_sector(s);
       restarted = restarted || restarts[s] > 0;
       counted[s] = std::isnan(tau) ? below_tau(out.per_sector[s]) : out.per_sector[s].inertia_count;
+      if (counted[s] < 0) {  // an external solver's: no count, its pairs below tau stand for it
+        uncounted = true;
+        counted[s] = below_tau(out.per_sector[s]);
+      }
       backward_error = std::max(backward_error, out.per_sector[s].inertia_backward_error);
       clearance = std::min(clearance, out.per_sector[s].inertia_clearance);
     }
@@ -230,7 +236,7 @@ SectorResult lowest_eigenpairs_in_sectors(const SparseHermitian& h, const std::v
     for (std::size_t s = 0; s < S; ++s)
       if (sectors[s].mirror_of < 0 && sectors[s].basis.cols() > 0) {
         ++solved_sectors;
-        dense_sectors += prepared[s].factor ? 0 : 1;
+        dense_sectors += prepared[s].sparse() ? 0 : 1;
       }
     // The factors and sector matrices are done with: their memory goes to the lifted vectors
     // (first-touched memory is a large part of a solve's cost on a virtual machine).
@@ -274,7 +280,7 @@ SectorResult lowest_eigenpairs_in_sectors(const SparseHermitian& h, const std::v
       return out;
     }
     merged.next_value = next;
-    merged.inertia_count = inertia;
+    merged.inertia_count = uncounted ? -1 : inertia;
     merged.inertia_shift = tau;
     merged.inertia_backward_error = backward_error;
     merged.inertia_clearance = clearance;
@@ -287,12 +293,14 @@ SectorResult lowest_eigenpairs_in_sectors(const SparseHermitian& h, const std::v
                      (rows ? ", one row of each irrep, " + std::to_string(solved_states(sectors)) + " of " + std::to_string(n) +
                                  " states solved, the partners spanned by the generators"
                            : ", " + std::to_string(solved_sectors) + " solved, the others their mirror images") +
-                     "), shift-invert block Lanczos, block " +
-                     std::to_string(merged.block_size) + ", " + std::to_string(merged.iterations) +
-                     " block iterations in all" +
+                     (options.external ? "), " + options.external->name()
+                                       : "), shift-invert block Lanczos, block " + std::to_string(merged.block_size) + ", " +
+                                             std::to_string(merged.iterations) + " block iterations in all") +
                      (dense_sectors ? " (" + std::to_string(dense_sectors) + " small sectors solved densely: their whole "
                                       "spectrum is computed, so they are counted by their values)" : "") +
-                     (std::isnan(tau) ? "; every eigenvalue found, no count needed"
+                     (uncounted ? "; not counted by Sylvester's law (the external solver has no inertia): an eigenvalue it "
+                                  "missed is not detected (a missed partner would leave its manifold's label unresolved)"
+                      : std::isnan(tau) ? "; every eigenvalue found, no count needed"
                                       : "; Sylvester counts at the common shift tau = " + scientific(tau) + ": " +
                                             std::to_string(inertia) + " below it in all, the pairs returned" +
                                             (solved_sectors > dense_sectors

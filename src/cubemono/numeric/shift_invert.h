@@ -30,9 +30,12 @@ struct ShiftInvert {
   EigenResult base;                   // bounds, tolerances, shift sigma
   Ordering order;                     // P (AMD), for the sparse path
   SparseHermitian ordered;            // P H P^T, which the factor and the Lanczos run work on
-  std::unique_ptr<Factor> factor;     // null for the dense path
+  std::unique_ptr<Factor> factor;     // null for the dense path and an external solver
+  std::unique_ptr<ExternalShiftInvert> external;  // the external solver's matrix (EigenOptions::external)
   double factor_shift = std::nan(""); // the shift the factor currently holds: sigma, or a count's tau
   bool failed = false;
+  /// Solved iteratively (by the factor or an external solver), not densely.
+  bool sparse() const { return factor || external; }
 };
 
 /// Makes p's factor that of P (H - shift I) P^T (refactored in place when it holds another shift);

@@ -24,6 +24,9 @@ std::size_t checked_problems_that_fit(int nd, std::size_t count, const SpectrumO
   const std::size_t n = cube_site_count(nd);
   if (count > n) throw std::invalid_argument("lowest_manifolds: " + std::to_string(count) + " manifolds requested but the N_d = " +
                                              std::to_string(nd) + " matrix has only " + std::to_string(n) + " rows");
+  // An external solver (the SLEPc backend) lays out its own factors, over processes that may be
+  // on other machines: it reports its own shortage of memory.
+  if (options.eigen.external) return 1;
   // By sectors the factors are of the states solved, 0.75 N by C4 and U_x (the largest sector
   // N/4), at most 0.45 N by irrep rows (the largest N/8) (sectors.h).
   const bool sectors = options.method == SolverMethod::Sectors, rows = options.method == SolverMethod::Rows;

@@ -58,7 +58,8 @@ struct SpectrumResult {
 /// \returns the manifolds in ascending energy and the solver's report; check solver.status
 ///          before trusting them (a solver that did not converge says so, it does not throw).
 /// \pre nd, M, count in range and the problem fits in memory (estimated before allocating
-///      anything large); std::invalid_argument otherwise.
+///      anything large; not with an external solver, options.eigen.external, whose factors are
+///      laid out over its own processes); std::invalid_argument otherwise.
 /// Example: examples/spectrum.cpp.
 SpectrumResult lowest_manifolds(long M, int nd, std::size_t count, const SpectrumOptions& options = {});
 /// lowest_manifolds for each M in Ms at one N_d (a table such as the paper's Table III), the M

@@ -1,0 +1,49 @@
+#pragma once
+/// \file slepc_backend.h
+/// The SLEPc/PETSc backend of the eigensolver (EigenOptions::external), for problems past one
+/// machine's cores or memory: each sparse solve (a symmetry sector's B^* H B, or H itself) is a
+/// matrix distributed by rows over the MPI ranks of PETSC_COMM_WORLD, solved by SLEPc's
+/// Krylov-Schur with shift-and-invert at the solver's shift sigma (below the spectrum, so the
+/// lowest eigenvalues are the largest of (H - sigma)^-1), each solve with MUMPS's distributed LU.
+///
+/// What is distributed: the factor and the Krylov basis. What is not: every rank builds the
+/// whole H, its sectors and their matrices (a few hundred MB at N_d = 640; the factor is most of
+/// the memory), and the converged vectors are gathered on every rank, so that everything after the
+/// solve (residuals, multiplets, labels) is the same computation, with the same result, on every
+/// rank; rank 0 reports.
+///
+/// What is not certified: MUMPS has no inertia for complex Hermitian matrices, so these solves
+/// have no Sylvester count (eigensolver.h, ExternalEigensolver); the residuals are taken again
+/// by cubemono from the gathered vectors. PETSc options (PETSC_OPTIONS, e.g.
+/// "-mat_mumps_icntl_7 5" or "-st_pc_factor_mat_solver_type superlu_dist") override the set-up.
+///
+/// Built when CMake finds SLEPc (complex scalars) through pkg-config (option CUBEMONO_SLEPC).
+#include <memory>
+#include <string>
+
+#include "cubemono/numeric/eigensolver.h"
+
+namespace cubemono {
+
+/// The process's SLEPc session: SlepcInitialize (and MPI_Init) when made, SlepcFinalize when the
+/// last reference goes. One per process; every PETSc object made through it is gone before then
+/// (each solve's matrices live as long as the solve that made them).
+class SlepcBackend : public ExternalEigensolver {
+ public:
+  /// The session, made on the first call. \throws std::runtime_error if SLEPc does not start.
+  static std::shared_ptr<const SlepcBackend> session();
+  ~SlepcBackend() override;
+  SlepcBackend(const SlepcBackend&) = delete;
+  SlepcBackend& operator=(const SlepcBackend&) = delete;
+
+  int rank() const { return rank_; }
+  int size() const { return size_; }
+  std::unique_ptr<ExternalShiftInvert> prepare(const SparseHermitian& h, double shift) const override;
+  std::string name() const override;
+
+ private:
+  SlepcBackend();
+  int rank_ = 0, size_ = 1;
+};
+
+}  // namespace cubemono
