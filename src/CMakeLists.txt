@@ -132,6 +132,7 @@ cubemono_module(butterfly SOURCES ${L}/analysis/butterfly.cpp DEPS cubemono::spe
 cubemono_module(lowest_landau_level SOURCES ${L}/analysis/lowest_landau_level.cpp
                 DEPS cubemono::cross_check cubemono::branching cubemono::ball_operators)
 cubemono_module(surface_landau_level SOURCES ${L}/analysis/surface_landau_level.cpp DEPS cubemono::spectrum cubemono::lowest_landau_level)
+cubemono_module(shards SOURCES ${L}/analysis/shards.cpp)
 cubemono_module(continuum SOURCES ${L}/analysis/continuum.cpp DEPS cubemono::spectrum cubemono::extrapolation cubemono::branching)
 # The computations behind the figures (output/figure_data renders them).
 cubemono_module(figure_studies SOURCES ${L}/analysis/figure_studies.cpp
@@ -156,8 +157,8 @@ cubemono_module(lll_certificates SOURCES ${L}/proofs/lll_certificates.cpp DEPS c
 
 # io: the file formats users hand to cubemono, read strictly and within stated sizes (one bounded
 # reader under all of them), and the .npy writer: claims, eigenvalue lists, certificates, .npy.
-cubemono_module(io SOURCES ${L}/io/npy.cpp ${L}/io/claims_file.cpp ${L}/io/eigenvalue_file.cpp ${L}/io/certificate_file.cpp
-                DEPS cubemono::claims cubemono::checker cubemono::hamiltonian Eigen3::Eigen nlohmann_json::nlohmann_json)
+cubemono_module(io SOURCES ${L}/io/npy.cpp ${L}/io/claims_file.cpp ${L}/io/eigenvalue_file.cpp ${L}/io/certificate_file.cpp ${L}/io/shard_file.cpp
+                DEPS cubemono::claims cubemono::checker cubemono::hamiltonian cubemono::butterfly cubemono::continuum Eigen3::Eigen nlohmann_json::nlohmann_json)
 
 # output: every text, JSON, CSV and LaTeX rendering. `report` holds those of the exact results, the
 # spectrum and verify-branching (what the quick start's main job needs, so that it builds alone);
@@ -168,10 +169,10 @@ cubemono_module(report SOURCES ${L}/output/format.cpp ${L}/output/checks_report.
                 DEPS cubemono::branching cubemono::spectrum cubemono::cross_check cubemono::lowest_landau_level cubemono::surface_landau_level
                      cubemono::surface_figure_studies cubemono::version nlohmann_json::nlohmann_json)
 cubemono_module(output SOURCES ${L}/output/lattice_export.cpp ${L}/output/surface_export.cpp ${L}/output/analysis_report.cpp ${L}/output/lattice_report.cpp ${L}/output/command_reports.cpp
-                ${L}/output/vectors_export.cpp ${L}/output/continuum_report.cpp
+                ${L}/output/vectors_export.cpp ${L}/output/continuum_report.cpp ${L}/output/shard_report.cpp
                 ${L}/output/figure_data.cpp
                 DEPS cubemono::report cubemono::branching cubemono::spectrum cubemono::cross_check cubemono::lattice_checks cubemono::oracle cubemono::claims cubemono::c4_eigenbasis
-                     cubemono::corner_states cubemono::butterfly cubemono::lowest_landau_level cubemono::continuum cubemono::figure_studies cubemono::surface_figure_studies cubemono::io
+                     cubemono::corner_states cubemono::butterfly cubemono::lowest_landau_level cubemono::continuum cubemono::shards cubemono::figure_studies cubemono::surface_figure_studies cubemono::io
                      nlohmann_json::nlohmann_json)
 
 # The umbrella target cubemono::cubemono, every module.

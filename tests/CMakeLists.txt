@@ -48,7 +48,7 @@ cubemono_test(certificate SOURCES proofs/test_certificates.cpp certify/test_json
 cubemono_test(lll_certificates SOURCES proofs/test_lll_certificates.cpp DEPS cubemono::lll_certificates cubemono::checker)
 cubemono_test(tools SOURCES tools/test_cli.cpp tools/commands/test_exact.cpp tools/commands/test_certificates.cpp
               tools/commands/test_lattice.cpp tools/commands/test_spectrum.cpp tools/commands/test_studies.cpp
-              tools/commands/test_figures.cpp tools/commands/test_surfaces.cpp tools/commands/test_slepc_backend.cpp tools/commands/test_provenance.cpp tools/test_writes.cpp tools/test_readme.cpp tools/test_glossary.cpp tools/test_numdiff.cpp DEPS cubemono::exact nlohmann_json::nlohmann_json)
+              tools/commands/test_figures.cpp tools/commands/test_surfaces.cpp tools/commands/test_slepc_backend.cpp tools/commands/test_shards.cpp tools/commands/test_provenance.cpp tools/test_writes.cpp tools/test_readme.cpp tools/test_glossary.cpp tools/test_numdiff.cpp DEPS cubemono::exact nlohmann_json::nlohmann_json)
 if(CUBEMONO_HAVE_SLEPC)
   target_compile_definitions(test_tools PRIVATE CUBEMONO_HAVE_SLEPC=1 CUBEMONO_MPIEXEC="${MPIEXEC_EXECUTABLE}")
 endif()
@@ -76,6 +76,7 @@ cubemono_test(corner_states SOURCES analysis/test_corner_states.cpp DEPS cubemon
 cubemono_test(butterfly SOURCES analysis/test_butterfly.cpp DEPS cubemono::butterfly cubemono::output)
 cubemono_test(surface_figure_studies SOURCES analysis/test_surface_figure_studies.cpp DEPS cubemono::surface_figure_studies)
 cubemono_test(continuum SOURCES analysis/test_continuum.cpp DEPS cubemono::continuum cubemono::output)
+cubemono_test(shards SOURCES analysis/test_shards.cpp DEPS cubemono::shards)
 cubemono_test(lowest_landau_level SOURCES analysis/test_lowest_landau_level.cpp DEPS cubemono::lowest_landau_level)
 
 if(EXISTS /usr/bin/python3)

@@ -24,7 +24,7 @@ const Declare kCommands[] = {
     cli::declare_make_tables,       cli::declare_make_certificates, cli::declare_check_certificate,
     cli::declare_lattice_check,     cli::declare_lattice_sweep,   cli::declare_dirac,
     cli::declare_lattice,           cli::declare_spectrum,        cli::declare_oracle,
-    cli::declare_corners,           cli::declare_butterfly,       cli::declare_continuum,
+    cli::declare_corners,           cli::declare_butterfly,       cli::declare_continuum,      cli::declare_merge_shards,
     cli::declare_figures,
 };
 

@@ -28,6 +28,7 @@ Command declare_oracle(CLI::App& app);
 Command declare_corners(CLI::App& app);
 Command declare_butterfly(CLI::App& app);
 Command declare_continuum(CLI::App& app);
+Command declare_merge_shards(CLI::App& app);
 Command declare_figures(CLI::App& app);
 
 }  // namespace cubemono::cli

@@ -8,15 +8,76 @@
 #include <string>
 #include <vector>
 
+#include <cmath>
+
 #include "cli/run.h"
 #include "cubemono/surface/surface_mesh.h"
 #include "cubemono/analysis/butterfly.h"
 #include "cubemono/analysis/continuum.h"
+#include "cubemono/analysis/shards.h"
+#include "cubemono/io/shard_file.h"
 #include "cubemono/output/analysis_report.h"
 #include "cubemono/output/command_reports.h"
 #include "cubemono/output/continuum_report.h"
+#include "cubemono/output/shard_report.h"
 
 namespace cubemono::cli {
+
+namespace {
+
+// What a butterfly is of: a surface's mesh, the torus, or the cube (with its Hamiltonian).
+struct ButterflyRequest {
+  std::string surface = "cube";
+  TorusSize torus;  // lx = 0: not the torus
+  int nd = 0;
+  HamiltonianKind kind = HamiltonianKind::Hofstadter;
+  std::string hamiltonian() const { return surface != "cube" ? "hopping" : hamiltonian_kind_name(kind); }
+};
+
+// The columns M = a..b, progress on stderr.
+std::vector<ButterflyColumn> butterfly_columns(const ButterflyRequest& r, long a, long b) {
+  const std::size_t total = static_cast<std::size_t>(b - a + 1);
+  auto progress = [total](std::size_t done, std::size_t) {
+    if (total >= 50 && (done % 50 == 0 || done == total)) std::cerr << "butterfly: " << done << "/" << total << " values of M\n";
+  };
+  if (r.surface != "cube") return surface_butterfly(r.surface, r.nd, a, b, progress);
+  if (r.torus.lx) return torus_butterfly(r.torus.lx, r.torus.ly, a, b, progress);
+  return hofstadter_butterfly(r.nd, a, b, r.kind, progress);
+}
+
+void print_butterfly(const ButterflyRequest& r, const std::string& format, const std::vector<ButterflyColumn>& columns) {
+  if (format != "json") return print(csv_butterfly(columns));
+  if (r.surface != "cube") print_json(json_surface_butterfly(r.surface, r.nd, columns));
+  else if (r.torus.lx) print_json(json_torus_butterfly(r.torus.lx, r.torus.ly, columns));
+  else print_json(json_butterfly(r.nd, r.kind, columns));
+}
+
+// The continuum's reports of its studies (and, with `tables`, the table files); the exit status.
+int print_continuum(const std::vector<ContinuumStudy>& studies, const std::string& format, const std::string& tables) {
+  if (!tables.empty()) {
+    const std::vector<std::pair<std::string, std::string>> files = {{"continuum_lll.tex", latex_continuum_table(studies)},
+                                                                    {"continuum_lll.csv", csv_continuum_table(studies)}};
+    write_files(tables, files);
+    std::cerr << text_wrote(tables, files);
+  }
+  if (format == "json") print_json(json_continuum(studies));
+  else
+    for (const ContinuumStudy& s : studies) print(text_continuum(s));
+  return all_decided(studies) ? 0 : 1;
+}
+
+// --shard's value as the library's, a usage error naming it otherwise.
+Shard shard_option(const std::string& text) {
+  try {
+    return parse_shard(text);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--shard: ") + e.what());
+  }
+}
+
+constexpr const char* kShardHelp = "K/N: compute only task K's share of N (0 <= K < N) and print it as a shard file (JSON) for merge-shards";
+
+}  // namespace
 
 Command declare_butterfly(CLI::App& app) {
   auto* sub = app.add_subcommand("butterfly", "whole spectra of the hopping matrix against the flux");
@@ -37,46 +98,44 @@ Command declare_butterfly(CLI::App& app) {
   auto surface = std::make_shared<std::string>("cube");
   CLI::Option* sf = sub->add_option("--surface", *surface, "cube (default), tetrahedron, octahedron or icosahedron: its triangle mesh's -A_U")
                         ->check(one_of({"cube", "tetrahedron", "octahedron", "icosahedron"}));
-  format_option(sub, *format, {"csv", "json"});
+  auto shard = std::make_shared<std::string>();
+  CLI::Option* fo = format_option(sub, *format, {"csv", "json"});
+  CLI::Option* so = sub->add_option("--shard", *shard, kShardHelp)->check(non_empty());
+  so->excludes(fo);
   t->excludes(n)->excludes(o);
   sf->excludes(t)->excludes(o);
   sub->footer("Every eigenvalue for M = a..b, i.e. a flux per plaquette of M pi / (3 (N_d-1)^2) on the cube (the union of\n"
               "the dense spectra of its symmetry sectors) or 2 pi M / (LX LY) on the torus (22x33 has the 726 plaquettes\n"
               "of the N_d = 12 cube). CSV rows M,flux,energy (flux per plaquette over 2 pi). Progress on stderr.\n"
               "--surface S: the triangle mesh's pure hopping -A_U, flux 2 pi M / P per small triangle (one period M = 0..P),\n"
-              "dense full-matrix spectra up to 2500 sites.");
+              "dense full-matrix spectra up to 2500 sites.\n"
+              "--shard K/N: the K-th of N contiguous blocks of a..b only, as a shard file; `cubemono merge-shards` of the N\n"
+              "files prints what the whole run prints (README: sweeps over tasks).");
   return [=] {
+    ButterflyRequest r;
+    r.surface = *surface;
+    r.nd = *nd;
+    r.kind = *onsite ? HamiltonianKind::Onsite : HamiltonianKind::Hofstadter;
     if (*surface != "cube") {
       if (*nd == 0) throw UsageError("give --Nd n with --surface " + *surface);
       check_butterfly_request(*surface, *nd, *mmin, *mmax);
-      const std::size_t total = static_cast<std::size_t>(*mmax - *mmin + 1);
-      const std::vector<ButterflyColumn> columns = surface_butterfly(*surface, *nd, *mmin, *mmax, [total](std::size_t done, std::size_t) {
-        if (total >= 50 && (done % 50 == 0 || done == total)) std::cerr << "butterfly: " << done << "/" << total << " values of M\n";
-      });
-      if (*format == "json") print_json(json_surface_butterfly(*surface, *nd, columns));
-      else print(csv_butterfly(columns));
-      return 0;
-    }
-    TorusSize torus_size;
-    long period = 0;
-    if (!torus->empty()) {
-      torus_size = parse_torus_size(*torus);
-      period = torus_size.plaquettes();
+    } else if (!torus->empty()) {
+      r.torus = parse_torus_size(*torus);
+      const long period = r.torus.plaquettes();
       if (*mmax > period) throw UsageError("--Mmax: " + range_message(0, period, std::to_string(*mmax)));
       if (*mmin > *mmax) throw UsageError("--Mmin: " + range_message(0, *mmax, std::to_string(*mmin)));
     } else {
       if (*nd == 0) throw UsageError("give --Nd n or --torus LXxLY");
       check_butterfly_request("cube", *nd, *mmin, *mmax);
     }
-    const HamiltonianKind kind = *onsite ? HamiltonianKind::Onsite : HamiltonianKind::Hofstadter;
-    const std::size_t total = static_cast<std::size_t>(*mmax - *mmin + 1);
-    auto progress = [total](std::size_t done, std::size_t) {
-      if (total >= 50 && (done % 50 == 0 || done == total)) std::cerr << "butterfly: " << done << "/" << total << " values of M\n";
-    };
-    const std::vector<ButterflyColumn> columns =
-        torus_size.lx ? torus_butterfly(torus_size.lx, torus_size.ly, *mmin, *mmax, progress) : hofstadter_butterfly(*nd, *mmin, *mmax, kind, progress);
-    if (*format == "json") print_json(torus_size.lx ? json_torus_butterfly(torus_size.lx, torus_size.ly, columns) : json_butterfly(*nd, kind, columns));
-    else print(csv_butterfly(columns));
+    if (shard->empty()) {
+      print_butterfly(r, *format, butterfly_columns(r, *mmin, *mmax));
+      return 0;
+    }
+    const Shard k = shard_option(*shard);
+    const auto block = shard_block(*mmin, *mmax, k);
+    const std::vector<ButterflyColumn> columns = block ? butterfly_columns(r, block->first, block->second) : std::vector<ButterflyColumn>();
+    print_json(json_butterfly_shard(butterfly_shard_request(r.surface, r.torus.lx, r.torus.ly, r.nd, r.hamiltonian(), *mmin, *mmax), k, columns));
     return 0;
   };
 }
@@ -100,7 +159,10 @@ Command declare_continuum(CLI::App& app) {
   auto surface = std::make_shared<std::string>("cube");
   sub->add_option("--surface", *surface, "cube (default), tetrahedron, octahedron or icosahedron (its triangle mesh, N_d <= 256)")
       ->check(one_of({"cube", "tetrahedron", "octahedron", "icosahedron"}));
-  format_option(sub, *format, {"text", "json"});
+  CLI::Option* fo = format_option(sub, *format, {"text", "json"});
+  auto shard = std::make_shared<std::string>();
+  CLI::Option* so = sub->add_option("--shard", *shard, kShardHelp)->check(non_empty());
+  so->excludes(fo);
   sub->footer(
       "For each level: its energy at every N_d of the ladder (matched by label and order), the continuum value\n"
       "from least-squares fits in powers of h = 1/(N_d - 1) (h^2 + h^3 + h^4, h^2 log h + ..., or the observed\n"
@@ -110,7 +172,11 @@ Command declare_continuum(CLI::App& app) {
       "conclusion: split, degenerate, or undecided. Error bars are estimates, not bounds. Progress on stderr.\n"
       "--surface: the same on a Platonic surface's triangle mesh (mean minus b = 2 pi M / area, unit edge).\n"
       "Exit status: 0 every quantity extrapolated and a conclusion reached, 1 undecided (also when the solver did not\n"
-      "converge at some N_d: the study stops there and says so), 2 bad input.");
+      "converge at some N_d: the study stops there and says so), 2 bad input.\n"
+      "--shard K/N: task K's share of the solves, the (M, N_d) points of the request dealt out by cost (largest\n"
+      "first, each to the least loaded task), printed as a shard file; `cubemono merge-shards` of the N files\n"
+      "extrapolates and prints what the whole run prints (with --tables there). A shard exits 1 if one of its\n"
+      "solves did not converge (the file still has it).");
   return [=] {
     if (one->count() == 0 && many->count() == 0) throw UsageError("continuum: give --M m or --Mmax N");
     if (!tables->empty() && many->count() == 0) throw UsageError("continuum: --tables needs --Mmax");
@@ -129,19 +195,96 @@ Command declare_continuum(CLI::App& app) {
     if (one->count()) Ms.push_back(*M);
     else
       for (long m = 0; m <= *mmax; ++m) Ms.push_back(m);
-    const std::vector<ContinuumStudy> studies = continuum_limits(Ms, options, [](long m, std::size_t done, std::size_t total) {
-      std::cerr << "continuum: M = " << m << ": N_d " << done << "/" << total << "\n";
-    });
-    if (!tables->empty()) {
-      const std::vector<std::pair<std::string, std::string>> files = {{"continuum_lll.tex", latex_continuum_table(studies)},
-                                                                      {"continuum_lll.csv", csv_continuum_table(studies)}};
-      write_files(*tables, files);
-      std::cerr << text_wrote(*tables, files);
+    if (shard->empty()) {
+      const std::vector<ContinuumStudy> studies = continuum_limits(Ms, options, [](long m, std::size_t done, std::size_t total) {
+        std::cerr << "continuum: M = " << m << ": N_d " << done << "/" << total << "\n";
+      });
+      return print_continuum(studies, *format, *tables);
     }
-    if (*format == "json") print_json(json_continuum(studies));
-    else
-      for (const ContinuumStudy& s : studies) print(text_continuum(s));
-    return all_decided(studies) ? 0 : 1;
+    if (!tables->empty()) throw UsageError("--tables: give it to merge-shards, which has the whole study");
+    const Shard k = shard_option(*shard);
+    std::vector<std::pair<long, int>> items;
+    std::vector<double> costs;  // a solve's cost grows like sites^1.3, sites ~ 6 N_d^2
+    for (long m : Ms) {
+      check_continuum_request(m, options);
+      for (int nd : options.ladder) {
+        items.emplace_back(m, nd);
+        costs.push_back(std::pow(static_cast<double>(nd), 2.6));
+      }
+    }
+    const std::vector<std::size_t> mine = balanced_shard_items(costs, k);
+    std::vector<ContinuumPoint> points;
+    bool converged = true;
+    for (std::size_t i = 0; i < mine.size(); ++i) {
+      const auto [m, nd] = items[mine[i]];
+      std::cerr << "continuum: shard " << k.index << "/" << k.count << ": M = " << m << ", N_d = " << nd << " (" << i + 1 << "/"
+                << mine.size() << ")\n";
+      points.push_back(continuum_point(m, nd, options));
+      converged = converged && points.back().spectrum.solver.status == SolverStatus::Converged;
+    }
+    print_json(json_continuum_shard(continuum_shard_request(options, Ms), k, points));
+    return converged ? 0 : 1;
+  };
+}
+
+namespace {
+
+// The merged sweep's report, as the unsharded command prints it; its exit status.
+int merged_report(const ShardedSweep& sweep, const std::string& format, const std::string& tables) {
+  const nlohmann::ordered_json& q = sweep.request;
+  if (sweep.command == "butterfly") {
+    if (format == "text") throw UsageError("--format text: a butterfly is csv or json");
+    if (!tables.empty()) throw UsageError("--tables: the continuum's, not the butterfly's");
+    ButterflyRequest r;
+    r.surface = q.at("surface").get<std::string>();
+    r.nd = q.at("Nd").get<int>();
+    if (!q.at("torus").is_null()) r.torus = {q.at("torus").at(0).get<int>(), q.at("torus").at(1).get<int>()};
+    if (r.surface == "cube") r.kind = parse_hamiltonian_kind(q.at("hamiltonian").get<std::string>());
+    print_butterfly(r, format.empty() ? "csv" : format, sweep.columns);
+    return 0;
+  }
+  if (format == "csv") throw UsageError("--format csv: a continuum study is text or json");
+  ContinuumOptions options;
+  options.surface = q.at("surface").get<std::string>();
+  options.kind = parse_hamiltonian_kind(q.at("hamiltonian").get<std::string>());
+  options.ladder = q.at("ladder").get<std::vector<int>>();
+  options.manifolds = q.at("manifolds").get<std::size_t>();
+  const auto Ms = q.at("Ms").get<std::vector<long>>();
+  if (!tables.empty())
+    for (std::size_t i = 0; i < Ms.size(); ++i)
+      if (Ms[i] != static_cast<long>(i) || options.surface != "cube")
+        throw UsageError("--tables: the shards are not of a cube's study of every M = 0..Mmax");
+  std::vector<ContinuumStudy> studies;
+  for (std::size_t i = 0; i < Ms.size(); ++i) {
+    const std::vector<ContinuumPoint> points(sweep.points.begin() + static_cast<long>(i * options.ladder.size()),
+                                             sweep.points.begin() + static_cast<long>((i + 1) * options.ladder.size()));
+    studies.push_back(continuum_study(Ms[i], options, points));
+  }
+  return print_continuum(studies, format.empty() ? "text" : format, tables);
+}
+
+}  // namespace
+
+Command declare_merge_shards(CLI::App& app) {
+  auto* sub = app.add_subcommand("merge-shards", "merge the shard files of a butterfly or continuum run with --shard");
+  auto files = std::make_shared<std::vector<std::string>>();
+  auto format = std::make_shared<std::string>();
+  auto tables = std::make_shared<std::string>();
+  sub->add_option("files", *files, "the N shard files (each at most 1 GiB), in any order")->required()->check(non_empty());
+  sub->add_option("--format", *format, "output format: the sweep's (butterfly: csv or json; continuum: text or json)")
+      ->check(one_of({"text", "csv", "json"}));
+  sub->add_option("--tables", *tables, "continuum with --Mmax: write continuum_lll.tex and continuum_lll.csv into DIR")->check(non_empty());
+  sub->footer("Checks that the files are the N shards of one request (the same command and options), each once, and\n"
+              "that together they hold every column (butterfly) or every (M, N_d) solve (continuum) exactly once; then\n"
+              "prints what the unsharded command prints (the continuum's extrapolations are made here), with its exit\n"
+              "status. A missing, repeated or foreign shard is bad input (exit 2), named.");
+  return [=] {
+    const ShardedSweep sweep = read_shards(*files);
+    try {
+      return merged_report(sweep, *format, *tables);
+    } catch (const nlohmann::ordered_json::exception& e) {
+      throw UsageError(files->front() + ": the shards' request is not one cubemono writes (" + e.what() + ")");
+    }
   };
 }
 

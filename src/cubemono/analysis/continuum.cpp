@@ -175,8 +175,27 @@ std::string level_name(const std::optional<std::string>& label, std::size_t occu
   return (occurrence < 4 ? std::string(kOrdinal[occurrence]) : std::to_string(occurrence) + "th ") + name;
 }
 
-ContinuumStudy continuum_limit(long M, const ContinuumOptions& options,
-                               const std::function<void(std::size_t, std::size_t)>& progress) {
+namespace {
+
+// The lowest Landau level's manifolds (its irreps, counted with multiplicity).
+std::size_t lll_manifold_count(long M) {
+  const Branching row = branching(M);
+  return static_cast<std::size_t>(std::accumulate(row.multiplicity.begin(), row.multiplicity.end(), 0L));
+}
+
+// The levels reported: as asked, or the lowest Landau level's and four more.
+std::size_t wanted_levels(long M, const ContinuumOptions& options) {
+  return options.manifolds > 0 ? options.manifolds : lll_manifold_count(M) + kLevelsAboveLll;
+}
+
+// The manifolds each N_d is solved for: the levels wanted, at least the lowest Landau level, and spares.
+std::size_t solved_manifolds(long M, const ContinuumOptions& options) {
+  return std::max(wanted_levels(M, options), lll_manifold_count(M)) + kSpareManifolds;
+}
+
+}  // namespace
+
+void check_continuum_request(long M, const ContinuumOptions& options) {
   if (M < 0 || M > kMaxContinuumM)
     throw std::invalid_argument("continuum: M = " + std::to_string(M) + " outside 0.." + std::to_string(kMaxContinuumM));
   const std::vector<int>& ladder = options.ladder;
@@ -197,44 +216,74 @@ ContinuumStudy continuum_limit(long M, const ContinuumOptions& options,
       throw std::invalid_argument("continuum: N_d = " + std::to_string(ladder.back()) + " outside 3.." + std::to_string(kMaxSurfaceNd) + " on the " +
                                   options.surface);
   }
-  const Branching row = branching(M);
-  const std::size_t lll_count = static_cast<std::size_t>(std::accumulate(row.multiplicity.begin(), row.multiplicity.end(), 0L));
-  const std::size_t wanted = options.manifolds > 0 ? options.manifolds : lll_count + kLevelsAboveLll;
-  const std::size_t solved = std::max(wanted, lll_count) + kSpareManifolds;
   SpectrumOptions so;
   so.kind = options.kind;
   so.keep_vectors = false;
-  if (cube) check_spectrum_request(ladder.back(), solved, so);
+  if (cube) check_spectrum_request(ladder.back(), solved_manifolds(M, options), so);
+}
+
+ContinuumPoint continuum_point(long M, int nd, const ContinuumOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  const bool cube = options.surface == "cube";
+  ContinuumPoint p;
+  p.M = M;
+  p.nd = nd;
+  // Small N_d have fewer states than asked for: take what there is.
+  const std::size_t sites = cube ? cube_site_count(nd) : surface_mesh_site_count(*cached_platonic_solid(options.surface), nd);
+  const std::size_t wanted = std::min(solved_manifolds(M, options), sites / 2);
+  if (cube) {
+    SpectrumOptions so;
+    so.kind = options.kind;
+    so.keep_vectors = false;
+    p.spectrum = lowest_manifolds(M, nd, wanted, so);
+  } else {
+    const SurfaceSpectrum ss = surface_spectrum(options.surface, M, nd, wanted);
+    p.field_strength = ss.field_strength;
+    p.spectrum = as_spectrum_result(ss);
+  }
+  p.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return p;
+}
+
+ContinuumStudy continuum_limit(long M, const ContinuumOptions& options,
+                               const std::function<void(std::size_t, std::size_t)>& progress) {
+  check_continuum_request(M, options);
+  std::vector<ContinuumPoint> points;
+  for (std::size_t i = 0; i < options.ladder.size(); ++i) {
+    points.push_back(continuum_point(M, options.ladder[i], options));
+    if (points.back().spectrum.solver.status != SolverStatus::Converged) break;  // the study ends there
+    if (progress) progress(i + 1, options.ladder.size());
+  }
+  return continuum_study(M, options, points);
+}
+
+ContinuumStudy continuum_study(long M, const ContinuumOptions& options, const std::vector<ContinuumPoint>& points) {
+  const std::vector<int>& ladder = options.ladder;
+  const bool cube = options.surface == "cube";
+  const std::size_t wanted = wanted_levels(M, options);
 
   ContinuumStudy study;
   study.M = M;
   study.kind = options.kind;
   study.surface = options.surface;
   study.ladder = ladder;
-  const auto start = std::chrono::steady_clock::now();
   std::vector<SpectrumResult> spectra;
   for (std::size_t i = 0; i < ladder.size(); ++i) {
+    if (i >= points.size() || points[i].M != M || points[i].nd != ladder[i])
+      throw std::invalid_argument("continuum: no solve of M = " + std::to_string(M) + " at N_d = " + std::to_string(ladder[i]) +
+                                  " among the points given");
     study.h.push_back(1.0 / (ladder[i] - 1));
-    // Small N_d have fewer states than asked for: take what there is.
-    const std::size_t sites = cube ? cube_site_count(ladder[i]) : surface_mesh_site_count(*cached_platonic_solid(options.surface), ladder[i]);
-    if (cube) {
-      spectra.push_back(lowest_manifolds(M, ladder[i], std::min(solved, sites / 2), so));
-    } else {
-      const SurfaceSpectrum ss = surface_spectrum(options.surface, M, ladder[i], std::min(solved, sites / 2));
-      study.field_strength = ss.field_strength;
-      spectra.push_back(as_spectrum_result(ss));
-    }
+    study.seconds += points[i].seconds;
+    if (!cube) study.field_strength = points[i].field_strength;
+    spectra.push_back(points[i].spectrum);
     study.group = spectra.back().group;
     // Not converged: the study stops there, undecided with the reason (a status, not an exception).
     if (spectra.back().solver.status != SolverStatus::Converged) {
       study.lll.conclusion = ContinuumConclusion::Undecided;
       study.lll.detail = "the solver did not converge at N_d = " + std::to_string(ladder[i]) + ": " + spectra.back().solver.detail;
-      study.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       return study;
     }
-    if (progress) progress(i + 1, ladder.size());
   }
-  study.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   std::vector<std::vector<std::optional<LevelKey>>> keys;
   for (const SpectrumResult& s : spectra) keys.push_back(level_keys(s.manifolds));

@@ -29,6 +29,7 @@
 #include <vector>
 
 #include "cubemono/lattice/hamiltonian.h"
+#include "cubemono/spectrum/spectrum.h"
 #include "cubemono/numeric/extrapolation.h"
 
 namespace cubemono {
@@ -123,6 +124,25 @@ std::vector<ContinuumStudy> continuum_limits(const std::vector<long>& Ms, const 
                                              const std::function<void(long, std::size_t, std::size_t)>& progress = {});
 /// Whether every study is decided (is_decided).
 bool all_decided(const std::vector<ContinuumStudy>& studies);
+
+/// The study split at its solves, for a study sharded over tasks (analysis/shards.h):
+/// continuum_limit is check_continuum_request, then continuum_point at each N_d of the ladder,
+/// then continuum_study of those points; a shard computes points, the merge step the study.
+struct ContinuumPoint {
+  long M = 0;
+  int nd = 0;
+  SpectrumResult spectrum;     // the lowest manifolds at N_d (no vectors)
+  double field_strength = 0;   // a surface's b = 2 pi M / area (0 on the cube, whose B is pi M / 3)
+  double seconds = 0;          // wall time of the solve
+};
+/// continuum_limit's checks alone (std::invalid_argument).
+void check_continuum_request(long M, const ContinuumOptions& options);
+/// The solve of the study of M at one N_d (after check_continuum_request).
+ContinuumPoint continuum_point(long M, int nd, const ContinuumOptions& options);
+/// The study of M from its points, in the order of options.ladder: ended (undecided) at the
+/// first point whose solver did not converge, as continuum_limit is. study.seconds adds the
+/// points' times. 	hrows std::invalid_argument if the points are not those of the ladder.
+ContinuumStudy continuum_study(long M, const ContinuumOptions& options, const std::vector<ContinuumPoint>& points);
 
 /// The index of the finest N_d where a per-N_d series has a value (empty: nowhere).
 std::optional<std::size_t> finest_index(const std::vector<std::optional<double>>& values);
