@@ -18,7 +18,7 @@ quick=(
   pybind11-dev python3-dev python3-numpy
 )
 suite=(catch2 texlive-latex-base texlive-latex-recommended python3-pybind11 python3-scipy python3-pytest python3-matplotlib
-       libslepc-complex3.18-dev libpetsc-complex3.18-dev openmpi-bin)
+       libslepc-complex3.18-dev libpetsc-complex3.18-dev libmumps-dev openmpi-bin)
 builds=(clang libclang-rt-14-dev)
 
 case "${1:-}" in

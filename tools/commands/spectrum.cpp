@@ -71,7 +71,7 @@ Command declare_spectrum(CLI::App& app) {
   auto backend = std::make_shared<std::string>("native");
   sub->add_option("--backend", *backend,
                   "native: cubemono's certified shift-invert Lanczos; slepc: SLEPc Krylov-Schur with MUMPS over the "
-                  "MPI ranks of mpirun (no Sylvester count)")
+                  "MPI ranks of mpirun (its Sylvester count without a backward-error bound)")
       ->check(one_of({"native", "slepc"}));
   sub->add_option("--max-basis", *max_basis, "cap on the Lanczos basis per solve (memory)")->check(integer_in(4, 100000));
   sub->add_option("--cross-check", *bits, "refine and relabel every manifold in MPFR at BITS")->check(integer_in(kMinCrossCheckBits, kMaxCrossCheckBits));
@@ -90,8 +90,8 @@ Command declare_spectrum(CLI::App& app) {
       "--cross-check; no --vectors or hopping Hamiltonians yet.\n"
       "--backend slepc (the cube; run under mpirun -n R, or srun): each sector's solve is distributed over the\n"
       "ranks (SLEPc Krylov-Schur, shift-and-invert, MUMPS LU; PETSC_OPTIONS applies); every rank builds H and\n"
-      "the sectors, rank 0 writes the report. Its pairs are not counted by Sylvester's law (MUMPS has no\n"
-      "complex Hermitian inertia): the report's sylvester_count is -1.\n"
+      "the sectors, rank 0 writes the report. Sylvester's count is made by MUMPS's real LDL^T of the 2N real\n"
+      "embedding of H - tau, without the native solver's backward-error bound (the report says so).\n"
       "Exit status: 0 converged (and every cross-checked label agrees), 1 the solver did not converge or a\n"
       "cross-check disagrees, 2 bad input (including a problem too large for the available memory).");
   return [=] {

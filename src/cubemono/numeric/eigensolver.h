@@ -84,12 +84,18 @@ class ExternalShiftInvert {
   /// them, converged), with the explicit residuals ||H v - lambda v|| of the vectors returned;
   /// `r` carries the bounds, tolerances and shift to fill in. Non-convergence is a status.
   virtual EigenResult lowest(std::size_t k, EigenResult r) = 0;
+  /// Sylvester's count: the eigenvalues below tau, or -1 where the solver cannot count. A count
+  /// has no backward-error bound here (unlike the native LDL^T's): it rests on the external
+  /// factorization being backward stable, which is the usual case, not a proven one.
+  virtual long count_below(double /*tau*/) { return -1; }
 };
 
-/// An eigensolver outside cubemono for the sparse solves (EigenOptions::external). It has no
-/// Sylvester count: the solver reports its pairs as converged but uncounted (inertia_count -1),
-/// so an eigenvalue the external solver missed is not detected (a missed partner of a multiplet
-/// leaves the traces of its manifold no character, and its label unresolved). Calls may be collective (MPI): the sectors are then solved one
+/// An eigensolver outside cubemono for the sparse solves (EigenOptions::external). Where it can
+/// count (count_below), Sylvester's law is checked as for the native solver, and a count above
+/// the pairs found makes it ask for more; the count has no backward-error bound. Where it
+/// cannot, the pairs are reported converged but uncounted (inertia_count -1), so an eigenvalue
+/// the external solver missed is not detected (a missed partner of a multiplet leaves the traces
+/// of its manifold no character, and its label unresolved). Calls may be collective (MPI): the sectors are then solved one
 /// after another, in the same order on every process.
 class ExternalEigensolver {
  public:
@@ -98,6 +104,8 @@ class ExternalEigensolver {
   virtual std::unique_ptr<ExternalShiftInvert> prepare(const SparseHermitian& h, double shift) const = 0;
   /// The solver and its set-up, for the reports (e.g. "SLEPc Krylov-Schur, MUMPS LU, 2 MPI ranks").
   virtual std::string name() const = 0;
+  /// How its counts are made, for the reports.
+  virtual std::string count_name() const { return "the external factorization"; }
 };
 
 /// Gershgorin's interval [lower, upper] containing the spectrum of a Hermitian matrix.

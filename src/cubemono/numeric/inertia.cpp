@@ -106,6 +106,57 @@ EigenResult merge_deflated(const EigenResult& known, const EigenResult& fresh, s
   return r;
 }
 
+// An external solver's count (EigenOptions::external), where it has one: the pairs below tau must
+// be as many, else it is asked for that many more (it has no deflation: it finds the lowest again,
+// with a larger subspace). No backward-error bound: the clearance is reported, the bound left 0.
+EigenResult count_external(ShiftInvert& p, EigenResult r, std::size_t k, const EigenOptions& opt, int* restarts, double tau) {
+  int done = 0;
+  for (int attempt = 0;; ++attempt) {
+    const std::size_t kk = static_cast<std::size_t>(r.values.size());
+    if (kk == static_cast<std::size_t>(p.h->rows()) || !std::isfinite(r.next_value)) {
+      r.inertia_count = static_cast<long>(kk);  // the whole spectrum is known
+      r.inertia_shift = std::nan("");
+      break;
+    }
+    const double t = std::isnan(tau) ? 0.5 * (r.values[kk - 1] + r.next_value) : tau;
+    const long count = p.external->count_below(t);
+    r.inertia_count = count;
+    r.inertia_shift = t;
+    if (count < 0) {
+      r.detail += "; not counted by Sylvester's law (the external solver cannot count)";
+      break;
+    }
+    std::size_t below = 0;
+    double clearance = r.next_value - r.residual_tolerance - t;
+    for (std::size_t i = 0; i < kk; ++i) {
+      below += r.values[i] < t ? 1 : 0;
+      clearance = std::min(clearance, std::abs(r.values[i] - t) - r.residuals[i]);
+    }
+    r.inertia_clearance = clearance;
+    r.inertia_backward_error = 0;
+    if (count == static_cast<long>(below)) {
+      r.detail += "; Sylvester count " + std::to_string(count) + " below tau = " + scientific(t) + " (external factorization, no backward-error bound)";
+      break;
+    }
+    if (attempt + 1 >= std::max(1, opt.attempts) || count < static_cast<long>(below)) {
+      r.status = SolverStatus::InertiaMismatch;
+      r.detail += "; the external Sylvester count " + std::to_string(count) + " below tau = " + scientific(t) + " is not the " +
+                  std::to_string(below) + " pairs found";
+      break;
+    }
+    // More below tau than found: ask for all of them and the next.
+    EigenResult fresh = p.external->lowest(std::max(k, static_cast<std::size_t>(count)) + static_cast<std::size_t>(count) - below, p.base);
+    ++done;
+    if (fresh.status != SolverStatus::Converged) {
+      r = fresh;
+      break;
+    }
+    r = std::move(fresh);
+  }
+  if (restarts) *restarts = done;
+  return r;
+}
+
 }  // namespace
 
 // Sylvester's count for r and, while it exceeds the pairs found, deflated restarts: the pairs found
@@ -115,14 +166,7 @@ EigenResult merge_deflated(const EigenResult& known, const EigenResult& fresh, s
 EigenResult certify_with_restarts(ShiftInvert& p, EigenResult r, std::size_t k, const EigenOptions& opt,
                                   std::size_t b, unsigned seed, int* restarts, double tau) {
   const SparseHermitian& h = *p.h;
-  if (p.external) {
-    // No count: the pairs stand as the external solver found them (EigenOptions::external).
-    r.inertia_count = -1;
-    r.inertia_shift = tau;
-    r.detail += "; not counted by Sylvester's law (external solver)";
-    if (restarts) *restarts = 0;
-    return r;
-  }
+  if (p.external) return count_external(p, std::move(r), k, opt, restarts, tau);
   certify_inertia(p, r, tau);
   int done = 0;
   for (int attempt = 1; attempt < std::max(1, opt.attempts) && r.status == SolverStatus::InertiaMismatch; ++attempt) {

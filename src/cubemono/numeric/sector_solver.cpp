@@ -303,10 +303,12 @@ SectorResult lowest_eigenpairs_in_sectors(const SparseHermitian& h, const std::v
                       : std::isnan(tau) ? "; every eigenvalue found, no count needed"
                                       : "; Sylvester counts at the common shift tau = " + scientific(tau) + ": " +
                                             std::to_string(inertia) + " below it in all, the pairs returned" +
-                                            (solved_sectors > dense_sectors
-                                                 ? " (LDL^T backward error <= " + scientific(backward_error) +
-                                                       ", below the clearance " + scientific(clearance) + ")"
-                                                 : ""));
+                                            (solved_sectors == dense_sectors ? ""
+                                             : options.external
+                                                 ? " (by " + options.external->count_name() + ", clearance " + scientific(clearance) +
+                                                       "; no backward-error bound: a count resting on its pivoting being stable)"
+                                                 : " (LDL^T backward error <= " + scientific(backward_error) +
+                                                       ", below the clearance " + scientific(clearance) + ")"));
     return out;
   }
   merged.status = SolverStatus::NotConverged;

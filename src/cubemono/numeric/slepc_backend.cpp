@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include <dmumps_c.h>
 #include <slepceps.h>
 
 #include "cubemono/numeric/shift_invert.h"
@@ -44,6 +45,8 @@ class SlepcShiftInvert : public ExternalShiftInvert {
     PetscInt end = 0;
     CUBEMONO_PETSC(MPI_Scan(&local, &end, 1, MPIU_INT, MPI_SUM, PETSC_COMM_WORLD) == MPI_SUCCESS ? 0 : 1);
     const PetscInt begin = end - local;
+    begin_ = begin;
+    end_ = end;
     // h is stored whole (both triangles): its row j is the conjugate of its column j.
     std::vector<PetscInt> diagonal(static_cast<std::size_t>(local), 0), off(static_cast<std::size_t>(local), 0);
     for (PetscInt j = begin; j < end; ++j)
@@ -98,6 +101,74 @@ class SlepcShiftInvert : public ExternalShiftInvert {
     VecDestroy(&x_);
     EPSDestroy(&eps_);
     MatDestroy(&a_);
+  }
+
+  // Sylvester's count through the real symmetric embedding E = [[Re H, -Im H], [Im H, Re H]] - tau:
+  // (x, y) -> (x + i y) maps it onto H - tau, so its eigenvalues are those of H - tau, each twice.
+  // MUMPS's real LDL^T (SYM = 2, with 1x1 and 2x2 pivots, the matrix entered distributed as this
+  // rank's rows of H) counts its negative pivots in INFOG(12), which by Sylvester's law are E's
+  // negative eigenvalues: twice H's below tau. (Complex MUMPS does not count the signs of its
+  // pivots, and there is no Hermitian LDL^H in it.) ICNTL(13) = 1 keeps the root front out of
+  // ScaLAPACK, whose pivots are not counted.
+  long count_below(double tau) override {
+    const MUMPS_INT n = static_cast<MUMPS_INT>(h_.rows());
+    std::vector<MUMPS_INT> rows, columns;
+    std::vector<double> values;
+    auto add = [&](MUMPS_INT i, MUMPS_INT j, double v) {  // 0-based, upper triangle
+      rows.push_back(i + 1);
+      columns.push_back(j + 1);
+      values.push_back(v);
+    };
+    for (PetscInt j = begin_; j < end_; ++j) {
+      bool diagonal = false;
+      for (SparseHermitian::InnerIterator it(h_, j); it; ++it) {
+        const MUMPS_INT i = static_cast<MUMPS_INT>(it.row()), r = static_cast<MUMPS_INT>(j);
+        const std::complex<double> v = std::conj(it.value());  // H(j, i)
+        const double a = v.real() - (i == r ? tau : 0.0), b = v.imag();
+        diagonal = diagonal || i == r;
+        if (i >= r) {
+          add(r, i, a);          // Re block, row j
+          add(r + n, i + n, a);  // Re block, row j + N
+        }
+        add(r, i + n, -b);  // -Im block, row j (its transpose, Im H(i, j) at (i + N, j), is the lower triangle)
+      }
+      if (!diagonal) {
+        add(static_cast<MUMPS_INT>(j), static_cast<MUMPS_INT>(j), -tau);
+        add(static_cast<MUMPS_INT>(j) + n, static_cast<MUMPS_INT>(j) + n, -tau);
+      }
+    }
+    DMUMPS_STRUC_C id{};
+    id.job = -1;
+    id.par = 1;
+    id.sym = 2;
+    id.comm_fortran = static_cast<MUMPS_INT>(MPI_Comm_c2f(PETSC_COMM_WORLD));
+    dmumps_c(&id);
+    if (id.infog[0] < 0) return -1;
+    id.icntl[0] = -1;  // no messages
+    id.icntl[1] = -1;
+    id.icntl[2] = -1;
+    id.icntl[3] = 0;
+    id.icntl[12] = 1;  // ICNTL(13)
+    id.icntl[17] = 3;  // ICNTL(18): distributed entry
+    id.n = 2 * n;
+    id.nnz_loc = static_cast<MUMPS_INT8>(values.size());
+    id.irn_loc = rows.data();
+    id.jcn_loc = columns.data();
+    id.a_loc = values.data();
+    long count = -1;
+    for (int attempt = 0; attempt < 3; ++attempt) {
+      id.job = 4;  // analysis and factorization
+      dmumps_c(&id);
+      if (id.infog[0] == -9 || id.infog[0] == -8) {  // workspace too small: more room, again
+        id.icntl[13] += 50;                          // ICNTL(14), percent
+        continue;
+      }
+      if (id.infog[0] >= 0 && id.infog[11] % 2 == 0) count = id.infog[11] / 2;
+      break;
+    }
+    id.job = -2;
+    dmumps_c(&id);
+    return count;
   }
 
   EigenResult lowest(std::size_t k, EigenResult r) override {
@@ -171,6 +242,7 @@ class SlepcShiftInvert : public ExternalShiftInvert {
 
  private:
   const SparseHermitian& h_;
+  PetscInt begin_ = 0, end_ = 0;  // this rank's rows
   Mat a_ = nullptr;
   EPS eps_ = nullptr;
   Vec x_ = nullptr, whole_ = nullptr;
@@ -204,6 +276,8 @@ std::shared_ptr<const SlepcBackend> SlepcBackend::session() {
 std::unique_ptr<ExternalShiftInvert> SlepcBackend::prepare(const SparseHermitian& h, double shift) const {
   return std::make_unique<SlepcShiftInvert>(h, shift);
 }
+
+std::string SlepcBackend::count_name() const { return "MUMPS's real LDL^T of the 2N embedding"; }
 
 std::string SlepcBackend::name() const {
   return "SLEPc Krylov-Schur, shift-and-invert, MUMPS LU, on " + std::to_string(size_) + " MPI rank" + (size_ == 1 ? "" : "s");

@@ -12,9 +12,13 @@
 /// solve (residuals, multiplets, labels) is the same computation, with the same result, on every
 /// rank; rank 0 reports.
 ///
-/// What is not certified: MUMPS has no inertia for complex Hermitian matrices, so these solves
-/// have no Sylvester count (eigensolver.h, ExternalEigensolver); the residuals are taken again
-/// by cubemono from the gathered vectors. PETSc options (PETSC_OPTIONS, e.g.
+/// Sylvester's count: complex MUMPS neither factors Hermitian matrices as LDL^H nor counts the
+/// signs of its pivots, so the count is made on the real symmetric embedding of H - tau (2N rows,
+/// each eigenvalue twice) by MUMPS's real LDL^T over the same ranks. It has no backward-error bound
+/// (the native solver's a-priori bound is for unpivoted LDL^T): a count that agrees is strong
+/// evidence that no eigenvalue was missed, not a proof; a count above the pairs found makes the
+/// solver ask SLEPc for more. The residuals are taken again by cubemono from the gathered vectors.
+/// PETSc options (PETSC_OPTIONS, e.g.
 /// "-mat_mumps_icntl_7 5" or "-st_pc_factor_mat_solver_type superlu_dist") override the set-up.
 ///
 /// Built when CMake finds SLEPc (complex scalars) through pkg-config (option CUBEMONO_SLEPC).
@@ -40,6 +44,7 @@ class SlepcBackend : public ExternalEigensolver {
   int size() const { return size_; }
   std::unique_ptr<ExternalShiftInvert> prepare(const SparseHermitian& h, double shift) const override;
   std::string name() const override;
+  std::string count_name() const override;
 
  private:
   SlepcBackend();

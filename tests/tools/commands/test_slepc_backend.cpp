@@ -1,6 +1,7 @@
 // spectrum --backend slepc: the SLEPc/PETSc backend over MPI ranks against cubemono's own
 // certified solver (an independent eigensolver: Krylov-Schur with MUMPS LU against block Lanczos
-// with Eigen's LDL^T), or, in a build without SLEPc, the usage error that says so.
+// with Eigen's LDL^T, and an independent count: MUMPS's real LDL^T of the 2N embedding against the
+// complex LDL^T), or, in a build without SLEPc, the usage error that says so.
 #include <cmath>
 #include <string>
 
@@ -38,7 +39,7 @@ void expect_same_manifolds(const nlohmann::json& native, const nlohmann::json& s
 }  // namespace
 
 #if defined(CUBEMONO_HAVE_SLEPC)
-TEST_CASE("spectrum --backend slepc on 2 MPI ranks: the labels of the certified solver, reported once", "[tools][slepc]") {
+TEST_CASE("spectrum --backend slepc on 2 MPI ranks: the labels and Sylvester count of the native solver, reported once", "[tools][slepc]") {
   for (const char* M : {"4", "3"}) {
     INFO("M = " << M);
     const std::string args = std::string("cubemono spectrum --M ") + M + " --Nd 40 --manifolds 5 --format json";
@@ -49,10 +50,12 @@ TEST_CASE("spectrum --backend slepc on 2 MPI ranks: the labels of the certified 
     // One JSON document: only rank 0 reports (two would not parse as one).
     const auto a = nlohmann::json::parse(native.out), b = nlohmann::json::parse(slepc.out);
     expect_same_manifolds(a, b);
+    // Sylvester's count by MUMPS's real LDL^T of the embedding against the native complex LDL^T:
+    // two factorizations of different matrices count the same eigenvalues below the common shift.
     CHECK(a["solver"]["sylvester_count"].get<long>() > 0);
-    CHECK(b["solver"]["sylvester_count"] == -1);  // not counted, and the report says so
+    CHECK(b["solver"]["sylvester_count"] == a["solver"]["sylvester_count"]);
     CHECK(b["solver"]["detail"].get<std::string>().find("2 MPI ranks") != std::string::npos);
-    CHECK(b["solver"]["detail"].get<std::string>().find("not counted by Sylvester") != std::string::npos);
+    CHECK(b["solver"]["detail"].get<std::string>().find("no backward-error bound") != std::string::npos);
   }
 }
 
