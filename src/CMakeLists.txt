@@ -134,7 +134,7 @@ cubemono_module(lowest_landau_level SOURCES ${L}/analysis/lowest_landau_level.cp
                 DEPS cubemono::cross_check cubemono::branching cubemono::ball_operators)
 cubemono_module(surface_landau_level SOURCES ${L}/analysis/surface_landau_level.cpp DEPS cubemono::spectrum cubemono::lowest_landau_level)
 cubemono_module(shards SOURCES ${L}/analysis/shards.cpp)
-cubemono_module(continuum SOURCES ${L}/analysis/continuum.cpp DEPS cubemono::spectrum cubemono::extrapolation cubemono::branching)
+cubemono_module(continuum SOURCES ${L}/analysis/continuum.cpp DEPS cubemono::shards cubemono::spectrum cubemono::extrapolation cubemono::branching)
 # The computations behind the figures (output/figure_data renders them).
 cubemono_module(figure_studies SOURCES ${L}/analysis/figure_studies.cpp
                 DEPS cubemono::butterfly cubemono::corner_states cubemono::continuum cubemono::branching cubemono::c4_eigenbasis)

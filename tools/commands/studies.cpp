@@ -8,8 +8,6 @@
 #include <string>
 #include <vector>
 
-#include <cmath>
-
 #include "cli/run.h"
 #include "cubemono/surface/surface_mesh.h"
 #include "cubemono/analysis/butterfly.h"
@@ -25,24 +23,12 @@ namespace cubemono::cli {
 
 namespace {
 
-// What a butterfly is of: a surface's mesh, the torus, or the cube (with its Hamiltonian).
-struct ButterflyRequest {
-  std::string surface = "cube";
-  TorusSize torus;  // lx = 0: not the torus
-  int nd = 0;
-  HamiltonianKind kind = HamiltonianKind::Hofstadter;
-  std::string hamiltonian() const { return surface != "cube" ? "hopping" : hamiltonian_kind_name(kind); }
-};
-
 // The columns M = a..b, progress on stderr.
-std::vector<ButterflyColumn> butterfly_columns(const ButterflyRequest& r, long a, long b) {
+std::vector<ButterflyColumn> columns_with_progress(const ButterflyRequest& r, long a, long b) {
   const std::size_t total = static_cast<std::size_t>(b - a + 1);
-  auto progress = [total](std::size_t done, std::size_t) {
+  return butterfly_columns(r, a, b, [total](std::size_t done, std::size_t) {
     if (total >= 50 && (done % 50 == 0 || done == total)) std::cerr << "butterfly: " << done << "/" << total << " values of M\n";
-  };
-  if (r.surface != "cube") return surface_butterfly(r.surface, r.nd, a, b, progress);
-  if (r.torus.lx) return torus_butterfly(r.torus.lx, r.torus.ly, a, b, progress);
-  return hofstadter_butterfly(r.nd, a, b, r.kind, progress);
+  });
 }
 
 void print_butterfly(const ButterflyRequest& r, const std::string& format, const std::vector<ButterflyColumn>& columns) {
@@ -129,13 +115,13 @@ Command declare_butterfly(CLI::App& app) {
       check_butterfly_request("cube", *nd, *mmin, *mmax);
     }
     if (shard->empty()) {
-      print_butterfly(r, *format, butterfly_columns(r, *mmin, *mmax));
+      print_butterfly(r, *format, columns_with_progress(r, *mmin, *mmax));
       return 0;
     }
     const Shard k = shard_option(*shard);
     const auto block = shard_block(*mmin, *mmax, k);
-    const std::vector<ButterflyColumn> columns = block ? butterfly_columns(r, block->first, block->second) : std::vector<ButterflyColumn>();
-    print_json(json_butterfly_shard(butterfly_shard_request(r.surface, r.torus.lx, r.torus.ly, r.nd, r.hamiltonian(), *mmin, *mmax), k, columns));
+    const std::vector<ButterflyColumn> columns = block ? columns_with_progress(r, block->first, block->second) : std::vector<ButterflyColumn>();
+    print_json(json_butterfly_shard(butterfly_shard_request(r, *mmin, *mmax), k, columns));
     return 0;
   };
 }
@@ -203,20 +189,11 @@ Command declare_continuum(CLI::App& app) {
     }
     if (!tables->empty()) throw UsageError("--tables: give it to merge-shards, which has the whole study");
     const Shard k = shard_option(*shard);
-    std::vector<std::pair<long, int>> items;
-    std::vector<double> costs;  // a solve's cost grows like sites^1.3, sites ~ 6 N_d^2
-    for (long m : Ms) {
-      check_continuum_request(m, options);
-      for (int nd : options.ladder) {
-        items.emplace_back(m, nd);
-        costs.push_back(std::pow(static_cast<double>(nd), 2.6));
-      }
-    }
-    const std::vector<std::size_t> mine = balanced_shard_items(costs, k);
+    const std::vector<std::pair<long, int>> mine = continuum_shard_points(Ms, options, k);
     std::vector<ContinuumPoint> points;
     bool converged = true;
     for (std::size_t i = 0; i < mine.size(); ++i) {
-      const auto [m, nd] = items[mine[i]];
+      const auto [m, nd] = mine[i];
       std::cerr << "continuum: shard " << k.index << "/" << k.count << ": M = " << m << ", N_d = " << nd << " (" << i + 1 << "/"
                 << mine.size() << ")\n";
       points.push_back(continuum_point(m, nd, options));
@@ -231,25 +208,15 @@ namespace {
 
 // The merged sweep's report, as the unsharded command prints it; its exit status.
 int merged_report(const ShardedSweep& sweep, const std::string& format, const std::string& tables) {
-  const nlohmann::ordered_json& q = sweep.request;
   if (sweep.command == "butterfly") {
     if (format == "text") throw UsageError("--format text: a butterfly is csv or json");
     if (!tables.empty()) throw UsageError("--tables: the continuum's, not the butterfly's");
-    ButterflyRequest r;
-    r.surface = q.at("surface").get<std::string>();
-    r.nd = q.at("Nd").get<int>();
-    if (!q.at("torus").is_null()) r.torus = {q.at("torus").at(0).get<int>(), q.at("torus").at(1).get<int>()};
-    if (r.surface == "cube") r.kind = parse_hamiltonian_kind(q.at("hamiltonian").get<std::string>());
-    print_butterfly(r, format.empty() ? "csv" : format, sweep.columns);
+    print_butterfly(sweep.butterfly, format.empty() ? "csv" : format, sweep.columns);
     return 0;
   }
   if (format == "csv") throw UsageError("--format csv: a continuum study is text or json");
-  ContinuumOptions options;
-  options.surface = q.at("surface").get<std::string>();
-  options.kind = parse_hamiltonian_kind(q.at("hamiltonian").get<std::string>());
-  options.ladder = q.at("ladder").get<std::vector<int>>();
-  options.manifolds = q.at("manifolds").get<std::size_t>();
-  const auto Ms = q.at("Ms").get<std::vector<long>>();
+  const ContinuumOptions& options = sweep.continuum;
+  const std::vector<long>& Ms = sweep.Ms;
   if (!tables.empty())
     for (std::size_t i = 0; i < Ms.size(); ++i)
       if (Ms[i] != static_cast<long>(i) || options.surface != "cube")
@@ -279,12 +246,7 @@ Command declare_merge_shards(CLI::App& app) {
               "prints what the unsharded command prints (the continuum's extrapolations are made here), with its exit\n"
               "status. A missing, repeated or foreign shard is bad input (exit 2), named.");
   return [=] {
-    const ShardedSweep sweep = read_shards(*files);
-    try {
-      return merged_report(sweep, *format, *tables);
-    } catch (const nlohmann::ordered_json::exception& e) {
-      throw UsageError(files->front() + ": the shards' request is not one cubemono writes (" + e.what() + ")");
-    }
+    return merged_report(read_shards(*files), *format, *tables);
   };
 }
 

@@ -215,4 +215,11 @@ TorusSize parse_torus_size(const std::string& text) {
   return {side(text.substr(0, x)), side(text.substr(x + 1))};
 }
 
+std::vector<ButterflyColumn> butterfly_columns(const ButterflyRequest& r, long Mmin, long Mmax,
+                                               const std::function<void(std::size_t, std::size_t)>& progress) {
+  if (r.surface != "cube") return surface_butterfly(r.surface, r.nd, Mmin, Mmax, progress);
+  if (r.torus.lx) return torus_butterfly(r.torus.lx, r.torus.ly, Mmin, Mmax, progress);
+  return hofstadter_butterfly(r.nd, Mmin, Mmax, r.kind, progress);
+}
+
 }  // namespace cubemono

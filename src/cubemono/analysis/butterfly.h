@@ -91,4 +91,18 @@ std::vector<ButterflyColumn> surface_butterfly(const std::string& surface, int n
 std::vector<ButterflyColumn> torus_butterfly(int lx, int ly, long Mmin, long Mmax,
                                              const std::function<void(std::size_t, std::size_t)>& progress = {});
 
+/// What a butterfly is of: a surface's mesh (its hopping -A_U), the torus, or the cube with its
+/// Hamiltonian (Hofstadter or onsite); what `butterfly` asks for and a shard file records.
+struct ButterflyRequest {
+  std::string surface = "cube";  // or "tetrahedron", "octahedron", "icosahedron"
+  TorusSize torus;               // lx = 0: not the torus
+  int nd = 0;                    // the cube's or the surface's N_d
+  HamiltonianKind kind = HamiltonianKind::Hofstadter;
+  /// "hopping" on a surface, else the kind's name.
+  std::string hamiltonian() const { return surface != "cube" ? "hopping" : hamiltonian_kind_name(kind); }
+};
+/// The request's columns M = Mmin..Mmax (surface_butterfly, torus_butterfly or hofstadter_butterfly).
+std::vector<ButterflyColumn> butterfly_columns(const ButterflyRequest& r, long Mmin, long Mmax,
+                                               const std::function<void(std::size_t, std::size_t)>& progress = {});
+
 }  // namespace cubemono

@@ -188,6 +188,14 @@ std::size_t wanted_levels(long M, const ContinuumOptions& options) {
   return options.manifolds > 0 ? options.manifolds : lll_manifold_count(M) + kLevelsAboveLll;
 }
 
+// The study's solves: its Hamiltonian, energies and labels only (no vectors).
+SpectrumOptions spectrum_options(const ContinuumOptions& options) {
+  SpectrumOptions so;
+  so.kind = options.kind;
+  so.keep_vectors = false;
+  return so;
+}
+
 // The manifolds each N_d is solved for: the levels wanted, at least the lowest Landau level, and spares.
 std::size_t solved_manifolds(long M, const ContinuumOptions& options) {
   return std::max(wanted_levels(M, options), lll_manifold_count(M)) + kSpareManifolds;
@@ -216,10 +224,7 @@ void check_continuum_request(long M, const ContinuumOptions& options) {
       throw std::invalid_argument("continuum: N_d = " + std::to_string(ladder.back()) + " outside 3.." + std::to_string(kMaxSurfaceNd) + " on the " +
                                   options.surface);
   }
-  SpectrumOptions so;
-  so.kind = options.kind;
-  so.keep_vectors = false;
-  if (cube) check_spectrum_request(ladder.back(), solved_manifolds(M, options), so);
+  if (cube) check_spectrum_request(ladder.back(), solved_manifolds(M, options), spectrum_options(options));
 }
 
 ContinuumPoint continuum_point(long M, int nd, const ContinuumOptions& options) {
@@ -232,10 +237,7 @@ ContinuumPoint continuum_point(long M, int nd, const ContinuumOptions& options) 
   const std::size_t sites = cube ? cube_site_count(nd) : surface_mesh_site_count(*cached_platonic_solid(options.surface), nd);
   const std::size_t wanted = std::min(solved_manifolds(M, options), sites / 2);
   if (cube) {
-    SpectrumOptions so;
-    so.kind = options.kind;
-    so.keep_vectors = false;
-    p.spectrum = lowest_manifolds(M, nd, wanted, so);
+    p.spectrum = lowest_manifolds(M, nd, wanted, spectrum_options(options));
   } else {
     const SurfaceSpectrum ss = surface_spectrum(options.surface, M, nd, wanted);
     p.field_strength = ss.field_strength;
@@ -385,6 +387,21 @@ std::vector<ContinuumStudy> continuum_limits(const std::vector<long>& Ms, const 
       if (progress) progress(M, done, total);
     }));
   return out;
+}
+
+std::vector<std::pair<long, int>> continuum_shard_points(const std::vector<long>& Ms, const ContinuumOptions& options, Shard shard) {
+  std::vector<std::pair<long, int>> points;
+  std::vector<double> costs;
+  for (long m : Ms) {
+    check_continuum_request(m, options);
+    for (int nd : options.ladder) {
+      points.emplace_back(m, nd);
+      costs.push_back(std::pow(static_cast<double>(nd), 2.6));
+    }
+  }
+  std::vector<std::pair<long, int>> mine;
+  for (std::size_t i : balanced_shard_items(costs, shard)) mine.push_back(points[i]);
+  return mine;
 }
 
 bool all_decided(const std::vector<ContinuumStudy>& studies) {

@@ -26,8 +26,10 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "cubemono/analysis/shards.h"
 #include "cubemono/lattice/hamiltonian.h"
 #include "cubemono/spectrum/spectrum.h"
 #include "cubemono/numeric/extrapolation.h"
@@ -143,6 +145,10 @@ ContinuumPoint continuum_point(long M, int nd, const ContinuumOptions& options);
 /// first point whose solver did not converge, as continuum_limit is. study.seconds adds the
 /// points' times. 	hrows std::invalid_argument if the points are not those of the ladder.
 ContinuumStudy continuum_study(long M, const ContinuumOptions& options, const std::vector<ContinuumPoint>& points);
+/// Task `shard`'s (M, N_d) points of the studies of Ms (each M checked first): the points dealt
+/// out by their cost, about N_d^2.6 (a solve grows like sites^1.3, sites ~ 6 N_d^2), by
+/// balanced_shard_items; in the order of Ms, then of the ladder.
+std::vector<std::pair<long, int>> continuum_shard_points(const std::vector<long>& Ms, const ContinuumOptions& options, Shard shard);
 
 /// The index of the finest N_d where a per-N_d series has a value (empty: nowhere).
 std::optional<std::size_t> finest_index(const std::vector<std::optional<double>>& values);

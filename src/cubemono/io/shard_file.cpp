@@ -6,6 +6,7 @@
 
 #include "cubemono/core/json_input.h"
 #include "cubemono/io/bounded_file.h"
+#include "cubemono/lattice/hamiltonian.h"
 
 namespace cubemono {
 
@@ -51,11 +52,39 @@ ContinuumPoint read_point(const Json& p) {
   return out;
 }
 
+// The request every shard holds, as the library's types (output/shard_report.h writes it).
+void read_request(const Json& request, ShardedSweep& sweep, const std::string& path) {
+  const auto bad = [&](const char* what) { return std::invalid_argument(path + ": the request is not a sweep's (" + what + ")"); };
+  try {
+    if (sweep.command == "butterfly") {
+      ButterflyRequest& r = sweep.butterfly;
+      r.surface = request.at("surface").get<std::string>();
+      r.nd = request.at("Nd").get<int>();
+      if (!request.at("torus").is_null()) r.torus = {request.at("torus").at(0).get<int>(), request.at("torus").at(1).get<int>()};
+      if (r.surface == "cube") r.kind = parse_hamiltonian_kind(request.at("hamiltonian").get<std::string>());
+      sweep.Mmin = request.at("Mmin").get<long>();
+      sweep.Mmax = request.at("Mmax").get<long>();
+    } else {
+      ContinuumOptions& options = sweep.continuum;
+      options.surface = request.at("surface").get<std::string>();
+      options.kind = parse_hamiltonian_kind(request.at("hamiltonian").get<std::string>());
+      options.ladder = request.at("ladder").get<std::vector<int>>();
+      options.manifolds = request.at("manifolds").get<std::size_t>();
+      sweep.Ms = request.at("Ms").get<std::vector<long>>();
+    }
+  } catch (const Json::exception& e) {
+    throw bad(e.what());
+  } catch (const std::invalid_argument& e) {  // a Hamiltonian that is none
+    throw bad(e.what());
+  }
+}
+
 }  // namespace
 
 ShardedSweep read_shards(const std::vector<std::string>& paths) {
   if (paths.empty()) throw std::invalid_argument("merge-shards: no shard files given");
   ShardedSweep sweep;
+  Json request;                     // as every shard must hold it
   std::map<int, std::string> seen;  // index -> file
   int count = 0;
   std::map<std::pair<long, int>, std::string> items;  // (M, N_d), N_d = 0 for a butterfly column
@@ -70,9 +99,9 @@ ShardedSweep read_shards(const std::vector<std::string>& paths) {
       if (command != "butterfly" && command != "continuum") throw bad("command '" + command + "' is not butterfly or continuum");
       if (sweep.command.empty()) {
         sweep.command = command;
-        sweep.request = h.at("request");
+        request = h.at("request");
         count = n;
-      } else if (command != sweep.command || h.at("request") != sweep.request) {
+      } else if (command != sweep.command || h.at("request") != request) {
         throw bad("a shard of another sweep than " + paths.front() + "'s (command or request differ)");
       } else if (n != count) {
         throw bad("one of " + std::to_string(n) + " shards, but " + paths.front() + " is one of " + std::to_string(count));
@@ -101,36 +130,31 @@ ShardedSweep read_shards(const std::vector<std::string>& paths) {
   }
   for (int k = 0; k < count; ++k)
     if (!seen.count(k)) throw std::invalid_argument("merge-shards: shard " + std::to_string(k) + " of " + std::to_string(count) + " is missing");
+  read_request(request, sweep, paths.front());
   // Together, exactly the sweep's items, put in the order one process computes them.
-  try {
-    if (sweep.command == "butterfly") {
-      const long first = sweep.request.at("Mmin").get<long>(), last = sweep.request.at("Mmax").get<long>();
-      std::vector<ButterflyColumn> ordered;
-      std::map<long, const ButterflyColumn*> by_m;
-      for (const ButterflyColumn& c : sweep.columns) by_m[c.M] = &c;
-      for (long m = first; m <= last; ++m) {
-        if (!by_m.count(m)) throw std::invalid_argument("merge-shards: no shard holds the column M = " + std::to_string(m));
-        ordered.push_back(*by_m[m]);
-      }
-      if (ordered.size() != sweep.columns.size()) throw std::invalid_argument("merge-shards: columns outside M = " + std::to_string(first) + ".." + std::to_string(last));
-      sweep.columns = std::move(ordered);
-    } else {
-      const auto Ms = sweep.request.at("Ms").get<std::vector<long>>();
-      const auto ladder = sweep.request.at("ladder").get<std::vector<int>>();
-      std::map<std::pair<long, int>, const ContinuumPoint*> by_item;
-      for (const ContinuumPoint& p : sweep.points) by_item[{p.M, p.nd}] = &p;
-      std::vector<ContinuumPoint> ordered;
-      for (long m : Ms)
-        for (int nd : ladder) {
-          if (!by_item.count({m, nd}))
-            throw std::invalid_argument("merge-shards: no shard holds the point M = " + std::to_string(m) + ", N_d = " + std::to_string(nd));
-          ordered.push_back(*by_item[{m, nd}]);
-        }
-      if (ordered.size() != sweep.points.size()) throw std::invalid_argument("merge-shards: points outside the request's M and N_d");
-      sweep.points = std::move(ordered);
+  if (sweep.command == "butterfly") {
+    std::map<long, const ButterflyColumn*> by_m;
+    for (const ButterflyColumn& c : sweep.columns) by_m[c.M] = &c;
+    std::vector<ButterflyColumn> ordered;
+    for (long m = sweep.Mmin; m <= sweep.Mmax; ++m) {
+      if (!by_m.count(m)) throw std::invalid_argument("merge-shards: no shard holds the column M = " + std::to_string(m));
+      ordered.push_back(*by_m[m]);
     }
-  } catch (const Json::exception& e) {
-    throw std::invalid_argument(paths.front() + ": the request is not a sweep's (" + std::string(e.what()) + ")");
+    if (ordered.size() != sweep.columns.size())
+      throw std::invalid_argument("merge-shards: columns outside M = " + std::to_string(sweep.Mmin) + ".." + std::to_string(sweep.Mmax));
+    sweep.columns = std::move(ordered);
+  } else {
+    std::map<std::pair<long, int>, const ContinuumPoint*> by_item;
+    for (const ContinuumPoint& p : sweep.points) by_item[{p.M, p.nd}] = &p;
+    std::vector<ContinuumPoint> ordered;
+    for (long m : sweep.Ms)
+      for (int nd : sweep.continuum.ladder) {
+        if (!by_item.count({m, nd}))
+          throw std::invalid_argument("merge-shards: no shard holds the point M = " + std::to_string(m) + ", N_d = " + std::to_string(nd));
+        ordered.push_back(*by_item[{m, nd}]);
+      }
+    if (ordered.size() != sweep.points.size()) throw std::invalid_argument("merge-shards: points outside the request's M and N_d");
+    sweep.points = std::move(ordered);
   }
   return sweep;
 }

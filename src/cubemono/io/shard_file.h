@@ -20,9 +20,13 @@ namespace cubemono {
 /// Largest shard file: the butterfly's columns at N_d = 24 are 3174 doubles each.
 constexpr std::uintmax_t kMaxShardBytes = std::uintmax_t{1} << 30;
 
+/// The sweep the shards make up: its request, read back, and its results.
 struct ShardedSweep {
   std::string command;                   // "butterfly" or "continuum"
-  nlohmann::ordered_json request;        // as every shard holds it
+  ButterflyRequest butterfly;            // butterfly: what of, and M = Mmin..Mmax
+  long Mmin = 0, Mmax = 0;
+  ContinuumOptions continuum;            // continuum: the options and the M studied
+  std::vector<long> Ms;
   std::vector<ButterflyColumn> columns;  // butterfly: ascending M
   std::vector<ContinuumPoint> points;    // continuum: by M in the request's order, then by N_d
 };

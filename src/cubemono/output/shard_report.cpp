@@ -13,12 +13,11 @@ nlohmann::ordered_json shard_header(const char* command, const nlohmann::ordered
 
 }  // namespace
 
-nlohmann::ordered_json butterfly_shard_request(const std::string& surface, int lx, int ly, int nd, const std::string& hamiltonian,
-                                               long Mmin, long Mmax) {
-  return {{"surface", surface},
-          {"torus", lx > 0 ? nlohmann::ordered_json::array({lx, ly}) : nlohmann::ordered_json()},
-          {"Nd", nd},
-          {"hamiltonian", hamiltonian},
+nlohmann::ordered_json butterfly_shard_request(const ButterflyRequest& r, long Mmin, long Mmax) {
+  return {{"surface", r.surface},
+          {"torus", r.torus.lx > 0 ? nlohmann::ordered_json::array({r.torus.lx, r.torus.ly}) : nlohmann::ordered_json()},
+          {"Nd", r.nd},
+          {"hamiltonian", r.hamiltonian()},
           {"Mmin", Mmin},
           {"Mmax", Mmax}};
 }

@@ -24,8 +24,7 @@
 namespace cubemono {
 
 /// A butterfly's request (as above) and a shard's columns.
-nlohmann::ordered_json butterfly_shard_request(const std::string& surface, int lx, int ly, int nd, const std::string& hamiltonian,
-                                               long Mmin, long Mmax);
+nlohmann::ordered_json butterfly_shard_request(const ButterflyRequest& r, long Mmin, long Mmax);
 nlohmann::ordered_json json_butterfly_shard(const nlohmann::ordered_json& request, Shard shard, const std::vector<ButterflyColumn>& columns);
 
 /// A continuum study's request (as above) and a shard's points.
