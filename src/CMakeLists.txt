@@ -88,7 +88,7 @@ cubemono_module(ball_operators SOURCES ${L}/lattice/ball_operators.cpp DEPS cube
 
 # numeric: the certified sparse eigensolver and the parallel loop (Eigen and threads only).
 cubemono_header_module(parallel DEPS Threads::Threads)
-cubemono_module(eigensolver SOURCES ${L}/numeric/lanczos.cpp ${L}/numeric/inertia.cpp
+cubemono_module(eigensolver SOURCES ${L}/numeric/lanczos.cpp ${L}/numeric/supernodal_ldlt.cpp ${L}/numeric/inertia.cpp
                 ${L}/numeric/sector_solver.cpp ${L}/numeric/multiplet_span.cpp ${L}/numeric/memory_estimate.cpp DEPS Eigen3::Eigen cubemono::parallel)
 # Complex division by Smith's method inline (GCC's -fcx-fortran-rules) instead of the C99 library
 # routine, which spends most of its time recovering infinities and NaNs that the LDL^T solves of
@@ -97,15 +97,19 @@ cubemono_module(eigensolver SOURCES ${L}/numeric/lanczos.cpp ${L}/numeric/inerti
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   target_compile_options(cubemono_eigensolver PRIVATE -fcx-fortran-rules)
 endif()
-# The SLEPc backend (numeric/slepc_backend.h): a library of its own that only the command line
-# links, so that nothing else loads PETSc and MPI; not part of the installed package (whose users
-# would need the same PETSc build to link it), but inside the installed cubemono executable.
+# The SLEPc backend (numeric/slepc_backend.h): a plug-in (a shared module) that the command line
+# opens with dlopen only for --backend slepc, so that no other run loads PETSc, MPI and their
+# BLAS (linked in, they cost every process 50 ms at start and a BLAS thread pool spinning
+# beside the solver's threads). Its cubemono symbols resolve against the executable (which exports
+# them); it is not part of the installed CMake package (whose users would need the same PETSc
+# build to link it), but is installed beside the executable's libraries.
 if(CUBEMONO_HAVE_SLEPC)
-  add_library(cubemono_slepc_backend STATIC ${L}/numeric/slepc_backend.cpp)
-  add_library(cubemono::slepc_backend ALIAS cubemono_slepc_backend)
-  target_include_directories(cubemono_slepc_backend PUBLIC ${PROJECT_SOURCE_DIR}/src)
-  target_include_directories(cubemono_slepc_backend PRIVATE ${CUBEMONO_DMUMPS_INCLUDE})
-  target_link_libraries(cubemono_slepc_backend PUBLIC cubemono::eigensolver PkgConfig::SLEPC MPI::MPI_CXX ${CUBEMONO_DMUMPS} ${CUBEMONO_MUMPS_COMMON})
+  add_library(cubemono_slepc_backend MODULE ${L}/numeric/slepc_backend.cpp)
+  set_target_properties(cubemono_slepc_backend PROPERTIES OUTPUT_NAME cubemono_slepc
+                        LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib/cubemono)
+  target_include_directories(cubemono_slepc_backend PRIVATE ${PROJECT_SOURCE_DIR}/src ${CUBEMONO_DMUMPS_INCLUDE})
+  target_link_libraries(cubemono_slepc_backend PRIVATE Eigen3::Eigen PkgConfig::SLEPC MPI::MPI_CXX ${CUBEMONO_DMUMPS} ${CUBEMONO_MUMPS_COMMON})
+  install(TARGETS cubemono_slepc_backend LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/cubemono)
 endif()
 cubemono_module(extrapolation SOURCES ${L}/numeric/extrapolation.cpp DEPS Eigen3::Eigen)
 
@@ -185,10 +189,10 @@ set_target_properties(cubemono_all PROPERTIES EXPORT_NAME cubemono)
 # (Each module carries -march=native of a native build itself, see cubemono_module.)
 install(TARGETS cubemono_all EXPORT cubemonoTargets)
 
-# The public headers (the eigensolver's shift_invert.h and the checker's checker_support.h are
+# The public headers (the eigensolver's shift_invert.h and supernodal_ldlt.h, and the checker's checker_support.h are
 # internal to their modules and stay out, as does the SLEPc backend's, which is not installed).
 install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/cubemono DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
-        FILES_MATCHING PATTERN "*.h" PATTERN "shift_invert.h" EXCLUDE PATTERN "checker_support.h" EXCLUDE
+        FILES_MATCHING PATTERN "*.h" PATTERN "shift_invert.h" EXCLUDE PATTERN "supernodal_ldlt.h" EXCLUDE PATTERN "checker_support.h" EXCLUDE
         PATTERN "slepc_backend.h" EXCLUDE)
 
 # The package: exported targets, a configuration that finds the dependencies again, and a version

@@ -9,12 +9,22 @@ target_include_directories(cubemono_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cubemono_cli PUBLIC CLI11::CLI11 cubemono::certificates cubemono::lattice_checks cubemono::output cubemono::io
                       cubemono::spectrum cubemono::cross_check cubemono::oracle cubemono::corner_states cubemono::butterfly
                       cubemono::lowest_landau_level cubemono::lll_certificates cubemono::folder_write cubemono::version)
+# --backend slepc opens the plug-in (src/CMakeLists.txt) from the build tree's lib/cubemono or,
+# installed, from the library directory beside the executable's bin/.
+target_link_libraries(cubemono_cli PUBLIC ${CMAKE_DL_LIBS})
+file(RELATIVE_PATH CUBEMONO_SLEPC_PLUGIN_RELATIVE "/${CMAKE_INSTALL_BINDIR}" "/${CMAKE_INSTALL_LIBDIR}/cubemono/libcubemono_slepc.so")
+target_compile_definitions(cubemono_cli PRIVATE CUBEMONO_SLEPC_PLUGIN_RELATIVE="${CUBEMONO_SLEPC_PLUGIN_RELATIVE}"
+                           CUBEMONO_SLEPC_PLUGIN_BUILD="${PROJECT_BINARY_DIR}/lib/cubemono/libcubemono_slepc.so")
 if(CUBEMONO_HAVE_SLEPC)
-  target_link_libraries(cubemono_cli PUBLIC cubemono::slepc_backend)
   target_compile_definitions(cubemono_cli PRIVATE CUBEMONO_HAVE_SLEPC=1)
 endif()
 add_executable(cubemono cubemono_main.cpp)
 target_link_libraries(cubemono PRIVATE cubemono_cli)
+# The plug-in's references to cubemono (the eigensolver's helpers) resolve against the executable.
+set_target_properties(cubemono PROPERTIES ENABLE_EXPORTS ON)
+if(CUBEMONO_HAVE_SLEPC)
+  add_dependencies(cubemono cubemono_slepc_backend)
+endif()
 # The figures' plotting script and the interpreter that runs it (Debian's python3 with
 # python3-matplotlib, as for the Python module; $CUBEMONO_PYTHON overrides it at run time).
 if(EXISTS /usr/bin/python3)

@@ -214,14 +214,11 @@ TEST_CASE("the LDL^T backward error bound covers the actual backward error of th
     SparseHermitian shifted = h;
     for (int i = 0; i < shifted.rows(); ++i) shifted.coeffRef(i, i) -= tau;
     const detail::Factor& ldlt = *p.factor;
-    // L: the unit diagonal and the strictly lower part of the stored factor.
-    const auto& stored = ldlt.matrixL().nestedExpression();
-    Eigen::MatrixXcd l = Eigen::MatrixXcd::Identity(stored.rows(), stored.cols());
-    for (Eigen::Index j = 0; j < stored.outerSize(); ++j)
-      for (SparseHermitian::InnerIterator it(stored, j); it; ++it)
-        if (it.row() > j) l(it.row(), j) = it.value();
-    const Eigen::MatrixXcd rebuilt = l * ldlt.vectorD().asDiagonal() * l.adjoint();
-    const Eigen::MatrixXcd permuted = p.order * Eigen::MatrixXcd(shifted) * p.order.transpose();
+    const Eigen::MatrixXcd l(ldlt.unit_lower());
+    const Eigen::MatrixXcd rebuilt = l * ldlt.d().asDiagonal() * l.adjoint();
+    // The factor's order: AMD (p.order), then the factor's own postorder of the elimination tree.
+    const Eigen::MatrixXcd permuted =
+        ldlt.postorder() * (p.order * Eigen::MatrixXcd(shifted) * p.order.transpose()) * ldlt.postorder().transpose();
     const double actual = Eigen::JacobiSVD<Eigen::MatrixXcd>(rebuilt - permuted).singularValues()(0);
     INFO("tau = " << tau << ": actual " << actual << ", bound " << c.backward_error);
     CHECK(actual <= c.backward_error);
@@ -233,7 +230,9 @@ TEST_CASE("the LDL^T backward error bound covers the actual backward error of th
   SparseHermitian shifted = h;
   for (int i = 0; i < shifted.rows(); ++i) shifted.coeffRef(i, i) -= p.base.shift;
   // (the factor is of P (H - sigma) P^T)
-  const Eigen::VectorXcd y = p.order.transpose() * p.factor->solve(p.order * x);
+  Eigen::MatrixXcd solved = p.order * x;
+  p.factor->solve_in_place(solved);
+  const Eigen::VectorXcd y = p.order.transpose() * solved;
   CHECK((shifted * y - x).norm() <= 1e-10 * x.norm());  // H - sigma has condition ~ ||H||
 }
 

@@ -25,6 +25,11 @@
 #include "cubemono/spectrum/cross_check.h"
 #include "cubemono/spectrum/spectrum.h"
 #if defined(CUBEMONO_HAVE_SLEPC)
+#include <dlfcn.h>
+
+#include <filesystem>
+#include <stdexcept>
+
 #include "cubemono/numeric/slepc_backend.h"
 #endif
 
@@ -40,8 +45,33 @@ SolverMethod solver_method(const std::string& name) {
 // --backend slepc: the process's SLEPc session (MPI started), or the reason this build has none.
 std::shared_ptr<const ExternalEigensolver> slepc_backend(int* rank) {
 #if defined(CUBEMONO_HAVE_SLEPC)
-  auto session = SlepcBackend::session();
-  *rank = session->rank();
+  // The plug-in: $CUBEMONO_SLEPC_PLUGIN, else beside the installed executable, else the build
+  // tree's. RTLD_GLOBAL: Open MPI's own components, which it opens in turn, resolve against libmpi.
+  std::vector<std::filesystem::path> places;
+  if (const char* env = std::getenv("CUBEMONO_SLEPC_PLUGIN"); env && *env) places.emplace_back(env);
+  std::error_code ec;
+  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) places.push_back((self.parent_path() / CUBEMONO_SLEPC_PLUGIN_RELATIVE).lexically_normal());
+  places.emplace_back(CUBEMONO_SLEPC_PLUGIN_BUILD);
+  void* handle = nullptr;
+  std::string why = "not found at";
+  for (const auto& place : places) {
+    if (!std::filesystem::exists(place, ec)) {
+      why += " " + place.string();
+      continue;
+    }
+    handle = dlopen(place.c_str(), RTLD_NOW | RTLD_GLOBAL);
+    if (handle) break;
+    why = place.string() + ": " + dlerror();
+    break;
+  }
+  if (!handle) throw std::runtime_error("--backend slepc: cannot open the SLEPc plug-in libcubemono_slepc.so (" + why + ")");
+  // Never closed: the session it makes lives until the process ends.
+  const auto entry = reinterpret_cast<decltype(&cubemono_slepc_session)>(dlsym(handle, "cubemono_slepc_session"));
+  if (!entry) throw std::runtime_error("--backend slepc: the plug-in has no cubemono_slepc_session");
+  std::shared_ptr<const ExternalEigensolver> session;
+  std::string error;
+  if (entry(&session, rank, &error) != 0) throw std::runtime_error(error);
   return session;
 #else
   (void)rank;

@@ -4,7 +4,7 @@
 /// a degenerate multiplet.
 ///
 /// Method: shift-invert block Lanczos. H - sigma I, with sigma below Gershgorin's lower bound, is
-/// positive definite and factored once by a sparse LDL^T (Eigen SimplicialLDLT, AMD ordering);
+/// positive definite and factored once by a sparse LDL^H (numeric/supernodal_ldlt.h, AMD ordering);
 /// block Lanczos with full reorthogonalization runs on (H - sigma)^-1, whose largest eigenvalues are
 /// the lowest of H. A block of b >= 8 vectors captures every multiplet of O or 2O (at most 4-fold)
 /// and accidental pairs of them. Each returned pair has its explicit residual ||H v - lambda v||.

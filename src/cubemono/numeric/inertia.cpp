@@ -9,35 +9,19 @@
 
 namespace cubemono::detail {
 
-namespace {
-// |z| as sqrt(re^2 + im^2), not std::abs: that calls hypot, 2.7% of a whole N_d = 80 spectrum run,
-// to guard against an overflow that here would only make the bound infinite (the count undecided,
-// never wrongly accepted). Its rounding (a few ulps) is within the slack the bound below allows.
-double magnitude(std::complex<double> z) { return std::sqrt(z.real() * z.real() + z.imag() * z.imag()); }
-}  // namespace
-
 InertiaCount inertia_below(ShiftInvert& p, double tau) {
   InertiaCount out;
   if (!factor_at(p, tau)) return out;
   const Factor& ldlt = *p.factor;
-  const Eigen::VectorXcd d = ldlt.vectorD();
-  out.negative = 0;
-  for (Eigen::Index i = 0; i < d.size(); ++i) out.negative += d[i].real() < 0 ? 1 : 0;
-  // max_i (|L||D||L^*| 1)_i, with L unit lower triangular (its diagonal is not stored).
-  const auto& l = ldlt.matrixL().nestedExpression();
-  const Eigen::Index n = d.size();
-  Eigen::VectorXd column_sums = Eigen::VectorXd::Ones(n);  // (|L^*| 1)_j = 1 + sum_{i > j} |L_ij|
-  for (Eigen::Index j = 0; j < l.outerSize(); ++j)
-    for (SparseHermitian::InnerIterator it(l, j); it; ++it)
-      if (it.row() > j) column_sums[j] += magnitude(it.value());
-  const Eigen::VectorXd scaled = column_sums.cwiseProduct(d.cwiseAbs());
-  Eigen::VectorXd rows = scaled;  // (|L| y)_i = y_i + sum_{j < i} |L_ij| y_j
-  for (Eigen::Index j = 0; j < l.outerSize(); ++j)
-    for (SparseHermitian::InnerIterator it(l, j); it; ++it)
-      if (it.row() > j) rows[it.row()] += magnitude(it.value()) * scaled[j];
-  const double c = 4.0 * static_cast<double>(n + 1), u = std::ldexp(1.0, -53);
-  // The products above round too; (1 + 4 c u) covers them with room (they are sums of N terms).
-  out.backward_error = c * u / (1 - c * u) * rows.maxCoeff() * (1 + 4 * c * u);
+  out.negative = ldlt.negative_pivots();
+  const double scale = ldlt.magnitude_row_max();
+  // Every entry of L D L^H is one inner product of at most r = max_row_count terms (a zero term
+  // adds no rounding), so gamma_c with c = 4(r + 1) bounds it; r replaces the dimension N of the
+  // dense bound.
+  const double c = 4.0 * static_cast<double>(ldlt.max_row_count() + 1), u = std::ldexp(1.0, -53);
+  // The magnitudes above round too; (1 + 4 c u) covers them with room: each is a sum of at most
+  // r terms of rounded products.
+  out.backward_error = c * u / (1 - c * u) * scale * (1 + 4 * c * u);
   return out;
 }
 

@@ -9,6 +9,8 @@
 #include <random>
 #include <stdexcept>
 
+#include <Eigen/OrderingMethods>
+
 #include "cubemono/numeric/shift_invert.h"
 
 namespace cubemono {
@@ -216,7 +218,8 @@ EigenResult lanczos_lowest(const ShiftInvert& p, std::size_t k, const EigenOptio
   for (std::size_t it = 1;; ++it) {
     r.iterations = it;
     Eigen::MatrixXcd q = v.middleCols(m - b, b);
-    w = factor.solve(q);
+    w = q;
+    factor.solve_in_place(w);
     deflate(locked, w);
     orthonormalize(v, m, w, coeff, rblock, rng, locked);
     t.block(0, m - b, m, b) = coeff;
@@ -374,11 +377,10 @@ std::size_t drop_ghost_copies(const SparseHermitian& h, Eigen::VectorXd& values,
 
 bool factor_at(ShiftInvert& p, double shift) {
   if (p.factor_shift == shift) return true;
-  p.factor->setShift(-shift);
-  if (std::isnan(p.factor_shift)) p.factor->compute(p.ordered);  // first time: with the symbolic analysis
-  else p.factor->factorize(p.ordered);
-  p.factor_shift = p.factor->info() == Eigen::Success ? shift : std::nan("");
-  return p.factor->info() == Eigen::Success;
+  if (p.factor->supernodes() == 0 && p.ordered.rows() > 0) p.factor->analyze(p.ordered);  // first time
+  const bool ok = p.factor->factorize(p.ordered, shift);
+  p.factor_shift = ok ? shift : std::nan("");
+  return ok;
 }
 
 void prepare(ShiftInvert& p, const SparseHermitian& h, const EigenOptions& opt, double residual_tolerance,
@@ -402,9 +404,10 @@ void prepare(ShiftInvert& p, const SparseHermitian& h, const EigenOptions& opt, 
     p.order = inverse.inverse();
   }
   p.ordered = h.selfadjointView<Eigen::Lower>().twistedBy(p.order);
+  p.ordered.makeCompressed();
   p.factor = std::make_unique<Factor>();
   // Positive pivots: H - sigma is positive definite, as it must be below Gershgorin's bound.
-  if (!factor_at(p, p.base.shift) || !(p.factor->vectorD().real().minCoeff() > 0)) {
+  if (!factor_at(p, p.base.shift) || !(p.factor->d().minCoeff() > 0)) {
     p.failed = true;
     p.base.status = SolverStatus::NotConverged;
     p.base.detail = "LDL^T factorization of H - sigma failed or is not positive definite (sigma below Gershgorin's "

@@ -8,19 +8,18 @@
 #include <memory>
 #include <string>
 
-#include <Eigen/SparseCholesky>
-
 #include "cubemono/numeric/eigensolver.h"
+#include "cubemono/numeric/supernodal_ldlt.h"
 
 namespace cubemono::detail {
 
-// One LDL^T (unpivoted) serves both the Lanczos solves, at the shift sigma below the spectrum
-// where H - sigma I is positive definite (D > 0: as stable as Cholesky), and Sylvester's count at a
-// shift tau inside the spectrum: the symbolic analysis is done once and the values are overwritten
-// in place (the shift is applied to the diagonal as it is factored, exactly as on a shifted copy),
-// so the count costs no second analysis and no memory. The matrix is permuted once by AMD, P H P^T,
-// and factored in that order, so neither the factorizations nor the solves permute anything.
-using Factor = Eigen::SimplicialLDLT<SparseHermitian, Eigen::Upper, Eigen::NaturalOrdering<int>>;
+// One supernodal LDL^H (unpivoted) serves both the Lanczos solves, at the shift sigma below the
+// spectrum where H - sigma I is positive definite (D > 0: as stable as Cholesky), and Sylvester's
+// count at a shift tau inside the spectrum: the symbolic analysis is done once and the values are
+// overwritten in place (the shift is applied to the diagonal, exactly as on a shifted copy), so
+// the count costs no second analysis and no memory. The matrix is permuted once by AMD, P H P^T;
+// the factor postorders that order's elimination tree internally.
+using Factor = SupernodalLDLT;
 using Ordering = Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int>;
 
 // A Hermitian matrix prepared for shift-invert: tolerances, shift and the LDL^T factor of

@@ -284,3 +284,19 @@ std::string SlepcBackend::name() const {
 }
 
 }  // namespace cubemono
+
+// The plug-in's entry point (the command line opens this module with dlopen and looks this name
+// up): the session and its rank, or the reason it did not start. C linkage for an unmangled
+// name; the arguments are C++ objects of the same build, which made both sides.
+extern "C" __attribute__((visibility("default"))) int cubemono_slepc_session(
+    std::shared_ptr<const cubemono::ExternalEigensolver>* session, int* rank, std::string* error) noexcept {
+  try {
+    auto s = cubemono::SlepcBackend::session();
+    *rank = s->rank();
+    *session = std::move(s);
+    return 0;
+  } catch (const std::exception& e) {
+    *error = e.what();
+    return 1;
+  }
+}

@@ -21,7 +21,9 @@
 /// PETSc options (PETSC_OPTIONS, e.g.
 /// "-mat_mumps_icntl_7 5" or "-st_pc_factor_mat_solver_type superlu_dist") override the set-up.
 ///
-/// Built when CMake finds SLEPc (complex scalars) through pkg-config (option CUBEMONO_SLEPC).
+/// Built when CMake finds SLEPc (complex scalars) through pkg-config (option CUBEMONO_SLEPC), as a
+/// plug-in (libcubemono_slepc.so) that the command line opens only when asked for it; its entry
+/// point is cubemono_slepc_session (below).
 #include <memory>
 #include <string>
 
@@ -52,3 +54,8 @@ class SlepcBackend : public ExternalEigensolver {
 };
 
 }  // namespace cubemono
+
+/// The plug-in's entry point: SlepcBackend::session() into *session and its rank into *rank
+/// (returns 0), or the reason it failed into *error (returns 1).
+extern "C" int cubemono_slepc_session(std::shared_ptr<const cubemono::ExternalEigensolver>* session, int* rank,
+                                      std::string* error) noexcept;
