@@ -89,7 +89,7 @@ cubemono_module(ball_operators SOURCES ${L}/lattice/ball_operators.cpp DEPS cube
 # numeric: the certified sparse eigensolver and the parallel loop (Eigen and threads only).
 cubemono_header_module(parallel DEPS Threads::Threads)
 cubemono_module(eigensolver SOURCES ${L}/numeric/lanczos.cpp ${L}/numeric/supernodal_ldlt.cpp ${L}/numeric/inertia.cpp
-                ${L}/numeric/sector_solver.cpp ${L}/numeric/multiplet_span.cpp ${L}/numeric/memory_estimate.cpp DEPS Eigen3::Eigen cubemono::parallel)
+                ${L}/numeric/sector_solver.cpp ${L}/numeric/multiplet_span.cpp ${L}/numeric/memory_estimate.cpp ${L}/numeric/dense_eigenvalues.cpp DEPS Eigen3::Eigen cubemono::parallel)
 # Complex division by Smith's method inline (GCC's -fcx-fortran-rules) instead of the C99 library
 # routine, which spends most of its time recovering infinities and NaNs that the LDL^T solves of
 # the eigensolver never produce. Only this module: the flag changes how complex quotients round,

@@ -66,7 +66,7 @@ cubemono_test(surface SOURCES surface/test_polyhedron.cpp surface/test_surface_m
               surface/test_surface_proof.cpp surface/test_cube_instance.cpp
               DEPS cubemono::surface cubemono::eigensolver cubemono::spectrum cubemono::cross_check cubemono::surface_landau_level cubemono::report)
 cubemono_test(hamiltonian SOURCES lattice/test_hamiltonian.cpp DEPS cubemono::hamiltonian cubemono::output)
-cubemono_test(eigensolver SOURCES numeric/test_eigensolver.cpp numeric/test_external_solver.cpp numeric/test_supernodal_ldlt.cpp DEPS cubemono::eigensolver)
+cubemono_test(eigensolver SOURCES numeric/test_eigensolver.cpp numeric/test_external_solver.cpp numeric/test_supernodal_ldlt.cpp numeric/test_dense_eigenvalues.cpp DEPS cubemono::eigensolver)
 cubemono_test(extrapolation SOURCES numeric/test_extrapolation.cpp DEPS cubemono::extrapolation)
 cubemono_test(spectrum SOURCES spectrum/test_spectrum.cpp DEPS cubemono::spectrum cubemono::report)
 cubemono_test(cross_check SOURCES spectrum/test_cross_check.cpp DEPS cubemono::cross_check)

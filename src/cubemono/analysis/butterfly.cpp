@@ -15,6 +15,7 @@
 #include <Eigen/Dense>
 
 #include "cubemono/core/decimal.h"
+#include "cubemono/numeric/dense_eigenvalues.h"
 #include "cubemono/numeric/memory_estimate.h"
 #include "cubemono/numeric/parallel_for.h"
 #include "cubemono/spectrum/spectrum.h"
@@ -79,10 +80,8 @@ ButterflyColumn full_spectrum(long M, int nd, HamiltonianKind kind) {
   c.M = M;
   c.flux = static_cast<double>(M) / static_cast<double>(period);
   for (const Sector& sector : sectors) {
-    const Eigen::MatrixXcd hs(sector_hamiltonian(h, sector.basis));
-    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd> es(hs, Eigen::EigenvaluesOnly);
-    if (es.info() != Eigen::Success) throw std::runtime_error("butterfly: a dense sector solve failed");
-    for (Eigen::Index j = 0; j < es.eigenvalues().size(); ++j) c.energies.insert(c.energies.end(), static_cast<std::size_t>(sector.multiplicity), es.eigenvalues()[j]);
+    const Eigen::VectorXd values = hermitian_eigenvalues(Eigen::MatrixXcd(sector_hamiltonian(h, sector.basis)));
+    for (Eigen::Index j = 0; j < values.size(); ++j) c.energies.insert(c.energies.end(), static_cast<std::size_t>(sector.multiplicity), values[j]);
   }
   if (c.energies.size() != lattice->sites.size()) throw std::logic_error("butterfly: the sectors do not give N eigenvalues");
   std::sort(c.energies.begin(), c.energies.end());
@@ -156,12 +155,11 @@ ButterflyColumn torus_spectrum(int lx, int ly, long M) {
     h(t.links[e][1], t.links[e][0]) += hop;  // from -> to: the amplitude to hop onto `to`
     h(t.links[e][0], t.links[e][1]) += std::conj(hop);
   }
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd> es(h, Eigen::EigenvaluesOnly);
-  if (es.info() != Eigen::Success) throw std::runtime_error("torus: the dense solve failed");
+  const Eigen::VectorXd values = hermitian_eigenvalues(h);
   ButterflyColumn c;
   c.M = M;
   c.flux = static_cast<double>(M) / static_cast<double>(n);
-  c.energies.assign(es.eigenvalues().data(), es.eigenvalues().data() + n);
+  c.energies.assign(values.data(), values.data() + n);
   return c;
 }
 
@@ -183,12 +181,11 @@ std::vector<ButterflyColumn> surface_butterfly(const std::string& surface, int n
   const auto mesh = std::make_shared<const SurfaceMesh>(surface_mesh(solid, nd));
   return columns_for(Mmin, Mmax, progress, [&](long M) {
     const SparseComplex h = build_surface_hopping(surface_gauge_field(mesh, make_rational(M)));
-    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd> es(Eigen::MatrixXcd(h), Eigen::EigenvaluesOnly);
-    if (es.info() != Eigen::Success) throw std::runtime_error("butterfly: a dense solve failed");
+    const Eigen::VectorXd values = hermitian_eigenvalues(Eigen::MatrixXcd(h));
     ButterflyColumn c;
     c.M = M;
     c.flux = static_cast<double>(M) / static_cast<double>(period);
-    c.energies.assign(es.eigenvalues().data(), es.eigenvalues().data() + es.eigenvalues().size());
+    c.energies.assign(values.data(), values.data() + values.size());
     return c;
   });
 }

@@ -1,6 +1,7 @@
 #include "cubemono/output/analysis_report.h"
 
 #include <cmath>
+#include <charconv>
 #include <cstdio>
 #include <sstream>
 
@@ -269,13 +270,20 @@ nlohmann::ordered_json json_corner_states(const SpectrumResult& s, const CornerR
 
 
 std::string csv_butterfly(const std::vector<ButterflyColumn>& columns) {
+  // "%ld,%.12g,%.12g" per line, with the column's "M,flux," formatted once and each energy by
+  // std::to_chars, which the standard defines to give printf's digits (%.12g: general, precision
+  // 12) and which is several times faster: the CSV of a butterfly is 10^5 lines, and its printing
+  // was a serial quarter of the whole run.
   std::string out = "M,flux,energy\n";
-  char line[96];
-  for (const ButterflyColumn& c : columns)
+  char prefix[64], value[40];
+  for (const ButterflyColumn& c : columns) {
+    const int length = std::snprintf(prefix, sizeof prefix, "%ld,%.12g,", c.M, c.flux);
+    out.reserve(out.size() + c.energies.size() * (static_cast<std::size_t>(length) + 20));
     for (double e : c.energies) {
-      std::snprintf(line, sizeof line, "%ld,%.12g,%.12g\n", c.M, c.flux, e);
-      out += line;
+      const auto end = std::to_chars(value, value + sizeof value, e, std::chars_format::general, 12).ptr;
+      out.append(prefix, static_cast<std::size_t>(length)).append(value, end).push_back('\n');
     }
+  }
   return out;
 }
 
