@@ -26,3 +26,7 @@ if(CALCIUM_LIBRARY AND CALCIUM_INCLUDE_DIR)
   target_compile_definitions(bench_number_field PRIVATE CUBEMONO_BENCH_CALCIUM)
   target_link_libraries(bench_number_field PRIVATE ${CALCIUM_LIBRARY})
 endif()
+# The eigensolver's supernodal LDL^H against Eigen's SimplicialLDLT on a cube sector.
+add_executable(bench_supernodal bench_supernodal.cpp)
+target_link_libraries(bench_supernodal PRIVATE cubemono::spectrum)
+target_include_directories(bench_supernodal PRIVATE ${PROJECT_SOURCE_DIR}/tools ${PROJECT_SOURCE_DIR}/src)

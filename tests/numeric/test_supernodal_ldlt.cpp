@@ -82,8 +82,8 @@ TEST_CASE("the supernodal LDL^H counts, rebuilds and solves as dense algebra doe
     Eigen::Index longest = 0;
     for (Eigen::Index i = 0; i < n; ++i) longest = std::max(longest, (l.row(i).array() != Complex(0)).count());
     CHECK(static_cast<std::size_t>(longest) <= f.max_row_count());
-    // The solve, two right-hand sides at once, in a's order.
-    Eigen::MatrixXcd b = Eigen::MatrixXcd::Random(n, 2), x = b;
+    // The solve, seven right-hand sides (passes of four, two and one), in a's order.
+    Eigen::MatrixXcd b = Eigen::MatrixXcd::Random(n, 7), x = b;
     f.solve_in_place(x);
     const Eigen::MatrixXcd residual = Eigen::MatrixXcd(a) * x - tau * x - b;
     const double gap = (spectrum.array() - tau).abs().minCoeff();

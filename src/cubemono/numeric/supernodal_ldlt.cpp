@@ -287,61 +287,110 @@ bool SupernodalLDLT::factorize(const Sparse& a, double shift) {
   return true;
 }
 
-void SupernodalLDLT::solve_in_place(Eigen::MatrixXcd& b) const {
-  // Column by column: each column of L is streamed once forward and once backward, its
-  // supernode's rows gathered into a contiguous buffer (a block of right-hand sides gains
-  // nothing here: the solves are bound by reading L, and the Lanczos blocks are narrow). The
-  // complex products are written out in real arithmetic, which the compiler vectorizes.
-  const int ns = static_cast<int>(supernodes());
-  work_.resize(static_cast<std::size_t>(n_));
-  buffer_.resize(max_rows_);
-  double* t = reinterpret_cast<double*>(buffer_.data());
-  for (Eigen::Index c = 0; c < b.cols(); ++c) {
-    Complex* x = work_.data();
-    for (Eigen::Index i = 0; i < n_; ++i) x[i] = b(old_of_[i], c);
-    for (int s = 0; s < ns; ++s) {  // L y = b
-      const Eigen::Index cols = first_[s + 1] - first_[s];
-      const int* r = rows_.data() + row_start_[s];
-      const Eigen::Index nrow = static_cast<Eigen::Index>(row_start_[s + 1] - row_start_[s]);
-      const double* p = reinterpret_cast<const double*>(values_.data() + value_start_[s]);
-      for (Eigen::Index q = 0; q < nrow; ++q) {
-        t[2 * q] = x[r[q]].real();
-        t[2 * q + 1] = x[r[q]].imag();
+namespace {
+
+// One supernode's share of the forward solve L y = b for m right-hand sides at once: t holds the
+// supernode's rows (row-major, m complex values a row, as interleaved doubles); column j of the
+// panel p (nrow entries) updates the rows below j. m is a template argument so that the inner loop
+// over the right-hand sides unrolls.
+template <int m>
+void forward_panel(double* t, const double* p, long cols, long nrow) {
+  for (long j = 0; j < cols; ++j) {
+    const double* l = p + 2 * j * nrow;
+    double yr[m], yi[m];
+    for (int c = 0; c < m; ++c) yr[c] = t[2 * (j * m + c)], yi[c] = t[2 * (j * m + c) + 1];
+    for (long q = j + 1; q < nrow; ++q) {
+      const double lr = l[2 * q], li = l[2 * q + 1];
+      for (int c = 0; c < m; ++c) {
+        t[2 * (q * m + c)] -= lr * yr[c] - li * yi[c];
+        t[2 * (q * m + c) + 1] -= lr * yi[c] + li * yr[c];
       }
-      for (Eigen::Index j = 0; j < cols; ++j) {
-        const double yr = t[2 * j], yi = t[2 * j + 1];
-        const double* l = p + 2 * j * nrow;
-        for (Eigen::Index q = j + 1; q < nrow; ++q) {
-          t[2 * q] -= l[2 * q] * yr - l[2 * q + 1] * yi;
-          t[2 * q + 1] -= l[2 * q] * yi + l[2 * q + 1] * yr;
-        }
-      }
-      for (Eigen::Index q = 0; q < nrow; ++q) x[r[q]] = Complex(t[2 * q], t[2 * q + 1]);
     }
-    for (Eigen::Index i = 0; i < n_; ++i) x[i] /= d_[i];
-    for (int s = ns - 1; s >= 0; --s) {  // L^H x = y
-      const Eigen::Index f = first_[s], cols = first_[s + 1] - f;
-      const int* r = rows_.data() + row_start_[s];
-      const Eigen::Index nrow = static_cast<Eigen::Index>(row_start_[s + 1] - row_start_[s]);
-      const double* p = reinterpret_cast<const double*>(values_.data() + value_start_[s]);
-      for (Eigen::Index q = 0; q < nrow; ++q) {
-        t[2 * q] = x[r[q]].real();
-        t[2 * q + 1] = x[r[q]].imag();
-      }
-      for (Eigen::Index j = cols - 1; j >= 0; --j) {
-        const double* l = p + 2 * j * nrow;
-        double sr = 0, si = 0;  // sum_q conj(l_q) t_q
-        for (Eigen::Index q = j + 1; q < nrow; ++q) {
-          sr += l[2 * q] * t[2 * q] + l[2 * q + 1] * t[2 * q + 1];
-          si += l[2 * q] * t[2 * q + 1] - l[2 * q + 1] * t[2 * q];
-        }
-        t[2 * j] -= sr;
-        t[2 * j + 1] -= si;
-      }
-      for (Eigen::Index j = 0; j < cols; ++j) x[f + j] = Complex(t[2 * j], t[2 * j + 1]);
-    }
-    for (Eigen::Index i = 0; i < n_; ++i) b(old_of_[i], c) = x[i];
   }
+}
+
+// The backward solve's share, L^H x = y: row j of L^H is conj(column j of L). With one
+// right-hand side each dot product is split over four partial sums (fixed, so every run rounds
+// alike): one running sum waits four cycles per term on the previous addition.
+template <int m>
+void backward_panel(double* t, const double* p, long cols, long nrow) {
+  for (long j = cols - 1; j >= 0; --j) {
+    const double* l = p + 2 * j * nrow;
+    if constexpr (m == 1) {
+      double sr[4] = {}, si[4] = {};  // sum_q conj(l_q) t_q, by q mod 4
+      long q = j + 1;
+      for (; q + 4 <= nrow; q += 4)
+        for (int u = 0; u < 4; ++u) {
+          sr[u] += l[2 * (q + u)] * t[2 * (q + u)] + l[2 * (q + u) + 1] * t[2 * (q + u) + 1];
+          si[u] += l[2 * (q + u)] * t[2 * (q + u) + 1] - l[2 * (q + u) + 1] * t[2 * (q + u)];
+        }
+      for (int u = 0; q < nrow; ++q, ++u) {
+        sr[u] += l[2 * q] * t[2 * q] + l[2 * q + 1] * t[2 * q + 1];
+        si[u] += l[2 * q] * t[2 * q + 1] - l[2 * q + 1] * t[2 * q];
+      }
+      t[2 * j] -= (sr[0] + sr[1]) + (sr[2] + sr[3]);
+      t[2 * j + 1] -= (si[0] + si[1]) + (si[2] + si[3]);
+    } else {
+      double sr[m] = {}, si[m] = {};  // sum_q conj(l_q) t_q
+      for (long q = j + 1; q < nrow; ++q) {
+        const double lr = l[2 * q], li = l[2 * q + 1];
+        for (int c = 0; c < m; ++c) {
+          sr[c] += lr * t[2 * (q * m + c)] + li * t[2 * (q * m + c) + 1];
+          si[c] += lr * t[2 * (q * m + c) + 1] - li * t[2 * (q * m + c)];
+        }
+      }
+      for (int c = 0; c < m; ++c) t[2 * (j * m + c)] -= sr[c], t[2 * (j * m + c) + 1] -= si[c];
+    }
+  }
+}
+
+}  // namespace
+
+template <int m>
+void SupernodalLDLT::solve_columns(Eigen::MatrixXcd& b, Eigen::Index first) const {
+  // Each column of L is streamed once forward and once backward for all m right-hand sides, its
+  // supernode's rows gathered into a contiguous buffer: the solves are bound by reading L, so m
+  // right-hand sides cost little more than one. The complex products are written out in real
+  // arithmetic, which the compiler vectorizes.
+  const int ns = static_cast<int>(supernodes());
+  work_.resize(static_cast<std::size_t>(n_) * m);
+  buffer_.resize(max_rows_ * m);
+  Complex* x = work_.data();  // row-major: x[i * m + c]
+  double* t = reinterpret_cast<double*>(buffer_.data());
+  for (Eigen::Index i = 0; i < n_; ++i)
+    for (int c = 0; c < m; ++c) x[i * m + c] = b(old_of_[i], first + c);
+  for (int s = 0; s < ns; ++s) {  // L y = b
+    const long cols = first_[s + 1] - first_[s];
+    const int* r = rows_.data() + row_start_[s];
+    const long nrow = static_cast<long>(row_start_[s + 1] - row_start_[s]);
+    for (long q = 0; q < nrow; ++q)
+      for (int c = 0; c < m; ++c) t[2 * (q * m + c)] = x[r[q] * m + c].real(), t[2 * (q * m + c) + 1] = x[r[q] * m + c].imag();
+    forward_panel<m>(t, reinterpret_cast<const double*>(values_.data() + value_start_[s]), cols, nrow);
+    for (long q = 0; q < nrow; ++q)
+      for (int c = 0; c < m; ++c) x[r[q] * m + c] = Complex(t[2 * (q * m + c)], t[2 * (q * m + c) + 1]);
+  }
+  for (Eigen::Index i = 0; i < n_; ++i)
+    for (int c = 0; c < m; ++c) x[i * m + c] /= d_[i];
+  for (int s = ns - 1; s >= 0; --s) {  // L^H x = y
+    const long f = first_[s], cols = first_[s + 1] - f;
+    const int* r = rows_.data() + row_start_[s];
+    const long nrow = static_cast<long>(row_start_[s + 1] - row_start_[s]);
+    for (long q = 0; q < nrow; ++q)
+      for (int c = 0; c < m; ++c) t[2 * (q * m + c)] = x[r[q] * m + c].real(), t[2 * (q * m + c) + 1] = x[r[q] * m + c].imag();
+    backward_panel<m>(t, reinterpret_cast<const double*>(values_.data() + value_start_[s]), cols, nrow);
+    for (long j = 0; j < cols; ++j)
+      for (int c = 0; c < m; ++c) x[(f + j) * m + c] = Complex(t[2 * (j * m + c)], t[2 * (j * m + c) + 1]);
+  }
+  for (Eigen::Index i = 0; i < n_; ++i)
+    for (int c = 0; c < m; ++c) b(old_of_[i], first + c) = x[i * m + c];
+}
+
+void SupernodalLDLT::solve_in_place(Eigen::MatrixXcd& b) const {
+  // Four right-hand sides a pass at most (the Lanczos blocks are 1, 2 or 4 wide), then two, then one.
+  Eigen::Index c = 0;
+  for (; c + 4 <= b.cols(); c += 4) solve_columns<4>(b, c);
+  for (; c + 2 <= b.cols(); c += 2) solve_columns<2>(b, c);
+  for (; c < b.cols(); ++c) solve_columns<1>(b, c);
 }
 
 Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> SupernodalLDLT::postorder() const {

@@ -39,8 +39,8 @@ class SupernodalLDLT {
   /// Numeric factorization of a - shift I (a with the analyzed pattern); false when a pivot is
   /// zero or not finite (the factor is then unusable).
   bool factorize(const Sparse& a, double shift);
-  /// b <- (a - shift I)^{-1} b, column by column, in a's order. Uses the object's workspace: one
-  /// thread at a time per factor.
+  /// b <- (a - shift I)^{-1} b, in a's order, up to four columns per pass over L. Uses the object's
+  /// workspace: one thread at a time per factor.
   void solve_in_place(Eigen::MatrixXcd& b) const;
 
   /// D, in the factor's (postordered) order; its signs are the inertia.
@@ -60,6 +60,9 @@ class SupernodalLDLT {
   Sparse unit_lower() const;
 
  private:
+  template <int m>
+  void solve_columns(Eigen::MatrixXcd& b, Eigen::Index first) const;  // columns first .. first + m - 1
+
   Eigen::Index n_ = 0;
   std::vector<int> old_of_;             // new index -> a's index (the postorder)
   std::vector<int> first_;              // supernode s holds columns first_[s] .. first_[s+1]-1
