@@ -6,6 +6,7 @@
 /// sectors that are mirror images of one another are solved once.
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "cubemono/numeric/eigensolver.h"
@@ -27,6 +28,28 @@ struct Sector {
   int multiplicity = 1;                              // states of H per sector eigenvalue
   std::string irrep;                                 // the irrep whose row this is ("": none)
   std::shared_ptr<const std::vector<SparseHermitian>> partners;  // used when multiplicity > 1
+
+  Sector() = default;
+  Sector(const Sector&) = default;
+  Sector& operator=(const Sector&) = default;
+  // Eigen 3.4's SparseMatrix has no move constructor, so the implicit move would copy `basis` and
+  // the N x N `mirror` (tens of MB at N_d = 480) at every move and every reallocation of a
+  // vector of sectors; these swap them instead.
+  Sector(Sector&& other) noexcept { swap(other); }
+  Sector& operator=(Sector&& other) noexcept {
+    swap(other);
+    return *this;
+  }
+  void swap(Sector& other) noexcept {
+    basis.swap(other.basis);
+    std::swap(eigenvalue, other.eigenvalue);
+    std::swap(c2x_eigenvalue, other.c2x_eigenvalue);
+    std::swap(mirror_of, other.mirror_of);
+    mirror.swap(other.mirror);
+    std::swap(multiplicity, other.multiplicity);
+    irrep.swap(other.irrep);
+    partners.swap(other.partners);
+  }
 };
 
 /// The states of H a set of sectors stands for: the sum of dim x multiplicity (N when they span

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 namespace cubemono::detail {
 
@@ -359,25 +360,28 @@ void SupernodalLDLT::solve_columns(Eigen::MatrixXcd& b, Eigen::Index first) cons
   double* t = reinterpret_cast<double*>(buffer_.data());
   for (Eigen::Index i = 0; i < n_; ++i)
     for (int c = 0; c < m; ++c) x[i * m + c] = b(old_of_[i], first + c);
-  for (int s = 0; s < ns; ++s) {  // L y = b
+  // Supernode s's rows of x into t, as interleaved doubles; returns its column and row counts.
+  auto gather = [&](int s) {
     const long cols = first_[s + 1] - first_[s];
     const int* r = rows_.data() + row_start_[s];
     const long nrow = static_cast<long>(row_start_[s + 1] - row_start_[s]);
     for (long q = 0; q < nrow; ++q)
       for (int c = 0; c < m; ++c) t[2 * (q * m + c)] = x[r[q] * m + c].real(), t[2 * (q * m + c) + 1] = x[r[q] * m + c].imag();
+    return std::pair<long, long>(cols, nrow);
+  };
+  for (int s = 0; s < ns; ++s) {  // L y = b
+    const auto [cols, nrow] = gather(s);
     forward_panel<m>(t, reinterpret_cast<const double*>(values_.data() + value_start_[s]), cols, nrow);
+    const int* r = rows_.data() + row_start_[s];
     for (long q = 0; q < nrow; ++q)
       for (int c = 0; c < m; ++c) x[r[q] * m + c] = Complex(t[2 * (q * m + c)], t[2 * (q * m + c) + 1]);
   }
   for (Eigen::Index i = 0; i < n_; ++i)
     for (int c = 0; c < m; ++c) x[i * m + c] /= d_[i];
   for (int s = ns - 1; s >= 0; --s) {  // L^H x = y
-    const long f = first_[s], cols = first_[s + 1] - f;
-    const int* r = rows_.data() + row_start_[s];
-    const long nrow = static_cast<long>(row_start_[s + 1] - row_start_[s]);
-    for (long q = 0; q < nrow; ++q)
-      for (int c = 0; c < m; ++c) t[2 * (q * m + c)] = x[r[q] * m + c].real(), t[2 * (q * m + c) + 1] = x[r[q] * m + c].imag();
+    const auto [cols, nrow] = gather(s);
     backward_panel<m>(t, reinterpret_cast<const double*>(values_.data() + value_start_[s]), cols, nrow);
+    const long f = first_[s];
     for (long j = 0; j < cols; ++j)
       for (int c = 0; c < m; ++c) x[(f + j) * m + c] = Complex(t[2 * (j * m + c)], t[2 * (j * m + c) + 1]);
   }

@@ -102,10 +102,10 @@ void split_sectors_by(const Eigen::SparseMatrix<std::complex<double>>& w, std::v
   std::vector<Sector> out;
   std::vector<int> new_index(sectors.size(), -1);
   for (std::size_t s = 0; s < sectors.size(); ++s) {
-    const Sector& sec = sectors[s];
+    Sector& sec = sectors[s];
     if (sec.mirror_of >= 0 || std::abs(sec.eigenvalue.imag()) > tol || sec.basis.cols() == 0) {
       new_index[s] = static_cast<int>(out.size());
-      out.push_back(sec);
+      out.push_back(std::move(sec));  // sectors is replaced by out below
       continue;
     }
     const Eigen::SparseMatrix<Complex> bt = sec.basis.adjoint();
