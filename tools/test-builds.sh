@@ -27,6 +27,9 @@
 #             tests run there), the surfaces' two sector tests (dense checks of every sector and a full
 #             matrix solved beside the sectors, six surfaces and M: 220 s under the sanitizers; the
 #             tetrahedron's sector solve of "exactly degenerate manifolds by sectors" runs there), the
+#             Weyl-law count on the three solids and the corner octets of M = 24 (full solves of 110
+#             states, and a cube and a torus at M = 24: 120 s under the sanitizers, 13 s natively; the
+#             same solvers and figure studies run there on smaller cases), the
 #             three surfaces' whole --Mmax 30 proofs (40 s natively; their --Mmax 6 runs there) and the
 #             certificate mutation tests (thousands of checker runs,
 #             each 10-40 times slower under the sanitizers; the default and clang builds run them,
@@ -83,7 +86,7 @@ for name in "${builds[@]}"; do
               -DCMAKE_CXX_FLAGS="$flags -fsanitize=fuzzer-no-link" -DCMAKE_EXE_LINKER_FLAGS="$flags"
               -DCUBEMONO_NATIVE=OFF -DCUBEMONO_BUILD_FUZZ=ON -DCUBEMONO_BUILD_PYTHON=OFF -DCUBEMONO_BUILD_BENCH=OFF
               -DCUBEMONO_SLEPC=OFF)  # Open MPI's allocations at start-up are reported as leaks; the other builds test the backend
-      exclude=(-E "continuum table|twelve ladders|verify-branching --Mmax 30 prints|every committed lowest-Landau-level|deflated restart|every sample output in the README|make-tables and make-certificates regenerate|extrapolates to 2 pi|extrapolate to one level|N_d = 160|killed at every step of its write|Table III analogues|converge to the closed form at order|continuum on the surfaces|continuum --surface|in-gap octet is the m = -1|six in-gap states are|is the full matrix.s, manifold by manifold|surface irrep rows are one row|--Mmax 30 proves every level on all three|the vertex rotation's eigenspaces" -LE "mutation|package")
+      exclude=(-E "continuum table|twelve ladders|verify-branching --Mmax 30 prints|every committed lowest-Landau-level|deflated restart|every sample output in the README|make-tables and make-certificates regenerate|extrapolates to 2 pi|extrapolate to one level|N_d = 160|killed at every step of its write|Table III analogues|converge to the closed form at order|continuum on the surfaces|continuum --surface|in-gap octet is the m = -1|six in-gap states are|is the full matrix.s, manifold by manifold|surface irrep rows are one row|--Mmax 30 proves every level on all three|the vertex rotation's eigenspaces|one zero mode and the Weyl law|the corner octets: the paper's in-gap corner state" -LE "mutation|package")
       [ "$name" = fuzz ] && targets=(--target "${harnesses[@]}")
       export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ;;
     clang)

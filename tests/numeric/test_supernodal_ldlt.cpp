@@ -48,7 +48,7 @@ Sparse grid_laplacian(int side, unsigned seed) {
 }  // namespace
 
 TEST_CASE("the supernodal LDL^H counts, rebuilds and solves as dense algebra does", "[eigensolver][supernodal]") {
-  const Sparse a = grid_laplacian(30, 11);
+  const Sparse a = grid_laplacian(20, 11);  // n = 400: supernodes of several columns, amalgamated, and dense checks that stay quick under the sanitizers
   const Eigen::Index n = a.rows();
   const Eigen::VectorXd spectrum = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd>(Eigen::MatrixXcd(a), Eigen::EigenvaluesOnly).eigenvalues();
   SupernodalLDLT f;

@@ -90,18 +90,24 @@ void HermitianBallMatrix::multiply(const Eigen::MatrixXcd& x, AcbVector& y) cons
   if (x.rows() != n_) throw std::invalid_argument("HermitianBallMatrix::multiply: sizes differ");
   const slong m = static_cast<slong>(x.cols());
   y = AcbVector(static_cast<slong>(n_) * m);
-  Acb xe;
-  for (slong c = 0; c < m; ++c)
-    for (int i = 0; i < n_; ++i) {
-      acb_ptr out = y[c * n_ + i];
-      const auto& cols = columns_[static_cast<std::size_t>(i)];
-      const auto& vals = values_[static_cast<std::size_t>(i)];
-      for (std::size_t e = 0; e < cols.size(); ++e) {
-        const std::complex<double> v = x(cols[e], c);
-        acb_set_d_d(xe.get(), v.real(), v.imag());  // exact: a double is a ball of radius 0
-        acb_addmul(out, vals[e].get(), xe.get(), prec_);
+  std::size_t widest = 0;
+  for (const auto& cols : columns_) widest = std::max(widest, cols.size());
+  // Row i's entries and the x values they meet, contiguous, for one acb_dot (one rounding per
+  // sum). The entries are Acb objects (one acb_struct each), hence the copy into an array.
+  AcbVector row(static_cast<slong>(widest)), xe(static_cast<slong>(widest));
+  for (int i = 0; i < n_; ++i) {
+    const auto& cols = columns_[static_cast<std::size_t>(i)];
+    const auto& vals = values_[static_cast<std::size_t>(i)];
+    const auto len = static_cast<slong>(cols.size());
+    for (slong e = 0; e < len; ++e) acb_set(row[e], vals[static_cast<std::size_t>(e)].get());
+    for (slong c = 0; c < m; ++c) {
+      for (slong e = 0; e < len; ++e) {
+        const std::complex<double> v = x(cols[static_cast<std::size_t>(e)], c);
+        acb_set_d_d(xe[e], v.real(), v.imag());  // exact: a double is a ball of radius 0
       }
+      acb_dot(y[c * n_ + i], nullptr, 0, row[0], 1, xe[0], 1, len, prec_);
     }
+  }
 }
 
 double HermitianBallMatrix::norm_bound() const {

@@ -105,13 +105,16 @@ InertiaCount eigenvalues_below(const HermitianBallMatrix& h, const Arb& tau) {
     if (it == rb.end() || *it != r) throw std::logic_error("eigenvalues_below: an entry outside the fill pattern");
     return static_cast<std::size_t>(it - rb.begin());
   };
+  std::vector<double> vk_abs;  // |L(., k)|: the same doubles std::abs gives in the loop, taken once per entry, not per product
   for (int k = 0; k < n; ++k) {
     const auto& rk = rows[static_cast<std::size_t>(k)];
     const auto& vk = lvals[static_cast<std::size_t>(k)];
     const double dk = d[static_cast<std::size_t>(k)];
+    vk_abs.resize(vk.size());
+    for (std::size_t q = 0; q < vk.size(); ++q) vk_abs[q] = std::abs(vk[q]);
     for (std::size_t q = 0; q < rk.size(); ++q) {
       const Complex y = dk * std::conj(vk[q]);
-      const double ym = std::abs(dk) * std::abs(vk[q]);
+      const double ym = std::abs(dk) * vk_abs[q];
       const int b = rk[q];
       auto& sb = sums[static_cast<std::size_t>(b)];
       auto& mb = moduli[static_cast<std::size_t>(b)];
@@ -126,7 +129,7 @@ InertiaCount eigenvalues_below(const HermitianBallMatrix& h, const Arb& tau) {
           if (at == rb.size()) at = slot(rk[p], b);  // throws: outside the pattern
         }
         sb[at] += vk[p] * y;
-        mb[at] += std::abs(vk[p]) * ym;
+        mb[at] += vk_abs[p] * ym;
         ++tb[at];
       }
     }

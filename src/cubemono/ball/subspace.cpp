@@ -91,12 +91,15 @@ Subspace::Subspace(const HermitianBallMatrix& h, const Eigen::MatrixXcd& x)
   // rho >= ||H X - X S^{-1} A||_F / sqrt(1 - eta).
   acb_mat_mul(b.get(), s_inv.get(), a.get(), prec_);
   Mag residual;
-  for (slong col = 0; col < d; ++col)
+  AcbVector b_col(d);  // column col of S^{-1} A, contiguous for acb_dot
+  for (slong col = 0; col < d; ++col) {
+    for (slong k = 0; k < d; ++k) acb_set(b_col[k], b(k, col));
     for (slong i = 0; i < n; ++i) {
-      acb_set(t.get(), hx[col * n + i]);
-      for (slong k = 0; k < d; ++k) acb_submul(t.get(), x_[k * n + i], b(k, col), prec_);
+      // (H X - X B)(i, col) = hx(i, col) - sum_k X(i, k) B(k, col): row i of X is x_[i + k n].
+      acb_dot(t.get(), hx[col * n + i], 1, x_[i], n, b_col[0], 1, d, prec_);
       add_square(residual, t.get());
     }
+  }
   mag_sqrt(rho_.get(), residual.get());
   mag_mul(rho_.get(), rho_.get(), inv_sqrt.get());
 
@@ -114,22 +117,25 @@ Acb Subspace::projected_trace(const PhasePermutation& u, PhaseTable& phases) con
   if (!usable_) throw std::logic_error("Subspace: projected_trace on an unusable subspace");
   if (static_cast<int>(u.image.size()) != n_) throw std::invalid_argument("Subspace: the operator does not fit the matrix");
   const slong n = n_, d = d_;
-  // T = X^* U X: T(a, b) = sum_i conj(X(R(i), a)) exp(i pi chi(R(i))) X(i, b).
+  // T = X^* U X: T(a, b) = sum_i conj(X(R(i), a)) exp(i pi chi(R(i))) X(i, b). It is taken as
+  // conj(T(a, b)) = sum_i X(i, a) conj((U X)(i, b)), so that each entry is one acb_dot (one
+  // rounding per sum, several times faster than a multiply-add per term) without a conjugated
+  // copy of X.
   AcbVector ux(n * d);
   for (slong i = 0; i < n; ++i) {
     const int r = u.image[static_cast<std::size_t>(i)];
     const Acb& z = phases(u.phase[static_cast<std::size_t>(r)]);
-    for (slong b = 0; b < d; ++b) acb_mul(ux[b * n + r], z.get(), x_[b * n + i], prec_);
+    for (slong b = 0; b < d; ++b) {
+      acb_mul(ux[b * n + r], z.get(), x_[b * n + i], prec_);
+      acb_conj(ux[b * n + r], ux[b * n + r]);
+    }
   }
-  Acb trace, t, xc;
+  Acb trace, t;
   for (slong a = 0; a < d; ++a)
     for (slong b = 0; b < d; ++b) {
       // T(a, b), then tr(S^{-1} T) = sum_{a, b} S^{-1}(b, a) T(a, b).
-      acb_zero(t.get());
-      for (slong i = 0; i < n; ++i) {
-        acb_conj(xc.get(), x_[a * n + i]);
-        acb_addmul(t.get(), xc.get(), ux[b * n + i], prec_);
-      }
+      acb_dot(t.get(), nullptr, 0, x_[a * n], 1, ux[b * n], 1, n, prec_);
+      acb_conj(t.get(), t.get());
       acb_addmul(trace.get(), s_inv_[a * d + b], t.get(), prec_);
     }
   return trace;

@@ -217,8 +217,7 @@ EigenResult lanczos_lowest(const ShiftInvert& p, std::size_t k, const EigenOptio
   std::size_t last_it = 0; // and its iteration
   for (std::size_t it = 1;; ++it) {
     r.iterations = it;
-    Eigen::MatrixXcd q = v.middleCols(m - b, b);
-    w = q;
+    w = v.middleCols(m - b, b);
     factor.solve_in_place(w);
     deflate(locked, w);
     orthonormalize(v, m, w, coeff, rblock, rng, locked);

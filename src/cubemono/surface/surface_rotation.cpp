@@ -211,8 +211,9 @@ std::string surface_commutation_failure(const SurfaceGaugeField& f, const Surfac
   for (std::size_t e = 0; e < m.links.size(); ++e) {
     const int i = m.links[e][0], j = m.links[e][1];
     const int ri = u.image[static_cast<std::size_t>(i)], rj = u.image[static_cast<std::size_t>(j)];
-    if (m.link_of(ri, rj).first < 0) return "link " + std::to_string(e) + " goes to a non-link";
-    const long long lhs = oriented_surface_theta(f, ri, rj);
+    const auto [image, sign] = m.link_of(ri, rj);  // one search: this runs over every link for each of up to 120 operators
+    if (image < 0) return "link " + std::to_string(e) + " goes to a non-link";
+    const long long lhs = sign * f.theta[static_cast<std::size_t>(image)];
     const long long rhs = f.theta[e] + u.phase[static_cast<std::size_t>(rj)] - u.phase[static_cast<std::size_t>(ri)];
     if (reduce_phase(lhs - rhs, f.D) != 0) return "link " + std::to_string(i) + " -> " + std::to_string(j);
   }
