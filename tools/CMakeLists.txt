@@ -6,6 +6,11 @@
 add_library(cubemono_cli OBJECT cubemono.cpp commands/exact.cpp commands/verify_branching.cpp commands/tables.cpp
             commands/certificates.cpp commands/lattice.cpp commands/spectrum.cpp commands/studies.cpp commands/figures.cpp)
 target_include_directories(cubemono_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# The command layer at -O1 (as the tests): it parses options and formats reports, and the work is in
+# the libraries, at the build's own level; -O3 on CLI11's and the reports' templates in ten files
+# cost a third more of their compile time for nothing measurable at run time.
+set(CUBEMONO_TOOL_OPTIMIZATION $<$<CONFIG:Release,RelWithDebInfo>:-O1>)
+target_compile_options(cubemono_cli PRIVATE ${CUBEMONO_TOOL_OPTIMIZATION})
 target_link_libraries(cubemono_cli PUBLIC CLI11::CLI11 cubemono::certificates cubemono::lattice_checks cubemono::output cubemono::io
                       cubemono::spectrum cubemono::cross_check cubemono::oracle cubemono::corner_states cubemono::butterfly
                       cubemono::lowest_landau_level cubemono::lll_certificates cubemono::folder_write cubemono::version)
@@ -45,5 +50,6 @@ target_compile_definitions(cubemono_cli PRIVATE
 install(FILES plot_figures.py DESTINATION ${CMAKE_INSTALL_DATADIR}/cubemono)
 add_executable(verify-branching verify_branching.cpp commands/verify_branching.cpp)
 target_include_directories(verify-branching PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(verify-branching PRIVATE ${CUBEMONO_TOOL_OPTIMIZATION})
 target_link_libraries(verify-branching PRIVATE CLI11::CLI11 cubemono::report cubemono::lowest_landau_level cubemono::surface_landau_level cubemono::folder_write cubemono::version)
 install(TARGETS cubemono verify-branching RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,11 +1,14 @@
 #!/usr/bin/env bash
 # The other builds users make, each running the test suite (CI runs this after tools/test.sh):
 #   clang     clang++ and a portable build (CUBEMONO_NATIVE=OFF): installed libraries and the Python
-#             module as a distribution would build them. Its suite regenerates the continuum table
-#             too, so that the committed floating-point files are checked against a second compiler
-#             and vector unit (the portability check: tests/numdiff.h). Left out there: the
-#             certificate mutation tests (label mutation: thousands of runs of the exact checker, no
-#             floating point in what they decide; the default build runs them, 105 s of CI's wall time).
+#             module as a distribution would build them. Its suite is what the sanitizer build (also
+#             clang++, also portable) leaves out: the long studies ($long_studies below), among them
+#             the continuum table's regeneration, so that the committed floating-point files are
+#             checked against a second compiler and vector unit (the portability check:
+#             tests/numdiff.h), and the package and Python tests; so every test runs once under
+#             g++ (the default build) and once under clang++. Left out in both: the certificate
+#             mutation tests (label mutation: thousands of runs of the exact checker, no floating
+#             point in what they decide; the default build runs them, about 70 s of CI's wall time).
 #   sanitize  clang++ with AddressSanitizer and UndefinedBehaviorSanitizer (any report fails the run),
 #             at -O1 (the sanitizers' recommended level), and libFuzzer's coverage instrumentation in
 #             the layers the harnesses reach (CUBEMONO_FUZZED_LAYERS in CMakeLists.txt, and tools/):
@@ -75,6 +78,9 @@ fuzz() {
   echo "test-builds: fuzz: fuzzed in $(( $(date +%s) - start )) s" >&2
 }
 
+# The suite's long studies, which the sanitizer build leaves out (above) and the clang build runs.
+long_studies="continuum table|twelve ladders|verify-branching --Mmax 30 prints|every committed lowest-Landau-level|deflated restart|every sample output in the README|make-tables and make-certificates regenerate|extrapolates to 2 pi|extrapolate to one level|N_d = 160|killed at every step of its write|Table III analogues|converge to the closed form at order|continuum on the surfaces|continuum --surface|in-gap octet is the m = -1|six in-gap states are|is the full matrix.s, manifold by manifold|surface irrep rows are one row|--Mmax 30 proves every level on all three|the vertex rotation's eigenspaces|one zero mode and the Weyl law|the corner octets: the paper's in-gap corner state"
+
 for name in "${builds[@]}"; do
   dir=build/$name
   exclude=()
@@ -87,12 +93,14 @@ for name in "${builds[@]}"; do
               -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="$flags"
               -DCUBEMONO_NATIVE=OFF -DCUBEMONO_BUILD_FUZZ=ON -DCUBEMONO_BUILD_PYTHON=OFF -DCUBEMONO_BUILD_BENCH=OFF
               -DCUBEMONO_SLEPC=OFF)  # Open MPI's allocations at start-up are reported as leaks; the other builds test the backend
-      exclude=(-E "continuum table|twelve ladders|verify-branching --Mmax 30 prints|every committed lowest-Landau-level|deflated restart|every sample output in the README|make-tables and make-certificates regenerate|extrapolates to 2 pi|extrapolate to one level|N_d = 160|killed at every step of its write|Table III analogues|converge to the closed form at order|continuum on the surfaces|continuum --surface|in-gap octet is the m = -1|six in-gap states are|is the full matrix.s, manifold by manifold|surface irrep rows are one row|--Mmax 30 proves every level on all three|the vertex rotation's eigenspaces|one zero mode and the Weyl law|the corner octets: the paper's in-gap corner state" -LE "mutation|package")
+      exclude=(-E "$long_studies" -LE "mutation|package")
       [ "$name" = fuzz ] && targets=(--target "${harnesses[@]}")
       export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ;;
     clang)
       config=(-DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++ -DCUBEMONO_NATIVE=OFF -DCUBEMONO_BUILD_BENCH=OFF)
-      exclude=(-LE mutation) ;;
+      # The tests the sanitizer build leaves out, the package and the Python module: every other
+      # test runs under clang there (non-native too), so that each runs once under each compiler.
+      exclude=(-R "$long_studies|^package:|^python:" -LE mutation) ;;
     *) echo "test-builds: unknown build '$name' (clang, sanitize or fuzz)" >&2; exit 2 ;;
   esac
   start=$(date +%s)
