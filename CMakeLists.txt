@@ -20,10 +20,6 @@ option(CUBEMONO_BUILD_TESTS "Build the Catch2 test suite" ${CUBEMONO_TOP_LEVEL})
 option(CUBEMONO_BUILD_BENCH "Build the benchmarks in bench/" ${CUBEMONO_TOP_LEVEL})
 option(CUBEMONO_BUILD_PYTHON "Build the Python module (pybind11) into build/python" ON)
 option(CUBEMONO_BUILD_FUZZ "Build the libFuzzer harnesses of tests/fuzz (clang; see tools/test-builds.sh fuzz)" OFF)
-# The layers of src/cubemono the harnesses reach (the certificate, eigenvalue and claims readers
-# and the checker behind them): compiled with libFuzzer's coverage in a fuzz build, with the
-# command line (tools/) and the harnesses.
-set(CUBEMONO_FUZZED_LAYERS core exact ball certify io)
 # The static libraries also go into the Python module, a shared object.
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 include(FeatureSummary)

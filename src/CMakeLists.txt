@@ -30,14 +30,6 @@ function(cubemono_module name)
   if(CUBEMONO_NATIVE AND CUBEMONO_HAS_MARCH_NATIVE)
     target_compile_options(cubemono_${name} INTERFACE -march=native)
   endif()
-  # The fuzz build's coverage instrumentation (libFuzzer's guide) in the layers its harnesses
-  # feed (tests/fuzz: the readers and the checker) only: elsewhere it would cost a fifth more
-  # compile time under the sanitizers and guide nothing.
-  list(GET ARG_SOURCES 0 first_source)
-  string(REGEX MATCH "cubemono/([a-z_]+)/" layer_path "${first_source}")
-  if(CUBEMONO_BUILD_FUZZ AND CMAKE_MATCH_1 IN_LIST CUBEMONO_FUZZED_LAYERS)
-    target_compile_options(cubemono_${name} PRIVATE -fsanitize=fuzzer-no-link)
-  endif()
   cubemono_export(${name})
 endfunction()
 

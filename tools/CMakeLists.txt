@@ -17,9 +17,6 @@ target_link_libraries(cubemono_cli PUBLIC CLI11::CLI11 cubemono::certificates cu
 # --backend slepc opens the plug-in (src/CMakeLists.txt) from the build tree's lib/cubemono or,
 # installed, from the library directory beside the executable's bin/.
 target_link_libraries(cubemono_cli PUBLIC ${CMAKE_DL_LIBS})
-if(CUBEMONO_BUILD_FUZZ)
-  target_compile_options(cubemono_cli PRIVATE -fsanitize=fuzzer-no-link)  # tests/fuzz/fuzz_options parses through it
-endif()
 file(RELATIVE_PATH CUBEMONO_SLEPC_PLUGIN_RELATIVE "/${CMAKE_INSTALL_BINDIR}" "/${CMAKE_INSTALL_LIBDIR}/cubemono/libcubemono_slepc.so")
 target_compile_definitions(cubemono_cli PRIVATE CUBEMONO_SLEPC_PLUGIN_RELATIVE="${CUBEMONO_SLEPC_PLUGIN_RELATIVE}"
                            CUBEMONO_SLEPC_PLUGIN_BUILD="${PROJECT_BINARY_DIR}/lib/cubemono/libcubemono_slepc.so")

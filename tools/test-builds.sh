@@ -10,8 +10,7 @@
 #             mutation tests (label mutation: thousands of runs of the exact checker, no floating
 #             point in what they decide; the default build runs them, about 70 s of CI's wall time).
 #   sanitize  clang++ with AddressSanitizer and UndefinedBehaviorSanitizer (any report fails the run),
-#             at -O1 (the sanitizers' recommended level), and libFuzzer's coverage instrumentation in
-#             the layers the harnesses reach (CUBEMONO_FUZZED_LAYERS in CMakeLists.txt, and tools/):
+#             at -O1 (the sanitizers' recommended level), and libFuzzer's coverage instrumentation:
 #             the suite, then the fuzz harnesses of tests/fuzz (certificate reader; eigenvalue and
 #             claims readers; the command line), all three at once for $CUBEMONO_FUZZ_SECONDS (default 60)
 #             from the corpus in tests/fuzz/corpus/ (any crash, sanitizer report, leak or input slower
@@ -90,7 +89,7 @@ for name in "${builds[@]}"; do
       dir=build/sanitize
       flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
       config=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" -DCMAKE_CXX_COMPILER=clang++
-              -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="$flags"
+              -DCMAKE_CXX_FLAGS="$flags -fsanitize=fuzzer-no-link" -DCMAKE_EXE_LINKER_FLAGS="$flags"
               -DCUBEMONO_NATIVE=OFF -DCUBEMONO_BUILD_FUZZ=ON -DCUBEMONO_BUILD_PYTHON=OFF -DCUBEMONO_BUILD_BENCH=OFF
               -DCUBEMONO_SLEPC=OFF)  # Open MPI's allocations at start-up are reported as leaks; the other builds test the backend
       exclude=(-E "$long_studies" -LE "mutation|package")

@@ -1,13 +1,11 @@
 # libFuzzer harnesses (clang only; tools/test-builds.sh fuzz builds and runs them under
 # AddressSanitizer and UndefinedBehaviorSanitizer, with the corpus in tests/fuzz/corpus/).
-# The libraries of the layers they reach (CUBEMONO_FUZZED_LAYERS) and the command line carry
-# libFuzzer's coverage (-fsanitize=fuzzer-no-link); the harnesses are compiled with it and link
-# libFuzzer's main.
+# The libraries are compiled with -fsanitize=fuzzer-no-link by that build's flags; the harnesses
+# link libFuzzer's main.
 function(cubemono_fuzzer name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS})
-  target_compile_options(${name} PRIVATE -fsanitize=fuzzer-no-link)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tools)
 endfunction()
