@@ -19,10 +19,18 @@ set_target_properties(cubemono_test_main PROPERTIES POSITION_INDEPENDENT_CODE OF
 target_precompile_headers(cubemono_test_main PRIVATE <catch2/catch.hpp>)
 set_source_files_properties(main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 
+# A build that runs part of the suite (tools/test-builds.sh's clang build) names the executables
+# that hold its tests; the others are left out of `all`. Catch then registers each of them as one
+# test named test_<module>_NOT_BUILT-..., which such a build does not select.
+set(CUBEMONO_TEST_TARGETS "" CACHE STRING "the test executables to build (test_<module>;...), empty for all")
+
 # One test executable per module, mirroring src/.
 function(cubemono_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
   add_executable(test_${name} ${ARG_SOURCES})
+  if(CUBEMONO_TEST_TARGETS AND NOT "test_${name}" IN_LIST CUBEMONO_TEST_TARGETS)
+    set_target_properties(test_${name} PROPERTIES EXCLUDE_FROM_ALL ON)
+  endif()
   set_target_properties(test_${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests POSITION_INDEPENDENT_CODE OFF)
   target_link_libraries(test_${name} PRIVATE cubemono_test_main ${ARG_DEPS})
   target_precompile_headers(test_${name} REUSE_FROM cubemono_test_main)

@@ -9,6 +9,9 @@
 #             g++ (the default build) and once under clang++. Left out in both: the certificate
 #             mutation tests (label mutation: thousands of runs of the exact checker, no floating
 #             point in what they decide; the default build runs them, about 70 s of CI's wall time).
+#             It builds only the test executables that hold its tests, as the default build's
+#             listing in build/ names them (all of them without one), and fails if it then selects
+#             fewer tests than that listing.
 #   sanitize  clang++ with AddressSanitizer and UndefinedBehaviorSanitizer (any report fails the run),
 #             at -O1 (the sanitizers' recommended level), and libFuzzer's coverage instrumentation:
 #             the suite, then the fuzz harnesses of tests/fuzz (certificate reader; eigenvalue and
@@ -33,7 +36,7 @@
 #             Weyl-law count on the three solids and the corner octets of M = 24 (full solves of 110
 #             states, and a cube and a torus at M = 24: 120 s under the sanitizers, 13 s natively; the
 #             same solvers and figure studies run there on smaller cases), the
-#             three surfaces' whole --Mmax 30 proofs (40 s natively; their --Mmax 6 runs there) and the
+#             three surfaces' whole --Mmax 30 proofs (8-11 s each natively; their --Mmax 6 runs there) and the
 #             certificate mutation tests (thousands of checker runs,
 #             each 10-40 times slower under the sanitizers; the default and clang builds run them,
 #             and fuzz_certificate feeds the same checker hostile files under the sanitizers).
@@ -77,6 +80,25 @@ fuzz() {
   echo "test-builds: fuzz: fuzzed in $(( $(date +%s) - start )) s" >&2
 }
 
+# The test executables (test_<module>) holding the tests that ctest's arguments select in build
+# tree $1, as a CMake list; empty when that tree lists none (not configured with tests, or not built:
+# Catch lists a file's tests when it builds the file).
+suite_executables() {
+  local tree=$1
+  shift
+  [ -f "$tree/CTestTestfile.cmake" ] || return 0
+  (cd "$tree" && ctest --show-only=json-v1 "$@") | python3 -c '
+import json, os, sys
+commands = [t.get("command") or [""] for t in json.load(sys.stdin).get("tests", [])]
+print(";".join(sorted({os.path.basename(c[0]) for c in commands if os.path.basename(c[0]).startswith("test_")})))'
+}
+# The number of tests that ctest's arguments select in build tree $1.
+selected_tests() {
+  local tree=$1
+  shift
+  (cd "$tree" && ctest -N "$@") | sed -n 's/^Total Tests: //p'
+}
+
 # The suite's long studies, which the sanitizer build leaves out (above) and the clang build runs.
 long_studies="continuum table|twelve ladders|verify-branching --Mmax 30 prints|every committed lowest-Landau-level|deflated restart|every sample output in the README|make-tables and make-certificates regenerate|extrapolates to 2 pi|extrapolate to one level|N_d = 160|killed at every step of its write|Table III analogues|converge to the closed form at order|continuum on the surfaces|continuum --surface|in-gap octet is the m = -1|six in-gap states are|is the full matrix.s, manifold by manifold|surface irrep rows are one row|--Mmax 30 proves every level on all three|the vertex rotation's eigenspaces|one zero mode and the Weyl law|the corner octets: the paper's in-gap corner state"
 
@@ -84,6 +106,7 @@ for name in "${builds[@]}"; do
   dir=build/$name
   exclude=()
   targets=()
+  wanted=""
   case $name in
     sanitize|fuzz)
       dir=build/sanitize
@@ -99,7 +122,12 @@ for name in "${builds[@]}"; do
       config=(-DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++ -DCUBEMONO_NATIVE=OFF -DCUBEMONO_BUILD_BENCH=OFF)
       # The tests the sanitizer build leaves out, the package and the Python module: every other
       # test runs under clang there (non-native too), so that each runs once under each compiler.
-      exclude=(-R "$long_studies|^package:|^python:" -LE mutation) ;;
+      exclude=(-R "$long_studies|^package:|^python:" -LE mutation)
+      # Only the test executables that hold those tests, as the default build's listing names them
+      # (build/, which .ci/run builds and tests first): 8 of 34 today; compiling the others
+      # was a third of this build. Without a default build, all of them.
+      wanted=$(suite_executables build "${exclude[@]}")
+      config+=("-DCUBEMONO_TEST_TARGETS=$wanted") ;;
     *) echo "test-builds: unknown build '$name' (clang, sanitize or fuzz)" >&2; exit 2 ;;
   esac
   start=$(date +%s)
@@ -113,6 +141,14 @@ for name in "${builds[@]}"; do
     grep "warning:" "$dir.build.log" | head -20 >&2
     echo "test-builds: $name: the build printed warnings" >&2
     exit 1
+  fi
+  if [ "$name" = clang ] && [ -n "$wanted" ]; then
+    # The executables left out must not hold a selected test: the same selection here as there.
+    here=$(selected_tests "$dir" "${exclude[@]}") there=$(selected_tests build "${exclude[@]}")
+    if [ "$here" != "$there" ]; then
+      echo "test-builds: clang: $here tests selected here, $there in the default build (built: $wanted)" >&2
+      exit 1
+    fi
   fi
   if [ "$name" != fuzz ]; then
     (cd "$dir" && ctest --output-on-failure -j"$jobs" "${exclude[@]}")
