@@ -38,7 +38,7 @@
 #             same solvers and figure studies run there on smaller cases), the
 #             three surfaces' whole --Mmax 30 proofs (8-11 s each natively; their --Mmax 6 runs there) and the
 #             certificate mutation tests (thousands of checker runs,
-#             each 10-40 times slower under the sanitizers; the default and clang builds run them,
+#             each 10-40 times slower under the sanitizers; the default build runs them,
 #             and fuzz_certificate feeds the same checker hostile files under the sanitizers).
 #   fuzz      the sanitize build's fuzz harnesses alone (builds them if needed).
 # Usage: bash tools/test-builds.sh [clang|sanitize|fuzz]...   (default: clang sanitize). Build trees
@@ -124,8 +124,8 @@ for name in "${builds[@]}"; do
       # test runs under clang there (non-native too), so that each runs once under each compiler.
       exclude=(-R "$long_studies|^package:|^python:" -LE mutation)
       # Only the test executables that hold those tests, as the default build's listing names them
-      # (build/, which .ci/run builds and tests first): 8 of 34 today; compiling the others
-      # was a third of this build. Without a default build, all of them.
+      # (build/, which .ci/run builds and tests first): 8 of 34 today, which took this build from
+      # 391 to 339 s in a fresh clone. Without a default build, all of them.
       wanted=$(suite_executables build "${exclude[@]}")
       config+=("-DCUBEMONO_TEST_TARGETS=$wanted") ;;
     *) echo "test-builds: unknown build '$name' (clang, sanitize or fuzz)" >&2; exit 2 ;;
@@ -142,11 +142,11 @@ for name in "${builds[@]}"; do
     echo "test-builds: $name: the build printed warnings" >&2
     exit 1
   fi
-  if [ "$name" = clang ] && [ -n "$wanted" ]; then
+  if [ -n "$wanted" ]; then
     # The executables left out must not hold a selected test: the same selection here as there.
     here=$(selected_tests "$dir" "${exclude[@]}") there=$(selected_tests build "${exclude[@]}")
     if [ "$here" != "$there" ]; then
-      echo "test-builds: clang: $here tests selected here, $there in the default build (built: $wanted)" >&2
+      echo "test-builds: $name: $here tests selected here, $there in the default build (built: $wanted)" >&2
       exit 1
     fi
   fi
