@@ -53,7 +53,7 @@ TEST_CASE("M = 4 at N_d = 18: T2 and E are near-degenerate, separate, and each c
   CHECK(t2.label_bound < 1e-6);
 }
 
-TEST_CASE("the sector solver, by C4 and U_x or by irrep rows, and the full-matrix solver agree", "[spectrum]") {
+TEST_CASE("the sector solver, by spectrum's sectors or by irrep rows, and the full-matrix solver agree", "[spectrum]") {
   // N_d = 12: the rows are solved densely; N_d = 30 (rows of 200 to 650 states): by Lanczos.
   for (auto [nd, M, rows] : {std::tuple<int, long, bool>{12, 0, false}, {12, 3, false}, {12, 8, false}, {12, 0, true}, {12, 3, true},
                              {30, 4, true}, {30, 5, true}, {30, 4, false}}) {
@@ -62,10 +62,11 @@ TEST_CASE("the sector solver, by C4 and U_x or by irrep rows, and the full-matri
     by.method = rows ? SolverMethod::Rows : SolverMethod::Sectors;
     SpectrumResult a = lowest_manifolds(M, nd, 6, by), b = lowest_manifolds(M, nd, 6, full);
     REQUIRE(a.solver.status == SolverStatus::Converged);
-    CHECK((a.solver.detail.find("one row of each irrep") != std::string::npos) == rows);
+    // By default even M is solved in one row of each irrep too (spectrum_sectors), odd M by C4 and U_x.
+    CHECK((a.solver.detail.find("one row of each irrep") != std::string::npos) == (rows || M % 2 == 0));
     REQUIRE(a.manifolds.size() == b.manifolds.size());
     for (std::size_t i = 0; i < a.manifolds.size(); ++i) {
-      INFO("N_d = " << nd << ", M = " << M << (rows ? " by rows" : " by C4 and U_x") << ", manifold " << i);
+      INFO("N_d = " << nd << ", M = " << M << (rows ? " by rows" : " by spectrum's sectors") << ", manifold " << i);
       CHECK(a.manifolds[i].degeneracy == b.manifolds[i].degeneracy);
       // Both converge to residuals below 1e-12 ||H|| (about 1e-9 here): energies agree far better than 1e-7.
       CHECK(std::abs(a.manifolds[i].energy - b.manifolds[i].energy) < 1e-7);
@@ -175,11 +176,13 @@ TEST_CASE("U_x splits the self-conjugate C4 sectors: orthonormal halves, eigenve
   }
 }
 
-TEST_CASE("irrep rows: one row of each irrep of O or 2O, checked against the 48 stored operators", "[spectrum]") {
-  // The rows are built from C4 and C3 alone, orbit by orbit; the checks use every operator of
+TEST_CASE("irrep rows, and spectrum's sectors for even M: one row of each irrep of O or 2O, checked against the 48 stored operators", "[spectrum]") {
+  // The rows are built from C4 and C3 alone, orbit by orbit, and spectrum's T1 and T2 sectors
+  // from C4 and U_x, their irreps read off the characters; the checks use every operator of
   // gauge_rotations (each the product of the generators along its own word) directly.
-  for (auto [nd, M] : {std::pair<int, long>{5, 2}, {6, 4}, {7, 3}, {6, 1}, {8, 0}}) {
-    INFO("N_d = " << nd << ", M = " << M);
+  for (auto [nd, M, mixed] : {std::tuple<int, long, bool>{5, 2, false}, {6, 4, false}, {7, 3, false}, {6, 1, false}, {8, 0, false},
+                              {5, 2, true}, {6, 4, true}, {8, 0, true}, {7, 6, true}}) {
+    INFO("N_d = " << nd << ", M = " << M << (mixed ? ", spectrum_sectors" : ", irrep_sectors"));
     auto lattice = std::make_shared<const CubeLattice>(cube_lattice(nd));
     GaugeField f = gauge_field(lattice, Rational(M));
     std::vector<GaugeRotation> ops = gauge_rotations(f);
@@ -191,9 +194,17 @@ TEST_CASE("irrep rows: one row of each irrep of O or 2O, checked against the 48 
       for (Eigen::Index i = 0; i < b.rows(); ++i) ub.row(u.image[i]) = b.row(i) * unit_phase(u.phase[u.image[i]], f.D);
       return ub;
     };
-    const std::vector<Sector> sectors = irrep_sectors(f, ops);
+    const std::vector<Sector> sectors = mixed ? spectrum_sectors(f, ops) : irrep_sectors(f, ops);
     CHECK(sectors.size() == (M % 2 == 0 ? 5u : 3u));
     CHECK(represented_states(sectors) == n);
+    if (mixed) {
+      // T1 and T2 in the D4 sectors of U_x = +-1 (their C4 and U_x eigenvalues checked below and
+      // their content by the projectors), A1, A2 and E as rows.
+      std::vector<std::string> names;
+      for (const Sector& s : sectors) names.push_back(s.irrep + (s.c2x_eigenvalue != 0 ? "/D4" : ""));
+      std::sort(names.begin(), names.end());
+      CHECK(names == std::vector<std::string>{"A1", "A2", "E", "T1/D4", "T2/D4"});
+    }
     // The solved share: 10/24 of N for O, 8/24 for 2O, up to the sites on the axes.
     CHECK(static_cast<double>(solved_states(sectors)) <= 0.45 * static_cast<double>(n));
     const GaugeRotation& c4 = ops.at(element_index(g, generator_q4()));
@@ -206,6 +217,8 @@ TEST_CASE("irrep rows: one row of each irrep of O or 2O, checked against the 48 
       // Sums of at most 48 unit phases in double precision: orthonormal to 1e-13.
       CHECK((b.adjoint() * b - Eigen::MatrixXcd::Identity(b.cols(), b.cols())).cwiseAbs().maxCoeff() < 1e-13);
       CHECK((apply(c4, b) - s.eigenvalue * b).cwiseAbs().maxCoeff() < 1e-13);
+      if (s.c2x_eigenvalue != 0) CHECK((apply(ops.at(element_index(g, Quat{QSqrt2(), QSqrt2(1), QSqrt2(), QSqrt2()})), b) -
+                                        s.c2x_eigenvalue * b).cwiseAbs().maxCoeff() < 1e-13);
       // The character projector of the irrep, from all 48 operators, leaves the row as it is.
       Eigen::MatrixXcd projected = Eigen::MatrixXcd::Zero(b.rows(), b.cols());
       std::complex<double> trace_sum = 0;

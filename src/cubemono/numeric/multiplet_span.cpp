@@ -4,54 +4,63 @@
 #include <stdexcept>
 #include <string>
 
-#include <Eigen/Eigenvalues>
 
 namespace cubemono {
 
 namespace {
 
-// The eigenvectors of the candidates' Gram matrix above `relative` of its largest eigenvalue,
-// as orthonormal vectors of the full space, and the largest eigenvalue left out (0 if none).
-Eigen::MatrixXcd dominant_span(const Eigen::MatrixXcd& candidates, double relative, double* largest_dropped) {
-  const Eigen::MatrixXcd gram = candidates.adjoint() * candidates;
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd> eig(gram);
-  if (eig.info() != Eigen::Success) throw std::logic_error("multiplet_span: the Gram matrix's eigensolver failed");
-  const Eigen::Index c = gram.rows();
-  const double top = eig.eigenvalues()[c - 1];
-  Eigen::Index keep = 0;
-  while (keep < c && eig.eigenvalues()[c - 1 - keep] > relative * top) ++keep;
-  *largest_dropped = keep < c ? eig.eigenvalues()[c - 1 - keep] / top : 0.0;
-  Eigen::MatrixXcd q(candidates.rows(), keep);
-  for (Eigen::Index j = 0; j < keep; ++j)
-    q.col(j) = candidates * eig.eigenvectors().col(c - 1 - j) / std::sqrt(eig.eigenvalues()[c - 1 - j]);
-  return q;
-}
+using Complex = std::complex<double>;
 
-Eigen::MatrixXcd with_images(const Eigen::MatrixXcd& q, const std::vector<Eigen::SparseMatrix<std::complex<double>>>& generators) {
-  Eigen::MatrixXcd c(q.rows(), q.cols() * static_cast<Eigen::Index>(1 + generators.size()));
-  c.leftCols(q.cols()) = q;
-  for (std::size_t a = 0; a < generators.size(); ++a)
-    c.middleCols(q.cols() * static_cast<Eigen::Index>(1 + a), q.cols()) = generators[a] * q;
-  return c;
+// y = W x for a row-major sparse W with a few entries per row (phased permutations here): each
+// y_i gathered from its row, so the writes are in order.
+void apply(const Eigen::SparseMatrix<Complex, Eigen::RowMajor>& w, const Complex* x, Eigen::VectorXcd& y) {
+  Complex* out = y.data();
+  for (Eigen::Index i = 0; i < w.outerSize(); ++i) {
+    Complex sum = 0;
+    for (Eigen::SparseMatrix<Complex, Eigen::RowMajor>::InnerIterator it(w, i); it; ++it) sum += it.value() * x[it.index()];
+    out[i] = sum;
+  }
 }
 
 }  // namespace
 
-Eigen::MatrixXcd multiplet_span(const Eigen::VectorXcd& v, const std::vector<Eigen::SparseMatrix<std::complex<double>>>& generators,
+Eigen::MatrixXcd multiplet_span(const Eigen::VectorXcd& v, const std::vector<Eigen::SparseMatrix<std::complex<double>, Eigen::RowMajor>>& generators,
                                 int d) {
   if (d < 1) throw std::invalid_argument("multiplet_span: d = " + std::to_string(d) + " must be at least 1");
   const double norm = v.norm();
   if (!(norm > 0)) throw std::invalid_argument("multiplet_span: the vector is zero or not finite");
-  Eigen::MatrixXcd q = v / norm;
-  double dropped = 0;
-  for (int step = 0; step < 8 && q.cols() < d; ++step) q = dominant_span(with_images(q, generators), 1e-8, &dropped);
-  if (q.cols() != d)
-    throw std::logic_error("multiplet_span: the words in the generators span " + std::to_string(q.cols()) + " directions, not " +
+  const Eigen::Index n = v.size();
+  Eigen::MatrixXcd q(n, d);
+  q.col(0) = v / norm;
+  Eigen::Index found = 1;
+  Eigen::VectorXcd w(n), x(d);
+  // Breadth first over words: each basis vector q_i times each generator W, in order. W q_i
+  // minus its projection on the span so far (twice, for orthogonality to rounding) is a new
+  // direction when more than 1e-4 of it is left (squared norm 1e-8: no direction is amplified by
+  // more than 10^4); otherwise W q_i lies in the span, and must to rounding, 1e-12 of its squared
+  // norm, or the span of v's images is not a d-dimensional invariant subspace. The pairs with a new
+  // direction lie in the span by construction, so when every q_i has been taken times every
+  // generator, the span is invariant: the multiplet of the row vector v (Schur). Since v lies
+  // exactly in the row (the sector basis is exact), what leaves the multiplet is rounding.
+  for (Eigen::Index i = 0; i < found; ++i)
+    for (const Eigen::SparseMatrix<Complex, Eigen::RowMajor>& g : generators) {
+      apply(g, q.col(i).data(), w);
+      const double before = w.squaredNorm();
+      for (int pass = 0; pass < 2; ++pass) {
+        x.head(found).noalias() = q.leftCols(found).adjoint() * w;
+        w.noalias() -= q.leftCols(found) * x.head(found);
+      }
+      const double left = w.squaredNorm();
+      if (left <= 1e-12 * before) continue;
+      if (found == d)
+        throw std::logic_error("multiplet_span: the words in the generators span more than " + std::to_string(d) + " directions");
+      if (left <= 1e-8 * before)
+        throw std::logic_error("multiplet_span: the span of " + std::to_string(found) + " directions is not invariant under the generators");
+      q.col(found++) = w / std::sqrt(left);
+    }
+  if (found != d)
+    throw std::logic_error("multiplet_span: the words in the generators span " + std::to_string(found) + " directions, not " +
                            std::to_string(d));
-  // Invariance: the images of the span add no direction beyond rounding.
-  const Eigen::MatrixXcd closed = dominant_span(with_images(q, generators), 1e-12, &dropped);
-  if (closed.cols() != d)
-    throw std::logic_error("multiplet_span: the span of " + std::to_string(d) + " directions is not invariant under the generators");
   return q;
 }
 

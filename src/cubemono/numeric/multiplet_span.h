@@ -13,15 +13,17 @@
 
 namespace cubemono {
 
-/// An orthonormal N x d basis of span{w v : w a word in `generators`}. The span grows a word
-/// length at a time: the candidates [Q, W_1 Q, W_2 Q, ...] are reduced to the eigenvectors of
-/// their Gram matrix whose eigenvalues exceed 1e-8 of the largest (a nearly dependent candidate
-/// adds nothing, so no direction is amplified by more than 10^4), until there are d; one more
-/// step then checks the span is invariant: its (d+1)-th Gram eigenvalue must be below 1e-12 of
-/// the largest. Since v lies exactly in the row (the sector basis is exact), what leaves the
-/// multiplet is rounding, not the solver's residual. \throws std::logic_error if d directions
-/// are not reached within 8 steps or the span is not invariant (v is then in no such row).
-Eigen::MatrixXcd multiplet_span(const Eigen::VectorXcd& v, const std::vector<Eigen::SparseMatrix<std::complex<double>>>& generators,
+/// An orthonormal N x d basis of span{w v : w a word in `generators`}, breadth first: each basis
+/// vector found so far times each generator, its part outside the span so far (Gram-Schmidt,
+/// twice) a new direction when its squared norm exceeds 1e-8 of the image's (no direction is
+/// amplified by more than 10^4), in the span when below 1e-12 of it. Once every basis vector has
+/// been taken times every generator the span is invariant. Since v lies exactly in the row (the
+/// sector basis is exact), what leaves the multiplet is rounding, not the solver's residual.
+/// Work: d x (number of generators) sparse products (row-major generators: each a gather) and projections of length N, no Gram
+/// matrix of all the candidates. \throws std::logic_error if the images span fewer or more than
+/// d directions, or an image is neither in the span nor clearly out of it (v is then in no such
+/// row).
+Eigen::MatrixXcd multiplet_span(const Eigen::VectorXcd& v, const std::vector<Eigen::SparseMatrix<std::complex<double>, Eigen::RowMajor>>& generators,
                                 int d);
 
 }  // namespace cubemono

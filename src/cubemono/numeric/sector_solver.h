@@ -27,7 +27,8 @@ struct Sector {
   Eigen::SparseMatrix<std::complex<double>> mirror;  // W, N x N, used when mirror_of >= 0
   int multiplicity = 1;                              // states of H per sector eigenvalue
   std::string irrep;                                 // the irrep whose row this is ("": none)
-  std::shared_ptr<const std::vector<SparseHermitian>> partners;  // used when multiplicity > 1
+  // Used when multiplicity > 1; row-major, so that an image W v is a gather (multiplet_span).
+  std::shared_ptr<const std::vector<Eigen::SparseMatrix<std::complex<double>, Eigen::RowMajor>>> partners;
 
   Sector() = default;
   Sector(const Sector&) = default;

@@ -1,6 +1,7 @@
 // Full-group sectors: one row of each irrep, from projectors built on each orbit of sites.
 #include "cubemono/spectrum/irrep_sectors.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -24,7 +25,7 @@ struct Row {
 };
 
 // The rows that occur, each with an eigenvalue of U(c) of multiplicity one in the irrep.
-std::vector<Row> rows_of(const IrrepRowGroup& g) {
+std::vector<Row> rows_of(const IrrepRowGroup& g, const std::vector<std::string>& except) {
   const FiniteGroup& t = *g.table;
   const std::size_t order = t.order();
   const std::vector<int> inv = inverses(t);
@@ -36,6 +37,7 @@ std::vector<Row> rows_of(const IrrepRowGroup& g) {
     const std::vector<Complex>& chi = g.characters[i];
     const int d = static_cast<int>(std::lround(chi[static_cast<std::size_t>(t.identity)].real()));
     if (g.central >= 0 && std::abs(chi[static_cast<std::size_t>(g.central)] - static_cast<double>(g.central_sign * d)) > 1e-9) continue;
+    if (std::find(except.begin(), except.end(), g.irrep_names[i]) != except.end()) continue;
     Row row;
     row.irrep = i;
     row.dimension = d;
@@ -141,10 +143,54 @@ std::vector<Column> orbit_columns(const OrbitAction& a, const std::vector<int>& 
 
 }  // namespace
 
-std::vector<Sector> irrep_row_sectors(std::size_t sites, const std::vector<SiteAction>& generators, long long D,
-                                      const IrrepRowGroup& group) {
+std::shared_ptr<const std::vector<Eigen::SparseMatrix<Complex, Eigen::RowMajor>>> row_partners(const std::vector<SiteAction>& generators,
+                                                                                             long long D) {
+  auto partners = std::make_shared<std::vector<Eigen::SparseMatrix<Complex, Eigen::RowMajor>>>();
+  for (const SiteAction& gen : generators) partners->push_back(phased_permutation_matrix(*gen.image, *gen.phase, D));
+  return partners;
+}
+
+std::vector<int> eigenspace_irrep_content(const IrrepRowGroup& group, const std::vector<std::pair<int, Complex>>& eigen) {
   const FiniteGroup& t = *group.table;
-  const std::vector<Row> rows = rows_of(group);
+  // H and psi on it, along the Cayley graph of the a_i: psi(a g) = psi(a) psi(g).
+  std::vector<Complex> psi(t.order(), Complex(0));
+  std::vector<char> in(t.order(), 0);
+  std::vector<int> queue{t.identity};
+  psi[static_cast<std::size_t>(t.identity)] = 1.0;
+  in[static_cast<std::size_t>(t.identity)] = 1;
+  // The alpha_i are unit complex numbers of a finite order, correct to a few ulps: 1e-9 tells a
+  // character's value from any other root of unity of order at most |G|.
+  const double tol = 1e-9;
+  for (std::size_t q = 0; q < queue.size(); ++q)
+    for (const auto& [a, alpha] : eigen) {
+      const int h = t.multiply(a, queue[q]);
+      const Complex value = alpha * psi[static_cast<std::size_t>(queue[q])];
+      if (in[static_cast<std::size_t>(h)]) {
+        if (std::abs(psi[static_cast<std::size_t>(h)] - value) > tol)
+          throw std::logic_error("eigenspace_irrep_content: the eigenvalues are not the values of a character of the subgroup");
+        continue;
+      }
+      in[static_cast<std::size_t>(h)] = 1;
+      psi[static_cast<std::size_t>(h)] = value;
+      queue.push_back(h);
+    }
+  std::vector<int> content;
+  for (std::size_t i = 0; i < group.characters.size(); ++i) {
+    Complex m = 0;
+    for (int h : queue) m += group.characters[i][static_cast<std::size_t>(h)] * std::conj(psi[static_cast<std::size_t>(h)]);
+    m /= static_cast<double>(queue.size());
+    const long rounded = std::lround(m.real());
+    if (std::abs(m - static_cast<double>(rounded)) > tol || rounded < 0)
+      throw std::logic_error("eigenspace_irrep_content: " + group.irrep_names[i] + "'s multiplicity is not a natural number");
+    content.push_back(static_cast<int>(rounded));
+  }
+  return content;
+}
+
+std::vector<Sector> irrep_row_sectors(std::size_t sites, const std::vector<SiteAction>& generators, long long D,
+                                      const IrrepRowGroup& group, const std::vector<std::string>& except) {
+  const FiniteGroup& t = *group.table;
+  const std::vector<Row> rows = rows_of(group, except);
   // The orbits, each by its first site (the generators' permutations generate the group's).
   std::vector<int> first;
   {
@@ -218,8 +264,7 @@ std::vector<Sector> irrep_row_sectors(std::size_t sites, const std::vector<SiteA
       for (int s : orbit) local[static_cast<std::size_t>(s)] = -1;
     }
   });
-  auto partners = std::make_shared<std::vector<SparseHermitian>>();
-  for (const SiteAction& gen : generators) partners->push_back(phased_permutation_matrix(*gen.image, *gen.phase, D));
+  const auto partners = row_partners(generators, D);
   std::vector<Sector> out;
   for (std::size_t i = 0; i < rows.size(); ++i) {
     std::vector<Eigen::Triplet<Complex>> triplets;

@@ -22,6 +22,7 @@
 /// w(g) = (d/(|G| k)) sum_j chi_Gamma(g c^-j)^* lambda^-j; its rank is its trace, and its range
 /// gets an orthonormal basis by pivoted Gram-Schmidt, supported on the orbit.
 #include <complex>
+#include <memory>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -52,13 +53,27 @@ struct IrrepRowGroup {
   int central_sign = 1;    // how it acts, U(-1) = (-1)^M: the irreps with chi(-1) = -d for +1 do not occur
 };
 
-/// The rows: for each irrep Gamma that occurs, one Sector with `multiplicity` = d_Gamma, `irrep`
-/// its name, `eigenvalue` the lambda of c, and `partners` the generators' operator matrices.
-/// Sectors of no states are left out. \throws std::logic_error if the generators do not act as a
-/// representation of the table, if some Gamma has no eigenvalue of multiplicity one under c, or a
-/// projector's range is not numerically clean (eigenvalues of P on an orbit not near 0 or 1).
+/// The rows: for each irrep Gamma that occurs (and is not in `except`), one Sector with
+/// `multiplicity` = d_Gamma, `irrep` its name, `eigenvalue` the lambda of c, and `partners` the
+/// generators' operator matrices (row_partners). Sectors of no states are left out.
+/// \throws std::logic_error if the generators do not act as a representation of the table, if
+/// some Gamma has no eigenvalue of multiplicity one under c, or a projector's range is not
+/// numerically clean (eigenvalues of P on an orbit not near 0 or 1).
 std::vector<Sector> irrep_row_sectors(std::size_t sites, const std::vector<SiteAction>& generators, long long D,
-                                      const IrrepRowGroup& group);
+                                      const IrrepRowGroup& group, const std::vector<std::string>& except = {});
+
+/// The generators' operators as sparse N x N matrices: the words whose images of a row vector
+/// span its multiplet (Sector::partners).
+std::shared_ptr<const std::vector<Eigen::SparseMatrix<std::complex<double>, Eigen::RowMajor>>> row_partners(const std::vector<SiteAction>& generators, long long D);
+
+/// Which irreps a joint eigenspace of symmetry operators holds: for elements a_i of G with
+/// U(a_i) = alpha_i on the space (a one-dimensional character psi of the subgroup H they generate,
+/// psi(a_i) = alpha_i, extended along words in the a_i), each Gamma's multiplicity of psi in
+/// Gamma restricted to H, (1/|H|) sum_{h in H} chi_Gamma(h) psi(h)^*: the number of vectors per
+/// Gamma multiplet of H that lie in the eigenspace. Per irrep, in the group's order.
+/// \throws std::logic_error if the alpha_i are not the values of a character of H (they would
+///         then have no common eigenvector) or a multiplicity is not an integer.
+std::vector<int> eigenspace_irrep_content(const IrrepRowGroup& group, const std::vector<std::pair<int, std::complex<double>>>& eigen);
 
 /// Sets out.irrep_names and out.characters from a character table (the cube's, with QSqrt2 values,
 /// or a polyhedral one, with cyclotomic values), each irrep's class function expanded to every

@@ -1,8 +1,10 @@
 // The symmetry sectors of the gauge-modified C4 and U_x, with sparse orthonormal bases.
 #include "cubemono/spectrum/sectors.h"
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
+#include <numeric>
 #include <stdexcept>
 
 #include "cubemono/lattice/hamiltonian.h"
@@ -174,22 +176,35 @@ std::vector<int> sector_operator_indices() { return {c4_index(), c2x_index()}; }
 
 std::vector<int> irrep_sector_operator_indices() { return {c4_index(), element_index(cached_binary_octahedral(), generator_q3())}; }
 
-std::vector<Sector> irrep_sectors(const GaugeField& f, const std::vector<GaugeRotation>& ops) {
-  // The group 2O for both parities: for even M, U(-1) = 1 and only O's irreps occur.
+namespace {
+
+// 2O for both parities (for even M, U(-1) = 1 and only O's irreps occur), with the row element
+// C4 about +z.
+IrrepRowGroup cube_row_group(const GaugeField& f) {
   const CubeGroup& g = cached_binary_octahedral();
   IrrepRowGroup group;
   group.table = &g.table;
   set_irrep_characters(group, cached_character_table(g), g.class_of);
-  const std::vector<int> which = irrep_sector_operator_indices();  // C4 about +z, then C3 about (1,1,1)
-  group.row_element = which[0];
+  group.row_element = c4_index();
   group.central = element_index(g, Quat{QSqrt2(-1), QSqrt2(), QSqrt2(), QSqrt2()});
   group.central_sign = f.M.get_num().get_si() % 2 == 0 ? 1 : -1;
+  return group;
+}
+
+// The rows' generators, C4 about +z then C3 about (1,1,1), as site actions of the stored operators.
+std::vector<SiteAction> row_generators(const std::vector<GaugeRotation>& ops) {
   std::vector<SiteAction> generators;
-  for (int e : which) {
+  for (int e : irrep_sector_operator_indices()) {
     const GaugeRotation& u = ops.at(static_cast<std::size_t>(e));
     generators.push_back({e, &u.image, &u.phase});
   }
-  return irrep_row_sectors(f.lattice->sites.size(), generators, f.D, group);
+  return generators;
+}
+
+}  // namespace
+
+std::vector<Sector> irrep_sectors(const GaugeField& f, const std::vector<GaugeRotation>& ops) {
+  return irrep_row_sectors(f.lattice->sites.size(), row_generators(ops), f.D, cube_row_group(f));
 }
 
 std::vector<Sector> symmetry_sectors(const GaugeField& f, const std::vector<GaugeRotation>& ops) {
@@ -198,6 +213,47 @@ std::vector<Sector> symmetry_sectors(const GaugeField& f, const std::vector<Gaug
   mark_mirror_sectors(w, sectors);
   split_sectors_by(w, sectors);
   return sectors;
+}
+
+std::vector<Sector> spectrum_sectors(const GaugeField& f, const std::vector<GaugeRotation>& ops) {
+  // Only the C4 sectors of real lambda can hold an irrep alone (after the U_x split): the pair of
+  // conjugate ones holds the E of D4, in T1 and T2 both.
+  std::vector<Sector> dihedral = c4_sectors(f, ops.at(c4_index()));
+  const Eigen::SparseMatrix<std::complex<double>> w = c2x_matrix(f, ops);
+  const auto conjugate_pair = [](const Sector& s) { return std::abs(s.eigenvalue.imag()) > 1e-9; };
+  if (std::all_of(dihedral.begin(), dihedral.end(), conjugate_pair)) {
+    // Odd M: C4's eigenvalues are not real, no sector is split and every one holds two irreps of
+    // 2O; the rows would then cost more than the C4 sectors (their G_3/2 row has 4 x 4 blocks).
+    mark_mirror_sectors(w, dihedral);
+    return dihedral;
+  }
+  dihedral.erase(std::remove_if(dihedral.begin(), dihedral.end(), conjugate_pair), dihedral.end());
+  split_sectors_by(w, dihedral);
+  const IrrepRowGroup group = cube_row_group(f);
+  const std::vector<SiteAction> generators = row_generators(ops);
+  std::vector<Sector> out;
+  std::vector<std::string> alone;  // the irreps a dihedral sector holds by itself
+  for (Sector& s : dihedral) {
+    const std::vector<int> content = eigenspace_irrep_content(group, {{c4_index(), s.eigenvalue}, {c2x_index(), s.c2x_eigenvalue}});
+    if (std::accumulate(content.begin(), content.end(), 0) != 1) continue;
+    const std::size_t i = static_cast<std::size_t>(std::find(content.begin(), content.end(), 1) - content.begin());
+    if (std::find(alone.begin(), alone.end(), group.irrep_names[i]) != alone.end()) continue;
+    alone.push_back(group.irrep_names[i]);
+    s.multiplicity = static_cast<int>(std::lround(group.characters[i][static_cast<std::size_t>(group.table->identity)].real()));
+    s.irrep = group.irrep_names[i];
+    out.push_back(std::move(s));
+  }
+  if (alone.empty()) throw std::logic_error("spectrum_sectors: no sector of C4 and U_x holds one irrep alone");
+  const auto partners = row_partners(generators, f.D);
+  for (Sector& s : out) s.partners = partners;
+  for (Sector& s : irrep_row_sectors(f.lattice->sites.size(), generators, f.D, group, alone)) out.push_back(std::move(s));
+  return out;
+}
+
+std::vector<int> spectrum_sector_operator_indices() {
+  std::vector<int> used = sector_operator_indices();
+  used.push_back(irrep_sector_operator_indices()[1]);
+  return used;
 }
 
 }  // namespace cubemono

@@ -73,4 +73,22 @@ std::vector<Sector> irrep_sectors(const GaugeField& f, const std::vector<GaugeRo
 /// which together generate 2O.
 std::vector<int> irrep_sector_operator_indices();
 
+/// What `spectrum` solves by default: every irrep of the group of M once, each in the cheapest
+/// subspace that holds one vector of each of its multiplets. For even M, C4 and U_x generate D4,
+/// whose one-dimensional sectors above hold T1 alone and T2 alone (T1 and T2 restricted to D4
+/// are A2 + E and B2 + E; A1 + E of O and A2 + E of O share the other two): those two are kept, as
+/// rows of multiplicity 3 (their partners spanned by C4 and C3, multiplet_span), and A1, A2 and E
+/// get their irrep rows. That is N/8 + N/8 + N/24 + N/24 + 2N/24 = 0.42 N states solved instead of
+/// the six sectors' 0.75 N, and the sparse factors are smaller too: a D4 sector has one column
+/// per orbit of 8 sites, where the T rows have three per orbit of 24, coupled in 3 x 3 blocks.
+/// Which sector holds which irrep comes from the characters (eigenspace_irrep_content), not from
+/// the names. For odd M no D4 sector holds one irrep of 2O alone: the C4 sectors as
+/// symmetry_sectors gives them (two solved of N/4), since 2O's rows (0.33 N) have a G_3/2 row of
+/// 4 x 4 blocks and cost more.
+/// \pre ops built for at least spectrum_sector_operator_indices().
+std::vector<Sector> spectrum_sectors(const GaugeField& f, const std::vector<GaugeRotation>& ops);
+
+/// C4 about +z, C2 about x and C3 about (1,1,1).
+std::vector<int> spectrum_sector_operator_indices();
+
 }  // namespace cubemono

@@ -27,8 +27,9 @@ std::size_t checked_problems_that_fit(int nd, std::size_t count, const SpectrumO
   // An external solver (the SLEPc backend) lays out its own factors, over processes that may be
   // on other machines: it reports its own shortage of memory.
   if (options.eigen.external) return 1;
-  // By sectors the factors are of the states solved, 0.75 N by C4 and U_x (the largest sector
-  // N/4), at most 0.45 N by irrep rows (the largest N/8) (sectors.h).
+  // By sectors the factors are of the states solved: by default 0.42 N for even M (the largest
+  // sector N/8) and 0.5 N for odd M (N/4), estimated as the 0.75 N of all six C4 and U_x sectors,
+  // which bounds both; at most 0.45 N by irrep rows (the largest N/8) (sectors.h).
   const bool sectors = options.method == SolverMethod::Sectors, rows = options.method == SolverMethod::Rows;
   double need = estimated_solver_bytes(n, 4 * count, options.eigen, sectors ? 0.75 : rows ? 0.45 : 1.0,
                                        sectors ? 0.26 : rows ? 0.13 : 1.0);
@@ -52,7 +53,7 @@ SpectrumResult lowest_manifolds(long M, int nd, std::size_t count, const Spectru
   const CubeGroup& g = group_for_monopole(M);
   // Only the operators used: the sectors' two (when solving by sectors) and one per class for the
   // labels (of the 48, each 12 bytes per site: 87 MB at N_d = 160).
-  std::vector<int> used = options.method == SolverMethod::Sectors ? sector_operator_indices()
+  std::vector<int> used = options.method == SolverMethod::Sectors ? spectrum_sector_operator_indices()
                           : options.method == SolverMethod::Rows  ? irrep_sector_operator_indices()
                                                                   : std::vector<int>();
   for (int e : class_operator_indices(g)) used.push_back(e);
@@ -67,7 +68,7 @@ SpectrumResult lowest_manifolds(long M, int nd, std::size_t count, const Spectru
       return;
     }
     ops = gauge_rotations(f, used);
-    if (options.method == SolverMethod::Sectors) sectors = symmetry_sectors(f, ops);
+    if (options.method == SolverMethod::Sectors) sectors = spectrum_sectors(f, ops);
     if (options.method == SolverMethod::Rows) sectors = irrep_sectors(f, ops);
   });
   SpectrumResult out;
