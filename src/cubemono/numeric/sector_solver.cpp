@@ -30,9 +30,25 @@ using namespace detail;
 // arithmetic.
 SparseHermitian sector_hamiltonian(const SparseHermitian& h, const SparseHermitian& basis) {
   using Complex = std::complex<double>;
-  const Eigen::SparseMatrix<Complex, Eigen::RowMajor> rows = basis;
+  // conj(B) by rows: which sector columns touch each site, with the conjugated coefficients.
+  const Eigen::SparseMatrix<Complex, Eigen::RowMajor> rows = basis.conjugate();
+  // Compressed storage, read by pointers (copies only of a matrix that is not compressed).
+  SparseHermitian b_copy, h_copy;
+  const auto compressed = [](const SparseHermitian& x, SparseHermitian& copy) -> const SparseHermitian& {
+    if (x.isCompressed()) return x;
+    copy = x;
+    copy.makeCompressed();
+    return copy;
+  };
+  const SparseHermitian& bb = compressed(basis, b_copy);
+  const SparseHermitian& hh = compressed(h, h_copy);
+  const int *b_outer = bb.outerIndexPtr(), *b_inner = bb.innerIndexPtr(), *h_outer = hh.outerIndexPtr(), *h_inner = hh.innerIndexPtr();
+  const int *r_outer = rows.outerIndexPtr(), *r_inner = rows.innerIndexPtr();
+  const Complex *b_value = bb.valuePtr(), *h_value = hh.valuePtr(), *r_value = rows.valuePtr();
   const Eigen::Index m = basis.cols();
-  std::vector<Complex> sum(static_cast<std::size_t>(m), Complex(0));
+  // The accumulator as (re, im) pairs, multiplied out by hand: the inner loop is the whole cost
+  // and std::complex's product carries a NaN check.
+  std::vector<double> sum(2 * static_cast<std::size_t>(m), 0.0);
   std::vector<unsigned char> touched(static_cast<std::size_t>(m), 0);  // bytes: no bit masking in the inner loop
   std::vector<int> list;
   std::vector<int> outer(static_cast<std::size_t>(m) + 1, 0), inner;
@@ -41,20 +57,27 @@ SparseHermitian sector_hamiltonian(const SparseHermitian& h, const SparseHermiti
   inner.reserve(static_cast<std::size_t>(2 * m * (h.nonZeros() / std::max<Eigen::Index>(h.rows(), 1) + 1)));
   values.reserve(inner.capacity());
   for (Eigen::Index col = 0; col < m; ++col) {
-    for (SparseHermitian::InnerIterator bj(basis, col); bj; ++bj)
-      for (SparseHermitian::InnerIterator hij(h, bj.row()); hij; ++hij) {
-        const Complex t = hij.value() * bj.value();
-        for (decltype(rows)::InnerIterator bi(rows, hij.row()); bi; ++bi) {
-          const int a = static_cast<int>(bi.col());
+    for (int p = b_outer[col]; p < b_outer[col + 1]; ++p) {
+      const int site = b_inner[p];
+      const double br = b_value[p].real(), bi = b_value[p].imag();
+      for (int q = h_outer[site]; q < h_outer[site + 1]; ++q) {
+        const double hr = h_value[q].real(), hi = h_value[q].imag();
+        const double tr = hr * br - hi * bi, ti = hr * bi + hi * br;  // H_{r' r} B_{r, col}
+        const int target = h_inner[q];
+        for (int u = r_outer[target]; u < r_outer[target + 1]; ++u) {
+          const int a = r_inner[u];
           if (!touched[a]) touched[a] = 1, list.push_back(a);
-          sum[a] += std::conj(bi.value()) * t;
+          const double cr = r_value[u].real(), ci = r_value[u].imag();  // conj(B_{r', a})
+          sum[2 * a] += cr * tr - ci * ti;
+          sum[2 * a + 1] += cr * ti + ci * tr;
         }
       }
+    }
     std::sort(list.begin(), list.end());
     for (int a : list) {
       inner.push_back(a);
-      values.push_back(sum[a]);
-      sum[a] = 0;
+      values.emplace_back(sum[2 * a], sum[2 * a + 1]);
+      sum[2 * a] = sum[2 * a + 1] = 0;
       touched[a] = 0;
     }
     list.clear();

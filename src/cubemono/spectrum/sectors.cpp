@@ -9,6 +9,7 @@
 
 #include "cubemono/lattice/hamiltonian.h"
 #include "cubemono/group/character_table.h"
+#include "cubemono/numeric/parallel_for.h"
 #include "cubemono/spectrum/irrep_sectors.h"
 
 namespace cubemono {
@@ -216,38 +217,59 @@ std::vector<Sector> symmetry_sectors(const GaugeField& f, const std::vector<Gaug
 }
 
 std::vector<Sector> spectrum_sectors(const GaugeField& f, const std::vector<GaugeRotation>& ops) {
-  // Only the C4 sectors of real lambda can hold an irrep alone (after the U_x split): the pair of
-  // conjugate ones holds the E of D4, in T1 and T2 both.
-  std::vector<Sector> dihedral = c4_sectors(f, ops.at(c4_index()));
-  const Eigen::SparseMatrix<std::complex<double>> w = c2x_matrix(f, ops);
-  const auto conjugate_pair = [](const Sector& s) { return std::abs(s.eigenvalue.imag()) > 1e-9; };
-  if (std::all_of(dihedral.begin(), dihedral.end(), conjugate_pair)) {
-    // Odd M: C4's eigenvalues are not real, no sector is split and every one holds two irreps of
-    // 2O; the rows would then cost more than the C4 sectors (their G_3/2 row has 4 x 4 blocks).
-    mark_mirror_sectors(w, dihedral);
-    return dihedral;
-  }
-  dihedral.erase(std::remove_if(dihedral.begin(), dihedral.end(), conjugate_pair), dihedral.end());
-  split_sectors_by(w, dihedral);
   const IrrepRowGroup group = cube_row_group(f);
-  const std::vector<SiteAction> generators = row_generators(ops);
-  std::vector<Sector> out;
-  std::vector<std::string> alone;  // the irreps a dihedral sector holds by itself
-  for (Sector& s : dihedral) {
-    const std::vector<int> content = eigenspace_irrep_content(group, {{c4_index(), s.eigenvalue}, {c2x_index(), s.c2x_eigenvalue}});
-    if (std::accumulate(content.begin(), content.end(), 0) != 1) continue;
-    const std::size_t i = static_cast<std::size_t>(std::find(content.begin(), content.end(), 1) - content.begin());
-    if (std::find(alone.begin(), alone.end(), group.irrep_names[i]) != alone.end()) continue;
-    alone.push_back(group.irrep_names[i]);
-    s.multiplicity = static_cast<int>(std::lround(group.characters[i][static_cast<std::size_t>(group.table->identity)].real()));
-    s.irrep = group.irrep_names[i];
-    out.push_back(std::move(s));
+  if (group.central_sign < 0) {
+    // Odd M: C4's eigenvalues are not real (lambda^4 = -1), no sector is split and every one
+    // holds two irreps of 2O; the rows would then cost more than the C4 sectors (their G_3/2 row
+    // has 4 x 4 blocks).
+    std::vector<Sector> sectors = c4_sectors(f, ops.at(c4_index()));
+    mark_mirror_sectors(c2x_matrix(f, ops), sectors);
+    return sectors;
   }
+  // Even M: which one-dimensional characters (lambda, mu) of D4 = <C4, U_x> hold one irrep
+  // alone, from the characters before any sector is built (only real lambda = +-1 are split;
+  // the conjugate pair +-i holds the E of D4, in T1 and T2 both).
+  struct Alone {
+    double lambda, mu;
+    std::size_t irrep;
+  };
+  std::vector<Alone> alone;
+  std::vector<std::string> names;
+  for (double lambda : {1.0, -1.0})
+    for (double mu : {1.0, -1.0}) {
+      const std::vector<int> content = eigenspace_irrep_content(group, {{c4_index(), lambda}, {c2x_index(), mu}});
+      if (std::accumulate(content.begin(), content.end(), 0) != 1) continue;
+      const std::size_t i = static_cast<std::size_t>(std::find(content.begin(), content.end(), 1) - content.begin());
+      if (std::find(names.begin(), names.end(), group.irrep_names[i]) != names.end()) continue;
+      alone.push_back({lambda, mu, i});
+      names.push_back(group.irrep_names[i]);
+    }
   if (alone.empty()) throw std::logic_error("spectrum_sectors: no sector of C4 and U_x holds one irrep alone");
+  const std::vector<SiteAction> generators = row_generators(ops);
   const auto partners = row_partners(generators, f.D);
-  for (Sector& s : out) s.partners = partners;
-  for (Sector& s : irrep_row_sectors(f.lattice->sites.size(), generators, f.D, group, alone)) out.push_back(std::move(s));
-  return out;
+  // The dihedral sectors and the other irreps' rows are independent: built side by side.
+  std::vector<Sector> dihedral, rows;
+  parallel_for(2, 0, [&](std::size_t part) {
+    if (part == 1) {
+      rows = irrep_row_sectors(f.lattice->sites.size(), generators, f.D, group, names);
+      return;
+    }
+    const auto conjugate_pair = [](const Sector& x) { return std::abs(x.eigenvalue.imag()) > 1e-9; };
+    std::vector<Sector> real = c4_sectors(f, ops.at(c4_index()));
+    real.erase(std::remove_if(real.begin(), real.end(), conjugate_pair), real.end());
+    split_sectors_by(c2x_matrix(f, ops), real);
+    for (const Alone& a : alone)
+      for (Sector& x : real)
+        if (std::abs(x.eigenvalue - a.lambda) < 1e-9 && x.c2x_eigenvalue == a.mu) {
+          x.multiplicity = static_cast<int>(std::lround(group.characters[a.irrep][static_cast<std::size_t>(group.table->identity)].real()));
+          x.irrep = group.irrep_names[a.irrep];
+          x.partners = partners;
+          dihedral.push_back(std::move(x));
+          break;
+        }
+  });
+  for (Sector& x : rows) dihedral.push_back(std::move(x));
+  return dihedral;
 }
 
 std::vector<int> spectrum_sector_operator_indices() {

@@ -51,26 +51,33 @@ SpectrumResult lowest_manifolds(long M, int nd, std::size_t count, const Spectru
   const std::size_t n = lattice->sites.size();
   GaugeField f = gauge_field(lattice, Rational(M));
   const CubeGroup& g = group_for_monopole(M);
-  // Only the operators used: the sectors' two (when solving by sectors) and one per class for the
+  // Only the operators used: the sectors' (three, or two for the rows) and one per class for the
   // labels (of the 48, each 12 bytes per site: 87 MB at N_d = 160).
-  std::vector<int> used = options.method == SolverMethod::Sectors ? spectrum_sector_operator_indices()
-                          : options.method == SolverMethod::Rows  ? irrep_sector_operator_indices()
-                                                                  : std::vector<int>();
-  for (int e : class_operator_indices(g)) used.push_back(e);
+  const std::vector<int> for_sectors = options.method == SolverMethod::Sectors ? spectrum_sector_operator_indices()
+                                       : options.method == SolverMethod::Rows  ? irrep_sector_operator_indices()
+                                                                               : std::vector<int>();
+  const std::vector<int> for_labels = class_operator_indices(g);
   SparseHermitian h;
-  std::vector<GaugeRotation> ops;
+  std::vector<GaugeRotation> ops, label_ops;
   std::vector<Sector> sectors;
-  // H, and the operators then the sectors, need only the field: built side by side (a sixth of
-  // the whole at N_d = 160 is this set-up).
+  // H then the labels' operators, and the sectors' operators then the sectors, need only the
+  // field: built side by side (a sixth of the whole at N_d = 160 is this set-up; the sectors are
+  // the longer part).
   parallel_for(2, options.eigen.threads, [&](std::size_t part) {
     if (part == 0) {
       h = build_hamiltonian(f, options.kind);
+      label_ops = gauge_rotations(f, for_labels);
       return;
     }
-    ops = gauge_rotations(f, used);
+    if (for_sectors.empty()) return;
+    ops = gauge_rotations(f, for_sectors);
     if (options.method == SolverMethod::Sectors) sectors = spectrum_sectors(f, ops);
     if (options.method == SolverMethod::Rows) sectors = irrep_sectors(f, ops);
   });
+  if (ops.empty()) ops = std::move(label_ops);
+  else
+    for (int e : for_labels)
+      if (ops[static_cast<std::size_t>(e)].image.empty()) ops[static_cast<std::size_t>(e)] = std::move(label_ops[static_cast<std::size_t>(e)]);
   SpectrumResult out;
   out.nd = nd;
   out.M = M;
