@@ -9,6 +9,7 @@
 #include "cubemono/numeric/multiplet_span.h"
 #include "cubemono/output/format.h"
 #include "cubemono/output/spectrum_report.h"
+#include "cubemono/spectrum/irrep_sectors.h"
 #include "cubemono/spectrum/sectors.h"
 #include "cubemono/spectrum/spectrum.h"
 #include "test_support.h"
@@ -242,6 +243,42 @@ TEST_CASE("irrep rows, and spectrum's sectors for even M: one row of each irrep 
     // The rows of different irreps are orthogonal.
     CHECK((all.adjoint() * all - Eigen::MatrixXcd::Identity(all.cols(), all.cols())).cwiseAbs().maxCoeff() < 1e-13);
   }
+}
+
+TEST_CASE("eigenspace_irrep_content: Frobenius reciprocity on D4 in O, and eigenvalues of no character refused", "[spectrum]") {
+  const CubeGroup& g = cached_binary_octahedral();
+  IrrepRowGroup group;
+  group.table = &g.table;
+  set_irrep_characters(group, cached_character_table(g), g.class_of);
+  const int c4 = element_index(g, generator_q4()), c2x = element_index(g, Quat{QSqrt2(), QSqrt2(1), QSqrt2(), QSqrt2()});
+  const int minus_one = element_index(g, Quat{QSqrt2(-1), QSqrt2(), QSqrt2(), QSqrt2()});
+  const CharacterTable& table = cached_character_table(g);
+  // The regular representation of O is sum_Gamma d_Gamma Gamma, and restricted to the dicyclic
+  // group H = <C4, U_x> of order 16 in 2O it holds each one-dimensional character of H/{+-1} = D4
+  // [2O : H] = 3 times: sum_Gamma d_Gamma m_Gamma(psi) = 3 for each of the four (the spinorial
+  // irreps, chi(-1) = -d, hold none of them).
+  std::map<std::string, int> alone;
+  for (double lambda : {1.0, -1.0})
+    for (double mu : {1.0, -1.0}) {
+      INFO("lambda = " << lambda << ", mu = " << mu);
+      const std::vector<int> content = eigenspace_irrep_content(group, {{c4, lambda}, {c2x, mu}});
+      REQUIRE(content.size() == table.irrep_names.size());
+      int regular = 0, irreps = 0;
+      for (std::size_t i = 0; i < content.size(); ++i) {
+        regular += static_cast<int>(table.dimension(i)) * content[i];
+        irreps += content[i];
+        const double at_minus_one = table.irr[i][static_cast<std::size_t>(g.class_of[static_cast<std::size_t>(minus_one)])].to_double();
+        if (at_minus_one < 0) CHECK(content[i] == 0);
+      }
+      CHECK(regular == 3);
+      if (irreps == 1)
+        for (std::size_t i = 0; i < content.size(); ++i)
+          if (content[i] == 1) ++alone[table.irrep_names[i]];
+    }
+  // Two of the four hold a three-dimensional irrep alone (T1 -> A2 + E, T2 -> B2 + E), one each.
+  CHECK(alone == std::map<std::string, int>{{"T1", 1}, {"T2", 1}});
+  // U_x C4 U_x^-1 = C4^-1: a common eigenvector has a real C4 eigenvalue, so lambda = i is refused.
+  CHECK_THROWS_AS(eigenspace_irrep_content(group, {{c4, std::complex<double>(0, 1)}, {c2x, 1.0}}), std::logic_error);
 }
 
 TEST_CASE("multiplet_span: a row vector's partners are its irrep's multiplet, and a mixture of two irreps is refused", "[spectrum]") {

@@ -95,8 +95,9 @@ Command declare_spectrum(CLI::App& app) {
       ->check(one_of({"cube", "tetrahedron", "octahedron", "icosahedron"}));
   format_option(sub, *format, {"text", "json", "csv"});
   sub->add_option("--method", *method,
-                  "sectors: by C4 and U_x (a vertex rotation on a surface; the fastest), rows: one row of each irrep "
-                  "(fewer states, denser factors), full: the whole matrix")
+                  "sectors (the fastest): on the cube each irrep once, T1 and T2 in sectors of C4 and U_x and the others "
+                  "in their irrep rows for even M (0.42 N states), by C4 and U_x for odd M; on a surface by a vertex "
+                  "rotation. rows: one row of each irrep (denser factors). full: the whole matrix")
       ->check(one_of({"sectors", "rows", "full"}));
   auto backend = std::make_shared<std::string>("native");
   sub->add_option("--backend", *backend,

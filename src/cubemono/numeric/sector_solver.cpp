@@ -7,6 +7,7 @@
 #include <limits>
 #include <memory>
 #include <mutex>
+#include <numeric>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -142,7 +143,17 @@ SectorResult lowest_eigenpairs_in_sectors(const SparseHermitian& h, const std::v
   parallel_for(S, threads, [&](std::size_t s) {
     if (sectors[s].mirror_of >= 0) return;  // solved through its mirror
     hs[s] = sector_hamiltonian(h, sectors[s].basis);
-    if (hs[s].rows() > 0) prepare(prepared[s], hs[s], options, merged.residual_tolerance, merged.cluster_tolerance, lower);
+  });
+  // The threads take the sectors in turn: the costliest first (by the sector matrix's entries,
+  // which the factor's fill and every solve follow), so that no large one starts last and runs
+  // alone (the longest-processing-time rule). Results do not depend on the order.
+  std::vector<std::size_t> by_cost(S);
+  std::iota(by_cost.begin(), by_cost.end(), std::size_t{0});
+  std::stable_sort(by_cost.begin(), by_cost.end(), [&](std::size_t a, std::size_t b) { return hs[a].nonZeros() > hs[b].nonZeros(); });
+  parallel_for(S, threads, [&](std::size_t i) {
+    const std::size_t s = by_cost[i];
+    if (sectors[s].mirror_of < 0 && hs[s].rows() > 0)
+      prepare(prepared[s], hs[s], options, merged.residual_tolerance, merged.cluster_tolerance, lower);
   });
   for (std::size_t s = 0; s < S; ++s) {
     if (prepared[s].failed) {
@@ -166,7 +177,8 @@ SectorResult lowest_eigenpairs_in_sectors(const SparseHermitian& h, const std::v
   };
   std::vector<bool> solved(S, false);
   for (int round = 0; round < 40; ++round) {
-    parallel_for(S, threads, [&](std::size_t s) {
+    parallel_for(S, threads, [&](std::size_t i) {
+      const std::size_t s = by_cost[i];
       if (solved[s] || hs[s].rows() == 0) return;
       out.per_sector[s] = solve_prepared(prepared[s], std::max<std::size_t>(want[s], 1), options, block[s], seed[s]);
       // A sector that hits the basis limit (two eigenvalues very close inside it) is solved again
