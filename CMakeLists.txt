@@ -92,6 +92,19 @@ if(CUBEMONO_NATIVE)
   endif()
 endif()
 
+# Unity builds: each target's files compiled a batch at a time, so that the headers every file
+# includes (Eigen, Boost, GMP's C++ layer, Catch) are parsed, and their common templates
+# instantiated and optimized, once per batch rather than once per file. Measured on the 2-core
+# machine with Ninja: the whole default build took 685 s file by file and 312 s in batches (one after the other, the same load).
+# One build of CI keeps it off (tools/test-builds.sh clang), so that every library file is still
+# compiled on its own: a file that compiles only after another file's includes fails there.
+option(CUBEMONO_UNITY_BUILD "Compile each target's files in batches (CMake's unity build)" ON)
+add_feature_info(unity CUBEMONO_UNITY_BUILD "unity build, 16 files a batch")
+if(CUBEMONO_UNITY_BUILD)
+  set(CMAKE_UNITY_BUILD ON)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE 16)
+endif()
+
 # The install directories for every folder (src/ installs the libraries and headers, tools/ the
 # executables and the plotting script): included here so that none of them sees them empty.
 include(GNUInstallDirs)

@@ -17,7 +17,8 @@ target_compile_definitions(cubemono_test_main PUBLIC
 target_compile_options(cubemono_test_main PUBLIC -O1)
 set_target_properties(cubemono_test_main PROPERTIES POSITION_INDEPENDENT_CODE OFF)
 target_precompile_headers(cubemono_test_main PRIVATE <catch2/catch.hpp>)
-set_source_files_properties(main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+# main.cpp defines CATCH_CONFIG_RUNNER before its include, so it is compiled alone in unity builds too.
+set_source_files_properties(main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON SKIP_UNITY_BUILD_INCLUSION ON)
 
 # A build that runs part of the suite (tools/test-builds.sh's clang build) names the executables
 # that hold its tests; the others are left out of `all`. Catch then registers each of them as one

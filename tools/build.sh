@@ -7,6 +7,10 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc 2>/dev/null || echo 2)
+# Ninja for a new build tree (an existing one keeps its generator): it compiles a target's files
+# while the libraries they link are still being built, where Make waits for each target in turn,
+# which leaves a core idle behind every unity batch (CMakeLists.txt, CUBEMONO_UNITY_BUILD).
+command -v ninja > /dev/null && export CMAKE_GENERATOR="${CMAKE_GENERATOR:-Ninja}"
 start=$(date +%s)
 if [ "${1:-}" = "--quick" ]; then
   # Without the tests and benchmarks: Catch2 need not be installed yet (install-deps.sh --quick).

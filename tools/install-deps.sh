@@ -13,7 +13,7 @@
 set -euo pipefail
 
 quick=(
-  build-essential cmake pkg-config
+  build-essential cmake ninja-build pkg-config
   libgmp-dev libmpfr-dev libeigen3-dev nlohmann-json3-dev libcli11-dev libflint-dev libflint-arb-dev
   pybind11-dev python3-dev python3-numpy
 )

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The other builds users make, each running the test suite (CI runs this after tools/test.sh):
 #   clang     clang++ and a portable build (CUBEMONO_NATIVE=OFF): installed libraries and the Python
-#             module as a distribution would build them. Its suite is what the sanitizer build (also
+#             module as a distribution would build them, file by file (CUBEMONO_UNITY_BUILD=OFF: each
+#             file compiles on its own, where the other builds compile a target's files in batches). Its suite is what the sanitizer build (also
 #             clang++, also portable) leaves out: the long studies ($long_studies below), among them
 #             the continuum table's regeneration, so that the committed floating-point files are
 #             checked against a second compiler and vector unit (the portability check:
@@ -48,6 +49,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/install-deps.sh --builds
 jobs=$(nproc 2>/dev/null || echo 2)
+command -v ninja > /dev/null && export CMAKE_GENERATOR="${CMAKE_GENERATOR:-Ninja}"  # as tools/build.sh
 builds=("$@")
 [ ${#builds[@]} -eq 0 ] && builds=(clang sanitize)
 werror=(-DCUBEMONO_WERROR="${CUBEMONO_WERROR:-OFF}")
@@ -119,7 +121,7 @@ for name in "${builds[@]}"; do
       [ "$name" = fuzz ] && targets=(--target "${harnesses[@]}")
       export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ;;
     clang)
-      config=(-DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++ -DCUBEMONO_NATIVE=OFF -DCUBEMONO_BUILD_BENCH=OFF)
+      config=(-DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++ -DCUBEMONO_NATIVE=OFF -DCUBEMONO_BUILD_BENCH=OFF -DCUBEMONO_UNITY_BUILD=OFF)
       # The tests the sanitizer build leaves out, the package and the Python module: every other
       # test runs under clang there (non-native too), so that each runs once under each compiler.
       exclude=(-R "$long_studies|^package:|^python:" -LE mutation)

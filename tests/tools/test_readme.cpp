@@ -2,8 +2,6 @@
 // block is run, and the lines shown after it must appear in the output in that order ("..." stands
 // for lines left out; a sample that starts with "{" is compared as JSON). Commands that read a
 // file the README only describes (--eigenvalues) are skipped.
-#include <array>
-#include <cstdio>
 #include <sstream>
 
 #include <cmath>
@@ -11,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli_runner.h"
 #include "test_support.h"
 
 namespace {
@@ -71,16 +70,6 @@ std::string rtrim(std::string s) {
   return s;
 }
 
-std::string run(const std::string& command) {
-  FILE* p = popen((std::string(CUBEMONO_BIN_DIR) + "/" + command + " 2>/dev/null").c_str(), "r");
-  REQUIRE(p != nullptr);
-  std::string out;
-  std::array<char, 4096> buf;
-  for (std::size_t n; (n = fread(buf.data(), 1, buf.size(), p)) > 0;) out.append(buf.data(), n);
-  pclose(p);
-  return out;
-}
-
 }  // namespace
 
 TEST_CASE("every sample output in the README is what the command prints", "[tools][readme]") {
@@ -89,7 +78,7 @@ TEST_CASE("every sample output in the README is what the command prints", "[tool
   for (const Sample& s : samples) {
     if (s.command.find("--eigenvalues") != std::string::npos) continue;
     INFO("README: $ build/bin/" << s.command);
-    const std::string out = run(s.command);
+    const std::string out = cubemono::test::run(s.command).out;
     if (!s.expected.empty() && s.expected.front().rfind("{", 0) == 0) {
       std::string text;
       for (const std::string& l : s.expected) text += l + "\n";

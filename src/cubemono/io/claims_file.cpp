@@ -23,7 +23,7 @@ namespace cubemono {
 namespace {
 
 
-[[noreturn]] void bad(const std::string& where, const std::string& what) { throw std::invalid_argument(where + ": " + what); }
+[[noreturn]] void bad_claims(const std::string& where, const std::string& what) { throw std::invalid_argument(where + ": " + what); }
 
 // The claims file read as a stream of JSON events (nlohmann-json's SAX interface) straight into a
 // ClaimSet, so that no document tree is built: a document tree takes 10-15 times the text (542 MB
@@ -47,12 +47,12 @@ class ClaimsReader : public nlohmann::json_sax<Json> {
   bool number_unsigned(number_unsigned_t v) override { return integer(static_cast<long double>(v)); }
   bool number_float(number_float_t v, const string_t&) override {
     if (depth_ == 3 && key_ == "energy") {
-      if (!std::isfinite(v)) bad(where() + ".energy", "not a finite number");
+      if (!std::isfinite(v)) bad_claims(where() + ".energy", "not a finite number");
       claim_.energy = v;
       return true;
     }
-    if (depth_ == 3 && key_ == "degeneracy") bad(where() + ".degeneracy", "expected an integer");
-    if (depth_ == 1 && (key_ == "M" || key_ == "Nd")) bad(path_ + ": " + key_, "expected an integer");
+    if (depth_ == 3 && key_ == "degeneracy") bad_claims(where() + ".degeneracy", "expected an integer");
+    if (depth_ == 1 && (key_ == "M" || key_ == "Nd")) bad_claims(path_ + ": " + key_, "expected an integer");
     return scalar("a number");
   }
   bool string(string_t& v) override {
@@ -60,7 +60,7 @@ class ClaimsReader : public nlohmann::json_sax<Json> {
       try {
         kind_ = parse_hamiltonian_kind(v);
       } catch (const std::invalid_argument& e) {
-        bad(path_ + ": hamiltonian", e.what());
+        bad_claims(path_ + ": hamiltonian", e.what());
       }
       return true;
     }
@@ -70,7 +70,7 @@ class ClaimsReader : public nlohmann::json_sax<Json> {
     }
     if (depth_ == 1 && key_ == "surface") {
       static const std::set<std::string> meshed = {"cube", "tetrahedron", "octahedron", "icosahedron"};
-      if (meshed.count(v) == 0) bad(path_ + ": surface", "'" + v + "' is not one of cube, tetrahedron, octahedron, icosahedron");
+      if (meshed.count(v) == 0) bad_claims(path_ + ": surface", "'" + v + "' is not one of cube, tetrahedron, octahedron, icosahedron");
       surface_ = v;
       return true;
     }
@@ -80,7 +80,7 @@ class ClaimsReader : public nlohmann::json_sax<Json> {
         try {
           claim_.vectors = read_npy_complex(file.string());
         } catch (const std::invalid_argument& err) {
-          bad(where() + ".vectors", err.what());
+          bad_claims(where() + ".vectors", err.what());
         }
       }
       return true;
@@ -104,18 +104,18 @@ class ClaimsReader : public nlohmann::json_sax<Json> {
   }
   bool key(string_t& k) override {
     std::set<std::string>& seen = keys_[depth_ == 1 ? 0 : 1];
-    if (!seen.insert(k).second) bad(path_, "not usable JSON: " + std::string(DuplicateJsonKey(k).what()));
+    if (!seen.insert(k).second) bad_claims(path_, "not usable JSON: " + std::string(DuplicateJsonKey(k).what()));
     static const std::set<std::string> top = {"surface", "M", "Nd", "hamiltonian", "manifolds"};
     static const std::set<std::string> entry = {"energy", "degeneracy", "label", "vectors"};
-    if (depth_ == 1 && top.count(k) == 0) bad(path_, "unknown key '" + k + "'");
-    if (depth_ == 3 && entry.count(k) == 0) bad(where(), "unknown key '" + k + "'");
+    if (depth_ == 1 && top.count(k) == 0) bad_claims(path_, "unknown key '" + k + "'");
+    if (depth_ == 3 && entry.count(k) == 0) bad_claims(where(), "unknown key '" + k + "'");
     key_ = k;
     return true;
   }
   bool end_object() override {
     if (depth_ == 3) {
       for (const char* k : {"energy", "degeneracy", "label"})
-        if (keys_[1].count(k) == 0) bad(where(), std::string("the key '") + k + "' is missing");
+        if (keys_[1].count(k) == 0) bad_claims(where(), std::string("the key '") + k + "' is missing");
       if (store_ != nullptr) store_->claims.push_back(std::move(claim_));
       ++index_;
       depth_ = 2;
@@ -123,8 +123,8 @@ class ClaimsReader : public nlohmann::json_sax<Json> {
       return true;
     }
     for (const char* k : {"M", "Nd", "hamiltonian", "manifolds"})
-      if (keys_[0].count(k) == 0) bad(path_, std::string("the key '") + k + "' is missing");
-    if (index_ == 0) bad(path_ + ": manifolds", "expected a non-empty array");
+      if (keys_[0].count(k) == 0) bad_claims(path_, std::string("the key '") + k + "' is missing");
+    if (index_ == 0) bad_claims(path_ + ": manifolds", "expected a non-empty array");
     if (store_ != nullptr) {
       store_->surface = surface_;
       store_->M = M_;
@@ -148,7 +148,7 @@ class ClaimsReader : public nlohmann::json_sax<Json> {
   }
   bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception& e) override {
     // Syntax errors, and out_of_range for a number beyond a double (found by tests/fuzz/fuzz_readers).
-    bad(path_, std::string("not valid JSON: ") + e.what());
+    bad_claims(path_, std::string("not valid JSON: ") + e.what());
   }
 
  private:
@@ -156,16 +156,16 @@ class ClaimsReader : public nlohmann::json_sax<Json> {
 
   // A value where the schema has another kind of value (or none).
   bool wrong(const std::string& found) {
-    if (depth_ == 0) bad(path_, "expected a JSON object");
-    if (depth_ == 1 && key_ == "manifolds") bad(path_ + ": manifolds", "expected a non-empty array");
-    if (depth_ == 1 && key_ == "hamiltonian") bad(path_ + ": hamiltonian", "expected a string");
-    if (depth_ == 1 && key_ == "surface") bad(path_ + ": surface", "expected a string");
-    if (depth_ == 1) bad(path_ + ": " + key_, "expected an integer, got " + found);
-    if (depth_ == 2) bad(where(), "expected an object");
-    if (key_ == "energy") bad(where() + ".energy", "expected a number");
-    if (key_ == "degeneracy") bad(where() + ".degeneracy", "expected an integer");
-    if (key_ == "label") bad(where() + ".label", "expected a string");
-    bad(where() + ".vectors", "expected the path of a .npy file");
+    if (depth_ == 0) bad_claims(path_, "expected a JSON object");
+    if (depth_ == 1 && key_ == "manifolds") bad_claims(path_ + ": manifolds", "expected a non-empty array");
+    if (depth_ == 1 && key_ == "hamiltonian") bad_claims(path_ + ": hamiltonian", "expected a string");
+    if (depth_ == 1 && key_ == "surface") bad_claims(path_ + ": surface", "expected a string");
+    if (depth_ == 1) bad_claims(path_ + ": " + key_, "expected an integer, got " + found);
+    if (depth_ == 2) bad_claims(where(), "expected an object");
+    if (key_ == "energy") bad_claims(where() + ".energy", "expected a number");
+    if (key_ == "degeneracy") bad_claims(where() + ".degeneracy", "expected an integer");
+    if (key_ == "label") bad_claims(where() + ".label", "expected a string");
+    bad_claims(where() + ".vectors", "expected the path of a .npy file");
   }
   bool scalar(const std::string& found) { return wrong(found); }
 
@@ -174,7 +174,7 @@ class ClaimsReader : public nlohmann::json_sax<Json> {
   bool integer(long double v) {
     auto in = [&](const std::string& at, long double lo, long double hi) {
       if (v < lo || v > hi)
-        bad(at, std::to_string(static_cast<long long>(std::min<long double>(v, 4.6e18L))) + " is outside " +
+        bad_claims(at, std::to_string(static_cast<long long>(std::min<long double>(v, 4.6e18L))) + " is outside " +
                     std::to_string(static_cast<long long>(lo)) + ".." + std::to_string(static_cast<long long>(hi)));
       return static_cast<long>(v);
     };
@@ -216,7 +216,7 @@ ClaimSet read_claims(const std::string& path) {
   // More manifolds than the lattice has states cannot all be right; answered before any is stored.
   const std::size_t sites = claim_site_count(first.surface(), first.nd());
   if (first.count() > sites)
-    bad(path + ": manifolds", std::to_string(first.count()) + " claimed, more than the " + std::to_string(sites) +
+    bad_claims(path + ": manifolds", std::to_string(first.count()) + " claimed, more than the " + std::to_string(sites) +
                                   " states of the N_d = " + std::to_string(first.nd()) +
                                   (first.surface() == "cube" ? std::string(" lattice") : " " + first.surface() + " mesh"));
   ClaimSet c;
@@ -227,7 +227,7 @@ ClaimSet read_claims(const std::string& path) {
   try {
     check_claims(c);
   } catch (const std::invalid_argument& err) {
-    bad(path, err.what());
+    bad_claims(path, err.what());
   }
   return c;
 }

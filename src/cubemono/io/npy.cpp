@@ -15,7 +15,7 @@ namespace {
 // NumPy refuses headers longer than this when it reads (numpy.lib.format, max_header_size).
 constexpr std::size_t kMaxNpyHeaderBytes = 10000;
 
-[[noreturn]] void bad(const std::string& path, const std::string& what) {
+[[noreturn]] void bad_npy(const std::string& path, const std::string& what) {
   throw std::invalid_argument(path + ": not a usable .npy file: " + what);
 }
 
@@ -43,52 +43,52 @@ std::size_t value_of(const std::string& header, const std::string& key) {
 NpyHeader read_header(std::istream& in, const std::string& path) {
   char lead[12] = {};
   in.read(lead, 10);
-  if (in.gcount() != 10 || std::memcmp(lead, "\x93NUMPY", 6) != 0) bad(path, "no .npy magic string");
+  if (in.gcount() != 10 || std::memcmp(lead, "\x93NUMPY", 6) != 0) bad_npy(path, "no .npy magic string");
   const unsigned major = static_cast<unsigned char>(lead[6]);
   std::size_t header_len = 0, start = 10;
   if (major == 1) {
     header_len = static_cast<unsigned char>(lead[8]) | static_cast<std::size_t>(static_cast<unsigned char>(lead[9])) << 8;
   } else if (major == 2 || major == 3) {
     in.read(lead + 10, 2);
-    if (in.gcount() != 2) bad(path, "truncated header");
+    if (in.gcount() != 2) bad_npy(path, "truncated header");
     for (int i = 3; i >= 0; --i) header_len = header_len << 8 | static_cast<unsigned char>(lead[8 + i]);
     start = 12;
   } else {
-    bad(path, "format version " + std::to_string(major) + " is not 1, 2 or 3");
+    bad_npy(path, "format version " + std::to_string(major) + " is not 1, 2 or 3");
   }
   if (header_len > kMaxNpyHeaderBytes)
-    bad(path, "a header of " + std::to_string(header_len) + " bytes (NumPy reads at most " + std::to_string(kMaxNpyHeaderBytes) + ")");
+    bad_npy(path, "a header of " + std::to_string(header_len) + " bytes (NumPy reads at most " + std::to_string(kMaxNpyHeaderBytes) + ")");
   std::string header(header_len, '\0');
   in.read(header.data(), static_cast<std::streamsize>(header_len));
-  if (static_cast<std::size_t>(in.gcount()) != header_len) bad(path, "truncated header");
+  if (static_cast<std::size_t>(in.gcount()) != header_len) bad_npy(path, "truncated header");
 
   NpyHeader h;
   h.data_start = start + header_len;
   std::size_t i = value_of(header, "descr");
-  if (i == std::string::npos || header[i] != '\'') bad(path, "no 'descr' in the header");
+  if (i == std::string::npos || header[i] != '\'') bad_npy(path, "no 'descr' in the header");
   const std::size_t close = header.find('\'', i + 1);
-  if (close == std::string::npos) bad(path, "no 'descr' in the header");
+  if (close == std::string::npos) bad_npy(path, "no 'descr' in the header");
   h.descr = header.substr(i + 1, close - i - 1);
   i = value_of(header, "fortran_order");
   if (i != std::string::npos && header.compare(i, 4, "True") == 0) h.fortran = true;
-  else if (i == std::string::npos || header.compare(i, 5, "False") != 0) bad(path, "no 'fortran_order' in the header");
+  else if (i == std::string::npos || header.compare(i, 5, "False") != 0) bad_npy(path, "no 'fortran_order' in the header");
   i = value_of(header, "shape");
-  if (i == std::string::npos || header[i] != '(') bad(path, "no 'shape' in the header");
+  if (i == std::string::npos || header[i] != '(') bad_npy(path, "no 'shape' in the header");
   const std::size_t end = header.find(')', i);
-  if (end == std::string::npos) bad(path, "no 'shape' in the header");
+  if (end == std::string::npos) bad_npy(path, "no 'shape' in the header");
   std::string entry;
   for (std::size_t k = i + 1; k <= end; ++k) {
     const char c = header[k];
     if (c == ',' || c == ')') {
       if (!entry.empty()) {
-        if (entry.size() > 12) bad(path, "shape entry '" + entry + "'");
+        if (entry.size() > 12) bad_npy(path, "shape entry '" + entry + "'");
         h.shape.push_back(std::stoull(entry));
       }
       entry.clear();
     } else if (c >= '0' && c <= '9') {
       entry += c;
     } else if (c != ' ' && c != '\t') {
-      bad(path, "shape entry '" + entry + c + "'");
+      bad_npy(path, "shape entry '" + entry + c + "'");
     }
   }
   return h;
@@ -98,16 +98,16 @@ NpyHeader read_header(std::istream& in, const std::string& path) {
 std::uint64_t data_bytes(const NpyHeader& h, std::size_t element_size, std::uintmax_t file_size, const std::string& path) {
   std::uint64_t bytes = element_size;
   for (std::uint64_t d : h.shape)
-    if (__builtin_mul_overflow(bytes, d, &bytes)) bad(path, "a shape whose size overflows");
+    if (__builtin_mul_overflow(bytes, d, &bytes)) bad_npy(path, "a shape whose size overflows");
   const std::uint64_t held = file_size > h.data_start ? file_size - h.data_start : 0;
-  if (held != bytes) bad(path, std::to_string(held) + " data bytes, but the shape needs " + std::to_string(bytes));
+  if (held != bytes) bad_npy(path, std::to_string(held) + " data bytes, but the shape needs " + std::to_string(bytes));
   return bytes;
 }
 
 // Reads `bytes` bytes into `to`.
 void read_data(std::istream& in, void* to, std::uint64_t bytes, const std::string& path) {
   in.read(static_cast<char*>(to), static_cast<std::streamsize>(bytes));
-  if (static_cast<std::uint64_t>(in.gcount()) != bytes) bad(path, "the data could not be read in full");
+  if (static_cast<std::uint64_t>(in.gcount()) != bytes) bad_npy(path, "the data could not be read in full");
 }
 
 std::ifstream open(const std::string& path, std::uintmax_t& size) {
@@ -123,8 +123,8 @@ Eigen::VectorXd read_npy_real(const std::string& path) {
   std::uintmax_t size = 0;
   std::ifstream in = open(path, size);
   const NpyHeader h = read_header(in, path);
-  if (h.descr != "<f8") bad(path, "dtype '" + h.descr + "' is not float64 ('<f8')");
-  if (h.shape.size() > 2 || (h.shape.size() == 2 && h.shape[0] != 1 && h.shape[1] != 1)) bad(path, "not a vector");
+  if (h.descr != "<f8") bad_npy(path, "dtype '" + h.descr + "' is not float64 ('<f8')");
+  if (h.shape.size() > 2 || (h.shape.size() == 2 && h.shape[0] != 1 && h.shape[1] != 1)) bad_npy(path, "not a vector");
   const std::uint64_t bytes = data_bytes(h, 8, size, path);
   Eigen::VectorXd v(static_cast<Eigen::Index>(bytes / 8));
   read_data(in, v.data(), bytes, path);
@@ -135,8 +135,8 @@ Eigen::MatrixXcd read_npy_complex(const std::string& path) {
   std::uintmax_t size = 0;
   std::ifstream in = open(path, size);
   const NpyHeader h = read_header(in, path);
-  if (h.descr != "<c16") bad(path, "dtype '" + h.descr + "' is not complex128 ('<c16')");
-  if (h.shape.empty() || h.shape.size() > 2) bad(path, "not a 1-D or 2-D array");
+  if (h.descr != "<c16") bad_npy(path, "dtype '" + h.descr + "' is not complex128 ('<c16')");
+  if (h.shape.empty() || h.shape.size() > 2) bad_npy(path, "not a 1-D or 2-D array");
   const std::uint64_t bytes = data_bytes(h, 16, size, path);
   const auto rows = static_cast<Eigen::Index>(h.shape[0]), cols = static_cast<Eigen::Index>(h.shape.size() == 2 ? h.shape[1] : 1);
   // Eigen stores by columns: Fortran order reads in place, C order as the transpose (one copy).

@@ -65,12 +65,6 @@ void deflate(const Eigen::MatrixXcd& locked, Eigen::MatrixXcd& w) {
   for (int pass = 0; pass < 2; ++pass) w.noalias() -= locked * (locked.adjoint() * w);
 }
 
-std::string scientific(double x) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.3e", x);
-  return text;
-}
-
 // Orthonormalizes the columns of w against v.leftCols(m) and each other (classical Gram-Schmidt,
 // twice). Returns the coefficients: w_in = v h + w_out r. A column that vanishes (the Krylov space
 // became invariant) is replaced by a random one orthogonal to everything, with a zero row in r.
