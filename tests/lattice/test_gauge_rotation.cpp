@@ -123,11 +123,15 @@ TEST_CASE("gauge_rotations of chosen elements: each equal to the full set's, the
     const std::vector<GaugeRotation> all = gauge_rotations(f);
     const std::vector<int> chosen = {47, 5, 0, 31, 17};
     const std::vector<GaugeRotation> some = gauge_rotations(f, chosen);
+    // The same from generators solved beforehand (what spectrum does for its two sets).
+    const std::vector<GaugeRotation> from_generators = gauge_rotations(f, gauge_generators(f), chosen);
     REQUIRE(some.size() == 48);
+    REQUIRE(from_generators.size() == 48);
     for (int e = 0; e < 48; ++e) {
       INFO("M = " << M << ", element " << e);
       if (std::find(chosen.begin(), chosen.end(), e) != chosen.end()) {
         CHECK(same_operator(some[e], all[e]));
+        CHECK(same_operator(from_generators[e], all[e]));
         CHECK(some[e].element == all[e].element);
         CHECK(some[e].class_name == all[e].class_name);
       } else {

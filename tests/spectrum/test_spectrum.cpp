@@ -131,6 +131,18 @@ TEST_CASE("C4 sectors: orthonormal bases spanning the space, eigenvectors of C4"
       CHECK((ub - s.eigenvalue * b).cwiseAbs().maxCoeff() < 1e-14);
     }
     CHECK(total == lattice->sites.size());
+    // Only the real eigenvalues' sectors (+-1 for even M, none for odd M): the same ones.
+    const std::vector<Sector> real = c4_sectors(f, *c4, true);
+    std::size_t r = 0;
+    for (const Sector& s : sectors) {
+      if (std::abs(s.eigenvalue.imag()) > 1e-9) continue;
+      REQUIRE(r < real.size());
+      CHECK(real[r].eigenvalue == s.eigenvalue);
+      CHECK(Eigen::MatrixXcd(real[r].basis) == Eigen::MatrixXcd(s.basis));
+      ++r;
+    }
+    CHECK(r == real.size());
+    CHECK(real.size() == (nd == 5 ? 0u : 2u));
   }
 }
 
@@ -198,6 +210,15 @@ TEST_CASE("irrep rows, and spectrum's sectors for even M: one row of each irrep 
     const std::vector<Sector> sectors = mixed ? spectrum_sectors(f, ops) : irrep_sectors(f, ops);
     CHECK(sectors.size() == (M % 2 == 0 ? 5u : 3u));
     CHECK(represented_states(sectors) == n);
+    // On one thread the same sectors (no result depends on how the work was shared), and every
+    // sector takes its partners from one set of generator matrices.
+    const std::vector<Sector> serial = mixed ? spectrum_sectors(f, ops, 1) : irrep_sectors(f, ops, 1);
+    REQUIRE(serial.size() == sectors.size());
+    for (std::size_t i = 0; i < sectors.size(); ++i) {
+      CHECK(serial[i].irrep == sectors[i].irrep);
+      CHECK(Eigen::MatrixXcd(serial[i].basis) == Eigen::MatrixXcd(sectors[i].basis));
+      CHECK(sectors[i].partners == sectors[0].partners);
+    }
     if (mixed) {
       // T1 and T2 in the D4 sectors of U_x = +-1 (their C4 and U_x eigenvalues checked below and
       // their content by the projectors), A1, A2 and E as rows.

@@ -165,12 +165,17 @@ std::vector<GaugeRotation> gauge_rotations(const GaugeField& f, bool flip_sign) 
 }
 
 std::vector<GaugeRotation> gauge_rotations(const GaugeField& f, const std::vector<int>& elements, bool flip_sign) {
+  return gauge_rotations(f, gauge_generators(f, flip_sign), elements);
+}
+
+std::vector<GaugeRotation> gauge_rotations(const GaugeField& f, const std::pair<GaugeRotation, GaugeRotation>& generators,
+                                           const std::vector<int>& elements) {
   const CubeGroup& g = cached_binary_octahedral();
   const std::size_t order = g.table.order();
   for (int e : elements)
     if (e < 0 || static_cast<std::size_t>(e) >= order)
       throw std::invalid_argument("gauge_rotations: element " + std::to_string(e) + " is not an index into 2O");
-  auto [c4, c3] = gauge_generators(f, flip_sign);
+  const auto& [c4, c3] = generators;
   const int idx4 = element_index(g, generator_q4()), idx3 = element_index(g, generator_q3());
   const WordTree tree = word_tree(g, idx4, idx3);
   // The wanted elements and their ancestors are built, in breadth-first order; an ancestor that is

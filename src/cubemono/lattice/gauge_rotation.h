@@ -88,6 +88,10 @@ std::vector<GaugeRotation> gauge_rotations(const GaugeField& f, bool flip_sign =
 /// empty (no sites), so that indices still follow 2O. For a caller that needs a few operators of
 /// a large lattice: each holds 12 bytes per site. std::invalid_argument for an index outside 0..47.
 std::vector<GaugeRotation> gauge_rotations(const GaugeField& f, const std::vector<int>& elements, bool flip_sign = false);
+/// The same from generators already solved (gauge_generators(f, flip_sign)), for a caller that
+/// builds two sets of operators of one field.
+std::vector<GaugeRotation> gauge_rotations(const GaugeField& f, const std::pair<GaugeRotation, GaugeRotation>& generators,
+                                           const std::vector<int>& elements);
 
 /// For each conjugacy class of g (O or 2O), the index in gauge_rotations(f) of an operator acting
 /// as its representative: what the traces of a class function are taken with.

@@ -4,28 +4,11 @@
 #include <stdexcept>
 #include <string>
 
-
 namespace cubemono {
-
-namespace {
-
-using Complex = std::complex<double>;
-
-// y = W x for a row-major sparse W with a few entries per row (phased permutations here): each
-// y_i gathered from its row, so the writes are in order.
-void apply(const Eigen::SparseMatrix<Complex, Eigen::RowMajor>& w, const Complex* x, Eigen::VectorXcd& y) {
-  Complex* out = y.data();
-  for (Eigen::Index i = 0; i < w.outerSize(); ++i) {
-    Complex sum = 0;
-    for (Eigen::SparseMatrix<Complex, Eigen::RowMajor>::InnerIterator it(w, i); it; ++it) sum += it.value() * x[it.index()];
-    out[i] = sum;
-  }
-}
-
-}  // namespace
 
 Eigen::MatrixXcd multiplet_span(const Eigen::VectorXcd& v, const std::vector<Eigen::SparseMatrix<std::complex<double>, Eigen::RowMajor>>& generators,
                                 int d) {
+  using Complex = std::complex<double>;
   if (d < 1) throw std::invalid_argument("multiplet_span: d = " + std::to_string(d) + " must be at least 1");
   const double norm = v.norm();
   if (!(norm > 0)) throw std::invalid_argument("multiplet_span: the vector is zero or not finite");
@@ -44,7 +27,7 @@ Eigen::MatrixXcd multiplet_span(const Eigen::VectorXcd& v, const std::vector<Eig
   // exactly in the row (the sector basis is exact), what leaves the multiplet is rounding.
   for (Eigen::Index i = 0; i < found; ++i)
     for (const Eigen::SparseMatrix<Complex, Eigen::RowMajor>& g : generators) {
-      apply(g, q.col(i).data(), w);
+      w.noalias() = g * q.col(i);  // row-major: each entry gathered from its row, written in order
       const double before = w.squaredNorm();
       for (int pass = 0; pass < 2; ++pass) {
         x.head(found).noalias() = q.leftCols(found).adjoint() * w;

@@ -35,7 +35,7 @@ std::vector<Row> rows_of(const IrrepRowGroup& g, const std::vector<std::string>&
   std::vector<Row> rows;
   for (std::size_t i = 0; i < g.characters.size(); ++i) {
     const std::vector<Complex>& chi = g.characters[i];
-    const int d = static_cast<int>(std::lround(chi[static_cast<std::size_t>(t.identity)].real()));
+    const int d = irrep_dimension(g, i);
     if (g.central >= 0 && std::abs(chi[static_cast<std::size_t>(g.central)] - static_cast<double>(g.central_sign * d)) > 1e-9) continue;
     if (std::find(except.begin(), except.end(), g.irrep_names[i]) != except.end()) continue;
     Row row;
@@ -143,8 +143,11 @@ std::vector<Column> orbit_columns(const OrbitAction& a, const std::vector<int>& 
 
 }  // namespace
 
-std::shared_ptr<const std::vector<Eigen::SparseMatrix<Complex, Eigen::RowMajor>>> row_partners(const std::vector<SiteAction>& generators,
-                                                                                             long long D) {
+int irrep_dimension(const IrrepRowGroup& group, std::size_t irrep) {
+  return static_cast<int>(std::lround(group.characters.at(irrep).at(static_cast<std::size_t>(group.table->identity)).real()));
+}
+
+RowPartners row_partners(const std::vector<SiteAction>& generators, long long D) {
   auto partners = std::make_shared<std::vector<Eigen::SparseMatrix<Complex, Eigen::RowMajor>>>();
   for (const SiteAction& gen : generators) partners->push_back(phased_permutation_matrix(*gen.image, *gen.phase, D));
   return partners;
@@ -188,9 +191,9 @@ std::vector<int> eigenspace_irrep_content(const IrrepRowGroup& group, const std:
 }
 
 std::vector<Sector> irrep_row_sectors(std::size_t sites, const std::vector<SiteAction>& generators, long long D,
-                                      const IrrepRowGroup& group, const std::vector<std::string>& except) {
+                                      const IrrepRowGroup& group, const IrrepRowOptions& options) {
   const FiniteGroup& t = *group.table;
-  const std::vector<Row> rows = rows_of(group, except);
+  const std::vector<Row> rows = rows_of(group, options.except);
   // The orbits, each by its first site (the generators' permutations generate the group's).
   std::vector<int> first;
   {
@@ -220,7 +223,7 @@ std::vector<Sector> irrep_row_sectors(std::size_t sites, const std::vector<SiteA
   const std::size_t generic_size = t.order() / (group.central >= 0 ? 2 : 1);
   std::vector<std::vector<std::vector<Column>>> columns(first.size());  // [orbit][row]
   const std::size_t chunk = 256;
-  parallel_for((first.size() + chunk - 1) / chunk, 0, [&](std::size_t c) {
+  parallel_for((first.size() + chunk - 1) / chunk, options.threads, [&](std::size_t c) {
     std::vector<int> local(sites, -1);
     std::vector<Eigen::MatrixXcd> templates;  // per row: the range in f-coordinates (generic orbits)
     for (std::size_t o = c * chunk; o < std::min(first.size(), (c + 1) * chunk); ++o) {
@@ -264,7 +267,7 @@ std::vector<Sector> irrep_row_sectors(std::size_t sites, const std::vector<SiteA
       for (int s : orbit) local[static_cast<std::size_t>(s)] = -1;
     }
   });
-  const auto partners = row_partners(generators, D);
+  const RowPartners partners = options.partners ? options.partners : row_partners(generators, D);
   std::vector<Sector> out;
   for (std::size_t i = 0; i < rows.size(); ++i) {
     std::vector<Eigen::Triplet<Complex>> triplets;

@@ -53,18 +53,29 @@ struct IrrepRowGroup {
   int central_sign = 1;    // how it acts, U(-1) = (-1)^M: the irreps with chi(-1) = -d for +1 do not occur
 };
 
-/// The rows: for each irrep Gamma that occurs (and is not in `except`), one Sector with
+/// The generators' operators as sparse N x N matrices: the words whose images of a row vector
+/// span its multiplet (Sector::partners).
+using RowPartners = std::shared_ptr<const std::vector<Eigen::SparseMatrix<std::complex<double>, Eigen::RowMajor>>>;
+RowPartners row_partners(const std::vector<SiteAction>& generators, long long D);
+
+/// Which rows irrep_row_sectors builds, and with what.
+struct IrrepRowOptions {
+  std::vector<std::string> except;  // irreps left out (solved elsewhere)
+  RowPartners partners;             // the generators' matrices if the caller has them (else built)
+  unsigned threads = 0;             // for the orbits (0: one per core)
+};
+
+/// The rows: for each irrep Gamma that occurs (and is not in options.except), one Sector with
 /// `multiplicity` = d_Gamma, `irrep` its name, `eigenvalue` the lambda of c, and `partners` the
 /// generators' operator matrices (row_partners). Sectors of no states are left out.
 /// \throws std::logic_error if the generators do not act as a representation of the table, if
 /// some Gamma has no eigenvalue of multiplicity one under c, or a projector's range is not
 /// numerically clean (eigenvalues of P on an orbit not near 0 or 1).
 std::vector<Sector> irrep_row_sectors(std::size_t sites, const std::vector<SiteAction>& generators, long long D,
-                                      const IrrepRowGroup& group, const std::vector<std::string>& except = {});
+                                      const IrrepRowGroup& group, const IrrepRowOptions& options = {});
 
-/// The generators' operators as sparse N x N matrices: the words whose images of a row vector
-/// span its multiplet (Sector::partners).
-std::shared_ptr<const std::vector<Eigen::SparseMatrix<std::complex<double>, Eigen::RowMajor>>> row_partners(const std::vector<SiteAction>& generators, long long D);
+/// d_Gamma = chi_Gamma(1) of the group's irrep `irrep` (an index into its irrep_names).
+int irrep_dimension(const IrrepRowGroup& group, std::size_t irrep);
 
 /// Which irreps a joint eigenspace of symmetry operators holds: for elements a_i of G with
 /// U(a_i) = alpha_i on the space (a one-dimensional character psi of the subgroup H they generate,

@@ -15,7 +15,7 @@
 namespace cubemono {
 
 std::vector<Sector> rotation_sectors(const std::vector<int>& image, const std::vector<long long>& phase, long long D, int order,
-                                     double M) {
+                                     double M, bool real_only) {
   const std::size_t n = image.size();
   const std::size_t k = static_cast<std::size_t>(order);
   std::vector<std::complex<double>> lambda(k);
@@ -23,6 +23,11 @@ std::vector<Sector> rotation_sectors(const std::vector<int>& image, const std::v
   // rounds exactly as M/4 + s/2.
   for (std::size_t s = 0; s < k; ++s) lambda[s] = std::polar(1.0, M_PI * (M / static_cast<double>(k) + 2.0 * s / static_cast<double>(k)));
   const double amplitude = 1.0 / std::sqrt(static_cast<double>(k));  // 0.5 for C4, exactly
+  // lambda_s is +-1 exactly when M + 2s is a multiple of k; its computed imaginary part is then
+  // within a few ulps of 0, and otherwise at least sin(pi/k) away.
+  std::vector<bool> keep(k, true);
+  if (real_only)
+    for (std::size_t s = 0; s < k; ++s) keep[s] = std::abs(lambda[s].imag()) < 1e-9;
   std::vector<std::vector<Eigen::Triplet<std::complex<double>>>> triplets(k);
   std::vector<int> columns(k, 0);
   std::vector<bool> seen(n, false);
@@ -43,7 +48,7 @@ std::vector<Sector> rotation_sectors(const std::vector<int>& image, const std::v
           for (std::size_t t = 0; t < k; ++t)
             if (std::abs(cn - lambda[t]) < best) best = std::abs(cn - lambda[t]), s = t;
           if (best > 1e-9) throw std::logic_error("rotation_sectors: a fixed site's phase is not an eigenvalue of U");
-          triplets[s].emplace_back(static_cast<int>(r), columns[s]++, 1.0);
+          if (keep[s]) triplets[s].emplace_back(static_cast<int>(r), columns[s]++, 1.0);
         } else if (orbit.size() != k) {
           throw std::logic_error("rotation_sectors: an orbit of a rotation of order " + std::to_string(k) + " has " +
                                  std::to_string(orbit.size()) + " sites");
@@ -56,22 +61,26 @@ std::vector<Sector> rotation_sectors(const std::vector<int>& image, const std::v
     for (int site : orbit) seen[site] = true;
     if (orbit.size() == k)
       for (std::size_t s = 0; s < k; ++s) {
+        if (!keep[s]) continue;
         for (std::size_t j = 0; j < k; ++j)
           triplets[s].emplace_back(orbit[j], columns[s], amplitude * std::pow(lambda[s], -static_cast<int>(j)) * c[j]);
         ++columns[s];
       }
   }
-  std::vector<Sector> sectors(k);
+  std::vector<Sector> sectors;
   for (std::size_t s = 0; s < k; ++s) {
-    sectors[s].basis.resize(static_cast<Eigen::Index>(n), columns[s]);
-    sectors[s].basis.setFromTriplets(triplets[s].begin(), triplets[s].end());
-    sectors[s].eigenvalue = lambda[s];
+    if (!keep[s]) continue;
+    Sector sector;
+    sector.basis.resize(static_cast<Eigen::Index>(n), columns[s]);
+    sector.basis.setFromTriplets(triplets[s].begin(), triplets[s].end());
+    sector.eigenvalue = lambda[s];
+    sectors.push_back(std::move(sector));
   }
   return sectors;
 }
 
-std::vector<Sector> c4_sectors(const GaugeField& f, const GaugeRotation& c4) {
-  return rotation_sectors(c4.image, c4.phase, f.D, 4, f.M.get_d());
+std::vector<Sector> c4_sectors(const GaugeField& f, const GaugeRotation& c4, bool real_only) {
+  return rotation_sectors(c4.image, c4.phase, f.D, 4, f.M.get_d(), real_only);
 }
 
 namespace {
@@ -204,8 +213,10 @@ std::vector<SiteAction> row_generators(const std::vector<GaugeRotation>& ops) {
 
 }  // namespace
 
-std::vector<Sector> irrep_sectors(const GaugeField& f, const std::vector<GaugeRotation>& ops) {
-  return irrep_row_sectors(f.lattice->sites.size(), row_generators(ops), f.D, cube_row_group(f));
+std::vector<Sector> irrep_sectors(const GaugeField& f, const std::vector<GaugeRotation>& ops, unsigned threads) {
+  IrrepRowOptions options;
+  options.threads = threads;
+  return irrep_row_sectors(f.lattice->sites.size(), row_generators(ops), f.D, cube_row_group(f), options);
 }
 
 std::vector<Sector> symmetry_sectors(const GaugeField& f, const std::vector<GaugeRotation>& ops) {
@@ -216,7 +227,7 @@ std::vector<Sector> symmetry_sectors(const GaugeField& f, const std::vector<Gaug
   return sectors;
 }
 
-std::vector<Sector> spectrum_sectors(const GaugeField& f, const std::vector<GaugeRotation>& ops) {
+std::vector<Sector> spectrum_sectors(const GaugeField& f, const std::vector<GaugeRotation>& ops, unsigned threads) {
   const IrrepRowGroup group = cube_row_group(f);
   if (group.central_sign < 0) {
     // Odd M: C4's eigenvalues are not real (lambda^4 = -1), no sector is split and every one
@@ -246,24 +257,28 @@ std::vector<Sector> spectrum_sectors(const GaugeField& f, const std::vector<Gaug
     }
   if (alone.empty()) throw std::logic_error("spectrum_sectors: no sector of C4 and U_x holds one irrep alone");
   const std::vector<SiteAction> generators = row_generators(ops);
-  const auto partners = row_partners(generators, f.D);
-  // The dihedral sectors and the other irreps' rows are independent: built side by side.
+  IrrepRowOptions row_options;
+  row_options.except = names;
+  row_options.partners = row_partners(generators, f.D);
+  // The dihedral sectors and the other irreps' rows are independent: built side by side, the
+  // rows' orbits on `threads` threads of their own (so one thread more than the limit while both
+  // run: the dihedral part is a single thread's work; everything on the caller's thread for
+  // threads = 1, as when the M values of a table run at once).
+  row_options.threads = threads;
   std::vector<Sector> dihedral, rows;
-  parallel_for(2, 0, [&](std::size_t part) {
+  parallel_for(2, threads, [&](std::size_t part) {
     if (part == 1) {
-      rows = irrep_row_sectors(f.lattice->sites.size(), generators, f.D, group, names);
+      rows = irrep_row_sectors(f.lattice->sites.size(), generators, f.D, group, row_options);
       return;
     }
-    const auto conjugate_pair = [](const Sector& x) { return std::abs(x.eigenvalue.imag()) > 1e-9; };
-    std::vector<Sector> real = c4_sectors(f, ops.at(c4_index()));
-    real.erase(std::remove_if(real.begin(), real.end(), conjugate_pair), real.end());
+    std::vector<Sector> real = c4_sectors(f, ops.at(c4_index()), /*real_only=*/true);
     split_sectors_by(c2x_matrix(f, ops), real);
     for (const Alone& a : alone)
       for (Sector& x : real)
         if (std::abs(x.eigenvalue - a.lambda) < 1e-9 && x.c2x_eigenvalue == a.mu) {
-          x.multiplicity = static_cast<int>(std::lround(group.characters[a.irrep][static_cast<std::size_t>(group.table->identity)].real()));
+          x.multiplicity = irrep_dimension(group, a.irrep);
           x.irrep = group.irrep_names[a.irrep];
-          x.partners = partners;
+          x.partners = row_options.partners;
           dihedral.push_back(std::move(x));
           break;
         }

@@ -17,14 +17,17 @@ namespace cubemono {
 /// lambda_s = exp(i pi (M + 2 s)/k), s = 0..k-1, in that order. Each orbit of k sites gives one
 /// column per sector, (1/sqrt k) sum_j lambda_s^-j c_j e_{R^j r} (U^j e_r = c_j e_{R^j r}); a site
 /// on the axis is an orbit by itself and lies in the sector of its phase. Sparse and orthonormal.
+/// With `real_only`, only the sectors of real lambda_s (+-1), in the same order: the others are
+/// not built at all.
 /// \throws std::logic_error if an orbit has neither 1 nor k sites or a fixed site's phase is not
 ///         one of the lambda_s (U is then not such a rotation).
 std::vector<Sector> rotation_sectors(const std::vector<int>& image, const std::vector<long long>& phase, long long D, int order,
-                                     double M);
+                                     double M, bool real_only = false);
 
 /// The four eigenspaces of the gauge-modified C4 (eigenvalues exp(i pi (M/4 + s/2))), each with an
 /// orthonormal basis of orbit vectors; sites on the C4 axis form their own one-site orbits.
-std::vector<Sector> c4_sectors(const GaugeField& f, const GaugeRotation& c4);
+/// `real_only` as in rotation_sectors (for even M, the two of lambda = +-1).
+std::vector<Sector> c4_sectors(const GaugeField& f, const GaugeRotation& c4, bool real_only = false);
 
 /// Given a unitary W commuting with H with W U W^-1 = U^-1 (U the sectors' rotation), W maps the
 /// sector of lambda onto that of conj(lambda): marks the later of each such pair as W's image of
@@ -67,7 +70,8 @@ std::vector<int> sector_operator_indices();
 /// the six sectors above although it has fewer states (measured: `spectrum --method rows`); in a
 /// dense solve, whose work is the cube of the dimension, the rows are five times cheaper.
 /// \pre ops built for at least irrep_sector_operator_indices().
-std::vector<Sector> irrep_sectors(const GaugeField& f, const std::vector<GaugeRotation>& ops);
+/// `threads` for the orbits, as in irrep_row_sectors (0: one per core).
+std::vector<Sector> irrep_sectors(const GaugeField& f, const std::vector<GaugeRotation>& ops, unsigned threads = 0);
 
 /// The elements the rows are built from: C4 about +z (which picks the rows) and C3 about (1,1,1),
 /// which together generate 2O.
@@ -85,8 +89,10 @@ std::vector<int> irrep_sector_operator_indices();
 /// the names. For odd M no D4 sector holds one irrep of 2O alone: the C4 sectors as
 /// symmetry_sectors gives them (two solved of N/4), since 2O's rows (0.33 N) have a G_3/2 row of
 /// 4 x 4 blocks and cost more.
+/// `threads` as for parallel_for (0: one per core): the D4 sectors and the rows are built side by
+/// side, the rows' orbits on that many threads of their own; 1 builds everything on the caller's.
 /// \pre ops built for at least spectrum_sector_operator_indices().
-std::vector<Sector> spectrum_sectors(const GaugeField& f, const std::vector<GaugeRotation>& ops);
+std::vector<Sector> spectrum_sectors(const GaugeField& f, const std::vector<GaugeRotation>& ops, unsigned threads = 0);
 
 /// C4 about +z, C2 about x and C3 about (1,1,1).
 std::vector<int> spectrum_sector_operator_indices();

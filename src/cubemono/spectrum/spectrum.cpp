@@ -61,18 +61,19 @@ SpectrumResult lowest_manifolds(long M, int nd, std::size_t count, const Spectru
   std::vector<GaugeRotation> ops, label_ops;
   std::vector<Sector> sectors;
   // H then the labels' operators, and the sectors' operators then the sectors, need only the
-  // field: built side by side (a sixth of the whole at N_d = 160 is this set-up; the sectors are
-  // the longer part).
+  // field and the generators (solved once for both): built side by side (a sixth of the whole at
+  // N_d = 160 is this set-up; the sectors are the longer part).
+  const auto generators = gauge_generators(f);
   parallel_for(2, options.eigen.threads, [&](std::size_t part) {
     if (part == 0) {
       h = build_hamiltonian(f, options.kind);
-      label_ops = gauge_rotations(f, for_labels);
+      label_ops = gauge_rotations(f, generators, for_labels);
       return;
     }
     if (for_sectors.empty()) return;
-    ops = gauge_rotations(f, for_sectors);
-    if (options.method == SolverMethod::Sectors) sectors = spectrum_sectors(f, ops);
-    if (options.method == SolverMethod::Rows) sectors = irrep_sectors(f, ops);
+    ops = gauge_rotations(f, generators, for_sectors);
+    if (options.method == SolverMethod::Sectors) sectors = spectrum_sectors(f, ops, options.eigen.threads);
+    if (options.method == SolverMethod::Rows) sectors = irrep_sectors(f, ops, options.eigen.threads);
   });
   if (ops.empty()) ops = std::move(label_ops);
   else
