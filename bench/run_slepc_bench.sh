@@ -8,9 +8,14 @@
 # LU with their orderings, on one rank and on two; PETSc's own LU with its orderings; CHOLMOD's
 # Cholesky) at the smallest size, and the fastest of each family goes on to the larger ones; the
 # best of each size is the one compared.
+# Then cubemono and that best set-up run again, taking turns, until each has run
+# $CUBEMONO_BENCH_REPEATS times (default 3); the ratio is of the fastest run of each, and the slowest
+# is printed beside it: on a shared machine one run of each side can be up to 2x off, and the
+# fastest of several is the closest to what the code costs (noise only ever adds time).
 # Prints times, peak resident memory and the ratios; growth exponents over the range at the end.
 # Usage: bash bench/run_slepc_bench.sh [N_d ...]   (default 80 160 240 320 480; after tools/build.sh)
 #   CUBEMONO_BENCH_SCIPY_MAX  the largest N_d SciPy runs at (default 240: it takes minutes beyond)
+#   CUBEMONO_BENCH_REPEATS    the runs of cubemono and of the best SLEPc per size (default 3)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/install-deps.sh --bench
@@ -20,6 +25,8 @@ trap 'rm -rf "$work"' EXIT
 sizes=("$@")
 [ "${#sizes[@]}" -gt 0 ] || sizes=(80 160 240 320 480)
 scipy_max=${CUBEMONO_BENCH_SCIPY_MAX:-240}
+repeats=${CUBEMONO_BENCH_REPEATS:-3}
+[[ "$repeats" =~ ^[1-9][0-9]*$ ]] || { echo "run_slepc_bench: CUBEMONO_BENCH_REPEATS must be a positive integer, not '$repeats'" >&2; exit 2; }
 # NumPy/OpenBLAS at their best: without the core-type override this machine sets for old OpenBLAS.
 py() { env -u OPENBLAS_CORETYPE -u OPENBLAS_L2_SIZE /usr/bin/python3 "$@"; }
 time_of() { sed -n 's/.*time_s \([0-9.]*\).*/\1/p' | tail -1; }
@@ -36,6 +43,16 @@ slepc() {
   if [ "$1" = np2 ]; then shift; env -u OPENBLAS_CORETYPE -u OPENBLAS_L2_SIZE mpirun -n 2 --oversubscribe /usr/bin/python3 bench/peer_slepc.py "$@"
   else py bench/peer_slepc.py "$@"; fi
 }
+# One SLEPc set-up ("mumps 7", "np2 superlu_dist ...") on N_d = $1's exported matrix: its last line.
+slepc_setup() {
+  local nd=$1
+  # shellcheck disable=SC2086
+  set -- $2
+  if [ "$1" = np2 ]; then shift; set -- np2 "$work/nd$nd" 10 "$@"; else set -- "$work/nd$nd" 10 "$@"; fi
+  slepc "$@" 2> "$work/err" | tail -1
+}
+fastest() { printf '%s\n' "$@" | sort -g | head -1; }
+slowest() { printf '%s\n' "$@" | sort -g | tail -1; }
 times=()
 echo "machine: $(nproc) cores, $(awk '/MemTotal/ { printf "%.0f GB", $2 / 1048576 }' /proc/meminfo); cubemono $($bin/cubemono --version 2>&1 | head -1)"
 summary=""
@@ -48,10 +65,7 @@ for nd in "${sizes[@]}"; do
   echo "cubemono spectrum (whole process): time_s $c peak_rss_mb $cm"
   best="" best_t=""
   for cand in "${candidates[@]}"; do
-    # shellcheck disable=SC2086
-    set -- $cand
-    if [ "$1" = np2 ]; then shift; set -- np2 "$work/nd$nd" 10 "$@"; else set -- "$work/nd$nd" 10 "$@"; fi
-    if ! line=$(slepc "$@" 2> "$work/err" | tail -1); then
+    if ! line=$(slepc_setup "$nd" "$cand"); then
       echo "slepc $cand: failed ($(tail -1 "$work/err"))"; continue
     fi
     t=$(echo "$line" | time_of)
@@ -59,6 +73,18 @@ for nd in "${sizes[@]}"; do
     if [ -z "$best_t" ] || awk -v a="$t" -v b="$best_t" 'BEGIN { exit !(a < b) }'; then best="$cand" best_t="$t"; fi
     times+=("$t $cand")
   done
+  if [ -z "$best_t" ]; then echo "run_slepc_bench: every SLEPc set-up failed at N_d = $nd" >&2; exit 1; fi
+  # The repeats, taking turns so that both sides see the same spells of a busy machine.
+  c_runs=("$c") s_runs=("$best_t")
+  for (( i = 1; i < repeats; ++i )); do
+    read -r t m <<< "$(measure $bin/cubemono spectrum --M 4 --Nd "$nd" --manifolds 5)"
+    [ -n "$t" ] || { echo "run_slepc_bench: cubemono spectrum failed at N_d = $nd" >&2; exit 1; }
+    c_runs+=("$t")
+    line=$(slepc_setup "$nd" "$best") || { echo "run_slepc_bench: slepc $best failed on a repeat at N_d = $nd" >&2; exit 1; }
+    s_runs+=("$(echo "$line" | time_of)")
+  done
+  c=$(fastest "${c_runs[@]}") best_t=$(fastest "${s_runs[@]}")
+  echo "fastest of $repeats: cubemono $c s (slowest $(slowest "${c_runs[@]}") s), slepc $best $best_t s (slowest $(slowest "${s_runs[@]}") s)"
   # After the first size, the fastest set-up of each solver family (MUMPS, SuperLU_dist, PETSc's
   # LU, CHOLMOD; on one rank or two) goes on: each is minutes at the largest sizes.
   if [ "$nd" = "${sizes[0]}" ]; then
@@ -70,10 +96,10 @@ for nd in "${sizes[@]}"; do
   s="-"
   if [ "$nd" -le "$scipy_max" ]; then s=$(py bench/peer_scipy.py lowest10 "$work/nd$nd" | time_of); echo "scipy eigsh shift-invert: time_s $s"; fi
   r=$(awk -v a="$best_t" -v b="$c" 'BEGIN { printf "%.1f", a / b }')
-  echo "ratio SLEPc ($best) / cubemono at N_d = $nd: $best_t / $c = ${r}x"
+  echo "ratio SLEPc ($best) / cubemono at N_d = $nd, fastest of $repeats each: $best_t / $c = ${r}x"
   summary="$summary$nd $sites $c $best_t $s $r $best\n"
 done
-echo "== summary: N_d sites cubemono_s slepc_best_s scipy_s slepc/cubemono best_slepc"
+echo "== summary (cubemono and SLEPc: the fastest of $repeats runs): N_d sites cubemono_s slepc_best_s scipy_s slepc/cubemono best_slepc"
 printf "$summary"
 # Growth: t ~ n^p between the smallest and the largest size.
 printf "$summary" | awk 'NR == 1 { n0 = $2; c0 = $3; s0 = $4 } { n1 = $2; c1 = $3; s1 = $4 }
