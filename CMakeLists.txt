@@ -96,8 +96,8 @@ endif()
 # includes (Eigen, Boost, GMP's C++ layer, Catch) are parsed, and their common templates
 # instantiated and optimized, once per batch rather than once per file. Measured on the 2-core
 # machine with Ninja: the whole default build took 685 s file by file and 312 s in batches (one after the other, the same load).
-# One build of CI keeps it off (tools/test-builds.sh clang), so that every library file is still
-# compiled on its own: a file that compiles only after another file's includes fails there.
+# A file that compiles only after an earlier file of its batch has included what it needs shows
+# only with the option off; CI builds with it on (a build file by file cost CI two more minutes).
 option(CUBEMONO_UNITY_BUILD "Compile each target's files in batches (CMake's unity build)" ON)
 add_feature_info(unity CUBEMONO_UNITY_BUILD "unity build, 16 files a batch")
 if(CUBEMONO_UNITY_BUILD)

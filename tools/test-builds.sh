@@ -1,8 +1,7 @@
 #!/usr/bin/env bash
 # The other builds users make, each running the test suite (CI runs this after tools/test.sh):
-#   clang     clang++ and a portable build (CUBEMONO_NATIVE=OFF): installed libraries and the Python
-#             module as a distribution would build them, file by file (CUBEMONO_UNITY_BUILD=OFF: each
-#             file compiles on its own, where the other builds compile a target's files in batches). Its suite is what the sanitizer build (also
+#   clang     clang++ and a portable build (CUBEMONO_NATIVE=OFF) at -O2: installed libraries and the
+#             Python module as a distribution would build them (Debian's packages are built at -O2). Its suite is what the sanitizer build (also
 #             clang++, also portable) leaves out: the long studies ($long_studies below), among them
 #             the continuum table's regeneration, so that the committed floating-point files are
 #             checked against a second compiler and vector unit (the portability check:
@@ -121,7 +120,7 @@ for name in "${builds[@]}"; do
       [ "$name" = fuzz ] && targets=(--target "${harnesses[@]}")
       export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ;;
     clang)
-      config=(-DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++ -DCUBEMONO_NATIVE=OFF -DCUBEMONO_BUILD_BENCH=OFF -DCUBEMONO_UNITY_BUILD=OFF)
+      config=(-DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=-O2 -DNDEBUG" -DCMAKE_CXX_COMPILER=clang++ -DCUBEMONO_NATIVE=OFF -DCUBEMONO_BUILD_BENCH=OFF)
       # The tests the sanitizer build leaves out, the package and the Python module: every other
       # test runs under clang there (non-native too), so that each runs once under each compiler.
       exclude=(-R "$long_studies|^package:|^python:" -LE mutation)
